@@ -1,0 +1,52 @@
+cmake_minimum_required(VERSION 3.25)
+project(oilc VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(OILC_WERROR "Treat warnings as errors" OFF)
+option(OILC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+add_compile_options(-Wall -Wextra)
+if(OILC_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(OILC_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(TBB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(NLopt REQUIRED)
+find_package(Ceres REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_library(UMFPACK_LIBRARY NAMES umfpack REQUIRED)
+find_path(UMFPACK_INCLUDE_DIR NAMES umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
+
+configure_file(${CMAKE_SOURCE_DIR}/model/version.h.in ${CMAKE_BINARY_DIR}/generated/oilc_version.h @ONLY)
+
+include_directories(${CMAKE_SOURCE_DIR})
+
+add_subdirectory(model)
+add_subdirectory(analysis)
+add_subdirectory(sweeps)
+add_subdirectory(reports)
+add_subdirectory(bench)
+
+# Everything the front end, the benchmarks and the tests link against.
+add_library(oilc_all INTERFACE)
+target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_sweeps oilc_reports)
+
+add_subdirectory(cli)
+
+enable_testing()
+add_subdirectory(tests)

@@ -1,0 +1,3 @@
+add_executable(oilc main.cc simulate_command.cc)
+target_link_libraries(oilc PRIVATE oilc_all CLI11::CLI11)
+set_target_properties(oilc PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,14 @@
+#pragma once
+// Sub-commands of the `oilc` front end. Each registers its options on the app and returns the
+// action to run after parsing; the actions only call the libraries and print.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace oilc::cli {
+
+using Action = std::function<int()>;
+
+Action add_simulate(CLI::App& app);
+Action add_keys(CLI::App& app);
+
+}  // namespace oilc::cli

@@ -1,0 +1,52 @@
+// oilc: analysis and verification of VRP-OILC (online iterative learning of the VRP for
+// DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check),
+// 2 bad input (the message names the parameter and its range), 3 a numerical failure.
+#include <iostream>
+#include <map>
+
+#include "cli/commands.h"
+#include "model/errors.h"
+#include "oilc_version.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"oilc " OILC_VERSION
+               ": analyse and verify VRP-OILC, the online iterative learning control of the VRP "
+               "for DCM-based biped walking"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string(OILC_VERSION));
+  std::map<CLI::App*, oilc::cli::Action> actions;
+  auto reg = [&](const char* name, const char* help,
+                 oilc::cli::Action (*add)(CLI::App&)) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    actions[sub] = add(*sub);
+  };
+  reg("simulate", "closed-loop point-mass simulation of DCM walking with the online learner",
+      oilc::cli::add_simulate);
+  reg("keys", "list the configuration keys of `simulate` with defaults and ranges",
+      oilc::cli::add_keys);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "oilc: " << e.what() << "\n";
+    return 2;
+  }
+  try {
+    for (auto& [sub, action] : actions) {
+      if (sub->parsed()) return action();
+    }
+  } catch (const oilc::InputError& e) {
+    std::cerr << "oilc: " << e.what() << "\n";
+    return 2;
+  } catch (const oilc::NumericalError& e) {
+    std::cerr << "oilc: numerical failure: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "oilc: error: " << e.what() << "\n";
+    return 3;
+  }
+  return 2;
+}

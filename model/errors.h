@@ -1,0 +1,33 @@
+#pragma once
+#include <stdexcept>
+#include <string>
+
+namespace oilc {
+
+/// Bad user input: names the parameter and the range it must lie in. The command line turns
+/// it into a message on stderr and exit status 2.
+class InputError : public std::invalid_argument {
+ public:
+  InputError(std::string parameter, const std::string& message)
+      : std::invalid_argument(parameter + ": " + message), parameter_(std::move(parameter)) {}
+  const std::string& parameter() const { return parameter_; }
+
+ private:
+  std::string parameter_;
+};
+
+/// A numerical route could not deliver a trustworthy result (e.g. a matrix too large to hold,
+/// a root finder that failed its own validation). Never silently replaced by NaN.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Range checks shared by every entry point. Each throws InputError naming `name`.
+void require_finite(const std::string& name, double value);
+void require_positive(const std::string& name, double value, const std::string& unit = "");
+void require_in_range(const std::string& name, double value, double lo, double hi,
+                      const std::string& unit = "");
+void require_int_in_range(const std::string& name, long value, long lo, long hi);
+
+}  // namespace oilc

@@ -1,0 +1,130 @@
+#pragma once
+// Online learners of the VRP reference.
+//
+// VrpOilcLearner is Algorithm 1 of the thesis (Section 3.1.2) with the analysis semantics of
+// SPEC section 5: at waypoint instant k it learns waypoint k+n of the next iteration (3.2) or
+// (3.13), stores it in a list of n+1 waypoints and recomputes the learned DCM through all known
+// waypoints (lines 23-26), the newest learned one included, anchored at the original reference
+// beyond it. The printed terminal of line 20 (anchor at the original DCM of the newest
+// waypoint's instant) is an option.
+//
+// PreviousIterationLearner is the failed design (3.16)-(3.19) of Section 3.1.5.
+//
+// Both are usable inside a real-time loop: every buffer is allocated in the constructor and
+// update() allocates nothing.
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/step_plan.h"
+
+namespace oilc {
+
+enum class ErrorSignal { kMeasured, kCommanded };    /**< (3.2) or (3.13) */
+enum class TerminalAnchor { kAnalysis, kPrinted };   /**< SPEC section 5 */
+
+struct LearnerGains {
+  double kf_single_support = 1.0;  /**< forgetting factor k_f in SS [-] */
+  double kf_double_support = 1.0;  /**< forgetting factor k_f in DS [-] (Section 4.1.1) */
+  double kl_sagittal = 1.0;        /**< learning gain k_l,sa [-] */
+  double kl_lateral = 1.0;         /**< learning gain k_l,la [-] */
+};
+
+struct LearnerSettings {
+  int waypoints = 240;           /**< n = T_iter / dt_ILC */
+  int ticks_per_waypoint = 10;   /**< dt_ILC / dt_s */
+  double dt_ilc = 0.01;          /**< [s] */
+  double dt_s = 0.001;           /**< [s] */
+  double b = 0.3112;             /**< [s] */
+  double turn_angle = 0.0;       /**< Delta alpha of R_Delta (3.1) [rad] */
+  LearnerGains gains;
+  ErrorSignal signal = ErrorSignal::kMeasured;
+  TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+};
+
+/// The learner's output for one control tick: v_l and xi_l (3-D; z is never learned).
+struct LearnedReference {
+  Eigen::Vector3d vrp;
+  Eigen::Vector3d dcm;
+};
+
+/// Errors of the last completed control sample (t - dt_s), in the plane:
+/// v_d - v_m (Definition 3.1.1) and v_d - v_c (Definition 3.1.4).
+struct ErrorSample {
+  Eigen::Vector2d measured = Eigen::Vector2d::Zero();
+  Eigen::Vector2d commanded = Eigen::Vector2d::Zero();
+};
+
+class Learner {
+ public:
+  virtual ~Learner() = default;
+  /// Reference for control tick `tick` (counted from the start of iteration 0), given the
+  /// plan's desired values at that tick and the errors of the previous tick.
+  virtual LearnedReference update(long tick, const PlanSample& desired,
+                                  const ErrorSample& last) = 0;
+};
+
+class VrpOilcLearner final : public Learner {
+ public:
+  /// `samples` must reach at least n + 2 waypoints past the last waypoint instant simulated.
+  VrpOilcLearner(const LearnerSettings& settings, std::vector<WaypointSample> samples);
+
+  LearnedReference update(long tick, const PlanSample& desired, const ErrorSample& last) override;
+
+  /// The reference at a waypoint tick computed with the list as it is, before that waypoint is
+  /// learned (the "pre-update" reference r_k of the analysis).
+  LearnedReference preview(long tick) const;
+
+  /// Learn at waypoint 0 as well (Algorithm 1 does not: nothing has been measured yet). Used
+  /// to identify the iteration matrix from the closed loop.
+  void set_learn_at_first_waypoint(bool on) { learn_first_ = on; }
+  /// Sets list entry m (waypoint m of iteration 0) to v_d(m) + u. Call before the first update.
+  void set_initial_deviation(int m, const Eigen::Vector2d& u);
+  /// Learned minus original VRP of waypoint `index`, which must still be in the list.
+  Eigen::Vector2d deviation(long index) const;
+  int waypoints() const { return n_; }
+
+ private:
+  void process_waypoint(long k, const ErrorSample& last);
+  Eigen::Vector3d& slot(long index) { return list_[static_cast<size_t>(index % capacity_)]; }
+  const Eigen::Vector3d& slot(long index) const {
+    return list_[static_cast<size_t>(index % capacity_)];
+  }
+  void store(long index, const Eigen::Vector3d& v);
+  LearnedReference interpolate(long k, int in_waypoint, const Eigen::Vector3d& xi_next) const;
+  Eigen::Vector3d learned_dcm(long first, long last) const;
+
+  LearnerSettings s_;
+  std::vector<WaypointSample> samples_;
+  int n_;
+  long capacity_;
+  // Waypoint list V_l with n+1 entries (k..k+n), stored twice so that the window is contiguous.
+  // Eigen::Vector3d is unaligned and packed, so the storage is a plain array of doubles.
+  std::vector<Eigen::Vector3d> list_;
+  std::vector<double> f_, a_, b_, g_;  // interpolation and (2.8) coefficients over dt_ILC
+  double alpha_, beta_, gamma_;        // (3.21) at t = 0
+  Eigen::Vector3d xi_next_ = Eigen::Vector3d::Zero();  // learned DCM at waypoint k+1
+  long processed_ = -1;
+  bool learn_first_ = false;
+  bool stopped_ = false;
+};
+
+class PreviousIterationLearner final : public Learner {
+ public:
+  /// `plan` must outlive the learner.
+  PreviousIterationLearner(const LearnerSettings& settings, const StepPlan& plan);
+  LearnedReference update(long tick, const PlanSample& desired, const ErrorSample& last) override;
+
+ private:
+  LearnerSettings s_;
+  const StepPlan& plan_;
+  long ticks_per_iteration_;
+  std::vector<Eigen::Vector2d> previous_offset_;  // v_l - v_d of the previous iteration
+  std::vector<Eigen::Vector2d> previous_error_;   // v_d - v_m (or v_d - v_c) of it
+};
+
+/// R(angle) about z applied to a planar vector.
+Eigen::Vector2d rotate_planar(double angle, const Eigen::Vector2d& v);
+/// The learning gain of the local frame G (heading psi) expressed in the plane's axes.
+Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading);
+
+}  // namespace oilc

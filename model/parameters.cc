@@ -1,0 +1,304 @@
+#include "model/parameters.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+#include "model/defaults.h"
+#include "model/errors.h"
+
+namespace oilc {
+namespace {
+
+using Type = ParameterSpec::Type;
+
+std::string num(double v) {
+  std::ostringstream os;
+  os.precision(12);
+  os << v;
+  return os.str();
+}
+
+ParameterSpec real(std::string key, double def, double lo, double hi, std::string unit,
+                   std::string description) {
+  return {std::move(key), Type::kReal, num(def), lo, hi, {}, std::move(unit), std::move(description)};
+}
+ParameterSpec integer(std::string key, long def, long lo, long hi, std::string description) {
+  return {std::move(key), Type::kInteger, std::to_string(def), static_cast<double>(lo),
+          static_cast<double>(hi), {}, "", std::move(description)};
+}
+ParameterSpec boolean(std::string key, bool def, std::string description) {
+  return {std::move(key), Type::kBoolean, def ? "true" : "false", 0, 0, {}, "", std::move(description)};
+}
+ParameterSpec choice(std::string key, std::vector<std::string> choices, std::string description) {
+  std::string def = choices.front();
+  return {std::move(key), Type::kChoice, def, 0, 0, std::move(choices), "", std::move(description)};
+}
+
+}  // namespace
+
+std::string ParameterSpec::allowed() const {
+  switch (type) {
+    case Type::kReal:
+    case Type::kInteger:
+      return "[" + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
+    case Type::kBoolean:
+      return "true | false";
+    case Type::kChoice: {
+      std::string s;
+      for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
+      return s;
+    }
+  }
+  return "";
+}
+
+const std::vector<ParameterSpec>& simulation_parameters() {
+  namespace d = defaults;
+  static const std::vector<ParameterSpec> specs = {
+      real("walk.t_ss", d::kSingleSupport, 0.01, 10.0, "s",
+           "single support duration T_SS (Section 4.1.1)"),
+      real("walk.t_ds", d::kDoubleSupport, 0.01, 10.0, "s",
+           "double support duration T_DS (Section 4.1.1)"),
+      real("walk.step_length", d::kStepLength, -1.0, 1.0, "m",
+           "sagittal advance per step (Section 4.1.1: 0.15 m)"),
+      real("walk.step_lateral", 0.0, -0.5, 0.5, "m",
+           "lateral advance per step, + to the left (lateral walking, Table A.2)"),
+      real("walk.foot_separation", d::kFootSeparation, 0.0, 1.0, "m",
+           "lateral distance between the feet centres (not in the thesis; toolkit choice)"),
+      real("walk.turn_angle", 0.0, -90.0, 90.0, "deg",
+           "heading change per iteration, Delta alpha of R_Delta (3.1) (Table A.2: +-10 deg)"),
+      integer("walk.iterations", 10, 1, 100000, "walking iterations K (2 steps each, Section 3.1.1)"),
+      choice("walk.polynomial_order", {"1", "3", "5"},
+             "order of the VRP interpolation polynomial f of (2.7)"),
+      real("walk.start_transfer", d::kStartTransfer, 0.05, 10.0, "s",
+           "duration of the start transfer carrying the [EMO17] continuity waypoint (Fig. 2.2b)"),
+      real("walk.stand_hold", d::kStandHold, 0.0, 100.0, "s", "standing time after the last step"),
+      boolean("ilc.enabled", true, "run the online learner (false: plain DCM control (2.14))"),
+      choice("ilc.learner", {"vrp-oilc", "previous-iteration"},
+             "Algorithm 1, or the failed design (3.16)-(3.19) of Section 3.1.5"),
+      choice("ilc.mode", {"measured", "commanded"},
+             "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
+      real("ilc.kf_ss", d::kForgettingFactor, -2.0, 2.0, "",
+           "forgetting factor k_f in single support (thesis: 0 < k_f <= 1)"),
+      real("ilc.kf_ds", d::kForgettingFactor, -2.0, 2.0, "",
+           "forgetting factor k_f in double support (Section 4.1.1 uses 0.5)"),
+      real("ilc.kl_sagittal", d::kLearningGain, -5.0, 5.0, "", "learning gain k_l,sa (sagittal)"),
+      real("ilc.kl_lateral", d::kLearningGain, -5.0, 5.0, "",
+           "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
+      real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
+           "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
+      choice("ilc.terminal", {"analysis", "printed"},
+             "learned-DCM anchor: analysis (3.28)-(3.29) or Algorithm 1 line 20 as printed"),
+      real("sim.dt", d::kSampleTime, 1e-5, 0.01, "s",
+           "control and simulation sampling time dt_s; ilc.dt must be a multiple of it"),
+      integer("sim.seed", 1, 0, 2147483647, "seed of the measurement noise and impulses"),
+      real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b = sqrt(dz_vrp/g)"),
+      real("model.gravity", d::kGravity, 1.0, 20.0, "m/s^2", "gravity g"),
+      real("model.mass_error", 0.0, -0.5, 1.0, "",
+           "true mass / model mass - 1 (model inaccuracy, Appendix A.1)"),
+      real("model.height_error", 0.0, -0.3, 0.3, "m",
+           "CoM height estimate error; realised horizontal force scales by (dz+err)/dz"),
+      real("model.actuation_lag", 0.0, 0.0, 0.2, "s", "first-order lag of the contact force"),
+      real("controller.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi (2.14)"),
+      real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: 77.5 kg)"),
+      real("disturbance.force_lateral", 0.0, -2000.0, 2000.0, "N",
+           "constant external force along world y (Figure 3.2: 30 N)"),
+      real("disturbance.force_sagittal", 0.0, -2000.0, 2000.0, "N",
+           "constant external force along world x"),
+      real("disturbance.force_start", 0.0, 0.0, 1e5, "s", "time the constant force starts"),
+      real("disturbance.cop_offset_lateral", 0.0, -0.1, 0.1, "m",
+           "repetitive outward CoP shift under the stance foot in SS"),
+      real("disturbance.cop_offset_sagittal", 0.0, -0.1, 0.1, "m",
+           "repetitive forward CoP shift under the stance foot in SS"),
+      real("disturbance.touchdown_impulse", 0.0, -100.0, 100.0, "N s",
+           "mean lateral impulse at each touchdown (outward of the landing foot)"),
+      real("disturbance.touchdown_impulse_std", 0.0, 0.0, 100.0, "N s",
+           "standard deviation of the touchdown impulse (non-repetitive part)"),
+      choice("measurement", {"ideal", "force-sensor", "dcm-model"},
+             "VRP measurement: total-force VRP, FT sensors (2.16), DCM model (2.17)"),
+      real("measurement.noise_position", 1e-4, 0.0, 0.1, "m",
+           "dcm-model: standard deviation of the CoM position noise"),
+      real("measurement.noise_velocity", 0.01, 0.0, 1.0, "m/s",
+           "dcm-model: standard deviation of the CoM velocity noise"),
+      real("measurement.lowpass_cutoff", 5.0, 0.1, 1000.0, "Hz",
+           "dcm-model: cutoff of the first-order filters on velocity and DCM rate (Chapter 5)"),
+  };
+  return specs;
+}
+
+double parse_real(const std::string& key, const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
+    throw InputError(key, "expected a finite real number, got '" + text + "'");
+  }
+  return v;
+}
+
+long parse_integer(const std::string& key, const std::string& text) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const long v = std::strtol(begin, &end, 10);
+  if (text.empty() || end == begin || *end != '\0' || errno == ERANGE) {
+    throw InputError(key, "expected an integer, got '" + text + "'");
+  }
+  return v;
+}
+
+ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(specs) {
+  for (const auto& s : specs_) values_[s.key] = s.default_value;
+}
+
+const ParameterSpec& ParameterSet::spec(const std::string& key) const {
+  for (const auto& s : specs_) {
+    if (s.key == key) return s;
+  }
+  throw InputError(key, "unknown key (see `oilc keys` or docs/configuration.md)");
+}
+
+void ParameterSet::set(const std::string& key, const std::string& value) {
+  const ParameterSpec& s = spec(key);
+  switch (s.type) {
+    case Type::kReal: {
+      const double v = parse_real(key, value);
+      if (v < s.min || v > s.max) {
+        throw InputError(key, "must lie in " + s.allowed() + ", got " + value);
+      }
+      break;
+    }
+    case Type::kInteger: {
+      const long v = parse_integer(key, value);
+      if (v < s.min || v > s.max) {
+        throw InputError(key, "must be an integer in " + s.allowed() + ", got " + value);
+      }
+      break;
+    }
+    case Type::kBoolean:
+      if (value != "true" && value != "false") {
+        throw InputError(key, "must be true or false, got '" + value + "'");
+      }
+      break;
+    case Type::kChoice: {
+      bool ok = false;
+      for (const auto& c : s.choices) ok = ok || c == value;
+      if (!ok) throw InputError(key, "must be one of " + s.allowed() + ", got '" + value + "'");
+      break;
+    }
+  }
+  values_[key] = value;
+}
+
+void ParameterSet::set_assignment(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) {
+    throw InputError("--set", "expected KEY=VALUE, got '" + assignment + "'");
+  }
+  set(assignment.substr(0, eq), assignment.substr(eq + 1));
+}
+
+namespace {
+void flatten(const YAML::Node& node, const std::string& prefix, ParameterSet& out,
+             const std::string& path) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      const std::string name = kv.first.as<std::string>();
+      // `measurement: {type: dcm-model, noise_position: ...}` sets `measurement` itself.
+      const std::string key = name == "type" && !prefix.empty() ? prefix
+                              : prefix.empty()                  ? name
+                                                                : prefix + "." + name;
+      flatten(kv.second, key, out, path);
+    }
+  } else if (node.IsScalar()) {
+    out.set(prefix, node.as<std::string>());
+  } else {
+    throw InputError(prefix.empty() ? path : prefix, "expected a value or a map in " + path);
+  }
+}
+}  // namespace
+
+void ParameterSet::load_yaml(const std::string& path) {
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError("--config", "cannot read '" + path + "'");
+  } catch (const YAML::Exception& e) {
+    throw InputError("--config", "malformed YAML in '" + path + "': " + e.what());
+  }
+  if (root.IsNull()) return;
+  if (!root.IsMap()) throw InputError("--config", "'" + path + "' must hold a map of keys");
+  flatten(root, "", *this, path);
+}
+
+double ParameterSet::real(const std::string& key) const {
+  return parse_real(key, text(key));
+}
+long ParameterSet::integer(const std::string& key) const {
+  return parse_integer(key, text(key));
+}
+bool ParameterSet::boolean(const std::string& key) const { return text(key) == "true"; }
+const std::string& ParameterSet::text(const std::string& key) const {
+  spec(key);
+  return values_.at(key);
+}
+
+SimulationConfig to_simulation_config(const ParameterSet& p) {
+  SimulationConfig c;
+  WalkParameters& w = c.walk;
+  w.single_support = p.real("walk.t_ss");
+  w.double_support = p.real("walk.t_ds");
+  w.step_length = p.real("walk.step_length");
+  w.step_lateral = p.real("walk.step_lateral");
+  w.foot_separation = p.real("walk.foot_separation");
+  w.turn_angle = p.real("walk.turn_angle") * M_PI / 180.0;
+  w.iterations = static_cast<int>(p.integer("walk.iterations"));
+  const std::string& order = p.text("walk.polynomial_order");
+  w.order = order == "1" ? PolynomialOrder::kLinear
+            : order == "3" ? PolynomialOrder::kCubic
+                           : PolynomialOrder::kQuintic;
+  w.start_transfer = p.real("walk.start_transfer");
+  w.stand_hold = p.real("walk.stand_hold");
+  w.b = p.real("model.b");
+  w.gravity = p.real("model.gravity");
+  c.ilc_enabled = p.boolean("ilc.enabled");
+  c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc
+                                                  : LearnerKind::kPreviousIteration;
+  c.signal = p.text("ilc.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis
+                                                    : TerminalAnchor::kPrinted;
+  c.gains.kf_single_support = p.real("ilc.kf_ss");
+  c.gains.kf_double_support = p.real("ilc.kf_ds");
+  c.gains.kl_sagittal = p.real("ilc.kl_sagittal");
+  c.gains.kl_lateral = p.real("ilc.kl_lateral");
+  c.dt_ilc = p.real("ilc.dt");
+  c.dt_s = p.real("sim.dt");
+  c.seed = static_cast<unsigned>(p.integer("sim.seed"));
+  c.kxi = p.real("controller.kxi");
+  c.mass = p.real("robot.mass");
+  c.model_errors.mass_error = p.real("model.mass_error");
+  c.model_errors.height_error = p.real("model.height_error");
+  c.model_errors.actuation_lag = p.real("model.actuation_lag");
+  c.disturbances.force = {p.real("disturbance.force_sagittal"), p.real("disturbance.force_lateral")};
+  c.disturbances.force_start = p.real("disturbance.force_start");
+  c.disturbances.cop_offset_lateral = p.real("disturbance.cop_offset_lateral");
+  c.disturbances.cop_offset_sagittal = p.real("disturbance.cop_offset_sagittal");
+  c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
+  c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
+  const std::string& m = p.text("measurement");
+  c.measurement.kind = m == "ideal"          ? MeasurementKind::kIdeal
+                       : m == "force-sensor" ? MeasurementKind::kForceSensor
+                                             : MeasurementKind::kDcmModel;
+  c.measurement.noise_position = p.real("measurement.noise_position");
+  c.measurement.noise_velocity = p.real("measurement.noise_velocity");
+  c.measurement.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
+  return c;
+}
+
+}  // namespace oilc

@@ -1,0 +1,61 @@
+#pragma once
+// The simulation's configuration keys: one table with the thesis default, range, unit and
+// meaning of each (docs/configuration.md is generated from it by `oilc keys --markdown`).
+#include <map>
+#include <string>
+#include <vector>
+
+#include "model/simulator.h"
+
+namespace oilc {
+
+struct ParameterSpec {
+  enum class Type { kReal, kInteger, kBoolean, kChoice };
+  std::string key;
+  Type type;
+  std::string default_value;
+  double min = 0.0;  /**< inclusive range of kReal / kInteger */
+  double max = 0.0;
+  std::vector<std::string> choices;  /**< kChoice */
+  std::string unit;
+  std::string description;
+
+  /// "[lo, hi] unit", "true | false" or "a | b | c".
+  std::string allowed() const;
+};
+
+/// Every key `oilc simulate` accepts, in documentation order.
+const std::vector<ParameterSpec>& simulation_parameters();
+
+/// Values for the keys of a parameter table; every value is validated when it is set.
+class ParameterSet {
+ public:
+  explicit ParameterSet(const std::vector<ParameterSpec>& specs = simulation_parameters());
+
+  /// Sets one key from text. InputError for an unknown key, a malformed or out-of-range value.
+  void set(const std::string& key, const std::string& value);
+  /// "KEY=VALUE" as given to --set.
+  void set_assignment(const std::string& assignment);
+  /// Reads a YAML file of nested maps (walk: {t_ss: 0.7}) or dotted keys (walk.t_ss: 0.7).
+  void load_yaml(const std::string& path);
+
+  double real(const std::string& key) const;
+  long integer(const std::string& key) const;
+  bool boolean(const std::string& key) const;
+  const std::string& text(const std::string& key) const;
+
+  const std::vector<ParameterSpec>& specs() const { return specs_; }
+
+ private:
+  const ParameterSpec& spec(const std::string& key) const;
+  std::vector<ParameterSpec> specs_;
+  std::map<std::string, std::string> values_;
+};
+
+/// Parses a finite real number; InputError naming `key` otherwise.
+double parse_real(const std::string& key, const std::string& text);
+long parse_integer(const std::string& key, const std::string& text);
+
+SimulationConfig to_simulation_config(const ParameterSet& p);
+
+}  // namespace oilc

@@ -1,0 +1,89 @@
+#pragma once
+// Closed-loop point-mass simulation of DCM walking with an online VRP learner (SPEC section 6):
+// step plan -> learner (Algorithm 1) -> DCM controller (3.3) -> commanded force (2.5) ->
+// contacts with model errors -> point mass with disturbances -> VRP measurement -> learner.
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/learner.h"
+#include "model/plant.h"
+#include "model/step_plan.h"
+
+namespace oilc {
+
+enum class LearnerKind { kVrpOilc, kPreviousIteration };
+
+struct SimulationConfig {
+  WalkParameters walk;
+  bool ilc_enabled = true;
+  LearnerKind learner = LearnerKind::kVrpOilc;
+  LearnerGains gains;
+  ErrorSignal signal = ErrorSignal::kMeasured;
+  TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  double dt_ilc = 0.01;  /**< ILC update interval [s] */
+  double dt_s = 0.001;   /**< control and simulation sampling time [s] */
+  double kxi = 4.0;      /**< DCM gain [1/s] */
+  double mass = 77.5;    /**< model mass [kg] */
+  ModelErrors model_errors;
+  Disturbances disturbances;
+  MeasurementSettings measurement;
+  unsigned seed = 1;     /**< seed of every random source (noise, impulses) */
+};
+
+struct SimulationOptions {
+  bool record_trajectory = false;
+  int trajectory_decimation = 1;  /**< keep every k-th sample */
+  bool record_waypoints = false;
+  /// Start at the beginning of iteration 0 in a prescribed state instead of standing at t = 0.
+  bool start_at_oilc = false;
+  Eigen::Vector2d initial_dcm_offset = Eigen::Vector2d::Zero();  /**< xi - xi_d [m] */
+  std::vector<Eigen::Vector2d> initial_deviations;  /**< v_l - v_d of waypoints 0..n-1 [m] */
+  bool learn_at_first_waypoint = false;
+  /// Stop at the start of this OILC iteration (< 0: run the whole plan).
+  int stop_after_iterations = -1;
+};
+
+struct TrajectoryRow {
+  double t;  /**< [s] */
+  Eigen::Vector3d v_d, v_l, v_c, v_m, xi_d, xi_l, xi, x;  /**< [m] */
+};
+
+/// Deviations from the original reference at one waypoint instant [m].
+struct WaypointRow {
+  long index;  /**< waypoint counted from the start of iteration 0 */
+  double t;    /**< [s] */
+  Eigen::Vector2d measured;   /**< v_m - v_d */
+  Eigen::Vector2d commanded;  /**< v_c - v_d */
+  Eigen::Vector2d learned;    /**< v_l - v_d */
+  Eigen::Vector2d dcm;        /**< xi - xi_d */
+};
+
+/// Average VRP errors of one iteration, (3.14) and (3.15) [m]; 2-D norm and the components
+/// along the sagittal and lateral axes of the iteration's frame.
+struct IterationErrors {
+  int index = 0;
+  double e_m = 0, e_c = 0;
+  double e_m_sagittal = 0, e_m_lateral = 0, e_c_sagittal = 0, e_c_lateral = 0;
+  /// (3.14) with the VRP of the true total force, whatever the configured measurement sees.
+  double e_true = 0;
+};
+
+struct SimulationResult {
+  std::vector<IterationErrors> iterations;
+  std::vector<TrajectoryRow> trajectory;
+  std::vector<WaypointRow> waypoints;
+  int waypoints_per_iteration = 0;
+  long ticks = 0;
+  double simulated_time = 0.0;  /**< [s] */
+  Eigen::Vector2d final_dcm_offset = Eigen::Vector2d::Zero();  /**< xi - xi_d at the end [m] */
+  std::vector<Eigen::Vector2d> final_deviations;  /**< v_l - v_d of the next iteration [m] */
+  double max_dcm_error = 0.0;  /**< max |xi - xi_ref| over the run [m] */
+};
+
+/// Validates the configuration (InputError naming the key) and runs it.
+SimulationResult simulate(const SimulationConfig& config, const SimulationOptions& options = {});
+
+/// n = T_iter / dt_ILC, checked to be an integer (InputError otherwise).
+int waypoints_per_iteration(const SimulationConfig& config);
+
+}  // namespace oilc

@@ -1,0 +1,112 @@
+// Configuration keys: bad input is refused with the key and its range named; YAML files in
+// nested and dotted form; the mapping onto the simulation configuration.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "model/defaults.h"
+#include "model/errors.h"
+#include "model/parameters.h"
+
+namespace oilc {
+namespace {
+
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Parameters, UnknownKeyIsRefusedByName) {
+  ParameterSet p;
+  const std::string m = message_of([&] { p.set("walk.t_sss", "0.9"); });
+  EXPECT_NE(m.find("walk.t_sss"), std::string::npos);
+  EXPECT_NE(m.find("unknown key"), std::string::npos);
+}
+
+TEST(Parameters, MalformedAndNonFiniteValuesAreRefused) {
+  ParameterSet p;
+  for (const char* bad : {"", "abc", "0.9s", "nan", "inf", "1e999"}) {
+    const std::string m = message_of([&] { p.set("walk.t_ss", bad); });
+    EXPECT_NE(m.find("walk.t_ss"), std::string::npos) << bad;
+  }
+  EXPECT_NE(message_of([&] { p.set("walk.iterations", "2.5"); }).find("integer"), std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("ilc.enabled", "maybe"); }).find("true or false"),
+            std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("ilc.mode", "both"); }).find("measured | commanded"),
+            std::string::npos);
+}
+
+TEST(Parameters, OutOfRangeNamesTheRange) {
+  ParameterSet p;
+  const std::string m = message_of([&] { p.set("ilc.dt", "-0.01"); });
+  EXPECT_NE(m.find("ilc.dt"), std::string::npos);
+  EXPECT_NE(m.find("[0.0001, 10] s"), std::string::npos) << m;
+}
+
+TEST(Parameters, AssignmentNeedsAnEqualsSign) {
+  ParameterSet p;
+  EXPECT_THROW(p.set_assignment("walk.t_ss"), InputError);
+  p.set_assignment("walk.t_ss=0.7");
+  EXPECT_DOUBLE_EQ(p.real("walk.t_ss"), 0.7);
+}
+
+TEST(Parameters, EveryDefaultIsAcceptedByItsOwnRange) {
+  ParameterSet p;
+  for (const auto& s : p.specs()) EXPECT_NO_THROW(p.set(s.key, s.default_value)) << s.key;
+}
+
+TEST(Parameters, ReadsNestedAndDottedYaml) {
+  const std::string path = ::testing::TempDir() + "/oilc_parameters_test.yaml";
+  {
+    std::ofstream f(path);
+    f << "walk:\n  t_ss: 0.7\n  t_ds: 0.2\nilc.kl_lateral: 0.5\n"
+         "measurement:\n  type: dcm-model\n  lowpass_cutoff: 3\n";
+  }
+  ParameterSet p;
+  p.load_yaml(path);
+  EXPECT_DOUBLE_EQ(p.real("walk.t_ss"), 0.7);
+  EXPECT_DOUBLE_EQ(p.real("walk.t_ds"), 0.2);
+  EXPECT_DOUBLE_EQ(p.real("ilc.kl_lateral"), 0.5);
+  EXPECT_EQ(p.text("measurement"), "dcm-model");
+  EXPECT_DOUBLE_EQ(p.real("measurement.lowpass_cutoff"), 3.0);
+  std::remove(path.c_str());
+}
+
+TEST(Parameters, BadYamlNamesTheFile) {
+  const std::string path = ::testing::TempDir() + "/oilc_bad.yaml";
+  {
+    std::ofstream f(path);
+    f << "walk: [1, 2\n";
+  }
+  ParameterSet p;
+  EXPECT_NE(message_of([&] { p.load_yaml(path); }).find(path), std::string::npos);
+  EXPECT_NE(message_of([&] { p.load_yaml(path + ".missing"); }).find("cannot read"),
+            std::string::npos);
+  std::remove(path.c_str());
+}
+
+TEST(Parameters, MapOntoTheSimulationConfiguration) {
+  ParameterSet p;
+  p.set("walk.turn_angle", "10");
+  p.set("ilc.mode", "commanded");
+  p.set("ilc.learner", "previous-iteration");
+  p.set("disturbance.force_lateral", "30");
+  p.set("measurement", "force-sensor");
+  const SimulationConfig c = to_simulation_config(p);
+  EXPECT_NEAR(c.walk.turn_angle, 10.0 * M_PI / 180.0, 1e-15);  // degrees in, radians inside
+  EXPECT_EQ(c.signal, ErrorSignal::kCommanded);
+  EXPECT_EQ(c.learner, LearnerKind::kPreviousIteration);
+  EXPECT_DOUBLE_EQ(c.disturbances.force.y(), 30.0);
+  EXPECT_EQ(c.measurement.kind, MeasurementKind::kForceSensor);
+  EXPECT_DOUBLE_EQ(c.walk.b, defaults::kTimeConstant);
+  EXPECT_DOUBLE_EQ(c.kxi, defaults::kDcmGain);
+}
+
+}  // namespace
+}  // namespace oilc

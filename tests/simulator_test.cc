@@ -1,0 +1,162 @@
+// Closed-loop behaviour of the point-mass simulation against what the theory says, from
+// formulas derived here rather than numbers copied from a run:
+//  - plain DCM control under a constant push settles where the error dynamics (3.31) say,
+//  - measurement-error learning with k_f = 1 removes the measured VRP error (Section 3.3),
+//  - commanded-error learning removes the commanded one, leaving v_m - v_c = d,
+//  - learning from the previous iteration diverges (Figure 3.2).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "model/errors.h"
+#include "model/simulator.h"
+
+namespace oilc {
+namespace {
+
+constexpr double kForce = 30.0;  // [N], Figure 3.2
+
+SimulationConfig pushed(int iterations) {
+  SimulationConfig c;
+  c.walk.iterations = iterations;
+  c.disturbances.force = {0.0, kForce};
+  return c;
+}
+
+// Steady state of (3.31) with d = -b^2 F / m: xi - xi_d = -d / (k_xi b); v_c - v_d = zeta times
+// that; v_m - v_d = v_c - v_d + d.
+double d_of(const SimulationConfig& c) { return -c.walk.b * c.walk.b * kForce / c.mass; }
+double no_learning_measured_error(const SimulationConfig& c) {
+  const double zeta = 1 + c.kxi * c.walk.b;
+  const double d = d_of(c);
+  return std::abs(-zeta * d / (c.kxi * c.walk.b) + d);
+}
+
+TEST(Simulator, WithoutLearningThePushLeavesThePredictedVrpError) {
+  SimulationConfig c = pushed(6);
+  c.ilc_enabled = false;
+  const SimulationResult r = simulate(c);
+  const double expected = no_learning_measured_error(c);  // 30.1 mm
+  for (size_t i = 1; i < r.iterations.size(); ++i) {
+    EXPECT_NEAR(r.iterations[i].e_m, expected, 0.01 * expected) << "iteration " << i;
+    EXPECT_NEAR(r.iterations[i].e_m_lateral, expected, 0.01 * expected);
+    EXPECT_LT(r.iterations[i].e_m_sagittal, 0.01 * expected);  // only the sampled controller
+  }
+}
+
+TEST(Simulator, MeasurementErrorLearningRemovesTheMeasuredError) {
+  SimulationConfig c = pushed(8);
+  c.signal = ErrorSignal::kMeasured;
+  const SimulationResult r = simulate(c);
+  const double reference = no_learning_measured_error(c);
+  // Iteration 0 learns for iteration 1: the error is gone within a few iterations
+  // (Figures 4.2, 4.4) and stays gone.
+  EXPECT_GT(r.iterations[0].e_m, 0.8 * reference);
+  EXPECT_LT(r.iterations[1].e_m, 0.02 * reference);
+  for (size_t i = 2; i < r.iterations.size(); ++i) EXPECT_LT(r.iterations[i].e_m, 0.005 * reference);
+}
+
+TEST(Simulator, CommandedErrorLearningRemovesTheCommandedError) {
+  SimulationConfig c = pushed(8);
+  c.signal = ErrorSignal::kCommanded;
+  const SimulationResult r = simulate(c);
+  const double zeta = 1 + c.kxi * c.walk.b;
+  const double no_learning_commanded = zeta * std::abs(d_of(c)) / (c.kxi * c.walk.b);
+  EXPECT_GT(r.iterations[0].e_c, 0.8 * no_learning_commanded);
+  for (size_t i = 2; i < r.iterations.size(); ++i) {
+    EXPECT_LT(r.iterations[i].e_c, 0.005 * no_learning_commanded);
+    // What remains measured is the push itself: v_m - v_c = d (3.25).
+    EXPECT_NEAR(r.iterations[i].e_m, std::abs(d_of(c)), 0.01 * std::abs(d_of(c)));
+  }
+}
+
+TEST(Simulator, LearningFromThePreviousIterationDiverges) {
+  SimulationConfig c = pushed(8);
+  c.learner = LearnerKind::kPreviousIteration;
+  const SimulationResult r = simulate(c);
+  // The deviation grows from iteration to iteration (Figure 3.2) instead of shrinking.
+  for (size_t i = 3; i < r.iterations.size(); ++i) {
+    EXPECT_GT(r.iterations[i].e_m, 1.5 * r.iterations[i - 1].e_m) << "iteration " << i;
+  }
+  EXPECT_GT(r.iterations.back().e_m, 10 * no_learning_measured_error(c));
+}
+
+TEST(Simulator, UndisturbedWalkingTracksThePlan) {
+  SimulationConfig c;
+  c.walk.iterations = 3;
+  c.ilc_enabled = false;
+  SimulationOptions o;
+  o.record_trajectory = true;
+  const SimulationResult r = simulate(c, o);
+  // The plan starts at rest (continuity waypoint) and the plant is the model: only the
+  // zero-order hold of the sampled controller separates them.
+  EXPECT_LT(r.max_dcm_error, 1e-3);
+  for (const auto& e : r.iterations) EXPECT_LT(e.e_m, 1e-3);
+  ASSERT_FALSE(r.trajectory.empty());
+  EXPECT_LT((r.trajectory.back().x - r.trajectory.back().v_d).norm(), 0.01);  // ends standing
+}
+
+TEST(Simulator, ForceSensorsAreBlindToExternalPushes) {
+  SimulationConfig c = pushed(5);
+  c.measurement.kind = MeasurementKind::kForceSensor;
+  c.ilc_enabled = false;
+  const SimulationResult plain = simulate(c);
+  // Without learning the FT sensors (2.16) see the contact forces the controller commanded,
+  // so their VRP is v_c: the measured error is the commanded one, not the true one.
+  const double zeta = 1 + c.kxi * c.walk.b;
+  const double reference = no_learning_measured_error(c);
+  for (size_t i = 1; i < plain.iterations.size(); ++i) {
+    EXPECT_NEAR(plain.iterations[i].e_m, plain.iterations[i].e_c, 1e-9);
+    EXPECT_NEAR(plain.iterations[i].e_c, zeta * std::abs(d_of(c)) / (c.kxi * c.walk.b),
+                0.01 * reference);
+    EXPECT_NEAR(plain.iterations[i].e_true, reference, 0.01 * reference);
+  }
+  // Measurement-error learning on FT sensors is therefore commanded-error learning: v_c goes
+  // to v_d and the true VRP keeps the push, |d| = b^2 F / m.
+  c.ilc_enabled = true;
+  const SimulationResult learned = simulate(c);
+  for (size_t i = 2; i < learned.iterations.size(); ++i) {
+    EXPECT_LT(learned.iterations[i].e_m, 0.01 * reference);
+    EXPECT_NEAR(learned.iterations[i].e_true, std::abs(d_of(c)), 0.01 * std::abs(d_of(c)));
+  }
+}
+
+TEST(Simulator, ForceSensorLearningRemovesARepetitiveCopOffset) {
+  SimulationConfig c;
+  c.walk.iterations = 6;
+  c.measurement.kind = MeasurementKind::kForceSensor;
+  c.disturbances.cop_offset_lateral = 0.01;  // [m], outward in every single support
+  c.gains.kf_double_support = 1.0;
+  SimulationConfig off = c;
+  off.ilc_enabled = false;
+  const SimulationResult with = simulate(c), without = simulate(off);
+  EXPECT_GT(without.iterations.back().e_m, 3e-3);
+  EXPECT_LT(with.iterations.back().e_m, 0.1 * without.iterations.back().e_m);
+}
+
+TEST(Simulator, IsReproducibleForOneSeed) {
+  SimulationConfig c = pushed(2);
+  c.measurement.kind = MeasurementKind::kDcmModel;
+  const SimulationResult a = simulate(c), b = simulate(c);
+  EXPECT_EQ(a.iterations[1].e_m, b.iterations[1].e_m);
+  c.seed = 2;
+  const SimulationResult other = simulate(c);
+  EXPECT_NE(a.iterations[1].e_m, other.iterations[1].e_m);
+}
+
+TEST(Simulator, RefusesAnIlcIntervalThatIsNotAMultipleOfTheSampleTime) {
+  SimulationConfig c;
+  c.dt_ilc = 0.0105;
+  try {
+    simulate(c);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "ilc.dt");
+  }
+  c = SimulationConfig{};
+  c.dt_s = 0.02;  // > dt_ILC (Definition 3.1.3)
+  EXPECT_THROW(simulate(c), InputError);
+}
+
+}  // namespace
+}  // namespace oilc
