@@ -1,8 +1,11 @@
 add_library(oilc_analysis
   lifted_model.cc
   spectrum.cc
-  characteristic_polynomial.cc)
-target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen)
+  characteristic_polynomial.cc
+  fixed_point.cc
+  identification.cc)
+target_include_directories(oilc_analysis PUBLIC ${UMFPACK_INCLUDE_DIR})
+target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY})
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's
 # inner loop; every result is checked for finiteness explicitly.
 set_source_files_properties(characteristic_polynomial.cc PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")

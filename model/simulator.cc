@@ -165,6 +165,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       }
       ref = learner->update(lt, desired, last);
     }
+    const ErrorSample used = last;  // what the learner saw at this tick
     const Eigen::Vector3d v_c = controller.commanded_vrp(ref.vrp, ref.dcm, xi);
     const ForceBreakdown forces =
         plant.forces(t, dt, controller.commanded_force(cfg.mass, st.com, v_c), phase);
@@ -192,8 +193,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       }
       if (opt.record_waypoints && lt % tpw == 0) {
         out.waypoints.push_back({lt / tpw, t, -last.measured, -last.commanded,
-                                 (ref.vrp - desired.vrp).head<2>(),
-                                 (xi - desired.dcm).head<2>()});
+                                 (ref.vrp - desired.vrp).head<2>(), (xi - desired.dcm).head<2>(),
+                                 -used.measured, -used.commanded});
       }
     }
     if (opt.record_trajectory && (j - j_begin) % std::max(1, opt.trajectory_decimation) == 0) {

@@ -56,6 +56,10 @@ struct WaypointRow {
   Eigen::Vector2d commanded;  /**< v_c - v_d */
   Eigen::Vector2d learned;    /**< v_l - v_d */
   Eigen::Vector2d dcm;        /**< xi - xi_d */
+  /// v_m - v_d and v_c - v_d of the sample the learner learned from at this instant (the last
+  /// one before it, t - dt_s): the left limits the lifted model's m_k and c_k stand for.
+  Eigen::Vector2d measured_before;
+  Eigen::Vector2d commanded_before;
 };
 
 /// Average VRP errors of one iteration, (3.14) and (3.15) [m]; 2-D norm and the components

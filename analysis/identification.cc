@@ -1,0 +1,106 @@
+#include "analysis/identification.h"
+
+#include <cmath>
+
+#include "model/errors.h"
+
+namespace oilc {
+
+SimulationConfig standing_configuration(const StandingExperiment& e, int iterations) {
+  require_int_in_range("waypoints", e.n, 1, 100000);
+  require_positive("t_iter", e.t_iter, "s");
+  require_in_range("ds_share", e.ds_share, 0.01, 0.99);
+  SimulationConfig c;
+  c.walk.double_support = e.ds_share * e.t_iter / 2.0;
+  c.walk.single_support = e.t_iter / 2.0 - c.walk.double_support;
+  c.walk.step_length = 0.0;
+  c.walk.step_lateral = 0.0;
+  c.walk.foot_separation = 0.0;  // every VRP waypoint at the same point: standing still
+  c.walk.iterations = iterations + 2;  // learning stops four phases before the end
+  c.walk.start_transfer = c.walk.double_support;
+  c.walk.stand_hold = 0.0;
+  c.walk.b = e.b;
+  c.kxi = e.kxi;
+  c.mass = e.mass;
+  c.gains.kf_single_support = e.kf_ss;
+  c.gains.kf_double_support = e.kf_ds;
+  c.gains.kl_sagittal = e.kl;
+  c.gains.kl_lateral = e.kl;
+  c.signal = e.mode;
+  c.terminal = e.terminal;
+  c.dt_ilc = e.t_iter / e.n;
+  c.dt_s = e.dt_s;
+  c.measurement.kind = MeasurementKind::kIdeal;
+  return c;
+}
+
+std::vector<WaypointGains> standing_gains(const StandingExperiment& e) {
+  const SimulationConfig c = standing_configuration(e, 1);
+  const StepPlan plan(c.walk);
+  const auto samples = plan.waypoint_samples(c.dt_ilc, e.n + 2);
+  std::vector<WaypointGains> g(static_cast<size_t>(e.n));
+  for (int j = 0; j < e.n; ++j) {
+    g[static_cast<size_t>(j)] = {samples[static_cast<size_t>(j)].single_support ? e.kf_ss : e.kf_ds, e.kl};
+  }
+  return g;
+}
+
+Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e) {
+  const SimulationConfig c = standing_configuration(e, 1);
+  const int n = e.n;
+  const double amplitude = 0.01;  // [m]; the closed loop is linear, any size gives the same A
+  Eigen::MatrixXd A(n + 1, n + 1);
+  for (int col = 0; col <= n; ++col) {
+    SimulationOptions o;
+    o.start_at_oilc = true;
+    o.learn_at_first_waypoint = true;
+    o.stop_after_iterations = 1;
+    o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+    if (col == 0) {
+      o.initial_dcm_offset = {0.0, amplitude};
+    } else {
+      o.initial_deviations[static_cast<size_t>(col - 1)] = {0.0, amplitude};
+    }
+    const SimulationResult r = simulate(c, o);
+    A(0, col) = r.final_dcm_offset.y() / amplitude;
+    for (int m = 0; m < n; ++m) A(m + 1, col) = r.final_deviations[static_cast<size_t>(m)].y() / amplitude;
+  }
+  return A;
+}
+
+SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double force_lateral,
+                                          double tolerance, int max_iterations) {
+  require_finite("force_lateral", force_lateral);
+  require_int_in_range("max_iterations", max_iterations, 2, 1000000);
+  SimulatedFixedPoint out;
+  // Simulate in chunks, doubling, until two successive iterations agree.
+  int iterations = 16;
+  while (true) {
+    SimulationConfig c = standing_configuration(e, iterations);
+    c.disturbances.force = {0.0, force_lateral};
+    SimulationOptions o;
+    o.record_waypoints = true;
+    o.stop_after_iterations = iterations;
+    const SimulationResult r = simulate(c, o);
+    const int n = e.n;
+    const size_t last = static_cast<size_t>((iterations - 1) * n);
+    const size_t prev = static_cast<size_t>((iterations - 2) * n);
+    out.per_waypoint.assign(static_cast<size_t>(n), {});
+    out.last_change = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const WaypointRow& a = r.waypoints[last + k];
+      const WaypointRow& b = r.waypoints[prev + k];
+      out.per_waypoint[static_cast<size_t>(k)] = {a.measured_before.y(), a.commanded_before.y()};
+      out.last_change = std::max({out.last_change, std::abs(a.measured_before.y() - b.measured_before.y()),
+                                  std::abs(a.commanded_before.y() - b.commanded_before.y())});
+    }
+    out.first_waypoint = out.per_waypoint.front();
+    out.iterations = iterations;
+    out.converged = out.last_change < tolerance;
+    if (!std::isfinite(out.last_change)) throw NumericalError("simulation diverged");
+    if (out.converged || iterations >= max_iterations) return out;
+    iterations = std::min(2 * iterations, max_iterations);
+  }
+}
+
+}  // namespace oilc

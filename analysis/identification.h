@@ -1,0 +1,53 @@
+#pragma once
+// The closed-loop simulator as a third route to the lifted model: standing still (constant
+// desired VRP), one learned waypoint every T_iter / n seconds, lateral axis.
+//  - identified_iteration_matrix: A column by column, from one simulated iteration per unit
+//    perturbation of the state (the closed loop is linear, so this is exact up to the
+//    simulator's time discretisation, O(dt_s));
+//  - simulated_fixed_point: the simulation run until the learned waypoints stop moving.
+#include <Eigen/Core>
+#include <vector>
+
+#include "analysis/fixed_point.h"
+#include "model/simulator.h"
+
+namespace oilc {
+
+struct StandingExperiment {
+  int n = 1;                /**< waypoints per iteration */
+  double t_iter = 2.4;      /**< iteration duration [s] */
+  double b = 0.3112;        /**< [s] */
+  double kxi = 4.0;         /**< [1/s] */
+  double mass = 77.5;       /**< [kg] */
+  double kf_ss = 1.0, kf_ds = 1.0;  /**< forgetting factor in the SS / DS part of the iteration */
+  double kl = 1.0;          /**< learning gain (lateral) */
+  ErrorSignal mode = ErrorSignal::kMeasured;
+  TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  double dt_s = 1e-3;       /**< simulation step; T_iter / n must be a multiple of it [s] */
+  /// Share of DS in the iteration: T_DS = ds_share T_iter / 2 (thesis: 0.3 of 1.2 s = 0.25).
+  double ds_share = 0.25;
+};
+
+/// The simulation configuration of the experiment for `iterations` learning iterations.
+SimulationConfig standing_configuration(const StandingExperiment& e, int iterations);
+
+/// The per-waypoint gains the numeric builder needs for the same SS/DS pattern.
+std::vector<WaypointGains> standing_gains(const StandingExperiment& e);
+
+/// A from n+1 simulations of one iteration each, (n+1) x (n+1), state (x, u_0..u_{n-1}).
+Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e);
+
+struct SimulatedFixedPoint {
+  VrpOffsets first_waypoint;     /**< at the first waypoint of the last iteration */
+  std::vector<VrpOffsets> per_waypoint;
+  int iterations = 0;            /**< simulated until the change fell below the tolerance */
+  double last_change = 0.0;      /**< max |change| of the waypoint offsets in the last iteration [m] */
+  bool converged = false;
+};
+
+/// Runs the experiment under a constant lateral force [N] until the offsets at the waypoint
+/// instants change by less than `tolerance` [m] between iterations (or max_iterations).
+SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double force_lateral,
+                                          double tolerance = 1e-10, int max_iterations = 2000);
+
+}  // namespace oilc
