@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/iteration_model.h"
 #include "model/errors.h"
 
 namespace oilc {
@@ -35,13 +36,9 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
 }
 
 std::vector<WaypointGains> standing_gains(const StandingExperiment& e) {
-  const SimulationConfig c = standing_configuration(e, 1);
-  const StepPlan plan(c.walk);
-  const auto samples = plan.waypoint_samples(c.dt_ilc, e.n + 2);
+  const std::vector<bool> ss = single_support_pattern(e.n, e.t_iter, e.ds_share);
   std::vector<WaypointGains> g(static_cast<size_t>(e.n));
-  for (int j = 0; j < e.n; ++j) {
-    g[static_cast<size_t>(j)] = {samples[static_cast<size_t>(j)].single_support ? e.kf_ss : e.kf_ds, e.kl};
-  }
+  for (int j = 0; j < e.n; ++j) g[static_cast<size_t>(j)] = {ss[static_cast<size_t>(j)] ? e.kf_ss : e.kf_ds, e.kl};
   return g;
 }
 
@@ -101,6 +98,56 @@ SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double fo
     if (out.converged || iterations >= max_iterations) return out;
     iterations = std::min(2 * iterations, max_iterations);
   }
+}
+
+}  // namespace oilc
+
+namespace oilc {
+
+FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral,
+                                          double mass, bool run_simulation, double max_sim_dt) {
+  validate(m);
+  require_finite("force-lateral", force_lateral);
+  require_positive("mass", mass, "kg");
+  require_in_range("sim-dt", max_sim_dt, 1e-6, 0.01, "s");
+  if (m.needs_plane()) throw InputError("kl-sagittal", "fixed points are computed for one axis");
+  FixedPointComparison out;
+  out.d = disturbance_of_force(force_lateral, m.b, mass);
+  out.spectral_radius = spectral_radius_of(m);
+  const LiftedSpec s = lifted_spec(m);
+  if (m.n == 1 && m.constant_gains()) {
+    out.closed_form = closed_form_fixed_point(s.T, m.b, m.kxi, m.kf_ss, m.kl_lateral, m.mode, out.d);
+  }
+  out.lifted = lifted_fixed_point(s, out.d).per_waypoint.front();
+  if (m.terminal == TerminalAnchor::kAnalysis) {
+    out.sparse = sparse_periodic_fixed_point(s, out.d).per_waypoint.front();
+  }
+  if (run_simulation) {
+    if (out.spectral_radius >= 1.0) {
+      out.simulation_note = "not simulated: rho >= 1, the learning diverges";
+    } else {
+      StandingExperiment e;
+      e.n = m.n;
+      e.t_iter = m.t_iter;
+      e.b = m.b;
+      e.kxi = m.kxi;
+      e.mass = mass;
+      e.kf_ss = m.kf_ss;
+      e.kf_ds = m.kf_ds;
+      e.kl = m.kl_lateral;
+      e.mode = m.mode;
+      e.terminal = m.terminal;
+      e.ds_share = m.ds_share;
+      const double T = m.waypoint_duration();
+      e.dt_s = T / std::ceil(T / max_sim_dt - 1e-9);
+      // Enough iterations for rho^k to fall below 1e-12, within reason.
+      const int needed = static_cast<int>(std::ceil(std::log(1e-12) / std::log(std::max(out.spectral_radius, 1e-3)))) + 8;
+      out.simulated = simulated_fixed_point(e, force_lateral, 1e-11, std::min(std::max(needed, 16), 4000));
+      out.simulation_dt = e.dt_s;
+      if (!out.simulated->converged) out.simulation_note = "simulation stopped before convergence";
+    }
+  }
+  return out;
 }
 
 }  // namespace oilc

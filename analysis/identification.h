@@ -6,6 +6,8 @@
 //    simulator's time discretisation, O(dt_s));
 //  - simulated_fixed_point: the simulation run until the learned waypoints stop moving.
 #include <Eigen/Core>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "analysis/fixed_point.h"
@@ -49,5 +51,25 @@ struct SimulatedFixedPoint {
 /// instants change by less than `tolerance` [m] between iterations (or max_iterations).
 SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double force_lateral,
                                           double tolerance = 1e-10, int max_iterations = 2000);
+
+struct IterationModel;
+
+/// The converged lateral VRP offsets at the first waypoint instant by every route that applies.
+struct FixedPointComparison {
+  double d = 0.0;                          /**< VRP disturbance -b^2 F / m [m] */
+  double spectral_radius = 0.0;
+  std::optional<VrpOffsets> closed_form;   /**< (3.72)/(3.73): n = 1, constant gains */
+  VrpOffsets lifted;                       /**< (I - A)^{-1} c */
+  std::optional<VrpOffsets> sparse;        /**< periodic steady state (analysis terminal) */
+  std::optional<SimulatedFixedPoint> simulated;
+  double simulation_dt = 0.0;              /**< [s] */
+  std::string simulation_note;
+};
+
+/// Standing still under a constant lateral force [N] on a robot of `mass` [kg]; the simulation
+/// uses the largest step <= max_sim_dt that divides T_iter / n.
+FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral,
+                                          double mass, bool run_simulation = true,
+                                          double max_sim_dt = 1e-4);
 
 }  // namespace oilc

@@ -10,5 +10,7 @@ using Action = std::function<int()>;
 
 Action add_simulate(CLI::App& app);
 Action add_keys(CLI::App& app);
+Action add_eig(CLI::App& app);
+Action add_fixed_point(CLI::App& app);
 
 }  // namespace oilc::cli

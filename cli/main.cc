@@ -24,6 +24,10 @@ int main(int argc, char** argv) {
       oilc::cli::add_simulate);
   reg("keys", "list the configuration keys of `simulate` with defaults and ranges",
       oilc::cli::add_keys);
+  reg("eig", "eigenvalues, spectral radius, ||A||_2 and transient peak of the iteration matrix",
+      oilc::cli::add_eig);
+  reg("fixed-point", "converged VRP under a constant lateral force, by every route",
+      oilc::cli::add_fixed_point);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

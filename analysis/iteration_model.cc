@@ -1,0 +1,180 @@
+#include "analysis/iteration_model.h"
+
+#include <cmath>
+
+#include "model/errors.h"
+#include "model/step_plan.h"
+
+namespace oilc {
+
+void validate(const IterationModel& m) {
+  require_int_in_range("waypoints", m.n, 1, 100000000);
+  require_positive("t-iter", m.t_iter, "s");
+  require_in_range("ds-share", m.ds_share, 0.01, 0.99);
+  require_positive("b", m.b, "s");
+  require_positive("kxi", m.kxi, "1/s");
+  require_in_range("kf", m.kf_ss, -1e6, 1e6);
+  require_in_range("kf-ds", m.kf_ds, -1e6, 1e6);
+  require_in_range("kl", m.kl_lateral, -1e6, 1e6);
+  require_in_range("kl-sagittal", m.kl_sagittal, -1e6, 1e6);
+  require_in_range("turn-angle", m.turn_angle, -M_PI, M_PI, "rad");
+  if (m.terminal == TerminalAnchor::kPrinted && m.n < 2) {
+    throw InputError("terminal", "the printed terminal needs waypoints >= 2");
+  }
+}
+
+std::vector<bool> single_support_pattern(int n, double t_iter, double ds_share) {
+  WalkParameters w;
+  w.double_support = ds_share * t_iter / 2.0;
+  w.single_support = t_iter / 2.0 - w.double_support;
+  w.iterations = 2;
+  w.start_transfer = w.double_support;
+  const StepPlan plan(w);
+  const auto samples = plan.waypoint_samples(t_iter / n, n + 2);
+  std::vector<bool> ss(static_cast<size_t>(n));
+  for (int j = 0; j < n; ++j) ss[static_cast<size_t>(j)] = samples[static_cast<size_t>(j)].single_support;
+  return ss;
+}
+
+namespace {
+std::vector<double> forgetting_factors(const IterationModel& m) {
+  if (m.constant_gains()) return {m.kf_ss};
+  const std::vector<bool> ss = single_support_pattern(m.n, m.t_iter, m.ds_share);
+  std::vector<double> kf(ss.size());
+  for (size_t j = 0; j < ss.size(); ++j) kf[j] = ss[j] ? m.kf_ss : m.kf_ds;
+  return kf;
+}
+}  // namespace
+
+LiftedSpec lifted_spec(const IterationModel& m, bool sagittal) {
+  validate(m);
+  LiftedSpec s;
+  s.n = m.n;
+  s.T = m.waypoint_duration();
+  s.b = m.b;
+  s.kxi = m.kxi;
+  s.mode = m.mode;
+  s.terminal = m.terminal;
+  const double kl = sagittal ? m.kl_sagittal : m.kl_lateral;
+  s.gains.clear();
+  for (double kf : forgetting_factors(m)) s.gains.push_back({kf, kl});
+  return s;
+}
+
+PlanarLiftedSpec planar_spec(const IterationModel& m) {
+  validate(m);
+  PlanarLiftedSpec p;
+  p.n = m.n;
+  p.T = m.waypoint_duration();
+  p.b = m.b;
+  p.kxi = m.kxi;
+  p.turn_angle = m.turn_angle;
+  p.mode = m.mode;
+  p.terminal = m.terminal;
+  p.kf = forgetting_factors(m);
+  p.kl_sagittal = {m.kl_sagittal};
+  p.kl_lateral = {m.kl_lateral};
+  return p;
+}
+
+Eigen::MatrixXd build_iteration_matrix(const IterationModel& m) {
+  return m.needs_plane() ? planar_iteration_matrix(planar_spec(m)) : iteration_matrix(lifted_spec(m));
+}
+
+bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
+  auto no = [&](const char* why) {
+    if (why_not) *why_not = why;
+    return false;
+  };
+  if (!m.constant_gains()) return no("k_f varies between SS and DS: A has no four-term polynomial");
+  if (m.terminal != TerminalAnchor::kAnalysis) return no("the printed terminal changes the polynomial");
+  if (m.needs_plane() && m.turn_angle != 0.0 && m.kl_sagittal != m.kl_lateral) {
+    return no("per-axis gains with R_Delta couple the axes");
+  }
+  if (why_not) *why_not = "";
+  return true;
+}
+
+namespace {
+
+// The polynomials whose roots make up the spectrum: one for one axis, two for two axes
+// (uncoupled per-axis gains, or the conjugate rotation modes of an isotropic plane).
+std::vector<FourTermPolynomial> polynomials(const IterationModel& m) {
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  if (!m.needs_plane()) return {characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral)};
+  if (m.turn_angle == 0.0) {
+    return {characteristic_polynomial(w, m.n, m.kf_ss, m.kl_sagittal),
+            characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral)};
+  }
+  return {characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral, m.turn_angle),
+          characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral, -m.turn_angle)};
+}
+
+bool choose_polynomial(const IterationModel& m, SpectrumMethod method, std::string* reason) {
+  std::string why_not;
+  const bool applies = polynomial_route_applies(m, &why_not);
+  switch (method) {
+    case SpectrumMethod::kDense:
+      *reason = "requested";
+      return false;
+    case SpectrumMethod::kPolynomial:
+      if (!applies) throw InputError("method", "poly does not apply: " + why_not);
+      *reason = "requested";
+      return true;
+    case SpectrumMethod::kAuto:
+      *reason = applies ? "auto: constant gains, four-term characteristic polynomial"
+                        : "auto: " + why_not;
+      return applies;
+  }
+  return false;
+}
+
+}  // namespace
+
+SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& o) {
+  validate(m);
+  SpectrumReport r;
+  const bool poly = choose_polynomial(m, o.method, &r.reason);
+  const long dim = (m.needs_plane() ? 2L : 1L) * (m.n + 1);
+  std::optional<Eigen::MatrixXd> A;
+  if (poly) {
+    std::string finder;
+    for (const FourTermPolynomial& p : polynomials(m)) {
+      const PolynomialSpectrum s = polynomial_spectrum(p);
+      r.eigenvalues.insert(r.eigenvalues.end(), s.eigenvalues.begin(), s.eigenvalues.end());
+      if (finder.find(s.method) == std::string::npos) finder += (finder.empty() ? "" : "+") + s.method;
+    }
+    r.method = "poly (" + finder + ")";
+  } else {
+    require_dense_route_fits(dim);
+    A = build_iteration_matrix(m);
+    r.eigenvalues = dense_eigenvalues(*A);
+    r.method = "dense";
+  }
+  sort_by_modulus(r.eigenvalues);
+  r.spectral_radius = spectral_radius(r.eigenvalues);
+  if (o.norms) {
+    try {
+      require_dense_route_fits(dim);
+      if (!A) A = build_iteration_matrix(m);
+      r.norm2 = norm2(*A);
+      r.transient = transient_peak(*A, o.max_power);
+    } catch (const InputError&) {
+      // The matrix is too large to hold: the norms stay absent and the caller says so.
+    }
+  }
+  return r;
+}
+
+double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
+  validate(m);
+  std::string reason;
+  if (choose_polynomial(m, method, &reason)) {
+    double r = 0.0;
+    for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
+    return r;
+  }
+  return spectral_radius(dense_eigenvalues(build_iteration_matrix(m)));
+}
+
+}  // namespace oilc

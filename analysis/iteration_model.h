@@ -1,0 +1,75 @@
+#pragma once
+// One description of "the learning loop a user has" (walking timing, model, gains), the
+// iteration matrix that belongs to it and its spectrum by the right route. `oilc eig`,
+// `oilc check` and the sweeps all go through here.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/characteristic_polynomial.h"
+#include "analysis/lifted_model.h"
+#include "analysis/spectrum.h"
+
+namespace oilc {
+
+struct IterationModel {
+  int n = 240;               /**< waypoints per iteration, T_iter / dt_ILC */
+  double t_iter = 2.4;       /**< iteration duration 2 (T_SS + T_DS) [s] */
+  double ds_share = 0.25;    /**< T_DS / (T_SS + T_DS) (thesis: 0.3 / 1.2) */
+  double b = 0.3112;         /**< [s] */
+  double kxi = 4.0;          /**< [1/s] */
+  double kf_ss = 1.0;        /**< forgetting factor in SS */
+  double kf_ds = 1.0;        /**< forgetting factor in DS */
+  double kl_sagittal = 1.0;  /**< learning gain, sagittal */
+  double kl_lateral = 1.0;   /**< learning gain, lateral */
+  double turn_angle = 0.0;   /**< Delta alpha per iteration [rad] */
+  ErrorSignal mode = ErrorSignal::kMeasured;
+  TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  bool planar = false;       /**< both axes (also implied by per-axis gains or turning) */
+
+  double waypoint_duration() const { return t_iter / n; }
+  bool constant_gains() const { return kf_ss == kf_ds; }
+  bool needs_plane() const { return planar || kl_sagittal != kl_lateral || turn_angle != 0.0; }
+};
+
+/// InputError naming the parameter for a non-positive duration, n < 1, non-finite gains.
+void validate(const IterationModel& m);
+
+/// Whether waypoint j of the iteration lies in single support (the SS/DS pattern of the step
+/// plan, Section 3.1.1: SS, DS, SS, DS).
+std::vector<bool> single_support_pattern(int n, double t_iter, double ds_share);
+
+/// One-axis spec of the lateral (or, with `sagittal`, the sagittal) learning loop.
+LiftedSpec lifted_spec(const IterationModel& m, bool sagittal = false);
+PlanarLiftedSpec planar_spec(const IterationModel& m);
+
+/// The iteration matrix: (n+1) x (n+1), or 2(n+1) x 2(n+1) for the plane.
+Eigen::MatrixXd build_iteration_matrix(const IterationModel& m);
+
+enum class SpectrumMethod { kAuto, kDense, kPolynomial };
+
+/// The polynomial route applies for constant gains, the analysis terminal, and one axis,
+/// two uncoupled axes (no turning) or an isotropic plane. `why_not` gets the reason otherwise.
+bool polynomial_route_applies(const IterationModel& m, std::string* why_not = nullptr);
+
+struct SpectrumReport {
+  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus */
+  double spectral_radius = 0.0;
+  std::string method;                /**< "dense" or "poly (<root finder>)" */
+  std::string reason;                /**< why that route */
+  std::optional<double> norm2;       /**< ||A||_2, when the matrix was built */
+  std::optional<TransientPeak> transient;
+};
+
+struct SpectrumOptions {
+  SpectrumMethod method = SpectrumMethod::kAuto;
+  bool norms = true;      /**< also ||A||_2 and the transient peak (build the matrix) */
+  int max_power = 400;    /**< powers searched for the transient peak */
+};
+
+SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& options = {});
+
+/// Spectral radius only, by the fastest route that applies (no sorting, no norms).
+double spectral_radius_of(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
+
+}  // namespace oilc

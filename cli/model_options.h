@@ -1,0 +1,34 @@
+#pragma once
+// Command-line options that describe an iteration model (shared by eig, fixed-point, sweeps).
+#include <CLI/CLI.hpp>
+#include <memory>
+#include <string>
+
+#include "analysis/iteration_model.h"
+
+namespace oilc::cli {
+
+struct ModelOptions {
+  int waypoints = 240;
+  double t_iter = 2.4;
+  double kf = 1.0;
+  double kl = 1.0;
+  double b = 0.3112;
+  double kxi = 4.0;
+  std::string mode = "measured";
+  std::string terminal = "analysis";
+  double kf_ds = std::nan("");        // default: = kf
+  double kl_sagittal = std::nan("");  // default: = kl
+  double turn_angle_deg = 0.0;
+  double ds_share = 0.25;
+  bool planar = false;
+
+  IterationModel model() const;
+};
+
+/// Registers the model options; `with_gains` false leaves out --kf/--kl (swept elsewhere).
+void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains = true);
+void add_method_option(CLI::App& app, std::string& method);
+SpectrumMethod parse_method(const std::string& method);
+
+}  // namespace oilc::cli

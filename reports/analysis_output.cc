@@ -1,0 +1,135 @@
+#include "reports/analysis_output.h"
+
+#include <cmath>
+#include <iomanip>
+
+#include "oilc_version.h"
+
+namespace oilc {
+
+nlohmann::json model_json(const IterationModel& m) {
+  return {{"waypoints", m.n},
+          {"t_iter", m.t_iter},
+          {"waypoint_duration", m.waypoint_duration()},
+          {"ds_share", m.ds_share},
+          {"b", m.b},
+          {"kxi", m.kxi},
+          {"kf_ss", m.kf_ss},
+          {"kf_ds", m.kf_ds},
+          {"kl_sagittal", m.kl_sagittal},
+          {"kl_lateral", m.kl_lateral},
+          {"turn_angle_deg", m.turn_angle * 180.0 / M_PI},
+          {"mode", m.mode == ErrorSignal::kMeasured ? "measured" : "commanded"},
+          {"terminal", m.terminal == TerminalAnchor::kAnalysis ? "analysis" : "printed"},
+          {"planar", m.needs_plane()}};
+}
+
+nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
+  nlohmann::json j;
+  j["oilc_version"] = OILC_VERSION;
+  j["parameters"] = model_json(m);
+  j["units"] = {{"t_iter", "s"}, {"waypoint_duration", "s"}, {"b", "s"}, {"kxi", "1/s"}};
+  j["method"] = r.method;
+  j["method_reason"] = r.reason;
+  j["spectral_radius"] = r.spectral_radius;
+  j["stable"] = r.spectral_radius < 1.0;
+  j["rule_kf_minus_kl_below_one"] = std::abs(m.kf_ss - m.kl_lateral) < 1.0;
+  nlohmann::json ev = nlohmann::json::array();
+  for (const Complex& z : r.eigenvalues) ev.push_back({z.real(), z.imag()});
+  j["eigenvalues"] = ev;
+  if (r.norm2) {
+    j["norm2"] = *r.norm2;
+  } else {
+    j["norm2"] = nullptr;
+    j["norm2_note"] = "the iteration matrix is too large to build densely";
+  }
+  if (r.transient) {
+    j["transient_peak"] = r.transient->peak;
+    j["transient_peak_power"] = r.transient->at;
+    j["transient_powers_searched"] = r.transient->searched;
+    j["transient_peak_complete"] = r.transient->complete;
+  } else {
+    j["transient_peak"] = nullptr;
+  }
+  return j;
+}
+
+void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed) {
+  out << "oilc eig: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s (T = "
+      << m.waypoint_duration() << " s), k_f = " << m.kf_ss;
+  if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
+  out << ", k_l = " << m.kl_lateral;
+  if (m.needs_plane()) out << " (lateral) / " << m.kl_sagittal << " (sagittal), turn " << m.turn_angle * 180 / M_PI << " deg";
+  out << "\n  method: " << r.method << " (" << r.reason << ")\n";
+  out << std::setprecision(10);
+  out << "  spectral radius rho = " << r.spectral_radius << (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)") << "\n";
+  out << "  rule |k_f - k_l| < 1: " << (std::abs(m.kf_ss - m.kl_lateral) < 1 ? "holds" : "violated") << "\n";
+  if (r.norm2) {
+    out << "  ||A||_2 = " << *r.norm2 << (*r.norm2 < 1 ? "  (monotonic in the 2-norm)" : "") << "\n";
+  } else {
+    out << "  ||A||_2 and transient peak: not computed (--no-norms, or the matrix is too large to build)\n";
+  }
+  if (r.transient) {
+    out << "  transient peak max_k ||A^k||_2 = " << r.transient->peak << " at k = " << r.transient->at
+        << (r.transient->complete ? "" : " (search stopped at k = " + std::to_string(r.transient->searched) + ")") << "\n";
+  }
+  out << "  largest eigenvalues (|lambda|, re, im):\n";
+  for (int i = 0; i < std::min<int>(max_listed, static_cast<int>(r.eigenvalues.size())); ++i) {
+    const Complex& z = r.eigenvalues[static_cast<size_t>(i)];
+    out << "    " << std::abs(z) << "  " << z.real() << "  " << z.imag() << "\n";
+  }
+}
+
+namespace {
+nlohmann::json offsets(const VrpOffsets& o) { return {{"v_m", o.measured}, {"v_c", o.commanded}}; }
+}  // namespace
+
+nlohmann::json fixed_point_json(const IterationModel& m, double force, double mass,
+                                const FixedPointComparison& c) {
+  nlohmann::json j;
+  j["oilc_version"] = OILC_VERSION;
+  j["parameters"] = model_json(m);
+  j["parameters"]["force_lateral"] = force;
+  j["parameters"]["mass"] = mass;
+  j["units"] = {{"v_m", "m"}, {"v_c", "m"}, {"force_lateral", "N"}, {"mass", "kg"}, {"d", "m"}};
+  j["description"] = "converged lateral VRP minus desired VRP at the first waypoint instant";
+  j["d"] = c.d;
+  j["spectral_radius"] = c.spectral_radius;
+  j["closed_form"] = c.closed_form ? offsets(*c.closed_form) : nlohmann::json(nullptr);
+  j["lifted"] = offsets(c.lifted);
+  j["sparse"] = c.sparse ? offsets(*c.sparse) : nlohmann::json(nullptr);
+  if (c.simulated) {
+    j["simulated"] = offsets(c.simulated->first_waypoint);
+    j["simulated"]["iterations"] = c.simulated->iterations;
+    j["simulated"]["converged"] = c.simulated->converged;
+    j["simulated"]["dt_s"] = c.simulation_dt;
+  } else {
+    j["simulated"] = nullptr;
+  }
+  if (!c.simulation_note.empty()) j["simulation_note"] = c.simulation_note;
+  nlohmann::json diff;
+  if (c.closed_form) diff["closed_form_minus_lifted"] = offsets({c.closed_form->measured - c.lifted.measured, c.closed_form->commanded - c.lifted.commanded});
+  if (c.sparse) diff["sparse_minus_lifted"] = offsets({c.sparse->measured - c.lifted.measured, c.sparse->commanded - c.lifted.commanded});
+  if (c.simulated) diff["simulated_minus_lifted"] = offsets({c.simulated->first_waypoint.measured - c.lifted.measured, c.simulated->first_waypoint.commanded - c.lifted.commanded});
+  j["differences"] = diff;
+  return j;
+}
+
+void print_fixed_points(std::ostream& out, const IterationModel& m, double force,
+                        const FixedPointComparison& c) {
+  out << "oilc fixed-point: standing, n = " << m.n << ", T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss
+      << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
+      << " mode, lateral force " << force << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius << "\n";
+  out << "  converged VRP offsets at the first waypoint [mm]:    v_m - v_d      v_c - v_d\n" << std::fixed << std::setprecision(6);
+  auto row = [&](const char* name, const VrpOffsets& o) {
+    out << "  " << std::left << std::setw(44) << name << std::right << std::setw(14) << 1e3 * o.measured << std::setw(15) << 1e3 * o.commanded << "\n";
+  };
+  if (c.closed_form) row("closed form (3.72)/(3.73)", *c.closed_form);
+  row("lifted (I - A)^-1 c", c.lifted);
+  if (c.sparse) row("sparse periodic steady state (UMFPACK)", *c.sparse);
+  if (c.simulated) row("closed-loop simulation", c.simulated->first_waypoint);
+  if (!c.simulation_note.empty()) out << "  " << c.simulation_note << "\n";
+  out.unsetf(std::ios::fixed);
+}
+
+}  // namespace oilc
