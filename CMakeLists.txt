@@ -44,7 +44,7 @@ add_subdirectory(bench)
 
 # Everything the front end, the benchmarks and the tests link against.
 add_library(oilc_all INTERFACE)
-target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_sweeps oilc_reports)
+target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_sweeps oilc_reports oilc_bench)
 
 add_subdirectory(cli)
 

@@ -12,5 +12,11 @@ Action add_simulate(CLI::App& app);
 Action add_keys(CLI::App& app);
 Action add_eig(CLI::App& app);
 Action add_fixed_point(CLI::App& app);
+Action add_sweep(CLI::App& app);
+Action add_merge(CLI::App& app);
+Action add_locus(CLI::App& app);
+Action add_boundary(CLI::App& app);
+Action add_region(CLI::App& app);
+Action add_bench(CLI::App& app);
 
 }  // namespace oilc::cli

@@ -28,6 +28,16 @@ int main(int argc, char** argv) {
       oilc::cli::add_eig);
   reg("fixed-point", "converged VRP under a constant lateral force, by every route",
       oilc::cli::add_fixed_point);
+  reg("sweep", "spectra over a grid of (n, T_iter or T, k_f, k_l, b, k_xi) to CSV + JSON",
+      oilc::cli::add_sweep);
+  reg("merge", "rebuild a sharded sweep from its shards", oilc::cli::add_merge);
+  reg("locus", "eigenvalue branches and the maximum-eigenvalue locus over k_l, k_f or T_iter",
+      oilc::cli::add_locus);
+  reg("boundary", "stable gain intervals (ends to 1e-9) or the critical T_iter",
+      oilc::cli::add_boundary);
+  reg("region", "(k_f, k_l) stability map against the rule |k_f - k_l| < 1",
+      oilc::cli::add_region);
+  reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

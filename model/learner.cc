@@ -35,8 +35,7 @@ VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings,
   }
   capacity_ = n_ + 1;
   list_.assign(static_cast<size_t>(2 * capacity_), Eigen::Vector3d::Zero());
-  // Line 4: the list starts as the original reference of iteration 0.
-  for (long m = 0; m <= n_; ++m) store(m, samples_[static_cast<size_t>(m)].vrp);
+  for (auto& seg : segment_) seg.assign(static_cast<size_t>(2 * capacity_), 0.0);
 
   const int tpw = s_.ticks_per_waypoint;
   f_.resize(tpw);
@@ -54,12 +53,32 @@ VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings,
   alpha_ = a_[0];
   beta_ = b_[0];
   gamma_ = g_[0];
+  gamma_powers_.resize(static_cast<size_t>(n_) + 2);
+  gamma_powers_[0] = 1.0;
+  for (size_t i = 1; i < gamma_powers_.size(); ++i) gamma_powers_[i] = gamma_powers_[i - 1] * gamma_;
+  // Line 4: the list starts as the original reference of iteration 0.
+  for (long m = 0; m <= n_; ++m) store(m, samples_[static_cast<size_t>(m)].vrp);
+  height_ = samples_.front().vrp.z();
+  constant_height_ = true;
+  for (const WaypointSample& s : samples_) {
+    constant_height_ = constant_height_ && s.vrp.z() == height_ && s.dcm.z() == height_;
+  }
 }
 
 void VrpOilcLearner::store(long index, const Eigen::Vector3d& v) {
   const long i = index % capacity_;
   list_[static_cast<size_t>(i)] = v;
   list_[static_cast<size_t>(i + capacity_)] = v;
+  if (index >= 1) {
+    // Segment term of line 25 for the interval (index-1, index): alpha V_j + beta V_{j+1}.
+    const long s = (index - 1) % capacity_;
+    const Eigen::Vector3d& prev = list_[static_cast<size_t>(s)];
+    for (int axis = 0; axis < 3; ++axis) {
+      const double c = alpha_ * prev[axis] + beta_ * v[axis];
+      segment_[axis][static_cast<size_t>(s)] = c;
+      segment_[axis][static_cast<size_t>(s + capacity_)] = c;
+    }
+  }
 }
 
 void VrpOilcLearner::set_initial_deviation(int m, const Eigen::Vector2d& u) {
@@ -68,6 +87,7 @@ void VrpOilcLearner::set_initial_deviation(int m, const Eigen::Vector2d& u) {
   Eigen::Vector3d v = samples_[static_cast<size_t>(m)].vrp;
   v.head<2>() += u;
   store(m, v);
+  store(m + 1, Eigen::Vector3d(slot(m + 1)));  // refresh the segment term (m, m+1) as well
 }
 
 Eigen::Vector2d VrpOilcLearner::deviation(long index) const {
@@ -88,16 +108,27 @@ Eigen::Vector3d VrpOilcLearner::learned_dcm(long first, long last) const {
   } else {
     xi = alpha_ * slot(last) + beta_ * after.vrp + gamma_ * after.dcm;
   }
-  // w[i] = V(first+i), contiguous thanks to the doubled storage. Three scalar chains so that
-  // the recursion runs at the latency of one multiply-add per waypoint.
-  const double* w = list_[static_cast<size_t>(first % capacity_)].data();
-  double x = xi[0], y = xi[1], z = xi[2];
-  const double a = alpha_, b = beta_, g = gamma_;
-  for (long i = last - first - 1; i >= 0; --i) {
-    const double* p = w + 3 * i;
-    x = a * p[0] + b * p[3] + g * x;
-    y = a * p[1] + b * p[4] + g * y;
-    z = a * p[2] + b * p[5] + g * z;
+  // Lines 24-25 step xi_j = c_j + gamma xi_{j+1} back from `last`, with the segment term
+  // c_j = alpha V_j + beta V_{j+1}. Unrolled, xi_first = sum_i gamma^i c_{first+i} +
+  // gamma^L xi_last: each c_j is kept from when V_{j+1} was stored (list entries never change),
+  // and the sum is a dot product with the powers of gamma over contiguous storage.
+  const long L = last - first;
+  const size_t s = static_cast<size_t>(first % capacity_);
+  const double* cx = &segment_[0][s];
+  const double* cy = &segment_[1][s];
+  const double* gp = gamma_powers_.data();
+  double x = 0.0, y = 0.0;
+  for (long i = 0; i < L; ++i) {
+    x += gp[i] * cx[i];
+    y += gp[i] * cy[i];
+  }
+  x += gp[L] * xi[0];
+  y += gp[L] * xi[1];
+  double z = height_;  // alpha + beta + gamma = 1: on a constant VRP height the DCM stays there
+  if (!constant_height_) {
+    const double* cz = &segment_[2][s];
+    z = gp[L] * xi[2];
+    for (long i = 0; i < L; ++i) z += gp[i] * cz[i];
   }
   xi = {x, y, z};
   return xi;

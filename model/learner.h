@@ -13,6 +13,7 @@
 // Both are usable inside a real-time loop: every buffer is allocated in the constructor and
 // update() allocates nothing.
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "model/step_plan.h"
@@ -100,8 +101,13 @@ class VrpOilcLearner final : public Learner {
   // Waypoint list V_l with n+1 entries (k..k+n), stored twice so that the window is contiguous.
   // Eigen::Vector3d is unaligned and packed, so the storage is a plain array of doubles.
   std::vector<Eigen::Vector3d> list_;
+  // Segment terms alpha V_j + beta V_{j+1} per axis, stored twice like the list.
+  std::array<std::vector<double>, 3> segment_;
+  std::vector<double> gamma_powers_;   // gamma^0 .. gamma^{n+1}
   std::vector<double> f_, a_, b_, g_;  // interpolation and (2.8) coefficients over dt_ILC
   double alpha_, beta_, gamma_;        // (3.21) at t = 0
+  double height_ = 0.0;                // VRP height when it is the same at every waypoint
+  bool constant_height_ = false;
   Eigen::Vector3d xi_next_ = Eigen::Vector3d::Zero();  // learned DCM at waypoint k+1
   long processed_ = -1;
   bool learn_first_ = false;

@@ -36,7 +36,8 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
   // The whole-body controller asks the contacts for the commanded total force minus gravity
   // on the model mass (F_c includes gravity through the VRP height, (2.5)).
   Eigen::Vector3d target = commanded - model_mass_ * g;
-  if (phase.kind == PhaseKind::kSingleSupport && phase.iteration >= 0) {
+  if (phase.kind == PhaseKind::kSingleSupport && phase.iteration >= 0 &&
+      (dist_.cop_offset_sagittal != 0.0 || dist_.cop_offset_lateral != 0.0)) {
     // Repetitive CoP shift under the stance foot (swing-leg compensating torque): the realised
     // VRP moves by the offset, so the force changes by -m/b^2 offset.
     const Eigen::Vector2d offset =

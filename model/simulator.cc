@@ -140,15 +140,26 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
 
   ErrorSample last;
   LocalFrame frame;
+  size_t phase_index = 0;
+  while (phase_index + 1 < plan.phases().size() &&
+         static_cast<double>(j_begin) * dt >= plan.phases()[phase_index + 1].t_start) {
+    ++phase_index;
+  }
   const double b = cfg.walk.b;
   for (long j = j_begin; j < j_end; ++j) {
     const double t = static_cast<double>(j) * dt;
     const PointMassState& st = plant.state();
     const Eigen::Vector3d xi = st.com + b * st.velocity;
-    const Phase& phase = plan.phase_at(t);
-    const PlanSample desired = plan.evaluate(t, phase, opt.record_trajectory);
-    LearnedReference ref{desired.vrp, desired.dcm};
+    while (phase_index + 1 < plan.phases().size() && t >= plan.phases()[phase_index + 1].t_start) {
+      ++phase_index;  // phases advance monotonically: no search per tick
+    }
+    const Phase& phase = plan.phase_at(t, phase_index);
     const bool learning = learner != nullptr && j >= j_oilc;
+    // With VRP-OILC running, the plan's DCM is needed only for the records.
+    const PlanSample desired =
+        plan.evaluate(t, phase, opt.record_trajectory,
+                      !learning || !oilc || opt.record_trajectory || opt.record_waypoints);
+    LearnedReference ref{desired.vrp, desired.dcm};
     if (learning) {
       const long lt = j - j_oilc;
       if (lt == 0 && oilc && opt.learn_at_first_waypoint) {

@@ -1,6 +1,7 @@
 #include "model/step_plan.h"
 
 #include <algorithm>
+#include <cassert>
 #include <cmath>
 
 #include "model/errors.h"
@@ -139,11 +140,17 @@ const Phase& StepPlan::phase_at(double t) const {
   return *(it - 1);
 }
 
+const Phase& StepPlan::phase_at(double t, size_t index) const {
+  (void)t;
+  assert(&phase_at(t) == &phases_[index]);
+  return phases_[index];
+}
+
 PlanSample StepPlan::evaluate(double t, bool with_com) const {
   return evaluate(t, phase_at(t), with_com);
 }
 
-PlanSample StepPlan::evaluate(double t, const Phase& ph, bool with_com) const {
+PlanSample StepPlan::evaluate(double t, const Phase& ph, bool with_com, bool with_dcm) const {
   if (t <= 0.0) {
     const Eigen::Vector3d s = phases_.front().v_start;
     return {s, s, s};
@@ -156,10 +163,13 @@ PlanSample StepPlan::evaluate(double t, const Phase& ph, bool with_com) const {
   }
   const double tau = std::min(t - ph.t_start, ph.duration);
   const double f = vrp_weight(params_.order, tau, ph.duration);
-  const DcmCoefficients d = dcm_coefficients(params_.order, tau, ph.duration, params_.b);
   PlanSample s;
   s.vrp = (1.0 - f) * ph.v_start + f * ph.v_end;
-  s.dcm = d.alpha * ph.v_start + d.beta * ph.v_end + d.gamma * ph.xi_end;
+  s.dcm.setZero();
+  if (with_dcm || with_com) {
+    const DcmCoefficients d = dcm_coefficients(params_.order, tau, ph.duration, params_.b);
+    s.dcm = d.alpha * ph.v_start + d.beta * ph.v_end + d.gamma * ph.xi_end;
+  }
   s.com.setZero();
   if (with_com) {
     const ComCoefficients c = com_coefficients(params_.order, tau, ph.duration, params_.b);

@@ -74,9 +74,13 @@ class StepPlan {
 
   /// Desired VRP, DCM and (unless with_com is false, then zero) CoM at time t [s].
   PlanSample evaluate(double t, bool with_com = true) const;
-  /// The same with the phase already looked up (`phase` must be phase_at(t)).
-  PlanSample evaluate(double t, const Phase& phase, bool with_com) const;
+  /// The same with the phase already looked up (`phase` must be phase_at(t)); without
+  /// `with_dcm` the DCM is left zero as well.
+  PlanSample evaluate(double t, const Phase& phase, bool with_com, bool with_dcm = true) const;
   const Phase& phase_at(double t) const;
+  /// The same, given the index of the phase that holds t (as found by a caller stepping
+  /// forward through time); checked in debug builds.
+  const Phase& phase_at(double t, size_t index) const;
   const std::vector<Phase>& phases() const { return phases_; }
   const WalkParameters& parameters() const { return params_; }
 

@@ -63,8 +63,14 @@ double rho(PolynomialOrder order, double t, double duration, double b) {
 
 DcmCoefficients dcm_coefficients(PolynomialOrder order, double t, double duration, double b) {
   const double g = std::exp((t - duration) / b);  // gamma_xi(t) = e^{(t-T)/b}
-  const double s_t = sigma(order, t, duration, b);
-  const double s_T = sigma(order, duration, duration, b);
+  double s_t, s_T;
+  if (order == PolynomialOrder::kLinear) {  // sigma = t/T + b/T, written out for the hot path
+    s_t = (t + b) / duration;
+    s_T = 1.0 + b / duration;
+  } else {
+    s_t = sigma(order, t, duration, b);
+    s_T = sigma(order, duration, duration, b);
+  }
   return {1.0 - s_t - g * (1.0 - s_T), s_t - g * s_T, g};
 }
 
@@ -79,6 +85,7 @@ ComCoefficients com_coefficients(PolynomialOrder order, double t, double duratio
 }
 
 double vrp_weight(PolynomialOrder order, double t, double duration) {
+  if (order == PolynomialOrder::kLinear) return t / duration;
   return interpolation_derivative(order, 0, t, duration);
 }
 

@@ -1,2 +1,2 @@
-add_library(oilc_reports simulation_output.cc analysis_output.cc)
-target_link_libraries(oilc_reports PUBLIC oilc_model oilc_analysis nlohmann_json::nlohmann_json)
+add_library(oilc_reports simulation_output.cc analysis_output.cc sweep_output.cc)
+target_link_libraries(oilc_reports PUBLIC oilc_model oilc_analysis oilc_sweeps nlohmann_json::nlohmann_json)

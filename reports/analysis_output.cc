@@ -4,25 +4,9 @@
 #include <iomanip>
 
 #include "oilc_version.h"
+#include "sweeps/model_json.h"
 
 namespace oilc {
-
-nlohmann::json model_json(const IterationModel& m) {
-  return {{"waypoints", m.n},
-          {"t_iter", m.t_iter},
-          {"waypoint_duration", m.waypoint_duration()},
-          {"ds_share", m.ds_share},
-          {"b", m.b},
-          {"kxi", m.kxi},
-          {"kf_ss", m.kf_ss},
-          {"kf_ds", m.kf_ds},
-          {"kl_sagittal", m.kl_sagittal},
-          {"kl_lateral", m.kl_lateral},
-          {"turn_angle_deg", m.turn_angle * 180.0 / M_PI},
-          {"mode", m.mode == ErrorSignal::kMeasured ? "measured" : "commanded"},
-          {"terminal", m.terminal == TerminalAnchor::kAnalysis ? "analysis" : "printed"},
-          {"planar", m.needs_plane()}};
-}
 
 nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
   nlohmann::json j;

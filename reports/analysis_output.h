@@ -8,7 +8,6 @@
 
 namespace oilc {
 
-nlohmann::json model_json(const IterationModel& m);
 nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r);
 void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed);
 nlohmann::json fixed_point_json(const IterationModel& m, double force, double mass,

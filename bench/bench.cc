@@ -1,0 +1,231 @@
+#include "bench/bench.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <memory>
+#include <random>
+#include <thread>
+
+#include "analysis/characteristic_polynomial.h"
+#include "analysis/iteration_model.h"
+#include "model/errors.h"
+#include "model/simulator.h"
+
+namespace oilc {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+IterationModel model(int n, double t_iter, double kf, double kl) {
+  IterationModel m;
+  m.n = n;
+  m.t_iter = t_iter;
+  m.kf_ss = m.kf_ds = kf;
+  m.kl_lateral = m.kl_sagittal = kl;
+  return m;
+}
+
+nlohmann::json bench_simulation(std::ostream& out) {
+  SimulationConfig c;
+  c.walk.iterations = 100;
+  c.dt_s = 0.001;
+  c.disturbances.force = {0.0, 30.0};
+  std::vector<double> rates;
+  double simulated = 0.0;
+  for (int rep = 0; rep < 3; ++rep) {
+    const auto t0 = Clock::now();
+    const SimulationResult r = simulate(c);
+    const double wall = seconds_since(t0);
+    simulated = r.simulated_time;
+    rates.push_back(r.simulated_time / wall);
+  }
+  std::sort(rates.begin(), rates.end());
+  out << "simulation: 100 iterations (" << simulated << " s simulated) at dt_s = 1 ms, n = 240, one core\n"
+      << "  " << std::fixed << std::setprecision(0) << rates[1] << " x real time (median of 3; best "
+      << rates[2] << ")\n";
+  out.unsetf(std::ios::fixed);
+  return {{"simulated_seconds", simulated}, {"real_time_factor_median", rates[1]},
+          {"real_time_factor_best", rates[2]}};
+}
+
+nlohmann::json bench_routes(std::ostream& out, int configs) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
+  std::vector<IterationModel> ms;
+  for (int i = 0; i < configs; ++i) ms.push_back(model(240, 2.4, kf(rng), kl(rng)));
+  std::vector<double> rho_dense(ms.size()), rho_poly(ms.size());
+  auto t0 = Clock::now();
+  for (size_t i = 0; i < ms.size(); ++i) rho_dense[i] = spectral_radius_of(ms[i], SpectrumMethod::kDense);
+  const double dense = seconds_since(t0) / configs;
+  const int reps = 200;
+  t0 = Clock::now();
+  for (int r = 0; r < reps; ++r) {
+    for (size_t i = 0; i < ms.size(); ++i) rho_poly[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
+  }
+  const double poly = seconds_since(t0) / (configs * reps);
+  // The whole spectrum by the polynomial route, for the sweep with --eigenvalues.
+  t0 = Clock::now();
+  SpectrumOptions o;
+  o.method = SpectrumMethod::kPolynomial;
+  o.norms = false;
+  for (int r = 0; r < 20; ++r) {
+    for (const auto& m : ms) analyse_spectrum(m, o);
+  }
+  const double poly_full = seconds_since(t0) / (configs * 20);
+  double worst = 0.0;
+  for (size_t i = 0; i < ms.size(); ++i) worst = std::max(worst, std::abs(rho_dense[i] - rho_poly[i]));
+  out << "spectrum at n = 240 (" << configs << " random k_f, k_l; T_iter = 2.4 s), one core\n"
+      << std::setprecision(4) << "  dense (build A + Eigen eigensolver): " << dense * 1e3 << " ms/config, "
+      << 1.0 / dense << " configs/s\n"
+      << "  polynomial, spectral radius:        " << poly * 1e6 << " us/config, " << 1.0 / poly << " configs/s\n"
+      << "  polynomial, all 241 eigenvalues:    " << poly_full * 1e6 << " us/config\n"
+      << "  speed-up " << dense / poly << " x;  max |rho_dense - rho_poly| = " << worst << "\n";
+  return {{"dense_seconds_per_config", dense}, {"poly_seconds_per_config", poly},
+          {"poly_full_spectrum_seconds_per_config", poly_full}, {"speedup", dense / poly},
+          {"max_abs_rho_difference", worst}, {"configs", configs}};
+}
+
+nlohmann::json bench_figure37(std::ostream& out) {
+  // Figure 3.7: all eigenvalues of the 240-waypoint system for 240 values of T_iter.
+  SpectrumOptions o;
+  o.norms = false;
+  double times[2];
+  for (int route = 0; route < 2; ++route) {
+    o.method = route == 0 ? SpectrumMethod::kPolynomial : SpectrumMethod::kDense;
+    const auto t0 = Clock::now();
+    for (int i = 1; i <= 240; ++i) analyse_spectrum(model(240, 0.01 * i, 0.8, 1.0), o);
+    times[route] = seconds_since(t0);
+  }
+  out << "Figure 3.7 sweep (240 values of T_iter, all 241 eigenvalues each): polynomial "
+      << std::setprecision(3) << times[0] << " s, dense " << times[1] << " s\n";
+  return {{"poly_seconds", times[0]}, {"dense_seconds", times[1]}};
+}
+
+nlohmann::json bench_map(std::ostream& out, int side) {
+  std::vector<double> rho(static_cast<size_t>(side) * side);
+  const auto t0 = Clock::now();
+  tbb::parallel_for(0, side * side, [&](int c) {
+    const double kf = 0.0 + 1.5 * (c / side) / (side - 1);
+    const double kl = -1.0 + 3.5 * (c % side) / (side - 1);
+    rho[static_cast<size_t>(c)] = spectral_radius_of(model(240, 2.4, kf, kl), SpectrumMethod::kPolynomial);
+  });
+  const double t = seconds_since(t0);
+  long stable = 0;
+  for (double r : rho) stable += r < 1.0;
+  out << side << " x " << side << " (k_f, k_l) spectral-radius map at n = 240, "
+      << tbb::this_task_arena::max_concurrency() << " threads: " << std::setprecision(3) << t << " s ("
+      << stable << " stable cells)\n";
+  return {{"side", side}, {"seconds", t}, {"threads", tbb::this_task_arena::max_concurrency()},
+          {"stable_cells", stable}};
+}
+
+nlohmann::json bench_large_n(std::ostream& out) {
+  const int n = 100000;
+  const auto t0 = Clock::now();
+  const double r = spectral_radius_of(model(n, 2.4, 0.8, 1.0), SpectrumMethod::kPolynomial);
+  const double t = seconds_since(t0);
+  std::string refusal;
+  try {
+    require_dense_route_fits(n + 1);
+  } catch (const InputError& e) {
+    refusal = e.what();
+  }
+  out << "n = 100000 by the polynomial route: " << std::setprecision(3) << t * 1e3 << " ms (rho = "
+      << std::setprecision(10) << r << ")\n  dense route: " << refusal << "\n";
+  return {{"n", n}, {"seconds", t}, {"spectral_radius", r}, {"dense_refusal", refusal}};
+}
+
+nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
+  if (o.numpy_script.empty()) return nullptr;
+  const int count = 20;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
+  std::vector<Eigen::MatrixXd> As;
+  std::vector<double> ours;
+  for (int i = 0; i < count; ++i) As.push_back(build_iteration_matrix(model(240, 2.4, kf(rng), kl(rng))));
+  const auto t0 = Clock::now();
+  for (const auto& A : As) ours.push_back(spectral_radius(dense_eigenvalues(A)));
+  const double eigen_time = seconds_since(t0) / count;
+  char path[] = "/tmp/oilc_bench_XXXXXX";
+  const int fd = ::mkstemp(path);
+  if (fd < 0) return {{"error", "cannot create a temporary file"}};
+  ::close(fd);
+  {
+    std::ofstream f(path, std::ios::binary);
+    const int64_t header[2] = {count, As[0].rows()};
+    f.write(reinterpret_cast<const char*>(header), sizeof header);
+    for (const auto& A : As) {
+      const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = A;
+      f.write(reinterpret_cast<const char*>(R.data()), static_cast<std::streamsize>(R.size() * sizeof(double)));
+    }
+  }
+  const std::string cmd = o.python + " " + o.numpy_script + " " + path + " 2>&1";
+  std::string text;
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    std::array<char, 4096> buf{};
+    while (size_t k = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), k);
+    ::pclose(p);
+  }
+  std::remove(path);
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(text);
+  } catch (const nlohmann::json::exception&) {
+    out << "numpy: not available (" << text.substr(0, 200) << ")\n";
+    return {{"error", text.substr(0, 500)}};
+  }
+  double worst = 0.0;
+  for (int i = 0; i < count; ++i) worst = std::max(worst, std::abs(j["spectral_radii"][i].get<double>() - ours[i]));
+  const double np_time = j["seconds_per_matrix"];
+  const double poly = [&] {
+    const auto t1 = Clock::now();
+    for (int r = 0; r < 50; ++r) {
+      std::mt19937 g(11);
+      for (int i = 0; i < count; ++i) {
+        const double a = kf(g), b = kl(g);
+        spectral_radius_of(model(240, 2.4, a, b), SpectrumMethod::kPolynomial);
+      }
+    }
+    return seconds_since(t1) / (50 * count);
+  }();
+  out << "numpy.linalg.eigvals (numpy " << j["numpy"].get<std::string>() << ") on the same " << count
+      << " matrices (241 x 241): " << std::setprecision(4) << np_time * 1e3 << " ms/matrix; Eigen "
+      << eigen_time * 1e3 << " ms/matrix; polynomial route " << poly * 1e6 << " us/config; max |rho_numpy - rho_eigen| = "
+      << worst << "\n";
+  return {{"numpy_version", j["numpy"]}, {"numpy_seconds_per_matrix", np_time},
+          {"eigen_seconds_per_matrix", eigen_time}, {"poly_seconds_per_config", poly},
+          {"max_abs_rho_difference", worst}};
+}
+
+}  // namespace
+
+nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
+  std::unique_ptr<tbb::global_control> limit;
+  if (o.threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<size_t>(o.threads));
+  }
+  nlohmann::json j;
+  j["machine"] = {{"hardware_threads", std::thread::hardware_concurrency()}};
+  j["simulation"] = bench_simulation(out);
+  j["routes"] = bench_routes(out, o.quick ? 10 : 40);
+  j["figure_3_7"] = bench_figure37(out);
+  j["map"] = bench_map(out, o.quick ? 200 : 1000);
+  j["large_n"] = bench_large_n(out);
+  j["numpy"] = bench_numpy(out, o);
+  return j;
+}
+
+}  // namespace oilc

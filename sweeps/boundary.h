@@ -1,0 +1,58 @@
+#pragma once
+// The true stability region: the gain intervals where rho(A) < 1, and the critical iteration
+// duration below which given gains go unstable.
+//
+// For constant gains every boundary point has an eigenvalue mu = lambda^n on the unit circle,
+// so a root lambda = e^{i theta} of the four-term polynomial. Solving p(e^{i theta}) = 0 for the
+// gain gives it in closed form,
+//   k_l(theta) = (z - E)(k_f - z^n) / ((z - E) - kappa z^n),   kappa = zeta E w_n,  z = e^{i theta},
+//   k_f(theta) = z^n + k_l - k_l kappa z^n / (z - E),
+// and the crossings are the real values: the zeros of Im k(theta) on [0, pi] ("theta route").
+// Otherwise (varying k_f, planar, printed terminal) rho is sampled and bracketed ("scan route").
+// Every end is then confirmed by bisection of rho - 1 to the requested tolerance.
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+
+namespace oilc {
+
+struct GainInterval {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;  /**< extends below the search range */
+  bool hi_open = false;  /**< extends above the search range */
+};
+
+struct StabilityIntervals {
+  std::vector<GainInterval> intervals;  /**< where rho < 1, ends to `tolerance` */
+  std::vector<double> crossings;        /**< gains where an eigenvalue is on the unit circle */
+  std::string route;                    /**< "theta" or "scan" */
+  double search_lo = 0.0, search_hi = 0.0;
+  double tolerance = 1e-9;
+};
+
+enum class FreeGain { kLearningGain, kForgettingFactor };
+
+/// Intervals of the free gain (the other one fixed in `m`) inside [lo, hi].
+/// For k_f free the model's k_f in SS and DS move together.
+/// `scan_points` 0 picks 4000 samples where rho is cheap (polynomial) and 200 where every
+/// sample is a dense eigen-decomposition. `force_scan` takes the scan route even where the theta route applies; `method` is the route
+/// of every rho evaluation (auto, or dense for a check that shares nothing with the polynomial).
+StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, double lo, double hi,
+                                       double tolerance = 1e-9, int scan_points = 0,
+                                       bool force_scan = false,
+                                       SpectrumMethod method = SpectrumMethod::kAuto);
+
+struct CriticalDuration {
+  std::vector<double> crossings;  /**< T_iter values where rho = 1, ascending [s] */
+  double critical = 0.0;          /**< the largest crossing: stable above it (if stable at hi) [s] */
+  bool stable_at_upper_end = false;
+  double search_lo = 0.0, search_hi = 0.0;
+};
+
+/// T_iter crossings of rho = 1 in [t_lo, t_hi] (log-spaced scan of `samples`, then bisection).
+CriticalDuration critical_iteration_duration(const IterationModel& m, double t_lo, double t_hi,
+                                             int samples = 600, double tolerance = 1e-9);
+
+}  // namespace oilc

@@ -1,0 +1,58 @@
+#pragma once
+// Eigenvalue loci over one parameter (Figures 3.6 and 3.8): every branch, tracked by
+// continuity between steps with an assignment between consecutive spectra (not by sorting by
+// modulus, which swaps branches where they cross in modulus), the maximum-eigenvalue locus,
+// and the parameter values where it crosses the unit circle (bisection of rho - 1).
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+
+namespace oilc {
+
+enum class LocusParameter { kLearningGain, kForgettingFactor, kIterationDuration };
+
+struct LocusSpec {
+  IterationModel base;
+  LocusParameter over = LocusParameter::kLearningGain;
+  double from = -1.2;
+  double to = 2.2;
+  int steps = 341;      /**< parameter values, both ends included */
+  SpectrumMethod method = SpectrumMethod::kAuto;
+  double crossing_tolerance = 1e-9;
+  int max_refinement = 10;  /**< step halvings allowed where an assignment is ambiguous */
+};
+
+struct LocusCrossing {
+  double parameter;
+  Complex eigenvalue;  /**< the eigenvalue of largest modulus there */
+  bool leaving;        /**< rho goes from < 1 to > 1 with the parameter increasing */
+};
+
+struct LocusResult {
+  std::vector<double> parameters;                 /**< the grid */
+  std::vector<std::vector<Complex>> branches;     /**< branches[b][k]: branch b at step k */
+  std::vector<int> max_branch;                    /**< branch of largest modulus at each step */
+  std::vector<LocusCrossing> crossings;
+  std::string method;                             /**< route and tracking space */
+  int refinements = 0;                            /**< intermediate steps inserted */
+  int hungarian_assignments = 0;                  /**< steps that needed the optimal assignment */
+};
+
+LocusResult compute_locus(const LocusSpec& spec);
+
+/// The model with the locus parameter set to `value`.
+IterationModel locus_model(const LocusSpec& spec, double value);
+
+/// Minimum-cost assignment of a square cost matrix (Hungarian algorithm, O(m^3)):
+/// result[i] = column assigned to row i.
+std::vector<int> optimal_assignment(const std::vector<std::vector<double>>& cost);
+
+}  // namespace oilc
+
+namespace oilc {
+/// CSV parameter,branch,re,im,abs,is_max (one row per branch and step) and a JSON sidecar
+/// with the parameters and the crossings.
+void write_locus_csv(const LocusSpec& spec, const LocusResult& result, const std::string& path);
+const char* locus_parameter_name(LocusParameter p);
+}  // namespace oilc

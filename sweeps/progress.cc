@@ -1,0 +1,43 @@
+#include "sweeps/progress.h"
+
+#include <cstdio>
+
+namespace oilc {
+
+Progress::Progress(std::ostream& out, std::string label, long total, bool enabled,
+                   double quiet_seconds, double interval_seconds)
+    : out_(out),
+      label_(std::move(label)),
+      total_(total),
+      enabled_(enabled),
+      quiet_(quiet_seconds),
+      interval_(interval_seconds),
+      start_(std::chrono::steady_clock::now()),
+      last_(start_) {}
+
+void Progress::set_done(long done) {
+  if (!enabled_) return;
+  const auto now = std::chrono::steady_clock::now();
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double since = std::chrono::duration<double>(now - last_).count();
+  if (elapsed < quiet_ || (printed_ && since < interval_)) return;
+  const double fraction = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
+  const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: %5.1f%% (%ld/%ld), %.1f s elapsed, about %.0f s left\n",
+                label_.c_str(), 100.0 * fraction, done, total_, elapsed, eta);
+  out_ << line << std::flush;
+  printed_ = true;
+  last_ = now;
+}
+
+void Progress::finish() {
+  if (!enabled_ || !printed_) return;
+  const double elapsed =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  char line[256];
+  std::snprintf(line, sizeof line, "%s: done, %ld in %.1f s\n", label_.c_str(), total_, elapsed);
+  out_ << line << std::flush;
+}
+
+}  // namespace oilc

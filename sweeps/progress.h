@@ -1,0 +1,28 @@
+#pragma once
+#include <chrono>
+#include <ostream>
+#include <string>
+
+namespace oilc {
+
+/// Progress lines on a stream (stderr) for long runs: silent for the first `quiet_seconds`,
+/// then one line every `interval_seconds` with the fraction done, elapsed time and ETA.
+class Progress {
+ public:
+  Progress(std::ostream& out, std::string label, long total, bool enabled,
+           double quiet_seconds = 3.0, double interval_seconds = 2.0);
+  void set_done(long done);
+  /// Prints a closing line if any progress line was printed.
+  void finish();
+
+ private:
+  std::ostream& out_;
+  std::string label_;
+  long total_;
+  bool enabled_;
+  double quiet_, interval_;
+  std::chrono::steady_clock::time_point start_, last_;
+  bool printed_ = false;
+};
+
+}  // namespace oilc

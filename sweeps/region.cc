@@ -1,0 +1,138 @@
+#include "sweeps/region.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "model/errors.h"
+#include "oilc_version.h"
+#include "sweeps/atomic_file.h"
+#include "sweeps/model_json.h"
+#include "sweeps/progress.h"
+
+namespace oilc {
+namespace {
+
+// Length of (a0, a1) not covered by the union of intervals.
+double uncovered(double a0, double a1, const std::vector<GainInterval>& cover) {
+  double covered = 0.0;
+  for (const auto& iv : cover) covered += std::max(0.0, std::min(a1, iv.hi) - std::max(a0, iv.lo));
+  return std::max(0.0, (a1 - a0) - covered);
+}
+
+double step_of(const ParameterValues& p) {
+  return p.values.size() > 1 ? std::abs(p.values[1] - p.values[0]) : 0.0;
+}
+
+}  // namespace
+
+RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
+  RegionMap map;
+  map.kf = parse_values("kf", spec.kf, 100000);
+  map.kl = parse_values("kl", spec.kl, 100000);
+  const long nf = static_cast<long>(map.kf.values.size()), nl = static_cast<long>(map.kl.values.size());
+  map.cells = nf * nl;
+  IterationModel probe = spec.base;
+  probe.kf_ss = map.kf.values.front();
+  probe.kl_lateral = map.kl.values.front();
+  validate(probe);
+  std::unique_ptr<tbb::global_control> limit;
+  if (spec.threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<size_t>(spec.threads));
+  }
+  map.rho.assign(static_cast<size_t>(map.cells), 0.0);
+  Progress progress(std::cerr, "oilc region", nf, spec.progress);
+  const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));
+  for (long r0 = 0; r0 < nf; r0 += rows_per_block) {
+    const long r1 = std::min(nf, r0 + rows_per_block);
+    tbb::parallel_for(r0 * nl, r1 * nl, [&](long c) {
+      IterationModel m = spec.base;
+      const double kf = map.kf.values[static_cast<size_t>(c / nl)];
+      const double kl = map.kl.values[static_cast<size_t>(c % nl)];
+      m.kf_ss = kf;
+      m.kf_ds = kf + (spec.base.kf_ds - spec.base.kf_ss);
+      m.kl_lateral = kl;
+      m.kl_sagittal = spec.base.kl_sagittal == spec.base.kl_lateral ? kl : spec.base.kl_sagittal;
+      map.rho[static_cast<size_t>(c)] = spectral_radius_of(m);
+    });
+    progress.set_done(r1);
+  }
+  progress.finish();
+  for (long c = 0; c < map.cells; ++c) {
+    const double kf = map.kf.values[static_cast<size_t>(c / nl)];
+    const double kl = map.kl.values[static_cast<size_t>(c % nl)];
+    const bool rule = std::abs(kf - kl) < 1.0, stable = map.rho[static_cast<size_t>(c)] < 1.0;
+    map.false_stable += rule && !stable;
+    map.false_unstable += !rule && stable;
+  }
+  map.cell_area = step_of(map.kf) * step_of(map.kl);
+  if (exact_rows && polynomial_route_applies(spec.base) && !spec.base.needs_plane()) {
+    const double lo = map.kl.values.front(), hi = map.kl.values.back();
+    map.rows.resize(static_cast<size_t>(nf));
+    tbb::parallel_for(0L, nf, [&](long i) {
+      RowBoundary& row = map.rows[static_cast<size_t>(i)];
+      row.kf = map.kf.values[static_cast<size_t>(i)];
+      IterationModel m = spec.base;
+      m.kf_ss = m.kf_ds = row.kf;
+      row.true_intervals = stability_intervals(m, FreeGain::kLearningGain, std::min(lo, hi), std::max(lo, hi));
+      const double a0 = std::max(std::min(lo, hi), row.kf - 1.0), a1 = std::min(std::max(lo, hi), row.kf + 1.0);
+      row.rule_only = a1 > a0 ? uncovered(a0, a1, row.true_intervals.intervals) : 0.0;
+      double true_len = 0.0;
+      for (const auto& iv : row.true_intervals.intervals) true_len += iv.hi - iv.lo;
+      row.true_only = true_len - ((a1 > a0 ? a1 - a0 : 0.0) - row.rule_only);
+    });
+    for (size_t i = 0; i < map.rows.size(); ++i) {
+      map.max_rule_only = std::max(map.max_rule_only, map.rows[i].rule_only);
+      map.max_true_only = std::max(map.max_true_only, map.rows[i].true_only);
+      if (i > 0) {
+        const double dk = map.rows[i].kf - map.rows[i - 1].kf;
+        map.area_rule_only += 0.5 * dk * (map.rows[i].rule_only + map.rows[i - 1].rule_only);
+        map.area_true_only += 0.5 * dk * (map.rows[i].true_only + map.rows[i - 1].true_only);
+      }
+    }
+  }
+  return map;
+}
+
+void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path) {
+  const long nl = static_cast<long>(map.kl.values.size());
+  write_file_atomically(path, [&](std::ostream& os) {
+    os << "kf,kl,spectral_radius,stable,rule_stable\n";
+    char buf[128];
+    for (long c = 0; c < map.cells; ++c) {
+      const double kf = map.kf.values[static_cast<size_t>(c / nl)];
+      const double kl = map.kl.values[static_cast<size_t>(c % nl)];
+      const double r = map.rho[static_cast<size_t>(c)];
+      if (!std::isfinite(r)) throw NumericalError("region: non-finite spectral radius");
+      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%d\n", kf, kl, r, r < 1.0 ? 1 : 0,
+                    std::abs(kf - kl) < 1.0 ? 1 : 0);
+      os << buf;
+    }
+  });
+  nlohmann::json j;
+  j["oilc_version"] = OILC_VERSION;
+  j["command"] = "region";
+  j["model"] = model_json(spec.base);
+  j["kf"] = {{"text", map.kf.text}, {"count", map.kf.values.size()}};
+  j["kl"] = {{"text", map.kl.text}, {"count", map.kl.values.size()}};
+  j["cells"] = map.cells;
+  j["false_stable_cells"] = map.false_stable;
+  j["false_unstable_cells"] = map.false_unstable;
+  j["cell_area"] = map.cell_area;
+  j["exact_rows"] = !map.rows.empty();
+  if (!map.rows.empty()) {
+    j["area_rule_only"] = map.area_rule_only;
+    j["area_true_only"] = map.area_true_only;
+    j["max_rule_only_length"] = map.max_rule_only;
+    j["max_true_only_length"] = map.max_true_only;
+  }
+  write_file_atomically(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+}
+
+}  // namespace oilc

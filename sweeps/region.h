@@ -1,0 +1,49 @@
+#pragma once
+// The (k_f, k_l) stability map at given T_iter and n, against the thesis's rule
+// |k_f - k_l| < 1 (3.39): cells where the rule says stable and the system is not ("false
+// stable"), and the reverse ("false unstable"), as counts and areas on the grid, and the exact
+// mismatch of the rule's k_l interval (k_f - 1, k_f + 1) against the true intervals per k_f.
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+#include "sweeps/boundary.h"
+#include "sweeps/grid.h"
+
+namespace oilc {
+
+struct RegionSpec {
+  IterationModel base;
+  std::string kf = "0:1.5:0.01";
+  std::string kl = "-1:2.5:0.01";
+  int threads = 0;
+  bool progress = true;
+};
+
+struct RowBoundary {
+  double kf;
+  StabilityIntervals true_intervals;  /**< k_l where rho < 1, inside the grid's k_l range */
+  double rule_only = 0.0;  /**< length of k_l the rule accepts and the system rejects */
+  double true_only = 0.0;  /**< length the system accepts and the rule rejects */
+};
+
+struct RegionMap {
+  ParameterValues kf, kl;
+  std::vector<double> rho;  /**< row-major: rho[i * kl.size() + j] for (kf_i, kl_j) */
+  long cells = 0;
+  long false_stable = 0;    /**< rule stable, rho >= 1 */
+  long false_unstable = 0;  /**< rule unstable, rho < 1 */
+  double cell_area = 0.0;   /**< dk_f dk_l of the grid (0 for lists) */
+  std::vector<RowBoundary> rows;  /**< exact per-k_f comparison (constant gains only) */
+  double max_rule_only = 0.0;     /**< largest per-row length the rule wrongly accepts */
+  double max_true_only = 0.0;
+  double area_rule_only = 0.0;    /**< integrated over k_f (trapezoid) */
+  double area_true_only = 0.0;
+};
+
+RegionMap compute_region(const RegionSpec& spec, bool exact_rows = true);
+
+/// CSV kf,kl,spectral_radius,stable,rule_stable and a JSON sidecar with the summary.
+void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path);
+
+}  // namespace oilc

@@ -1,0 +1,251 @@
+#include "sweeps/sweep.h"
+
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "model/errors.h"
+#include "oilc_version.h"
+#include "sweeps/atomic_file.h"
+#include "sweeps/model_json.h"
+#include "sweeps/progress.h"
+
+namespace oilc {
+namespace {
+
+constexpr long kBlock = 2048;  // configurations computed in parallel before they are written
+
+void append_number(std::string& s, double v) {
+  if (!std::isfinite(v)) throw NumericalError("sweep produced a non-finite value");
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  s += buf;
+}
+
+std::vector<std::string> columns(const SweepSpec& spec) {
+  std::vector<std::string> c = {"config", "waypoints", "t_iter", "T", "kf", "kl", "b", "kxi"};
+  if (spec.eigenvalues) {
+    for (const char* x : {"eig", "re", "im", "abs"}) c.emplace_back(x);
+  } else {
+    c.emplace_back("spectral_radius");
+  }
+  if (spec.norms) {
+    for (const char* x : {"norm2", "transient_peak", "transient_peak_power"}) c.emplace_back(x);
+  }
+  return c;
+}
+
+IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v) {
+  IterationModel m = spec.base;
+  const double n = v[0];
+  if (n != std::floor(n) || n < 1 || n > 1e8) {
+    throw InputError("waypoints", "must be whole numbers >= 1, got " + std::to_string(n));
+  }
+  m.n = static_cast<int>(n);
+  m.t_iter = spec.sweep_waypoint_duration ? v[1] * m.n : v[1];
+  m.kf_ss = v[2];
+  if (spec.kf_ds_follows_kf) m.kf_ds = v[2];
+  m.kl_lateral = v[3];
+  if (spec.kl_sagittal_follows_kl) m.kl_sagittal = v[3];
+  m.b = v[4];
+  m.kxi = v[5];
+  return m;
+}
+
+std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m) {
+  std::string prefix;
+  append_number(prefix, static_cast<double>(index));
+  for (double x : {static_cast<double>(m.n), m.t_iter, m.waypoint_duration(), m.kf_ss,
+                   m.kl_lateral, m.b, m.kxi}) {
+    prefix += ',';
+    append_number(prefix, x);
+  }
+  std::string norms;
+  if (spec.norms) {
+    const Eigen::MatrixXd A = build_iteration_matrix(m);
+    const TransientPeak t = transient_peak(A, spec.max_power);
+    for (double x : {norm2(A), t.peak, static_cast<double>(t.at)}) {
+      norms += ',';
+      append_number(norms, x);
+    }
+  }
+  std::string out;
+  if (spec.eigenvalues) {
+    SpectrumOptions o;
+    o.method = spec.method;
+    o.norms = false;
+    const SpectrumReport r = analyse_spectrum(m, o);
+    for (size_t i = 0; i < r.eigenvalues.size(); ++i) {
+      out += prefix;
+      out += ',';
+      append_number(out, static_cast<double>(i));
+      for (double x : {r.eigenvalues[i].real(), r.eigenvalues[i].imag(), std::abs(r.eigenvalues[i])}) {
+        out += ',';
+        append_number(out, x);
+      }
+      out += norms;
+      out += '\n';
+    }
+  } else {
+    out = prefix;
+    out += ',';
+    append_number(out, spectral_radius_of(m, spec.method));
+    out += norms;
+    out += '\n';
+  }
+  return out;
+}
+
+std::string method_name(SpectrumMethod m) {
+  return m == SpectrumMethod::kDense ? "dense" : m == SpectrumMethod::kPolynomial ? "poly" : "auto";
+}
+
+nlohmann::json sidecar(const SweepSpec& spec, const Grid& grid) {
+  nlohmann::json axes = nlohmann::json::object();
+  for (const auto& a : grid.axes()) axes[a.name] = {{"text", a.text}, {"values", a.values}};
+  IterationModel fixed = spec.base;
+  nlohmann::json j;
+  j["oilc_version"] = OILC_VERSION;
+  j["command"] = "sweep";
+  j["swept"] = axes;
+  j["fixed"] = model_json(fixed);
+  j["fixed"].erase("waypoints");
+  j["fixed"].erase("t_iter");
+  j["fixed"].erase("waypoint_duration");
+  j["fixed"].erase("b");
+  j["fixed"].erase("kxi");
+  j["fixed"].erase("kf_ss");
+  j["fixed"].erase("kl_lateral");
+  if (spec.kf_ds_follows_kf) j["fixed"]["kf_ds"] = "= kf";
+  if (spec.kl_sagittal_follows_kl) j["fixed"]["kl_sagittal"] = "= kl";
+  j["sweep_waypoint_duration"] = spec.sweep_waypoint_duration;
+  j["method"] = method_name(spec.method);
+  j["rows"] = spec.eigenvalues ? "one per eigenvalue" : "one per configuration";
+  j["norms"] = spec.norms;
+  if (spec.norms) j["max_power"] = spec.max_power;
+  j["columns"] = columns(spec);
+  j["configurations"] = grid.size();
+  j["units"] = {{"t_iter", "s"}, {"T", "s"}, {"b", "s"}, {"kxi", "1/s"}};
+  return j;
+}
+
+}  // namespace
+
+Grid sweep_grid(const SweepSpec& spec) {
+  return Grid({parse_values("waypoints", spec.waypoints),
+               parse_values(spec.sweep_waypoint_duration ? "T" : "t_iter", spec.duration),
+               parse_values("kf", spec.kf), parse_values("kl", spec.kl), parse_values("b", spec.b),
+               parse_values("kxi", spec.kxi)});
+}
+
+SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
+  if (csv_path.empty()) throw InputError("--output", "a sweep needs an output file");
+  const Grid grid = sweep_grid(spec);
+  // Validate every axis value up front, so that bad input fails before any work.
+  for (long i = 0; i < grid.size(); i = (i == 0 ? 1 : i * 2)) validate(configuration(spec, grid.at(i)));
+  validate(configuration(spec, grid.at(grid.size() - 1)));
+  const ShardRange range = shard_range(grid.size(), spec.shard_index, spec.shard_count);
+  std::unique_ptr<tbb::global_control> limit;
+  if (spec.threads > 0) {
+    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                  static_cast<size_t>(spec.threads));
+  }
+  const auto start = std::chrono::steady_clock::now();
+  SweepOutcome outcome;
+  outcome.configurations = range.end - range.begin;
+  Progress progress(std::cerr, "oilc sweep", outcome.configurations, spec.progress);
+  write_file_atomically(csv_path, [&](std::ostream& os) {
+    const auto cols = columns(spec);
+    for (size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
+    os << '\n';
+    std::vector<std::string> block(static_cast<size_t>(kBlock));
+    for (long b0 = range.begin; b0 < range.end; b0 += kBlock) {
+      const long b1 = std::min(range.end, b0 + kBlock);
+      tbb::parallel_for(b0, b1, [&](long i) {
+        block[static_cast<size_t>(i - b0)] = evaluate(spec, i, configuration(spec, grid.at(i)));
+      });
+      for (long i = b0; i < b1; ++i) {
+        const std::string& rows = block[static_cast<size_t>(i - b0)];
+        os << rows;
+        for (char c : rows) outcome.rows += c == '\n';
+      }
+      progress.set_done(b1 - range.begin);
+    }
+  });
+  nlohmann::json meta = sidecar(spec, grid);
+  if (spec.shard_count > 1) {
+    meta["shard"] = {{"index", spec.shard_index}, {"count", spec.shard_count},
+                     {"begin", range.begin}, {"end", range.end}};
+  }
+  write_file_atomically(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
+  progress.finish();
+  outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return outcome;
+}
+
+void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output) {
+  if (shard_csvs.empty()) throw InputError("shards", "no shard files given");
+  struct Shard {
+    std::string csv;
+    nlohmann::json meta;
+  };
+  std::vector<Shard> shards;
+  for (const auto& path : shard_csvs) {
+    std::ifstream f(path + ".json");
+    if (!f) throw InputError("shards", "missing sidecar '" + path + ".json'");
+    nlohmann::json meta;
+    try {
+      meta = nlohmann::json::parse(f);
+    } catch (const nlohmann::json::exception& e) {
+      throw InputError("shards", "malformed sidecar '" + path + ".json': " + e.what());
+    }
+    if (!meta.contains("shard")) throw InputError("shards", "'" + path + "' is not a shard");
+    shards.push_back({path, meta});
+  }
+  const int count = shards.front().meta["shard"]["count"];
+  nlohmann::json common = shards.front().meta;
+  common.erase("shard");
+  if (static_cast<int>(shards.size()) != count) {
+    throw InputError("shards", "need all " + std::to_string(count) + " shards, got " +
+                                   std::to_string(shards.size()));
+  }
+  std::vector<const Shard*> ordered(static_cast<size_t>(count), nullptr);
+  for (const Shard& s : shards) {
+    nlohmann::json m = s.meta;
+    m.erase("shard");
+    if (m != common || s.meta["shard"]["count"] != count) {
+      throw InputError("shards", "'" + s.csv + "' belongs to a different sweep");
+    }
+    const int index = s.meta["shard"]["index"];
+    if (index < 0 || index >= count || ordered[static_cast<size_t>(index)]) {
+      throw InputError("shards", "shard index " + std::to_string(index) + " twice or out of range");
+    }
+    ordered[static_cast<size_t>(index)] = &s;
+  }
+  write_file_atomically(output, [&](std::ostream& os) {
+    for (int i = 0; i < count; ++i) {
+      std::ifstream in(ordered[static_cast<size_t>(i)]->csv, std::ios::binary);
+      if (!in) throw InputError("shards", "cannot read '" + ordered[static_cast<size_t>(i)]->csv + "'");
+      std::string line;
+      bool header = true;
+      while (std::getline(in, line)) {
+        if (header) {
+          header = false;
+          if (i > 0) continue;
+        }
+        os << line << '\n';
+      }
+    }
+  });
+  write_file_atomically(output + ".json", [&](std::ostream& os) { os << common.dump(2) << '\n'; });
+}
+
+}  // namespace oilc

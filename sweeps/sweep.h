@@ -1,0 +1,47 @@
+#pragma once
+// Parameter sweeps of the iteration matrix's spectrum over a product grid of
+// (n, T_iter or T, k_f, k_l, b, k_xi): long-format CSV plus a JSON sidecar with the exact
+// parameters and the toolkit version, parallel (TBB) and deterministic: the bytes written do
+// not depend on the thread count. --shard I/N computes a contiguous part of the grid;
+// merge_shards rebuilds the file of the unsharded run byte for byte.
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+#include "sweeps/grid.h"
+
+namespace oilc {
+
+struct SweepSpec {
+  IterationModel base;  /**< everything not swept (k_f in DS, turning, mode, ...) */
+  bool kf_ds_follows_kf = true;       /**< constant k_f unless --kf-ds was given */
+  bool kl_sagittal_follows_kl = true; /**< one axis unless --kl-sagittal was given */
+  std::string waypoints = "240", duration = "2.4", kf = "1", kl = "1", b = "0.3112", kxi = "4";
+  bool sweep_waypoint_duration = false;  /**< `duration` is T (waypoint) instead of T_iter */
+  SpectrumMethod method = SpectrumMethod::kAuto;
+  bool eigenvalues = false;  /**< one row per eigenvalue instead of one per configuration */
+  bool norms = false;        /**< add ||A||_2 and the transient peak (builds every matrix) */
+  int max_power = 400;
+  int shard_index = 0;
+  int shard_count = 1;
+  int threads = 0;           /**< 0: all cores */
+  bool progress = true;
+};
+
+struct SweepOutcome {
+  long configurations = 0;  /**< in this shard */
+  long rows = 0;
+  double seconds = 0.0;
+};
+
+/// The grid a spec describes (axes: waypoints, t_iter or T, kf, kl, b, kxi).
+Grid sweep_grid(const SweepSpec& spec);
+
+/// Runs the sweep and writes `csv_path` and `csv_path + ".json"`, each atomically.
+SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path);
+
+/// Rebuilds a sweep from all its shards (any order); checks that they belong together and
+/// cover the grid. Writes `output` and its sidecar as the unsharded run would.
+void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output);
+
+}  // namespace oilc
