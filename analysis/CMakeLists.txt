@@ -4,7 +4,8 @@ add_library(oilc_analysis
   characteristic_polynomial.cc
   fixed_point.cc
   identification.cc
-  iteration_model.cc)
+  iteration_model.cc
+  gain_check.cc)
 target_include_directories(oilc_analysis PUBLIC ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY})
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's

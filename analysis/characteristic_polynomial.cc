@@ -103,21 +103,20 @@ Complex plain_newton_step(const FourTermPolynomial& p, Complex lambda) {
 
 bool finite(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
 
-// Newton iterations until the step is at rounding level: once it falls below 1e-9 relative
-// (quadratic convergence puts the error near 1e-18 then), one more step and stop.
+// Newton iterations until a step falls below 1e-10 relative: near a simple root the error
+// after that step is about (n / |lambda|) 1e-20, below rounding. Clustered or multiple roots,
+// where convergence is only linear, are caught by the validation of the whole root set.
 template <typename Step>
 Complex polish(const FourTermPolynomial& p, Complex lambda, int max_iter, Step step_of,
                bool* converged) {
-  bool last = false;
   for (int it = 0; it < max_iter; ++it) {
     const Complex step = step_of(p, lambda);
     if (!finite(step)) break;
     lambda -= step;
-    if (last) {
+    if (modulus(step) <= 1e-10 * std::max(modulus(lambda), 1e-300)) {
       if (converged) *converged = true;
       return lambda;
     }
-    last = modulus(step) <= 1e-9 * std::max(modulus(lambda), 1e-300);
   }
   if (converged) *converged = false;
   return lambda;
@@ -137,7 +136,7 @@ Complex polish_plain(const FourTermPolynomial& p, Complex lambda, int max_iter =
 // convergence at every root, which is cheaper), no two roots the same, and the sum of the
 // roots equal to minus the lambda^n coefficient (E + K for n >= 2, E + K + c for n = 1).
 bool validate(const FourTermPolynomial& p, std::vector<Complex>& roots, double& max_error,
-              const bool* converged = nullptr) {
+              const bool* converged = nullptr, double moved_less_than = 0.0) {
   max_error = 0.0;
   if (static_cast<int>(roots.size()) != p.n + 1) return false;
   if (converged && !*converged) return false;
@@ -152,7 +151,17 @@ bool validate(const FourTermPolynomial& p, std::vector<Complex>& roots, double& 
   if (!(max_error < 1e-11)) return false;
   const Complex expected = p.n == 1 ? p.E + p.K + p.c : p.E + p.K;
   if (modulus(sum - expected) > 1e-9 * std::max(1.0, scale)) return false;
-  // Distinctness: sort by real part and compare neighbours within the tolerance window.
+  // Distinctness. The n circle roots started 2 |c|^{1/n} sin(pi/n) apart; if none moved half that
+  // far from its start (the caller checked), they are distinct, and only the last root needs
+  // comparing with them. Otherwise sort by real part and compare neighbours within a window.
+  if (moved_less_than > 0.0) {
+    const Complex last = roots.back();
+    const double tol_last = 1e-9 * std::max(1.0, scale / static_cast<double>(roots.size()));
+    for (size_t i = 0; i + 1 < roots.size(); ++i) {
+      if (modulus(roots[i] - last) < tol_last) return false;
+    }
+    return true;
+  }
   std::vector<Complex> sorted = roots;
   std::sort(sorted.begin(), sorted.end(),
             [](const Complex& x, const Complex& y) { return x.real() < y.real(); });
@@ -186,8 +195,10 @@ std::vector<Complex> companion_roots(const FourTermPolynomial& p) {
 // Newton from the roots of the K = 0 polynomial (the n-th roots of c); the last root from the
 // sum of all roots (E + K), polished on p itself. `log_form` uses the logarithmic Newton map,
 // slower but convergent from further away.
-std::vector<Complex> newton_roots(const FourTermPolynomial& p, bool log_form, bool* converged) {
+std::vector<Complex> newton_roots(const FourTermPolynomial& p, bool log_form, bool* converged,
+                                  bool* stayed_home) {
   *converged = true;
+  *stayed_home = true;
   const int n = p.n;
   std::vector<Complex> roots(static_cast<size_t>(n) + 1);
   const double radius = std::pow(std::abs(p.c), 1.0 / n);
@@ -196,6 +207,7 @@ std::vector<Complex> newton_roots(const FourTermPolynomial& p, bool log_form, bo
   const bool real = p.c.imag() == 0.0 && p.K.imag() == 0.0;
   const bool positive = p.c.real() > 0.0;
   const double phase = real ? (positive ? 0.0 : M_PI / n) : std::arg(p.c) / n;
+  const double half_spacing = radius * std::sin(M_PI / n);  // half the distance of neighbours
   Complex sum = 0.0;
   const Complex a = p.E + p.K;
   for (int j = 0; j < n; ++j) {
@@ -215,6 +227,7 @@ std::vector<Complex> newton_roots(const FourTermPolynomial& p, bool log_form, bo
     bool ok = false;
     r = log_form ? polish_log(p, start, 60, &ok) : polish_plain(p, start, 40, &ok);
     *converged = *converged && ok;
+    *stayed_home = *stayed_home && modulus(r - root0) < half_spacing;
     sum += r;
   }
   bool ok = false;
@@ -299,8 +312,9 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p) {
   return polynomial_spectrum(p, true);
 }
 
-PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backward_errors) {
-  PolynomialSpectrum out;
+namespace {
+// The roots of p into out.roots (and out.method, out.max_backward_error).
+void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpectrum& out) {
   const int n = p.n;
   if (p.c == Complex(0.0, 0.0)) {
     // lambda^n (lambda - E - K) = 0: n roots at 0 and one at E + K.
@@ -313,14 +327,14 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
     for (auto& r : out.roots) r = polish_plain(p, r, 3);
     for (const auto& r : out.roots) out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
   } else {
-    bool converged = false;
-    out.roots = newton_roots(p, false, &converged);
+    bool converged = false, home = false;
+    out.roots = newton_roots(p, false, &converged, &home);
     out.method = "newton";
-    if (!validate(p, out.roots, out.max_backward_error, &converged)) {
-      out.roots = newton_roots(p, true, &converged);
+    if (!validate(p, out.roots, out.max_backward_error, &converged, home ? 1.0 : 0.0)) {
+      out.roots = newton_roots(p, true, &converged, &home);
       out.method = "newton-log";
     }
-    if (!validate(p, out.roots, out.max_backward_error, &converged)) {
+    if (!validate(p, out.roots, out.max_backward_error, &converged, home ? 1.0 : 0.0)) {
       out.roots = homotopy_roots(p, 64);
       out.method = "homotopy";
       if (!validate(p, out.roots, out.max_backward_error)) {
@@ -341,6 +355,23 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
   if (backward_errors && (out.method == "newton" || out.method == "newton-log")) {
     for (const auto& r : out.roots) out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
   }
+}
+
+double real_power(double x, int n) {
+  double result = 1.0;
+  while (n > 0) {
+    if (n & 1) result *= x;
+    n >>= 1;
+    if (n) x *= x;
+  }
+  return result;
+}
+}  // namespace
+
+PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backward_errors) {
+  PolynomialSpectrum out;
+  find_roots(p, backward_errors, out);
+  const int n = p.n;
   out.eigenvalues.resize(out.roots.size());
   for (size_t i = 0; i < out.roots.size(); ++i) {
     const Complex mu = power(out.roots[i], n) / p.rotation;
@@ -351,10 +382,14 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
 }
 
 double polynomial_spectral_radius(const FourTermPolynomial& p) {
-  const PolynomialSpectrum s = polynomial_spectrum(p, false);
-  double r = 0.0;
-  for (const Complex& mu : s.eigenvalues) r = std::max(r, modulus(mu));
-  return r;
+  PolynomialSpectrum s;
+  find_roots(p, false, s);
+  double largest = 0.0;  // |mu| = |lambda|^n (|e^{i theta}| = 1); the largest root decides
+  for (const Complex& r : s.roots) largest = std::max(largest, modulus(r));
+  double rho = real_power(largest, p.n);
+  if (!std::isfinite(rho)) rho = std::exp(p.n * std::log(largest));
+  if (!std::isfinite(rho)) throw NumericalError("polynomial route: spectral radius overflow");
+  return rho;
 }
 
 }  // namespace oilc

@@ -158,7 +158,8 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       require_dense_route_fits(dim);
       if (!A) A = build_iteration_matrix(m);
       r.norm2 = norm2(*A);
-      r.transient = transient_peak(*A, o.max_power);
+      // With rho >= 1 the powers grow without bound: there is no peak to report.
+      if (r.spectral_radius < 1.0) r.transient = transient_peak(*A, o.max_power);
     } catch (const InputError&) {
       // The matrix is too large to hold: the norms stay absent and the caller says so.
     }

@@ -58,7 +58,7 @@ struct SpectrumReport {
   std::string method;                /**< "dense" or "poly (<root finder>)" */
   std::string reason;                /**< why that route */
   std::optional<double> norm2;       /**< ||A||_2, when the matrix was built */
-  std::optional<TransientPeak> transient;
+  std::optional<TransientPeak> transient;  /**< absent when rho >= 1 (unbounded) */
 };
 
 struct SpectrumOptions {

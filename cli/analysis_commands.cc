@@ -99,3 +99,81 @@ Action add_bench(CLI::App& app) {
 }
 
 }  // namespace oilc::cli
+
+#include "analysis/gain_check.h"
+#include "sweeps/model_json.h"
+
+namespace oilc::cli {
+
+Action add_check(CLI::App& app) {
+  struct Opts {
+    std::string gains;
+    double margin = 0.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app.add_option("--gains", o->gains, "YAML file with walking:, model: and learning: keys")->required();
+  app.add_option("--margin", o->margin, "pass only if rho <= 1 - margin")->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    ParameterSet p(gain_file_parameters());
+    p.load_yaml(o->gains);
+    const GainVerdict v = check_gains(p, o->margin);
+    const SpectrumReport& s = v.spectrum;
+    if (o->json) {
+      nlohmann::json j;
+      j["pass"] = v.pass;
+      j["spectral_radius"] = s.spectral_radius;
+      j["margin"] = v.margin;
+      j["norm2"] = s.norm2 ? nlohmann::json(*s.norm2) : nlohmann::json(nullptr);
+      j["transient_peak"] = s.transient ? nlohmann::json(s.transient->peak) : nlohmann::json(nullptr);
+      j["rule_kf_minus_kl_below_one"] = v.rule_says_stable;
+      j["method"] = s.method;
+      j["model"] = model_json(v.model);
+      std::cout << j.dump(2) << "\n";
+    } else {
+      std::cout << (v.pass ? "PASS" : "FAIL") << "  rho = " << s.spectral_radius
+                << (v.pass ? " <= " : " > ") << 1.0 - v.margin << " (margin " << v.margin << ")";
+      if (s.norm2) std::cout << "  ||A||_2 = " << *s.norm2;
+      if (s.transient) std::cout << "  transient peak = " << s.transient->peak << " (k = " << s.transient->at << ")";
+      if (s.spectral_radius >= 1.0) std::cout << "  powers grow without bound";
+      std::cout << "  [n = " << v.model.n << ", T_iter = " << v.model.t_iter << " s, " << s.method << "]\n";
+      if (v.rule_says_stable && s.spectral_radius >= 1.0) {
+        std::cout << "note: the thesis's rule |k_f - k_l| < 1 accepts these gains, but rho >= 1: the "
+                     "learning diverges\n";
+      }
+    }
+    return v.pass ? 0 : 1;
+  };
+}
+
+}  // namespace oilc::cli
+
+#include "reports/claims.h"
+#include "reports/report_data.h"
+
+namespace oilc::cli {
+
+Action add_claims(CLI::App& app) {
+  auto format = std::make_shared<std::string>("text");
+  app.add_option("--format", *format, "text, markdown or json")
+      ->check(CLI::IsMember({"text", "markdown", "json"}))->capture_default_str();
+  return [format]() {
+    const auto claims = evaluate_claims();
+    if (*format == "json") std::cout << claims_json(claims).dump(2) << "\n";
+    else if (*format == "markdown") print_claims_markdown(std::cout, claims);
+    else print_claims_text(std::cout, claims);
+    return 0;
+  };
+}
+
+Action add_report(CLI::App& app) {
+  auto folder = std::make_shared<std::string>("reports/out");
+  app.add_option("--output", *folder, "folder for the data (reports/make_report.py draws from it)")->capture_default_str();
+  return [folder]() {
+    write_report_data(*folder, std::cerr);
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

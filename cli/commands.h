@@ -18,5 +18,8 @@ Action add_locus(CLI::App& app);
 Action add_boundary(CLI::App& app);
 Action add_region(CLI::App& app);
 Action add_bench(CLI::App& app);
+Action add_check(CLI::App& app);
+Action add_claims(CLI::App& app);
+Action add_report(CLI::App& app);
 
 }  // namespace oilc::cli

@@ -37,6 +37,12 @@ int main(int argc, char** argv) {
       oilc::cli::add_boundary);
   reg("region", "(k_f, k_l) stability map against the rule |k_f - k_l| < 1",
       oilc::cli::add_region);
+  reg("check", "gain check for a robot's CI: exit 0 if rho <= 1 - margin, 1 if not, 2 on a bad file",
+      oilc::cli::add_check);
+  reg("claims", "the thesis's claims of Sections 3.2, 3.3 and 4.1 against the toolkit's numbers",
+      oilc::cli::add_claims);
+  reg("report", "write the data behind the report's figures (see reports/make_report.py)",
+      oilc::cli::add_report);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
   try {
     app.parse(argc, argv);

@@ -34,6 +34,7 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
     j["transient_peak_complete"] = r.transient->complete;
   } else {
     j["transient_peak"] = nullptr;
+    if (r.spectral_radius >= 1.0) j["transient_peak_note"] = "unbounded: rho >= 1";
   }
   return j;
 }
@@ -56,6 +57,8 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
   if (r.transient) {
     out << "  transient peak max_k ||A^k||_2 = " << r.transient->peak << " at k = " << r.transient->at
         << (r.transient->complete ? "" : " (search stopped at k = " + std::to_string(r.transient->searched) + ")") << "\n";
+  } else if (r.spectral_radius >= 1.0) {
+    out << "  transient peak: unbounded (rho >= 1)\n";
   }
   out << "  largest eigenvalues (|lambda|, re, im):\n";
   for (int i = 0; i < std::min<int>(max_listed, static_cast<int>(r.eigenvalues.size())); ++i) {

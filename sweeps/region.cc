@@ -131,6 +131,13 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
     j["area_true_only"] = map.area_true_only;
     j["max_rule_only_length"] = map.max_rule_only;
     j["max_true_only_length"] = map.max_true_only;
+    nlohmann::json rows = nlohmann::json::array();
+    for (const auto& r : map.rows) {
+      nlohmann::json iv = nlohmann::json::array();
+      for (const auto& i : r.true_intervals.intervals) iv.push_back({i.lo, i.hi});
+      rows.push_back({{"kf", r.kf}, {"stable_kl", iv}, {"rule_only", r.rule_only}, {"true_only", r.true_only}});
+    }
+    j["rows"] = rows;
   }
   write_file_atomically(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
 }

@@ -16,6 +16,12 @@ oilc_test(characteristic_polynomial_test characteristic_polynomial_test.cc)
 oilc_test(fixed_point_test fixed_point_test.cc)
 oilc_test(thesis_claims_test thesis_claims_test.cc)
 oilc_test(cli_test cli_test.cc)
-target_compile_definitions(cli_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>")
+target_compile_definitions(cli_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_test oilc)
 oilc_test(sweeps_test sweeps_test.cc)
+
+# The main job end to end: data from oilc report, figures and index.html from the Python script.
+add_test(NAME report_renders
+         COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
+                 $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
+set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 600)

@@ -106,4 +106,32 @@ TEST(Cli, FixedPointJsonComparesTheRoutes) {
   EXPECT_TRUE(nlohmann::json::parse(n4.out)["closed_form"].is_null());  // N = 1 only
 }
 
+TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
+  const std::string dir = OILC_SOURCE_DIR "/examples/";
+  // The thesis's TORO gains (varying k_f, per-axis k_l): stable, exit 0.
+  const Outcome toro = run("check --json --gains " + dir + "toro_gains.yaml");
+  EXPECT_EQ(toro.status, 0) << toro.out;
+  const auto jt = nlohmann::json::parse(toro.out);
+  const Outcome eig = run("eig --json --no-norms --waypoints 240 --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5 --kl-sagittal 1");
+  EXPECT_NEAR(jt["spectral_radius"].get<double>(), nlohmann::json::parse(eig.out)["spectral_radius"].get<double>(), 1e-12);
+  // Gains the rule |k_f - k_l| < 1 accepts but the true region rejects: exit 1, and boundary
+  // places k_l = 1.999 outside the stable interval.
+  const Outcome bad = run("check --json --gains " + dir + "rule_accepts_but_unstable.yaml");
+  EXPECT_EQ(bad.status, 1) << bad.out;
+  const auto jb = nlohmann::json::parse(bad.out);
+  EXPECT_TRUE(jb["rule_kf_minus_kl_below_one"].get<bool>());
+  EXPECT_GT(jb["spectral_radius"].get<double>(), 1.0);
+  const auto jbd = nlohmann::json::parse(run("boundary --json --waypoints 240 --t-iter 2.4 --kf 1").out);
+  EXPECT_LT(jbd["intervals"][0][1].get<double>(), 1.999);
+  // A margin turns a pass into a fail; a bad file is exit 2 naming the key.
+  EXPECT_EQ(run("check --gains " + dir + "toro_gains.yaml --margin 0.6").status, 1);
+  const std::string bad_file = ::testing::TempDir() + "/oilc_bad_gains.yaml";
+  std::ofstream(bad_file) << "walking: {dt_ilc: 0.007}\n";
+  const Outcome b2 = run("check --gains " + bad_file);
+  EXPECT_EQ(b2.status, 2);
+  EXPECT_NE(b2.out.find("walking.dt_ilc"), std::string::npos);
+  std::ofstream(bad_file) << "learning: {kl: 1}\n";
+  EXPECT_EQ(run("check --gains " + bad_file).status, 2);  // unknown key
+}
+
 }  // namespace

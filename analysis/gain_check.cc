@@ -1,0 +1,80 @@
+#include "analysis/gain_check.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "model/defaults.h"
+#include "model/errors.h"
+
+namespace oilc {
+
+const std::vector<ParameterSpec>& gain_file_parameters() {
+  namespace d = defaults;
+  using T = ParameterSpec::Type;
+  auto real = [](std::string key, double def, double lo, double hi, std::string unit, std::string what) {
+    std::ostringstream os;
+    os.precision(12);
+    os << def;
+    return ParameterSpec{std::move(key), T::kReal, os.str(), lo, hi, {}, std::move(unit), std::move(what)};
+  };
+  static const std::vector<ParameterSpec> specs = {
+      real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS"),
+      real("walking.t_ds", d::kDoubleSupport, 0.01, 10.0, "s", "double support duration T_DS"),
+      real("walking.dt_ilc", d::kIlcInterval, 1e-5, 10.0, "s", "ILC update interval dt_ILC"),
+      real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b"),
+      real("model.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi"),
+      real("learning.kf_ss", d::kForgettingFactor, -2.0, 2.0, "", "forgetting factor in SS"),
+      real("learning.kf_ds", d::kForgettingFactor, -2.0, 2.0, "", "forgetting factor in DS"),
+      real("learning.kl_sagittal", d::kLearningGain, -5.0, 5.0, "", "learning gain, sagittal"),
+      real("learning.kl_lateral", d::kLearningGain, -5.0, 5.0, "", "learning gain, lateral"),
+      ParameterSpec{"learning.mode", T::kChoice, "measured", 0, 0, {"measured", "commanded"}, "",
+                    "error signal (the homogeneous matrix is the same for both)"},
+      real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
+  };
+  return specs;
+}
+
+IterationModel gain_file_model(const ParameterSet& p) {
+  const double tss = p.real("walking.t_ss"), tds = p.real("walking.t_ds"), dt = p.real("walking.dt_ilc");
+  const double t_iter = 2.0 * (tss + tds);
+  const double ratio = t_iter / dt;
+  const long n = std::lround(ratio);
+  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-6 * ratio) {
+    throw InputError("walking.dt_ilc", "2 (T_SS + T_DS) = " + std::to_string(t_iter) +
+                                           " s must be a whole multiple of it");
+  }
+  IterationModel m;
+  m.n = static_cast<int>(n);
+  m.t_iter = t_iter;
+  m.ds_share = tds / (tss + tds);
+  m.b = p.real("model.b");
+  m.kxi = p.real("model.kxi");
+  m.kf_ss = p.real("learning.kf_ss");
+  m.kf_ds = p.real("learning.kf_ds");
+  m.kl_sagittal = p.real("learning.kl_sagittal");
+  m.kl_lateral = p.real("learning.kl_lateral");
+  m.turn_angle = p.real("learning.turn_angle") * M_PI / 180.0;
+  m.mode = p.text("learning.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  validate(m);
+  return m;
+}
+
+GainVerdict check_gains(const ParameterSet& p, double margin, int max_power) {
+  require_in_range("--margin", margin, 0.0, 1.0);
+  GainVerdict v;
+  v.model = gain_file_model(p);
+  v.margin = margin;
+  SpectrumOptions o;
+  o.max_power = max_power;
+  v.spectrum = analyse_spectrum(v.model, o);
+  v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
+  v.rule_says_stable = true;
+  for (double kf : {v.model.kf_ss, v.model.kf_ds}) {
+    for (double kl : {v.model.kl_sagittal, v.model.kl_lateral}) {
+      v.rule_says_stable = v.rule_says_stable && std::abs(kf - kl) < 1.0;
+    }
+  }
+  return v;
+}
+
+}  // namespace oilc

@@ -1,0 +1,29 @@
+#pragma once
+// The gain check a robot repository runs in its CI: its walking timing, model and learning
+// gains as it keeps them (a YAML file), the matching iteration matrix, and a verdict.
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+#include "model/parameters.h"
+
+namespace oilc {
+
+/// The keys of a gains file, with thesis defaults and ranges (docs/gain-check.md).
+const std::vector<ParameterSpec>& gain_file_parameters();
+
+/// The iteration model of a gains file: n = 2 (T_SS + T_DS) / dt_ILC (must be whole),
+/// ds_share = T_DS / (T_SS + T_DS). InputError naming the key otherwise.
+IterationModel gain_file_model(const ParameterSet& p);
+
+struct GainVerdict {
+  IterationModel model;
+  SpectrumReport spectrum;
+  double margin = 0.0;
+  bool pass = false;          /**< rho <= 1 - margin */
+  bool rule_says_stable = false;  /**< |k_f - k_l| < 1 for every k_f and k_l in the file */
+};
+
+GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400);
+
+}  // namespace oilc

@@ -1,0 +1,299 @@
+#!/usr/bin/python3
+"""Draws the oilc report from the data `oilc report --output DIR` wrote, and writes DIR/index.html.
+
+Every figure is computed from the CSV files in DIR alone (no call back into oilc), so the report
+regenerates from its data. Run with Debian's /usr/bin/python3 (numpy, matplotlib).
+"""
+import csv
+import html
+import json
+import os
+import sys
+from collections import defaultdict
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+GAINS = [0.1, 0.5, 1.0]
+
+
+def read_csv(folder, name):
+    with open(os.path.join(folder, name), newline="") as f:
+        rows = list(csv.DictReader(f))
+    if not rows:
+        raise SystemExit(f"make_report: {name} is empty")
+    return rows
+
+
+def read_json(folder, name):
+    with open(os.path.join(folder, name)) as f:
+        return json.load(f)
+
+
+def save(fig, folder, name):
+    path = os.path.join(folder, name)
+    fig.savefig(path, dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return name
+
+
+def eigen_panels(folder, csv_name, png, x_of, xlabel, title):
+    """3 x 3 panels of |lambda_i| versus T: rows k_l, columns k_f (Figures 3.4 and 3.5)."""
+    data = defaultdict(lambda: defaultdict(list))
+    for r in read_csv(folder, csv_name):
+        key = (float(r["kf"]), float(r["kl"]))
+        data[key][int(r["eig"])].append((x_of(r), float(r["abs"])))
+    fig, axes = plt.subplots(3, 3, figsize=(11, 8.5), sharex=True)
+    for i, kl in enumerate(GAINS):
+        for j, kf in enumerate(GAINS):
+            ax = axes[i][j]
+            branches = data[(kf, kl)]
+            # the eigenvalues of each T come sorted by modulus: plot the k-th largest as a curve
+            for k in sorted(branches):
+                pts = sorted(branches[k])
+                ax.plot([p[0] for p in pts], [p[1] for p in pts], lw=1.2, label=f"|lambda_{k + 1}|")
+            ax.axhline(1.0, color="k", lw=0.6, ls=":")
+            ax.axhline(abs(kf - kl), color="gray", lw=0.6, ls="--")
+            ax.set_ylim(0, 1.2)
+            ax.set_title(f"k_f = {kf}, k_l = {kl}", fontsize=9)
+            ax.grid(alpha=0.3)
+            if i == 2:
+                ax.set_xlabel(xlabel)
+            if j == 0:
+                ax.set_ylabel("|lambda| [-]")
+    axes[0][0].legend(fontsize=7)
+    fig.suptitle(title)
+    return save(fig, folder, png)
+
+
+def locus(folder, csv_name, png, title):
+    rows = read_csv(folder, csv_name)
+    meta = read_json(folder, csv_name + ".json")
+    kl = np.array([float(r["kl"]) for r in rows if r["is_max"] == "1"])
+    re = np.array([float(r["re"]) for r in rows if r["is_max"] == "1"])
+    im = np.array([float(r["im"]) for r in rows if r["is_max"] == "1"])
+    fig, ax = plt.subplots(figsize=(7.5, 6))
+    t = np.linspace(0, 2 * np.pi, 400)
+    ax.plot(np.cos(t), np.sin(t), color="tab:blue", lw=1.2, label="unit circle")
+    sc = ax.scatter(re, im, c=kl, cmap="autumn", s=8, label="lambda_max (colour: k_l)")
+    fig.colorbar(sc, ax=ax, label="k_l [-]", shrink=0.8)
+    for c in meta["crossings"]:
+        ax.plot(c["eigenvalue"][0], c["eigenvalue"][1], "kx", ms=10)
+        ax.annotate(f"k_l = {c['parameter']:.6f}", (c["eigenvalue"][0], c["eigenvalue"][1]),
+                    textcoords="offset points", xytext=(6, 10 if c["leaving"] else -16), fontsize=8)
+    ax.set_aspect("equal")
+    ax.set_xlabel("Re lambda")
+    ax.set_ylabel("Im lambda")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="lower left", fontsize=8)
+    fig.suptitle(title, fontsize=10)
+    return save(fig, folder, png), meta["crossings"]
+
+
+def figure37(folder):
+    rows = read_csv(folder, "fig3_7.csv")
+    by_t = defaultdict(list)
+    for r in rows:
+        by_t[float(r["T"])].append(float(r["abs"]))
+    ts = sorted(by_t)
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    mat = np.array([sorted(by_t[t], reverse=True) for t in ts])
+    for k in range(mat.shape[1] - 1):
+        ax.plot(ts, mat[:, k], color="tab:blue", lw=0.4)
+    ax.plot(ts, mat[:, -1], color="tab:red", lw=1.5, label="smallest |lambda| (goes to 0)")
+    ax.plot([], [], color="tab:blue", label="the other 240 |lambda_i|")
+    ax.axhline(0.2, color="gray", ls="--", lw=0.8, label="|k_f - k_l| = 0.2")
+    ax.axhline(1.0, color="k", ls=":", lw=0.8)
+    ax.axvline(0.2 / 240, color="gray", lw=0.6)
+    ax.axvline(1.2 / 240, color="gray", lw=0.6)
+    ax.set_xlabel("waypoint duration T = T_iter / 240 [s]")
+    ax.set_ylabel("|lambda_i| [-]")
+    ax.set_ylim(0, 1.1)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("All eigenvalues of the 240-waypoint system, k_f = 0.8, k_l = 1 (thesis Figure 3.7)",
+                 fontsize=10)
+    return save(fig, folder, "fig3_7.png")
+
+
+def regions(folder):
+    fig, all_axes = plt.subplots(1, 4, figsize=(19, 4.8), gridspec_kw={"width_ratios": [1, 1, 1, 1.1]})
+    axes, zoom = all_axes[:3], all_axes[3]
+    summary = []
+    for ax, t in zip(axes, ["1.2", "1.8", "2.4"]):
+        name = f"region_240_{t}.csv"
+        rows = read_csv(folder, name)
+        meta = read_json(folder, name + ".json")
+        kf = sorted({float(r["kf"]) for r in rows})
+        kl = sorted({float(r["kl"]) for r in rows})
+        fi = {v: i for i, v in enumerate(kf)}
+        li = {v: i for i, v in enumerate(kl)}
+        rho = np.zeros((len(kl), len(kf)))
+        wrong = np.zeros((len(kl), len(kf)))
+        for r in rows:
+            i, j = li[float(r["kl"])], fi[float(r["kf"])]
+            rho[i, j] = float(r["spectral_radius"])
+            s, rule = r["stable"] == "1", r["rule_stable"] == "1"
+            wrong[i, j] = 1 if (rule and not s) else (-1 if (s and not rule) else 0)
+        ext = [kf[0], kf[-1], kl[0], kl[-1]]
+        im = ax.imshow(np.minimum(rho, 2.0), origin="lower", extent=ext, aspect="auto", cmap="viridis")
+        ax.contour(kf, kl, rho, levels=[1.0], colors="white", linewidths=1.2)
+        kk = np.array(kf)
+        ax.plot(kk, kk + 1, "w--", lw=1)
+        ax.plot(kk, kk - 1, "w--", lw=1)
+        ys, xs = np.nonzero(wrong > 0)
+        ax.scatter([kf[x] for x in xs], [kl[y] for y in ys], s=3, c="red", label="rule: stable, true: unstable")
+        ys, xs = np.nonzero(wrong < 0)
+        ax.scatter([kf[x] for x in xs], [kl[y] for y in ys], s=3, c="cyan", label="rule: unstable, true: stable")
+        ax.set_title(f"T_iter = {t} s, n = 240: {meta['false_stable_cells']} / {meta['false_unstable_cells']} cells",
+                     fontsize=9)
+        ax.set_xlabel("k_f [-]")
+        summary.append((t, meta))
+        # exact upper end of the stable k_l interval per k_f (theta route), minus the rule's k_f + 1
+        pts = [(r["kf"], r["stable_kl"][0][1] - (r["kf"] + 1.0)) for r in meta.get("rows", []) if r["stable_kl"]]
+        zoom.plot([p[0] for p in pts], [p[1] for p in pts], label=f"T_iter = {t} s")
+    axes[0].set_ylabel("k_l [-]")
+    axes[0].legend(fontsize=7, loc="upper left")
+    zoom.axhline(0.0, color="k", lw=0.8)
+    zoom.set_xlabel("k_f [-]")
+    zoom.set_ylabel("true upper k_l limit - (k_f + 1) [-]")
+    zoom.set_title("below 0: the rule accepts unstable gains", fontsize=9)
+    zoom.grid(alpha=0.3)
+    zoom.legend(fontsize=8)
+    fig.colorbar(im, ax=list(axes), label="spectral radius rho (clipped at 2)")
+    fig.suptitle("Stability maps: rho(A) < 1 inside the white contour; dashed: the rule |k_f - k_l| < 1 (3.39)")
+    return save(fig, folder, "regions.png"), summary
+
+
+def trajectories(folder):
+    fig, axes = plt.subplots(2, 1, figsize=(10, 6), sharex=True)
+    for ax, name, label in [(axes[0], "sim_fig4_2_off.csv", "without learning"),
+                            (axes[1], "sim_fig4_2_on.csv", "with VRP-OILC (k_f = k_l = 1)")]:
+        rows = read_csv(folder, name)
+        t = np.array([float(r["t"]) for r in rows])
+        ax.plot(t, [float(r["v_d_y"]) for r in rows], "k", lw=1, label="v_d (desired)")
+        ax.plot(t, [float(r["v_m_y"]) for r in rows], "tab:red", lw=1, label="v_m (measured)")
+        ax.plot(t, [float(r["v_c_y"]) for r in rows], "tab:green", lw=0.8, alpha=0.7, label="v_c (commanded)")
+        ax.set_ylabel("lateral VRP y [m]")
+        ax.set_title(label, fontsize=9)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=8, ncol=3)
+    axes[1].set_xlabel("t [s]")
+    fig.suptitle("Point mass, straight walk T_SS 0.9 s, T_DS 0.3 s, 0.15 m steps, 30 N lateral push")
+    return save(fig, folder, "sim_fig4_2.png")
+
+
+def iteration_errors(folder, name, png, title, field="e_m"):
+    runs = defaultdict(list)
+    for r in read_csv(folder, name):
+        runs[r["run"]].append((int(r["iteration"]), 1e3 * float(r[field])))
+    fig, ax = plt.subplots(figsize=(8, 4.2))
+    for label, pts in runs.items():
+        ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, label=label)
+    ax.set_xlabel("iteration i")
+    ax.set_ylabel("average measured VRP error e_m,i (3.14) [mm]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(title, fontsize=10)
+    return save(fig, folder, png)
+
+
+def previous_iteration(folder):
+    rows = read_csv(folder, "sim_fig3_2.csv")
+    t = np.array([float(r["t"]) for r in rows])
+    dv = np.array([float(r["v_m_y"]) - float(r["v_d_y"]) for r in rows])
+    dx = np.array([float(r["xi_y"]) - float(r["xi_d_y"]) for r in rows])
+    fig, ax = plt.subplots(figsize=(9, 4))
+    ax.plot(t, dv, "tab:red", lw=1, label="v_m - v_d")
+    ax.plot(t, dx, "tab:blue", lw=1, label="xi - xi_d")
+    ax.set_xlabel("t [s]")
+    ax.set_ylabel("lateral deviation [m]")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("Learning from the previous iteration (3.16)-(3.19), 30 N lateral push (thesis Figure 3.2)",
+                 fontsize=10)
+    return save(fig, folder, "sim_fig3_2.png")
+
+
+def main(folder):
+    claims = read_json(folder, "claims.json")
+    figs = []
+    figs.append((eigen_panels(folder, "fig3_4.csv", "fig3_4.png", lambda r: float(r["T"]),
+                              "T = T_iter [s]", "One waypoint: |lambda_i| versus T (thesis Figure 3.4)"),
+                 "Reproduces Figure 3.4: the two eigenvalue moduli of the one-waypoint matrix (3.34) for "
+                 "T from 0.01 s to 2.4 s; rows k_l, columns k_f; dashed |k_f - k_l|, dotted 1. Differs from "
+                 "the thesis's reading in one place: k_f = 0.5, k_l = 1 also exceeds 1, for T up to 0.03 s.",
+                 "fig3_4.csv"))
+    figs.append((eigen_panels(folder, "fig3_5.csv", "fig3_5.png", lambda r: float(r["T"]),
+                              "waypoint duration T = T_iter / 2 [s]",
+                              "Two waypoints: |lambda_i| versus T (thesis Figure 3.5)"),
+                 "Reproduces Figure 3.5: the three eigenvalue moduli of the two-waypoint matrix (3.61), "
+                 "T from 0.01 s to 1.2 s (T_iter 0.02 s to 2.4 s).", "fig3_5.csv"))
+    png, c36 = locus(folder, "fig3_6.csv", "fig3_6.png",
+                     "Maximum-eigenvalue locus, two waypoints, k_f = 1, T_iter = 2.4 s (thesis Figure 3.6)")
+    figs.append((png, "Reproduces Figure 3.6: the eigenvalue of largest modulus for k_l from -1.2 to 2.2, "
+                      "tracked by continuity; crosses at " +
+                 ", ".join(f"k_l = {c['parameter']:.7f}" for c in c36) + ".", "fig3_6.csv"))
+    figs.append((figure37(folder), "Reproduces Figure 3.7 with T = T_iter / 240 on the x axis. The 240 "
+                 "moduli approach 0.2 from above (0.2059 at T_iter = 1.2 s, 0.20016 at 2.4 s).", "fig3_7.csv"))
+    png, c38 = locus(folder, "fig3_8.csv", "fig3_8.png",
+                     "Maximum-eigenvalue locus, 240 waypoints, k_f = 1, T_iter = 2.4 s (thesis Figure 3.8)")
+    figs.append((png, "Reproduces Figure 3.8. Unlike the thesis's statement that it is exactly Figure 3.6, "
+                      "the 240-waypoint locus leaves the unit circle earlier: " +
+                 ", ".join(f"k_l = {c['parameter']:.7f}" for c in c38) + ".", "fig3_8.csv"))
+    png, summary = regions(folder)
+    figs.append((png, "The (k_f, k_l) stability map of the 240-waypoint system at T_iter = 1.2, 1.8 and 2.4 s "
+                      "(grid 0.01) with the rule |k_f - k_l| < 1 drawn over it. Red cells: the rule accepts "
+                      "gains whose spectral radius is >= 1 (near k_l = k_f + 1); cyan: the reverse. " +
+                 "; ".join(f"T_iter = {t} s: exact wrongly accepted area {m.get('area_rule_only', 0):.4f}"
+                           for t, m in summary) + ".", "region_240_1.2.csv"))
+    figs.append((trajectories(folder), "Counterpart of Figure 4.2 on the point mass (the thesis used OpenHRP "
+                 "with modified link masses; here a 30 N lateral push): the measured VRP returns to the "
+                 "desired one from the second iteration on.", "sim_fig4_2_on.csv"))
+    figs.append((iteration_errors(folder, "sim_fig4_4.csv", "sim_fig4_4.png",
+                                  "Constant versus varying k_f with non-repetitive touchdown impulses "
+                                  "(thesis Figures 4.3, 4.4)"),
+                 "Counterpart of Figures 4.3/4.4: 30 N push plus random touchdown impulses (2 N s). In the "
+                 "point mass the constant k_f = 1 does not drift; forgetting in DS leaves a residual error.",
+                 "sim_fig4_4.csv"))
+    figs.append((iteration_errors(folder, "sim_fig4_5.csv", "sim_fig4_5.png",
+                                  "Average measured VRP error per iteration for k_l = 0.4 ... 1.4, k_f = 1 / 0.5 "
+                                  "(thesis Figure 4.5)"),
+                 "Counterpart of Figure 4.5: higher k_l converges faster, but here the final error decreases "
+                 "with k_l and k_l = 1.4 does not diverge (rho = 0.90).", "sim_fig4_5.csv"))
+    figs.append((previous_iteration(folder), "Reproduces Figure 3.2: the deviations grow from iteration to "
+                 "iteration when the VRP is learned from the previous iteration.", "sim_fig3_2.csv"))
+
+    verdict_colour = {"holds": "#d7f5d7", "approximately": "#fff3c4", "fails": "#f8d0d0",
+                      "not reproduced": "#e4e4f4"}
+    parts = ["<!doctype html><html><head><meta charset='utf-8'><title>oilc report</title>",
+             "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
+             "figure{margin:2em 0}img{max-width:100%}td,th{border:1px solid #bbb;padding:4px;vertical-align:top;"
+             "font-size:0.9em}table{border-collapse:collapse}code{font-size:0.85em}</style></head><body>",
+             "<h1>oilc: VRP-OILC analysis and verification report</h1>",
+             "<p>Figures of the thesis's Sections 3.2-3.3 regenerated from the lifted model, the "
+             "point-mass simulations that check them, and each claim against what the toolkit measured. "
+             "Every figure is drawn from the CSV beside it; every number below comes from "
+             "<code>oilc report</code> and <code>oilc claims</code>.</p>",
+             "<h2>Claims</h2><table><tr><th>thesis</th><th>claim</th><th>measured</th><th>verdict</th></tr>"]
+    for c in claims:
+        parts.append(f"<tr><td>{html.escape(c['source'])}</td><td>{html.escape(c['statement'])}</td>"
+                     f"<td>{html.escape(c['measured'])}<br><code>{html.escape(c['command'])}</code></td>"
+                     f"<td style='background:{verdict_colour.get(c['verdict'], '#fff')}'><b>"
+                     f"{html.escape(c['verdict'])}</b></td></tr>")
+    parts.append("</table><h2>Figures</h2>")
+    for png, caption, data in figs:
+        parts.append(f"<figure><img src='{png}' alt='{html.escape(png)}'><figcaption>{html.escape(caption)} "
+                     f"Data: <a href='{data}'>{data}</a>.</figcaption></figure>")
+    parts.append("</body></html>")
+    with open(os.path.join(folder, "index.html.tmp"), "w") as f:
+        f.write("\n".join(parts))
+    os.replace(os.path.join(folder, "index.html.tmp"), os.path.join(folder, "index.html"))
+    print(f"make_report: wrote {os.path.join(folder, 'index.html')} with {len(figs)} figures")
+
+
+if __name__ == "__main__":
+    main(sys.argv[1] if len(sys.argv) > 1 else "reports/out")

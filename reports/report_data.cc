@@ -1,0 +1,166 @@
+#include "reports/report_data.h"
+
+#include <sys/stat.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <nlohmann/json.hpp>
+
+#include "model/errors.h"
+#include "oilc_version.h"
+#include "reports/claims.h"
+#include "reports/simulation_output.h"
+#include "sweeps/atomic_file.h"
+#include "sweeps/locus.h"
+#include "sweeps/region.h"
+#include "sweeps/sweep.h"
+
+namespace oilc {
+namespace {
+
+void make_folder(const std::string& folder) {
+  std::string partial;
+  for (size_t i = 0; i <= folder.size(); ++i) {
+    if (i == folder.size() || folder[i] == '/') {
+      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
+        throw InputError("--output", "cannot create '" + partial + "': " + std::strerror(errno));
+      }
+    }
+    if (i < folder.size()) partial += folder[i];
+  }
+}
+
+IterationModel gains(int n, double t_iter, double kf, double kl) {
+  IterationModel m;
+  m.n = n;
+  m.t_iter = t_iter;
+  m.kf_ss = m.kf_ds = kf;
+  m.kl_lateral = m.kl_sagittal = kl;
+  return m;
+}
+
+SimulationConfig pushed(int iterations) {
+  SimulationConfig c;
+  c.walk.iterations = iterations;
+  c.disturbances.force = {0.0, 30.0};
+  return c;
+}
+
+// One row per iteration: label, index, e_m, e_c, e_true [m].
+void write_iteration_errors(const std::string& path,
+                            const std::vector<std::pair<std::string, SimulationResult>>& runs) {
+  write_file_atomically(path, [&](std::ostream& os) {
+    os << "run,iteration,e_m,e_c,e_true\n";
+    char buf[256];
+    for (const auto& [label, r] : runs) {
+      for (const auto& e : r.iterations) {
+        std::snprintf(buf, sizeof buf, "%s,%d,%.10g,%.10g,%.10g\n", label.c_str(), e.index, e.e_m, e.e_c, e.e_true);
+        os << buf;
+      }
+    }
+  });
+}
+
+}  // namespace
+
+void write_report_data(const std::string& folder, std::ostream& log) {
+  make_folder(folder);
+  const auto start = std::chrono::steady_clock::now();
+  auto step = [&](const std::string& what) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    log << "oilc report: " << what << " (" << static_cast<int>(t) << " s)\n" << std::flush;
+  };
+  nlohmann::json manifest;
+  manifest["oilc_version"] = OILC_VERSION;
+  auto eigen_sweep = [&](const std::string& name, const std::string& n, const std::string& duration,
+                         bool waypoint_duration, const std::string& kf, const std::string& kl) {
+    SweepSpec s;
+    s.waypoints = n;
+    s.duration = duration;
+    s.sweep_waypoint_duration = waypoint_duration;
+    s.kf = kf;
+    s.kl = kl;
+    s.eigenvalues = true;
+    s.progress = false;
+    run_sweep(s, folder + "/" + name + ".csv");
+    manifest["files"].push_back(name + ".csv");
+  };
+  step("Figure 3.4: one waypoint, |lambda| versus T");
+  eigen_sweep("fig3_4", "1", "0.01:2.4:0.01", false, "0.1,0.5,1", "0.1,0.5,1");
+  step("Figure 3.5: two waypoints");
+  eigen_sweep("fig3_5", "2", "0.01:1.2:0.01", true, "0.1,0.5,1", "0.1,0.5,1");
+  step("Figure 3.7: 240 waypoints");
+  eigen_sweep("fig3_7", "240", "0.01:2.4:0.01", false, "0.8", "1");
+  for (int n : {2, 240}) {
+    step("Figure 3." + std::string(n == 2 ? "6" : "8") + ": locus over k_l");
+    LocusSpec s;
+    s.base = gains(n, 2.4, 1.0, 1.0);
+    const std::string name = n == 2 ? "fig3_6" : "fig3_8";
+    write_locus_csv(s, compute_locus(s), folder + "/" + name + ".csv");
+    manifest["files"].push_back(name + ".csv");
+  }
+  for (const char* t : {"1.2", "1.8", "2.4"}) {
+    step(std::string("stability map at T_iter = ") + t + " s");
+    RegionSpec s;
+    s.base = gains(240, std::stod(t), 1.0, 1.0);
+    s.kf = "0:1.5:0.01";
+    s.kl = "-1:2.5:0.01";
+    s.progress = false;
+    const std::string name = std::string("region_240_") + t;
+    write_region_csv(s, compute_region(s), folder + "/" + name + ".csv");
+    manifest["files"].push_back(name + ".csv");
+  }
+  step("simulations (Figures 4.2, 4.4, 4.5, 3.2)");
+  {
+    SimulationOptions o;
+    o.record_trajectory = true;
+    o.trajectory_decimation = 10;
+    SimulationConfig c = pushed(6);
+    c.ilc_enabled = false;
+    const SimulationResult off = simulate(c, o);
+    c.ilc_enabled = true;
+    const SimulationResult on = simulate(c, o);
+    write_file_atomically(folder + "/sim_fig4_2_off.csv", [&](std::ostream& os) { write_trajectory_csv(os, off); });
+    write_file_atomically(folder + "/sim_fig4_2_on.csv", [&](std::ostream& os) { write_trajectory_csv(os, on); });
+    c.learner = LearnerKind::kPreviousIteration;
+    const SimulationResult prev = simulate(c, o);
+    write_file_atomically(folder + "/sim_fig3_2.csv", [&](std::ostream& os) { write_trajectory_csv(os, prev); });
+    for (const char* f : {"sim_fig4_2_off.csv", "sim_fig4_2_on.csv", "sim_fig3_2.csv"}) manifest["files"].push_back(f);
+  }
+  {
+    SimulationConfig c = pushed(20);
+    c.disturbances.touchdown_impulse_std = 2.0;
+    std::vector<std::pair<std::string, SimulationResult>> runs;
+    c.ilc_enabled = false;
+    runs.emplace_back("no learning", simulate(c));
+    c.ilc_enabled = true;
+    runs.emplace_back("constant k_f = 1", simulate(c));
+    c.gains.kf_double_support = 0.5;
+    runs.emplace_back("k_f = 0.5 in DS", simulate(c));
+    write_iteration_errors(folder + "/sim_fig4_4.csv", runs);
+    manifest["files"].push_back("sim_fig4_4.csv");
+  }
+  {
+    std::vector<std::pair<std::string, SimulationResult>> runs;
+    for (double kl : {0.4, 0.6, 0.8, 1.0, 1.2, 1.4}) {
+      SimulationConfig c = pushed(14);
+      c.gains.kf_double_support = 0.5;
+      c.gains.kl_lateral = c.gains.kl_sagittal = kl;
+      char label[32];
+      std::snprintf(label, sizeof label, "k_l = %.1f", kl);
+      runs.emplace_back(label, simulate(c));
+    }
+    write_iteration_errors(folder + "/sim_fig4_5.csv", runs);
+    manifest["files"].push_back("sim_fig4_5.csv");
+  }
+  step("claims");
+  const std::vector<Claim> claims = evaluate_claims();
+  write_file_atomically(folder + "/claims.json", [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });
+  manifest["files"].push_back("claims.json");
+  write_file_atomically(folder + "/manifest.json", [&](std::ostream& os) { os << manifest.dump(2) << "\n"; });
+  step("data written to " + folder);
+}
+
+}  // namespace oilc
