@@ -177,3 +177,89 @@ Action add_report(CLI::App& app) {
 }
 
 }  // namespace oilc::cli
+
+#include "analysis/gain_tuning.h"
+#include "model/errors.h"
+#include "analysis/log_fit.h"
+#include "sweeps/grid.h"
+
+namespace oilc::cli {
+
+Action add_tune(CLI::App& app) {
+  struct Opts {
+    std::string gains, t_iters, tune = "kl", kl_range = "0.05:2.5", kf_ds_range = "0.3:1";
+    int max_evaluations = 200;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app.add_option("--gains", o->gains, "gains YAML (as for check): timing, model, fixed gains")->required();
+  app.add_option("--t-iter", o->t_iters, "iteration durations to cover, a list [s] (default: the file's)");
+  app.add_option("--tune", o->tune, "kl, kf-ds or both")->check(CLI::IsMember({"kl", "kf-ds", "both"}))
+      ->capture_default_str();
+  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l")->capture_default_str();
+  app.add_option("--kf-ds-range", o->kf_ds_range, "search range FROM:TO of k_f in DS")->capture_default_str();
+  app.add_option("--max-evaluations", o->max_evaluations, "objective evaluations")->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    ParameterSet p(gain_file_parameters());
+    p.load_yaml(o->gains);
+    TuningSpec s;
+    s.base = gain_file_model(p);
+    s.dt_ilc = p.real("walking.dt_ilc");
+    s.t_iters = o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
+    s.tune_kl = o->tune != "kf-ds";
+    s.tune_kf_ds = o->tune != "kl";
+    auto range = [](const std::string& name, const std::string& text, double& lo, double& hi) {
+      const auto c = text.find(':');
+      if (c == std::string::npos) throw InputError(name, "expected FROM:TO, got '" + text + "'");
+      lo = parse_real(name, text.substr(0, c));
+      hi = parse_real(name, text.substr(c + 1));
+    };
+    range("--kl-range", o->kl_range, s.kl_lo, s.kl_hi);
+    range("--kf-ds-range", o->kf_ds_range, s.kf_ds_lo, s.kf_ds_hi);
+    s.max_evaluations = o->max_evaluations;
+    const TuningResult r = tune_gains(s);
+    if (o->json) {
+      std::cout << nlohmann::json{{"kl", r.kl}, {"kf_ds", r.kf_ds}, {"worst_spectral_radius", r.worst_rho},
+                                  {"t_iter", s.t_iters}, {"spectral_radius_per_t_iter", r.rho_per_t_iter},
+                                  {"evaluations", r.evaluations}, {"algorithm", r.algorithm}}.dump(2)
+                << "\n";
+    } else {
+      std::cout << "oilc tune (" << r.algorithm << ", " << r.evaluations << " evaluations): k_l = " << r.kl
+                << ", k_f in DS = " << r.kf_ds << ", k_f in SS = " << s.base.kf_ss << "\n";
+      for (size_t i = 0; i < s.t_iters.size(); ++i) {
+        std::cout << "  T_iter = " << s.t_iters[i] << " s: rho = " << r.rho_per_t_iter[i] << "\n";
+      }
+      std::cout << "  worst-case rho = " << r.worst_rho << "\n";
+    }
+    return 0;
+  };
+}
+
+Action add_fit(CLI::App& app) {
+  struct Opts {
+    std::string log;
+    double b = 0.3, from = -1e300, to = 1e300;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app.add_option("--log", o->log, "CSV with t, v_c_x, v_c_y, xi_x, xi_y (oilc simulate --trajectory-csv)")->required();
+  app.add_option("--b-initial", o->b, "initial guess of b [s]")->capture_default_str();
+  app.add_option("--from", o->from, "first time used [s]");
+  app.add_option("--to", o->to, "last time used [s]");
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    const DcmFit f = fit_dcm_model(read_dcm_log(o->log), o->b, o->from, o->to);
+    if (o->json) {
+      std::cout << nlohmann::json{{"b", f.b}, {"d", {f.d.x(), f.d.y()}}, {"rms", f.rms}, {"samples", f.samples},
+                                  {"iterations", f.iterations}, {"units", {{"b", "s"}, {"d", "m"}, {"rms", "m"}}}}.dump(2)
+                << "\n";
+    } else {
+      std::cout << "oilc fit (Ceres, " << f.samples << " samples): b = " << f.b << " s, d = (" << f.d.x() << ", "
+                << f.d.y() << ") m, one-step residual RMS " << f.rms << " m\n  " << f.summary << "\n";
+    }
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

@@ -21,5 +21,7 @@ Action add_bench(CLI::App& app);
 Action add_check(CLI::App& app);
 Action add_claims(CLI::App& app);
 Action add_report(CLI::App& app);
+Action add_tune(CLI::App& app);
+Action add_fit(CLI::App& app);
 
 }  // namespace oilc::cli

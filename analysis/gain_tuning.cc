@@ -1,0 +1,104 @@
+#include "analysis/gain_tuning.h"
+
+#include <cmath>
+#include <nlopt.hpp>
+
+#include "model/errors.h"
+
+namespace oilc {
+
+double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vector<double>* per) {
+  double worst = 0.0;
+  if (per) per->clear();
+  for (double t : s.t_iters) {
+    IterationModel m = s.base;
+    m.t_iter = t;
+    m.n = static_cast<int>(std::lround(t / s.dt_ilc));
+    m.kl_lateral = m.kl_sagittal = kl;
+    m.kf_ds = kf_ds;
+    const double r = spectral_radius_of(m);
+    worst = std::max(worst, r);
+    if (per) per->push_back(r);
+  }
+  return worst;
+}
+
+TuningResult tune_gains(const TuningSpec& s) {
+  if (s.t_iters.empty()) throw InputError("--t-iter", "needs at least one iteration duration");
+  require_positive("dt-ilc", s.dt_ilc, "s");
+  for (double t : s.t_iters) {
+    require_positive("--t-iter", t, "s");
+    const double r = t / s.dt_ilc;
+    if (std::abs(r - std::round(r)) > 1e-6 * r) {
+      throw InputError("--t-iter", std::to_string(t) + " s is not a multiple of dt_ILC");
+    }
+  }
+  if (!s.tune_kl && !s.tune_kf_ds) throw InputError("tune", "nothing to tune");
+  if (!(s.kl_lo < s.kl_hi)) throw InputError("--kl-range", "needs FROM < TO");
+  if (!(s.kf_ds_lo < s.kf_ds_hi)) throw InputError("--kf-ds-range", "needs FROM < TO");
+  require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
+
+  std::vector<double> lo, hi, x;
+  if (s.tune_kl) {
+    lo.push_back(s.kl_lo);
+    hi.push_back(s.kl_hi);
+    x.push_back(0.5 * (s.kl_lo + s.kl_hi));
+  }
+  if (s.tune_kf_ds) {
+    lo.push_back(s.kf_ds_lo);
+    hi.push_back(s.kf_ds_hi);
+    x.push_back(0.5 * (s.kf_ds_lo + s.kf_ds_hi));
+  }
+  TuningResult out;
+  struct Context {
+    const TuningSpec* spec;
+    int* evaluations;
+  } ctx{&s, &out.evaluations};
+  auto unpack = [&s](const std::vector<double>& v, double& kl, double& kf_ds) {
+    size_t i = 0;
+    kl = s.tune_kl ? v[i++] : s.base.kl_lateral;
+    kf_ds = s.tune_kf_ds ? v[i] : s.base.kf_ds;
+  };
+  auto objective = [](const std::vector<double>& v, std::vector<double>& /*grad*/, void* data) {
+    auto* c = static_cast<Context*>(data);
+    ++*c->evaluations;
+    size_t i = 0;
+    const double kl = c->spec->tune_kl ? v[i++] : c->spec->base.kl_lateral;
+    const double kf_ds = c->spec->tune_kf_ds ? v[i] : c->spec->base.kf_ds;
+    return worst_case_radius(*c->spec, kl, kf_ds);
+  };
+  const unsigned dim = static_cast<unsigned>(x.size());
+  // Global search over the box, then a local polish from its best point.
+  nlopt::opt global(nlopt::GN_DIRECT_L, dim);
+  global.set_lower_bounds(lo);
+  global.set_upper_bounds(hi);
+  global.set_min_objective(objective, &ctx);
+  global.set_maxeval(std::max(10, s.max_evaluations * 3 / 4));
+  global.set_xtol_abs(1e-4);
+  double best = 0.0;
+  try {
+    global.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+  } catch (const std::exception& e) {
+    throw NumericalError(std::string("NLopt DIRECT-L failed: ") + e.what());
+  }
+  nlopt::opt local(nlopt::LN_BOBYQA, dim);
+  local.set_lower_bounds(lo);
+  local.set_upper_bounds(hi);
+  local.set_min_objective(objective, &ctx);
+  local.set_maxeval(std::max(10, s.max_evaluations / 4));
+  local.set_xtol_abs(1e-7);
+  try {
+    local.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    // BOBYQA stops when rounding limits progress: x is still its best point.
+  } catch (const std::exception& e) {
+    throw NumericalError(std::string("NLopt BOBYQA failed: ") + e.what());
+  }
+  unpack(x, out.kl, out.kf_ds);
+  out.worst_rho = worst_case_radius(s, out.kl, out.kf_ds, &out.rho_per_t_iter);
+  out.algorithm = "NLopt DIRECT-L + BOBYQA";
+  return out;
+}
+
+}  // namespace oilc

@@ -1,0 +1,42 @@
+#pragma once
+// Gain selection by derivative-free optimisation (NLopt): the learning gains that make the
+// learning converge fastest in the worst case over the walking timings a robot uses.
+//
+// The objective, the largest spectral radius over the iteration durations, is continuous but
+// not smooth (a maximum over eigenvalues and over timings), and with SS/DS-varying k_f every
+// evaluation is a dense eigen-decomposition: the setting for a global derivative-free search
+// (DIRECT-L) polished by a local one (BOBYQA).
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+
+namespace oilc {
+
+struct TuningSpec {
+  IterationModel base;                 /**< timing, model, fixed gains */
+  std::vector<double> t_iters = {2.4}; /**< iteration durations to cover [s] */
+  double dt_ilc = 0.01;                /**< waypoint spacing: n = T_iter / dt_ILC [s] */
+  bool tune_kl = true;                 /**< k_l (both axes move together) */
+  bool tune_kf_ds = false;             /**< the DS forgetting factor */
+  double kl_lo = 0.05, kl_hi = 2.5;
+  double kf_ds_lo = 0.3, kf_ds_hi = 1.0;
+  int max_evaluations = 200;
+};
+
+struct TuningResult {
+  double kl = 0.0, kf_ds = 0.0;
+  double worst_rho = 0.0;                 /**< the objective at the optimum */
+  std::vector<double> rho_per_t_iter;     /**< rho at each T_iter */
+  int evaluations = 0;
+  std::string algorithm;
+};
+
+/// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
+TuningResult tune_gains(const TuningSpec& spec);
+
+/// The objective: max over the spec's T_iter values of rho at (k_l, k_f in DS).
+double worst_case_radius(const TuningSpec& spec, double kl, double kf_ds,
+                         std::vector<double>* per_t_iter = nullptr);
+
+}  // namespace oilc
