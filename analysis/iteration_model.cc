@@ -7,6 +7,15 @@
 
 namespace oilc {
 
+IterationModel constant_gain_model(int n, double t_iter, double kf, double kl) {
+  IterationModel m;
+  m.n = n;
+  m.t_iter = t_iter;
+  m.kf_ss = m.kf_ds = kf;
+  m.kl_lateral = m.kl_sagittal = kl;
+  return m;
+}
+
 void validate(const IterationModel& m) {
   require_int_in_range("waypoints", m.n, 1, 100000000);
   require_positive("t-iter", m.t_iter, "s");

@@ -32,6 +32,9 @@ struct IterationModel {
   bool needs_plane() const { return planar || kl_sagittal != kl_lateral || turn_angle != 0.0; }
 };
 
+/// One axis, constant gains: the model of Sections 3.2.1-3.2.3 (b, k_xi at the thesis values).
+IterationModel constant_gain_model(int n, double t_iter, double kf, double kl);
+
 /// InputError naming the parameter for a non-positive duration, n < 1, non-finite gains.
 void validate(const IterationModel& m);
 

@@ -28,14 +28,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-IterationModel model(int n, double t_iter, double kf, double kl) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  m.kl_lateral = m.kl_sagittal = kl;
-  return m;
-}
 
 nlohmann::json bench_simulation(std::ostream& out) {
   SimulationConfig c;
@@ -64,7 +56,7 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
   std::vector<IterationModel> ms;
-  for (int i = 0; i < configs; ++i) ms.push_back(model(240, 2.4, kf(rng), kl(rng)));
+  for (int i = 0; i < configs; ++i) ms.push_back(constant_gain_model(240, 2.4, kf(rng), kl(rng)));
   std::vector<double> rho_dense(ms.size()), rho_poly(ms.size());
   auto t0 = Clock::now();
   for (size_t i = 0; i < ms.size(); ++i) rho_dense[i] = spectral_radius_of(ms[i], SpectrumMethod::kDense);
@@ -105,7 +97,7 @@ nlohmann::json bench_figure37(std::ostream& out) {
   for (int route = 0; route < 2; ++route) {
     o.method = route == 0 ? SpectrumMethod::kPolynomial : SpectrumMethod::kDense;
     const auto t0 = Clock::now();
-    for (int i = 1; i <= 240; ++i) analyse_spectrum(model(240, 0.01 * i, 0.8, 1.0), o);
+    for (int i = 1; i <= 240; ++i) analyse_spectrum(constant_gain_model(240, 0.01 * i, 0.8, 1.0), o);
     times[route] = seconds_since(t0);
   }
   out << "Figure 3.7 sweep (240 values of T_iter, all 241 eigenvalues each): polynomial "
@@ -119,7 +111,7 @@ nlohmann::json bench_map(std::ostream& out, int side) {
   tbb::parallel_for(0, side * side, [&](int c) {
     const double kf = 0.0 + 1.5 * (c / side) / (side - 1);
     const double kl = -1.0 + 3.5 * (c % side) / (side - 1);
-    rho[static_cast<size_t>(c)] = spectral_radius_of(model(240, 2.4, kf, kl), SpectrumMethod::kPolynomial);
+    rho[static_cast<size_t>(c)] = spectral_radius_of(constant_gain_model(240, 2.4, kf, kl), SpectrumMethod::kPolynomial);
   });
   const double t = seconds_since(t0);
   long stable = 0;
@@ -134,7 +126,7 @@ nlohmann::json bench_map(std::ostream& out, int side) {
 nlohmann::json bench_large_n(std::ostream& out) {
   const int n = 100000;
   const auto t0 = Clock::now();
-  const double r = spectral_radius_of(model(n, 2.4, 0.8, 1.0), SpectrumMethod::kPolynomial);
+  const double r = spectral_radius_of(constant_gain_model(n, 2.4, 0.8, 1.0), SpectrumMethod::kPolynomial);
   const double t = seconds_since(t0);
   std::string refusal;
   try {
@@ -154,7 +146,7 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
   std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
   std::vector<Eigen::MatrixXd> As;
   std::vector<double> ours;
-  for (int i = 0; i < count; ++i) As.push_back(build_iteration_matrix(model(240, 2.4, kf(rng), kl(rng))));
+  for (int i = 0; i < count; ++i) As.push_back(build_iteration_matrix(constant_gain_model(240, 2.4, kf(rng), kl(rng))));
   const auto t0 = Clock::now();
   for (const auto& A : As) ours.push_back(spectral_radius(dense_eigenvalues(A)));
   const double eigen_time = seconds_since(t0) / count;
@@ -195,7 +187,7 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
       std::mt19937 g(11);
       for (int i = 0; i < count; ++i) {
         const double a = kf(g), b = kl(g);
-        spectral_radius_of(model(240, 2.4, a, b), SpectrumMethod::kPolynomial);
+        spectral_radius_of(constant_gain_model(240, 2.4, a, b), SpectrumMethod::kPolynomial);
       }
     }
     return seconds_since(t1) / (50 * count);

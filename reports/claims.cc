@@ -8,7 +8,7 @@
 
 #include "analysis/fixed_point.h"
 #include "analysis/iteration_model.h"
-#include "model/simulator.h"
+#include "reports/scenarios.h"
 #include "sweeps/boundary.h"
 
 namespace oilc {
@@ -20,15 +20,7 @@ std::string fmt(const char* f, double a) {
   return b;
 }
 
-IterationModel model(int n, double t_iter, double kf, double kl) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  m.kl_lateral = m.kl_sagittal = kl;
-  return m;
-}
-double rho(int n, double t_iter, double kf, double kl) { return spectral_radius_of(model(n, t_iter, kf, kl)); }
+double rho(int n, double t_iter, double kf, double kl) { return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl)); }
 
 GainInterval stable_kl(const IterationModel& m, double lo = -3.0, double hi = 4.0, int scan = 0) {
   const StabilityIntervals s = stability_intervals(m, FreeGain::kLearningGain, lo, hi, 1e-9, scan);
@@ -47,12 +39,6 @@ double last_unstable_t(int n, double kf, double kl) {
   return last;
 }
 
-SimulationConfig pushed(int iterations) {
-  SimulationConfig c;
-  c.walk.iterations = iterations;
-  c.disturbances.force = {0.0, 30.0};
-  return c;
-}
 
 double mean_tail(const SimulationResult& r, int k, bool true_error = false) {
   double s = 0.0;
@@ -70,7 +56,7 @@ std::vector<Claim> evaluate_claims() {
   {  // (3.37), (3.38)
     double worst = 0.0, zero = 0.0;
     for (int n : {1, 2, 240}) {
-      IterationModel m = model(n, 12.0, 0.9, 0.4);
+      IterationModel m = constant_gain_model(n, 12.0, 0.9, 0.4);
       SpectrumOptions o;
       o.norms = false;
       const SpectrumReport r = analyse_spectrum(m, o);
@@ -119,7 +105,7 @@ std::vector<Claim> evaluate_claims() {
     bool contains = true;
     for (double t : {0.25, 0.3, 0.6, 1.2, 2.4}) {
       for (double kf : {0.1, 0.5, 1.0}) {
-        const GainInterval iv = stable_kl(model(1, t, kf, 0.0));
+        const GainInterval iv = stable_kl(constant_gain_model(1, t, kf, 0.0));
         contains = contains && iv.lo <= kf - 1.0 + 1e-9 && iv.hi >= kf + 1.0 - 1e-9;
       }
     }
@@ -146,7 +132,7 @@ std::vector<Claim> evaluate_claims() {
                    worst < 1.0 ? "holds" : "fails", "oilc sweep --waypoints 2 --t 0.01:1.2:0.01 --kf 0.1,0.5,1 --kl 0.1,0.5,1 --eigenvalues --output fig35.csv"});
   }
   {  // Figure 3.6
-    const GainInterval two = stable_kl(model(2, 2.4, 1.0, 0.0));
+    const GainInterval two = stable_kl(constant_gain_model(2, 2.4, 1.0, 0.0));
     out.push_back({"fig3.6", "Section 3.2.2, Figure 3.6",
                    "k_f = 1, T_iter = 2.4 s: the maximum-eigenvalue locus crosses the unit circle at k_l = 0 and k_l = 2",
                    "two waypoints: crossings at k_l = " + fmt("%.2g", two.lo) + " and " + fmt("%.7f", two.hi),
@@ -163,7 +149,7 @@ std::vector<Claim> evaluate_claims() {
                    "approximately", "oilc sweep --waypoints 240 --t-iter 0.01:2.4:0.01 --kf 0.8 --kl 1 --eigenvalues --output fig37.csv"});
   }
   {  // Figure 3.8
-    const GainInterval many = stable_kl(model(240, 2.4, 1.0, 0.0)), two = stable_kl(model(2, 2.4, 1.0, 0.0));
+    const GainInterval many = stable_kl(constant_gain_model(240, 2.4, 1.0, 0.0)), two = stable_kl(constant_gain_model(2, 2.4, 1.0, 0.0));
     out.push_back({"fig3.8", "Section 3.2.3, Figure 3.8",
                    "the 240-waypoint locus is exactly that of two waypoints (Figure 3.6)",
                    "the 240-waypoint locus leaves the unit circle at k_l = " + fmt("%.5f", many.hi) + ", two waypoints at " +
@@ -178,7 +164,7 @@ std::vector<Claim> evaluate_claims() {
         double accept = 0.0;  // widest k_l stretch the rule accepts that is unstable
         for (int i = 1; i <= 20; ++i) {  // the thesis's 0 < k_f <= 1
           const double kf = 0.05 * i;
-          const GainInterval iv = stable_kl(model(n, t, kf, 0.0));
+          const GainInterval iv = stable_kl(constant_gain_model(n, t, kf, 0.0));
           accept = std::max({accept, std::max(0.0, iv.lo - (kf - 1.0)), std::max(0.0, (kf + 1.0) - iv.hi)});
         }
         if (n == 240 || t == 1.2) m << "n = " << n << ", T_iter = " << t << " s: " << fmt("%.4f", accept) << "; ";
@@ -189,12 +175,12 @@ std::vector<Claim> evaluate_claims() {
                    "|k_f - k_l| < 1 is the only stability condition for T_iter >= 1.2 s, whatever the number of waypoints",
                    "widest unstable k_l stretch inside the rule (0 < k_f <= 1): " + m.str() +
                        "e.g. n = 240, T_iter = 1.2 s, k_f = 1 is unstable from k_l = " +
-                       fmt("%.4f", stable_kl(model(240, 1.2, 1.0, 0.0)).hi),
+                       fmt("%.4f", stable_kl(constant_gain_model(240, 1.2, 1.0, 0.0)).hi),
                    worst_accept > 1e-6 ? "fails" : "holds", "oilc region --waypoints 240 --t-iter 1.2"});
   }
   {  // R_Delta
     auto planar_rho = [](double T, double turn) {
-      IterationModel m = model(1, T, 1.0, 0.5);
+      IterationModel m = constant_gain_model(1, T, 1.0, 0.5);
       m.planar = true;
       m.turn_angle = turn;
       return spectral_radius_of(m);
@@ -209,7 +195,7 @@ std::vector<Claim> evaluate_claims() {
                    "approximately", "oilc eig --waypoints 1 --t-iter 0.1 --kf 1 --kl 0.5 --turn-angle 10"});
   }
   {  // (3.44), (3.62)
-    LiftedSpec s = lifted_spec(model(240, 2.4, 0.8, 1.2));
+    LiftedSpec s = lifted_spec(constant_gain_model(240, 2.4, 0.8, 1.2));
     s.mode = ErrorSignal::kMeasured;
     const Eigen::MatrixXd a = iteration_matrix(s);
     s.mode = ErrorSignal::kCommanded;
@@ -225,7 +211,7 @@ std::vector<Claim> evaluate_claims() {
     for (double t : {0.3, 1.2, 2.4}) {
       for (auto [kf, kl] : {std::pair{0.8, 1.0}, {0.5, 0.3}, {0.95, 1.5}}) {
         for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
-          LiftedSpec s = lifted_spec(model(1, t, kf, kl));
+          LiftedSpec s = lifted_spec(constant_gain_model(1, t, kf, kl));
           s.mode = mode;
           const VrpOffsets cf = closed_form_fixed_point(t, 0.3112, 4.0, kf, kl, mode, d);
           const VrpOffsets lp = lifted_fixed_point(s, d).per_waypoint[0];
@@ -244,14 +230,14 @@ std::vector<Claim> evaluate_claims() {
     double worst = 0.0;
     for (double kl : {0.3, 1.0, 1.6}) {
       for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
-        LiftedSpec s = lifted_spec(model(240, 2.4, 1.0, kl));
+        LiftedSpec s = lifted_spec(constant_gain_model(240, 2.4, 1.0, kl));
         s.mode = mode;
         for (const VrpOffsets& o : sparse_periodic_fixed_point(s, d).per_waypoint) {
           worst = std::max(worst, std::abs(mode == ErrorSignal::kMeasured ? o.measured : o.commanded));
         }
       }
     }
-    SimulationConfig c = pushed(6);
+    SimulationConfig c = pushed_walk(6);
     const double sim = mean_tail(simulate(c), 3);
     c.ilc_enabled = false;
     const double none = mean_tail(simulate(c), 3);
@@ -263,7 +249,7 @@ std::vector<Claim> evaluate_claims() {
                    worst < 1e-12 ? "holds" : "fails", "oilc fixed-point --waypoints 240 --kf 1 --kl 1"});
   }
   {  // Section 4.1.1: 0 < k_l < 1.5 with 0.5 <= k_f <= 1
-    IterationModel m = model(240, 2.4, 1.0, 0.0);
+    IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.0);
     m.kf_ds = 0.5;
     const GainInterval iv = stable_kl(m, -0.5, 2.5, 30);
     out.push_back({"kl-below-1.5", "Section 4.1.1",
@@ -275,7 +261,7 @@ std::vector<Claim> evaluate_claims() {
     std::ostringstream m;
     std::vector<double> finals, speeds;
     for (double kl : {0.4, 0.6, 0.8, 1.0, 1.2, 1.4}) {
-      SimulationConfig c = pushed(14);
+      SimulationConfig c = pushed_walk(14);
       c.gains.kf_double_support = 0.5;
       c.gains.kl_lateral = c.gains.kl_sagittal = kl;
       const SimulationResult r = simulate(c);
@@ -288,7 +274,7 @@ std::vector<Claim> evaluate_claims() {
       m << "k_l = " << kl << ": " << reach << " it., " << fmt("%.2f", 1e3 * finals.back()) << " mm; ";
     }
     const bool larger_final = finals.back() > finals.front();
-    IterationModel v = model(240, 2.4, 1.0, 1.4);
+    IterationModel v = constant_gain_model(240, 2.4, 1.0, 1.4);
     v.kf_ds = 0.5;
     out.push_back({"fig4.5", "Section 4.1.1, Figure 4.5",
                    "a higher k_l converges faster but ends with a larger average VRP error; k_l = 1.4 diverges",
@@ -297,7 +283,7 @@ std::vector<Claim> evaluate_claims() {
                    larger_final ? "holds" : "not reproduced", "oilc simulate --set walk.iterations=14 --set disturbance.force_lateral=30 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=1.4 --set ilc.kl_sagittal=1.4"});
   }
   {  // Figure 4.4: constant vs varying k_f under non-repetitive touchdowns
-    SimulationConfig c = pushed(20);
+    SimulationConfig c = pushed_walk(20);
     c.disturbances.touchdown_impulse_std = 2.0;
     const double constant = mean_tail(simulate(c), 8);
     c.gains.kf_double_support = 0.5;
@@ -310,7 +296,7 @@ std::vector<Claim> evaluate_claims() {
                    "oilc simulate --set walk.iterations=20 --set disturbance.force_lateral=30 --set disturbance.touchdown_impulse_std=2 --set ilc.kf_ds=0.5"});
   }
   {  // Figure 3.2
-    SimulationConfig c = pushed(8);
+    SimulationConfig c = pushed_walk(8);
     c.learner = LearnerKind::kPreviousIteration;
     const SimulationResult r = simulate(c);
     const double growth = r.iterations[7].e_m / r.iterations[6].e_m;
@@ -321,7 +307,7 @@ std::vector<Claim> evaluate_claims() {
                    growth > 1.0 ? "holds" : "fails", "oilc simulate --set walk.iterations=8 --set ilc.learner=previous-iteration --set disturbance.force_lateral=30"});
   }
   {  // Section 4.2.1: DCM-model measurement
-    SimulationConfig c = pushed(12);
+    SimulationConfig c = pushed_walk(12);
     c.measurement.kind = MeasurementKind::kDcmModel;
     c.measurement.lowpass_cutoff = 2.0;
     c.gains.kf_double_support = 0.5;

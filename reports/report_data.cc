@@ -11,6 +11,7 @@
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "reports/claims.h"
+#include "reports/scenarios.h"
 #include "reports/simulation_output.h"
 #include "sweeps/atomic_file.h"
 #include "sweeps/locus.h"
@@ -32,21 +33,7 @@ void make_folder(const std::string& folder) {
   }
 }
 
-IterationModel gains(int n, double t_iter, double kf, double kl) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  m.kl_lateral = m.kl_sagittal = kl;
-  return m;
-}
 
-SimulationConfig pushed(int iterations) {
-  SimulationConfig c;
-  c.walk.iterations = iterations;
-  c.disturbances.force = {0.0, 30.0};
-  return c;
-}
 
 // One row per iteration: label, index, e_m, e_c, e_true [m].
 void write_iteration_errors(const std::string& path,
@@ -96,7 +83,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (int n : {2, 240}) {
     step("Figure 3." + std::string(n == 2 ? "6" : "8") + ": locus over k_l");
     LocusSpec s;
-    s.base = gains(n, 2.4, 1.0, 1.0);
+    s.base = constant_gain_model(n, 2.4, 1.0, 1.0);
     const std::string name = n == 2 ? "fig3_6" : "fig3_8";
     write_locus_csv(s, compute_locus(s), folder + "/" + name + ".csv");
     manifest["files"].push_back(name + ".csv");
@@ -104,7 +91,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const char* t : {"1.2", "1.8", "2.4"}) {
     step(std::string("stability map at T_iter = ") + t + " s");
     RegionSpec s;
-    s.base = gains(240, std::stod(t), 1.0, 1.0);
+    s.base = constant_gain_model(240, std::stod(t), 1.0, 1.0);
     s.kf = "0:1.5:0.01";
     s.kl = "-1:2.5:0.01";
     s.progress = false;
@@ -117,7 +104,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
     SimulationOptions o;
     o.record_trajectory = true;
     o.trajectory_decimation = 10;
-    SimulationConfig c = pushed(6);
+    SimulationConfig c = pushed_walk(6);
     c.ilc_enabled = false;
     const SimulationResult off = simulate(c, o);
     c.ilc_enabled = true;
@@ -130,7 +117,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
     for (const char* f : {"sim_fig4_2_off.csv", "sim_fig4_2_on.csv", "sim_fig3_2.csv"}) manifest["files"].push_back(f);
   }
   {
-    SimulationConfig c = pushed(20);
+    SimulationConfig c = pushed_walk(20);
     c.disturbances.touchdown_impulse_std = 2.0;
     std::vector<std::pair<std::string, SimulationResult>> runs;
     c.ilc_enabled = false;
@@ -145,7 +132,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   {
     std::vector<std::pair<std::string, SimulationResult>> runs;
     for (double kl : {0.4, 0.6, 0.8, 1.0, 1.2, 1.4}) {
-      SimulationConfig c = pushed(14);
+      SimulationConfig c = pushed_walk(14);
       c.gains.kf_double_support = 0.5;
       c.gains.kl_lateral = c.gains.kl_sagittal = kl;
       char label[32];

@@ -25,8 +25,9 @@ double rho_with_gain(const IterationModel& base, FreeGain free, double g, Spectr
   return spectral_radius_of(m, method);
 }
 
-// Bisection of f (continuous, f(a) f(b) <= 0) to |b - a| <= tol.
-double bisect(const std::function<double(double)>& f, double a, double b, double tol) {
+}  // namespace
+
+double bisect_sign_change(const std::function<double(double)>& f, double a, double b, double tol) {
   double fa = f(a);
   for (int it = 0; it < 200 && std::abs(b - a) > tol; ++it) {
     const double mid = 0.5 * (a + b);
@@ -40,6 +41,8 @@ double bisect(const std::function<double(double)>& f, double a, double b, double
   }
   return 0.5 * (a + b);
 }
+
+namespace {
 
 // Real crossings of the free gain from the unit-circle condition (theta route).
 std::vector<double> theta_crossings(const IterationModel& m, FreeGain free) {
@@ -70,7 +73,7 @@ std::vector<double> theta_crossings(const IterationModel& m, FreeGain free) {
     const double f1 = gain(t1).imag();
     if (j < M && f1 == 0.0) keep(t1);
     if ((f0 < 0 && f1 > 0) || (f0 > 0 && f1 < 0)) {
-      const double root = bisect([&](double t) { return gain(t).imag(); }, t0, t1, 1e-15);
+      const double root = bisect_sign_change([&](double t) { return gain(t).imag(); }, t0, t1, 1e-15);
       keep(root);
     }
     t0 = t1;
@@ -115,7 +118,7 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
     for (int j = 1; j <= scan_points; ++j) {
       const double g1 = lo + (hi - lo) * j / scan_points;
       const double f1 = f(g1);
-      if ((f0 < 0) != (f1 < 0)) candidates.push_back(bisect(f, g0, g1, 0.1 * tolerance));
+      if ((f0 < 0) != (f1 < 0)) candidates.push_back(bisect_sign_change(f, g0, g1, 0.1 * tolerance));
       g0 = g1;
       f0 = f1;
     }
@@ -147,7 +150,7 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
         throw NumericalError("boundary: rho - 1 does not change sign across the end " +
                              std::to_string(end) + " +- " + std::to_string(d));
       }
-      return out.route == "theta" ? end : bisect(f, end - d, end + d, 0.5 * tolerance);
+      return out.route == "theta" ? end : bisect_sign_change(f, end - d, end + d, 0.5 * tolerance);
     };
     if (!iv.lo_open) iv.lo = polish(iv.lo);
     if (!iv.hi_open) iv.hi = polish(iv.hi);
@@ -173,7 +176,7 @@ CriticalDuration critical_iteration_duration(const IterationModel& m, double t_l
   for (int j = 1; j <= samples; ++j) {
     const double b = t_lo * std::pow(t_hi / t_lo, static_cast<double>(j) / samples);
     const double fb = f(b);
-    if ((fa < 0) != (fb < 0)) out.crossings.push_back(bisect(f, a, b, tolerance));
+    if ((fa < 0) != (fb < 0)) out.crossings.push_back(bisect_sign_change(f, a, b, tolerance));
     a = b;
     fa = fb;
   }

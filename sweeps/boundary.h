@@ -10,12 +10,17 @@
 // and the crossings are the real values: the zeros of Im k(theta) on [0, pi] ("theta route").
 // Otherwise (varying k_f, planar, printed terminal) rho is sampled and bracketed ("scan route").
 // Every end is then confirmed by bisection of rho - 1 to the requested tolerance.
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "analysis/iteration_model.h"
 
 namespace oilc {
+
+/// Bisection of a continuous f with f(a) and f(b) of different signs (f < 0 against f >= 0)
+/// down to |b - a| <= tol; returns the midpoint.
+double bisect_sign_change(const std::function<double(double)>& f, double a, double b, double tol);
 
 struct GainInterval {
   double lo = 0.0;

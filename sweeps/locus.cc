@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "sweeps/boundary.h"
 
 namespace oilc {
 namespace {
@@ -202,19 +203,7 @@ LocusResult compute_locus(const LocusSpec& s) {
     const double ra = std::abs(r.branches[static_cast<size_t>(r.max_branch[k])][k]) - 1.0;
     const double rb = std::abs(r.branches[static_cast<size_t>(r.max_branch[k + 1])][k + 1]) - 1.0;
     if ((ra < 0) == (rb < 0)) continue;
-    double a = r.parameters[k], b = r.parameters[k + 1];
-    double fa = ra;
-    while (b - a > s.crossing_tolerance) {
-      const double mid = 0.5 * (a + b);
-      const double fm = f(mid);
-      if ((fm < 0) == (fa < 0)) {
-        a = mid;
-        fa = fm;
-      } else {
-        b = mid;
-      }
-    }
-    const double p = 0.5 * (a + b);
+    const double p = bisect_sign_change(f, r.parameters[k], r.parameters[k + 1], s.crossing_tolerance);
     SpectrumOptions o;
     o.method = s.method;
     o.norms = false;

@@ -10,36 +10,21 @@
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {
 
-LiftedSpec spec(int n, double t_iter, double kf, double kl) {
-  LiftedSpec s;
-  s.n = n;
-  s.T = t_iter / n;
-  s.gains = {{kf, kl}};
-  return s;
-}
+using testing_support::constant_spec;
+using testing_support::matched_distance;
 
-double matched_distance(std::vector<Complex> a, std::vector<Complex> b) {
-  EXPECT_EQ(a.size(), b.size());
-  double worst = 0.0;
-  for (const Complex& z : a) {
-    auto it = std::min_element(b.begin(), b.end(), [&](const Complex& p, const Complex& q) {
-      return std::abs(p - z) < std::abs(q - z);
-    });
-    worst = std::max(worst, std::abs(*it - z));
-    b.erase(it);
-  }
-  return worst;
-}
+
 
 TEST(CharacteristicPolynomial, EqualsTheDeterminantOfTheNumericStepMap) {
   // p(lambda) = det(lambda I - M) at points away from the roots, for several sizes and gains.
   for (int n : {1, 2, 3, 8, 20}) {
     for (auto [kf, kl] : {std::pair{1.0, 0.5}, {0.8, 1.0}, {0.3, -0.4}}) {
-      const LiftedSpec s = spec(n, 0.6, kf, kl);
+      const LiftedSpec s = constant_spec(n, 0.6, kf, kl);
       const Eigen::MatrixXd M = step_map(s, 0);
       const FourTermPolynomial p =
           characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl);
@@ -56,7 +41,7 @@ TEST(CharacteristicPolynomial, RootsPowerToTheDenseEigenvaluesOfA) {
   for (int n : {1, 2, 240}) {
     for (double t_iter : {0.2, 0.6, 1.2, 2.4}) {
       for (auto [kf, kl] : {std::pair{1.0, 0.1}, {0.8, 1.0}, {1.0, 1.9}, {0.5, 0.5}, {1.0, -0.5}}) {
-        const LiftedSpec s = spec(n, t_iter, kf, kl);
+        const LiftedSpec s = constant_spec(n, t_iter, kf, kl);
         const std::vector<Complex> dense = dense_eigenvalues(iteration_matrix(s));
         const PolynomialSpectrum poly = polynomial_spectrum(
             characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
@@ -79,7 +64,7 @@ TEST(CharacteristicPolynomial, RandomConfigurationsAgreeWithTheDenseRoute) {
   for (int trial = 0; trial < 40; ++trial) {
     const int n = size(rng);
     const double kf = gain(rng), kl = gain(rng), t_iter = duration(rng);
-    const LiftedSpec s = spec(n, t_iter, kf, kl);
+    const LiftedSpec s = constant_spec(n, t_iter, kf, kl);
     const double rho_dense = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
     const double rho_poly = polynomial_spectral_radius(
         characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
@@ -94,7 +79,7 @@ TEST(CharacteristicPolynomial, HardCaseWhereTheSpecialRootMeetsTheCircle) {
   const int n = 240;
   const double t_iter = 2.4;
   const double c = std::exp(-4.0 * t_iter);
-  const LiftedSpec s = spec(n, t_iter, 1.0, 1.0 - c);
+  const LiftedSpec s = constant_spec(n, t_iter, 1.0, 1.0 - c);
   const double rho_dense = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
   const PolynomialSpectrum poly =
       polynomial_spectrum(characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, 1.0, 1.0 - c));

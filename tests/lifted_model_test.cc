@@ -9,38 +9,22 @@
 
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "tests/test_support.h"
 #include "model/errors.h"
 
 namespace oilc {
 namespace {
 
-LiftedSpec spec(int n, double t_iter, double kf, double kl) {
-  LiftedSpec s;
-  s.n = n;
-  s.T = t_iter / n;
-  s.gains = {{kf, kl}};
-  return s;
-}
+using testing_support::constant_spec;
+using testing_support::matched_distance;
 
-// Greedy nearest matching of two eigenvalue lists; returns the largest distance.
-double spectrum_distance(std::vector<Complex> a, std::vector<Complex> b) {
-  EXPECT_EQ(a.size(), b.size());
-  double worst = 0.0;
-  for (const Complex& z : a) {
-    auto it = std::min_element(b.begin(), b.end(), [&](const Complex& p, const Complex& q) {
-      return std::abs(p - z) < std::abs(q - z);
-    });
-    worst = std::max(worst, std::abs(*it - z));
-    b.erase(it);
-  }
-  return worst;
-}
+
 
 TEST(LiftedModel, OneWaypointBuilderReproducesTheClosedFormOf327And333) {
   for (double T : {0.01, 0.05, 0.2, 0.6, 1.2, 2.4}) {
     for (double kf : {0.1, 0.5, 0.8, 1.0}) {
       for (double kl : {-0.5, 0.1, 0.5, 1.0, 1.9}) {
-        const Eigen::MatrixXd A = iteration_matrix(spec(1, T, kf, kl));
+        const Eigen::MatrixXd A = iteration_matrix(constant_spec(1, T, kf, kl));
         const Eigen::Matrix2d C = one_waypoint_matrix_closed_form(T, 0.3112, 4.0, kf, kl);
         EXPECT_LT((A - C).cwiseAbs().maxCoeff(), 1e-12) << "T " << T << " kf " << kf << " kl " << kl;
       }
@@ -50,7 +34,7 @@ TEST(LiftedModel, OneWaypointBuilderReproducesTheClosedFormOf327And333) {
 
 TEST(LiftedModel, MeasuredAndCommandedModesShareTheHomogeneousMatrix) {
   for (int n : {1, 2, 7, 40}) {
-    LiftedSpec s = spec(n, 2.4, 0.8, 1.2);
+    LiftedSpec s = constant_spec(n, 2.4, 0.8, 1.2);
     s.mode = ErrorSignal::kMeasured;
     const Eigen::MatrixXd Am = iteration_matrix(s);
     s.mode = ErrorSignal::kCommanded;
@@ -67,7 +51,7 @@ TEST(LiftedModel, MeasuredAndCommandedModesShareTheHomogeneousMatrix) {
 
 TEST(LiftedModel, IterationMatrixIsTheNthPowerOfTheStepMap) {
   for (int n : {1, 2, 5, 24}) {
-    const LiftedSpec s = spec(n, 1.8, 0.9, 0.7);
+    const LiftedSpec s = constant_spec(n, 1.8, 0.9, 0.7);
     const Eigen::MatrixXd M = step_map(s, 0);
     Eigen::MatrixXd P = Eigen::MatrixXd::Identity(n + 1, n + 1);
     for (int k = 0; k < n; ++k) P = M * P;
@@ -76,13 +60,13 @@ TEST(LiftedModel, IterationMatrixIsTheNthPowerOfTheStepMap) {
     // and so eig(A) = eig(M)^n
     std::vector<Complex> em = dense_eigenvalues(M);
     for (auto& z : em) z = std::pow(z, n);
-    EXPECT_LT(spectrum_distance(dense_eigenvalues(A), em), 1e-9);
+    EXPECT_LT(matched_distance(dense_eigenvalues(A), em), 1e-9);
   }
 }
 
 TEST(LiftedModel, StepMapIsAShiftRegisterWithTwoDenseRows) {
   const int n = 6;
-  const Eigen::MatrixXd M = step_map(spec(n, 2.4, 1.0, 0.5), 0);
+  const Eigen::MatrixXd M = step_map(constant_spec(n, 2.4, 1.0, 0.5), 0);
   // Rows 1..n-1 of the next state copy u_1..u_{n-1}: M(m, m+1) = 1, nothing else.
   for (int m = 1; m < n; ++m) {
     for (int j = 0; j <= n; ++j) EXPECT_EQ(M(m, j), j == m + 1 ? 1.0 : 0.0) << m << "," << j;
@@ -95,7 +79,7 @@ TEST(LiftedModel, LongIterationsSendNEigenvaluesToKfMinusKlAndOneToZero) {
   // (3.37)-(3.38): e^{-k_xi T_iter} -> 0.
   for (int n : {1, 2, 12}) {
     const double kf = 0.9, kl = 0.4;
-    std::vector<Complex> ev = dense_eigenvalues(iteration_matrix(spec(n, 12.0, kf, kl)));
+    std::vector<Complex> ev = dense_eigenvalues(iteration_matrix(constant_spec(n, 12.0, kf, kl)));
     sort_by_modulus(ev);
     for (int i = 0; i < n; ++i) EXPECT_NEAR(std::abs(ev[i] - (kf - kl)), 0.0, 1e-6) << n;
     EXPECT_LT(std::abs(ev[n]), 1e-6);
@@ -106,12 +90,12 @@ TEST(LiftedModel, SpectrumDoesNotDependOnWhereTheIterationStarts) {
   // Varying gains: A is a product of different step maps; a cyclic shift of the gain pattern
   // permutes the product cyclically, which leaves the spectrum unchanged.
   const int n = 12;
-  LiftedSpec s = spec(n, 2.4, 1.0, 0.8);
+  LiftedSpec s = constant_spec(n, 2.4, 1.0, 0.8);
   s.gains.clear();
   for (int j = 0; j < n; ++j) s.gains.push_back({j % 4 == 3 ? 0.5 : 1.0, 0.8 + 0.02 * j});
   const std::vector<Complex> e0 = dense_eigenvalues(iteration_matrix(s));
   std::rotate(s.gains.begin(), s.gains.begin() + 5, s.gains.end());
-  EXPECT_LT(spectrum_distance(e0, dense_eigenvalues(iteration_matrix(s))), 1e-9);
+  EXPECT_LT(matched_distance(e0, dense_eigenvalues(iteration_matrix(s))), 1e-9);
 }
 
 TEST(LiftedModel, PlanarModelWithoutTurningIsTwoIndependentAxes) {
@@ -123,10 +107,10 @@ TEST(LiftedModel, PlanarModelWithoutTurningIsTwoIndependentAxes) {
   p.kl_sagittal = {1.0};
   p.kl_lateral = {0.5};
   std::vector<Complex> both = dense_eigenvalues(planar_iteration_matrix(p));
-  std::vector<Complex> sag = dense_eigenvalues(iteration_matrix(spec(n, 2.4, 0.9, 1.0)));
-  const std::vector<Complex> lat = dense_eigenvalues(iteration_matrix(spec(n, 2.4, 0.9, 0.5)));
+  std::vector<Complex> sag = dense_eigenvalues(iteration_matrix(constant_spec(n, 2.4, 0.9, 1.0)));
+  const std::vector<Complex> lat = dense_eigenvalues(iteration_matrix(constant_spec(n, 2.4, 0.9, 0.5)));
   sag.insert(sag.end(), lat.begin(), lat.end());
-  EXPECT_LT(spectrum_distance(both, sag), 1e-9);
+  EXPECT_LT(matched_distance(both, sag), 1e-9);
 }
 
 TEST(LiftedModel, RotationChangesTheSpectrumUnlessTheIterationIsLong) {
@@ -149,7 +133,7 @@ TEST(LiftedModel, RotationChangesTheSpectrumUnlessTheIterationIsLong) {
 }
 
 TEST(LiftedModel, PrintedTerminalChangesTheSpectrum) {
-  LiftedSpec s = spec(4, 0.4, 1.0, 0.8);
+  LiftedSpec s = constant_spec(4, 0.4, 1.0, 0.8);
   const double analysis = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
   s.terminal = TerminalAnchor::kPrinted;
   const double printed = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
@@ -160,12 +144,12 @@ TEST(LiftedModel, PrintedTerminalChangesTheSpectrum) {
 }
 
 TEST(LiftedModel, RefusesBadInputByName) {
-  LiftedSpec s = spec(4, 2.4, 1.0, 1.0);
+  LiftedSpec s = constant_spec(4, 2.4, 1.0, 1.0);
   s.T = 0.0;
   EXPECT_THROW(iteration_matrix(s), InputError);
-  s = spec(4, 2.4, std::nan(""), 1.0);
+  s = constant_spec(4, 2.4, std::nan(""), 1.0);
   EXPECT_THROW(iteration_matrix(s), InputError);
-  s = spec(4, 2.4, 1.0, 1.0);
+  s = constant_spec(4, 2.4, 1.0, 1.0);
   s.gains = {{1.0, 1.0}, {1.0, 1.0}};  // neither 1 nor n entries
   EXPECT_THROW(iteration_matrix(s), InputError);
 }

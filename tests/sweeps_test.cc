@@ -28,14 +28,6 @@ std::string slurp(const std::string& path) {
 
 std::string tmp(const std::string& name) { return ::testing::TempDir() + "/oilc_sweeps_" + name; }
 
-IterationModel model(int n, double t_iter, double kf, double kl) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  m.kl_lateral = m.kl_sagittal = kl;
-  return m;
-}
 
 TEST(Grid, RangesIncludeBothEndsWhenTheStepLandsOnThem) {
   const ParameterValues a = parse_values("kl", "-1.2:2.2:0.01");
@@ -135,7 +127,7 @@ TEST(Sweep, RowsHoldTheSpectralRadiusOfTheirConfiguration) {
     std::string item;
     while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
     ASSERT_EQ(v.size(), 9u);
-    const double rho = spectral_radius_of(model(static_cast<int>(v[1]), v[2], v[4], v[5]), SpectrumMethod::kPolynomial);
+    const double rho = spectral_radius_of(constant_gain_model(static_cast<int>(v[1]), v[2], v[4], v[5]), SpectrumMethod::kPolynomial);
     EXPECT_NEAR(v[8], rho, 1e-9);  // dense rows against the polynomial route
     ++checked;
   }
@@ -159,7 +151,7 @@ TEST(Boundary, ThetaRouteAndScanRouteAgree) {
   for (int n : {1, 2, 60}) {
     for (double t_iter : {0.3, 1.2, 2.4}) {
       for (double kf : {0.5, 1.0}) {
-        const IterationModel m = model(n, t_iter, kf, 0.0);
+        const IterationModel m = constant_gain_model(n, t_iter, kf, 0.0);
         const StabilityIntervals theta = stability_intervals(m, FreeGain::kLearningGain, -3, 4);
         // The scan route with dense eigenvalues shares nothing with the theta equation.
         const StabilityIntervals scan = stability_intervals(m, FreeGain::kLearningGain, -3, 4, 1e-9,
@@ -178,21 +170,21 @@ TEST(Boundary, ThetaRouteAndScanRouteAgree) {
 }
 
 TEST(Boundary, EndsSeparateStableFromUnstableWithinTheTolerance) {
-  const IterationModel m = model(240, 2.4, 1.0, 0.0);
+  const IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.0);
   const StabilityIntervals s = stability_intervals(m, FreeGain::kLearningGain, -2, 3);
   ASSERT_EQ(s.intervals.size(), 1u);
   for (double end : {s.intervals[0].lo, s.intervals[0].hi}) {
     const double inside = end == s.intervals[0].lo ? end + 1e-9 : end - 1e-9;
     const double outside = end == s.intervals[0].lo ? end - 1e-9 : end + 1e-9;
-    EXPECT_LT(spectral_radius_of(model(240, 2.4, 1.0, inside)), 1.0);
-    EXPECT_GT(spectral_radius_of(model(240, 2.4, 1.0, outside)), 1.0);
+    EXPECT_LT(spectral_radius_of(constant_gain_model(240, 2.4, 1.0, inside)), 1.0);
+    EXPECT_GT(spectral_radius_of(constant_gain_model(240, 2.4, 1.0, outside)), 1.0);
   }
   // With k_f = 1 and k_l = 0 nothing is learned and the eigenvalue 1 sits on the circle.
   EXPECT_NEAR(s.intervals[0].lo, 0.0, 1e-9);
 }
 
 TEST(Boundary, CriticalIterationDurationSeparatesUnstableFromStable) {
-  const IterationModel m = model(240, 2.4, 1.0, 0.5);
+  const IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.5);
   const CriticalDuration c = critical_iteration_duration(m, 0.02, 10.0);
   ASSERT_TRUE(c.stable_at_upper_end);
   IterationModel below = m, above = m;
@@ -206,7 +198,7 @@ TEST(Boundary, CriticalIterationDurationSeparatesUnstableFromStable) {
 TEST(Locus, CrossingsAreTheBoundaryEnds) {
   for (int n : {2, 240}) {
     LocusSpec s;
-    s.base = model(n, 2.4, 1.0, 1.0);
+    s.base = constant_gain_model(n, 2.4, 1.0, 1.0);
     const LocusResult r = compute_locus(s);
     const StabilityIntervals b = stability_intervals(s.base, FreeGain::kLearningGain, -1.2, 2.2);
     ASSERT_EQ(r.crossings.size(), 2u);
@@ -221,7 +213,7 @@ TEST(Locus, CrossingsAreTheBoundaryEnds) {
 
 TEST(Locus, BranchesMoveContinuously) {
   LocusSpec s;
-  s.base = model(12, 0.6, 1.0, 1.0);
+  s.base = constant_gain_model(12, 0.6, 1.0, 1.0);
   s.steps = 200;
   const LocusResult r = compute_locus(s);
   // Between steps no branch jumps further than the grid allows: with 200 steps over a range
@@ -244,7 +236,7 @@ TEST(Locus, OptimalAssignmentFindsThePermutation) {
 
 TEST(Region, CellCountsAgreeWithTheExactRows) {
   RegionSpec s;
-  s.base = model(240, 2.4, 1.0, 1.0);
+  s.base = constant_gain_model(240, 2.4, 1.0, 1.0);
   s.kf = "0.5:1:0.25";
   s.kl = "1.9:2.1:0.0001";
   s.progress = false;

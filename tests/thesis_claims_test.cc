@@ -13,12 +13,7 @@ namespace oilc {
 namespace {
 
 double rho(int n, double t_iter, double kf, double kl) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  m.kl_lateral = m.kl_sagittal = kl;
-  return spectral_radius_of(m);
+  return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl));
 }
 
 const double kGains[] = {0.1, 0.5, 1.0};
@@ -95,13 +90,7 @@ TEST(ThesisClaims, Section321_ShortIterationsDestabiliseKf1ForAnyWaypointCount) 
   for (int n : {1, 2, 240}) EXPECT_GT(rho(n, 0.05, 1.0, 0.5), 1.0) << n;
 }
 
-IterationModel gains(int n, double t_iter, double kf) {
-  IterationModel m;
-  m.n = n;
-  m.t_iter = t_iter;
-  m.kf_ss = m.kf_ds = kf;
-  return m;
-}
+IterationModel gains(int n, double t_iter, double kf) { return constant_gain_model(n, t_iter, kf, 1.0); }
 
 GainInterval stable_kl(int n, double t_iter, double kf) {
   const StabilityIntervals s = stability_intervals(gains(n, t_iter, kf), FreeGain::kLearningGain, -3, 4);
