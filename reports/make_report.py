@@ -9,6 +9,7 @@ import html
 import json
 import os
 import sys
+import textwrap
 from collections import defaultdict
 
 import matplotlib
@@ -82,14 +83,15 @@ def locus(folder, csv_name, png, title):
     fig.colorbar(sc, ax=ax, label="k_l [-]", shrink=0.8)
     for c in meta["crossings"]:
         ax.plot(c["eigenvalue"][0], c["eigenvalue"][1], "kx", ms=10)
-        ax.annotate(f"k_l = {c['parameter']:.6f}", (c["eigenvalue"][0], c["eigenvalue"][1]),
+        value = 0.0 if abs(c["parameter"]) < 1e-8 else c["parameter"]
+        ax.annotate(f"k_l = {value:.6f}", (c["eigenvalue"][0], c["eigenvalue"][1]),
                     textcoords="offset points", xytext=(6, 10 if c["leaving"] else -16), fontsize=8)
     ax.set_aspect("equal")
     ax.set_xlabel("Re lambda")
     ax.set_ylabel("Im lambda")
     ax.grid(alpha=0.3)
     ax.legend(loc="lower left", fontsize=8)
-    fig.suptitle(title, fontsize=10)
+    ax.set_title("\n".join(textwrap.wrap(title, 60)), fontsize=10)
     return save(fig, folder, png), meta["crossings"]
 
 
