@@ -136,7 +136,7 @@ Complex polish_plain(const FourTermPolynomial& p, Complex lambda, int max_iter =
 // convergence at every root, which is cheaper), no two roots the same, and the sum of the
 // roots equal to minus the lambda^n coefficient (E + K for n >= 2, E + K + c for n = 1).
 bool validate(const FourTermPolynomial& p, std::vector<Complex>& roots, double& max_error,
-              const bool* converged = nullptr, double moved_less_than = 0.0) {
+              const bool* converged = nullptr, bool roots_stayed_home = false) {
   max_error = 0.0;
   if (static_cast<int>(roots.size()) != p.n + 1) return false;
   if (converged && !*converged) return false;
@@ -154,7 +154,7 @@ bool validate(const FourTermPolynomial& p, std::vector<Complex>& roots, double& 
   // Distinctness. The n circle roots started 2 |c|^{1/n} sin(pi/n) apart; if none moved half that
   // far from its start (the caller checked), they are distinct, and only the last root needs
   // comparing with them. Otherwise sort by real part and compare neighbours within a window.
-  if (moved_less_than > 0.0) {
+  if (roots_stayed_home) {
     const Complex last = roots.back();
     const double tol_last = 1e-9 * std::max(1.0, scale / static_cast<double>(roots.size()));
     for (size_t i = 0; i + 1 < roots.size(); ++i) {
@@ -330,11 +330,11 @@ void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpe
     bool converged = false, home = false;
     out.roots = newton_roots(p, false, &converged, &home);
     out.method = "newton";
-    if (!validate(p, out.roots, out.max_backward_error, &converged, home ? 1.0 : 0.0)) {
+    if (!validate(p, out.roots, out.max_backward_error, &converged, home)) {
       out.roots = newton_roots(p, true, &converged, &home);
       out.method = "newton-log";
     }
-    if (!validate(p, out.roots, out.max_backward_error, &converged, home ? 1.0 : 0.0)) {
+    if (!validate(p, out.roots, out.max_backward_error, &converged, home)) {
       out.roots = homotopy_roots(p, 64);
       out.method = "homotopy";
       if (!validate(p, out.roots, out.max_backward_error)) {
@@ -357,15 +357,6 @@ void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpe
   }
 }
 
-double real_power(double x, int n) {
-  double result = 1.0;
-  while (n > 0) {
-    if (n & 1) result *= x;
-    n >>= 1;
-    if (n) x *= x;
-  }
-  return result;
-}
 }  // namespace
 
 PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backward_errors) {
@@ -386,8 +377,7 @@ double polynomial_spectral_radius(const FourTermPolynomial& p) {
   find_roots(p, false, s);
   double largest = 0.0;  // |mu| = |lambda|^n (|e^{i theta}| = 1); the largest root decides
   for (const Complex& r : s.roots) largest = std::max(largest, modulus(r));
-  double rho = real_power(largest, p.n);
-  if (!std::isfinite(rho)) rho = std::exp(p.n * std::log(largest));
+  const double rho = std::pow(largest, static_cast<double>(p.n));
   if (!std::isfinite(rho)) throw NumericalError("polynomial route: spectral radius overflow");
   return rho;
 }

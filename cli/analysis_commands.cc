@@ -1,4 +1,5 @@
 #include <iostream>
+#include <tuple>
 
 #include "analysis/identification.h"
 #include "cli/commands.h"
@@ -209,14 +210,8 @@ Action add_tune(CLI::App& app) {
     s.t_iters = o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
     s.tune_kl = o->tune != "kf-ds";
     s.tune_kf_ds = o->tune != "kl";
-    auto range = [](const std::string& name, const std::string& text, double& lo, double& hi) {
-      const auto c = text.find(':');
-      if (c == std::string::npos) throw InputError(name, "expected FROM:TO, got '" + text + "'");
-      lo = parse_real(name, text.substr(0, c));
-      hi = parse_real(name, text.substr(c + 1));
-    };
-    range("--kl-range", o->kl_range, s.kl_lo, s.kl_hi);
-    range("--kf-ds-range", o->kf_ds_range, s.kf_ds_lo, s.kf_ds_hi);
+    std::tie(s.kl_lo, s.kl_hi) = parse_range("--kl-range", o->kl_range);
+    std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;
     const TuningResult r = tune_gains(s);
     if (o->json) {

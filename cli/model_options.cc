@@ -2,6 +2,9 @@
 
 #include <cmath>
 
+#include "model/errors.h"
+#include "model/parameters.h"
+
 namespace oilc::cli {
 
 IterationModel ModelOptions::model() const {
@@ -55,6 +58,12 @@ SpectrumMethod parse_method(const std::string& method) {
   if (method == "dense") return SpectrumMethod::kDense;
   if (method == "poly") return SpectrumMethod::kPolynomial;
   return SpectrumMethod::kAuto;
+}
+
+std::pair<double, double> parse_range(const std::string& name, const std::string& text) {
+  const auto c = text.find(':');
+  if (c == std::string::npos) throw InputError(name, "expected FROM:TO, got '" + text + "'");
+  return {parse_real(name, text.substr(0, c)), parse_real(name, text.substr(c + 1))};
 }
 
 }  // namespace oilc::cli

@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "analysis/iteration_model.h"
 
@@ -30,5 +31,7 @@ struct ModelOptions {
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains = true);
 void add_method_option(CLI::App& app, std::string& method);
 SpectrumMethod parse_method(const std::string& method);
+/// "FROM:TO" as two reals; InputError naming `name` otherwise.
+std::pair<double, double> parse_range(const std::string& name, const std::string& text);
 
 }  // namespace oilc::cli

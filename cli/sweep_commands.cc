@@ -130,11 +130,6 @@ Action add_boundary(CLI::App& app) {
   app.add_option("--tolerance", o->tolerance, "accuracy of the ends")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
-    auto pair = [](const std::string& name, const std::string& text) {
-      const auto c = text.find(':');
-      if (c == std::string::npos) throw InputError(name, "expected FROM:TO, got '" + text + "'");
-      return std::pair{parse_real(name, text.substr(0, c)), parse_real(name, text.substr(c + 1))};
-    };
     IterationModel m = o->model.model();
     const bool has_kf = !std::isnan(o->kf), has_kl = !std::isnan(o->kl);
     if (has_kf) m.kf_ss = m.kf_ds = o->kf;
@@ -143,7 +138,7 @@ Action add_boundary(CLI::App& app) {
     if (!std::isnan(o->model.kl_sagittal)) m.kl_sagittal = o->model.kl_sagittal;
     if (o->critical) {
       if (!has_kf || !has_kl) throw InputError("--critical-t-iter", "needs both --kf and --kl");
-      const auto [lo, hi] = pair("--t-range", o->t_range);
+      const auto [lo, hi] = parse_range("--t-range", o->t_range);
       const CriticalDuration c = critical_iteration_duration(m, lo, hi, 600, o->tolerance);
       if (o->json) std::cout << critical_json(m, c).dump(2) << "\n";
       else print_critical(std::cout, m, c);
@@ -151,7 +146,7 @@ Action add_boundary(CLI::App& app) {
     }
     if (has_kf == has_kl) throw InputError("--kf/--kl", "give exactly one of them (the other is free)");
     const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
-    const auto [lo, hi] = pair("--range", o->range);
+    const auto [lo, hi] = parse_range("--range", o->range);
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
     if (o->json) std::cout << intervals_json(m, free, s).dump(2) << "\n";
     else print_intervals(std::cout, m, free, s);

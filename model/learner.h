@@ -99,7 +99,6 @@ class VrpOilcLearner final : public Learner {
   int n_;
   long capacity_;
   // Waypoint list V_l with n+1 entries (k..k+n), stored twice so that the window is contiguous.
-  // Eigen::Vector3d is unaligned and packed, so the storage is a plain array of doubles.
   std::vector<Eigen::Vector3d> list_;
   // Segment terms alpha V_j + beta V_{j+1} per axis, stored twice like the list.
   std::array<std::vector<double>, 3> segment_;

@@ -140,11 +140,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
 
   ErrorSample last;
   LocalFrame frame;
-  size_t phase_index = 0;
-  while (phase_index + 1 < plan.phases().size() &&
-         static_cast<double>(j_begin) * dt >= plan.phases()[phase_index + 1].t_start) {
-    ++phase_index;
-  }
+  size_t phase_index = 0;  // advanced monotonically with t inside the loop
   const double b = cfg.walk.b;
   for (long j = j_begin; j < j_end; ++j) {
     const double t = static_cast<double>(j) * dt;

@@ -149,9 +149,14 @@ Grid sweep_grid(const SweepSpec& spec) {
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   if (csv_path.empty()) throw InputError("--output", "a sweep needs an output file");
   const Grid grid = sweep_grid(spec);
-  // Validate every axis value up front, so that bad input fails before any work.
-  for (long i = 0; i < grid.size(); i = (i == 0 ? 1 : i * 2)) validate(configuration(spec, grid.at(i)));
-  validate(configuration(spec, grid.at(grid.size() - 1)));
+  // Validate every value of every axis (the others at their first value) before any work.
+  for (size_t a = 0; a < grid.axes().size(); ++a) {
+    std::vector<double> v = grid.at(0);
+    for (double x : grid.axes()[a].values) {
+      v[a] = x;
+      validate(configuration(spec, v));
+    }
+  }
   const ShardRange range = shard_range(grid.size(), spec.shard_index, spec.shard_count);
   std::unique_ptr<tbb::global_control> limit;
   if (spec.threads > 0) {

@@ -145,6 +145,10 @@ TEST(Sweep, BadInputLeavesNoFileBehind) {
   s.waypoints = "0";
   EXPECT_THROW(run_sweep(s, path), InputError);
   EXPECT_FALSE(std::ifstream(path).good());
+  s = small_sweep();
+  s.waypoints = "1,2.5,60";  // a bad value in the middle of an axis
+  EXPECT_THROW(run_sweep(s, path), InputError);
+  EXPECT_FALSE(std::ifstream(path).good());
 }
 
 TEST(Boundary, ThetaRouteAndScanRouteAgree) {
