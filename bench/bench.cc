@@ -56,7 +56,10 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
   std::vector<IterationModel> ms;
-  for (int i = 0; i < configs; ++i) ms.push_back(constant_gain_model(240, 2.4, kf(rng), kl(rng)));
+  for (int i = 0; i < configs; ++i) {
+    const double f = kf(rng), l = kl(rng);  // drawn in this order: argument order is unspecified
+    ms.push_back(constant_gain_model(240, 2.4, f, l));
+  }
   std::vector<double> rho_dense(ms.size()), rho_poly(ms.size());
   auto t0 = Clock::now();
   for (size_t i = 0; i < ms.size(); ++i) rho_dense[i] = spectral_radius_of(ms[i], SpectrumMethod::kDense);
@@ -146,7 +149,10 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
   std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8);
   std::vector<Eigen::MatrixXd> As;
   std::vector<double> ours;
-  for (int i = 0; i < count; ++i) As.push_back(build_iteration_matrix(constant_gain_model(240, 2.4, kf(rng), kl(rng))));
+  for (int i = 0; i < count; ++i) {
+    const double f = kf(rng), l = kl(rng);  // the same order as the timing loop below
+    As.push_back(build_iteration_matrix(constant_gain_model(240, 2.4, f, l)));
+  }
   const auto t0 = Clock::now();
   for (const auto& A : As) ours.push_back(spectral_radius(dense_eigenvalues(A)));
   const double eigen_time = seconds_since(t0) / count;
