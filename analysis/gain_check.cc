@@ -37,12 +37,9 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
 IterationModel gain_file_model(const ParameterSet& p) {
   const double tss = p.real("walking.t_ss"), tds = p.real("walking.t_ds"), dt = p.real("walking.dt_ilc");
   const double t_iter = 2.0 * (tss + tds);
-  const double ratio = t_iter / dt;
-  const long n = std::lround(ratio);
-  if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-6 * ratio) {
-    throw InputError("walking.dt_ilc", "2 (T_SS + T_DS) = " + std::to_string(t_iter) +
-                                           " s must be a whole multiple of it");
-  }
+  const long n = require_whole_multiple("walking.dt_ilc", t_iter, dt,
+                                        "2 (T_SS + T_DS) = " + std::to_string(t_iter) +
+                                            " s must be a whole multiple of it");
   IterationModel m;
   m.n = static_cast<int>(n);
   m.t_iter = t_iter;

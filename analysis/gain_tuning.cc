@@ -28,10 +28,7 @@ TuningResult tune_gains(const TuningSpec& s) {
   require_positive("dt-ilc", s.dt_ilc, "s");
   for (double t : s.t_iters) {
     require_positive("--t-iter", t, "s");
-    const double r = t / s.dt_ilc;
-    if (std::abs(r - std::round(r)) > 1e-6 * r) {
-      throw InputError("--t-iter", std::to_string(t) + " s is not a multiple of dt_ILC");
-    }
+    require_whole_multiple("--t-iter", t, s.dt_ilc, std::to_string(t) + " s is not a multiple of dt_ILC");
   }
   if (!s.tune_kl && !s.tune_kf_ds) throw InputError("tune", "nothing to tune");
   if (!(s.kl_lo < s.kl_hi)) throw InputError("--kl-range", "needs FROM < TO");

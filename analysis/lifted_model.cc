@@ -6,19 +6,13 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "model/geometry.h"
 #include "model/trajectory.h"
 
 namespace oilc {
 namespace {
 
 using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-
-/// Gains of one step in the plane of the model: u_new = R (k_f u_0 - K m).
-struct StepGains {
-  double kf;
-  Eigen::MatrixXd K;  // a x a learning gain
-  Eigen::MatrixXd R;  // a x a rotation R_Delta (identity for one axis)
-};
 
 /// Applies step maps to many states at once. Rows hold x (a rows) and u_0..u_{n-1}
 /// (a rows each, stored circularly so that the shift register never copies); columns are
@@ -170,13 +164,7 @@ AffineIterationMap propagate(const LiftedSpec& s, bool affine, double d, int ste
   Eigen::VectorXd dv(1);
   dv << d;
   StepPropagator prop(s.n, 1, w, rw, s.mode, affine, dv);
-  for (int k = steps_from; k < steps_from + steps; ++k) {
-    const WaypointGains& g = per_waypoint(s.gains, k % s.n, "gains", s.n);
-    require_gain("k_f", g.kf);
-    require_gain("k_l", g.kl);
-    StepGains sg{g.kf, Eigen::MatrixXd::Constant(1, 1, g.kl), Eigen::MatrixXd::Identity(1, 1)};
-    prop.step(sg);
-  }
+  for (int k = steps_from; k < steps_from + steps; ++k) prop.step(step_gains(s, k));
   const RowMatrix S = prop.states();
   const Eigen::Index dim = s.n + 1;
   AffineIterationMap out;
@@ -209,25 +197,35 @@ Eigen::MatrixXd planar_iteration_matrix(const PlanarLiftedSpec& s) {
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
   StepPropagator prop(s.n, 2, w, rw, s.mode, false, Eigen::VectorXd::Zero(2));
-  const double c = std::cos(s.turn_angle), sn = std::sin(s.turn_angle);
-  Eigen::MatrixXd R(2, 2);
-  R << c, -sn, sn, c;
-  for (int k = 0; k < s.n; ++k) {
-    const double kf = per_waypoint(s.kf, k, "k_f", s.n);
-    const double ks = per_waypoint(s.kl_sagittal, k, "k_l,sa", s.n);
-    const double kl = per_waypoint(s.kl_lateral, k, "k_l,la", s.n);
-    require_gain("k_f", kf);
-    require_gain("k_l,sa", ks);
-    require_gain("k_l,la", kl);
-    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2, 2);
-    K(0, 0) = ks;  // iteration 0's frame is the world frame: sagittal = x, lateral = y
-    K(1, 1) = kl;
-    prop.step({kf, K, R});
-  }
-  // The map above is in the frame of iteration i (world = G_0); the next state lives in G_{i+1},
-  // R_Delta further on: express it there so that the same matrix serves every iteration.
-  Eigen::MatrixXd A = prop.states().leftCols(2 * (s.n + 1));
-  for (int blk = 0; blk <= s.n; ++blk) A.middleRows(2 * blk, 2) = R.transpose() * A.middleRows(2 * blk, 2);
+  for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
+  return in_next_iteration_frame(prop.states().leftCols(2 * (s.n + 1)), s.turn_angle);
+}
+
+StepGains step_gains(const LiftedSpec& s, int k) {
+  const WaypointGains& g = per_waypoint(s.gains, k % s.n, "gains", s.n);
+  require_gain("k_f", g.kf);
+  require_gain("k_l", g.kl);
+  return {g.kf, Eigen::MatrixXd::Constant(1, 1, g.kl), Eigen::MatrixXd::Identity(1, 1)};
+}
+
+StepGains step_gains(const PlanarLiftedSpec& s, int k) {
+  require_finite("turn angle", s.turn_angle);
+  const int j = k % s.n;
+  const double kf = per_waypoint(s.kf, j, "k_f", s.n);
+  const double ks = per_waypoint(s.kl_sagittal, j, "k_l,sa", s.n);
+  const double kl = per_waypoint(s.kl_lateral, j, "k_l,la", s.n);
+  require_gain("k_f", kf);
+  require_gain("k_l,sa", ks);
+  require_gain("k_l,la", kl);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(2, 2);
+  K(0, 0) = ks;  // iteration 0's frame is the world frame: sagittal = x, lateral = y
+  K(1, 1) = kl;
+  return {kf, K, rotation(s.turn_angle)};
+}
+
+Eigen::MatrixXd in_next_iteration_frame(Eigen::MatrixXd A, double turn_angle) {
+  const Eigen::Matrix2d Rt = rotation(turn_angle).transpose();
+  for (Eigen::Index blk = 0; blk + 1 < A.rows(); blk += 2) A.middleRows(blk, 2) = Rt * A.middleRows(blk, 2);
   return A;
 }
 

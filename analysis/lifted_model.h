@@ -70,6 +70,24 @@ struct PlanarLiftedSpec {
   std::vector<double> kl_lateral{1.0};   /**< 1 or n entries */
 };
 
+/// Gains of one step in the plane of the model: u_new = R (k_f u_0 - K e) (3.23), (3.41), with
+/// the a x a learning gain K and the rotation R_Delta (identity for one axis).
+struct StepGains {
+  double kf;
+  Eigen::MatrixXd K;
+  Eigen::MatrixXd R;
+};
+
+/// The gains of step k (waypoint k mod n of the iteration), validated (InputError naming the
+/// gain; 1 or n entries per gain).
+StepGains step_gains(const LiftedSpec& spec, int k);
+StepGains step_gains(const PlanarLiftedSpec& spec, int k);
+
+/// A planar map computed in the frame of iteration i (world = G_0) re-expressed in G_{i+1},
+/// R_Delta further on: every two-row block (x, y) is rotated by R(turn_angle)^T, so that the
+/// same matrix serves every iteration.
+Eigen::MatrixXd in_next_iteration_frame(Eigen::MatrixXd A, double turn_angle);
+
 struct AffineIterationMap {
   Eigen::MatrixXd A;  /**< homogeneous part */
   Eigen::VectorXd c;  /**< response to the constant disturbance */

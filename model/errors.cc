@@ -43,4 +43,16 @@ void require_int_in_range(const std::string& name, long value, long lo, long hi)
   }
 }
 
+long require_whole_multiple(const std::string& name, double numerator, double denominator,
+                            const std::string& what) {
+  require_finite(name, numerator);
+  require_positive(name, denominator);
+  const double r = numerator / denominator;
+  const double k = std::round(r);
+  if (!(k >= 1.0) || k > 1e12 || std::abs(r - k) > 1e-6 * std::max(1.0, r)) {
+    throw InputError(name, what + " (ratio " + fmt(r) + ")");
+  }
+  return static_cast<long>(k);
+}
+
 }  // namespace oilc

@@ -30,4 +30,10 @@ void require_in_range(const std::string& name, double value, double lo, double h
                       const std::string& unit = "");
 void require_int_in_range(const std::string& name, long value, long lo, long hi);
 
+/// The whole number k >= 1 with numerator = k * denominator, to a relative 1e-6 (durations
+/// typed in decimal are rarely exact in binary). InputError naming `name` with `what` and the
+/// ratio otherwise. The one whole-multiple check of the toolkit.
+long require_whole_multiple(const std::string& name, double numerator, double denominator,
+                            const std::string& what);
+
 }  // namespace oilc

@@ -7,15 +7,8 @@
 
 namespace oilc {
 
-Eigen::Vector2d rotate_planar(double angle, const Eigen::Vector2d& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-
 Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading) {
-  const double c = std::cos(heading), s = std::sin(heading);
-  Eigen::Matrix2d r;
-  r << c, -s, s, c;
+  const Eigen::Matrix2d r = rotation(heading);
   return r * Eigen::Vector2d(gains.kl_sagittal, gains.kl_lateral).asDiagonal() * r.transpose();
 }
 
@@ -193,11 +186,8 @@ LearnedReference VrpOilcLearner::preview(long tick) const {
 PreviousIterationLearner::PreviousIterationLearner(const LearnerSettings& settings,
                                                    const StepPlan& plan)
     : s_(settings), plan_(plan) {
-  const double ticks = plan.iteration_duration() / s_.dt_s;
-  ticks_per_iteration_ = std::lround(ticks);
-  if (ticks_per_iteration_ < 1 || std::abs(ticks - static_cast<double>(ticks_per_iteration_)) > 1e-6) {
-    throw InputError("sim.dt", "T_iter must be an integer multiple of the sampling time");
-  }
+  ticks_per_iteration_ = require_whole_multiple(
+      "sim.dt", plan.iteration_duration(), s_.dt_s, "T_iter must be an integer multiple of the sampling time");
   previous_offset_.assign(static_cast<size_t>(ticks_per_iteration_), Eigen::Vector2d::Zero());
   previous_error_.assign(static_cast<size_t>(ticks_per_iteration_), Eigen::Vector2d::Zero());
 }

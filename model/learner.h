@@ -16,6 +16,7 @@
 #include <array>
 #include <vector>
 
+#include "model/geometry.h"
 #include "model/step_plan.h"
 
 namespace oilc {
@@ -127,8 +128,6 @@ class PreviousIterationLearner final : public Learner {
   std::vector<Eigen::Vector2d> previous_error_;   // v_d - v_m (or v_d - v_c) of it
 };
 
-/// R(angle) about z applied to a planar vector.
-Eigen::Vector2d rotate_planar(double angle, const Eigen::Vector2d& v);
 /// The learning gain of the local frame G (heading psi) expressed in the plane's axes.
 Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading);
 

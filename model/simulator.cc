@@ -5,19 +5,10 @@
 
 #include "model/dcm_controller.h"
 #include "model/errors.h"
+#include "model/geometry.h"
 
 namespace oilc {
 namespace {
-
-long integer_ratio(const std::string& key, double numerator, double denominator,
-                   const std::string& what) {
-  const double r = numerator / denominator;
-  const long k = std::lround(r);
-  if (k < 1 || std::abs(r - static_cast<double>(k)) > 1e-6 * std::max(1.0, r)) {
-    throw InputError(key, what + " (ratio " + std::to_string(r) + ")");
-  }
-  return k;
-}
 
 void validate(const SimulationConfig& c) {
   require_in_range("sim.dt", c.dt_s, 1e-6, 0.1, "s");
@@ -34,7 +25,7 @@ void validate(const SimulationConfig& c) {
   if (c.dt_s > c.dt_ilc * (1.0 + 1e-9)) {
     throw InputError("sim.dt", "must be <= ilc.dt (Definition 3.1.3: dt_ILC >= dt_s)");
   }
-  integer_ratio("ilc.dt", c.dt_ilc, c.dt_s, "must be an integer multiple of sim.dt");
+  require_whole_multiple("ilc.dt", c.dt_ilc, c.dt_s, "must be an integer multiple of sim.dt");
 }
 
 // Rotation into the frame of the current iteration, recomputed only when the heading changes.
@@ -43,21 +34,21 @@ class LocalFrame {
   Eigen::Vector2d to_local(double heading, const Eigen::Vector2d& v) {
     if (heading != heading_) {
       heading_ = heading;
-      c_ = std::cos(heading);
-      s_ = std::sin(heading);
+      to_local_ = rotation(heading).transpose();
     }
-    return {c_ * v.x() + s_ * v.y(), -s_ * v.x() + c_ * v.y()};
+    return to_local_ * v;
   }
 
  private:
-  double heading_ = 0.0, c_ = 1.0, s_ = 0.0;
+  double heading_ = 0.0;
+  Eigen::Matrix2d to_local_ = Eigen::Matrix2d::Identity();
 };
 
 }  // namespace
 
 int waypoints_per_iteration(const SimulationConfig& c) {
   StepPlan plan(c.walk);
-  return static_cast<int>(integer_ratio("ilc.dt", plan.iteration_duration(), c.dt_ilc,
+  return static_cast<int>(require_whole_multiple("ilc.dt", plan.iteration_duration(), c.dt_ilc,
                                         "T_iter = 2 (T_SS + T_DS) must be an integer multiple of "
                                         "ilc.dt"));
 }
@@ -68,9 +59,9 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   const double dt = cfg.dt_s;
   const double t_iter = plan.iteration_duration();
   const int n = waypoints_per_iteration(cfg);
-  const long tpw = integer_ratio("ilc.dt", cfg.dt_ilc, dt, "must be an integer multiple of sim.dt");
+  const long tpw = require_whole_multiple("ilc.dt", cfg.dt_ilc, dt, "must be an integer multiple of sim.dt");
   const long ticks_per_iteration = tpw * n;
-  const long j_oilc = integer_ratio("walk.start_transfer", plan.oilc_start(), dt,
+  const long j_oilc = require_whole_multiple("walk.start_transfer", plan.oilc_start(), dt,
                                     "start transfer + T_DS must be a multiple of sim.dt");
   const double t_end = opt.stop_after_iterations >= 0
                            ? plan.oilc_start() + opt.stop_after_iterations * t_iter

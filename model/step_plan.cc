@@ -5,16 +5,12 @@
 #include <cmath>
 
 #include "model/errors.h"
+#include "model/geometry.h"
 
 namespace oilc {
 namespace {
 
 Eigen::Vector3d planar(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
-
-Eigen::Vector2d rotate(double angle, const Eigen::Vector2d& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 }  // namespace
 
@@ -44,11 +40,11 @@ StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
   heading[0] = 0.0;
   for (int j = 1; j <= steps; ++j) {
     heading[j] = heading[j - 1] + 0.5 * p.turn_angle;
-    origin[j] = origin[j - 1] + rotate(heading[j], {p.step_length, p.step_lateral});
+    origin[j] = origin[j - 1] + rotate_planar(heading[j], {p.step_length, p.step_lateral});
   }
   auto foot = [&](int j) {  // stance foot placed by step j (j = 0: initial left foot)
     const double side = (j % 2 == 0) ? half : -half;
-    return planar(origin[j] + rotate(heading[j], {0.0, side}), vrp_height_);
+    return planar(origin[j] + rotate_planar(heading[j], {0.0, side}), vrp_height_);
   };
   const Eigen::Vector3d start =
       planar(origin[0], vrp_height_);  // standing: VRP = DCM = CoM at the midpoint
