@@ -1,5 +1,6 @@
 add_library(oilc_analysis
   lifted_model.cc
+  mismatch_model.cc
   spectrum.cc
   characteristic_polynomial.cc
   fixed_point.cc

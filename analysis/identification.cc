@@ -31,7 +31,10 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
   c.terminal = e.terminal;
   c.dt_ilc = e.t_iter / e.n;
   c.dt_s = e.dt_s;
-  c.measurement.kind = MeasurementKind::kIdeal;
+  c.model_errors = e.errors;
+  c.measurement = e.measurement;
+  c.measurement.noise_position = 0.0;
+  c.measurement.noise_velocity = 0.0;
   return c;
 }
 
@@ -42,8 +45,9 @@ std::vector<WaypointGains> standing_gains(const StandingExperiment& e) {
   return g;
 }
 
-Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e) {
-  const SimulationConfig c = standing_configuration(e, 1);
+Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int iterations) {
+  require_int_in_range("iterations", iterations, 1, 10000);
+  const SimulationConfig c = standing_configuration(e, iterations);
   const int n = e.n;
   const double amplitude = 0.01;  // [m]; the closed loop is linear, any size gives the same A
   Eigen::MatrixXd A(n + 1, n + 1);
@@ -51,7 +55,8 @@ Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e) {
     SimulationOptions o;
     o.start_at_oilc = true;
     o.learn_at_first_waypoint = true;
-    o.stop_after_iterations = 1;
+    o.stop_after_iterations = iterations;
+    o.actuation_at_rest = true;
     o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
     if (col == 0) {
       o.initial_dcm_offset = {0.0, amplitude};

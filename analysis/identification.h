@@ -28,6 +28,8 @@ struct StandingExperiment {
   double dt_s = 1e-3;       /**< simulation step; T_iter / n must be a multiple of it [s] */
   /// Share of DS in the iteration: T_DS = ds_share T_iter / 2 (thesis: 0.3 of 1.2 s = 0.25).
   double ds_share = 0.25;
+  ModelErrors errors;              /**< the plant's errors (none: the learner's model) */
+  MeasurementSettings measurement; /**< the learner's VRP measurement (noise is switched off) */
 };
 
 /// The simulation configuration of the experiment for `iterations` learning iterations.
@@ -37,7 +39,11 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
 std::vector<WaypointGains> standing_gains(const StandingExperiment& e);
 
 /// A from n+1 simulations of one iteration each, (n+1) x (n+1), state (x, u_0..u_{n-1}).
-Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e);
+/// Each starts with the CoM at rest on its reference (only the DCM offset in its velocity)
+/// and the actuation at rest; with model errors, whose further states the simulation keeps
+/// internally, this is the projection of the full iteration map onto (x, u). With
+/// `iterations` > 1 the simulations run that many iterations: the projection of A^iterations.
+Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int iterations = 1);
 
 struct SimulatedFixedPoint {
   VrpOffsets first_waypoint;     /**< at the first waypoint of the last iteration */

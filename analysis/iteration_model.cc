@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "analysis/mismatch_model.h"
 #include "model/errors.h"
 #include "model/step_plan.h"
 
@@ -30,6 +31,7 @@ void validate(const IterationModel& m) {
   if (m.terminal == TerminalAnchor::kPrinted && m.n < 2) {
     throw InputError("terminal", "the printed terminal needs waypoints >= 2");
   }
+  validate(m.plant, m.waypoint_duration());
 }
 
 std::vector<bool> single_support_pattern(int n, double t_iter, double ds_share) {
@@ -87,7 +89,18 @@ PlanarLiftedSpec planar_spec(const IterationModel& m) {
 }
 
 Eigen::MatrixXd build_iteration_matrix(const IterationModel& m) {
+  if (!m.plant.is_nominal()) {
+    return m.needs_plane() ? mismatch_planar_iteration_matrix(planar_spec(m), m.plant)
+                           : mismatch_iteration_matrix(lifted_spec(m), m.plant);
+  }
   return m.needs_plane() ? planar_iteration_matrix(planar_spec(m)) : iteration_matrix(lifted_spec(m));
+}
+
+long iteration_matrix_dimension(const IterationModel& m) {
+  validate(m);
+  const int axes = m.needs_plane() ? 2 : 1;
+  if (m.plant.is_nominal()) return static_cast<long>(axes) * (m.n + 1);
+  return mismatch_dimension(m.plant, waypoint_interval(m.waypoint_duration(), m.b, m.kxi), m.n, axes);
 }
 
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
@@ -95,6 +108,7 @@ bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
     if (why_not) *why_not = why;
     return false;
   };
+  if (!m.plant.is_nominal()) return no("the plant is not the learner's model (mismatch model)");
   if (!m.constant_gains()) return no("k_f varies between SS and DS: A has no four-term polynomial");
   if (m.terminal != TerminalAnchor::kAnalysis) return no("the printed terminal changes the polynomial");
   if (m.needs_plane() && m.turn_angle != 0.0 && m.kl_sagittal != m.kl_lateral) {
@@ -144,7 +158,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
   validate(m);
   SpectrumReport r;
   const bool poly = choose_polynomial(m, o.method, &r.reason);
-  const long dim = (m.needs_plane() ? 2L : 1L) * (m.n + 1);
+  const long dim = iteration_matrix_dimension(m);
   std::optional<Eigen::MatrixXd> A;
   if (poly) {
     std::string finder;

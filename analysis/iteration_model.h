@@ -8,6 +8,7 @@
 
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/lifted_model.h"
+#include "analysis/plant_mismatch.h"
 #include "analysis/spectrum.h"
 
 namespace oilc {
@@ -26,6 +27,7 @@ struct IterationModel {
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
   bool planar = false;       /**< both axes (also implied by per-axis gains or turning) */
+  PlantMismatch plant;       /**< the robot where it is not the learner's model */
 
   double waypoint_duration() const { return t_iter / n; }
   bool constant_gains() const { return kf_ss == kf_ds; }
@@ -46,13 +48,17 @@ std::vector<bool> single_support_pattern(int n, double t_iter, double ds_share);
 LiftedSpec lifted_spec(const IterationModel& m, bool sagittal = false);
 PlanarLiftedSpec planar_spec(const IterationModel& m);
 
-/// The iteration matrix: (n+1) x (n+1), or 2(n+1) x 2(n+1) for the plane.
+/// The iteration matrix: (n+1) x (n+1), or 2(n+1) x 2(n+1) for the plane; with a plant that
+/// is not nominal, the mismatched matrix of dimension axes (P + n), P the plant's states.
 Eigen::MatrixXd build_iteration_matrix(const IterationModel& m);
+/// Its dimension, without building it.
+long iteration_matrix_dimension(const IterationModel& m);
 
 enum class SpectrumMethod { kAuto, kDense, kPolynomial };
 
-/// The polynomial route applies for constant gains, the analysis terminal, and one axis,
-/// two uncoupled axes (no turning) or an isotropic plane. `why_not` gets the reason otherwise.
+/// The polynomial route applies for a nominal plant, constant gains, the analysis terminal, and
+/// one axis, two uncoupled axes (no turning) or an isotropic plane. `why_not` gets the reason
+/// otherwise.
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not = nullptr);
 
 struct SpectrumReport {

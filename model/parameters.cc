@@ -103,6 +103,8 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       real("model.height_error", 0.0, -0.3, 0.3, "m",
            "CoM height estimate error; realised horizontal force scales by (dz+err)/dz"),
       real("model.actuation_lag", 0.0, 0.0, 0.2, "s", "first-order lag of the contact force"),
+      integer("model.delay_samples", 0, 0, 100,
+              "pure delay of the realised contact force, in control samples of sim.dt"),
       real("controller.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi (2.14)"),
       real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: 77.5 kg)"),
       real("disturbance.force_lateral", 0.0, -2000.0, 2000.0, "N",
@@ -150,6 +152,13 @@ long parse_integer(const std::string& key, const std::string& text) {
     throw InputError(key, "expected an integer, got '" + text + "'");
   }
   return v;
+}
+
+const ParameterSpec& simulation_parameter(const std::string& key) {
+  for (const ParameterSpec& s : simulation_parameters()) {
+    if (s.key == key) return s;
+  }
+  throw InputError(key, "unknown configuration key");
 }
 
 ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(specs) {
@@ -285,6 +294,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.model_errors.mass_error = p.real("model.mass_error");
   c.model_errors.height_error = p.real("model.height_error");
   c.model_errors.actuation_lag = p.real("model.actuation_lag");
+  c.model_errors.delay_samples = static_cast<int>(p.integer("model.delay_samples"));
   c.disturbances.force = {p.real("disturbance.force_sagittal"), p.real("disturbance.force_lateral")};
   c.disturbances.force_start = p.real("disturbance.force_start");
   c.disturbances.cop_offset_lateral = p.real("disturbance.cop_offset_lateral");

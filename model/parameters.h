@@ -26,6 +26,8 @@ struct ParameterSpec {
 
 /// Every key `oilc simulate` accepts, in documentation order.
 const std::vector<ParameterSpec>& simulation_parameters();
+/// The entry of `key` in simulation_parameters() (its range is the one home of that range).
+const ParameterSpec& simulation_parameter(const std::string& key);
 
 /// Values for the keys of a parameter table; every value is validated when it is set.
 class ParameterSet {

@@ -3,15 +3,9 @@
 #include <cmath>
 
 #include "model/errors.h"
+#include "model/geometry.h"
 
 namespace oilc {
-namespace {
-Eigen::Vector2d rotate(double angle, const Eigen::Vector2d& v) {
-  const double c = std::cos(angle), s = std::sin(angle);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
-}  // namespace
-
 PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, double vrp_height,
                                const ModelErrors& errors, const Disturbances& disturbances,
                                unsigned seed)
@@ -27,6 +21,7 @@ PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, doub
   require_in_range("model.mass_error", errors.mass_error, -0.5, 1.0);
   require_in_range("model.height_error", errors.height_error, -0.5 * vrp_height, vrp_height, "m");
   require_in_range("model.actuation_lag", errors.actuation_lag, 0.0, 1.0, "s");
+  require_int_in_range("model.delay_samples", errors.delay_samples, 0, 1000);
   require_positive("disturbance.impulse_duration", dist_.impulse_duration, "s");
 }
 
@@ -41,20 +36,29 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
     // Repetitive CoP shift under the stance foot (swing-leg compensating torque): the realised
     // VRP moves by the offset, so the force changes by -m/b^2 offset.
     const Eigen::Vector2d offset =
-        rotate(phase.heading, {dist_.cop_offset_sagittal, phase.side * dist_.cop_offset_lateral});
+        rotate_planar(phase.heading, {dist_.cop_offset_sagittal, phase.side * dist_.cop_offset_lateral});
     target.head<2>() -= model_mass_ / (b_ * b_) * offset;
   }
   // A CoM height estimate that is off by err makes the CoP placement realise (dz+err)/dz of the
   // commanded horizontal force.
   target.head<2>() *= (vrp_height_ + errors_.height_error) / vrp_height_;
+  if (!lag_started_) {
+    // Without a history the lag and the delay line start at the first force (no start-up
+    // transient), or at rest on request.
+    lagged_contact_ = target;
+    if (actuation_at_rest_) lagged_contact_.head<2>().setZero();
+    delay_line_.assign(static_cast<size_t>(errors_.delay_samples), lagged_contact_);
+    lag_started_ = true;
+  }
   Eigen::Vector3d contact = target;
   if (errors_.actuation_lag > 0.0) {
-    if (!lag_started_) {
-      lagged_contact_ = target;
-      lag_started_ = true;
-    }
     lagged_contact_ += (target - lagged_contact_) * (1.0 - std::exp(-dt / errors_.actuation_lag));
     contact = lagged_contact_;
+  }
+  if (!delay_line_.empty()) {
+    // Pure delay of K samples: the contacts realise the force of K samples ago.
+    std::swap(contact, delay_line_[delay_head_]);
+    delay_head_ = (delay_head_ + 1) % delay_line_.size();
   }
   Eigen::Vector3d external = Eigen::Vector3d::Zero();
   if (t >= dist_.force_start) external.head<2>() = dist_.force;
@@ -64,7 +68,7 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
     const double impulse = dist_.touchdown_impulse + dist_.touchdown_impulse_std * normal_(rng_);
     impulse_force_ = impulse / dist_.impulse_duration;
     impulse_until_ = phase.t_start + dist_.impulse_duration;
-    impulse_direction_ = rotate(phase.heading, {0.0, static_cast<double>(phase.side)});
+    impulse_direction_ = rotate_planar(phase.heading, {0.0, static_cast<double>(phase.side)});
   }
   if (t < impulse_until_) external.head<2>() += impulse_force_ * impulse_direction_;
   return {contact, external, contact + external + true_mass_ * g};

@@ -4,6 +4,7 @@
 // contacts with model errors, the disturbances, and the three VRP measurements of Section 2.1.4.
 #include <Eigen/Core>
 #include <random>
+#include <vector>
 
 #include "model/step_plan.h"
 
@@ -14,6 +15,7 @@ struct ModelErrors {
   double height_error = 0.0;   /**< CoM height estimate minus true height [m]; scales the
                                     realised horizontal force by (dz + err) / dz */
   double actuation_lag = 0.0;  /**< first-order lag of the contact force [s]; 0 = none */
+  int delay_samples = 0;       /**< pure delay of the realised contact force [control samples] */
 };
 
 struct Disturbances {
@@ -58,6 +60,10 @@ class PointMassPlant {
   /// Exact integration of the point mass over dt for a constant total force.
   void integrate(const Eigen::Vector3d& total_force, double dt);
 
+  /// Starts the lag and the delay line at rest (no horizontal contact force) instead of at the
+  /// first commanded force: the initial state the lifted model's deviation coordinates assume.
+  void start_actuation_at_rest() { actuation_at_rest_ = true; }
+
   const PointMassState& state() const { return state_; }
   void set_state(const PointMassState& s) { state_ = s; }
   double true_mass() const { return true_mass_; }
@@ -72,6 +78,9 @@ class PointMassPlant {
   PointMassState state_;
   Eigen::Vector3d lagged_contact_ = Eigen::Vector3d::Zero();
   bool lag_started_ = false;
+  bool actuation_at_rest_ = false;
+  std::vector<Eigen::Vector3d> delay_line_;  // realised contact forces of the last K samples
+  size_t delay_head_ = 0;                    // index of the oldest entry
   int last_touchdown_phase_ = -1;
   double impulse_force_ = 0.0;   // lateral pulse force of the current touchdown [N]
   double impulse_until_ = -1.0;  // [s]

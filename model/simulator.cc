@@ -72,6 +72,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   const DcmController controller{cfg.walk.b, cfg.kxi};
   PointMassPlant plant(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(),
                        cfg.model_errors, cfg.disturbances, cfg.seed);
+  if (opt.actuation_at_rest) plant.start_actuation_at_rest();
   VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + 7919u);
 
   LearnerSettings ls;

@@ -39,6 +39,8 @@ struct SimulationOptions {
   Eigen::Vector2d initial_dcm_offset = Eigen::Vector2d::Zero();  /**< xi - xi_d [m] */
   std::vector<Eigen::Vector2d> initial_deviations;  /**< v_l - v_d of waypoints 0..n-1 [m] */
   bool learn_at_first_waypoint = false;
+  /// Start the actuation lag and delay line at rest rather than at the first commanded force.
+  bool actuation_at_rest = false;
   /// Stop at the start of this OILC iteration (< 0: run the whole plan).
   int stop_after_iterations = -1;
 };

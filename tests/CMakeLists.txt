@@ -26,3 +26,4 @@ add_test(NAME report_renders
                  $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
 set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 600)
 oilc_test(tuning_fit_test tuning_fit_test.cc)
+oilc_test(mismatch_model_test mismatch_model_test.cc)

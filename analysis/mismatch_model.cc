@@ -1,0 +1,337 @@
+#include "analysis/mismatch_model.h"
+
+#include <unsupported/Eigen/MatrixFunctions>
+#include <cmath>
+
+#include "model/defaults.h"
+#include "model/errors.h"
+#include "model/parameters.h"
+#include "model/trajectory.h"
+
+namespace oilc {
+
+bool PlantMismatch::is_nominal() const {
+  return mass_error == 0.0 && height_error == 0.0 && actuation_lag == 0.0 && delay_samples == 0 &&
+         measurement == MeasurementKind::kIdeal && sample_time == 0.0;
+}
+
+double height_scale(const PlantMismatch& p, double b, double gravity) {
+  const double dz = b * b * gravity;
+  return (dz + p.height_error) / dz;
+}
+
+double force_scale(const PlantMismatch& p, double b, double gravity) {
+  return height_scale(p, b, gravity) / (1.0 + p.mass_error);
+}
+
+namespace {
+void require_key_range(const std::string& flag, const std::string& key, double value) {
+  const ParameterSpec& s = simulation_parameter(key);
+  require_in_range(flag, value, s.min, s.max, s.unit);
+}
+}  // namespace
+
+void validate(const PlantMismatch& p, double waypoint_duration) {
+  require_key_range("mass-error", "model.mass_error", p.mass_error);
+  require_key_range("height-error", "model.height_error", p.height_error);
+  require_key_range("actuation-lag", "model.actuation_lag", p.actuation_lag);
+  const ParameterSpec& delay = simulation_parameter("model.delay_samples");
+  require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(delay.min),
+                       static_cast<long>(delay.max));
+  require_key_range("lowpass-cutoff", "measurement.lowpass_cutoff", p.lowpass_cutoff);
+  require_finite("sample-time", p.sample_time);
+  if (p.sample_time < 0.0) throw InputError("sample-time", "must be >= 0 s (0: continuous time)");
+  if (p.sample_time > 0.0) {
+    const ParameterSpec& dt = simulation_parameter("sim.dt");
+    require_in_range("sample-time", p.sample_time, dt.min, dt.max, dt.unit);
+    require_whole_multiple("sample-time", waypoint_duration, p.sample_time,
+                           "the waypoint duration T = T_iter / n must be a whole multiple of it");
+  } else if (p.delay_samples > 0) {
+    throw InputError("delay-samples", "a delay in control samples needs --sample-time > 0");
+  }
+}
+
+const char* measurement_name(MeasurementKind kind) {
+  switch (kind) {
+    case MeasurementKind::kIdeal: return "ideal";
+    case MeasurementKind::kForceSensor: return "force-sensor";
+    case MeasurementKind::kDcmModel: return "dcm-model";
+  }
+  return "ideal";
+}
+
+MeasurementKind parse_measurement(const std::string& name, const std::string& text) {
+  for (MeasurementKind k : {MeasurementKind::kIdeal, MeasurementKind::kForceSensor, MeasurementKind::kDcmModel}) {
+    if (text == measurement_name(k)) return k;
+  }
+  throw InputError(name, "must be one of ideal | force-sensor | dcm-model, got '" + text + "'");
+}
+
+namespace {
+
+// Indices of the plant states; -1 where a state is absent.
+struct Layout {
+  int p = 0, q = 1, z = -1, delay = -1, vf = -1, dprev = -1, rf = -1, e = -1;
+  int size = 2;
+  std::vector<std::string> names{"com", "com_velocity"};
+
+  int add(const std::string& name) {
+    names.push_back(name);
+    return size++;
+  }
+};
+
+Layout layout(const PlantMismatch& pl, bool sampled) {
+  Layout L;
+  if (pl.actuation_lag > 0.0) L.z = L.add("lagged_force");
+  if (sampled && pl.delay_samples > 0) {
+    L.delay = L.size;
+    for (int i = 0; i < pl.delay_samples; ++i) L.add("delayed_force_" + std::to_string(i + 1));
+  }
+  if (pl.measurement == MeasurementKind::kDcmModel) {
+    L.vf = L.add("filtered_velocity");
+    if (sampled) L.dprev = L.add("previous_dcm");
+    L.rf = L.add("filtered_dcm_rate");
+  }
+  if (sampled) L.e = L.add("error_sample");
+  return L;
+}
+
+// Continuous time: d/dt (Y, v_r, s, xi_r) = F (Y, v_r, s, xi_r), with the reference generator
+// v_r' = s, s' = 0, xi_r' = (xi_r - v_r) / b started at (u_k, (u_{k+1} - u_k)/T, r*_k).
+PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, ErrorSignal mode) {
+  const Layout L = layout(pl, false);
+  const int P = L.size, vr = P, s = P + 1, xr = P + 2;
+  const double b = w.b, zeta = w.zeta;
+  const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
+  const double wc = 2.0 * M_PI * pl.lowpass_cutoff;
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(P + 3, P + 3);
+  // f = x - v_c, v_c = v_r + zeta (x + b x_dot - xi_r)  (3.3), (2.5)
+  Eigen::RowVectorXd f = Eigen::RowVectorXd::Zero(P + 3);
+  f(L.p) = 1.0 - zeta;
+  f(L.q) = -zeta * b;
+  f(vr) = -1.0;
+  f(xr) = zeta;
+  Eigen::RowVectorXd contact = h * f;
+  if (L.z >= 0) {
+    F.row(L.z) = (h * f) / pl.actuation_lag;
+    F(L.z, L.z) -= 1.0 / pl.actuation_lag;
+    contact.setZero();
+    contact(L.z) = 1.0;
+  }
+  F(L.p, L.q) = 1.0;
+  F.row(L.q) = contact / (b * b * mass);
+  if (L.vf >= 0) {
+    F(L.vf, L.q) = wc;
+    F(L.vf, L.vf) = -wc;
+    // d/dt (x + b v_f) = x_dot + b wc (x_dot - v_f), filtered once more.
+    F(L.rf, L.q) = wc * (1.0 + b * wc);
+    F(L.rf, L.vf) = -wc * b * wc;
+    F(L.rf, L.rf) = -wc;
+  }
+  F(vr, s) = 1.0;
+  F(xr, xr) = 1.0 / b;
+  F(xr, vr) = -1.0 / b;
+  const Eigen::MatrixXd G = (F * w.T).exp();
+
+  Eigen::MatrixXd start = Eigen::MatrixXd::Zero(3, 3);  // (v_r, s, xi_r) from (u_k, u_{k+1}, r_{k+1})
+  start.row(0) << 1.0, 0.0, 0.0;
+  start.row(1) << -1.0 / w.T, 1.0 / w.T, 0.0;
+  start.row(2) << w.alpha, w.beta, w.gamma;  // (2.8) at t = 0
+  PlantBlock out;
+  out.states = L.names;
+  out.Phi = G.topLeftCorner(P, P);
+  out.Gamma = G.topRightCorner(P, 3) * start;
+
+  // The error at the waypoint instant (left limit: v_r = u_k, xi_r = r_k before the update).
+  out.C = Eigen::RowVectorXd::Zero(P);
+  if (mode == ErrorSignal::kCommanded || pl.measurement != MeasurementKind::kDcmModel) {
+    // v_c = u_k + zeta (x + b x_dot - r_k)  (3.22)
+    out.C(L.p) = zeta;
+    out.C(L.q) = zeta * b;
+    out.d_u = 1.0;
+    out.d_r = -zeta;
+  }
+  if (mode == ErrorSignal::kMeasured) {
+    const double scale = pl.measurement == MeasurementKind::kForceSensor ? 1.0 : 1.0 / mass;
+    switch (pl.measurement) {
+      case MeasurementKind::kIdeal:         // x - b^2 x_dd: the VRP of the total force
+      case MeasurementKind::kForceSensor:   // (2.16): x - b^2 F_contact / m_model
+        if (L.z >= 0) {
+          out.C.setZero();
+          out.d_u = out.d_r = 0.0;
+          out.C(L.p) = 1.0;
+          out.C(L.z) = -scale;
+        } else {  // x - scale h (x - v_c)
+          out.C *= scale * h;
+          out.d_u *= scale * h;
+          out.d_r *= scale * h;
+          out.C(L.p) += 1.0 - scale * h;
+        }
+        break;
+      case MeasurementKind::kDcmModel:  // (2.17): (x + b v_f) - b (filtered DCM rate)
+        out.C(L.p) = 1.0;
+        out.C(L.vf) = b;
+        out.C(L.rf) = -b;
+        break;
+    }
+  }
+  return out;
+}
+
+// Sampled: the simulator's control loop, one sample at a time, on the columns of Y.
+void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInterval& w,
+                    ErrorSignal mode, Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
+                    const Eigen::RowVectorXd& xi_r) {
+  const double b = w.b, zeta = w.zeta, dt = pl.sample_time;
+  const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
+  const Eigen::RowVectorXd x = Y.row(L.p), v = Y.row(L.q);
+  const Eigen::RowVectorXd v_c = v_r + zeta * (x + b * v - xi_r);  // (3.3)
+  const Eigen::RowVectorXd target = h * (x - v_c);                  // (2.5), height error
+  Eigen::RowVectorXd realised = target;
+  if (L.z >= 0) {
+    Y.row(L.z) += (target - Y.row(L.z)) * (1.0 - std::exp(-dt / pl.actuation_lag));
+    realised = Y.row(L.z);
+  }
+  if (L.delay >= 0) {  // the contacts realise the force of K samples ago
+    const int K = pl.delay_samples;
+    const Eigen::RowVectorXd oldest = Y.row(L.delay + K - 1);
+    for (int i = K - 1; i > 0; --i) Y.row(L.delay + i) = Y.row(L.delay + i - 1);
+    Y.row(L.delay) = realised;
+    realised = oldest;
+  }
+  const Eigen::RowVectorXd a = realised / (b * b * mass);
+  Eigen::RowVectorXd v_m;
+  switch (pl.measurement) {
+    case MeasurementKind::kIdeal: v_m = x - realised / mass; break;
+    case MeasurementKind::kForceSensor: v_m = x - realised; break;
+    case MeasurementKind::kDcmModel: {
+      const double g = 1.0 - std::exp(-2.0 * M_PI * pl.lowpass_cutoff * dt);
+      Y.row(L.vf) += g * (v - Y.row(L.vf));
+      const Eigen::RowVectorXd xi_m = x + b * Y.row(L.vf);
+      Y.row(L.rf) += g * ((xi_m - Y.row(L.dprev)) / dt - Y.row(L.rf));
+      Y.row(L.dprev) = xi_m;
+      v_m = xi_m - b * Y.row(L.rf);
+      break;
+    }
+  }
+  Y.row(L.e) = mode == ErrorSignal::kMeasured ? v_m : v_c;
+  Y.row(L.p) += v * dt + 0.5 * dt * dt * a;
+  Y.row(L.q) += dt * a;
+}
+
+PlantBlock sampled_block(const PlantMismatch& pl, const WaypointInterval& w, ErrorSignal mode) {
+  const Layout L = layout(pl, true);
+  const int P = L.size;
+  const long ticks = require_whole_multiple("sample-time", w.T, pl.sample_time,
+                                            "the waypoint duration must be a whole multiple of it");
+  // Columns: the P plant states, then u_k, u_{k+1}, r_{k+1}.
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(P, P + 3);
+  Y.leftCols(P).setIdentity();
+  Eigen::RowVectorXd v_r(P + 3), xi_r(P + 3);
+  for (long q = 0; q < ticks; ++q) {
+    const double t = pl.sample_time * static_cast<double>(q);
+    const double f = vrp_weight(PolynomialOrder::kLinear, t, w.T);
+    const DcmCoefficients c = dcm_coefficients(PolynomialOrder::kLinear, t, w.T, w.b);  // (2.8)
+    v_r.setZero();
+    xi_r.setZero();
+    v_r(P) = 1.0 - f;
+    v_r(P + 1) = f;
+    xi_r(P) = c.alpha;
+    xi_r(P + 1) = c.beta;
+    xi_r(P + 2) = c.gamma;
+    sample_columns(pl, L, w, mode, Y, v_r, xi_r);
+  }
+  PlantBlock out;
+  out.states = L.names;
+  out.Phi = Y.leftCols(P);
+  out.Gamma = Y.rightCols(3);
+  out.C = Eigen::RowVectorXd::Zero(P);
+  out.C(L.e) = 1.0;  // the learner learns from the sample before the waypoint instant
+  return out;
+}
+
+}  // namespace
+
+PlantBlock plant_block(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode) {
+  validate(plant, w.T);
+  return plant.sample_time > 0.0 ? sampled_block(plant, w, mode) : continuous_block(plant, w, mode);
+}
+
+void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode,
+                          Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
+                          const Eigen::RowVectorXd& xi_r) {
+  validate(plant, w.T);
+  if (!(plant.sample_time > 0.0)) throw InputError("sample-time", "needs a sampled plant (> 0 s)");
+  const Layout L = layout(plant, true);
+  if (Y.rows() != L.size || v_r.size() != Y.cols() || xi_r.size() != Y.cols()) {
+    throw InputError("plant state", "needs " + std::to_string(L.size) + " rows and matching references");
+  }
+  sample_columns(plant, L, w, mode, Y, v_r, xi_r);
+}
+
+long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes) {
+  validate(plant, w.T);
+  return static_cast<long>(axes) * (layout(plant, plant.sample_time > 0.0).size + n);
+}
+
+MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant,
+                                       const ReferenceWeights& rw)
+    : n_(n), a_(axes), P_(plant.size()), plant_(plant), rw_(rw) {
+  const int dim = a_ * (P_ + n_);
+  S_ = RowMatrix::Identity(dim, dim);
+}
+
+void MismatchPropagator::step(const StepGains& g) {
+  const Eigen::Index cols = S_.cols();
+  RowMatrix r = RowMatrix::Zero(a_, cols), r_next = r;
+  for (int m = 0; m < n_; ++m) {
+    const auto u = S_.middleRows(u_row(m), a_);
+    r.noalias() += rw_.before[m] * u;
+    if (m >= 1) r_next.noalias() += rw_.before[m - 1] * u;
+  }
+  const RowMatrix u0 = S_.middleRows(u_row(0), a_);
+  RowMatrix e = plant_.d_u * u0 + plant_.d_r * r;
+  for (int j = 0; j < P_; ++j) {
+    if (plant_.C(j) != 0.0) e.noalias() += plant_.C(j) * S_.middleRows(a_ * j, a_);
+  }
+  const RowMatrix u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
+  r_next.noalias() += rw_.before[n_ - 1] * u_new;        // r_{k+1}, the newest waypoint included
+  const RowMatrix u1 = n_ >= 2 ? RowMatrix(S_.middleRows(u_row(1), a_)) : u_new;
+  RowMatrix Y_next = RowMatrix::Zero(a_ * P_, cols);
+  for (int j = 0; j < P_; ++j) {
+    auto out = Y_next.middleRows(a_ * j, a_);
+    for (int i = 0; i < P_; ++i) {
+      if (plant_.Phi(j, i) != 0.0) out.noalias() += plant_.Phi(j, i) * S_.middleRows(a_ * i, a_);
+    }
+    out.noalias() += plant_.Gamma(j, 0) * u0 + plant_.Gamma(j, 1) * u1 + plant_.Gamma(j, 2) * r_next;
+  }
+  S_.middleRows(u_row(0), a_) = u_new;  // the oldest waypoint's slot takes the newest
+  offset_ = (offset_ + 1) % n_;
+  S_.topRows(a_ * P_) = Y_next;
+}
+
+Eigen::MatrixXd MismatchPropagator::states() const {
+  Eigen::MatrixXd out(S_.rows(), S_.cols());
+  out.topRows(a_ * P_) = S_.topRows(a_ * P_);
+  for (int m = 0; m < n_; ++m) out.middleRows(a_ * (P_ + m), a_) = S_.middleRows(u_row(m), a_);
+  return out;
+}
+
+Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& s, const PlantMismatch& plant) {
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1));
+  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
+  return prop.states();
+}
+
+Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& s, const PlantMismatch& plant) {
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 2));
+  MismatchPropagator prop(s.n, 2, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
+  return in_next_iteration_frame(prop.states(), s.turn_angle);
+}
+
+}  // namespace oilc

@@ -1,0 +1,80 @@
+#pragma once
+// The lifted model of VRP-OILC when the plant is not the learner's model (docs/robustness.md).
+//
+// Over one waypoint interval the learner's reference is fixed by three numbers per axis: the
+// VRP deviations u_k, u_{k+1} at its ends and the learned DCM r_{k+1} at its end (the closed
+// form (2.7)/(2.8) between them). The plant's deviation state Y (CoM position and velocity, the
+// lag, the delay line, the measurement filters, and for a sampled loop the error sample the
+// learner reads next) therefore evolves linearly as
+//   Y_{k+1} = Phi Y_k + Gamma (u_k, u_{k+1}, r_{k+1}),
+// and the learner reads the error e_k = C Y_k + d_u u_k + d_r r_k at the waypoint instant (the
+// left limit, with the reference r_k before the update). In continuous time Phi and Gamma come
+// from one matrix exponential of the plant and a reference generator; sampled, from the control
+// loop run sample by sample as the simulator runs it (force held over each sample, the error of
+// the previous sample learned from). With a nominal plant the CoM decouples and the DCM error
+// obeys (3.32): the model of Section 3.2 with one extra stable mode, e^{-T/b} per interval.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "analysis/lifted_model.h"
+#include "analysis/plant_mismatch.h"
+
+namespace oilc {
+
+/// One waypoint interval of the plant, per axis (the plant is the same on both axes).
+struct PlantBlock {
+  std::vector<std::string> states;  /**< names of the entries of Y, in order */
+  Eigen::MatrixXd Phi;              /**< P x P */
+  Eigen::MatrixXd Gamma;            /**< P x 3: responses to u_k, u_{k+1}, r_{k+1} */
+  Eigen::RowVectorXd C;             /**< the learner's error signal read from Y */
+  double d_u = 0.0;                 /**< its feed-through of u_k */
+  double d_r = 0.0;                 /**< its feed-through of r_k */
+  int size() const { return static_cast<int>(states.size()); }
+};
+
+/// The plant block of interval w for the error signal `mode` (measured: the VRP of
+/// `plant.measurement`; commanded: v_c). Continuous for sample_time 0, else sampled.
+/// @pre validate(plant, w.T).
+PlantBlock plant_block(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode);
+
+/// Applies step maps of the mismatched loop to many lifted states at once (columns). Rows hold
+/// the plant states (state-major: entry j of Y for each of the `axes` axes) and then the
+/// offsets u_0..u_{n-1} (stored circularly).
+class MismatchPropagator {
+ public:
+  MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw);
+  /// One waypoint: learn (3.23)/(3.41) from e_k, then the plant over the interval.
+  void step(const StepGains& g);
+  /// The propagated states in logical order (Y, u_0, ..., u_{n-1}).
+  Eigen::MatrixXd states() const;
+
+ private:
+  using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Eigen::Index u_row(int m) const { return a_ * (P_ + (offset_ + m) % n_); }
+
+  int n_, a_, P_;
+  PlantBlock plant_;
+  ReferenceWeights rw_;
+  RowMatrix S_;
+  int offset_ = 0;
+};
+
+/// Dimension of the lifted state: axes * (plant states + n).
+long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes);
+
+/// The mismatched iteration matrix (one axis, or the plane in the frame of the iteration), the
+/// product of the n step maps; state (Y, u_0..u_{n-1}).
+Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& spec, const PlantMismatch& plant);
+Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& spec,
+                                                 const PlantMismatch& plant);
+
+/// One sample of the sampled loop, applied to plant states Y (P x columns, one axis) under the
+/// reference values v_r and xi_r of that sample (rows over the same columns): what the
+/// simulator does in one control period. Exposed so that tests can start the lifted model in
+/// the simulator's state.
+void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode,
+                          Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
+                          const Eigen::RowVectorXd& xi_r);
+
+}  // namespace oilc

@@ -1,0 +1,45 @@
+#pragma once
+// A plant that is not the learner's model: the errors of the point-mass simulation (mass,
+// CoM height, actuation lag, a pure delay), the learner's VRP measurement, and the sampling
+// of the control loop. docs/robustness.md says what each means physically.
+//
+// The learner and the DCM controller keep the model's b, k_xi and mass; the realised contact
+// force per unit model mass is h f / b^2 with f = x - v_c (2.5) and h = (dz + height_error) / dz,
+// passed through the lag and the delay; the CoM accelerates by 1 / (1 + mass_error) of it.
+// Altogether x_dd = kappa f / b^2 with the force scale
+//   kappa = (1 + height_error / dz) / (1 + mass_error),  dz = b^2 g.
+#include <string>
+
+#include "model/plant.h"
+
+namespace oilc {
+
+struct PlantMismatch {
+  double mass_error = 0.0;     /**< true mass / model mass - 1 [-] */
+  double height_error = 0.0;   /**< CoM height estimate minus true height [m] */
+  double actuation_lag = 0.0;  /**< first-order lag of the contact force [s]; 0 = none */
+  int delay_samples = 0;       /**< pure delay of the contact force [samples of sample_time] */
+  MeasurementKind measurement = MeasurementKind::kIdeal;  /**< the learner's VRP measurement */
+  double lowpass_cutoff = 5.0; /**< cutoff of the dcm-model low-pass filters [Hz] */
+  double sample_time = 0.0;    /**< control period dt_s [s]; 0 = continuous time */
+
+  /// Whether the plant is the learner's model in continuous time: the nominal lifted model
+  /// of Section 3.2 applies unchanged.
+  bool is_nominal() const;
+};
+
+/// h = (dz + height_error) / dz, the scale of the realised horizontal force, dz = b^2 g.
+double height_scale(const PlantMismatch& p, double b, double gravity);
+/// kappa = h / (1 + mass_error): x_dd = kappa f / b^2.
+double force_scale(const PlantMismatch& p, double b, double gravity);
+
+/// The parameter names and ranges are the simulator's keys (model.mass_error, ...), named as
+/// the command-line flags (--mass-error, ...). A sampled plant needs T / sample_time whole; a
+/// delay needs sample_time > 0. InputError otherwise.
+void validate(const PlantMismatch& p, double waypoint_duration);
+
+/// "ideal", "force-sensor", "dcm-model" and back (InputError naming `name` for other text).
+const char* measurement_name(MeasurementKind kind);
+MeasurementKind parse_measurement(const std::string& name, const std::string& text);
+
+}  // namespace oilc
