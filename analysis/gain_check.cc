@@ -17,6 +17,12 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
     os << def;
     return ParameterSpec{std::move(key), T::kReal, os.str(), lo, hi, {}, std::move(unit), std::move(what)};
   };
+  auto from_simulation = [](const std::string& key) { return simulation_parameter(key); };
+  auto interval = [](std::string key, const std::string& of, bool whole) {
+    const ParameterSpec& s = simulation_parameter(of);
+    return ParameterSpec{std::move(key), T::kInterval, "0,0", s.min, s.max, {}, s.unit,
+                         "uncertainty box: range of " + of, whole};
+  };
   static const std::vector<ParameterSpec> specs = {
       real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS"),
       real("walking.t_ds", d::kDoubleSupport, 0.01, 10.0, "s", "double support duration T_DS"),
@@ -30,6 +36,19 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
       ParameterSpec{"learning.mode", T::kChoice, "measured", 0, 0, {"measured", "commanded"}, "",
                     "error signal (the homogeneous matrix is the same for both)"},
       real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
+      // The robot where it is not the model (the simulator's keys, docs/robustness.md).
+      from_simulation("model.mass_error"),
+      from_simulation("model.height_error"),
+      from_simulation("model.actuation_lag"),
+      from_simulation("model.delay_samples"),
+      from_simulation("measurement"),
+      from_simulation("measurement.lowpass_cutoff"),
+      real("control.sample_time", 0.0, 0.0, simulation_parameter("sim.dt").max, "s",
+           "control period dt_s of the sampled loop; 0 = continuous time"),
+      interval("uncertainty.mass_error", "model.mass_error", false),
+      interval("uncertainty.height_error", "model.height_error", false),
+      interval("uncertainty.actuation_lag", "model.actuation_lag", false),
+      interval("uncertainty.delay_samples", "model.delay_samples", true),
   };
   return specs;
 }
@@ -52,8 +71,25 @@ IterationModel gain_file_model(const ParameterSet& p) {
   m.kl_lateral = p.real("learning.kl_lateral");
   m.turn_angle = p.real("learning.turn_angle") * M_PI / 180.0;
   m.mode = p.text("learning.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  m.plant.mass_error = p.real("model.mass_error");
+  m.plant.height_error = p.real("model.height_error");
+  m.plant.actuation_lag = p.real("model.actuation_lag");
+  m.plant.delay_samples = static_cast<int>(p.integer("model.delay_samples"));
+  m.plant.measurement = parse_measurement("measurement", p.text("measurement"));
+  m.plant.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
+  m.plant.sample_time = p.real("control.sample_time");
   validate(m);
   return m;
+}
+
+UncertaintyBox gain_file_uncertainty(const ParameterSet& p) {
+  UncertaintyBox box;
+  box.mass_error = p.interval("uncertainty.mass_error");
+  box.height_error = p.interval("uncertainty.height_error");
+  box.actuation_lag = p.interval("uncertainty.actuation_lag");
+  const auto delay = p.interval("uncertainty.delay_samples");
+  box.delay_samples = {static_cast<int>(delay.first), static_cast<int>(delay.second)};
+  return box;
 }
 
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power) {

@@ -26,4 +26,7 @@ struct GainVerdict {
 
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400);
 
+/// The `uncertainty:` block of a gains file (a point at the nominal errors when absent).
+UncertaintyBox gain_file_uncertainty(const ParameterSet& p);
+
 }  // namespace oilc

@@ -116,6 +116,11 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
   require_positive("mass", mass, "kg");
   require_in_range("sim-dt", max_sim_dt, 1e-6, 0.01, "s");
   if (m.needs_plane()) throw InputError("kl-sagittal", "fixed points are computed for one axis");
+  if (!m.plant.is_nominal()) {
+    throw InputError(first_mismatch_flag(m.plant),
+                     "fixed points are computed for a plant equal to the learner's model only "
+                     "(the mismatch model has no disturbance response yet); drop the plant options");
+  }
   FixedPointComparison out;
   out.d = disturbance_of_force(force_lateral, m.b, mass);
   out.spectral_radius = spectral_radius_of(m);

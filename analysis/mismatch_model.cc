@@ -10,6 +10,11 @@
 
 namespace oilc {
 
+bool UncertaintyBox::is_point() const {
+  return mass_error.first == mass_error.second && height_error.first == height_error.second &&
+         actuation_lag.first == actuation_lag.second && delay_samples.first == delay_samples.second;
+}
+
 bool PlantMismatch::is_nominal() const {
   return mass_error == 0.0 && height_error == 0.0 && actuation_lag == 0.0 && delay_samples == 0 &&
          measurement == MeasurementKind::kIdeal && sample_time == 0.0;
@@ -49,6 +54,16 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
   } else if (p.delay_samples > 0) {
     throw InputError("delay-samples", "a delay in control samples needs --sample-time > 0");
   }
+}
+
+std::string first_mismatch_flag(const PlantMismatch& p) {
+  if (p.mass_error != 0.0) return "mass-error";
+  if (p.height_error != 0.0) return "height-error";
+  if (p.actuation_lag != 0.0) return "actuation-lag";
+  if (p.delay_samples != 0) return "delay-samples";
+  if (p.measurement != MeasurementKind::kIdeal) return "measurement";
+  if (p.sample_time != 0.0) return "sample-time";
+  return "";
 }
 
 const char* measurement_name(MeasurementKind kind) {

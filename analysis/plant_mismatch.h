@@ -9,6 +9,7 @@
 // Altogether x_dd = kappa f / b^2 with the force scale
 //   kappa = (1 + height_error / dz) / (1 + mass_error),  dz = b^2 g.
 #include <string>
+#include <utility>
 
 #include "model/plant.h"
 
@@ -28,6 +29,18 @@ struct PlantMismatch {
   bool is_nominal() const;
 };
 
+/// Where the robot may lie: a box of plant errors about a nominal plant (docs/robustness.md).
+/// Each range is [lo, hi]; a range with lo = hi is not uncertain.
+struct UncertaintyBox {
+  std::pair<double, double> mass_error{0.0, 0.0};     /**< [-] */
+  std::pair<double, double> height_error{0.0, 0.0};   /**< [m] */
+  std::pair<double, double> actuation_lag{0.0, 0.0};  /**< [s] */
+  std::pair<int, int> delay_samples{0, 0};            /**< [control samples] */
+
+  /// No range has width: the box is one point.
+  bool is_point() const;
+};
+
 /// h = (dz + height_error) / dz, the scale of the realised horizontal force, dz = b^2 g.
 double height_scale(const PlantMismatch& p, double b, double gravity);
 /// kappa = h / (1 + mass_error): x_dd = kappa f / b^2.
@@ -37,6 +50,10 @@ double force_scale(const PlantMismatch& p, double b, double gravity);
 /// the command-line flags (--mass-error, ...). A sampled plant needs T / sample_time whole; a
 /// delay needs sample_time > 0. InputError otherwise.
 void validate(const PlantMismatch& p, double waypoint_duration);
+
+/// The command-line flag of the first field that differs from the nominal plant ("" if none),
+/// for messages that must name what the user typed.
+std::string first_mismatch_flag(const PlantMismatch& p);
 
 /// "ideal", "force-sensor", "dcm-model" and back (InputError naming `name` for other text).
 const char* measurement_name(MeasurementKind kind);

@@ -22,6 +22,13 @@ IterationModel ModelOptions::model() const {
   m.planar = planar;
   m.mode = mode == "commanded" ? ErrorSignal::kCommanded : ErrorSignal::kMeasured;
   m.terminal = terminal == "printed" ? TerminalAnchor::kPrinted : TerminalAnchor::kAnalysis;
+  m.plant.mass_error = mass_error;
+  m.plant.height_error = height_error;
+  m.plant.actuation_lag = actuation_lag;
+  m.plant.delay_samples = delay_samples;
+  m.plant.measurement = parse_measurement("measurement", measurement);
+  m.plant.lowpass_cutoff = lowpass_cutoff;
+  m.plant.sample_time = sample_time;
   return m;
 }
 
@@ -46,6 +53,32 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains) {
       ->capture_default_str();
   app.add_option("--ds-share", o.ds_share, "T_DS / (T_SS + T_DS) for the SS/DS pattern")->capture_default_str();
   app.add_flag("--planar", o.planar, "model both axes even with equal gains and no turning");
+  add_plant_options(app, o);
+}
+
+void add_plant_options(CLI::App& app, ModelOptions& o) {
+  auto range = [](const char* key) {
+    const ParameterSpec& s = simulation_parameter(key);
+    return " (" + s.allowed() + ")";
+  };
+  app.add_option("--mass-error", o.mass_error,
+                 "plant: true mass / model mass - 1" + range("model.mass_error"))->capture_default_str();
+  app.add_option("--height-error", o.height_error,
+                 "plant: CoM height estimate error [m]" + range("model.height_error"))->capture_default_str();
+  app.add_option("--actuation-lag", o.actuation_lag,
+                 "plant: first-order lag of the contact force [s]" + range("model.actuation_lag"))
+      ->capture_default_str();
+  app.add_option("--delay-samples", o.delay_samples,
+                 "plant: pure delay of the contact force [control samples]" + range("model.delay_samples") +
+                     "; needs --sample-time")
+      ->capture_default_str();
+  app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
+      ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"}))
+      ->capture_default_str();
+  app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
+                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))->capture_default_str();
+  app.add_option("--sample-time", o.sample_time,
+                 "control period dt_s of the sampled loop [s]; 0 = continuous time")->capture_default_str();
 }
 
 void add_method_option(CLI::App& app, std::string& method) {

@@ -23,12 +23,22 @@ struct ModelOptions {
   double turn_angle_deg = 0.0;
   double ds_share = 0.25;
   bool planar = false;
+  // The robot where it is not the learner's model (docs/robustness.md).
+  double mass_error = 0.0;
+  double height_error = 0.0;     // [m]
+  double actuation_lag = 0.0;    // [s]
+  int delay_samples = 0;
+  std::string measurement = "ideal";
+  double lowpass_cutoff = 5.0;   // [Hz]
+  double sample_time = 0.0;      // [s]
 
   IterationModel model() const;
 };
 
 /// Registers the model options; `with_gains` false leaves out --kf/--kl (swept elsewhere).
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains = true);
+/// The plant options alone (--mass-error, ..., --sample-time), for commands with a gains file.
+void add_plant_options(CLI::App& app, ModelOptions& o);
 void add_method_option(CLI::App& app, std::string& method);
 SpectrumMethod parse_method(const std::string& method);
 /// "FROM:TO" as two reals; InputError naming `name` otherwise.

@@ -45,6 +45,9 @@ std::string ParameterSpec::allowed() const {
     case Type::kReal:
     case Type::kInteger:
       return "[" + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
+    case Type::kInterval:
+      return std::string(whole ? "whole numbers " : "") + "[lo, hi] with " + num(min) + " <= lo <= hi <= " +
+             num(max) + (unit.empty() ? "" : " " + unit);
     case Type::kBoolean:
       return "true | false";
     case Type::kChoice: {
@@ -189,6 +192,17 @@ void ParameterSet::set(const std::string& key, const std::string& value) {
       }
       break;
     }
+    case Type::kInterval: {
+      const auto comma = value.find(',');
+      if (comma == std::string::npos) {
+        throw InputError(key, "expected two numbers [lo, hi] (lo,hi with --set), got '" + value + "'");
+      }
+      const double lo = parse_real(key, value.substr(0, comma)), hi = parse_real(key, value.substr(comma + 1));
+      if (!(lo <= hi) || lo < s.min || hi > s.max || (s.whole && (lo != std::round(lo) || hi != std::round(hi)))) {
+        throw InputError(key, "must be " + s.allowed() + ", got [" + value + "]");
+      }
+      break;
+    }
     case Type::kBoolean:
       if (value != "true" && value != "false") {
         throw InputError(key, "must be true or false, got '" + value + "'");
@@ -226,6 +240,8 @@ void flatten(const YAML::Node& node, const std::string& prefix, ParameterSet& ou
     }
   } else if (node.IsScalar()) {
     out.set(prefix, node.as<std::string>());
+  } else if (node.IsSequence() && node.size() == 2 && node[0].IsScalar() && node[1].IsScalar()) {
+    out.set(prefix, node[0].as<std::string>() + "," + node[1].as<std::string>());  // [lo, hi]
   } else {
     throw InputError(prefix.empty() ? path : prefix, "expected a value or a map in " + path);
   }
@@ -253,6 +269,14 @@ long ParameterSet::integer(const std::string& key) const {
   return parse_integer(key, text(key));
 }
 bool ParameterSet::boolean(const std::string& key) const { return text(key) == "true"; }
+std::pair<double, double> ParameterSet::interval(const std::string& key) const {
+  const std::string& v = text(key);
+  const auto comma = v.find(',');
+  if (spec(key).type != ParameterSpec::Type::kInterval || comma == std::string::npos) {
+    throw InputError(key, "is not an interval");
+  }
+  return {parse_real(key, v.substr(0, comma)), parse_real(key, v.substr(comma + 1))};
+}
 const std::string& ParameterSet::text(const std::string& key) const {
   spec(key);
   return values_.at(key);

@@ -3,6 +3,7 @@
 // meaning of each (docs/configuration.md is generated from it by `oilc keys --markdown`).
 #include <map>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "model/simulator.h"
@@ -10,7 +11,8 @@
 namespace oilc {
 
 struct ParameterSpec {
-  enum class Type { kReal, kInteger, kBoolean, kChoice };
+  /// kInterval: two numbers [lo, hi] (YAML `[lo, hi]`, --set `lo,hi`), lo <= hi, inside [min, max].
+  enum class Type { kReal, kInteger, kBoolean, kChoice, kInterval };
   std::string key;
   Type type;
   std::string default_value;
@@ -19,6 +21,7 @@ struct ParameterSpec {
   std::vector<std::string> choices;  /**< kChoice */
   std::string unit;
   std::string description;
+  bool whole = false;  /**< kInterval: both ends whole numbers */
 
   /// "[lo, hi] unit", "true | false" or "a | b | c".
   std::string allowed() const;
@@ -45,6 +48,7 @@ class ParameterSet {
   long integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   const std::string& text(const std::string& key) const;
+  std::pair<double, double> interval(const std::string& key) const;
 
   const std::vector<ParameterSpec>& specs() const { return specs_; }
 

@@ -14,6 +14,11 @@ nlohmann::json parameters_json(const ParameterSet& p) {
       case ParameterSpec::Type::kInteger: j[s.key] = p.integer(s.key); break;
       case ParameterSpec::Type::kBoolean: j[s.key] = p.boolean(s.key); break;
       case ParameterSpec::Type::kChoice: j[s.key] = p.text(s.key); break;
+      case ParameterSpec::Type::kInterval: {
+        const auto [lo, hi] = p.interval(s.key);
+        j[s.key] = {lo, hi};
+        break;
+      }
     }
   }
   return j;

@@ -18,7 +18,14 @@ nlohmann::json model_json(const IterationModel& m) {
           {"turn_angle_deg", m.turn_angle * 180.0 / M_PI},
           {"mode", m.mode == ErrorSignal::kMeasured ? "measured" : "commanded"},
           {"terminal", m.terminal == TerminalAnchor::kAnalysis ? "analysis" : "printed"},
-          {"planar", m.needs_plane()}};
+          {"planar", m.needs_plane()},
+          {"mass_error", m.plant.mass_error},
+          {"height_error", m.plant.height_error},
+          {"actuation_lag", m.plant.actuation_lag},
+          {"delay_samples", m.plant.delay_samples},
+          {"measurement", measurement_name(m.plant.measurement)},
+          {"lowpass_cutoff", m.plant.lowpass_cutoff},
+          {"sample_time", m.plant.sample_time}};
 }
 
 }  // namespace oilc
