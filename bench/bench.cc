@@ -19,6 +19,7 @@
 #include "analysis/iteration_model.h"
 #include "model/errors.h"
 #include "model/simulator.h"
+#include "sweeps/threads.h"
 
 namespace oilc {
 namespace {
@@ -210,11 +211,7 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
 }  // namespace
 
 nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
-  std::unique_ptr<tbb::global_control> limit;
-  if (o.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(o.threads));
-  }
+  const auto limit = limit_threads(o.threads);
   nlohmann::json j;
   j["machine"] = {{"hardware_threads", std::thread::hardware_concurrency()}};
   j["simulation"] = bench_simulation(out);

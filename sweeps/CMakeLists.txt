@@ -1,5 +1,6 @@
 add_library(oilc_sweeps
   atomic_file.cc
+  threads.cc
   grid.cc
   progress.cc
   model_json.cc

@@ -14,6 +14,7 @@
 #include "sweeps/atomic_file.h"
 #include "sweeps/model_json.h"
 #include "sweeps/progress.h"
+#include "sweeps/threads.h"
 
 namespace oilc {
 namespace {
@@ -41,11 +42,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   probe.kf_ss = map.kf.values.front();
   probe.kl_lateral = map.kl.values.front();
   validate(probe);
-  std::unique_ptr<tbb::global_control> limit;
-  if (spec.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(spec.threads));
-  }
+  const auto limit = limit_threads(spec.threads);
   map.rho.assign(static_cast<size_t>(map.cells), 0.0);
   Progress progress(std::cerr, "oilc region", nf, spec.progress);
   const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));

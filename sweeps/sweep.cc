@@ -1,6 +1,5 @@
 #include "sweeps/sweep.h"
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -17,6 +16,7 @@
 #include "sweeps/atomic_file.h"
 #include "sweeps/model_json.h"
 #include "sweeps/progress.h"
+#include "sweeps/threads.h"
 
 namespace oilc {
 namespace {
@@ -148,6 +148,7 @@ Grid sweep_grid(const SweepSpec& spec) {
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   if (csv_path.empty()) throw InputError("--output", "a sweep needs an output file");
+  const auto limit = limit_threads(spec.threads);
   const Grid grid = sweep_grid(spec);
   // Validate every value of every axis (the others at their first value) before any work.
   for (size_t a = 0; a < grid.axes().size(); ++a) {
@@ -158,11 +159,6 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
     }
   }
   const ShardRange range = shard_range(grid.size(), spec.shard_index, spec.shard_count);
-  std::unique_ptr<tbb::global_control> limit;
-  if (spec.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(spec.threads));
-  }
   const auto start = std::chrono::steady_clock::now();
   SweepOutcome outcome;
   outcome.configurations = range.end - range.begin;
