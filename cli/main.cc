@@ -7,8 +7,10 @@
 #include "cli/commands.h"
 #include "model/errors.h"
 #include "oilc_version.h"
+#include "sweeps/atomic_file.h"
 
 int main(int argc, char** argv) {
+  oilc::install_temporary_file_cleanup();  // SIGINT / SIGTERM: no temporary left, exit 130 / 143
   CLI::App app{"oilc " OILC_VERSION
                ": analyse and verify VRP-OILC, the online iterative learning control of the VRP "
                "for DCM-based biped walking"};

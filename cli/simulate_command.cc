@@ -31,7 +31,7 @@ Action add_simulate(CLI::App& app) {
     opt.trajectory_decimation = o->decimation;
     const SimulationResult r = simulate(to_simulation_config(p), opt);
     if (!o->trajectory_csv.empty()) {
-      write_file_atomically(o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); });
+      write_file_atomically(o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");
     }
     if (o->json) {
       std::cout << simulation_json(p, r).dump(2) << "\n";

@@ -5,6 +5,7 @@
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "reports/sweep_output.h"
+#include "sweeps/atomic_file.h"
 #include "sweeps/sweep.h"
 
 namespace oilc::cli {
@@ -96,6 +97,7 @@ Action add_locus(CLI::App& app) {
     s.to = o->to;
     s.steps = o->steps;
     s.method = parse_method(o->method);
+    if (!o->output.empty()) check_output_pair(o->output);
     const LocusResult r = compute_locus(s);
     if (!o->output.empty()) write_locus_csv(s, r, o->output);
     if (o->json) {
@@ -173,6 +175,7 @@ Action add_region(CLI::App& app) {
     RegionSpec s = o->spec;
     s.base = o->model.model();
     s.progress = !o->quiet;
+    if (!o->output.empty()) check_output_pair(o->output);
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);
     if (o->json) std::cout << region_json(s, map).dump(2) << "\n";

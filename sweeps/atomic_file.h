@@ -1,14 +1,58 @@
 #pragma once
-#include <fstream>
+// Output files that appear complete or not at all, alone or as a set (a CSV and its JSON
+// sidecar), and the removal of their temporaries on every error path and on SIGINT / SIGTERM.
 #include <functional>
+#include <ostream>
 #include <string>
+#include <vector>
 
 namespace oilc {
 
-/// Writes a file so that it either appears complete or not at all: the content goes to a
-/// temporary file beside the target, which is renamed over it only after `write` returned and
-/// the stream flushed without error. On any exception the temporary file is removed and the
-/// exception propagates; an existing target is left untouched.
-void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write);
+/// The file a write to `path` replaces: `path` itself when it does not exist or is a regular
+/// file, the final target when it is a symbolic link to a regular file (the link stays). Anything
+/// else (a directory, a FIFO, a device, a socket, a dangling link) is refused with an InputError
+/// naming `option` and saying why. Nothing is created.
+std::string resolve_output_path(const std::string& path, const std::string& option = "--output");
+
+/// Before any work: refuses a CSV path or its sidecar path CSV.json that resolve_output_path
+/// would refuse.
+void check_output_pair(const std::string& csv_path, const std::string& option = "--output");
+
+/// A set of files committed together. `add` writes the content to a temporary file beside the
+/// (resolved) target, flushes and fsyncs it; `commit` renames every temporary over its target.
+/// If a write or a rename fails, no target is left replaced (targets renamed already are put
+/// back from a hard link of their previous version) and every temporary is removed; the
+/// destructor removes the temporaries of an uncommitted set. Errors are InputErrors naming
+/// `option` with the path and the reason. SIGINT and SIGTERM are held back during the renames.
+class AtomicFileSet {
+ public:
+  explicit AtomicFileSet(std::string option = "--output");
+  ~AtomicFileSet();
+  AtomicFileSet(const AtomicFileSet&) = delete;
+  AtomicFileSet& operator=(const AtomicFileSet&) = delete;
+
+  void add(const std::string& path, const std::function<void(std::ostream&)>& write);
+  void commit();
+
+ private:
+  struct Entry {
+    std::string target;  // resolved
+    std::string tmp;
+    int slot;            // in the table the signal handler cleans
+  };
+  void discard();
+  std::string option_;
+  std::vector<Entry> entries_;
+  bool committed_ = false;
+};
+
+/// One file: an AtomicFileSet of one.
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,
+                           const std::string& option = "--output");
+
+/// Installs handlers for SIGINT and SIGTERM (unless they are ignored) that remove the live
+/// temporaries of every AtomicFileSet and end the process with status 128 + signal (130, 143).
+/// The handler only calls unlink and _exit (async-signal-safe). Called once by `main`.
+void install_temporary_file_cleanup();
 
 }  // namespace oilc

@@ -234,7 +234,8 @@ const char* locus_parameter_name(LocusParameter p) {
 }
 
 void write_locus_csv(const LocusSpec& spec, const LocusResult& r, const std::string& path) {
-  write_file_atomically(path, [&](std::ostream& os) {
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(path, [&](std::ostream& os) {
     os << locus_parameter_name(spec.over) << ",branch,re,im,abs,is_max\n";
     char buf[160];
     for (size_t k = 0; k < r.parameters.size(); ++k) {
@@ -264,7 +265,8 @@ void write_locus_csv(const LocusSpec& spec, const LocusResult& r, const std::str
                   {"leaving", c.leaving}});
   }
   j["crossings"] = cs;
-  write_file_atomically(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.add(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.commit();
 }
 
 }  // namespace oilc

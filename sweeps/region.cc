@@ -99,7 +99,8 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
 
 void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path) {
   const long nl = static_cast<long>(map.kl.values.size());
-  write_file_atomically(path, [&](std::ostream& os) {
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(path, [&](std::ostream& os) {
     os << "kf,kl,spectral_radius,stable,rule_stable\n";
     char buf[128];
     for (long c = 0; c < map.cells; ++c) {
@@ -136,7 +137,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
     }
     j["rows"] = rows;
   }
-  write_file_atomically(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.add(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.commit();
 }
 
 }  // namespace oilc

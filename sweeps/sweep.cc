@@ -149,6 +149,8 @@ Grid sweep_grid(const SweepSpec& spec) {
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   if (csv_path.empty()) throw InputError("--output", "a sweep needs an output file");
   const auto limit = limit_threads(spec.threads);
+  // Refuse an unusable output (or sidecar) path before any work, not after it.
+  check_output_pair(csv_path);
   const Grid grid = sweep_grid(spec);
   // Validate every value of every axis (the others at their first value) before any work.
   for (size_t a = 0; a < grid.axes().size(); ++a) {
@@ -163,7 +165,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   SweepOutcome outcome;
   outcome.configurations = range.end - range.begin;
   Progress progress(std::cerr, "oilc sweep", outcome.configurations, spec.progress);
-  write_file_atomically(csv_path, [&](std::ostream& os) {
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(csv_path, [&](std::ostream& os) {
     const auto cols = columns(spec);
     for (size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
     os << '\n';
@@ -186,7 +189,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
     meta["shard"] = {{"index", spec.shard_index}, {"count", spec.shard_count},
                      {"begin", range.begin}, {"end", range.end}};
   }
-  write_file_atomically(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
+  files.add(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
+  files.commit();
   progress.finish();
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
@@ -231,7 +235,8 @@ void merge_shards(const std::vector<std::string>& shard_csvs, const std::string&
     }
     ordered[static_cast<size_t>(index)] = &s;
   }
-  write_file_atomically(output, [&](std::ostream& os) {
+  AtomicFileSet files;  // the merged CSV and its sidecar replace the old pair together
+  files.add(output, [&](std::ostream& os) {
     for (int i = 0; i < count; ++i) {
       std::ifstream in(ordered[static_cast<size_t>(i)]->csv, std::ios::binary);
       if (!in) throw InputError("shards", "cannot read '" + ordered[static_cast<size_t>(i)]->csv + "'");
@@ -246,7 +251,8 @@ void merge_shards(const std::vector<std::string>& shard_csvs, const std::string&
       }
     }
   });
-  write_file_atomically(output + ".json", [&](std::ostream& os) { os << common.dump(2) << '\n'; });
+  files.add(output + ".json", [&](std::ostream& os) { os << common.dump(2) << '\n'; });
+  files.commit();
 }
 
 }  // namespace oilc
