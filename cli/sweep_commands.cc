@@ -49,7 +49,10 @@ Action add_sweep(CLI::App& app) {
     }
     s.method = parse_method(o->method);
     s.progress = !o->quiet;
-    if (!o->shard.empty()) parse_shard(o->shard, s.shard_index, s.shard_count);
+    if (!o->shard.empty()) {
+      parse_shard(o->shard, s.shard_index, s.shard_count);
+      s.sharded = true;
+    }
     const SweepOutcome r = run_sweep(s, o->output);
     std::cerr << "oilc sweep: " << r.configurations << " configurations, " << r.rows << " rows in "
               << r.seconds << " s -> " << o->output << "\n";

@@ -5,6 +5,7 @@ add_library(oilc_sweeps
   progress.cc
   model_json.cc
   sweep.cc
+  merge.cc
   boundary.cc
   locus.cc
   region.cc)

@@ -165,11 +165,17 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   SweepOutcome outcome;
   outcome.configurations = range.end - range.begin;
   Progress progress(std::cerr, "oilc sweep", outcome.configurations, spec.progress);
+  Fnv1a64 checksum;
   AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
   files.add(csv_path, [&](std::ostream& os) {
+    const auto put = [&](const std::string& text) {
+      os << text;
+      checksum.update(text);
+    };
     const auto cols = columns(spec);
-    for (size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
-    os << '\n';
+    std::string header;
+    for (size_t i = 0; i < cols.size(); ++i) header += (i ? "," : "") + cols[i];
+    put(header + '\n');
     std::vector<std::string> block(static_cast<size_t>(kBlock));
     for (long b0 = range.begin; b0 < range.end; b0 += kBlock) {
       const long b1 = std::min(range.end, b0 + kBlock);
@@ -178,14 +184,15 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
       });
       for (long i = b0; i < b1; ++i) {
         const std::string& rows = block[static_cast<size_t>(i - b0)];
-        os << rows;
+        put(rows);
         for (char c : rows) outcome.rows += c == '\n';
       }
       progress.set_done(b1 - range.begin);
     }
   });
   nlohmann::json meta = sidecar(spec, grid);
-  if (spec.shard_count > 1) {
+  meta["csv"] = csv_content_json(outcome.rows, checksum);
+  if (spec.sharded || spec.shard_count > 1) {
     meta["shard"] = {{"index", spec.shard_index}, {"count", spec.shard_count},
                      {"begin", range.begin}, {"end", range.end}};
   }
@@ -196,63 +203,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   return outcome;
 }
 
-void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output) {
-  if (shard_csvs.empty()) throw InputError("shards", "no shard files given");
-  struct Shard {
-    std::string csv;
-    nlohmann::json meta;
-  };
-  std::vector<Shard> shards;
-  for (const auto& path : shard_csvs) {
-    std::ifstream f(path + ".json");
-    if (!f) throw InputError("shards", "missing sidecar '" + path + ".json'");
-    nlohmann::json meta;
-    try {
-      meta = nlohmann::json::parse(f);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError("shards", "malformed sidecar '" + path + ".json': " + e.what());
-    }
-    if (!meta.contains("shard")) throw InputError("shards", "'" + path + "' is not a shard");
-    shards.push_back({path, meta});
-  }
-  const int count = shards.front().meta["shard"]["count"];
-  nlohmann::json common = shards.front().meta;
-  common.erase("shard");
-  if (static_cast<int>(shards.size()) != count) {
-    throw InputError("shards", "need all " + std::to_string(count) + " shards, got " +
-                                   std::to_string(shards.size()));
-  }
-  std::vector<const Shard*> ordered(static_cast<size_t>(count), nullptr);
-  for (const Shard& s : shards) {
-    nlohmann::json m = s.meta;
-    m.erase("shard");
-    if (m != common || s.meta["shard"]["count"] != count) {
-      throw InputError("shards", "'" + s.csv + "' belongs to a different sweep");
-    }
-    const int index = s.meta["shard"]["index"];
-    if (index < 0 || index >= count || ordered[static_cast<size_t>(index)]) {
-      throw InputError("shards", "shard index " + std::to_string(index) + " twice or out of range");
-    }
-    ordered[static_cast<size_t>(index)] = &s;
-  }
-  AtomicFileSet files;  // the merged CSV and its sidecar replace the old pair together
-  files.add(output, [&](std::ostream& os) {
-    for (int i = 0; i < count; ++i) {
-      std::ifstream in(ordered[static_cast<size_t>(i)]->csv, std::ios::binary);
-      if (!in) throw InputError("shards", "cannot read '" + ordered[static_cast<size_t>(i)]->csv + "'");
-      std::string line;
-      bool header = true;
-      while (std::getline(in, line)) {
-        if (header) {
-          header = false;
-          if (i > 0) continue;
-        }
-        os << line << '\n';
-      }
-    }
-  });
-  files.add(output + ".json", [&](std::ostream& os) { os << common.dump(2) << '\n'; });
-  files.commit();
+nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum) {
+  return {{"rows", rows}, {"bytes", checksum.bytes()}, {"fnv1a64", checksum.hex()}};
 }
 
 }  // namespace oilc

@@ -4,10 +4,12 @@
 // parameters and the toolkit version, parallel (TBB) and deterministic: the bytes written do
 // not depend on the thread count. --shard I/N computes a contiguous part of the grid;
 // merge_shards rebuilds the file of the unsharded run byte for byte.
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "sweeps/checksum.h"
 #include "sweeps/grid.h"
 
 namespace oilc {
@@ -24,6 +26,7 @@ struct SweepSpec {
   int max_power = 400;
   int shard_index = 0;
   int shard_count = 1;
+  bool sharded = false;      /**< write the shard fields even for 0/1 (set by --shard) */
   int threads = 0;           /**< 0: all cores */
   bool progress = true;
 };
@@ -37,11 +40,19 @@ struct SweepOutcome {
 /// The grid a spec describes (axes: waypoints, t_iter or T, kf, kl, b, kxi).
 Grid sweep_grid(const SweepSpec& spec);
 
-/// Runs the sweep and writes `csv_path` and `csv_path + ".json"`, each atomically.
+/// Runs the sweep and writes `csv_path` and `csv_path + ".json"` as one atomic pair. The
+/// sidecar's "csv" field records what the CSV holds: data rows (after the header), bytes and
+/// the FNV-1a 64 checksum of the bytes (16 hex digits).
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path);
 
-/// Rebuilds a sweep from all its shards (any order); checks that they belong together and
-/// cover the grid. Writes `output` and its sidecar as the unsharded run would.
+/// The sidecar's "csv" field.
+nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum);
+
+/// Rebuilds a sweep from all its shards (any order). Checks every sidecar field it relies on
+/// (type and range), that the shards belong together and cover the grid, and every shard CSV
+/// against its sidecar: header, row count, bytes and checksum, finite numbers in every column,
+/// configurations in order, each once, inside the shard's range. InputError naming the file
+/// otherwise. Writes `output` and its sidecar as the unsharded run would, as one atomic pair.
 void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output);
 
 }  // namespace oilc
