@@ -2,19 +2,28 @@
 // on the thread count or on sharding; the theta route and the scan route find the same
 // boundary; the locus crossings are the boundary ends; branch tracking is continuous.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "analysis/iteration_model.h"
 #include "model/errors.h"
+#include "sweeps/atomic_file.h"
 #include "sweeps/boundary.h"
+#include "sweeps/checksum.h"
 #include "sweeps/grid.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
+#include "sweeps/threads.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {
@@ -253,6 +262,349 @@ TEST(Region, CellCountsAgreeWithTheExactRows) {
   EXPECT_NEAR(static_cast<double>(map.false_stable), static_cast<double>(expected), 3.0);
   EXPECT_GT(map.false_stable, 0);
   EXPECT_GT(map.max_rule_only, 1e-3);  // at k_f = 1 the rule accepts k_l in (1.99858, 2)
+}
+
+
+// ---- Output files: refused targets, symlinks, sets committed together, thread counts.
+
+using testing_support::ScratchDir;
+
+void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+std::function<void(std::ostream&)> text(const std::string& s) {
+  return [s](std::ostream& os) { os << s; };
+}
+
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
+}
+
+TEST(AtomicFile, RefusesAnOutputThatIsNotARegularFile) {
+  ScratchDir dir("atomic_refuse");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  ASSERT_EQ(::mkdir((dir / "folder").c_str(), 0700), 0);
+  ASSERT_EQ(::symlink("fifo", (dir / "to_fifo").c_str()), 0);
+  ASSERT_EQ(::symlink("folder", (dir / "to_folder").c_str()), 0);
+  ASSERT_EQ(::symlink("nothing", (dir / "dangling").c_str()), 0);
+  const auto before = dir.entries();
+  for (const char* name : {"fifo", "folder", "to_fifo", "to_folder", "dangling"}) {
+    const std::string msg = input_error_of([&] { write_file_atomically(dir / name, text("x")); });
+    EXPECT_NE(msg.find("--output"), std::string::npos) << name << ": " << msg;
+    EXPECT_NE(msg.find(dir / name), std::string::npos) << name << ": " << msg;
+  }
+  EXPECT_NE(input_error_of([&] { write_file_atomically(dir / "fifo", text("x")); }).find("FIFO"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { write_file_atomically(dir / "folder", text("x")); }).find("directory"),
+            std::string::npos);
+  EXPECT_EQ(dir.entries(), before);  // nothing replaced, created or left behind
+  struct stat st;
+  ASSERT_EQ(::lstat((dir / "fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  ASSERT_EQ(::lstat((dir / "to_fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+}
+
+TEST(AtomicFile, WritesThroughASymlinkAndKeepsTheLink) {
+  ScratchDir dir("atomic_link");
+  put(dir / "target.csv", "old\n");
+  ::chmod((dir / "target.csv").c_str(), 0640);
+  ASSERT_EQ(::symlink("target.csv", (dir / "link.csv").c_str()), 0);
+  write_file_atomically(dir / "link.csv", text("new\n"));
+  struct stat st;
+  ASSERT_EQ(::lstat((dir / "link.csv").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  char buf[64] = {};
+  ASSERT_GT(::readlink((dir / "link.csv").c_str(), buf, sizeof buf - 1), 0);
+  EXPECT_EQ(std::string(buf), "target.csv");
+  EXPECT_EQ(slurp(dir / "target.csv"), "new\n");
+  ASSERT_EQ(::stat((dir / "target.csv").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 07777, 0640u);  // the replaced file keeps its permissions
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"link.csv", "target.csv"}));
+}
+
+TEST(AtomicFile, AFailingWriterLeavesTheOldFileAndNoTemporary) {
+  ScratchDir dir("atomic_throw");
+  put(dir / "out.csv", "old\n");
+  EXPECT_THROW(write_file_atomically(dir / "out.csv",
+                                     [](std::ostream& os) {
+                                       os << "partial";
+                                       throw NumericalError("boom");
+                                     }),
+               NumericalError);
+  EXPECT_EQ(slurp(dir / "out.csv"), "old\n");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"out.csv"});
+}
+
+TEST(AtomicFile, ASetIsPutBackWhenALaterRenameFails) {
+  ScratchDir dir("atomic_set");
+  put(dir / "a.csv", "A old\n");
+  ASSERT_EQ(::mkdir((dir / "sub").c_str(), 0700), 0);
+  {
+    AtomicFileSet files;
+    files.add(dir / "a.csv", text("A new\n"));
+    files.add(dir / "c.csv", text("C new\n"));  // no file there before
+    files.add(dir / "sub/b.json", text("B new\n"));
+    std::filesystem::remove_all(dir / "sub");  // the last rename fails: a.csv and c.csv are put back
+    const std::string msg = input_error_of([&] { files.commit(); });
+    EXPECT_NE(msg.find("b.json"), std::string::npos) << msg;
+  }
+  EXPECT_EQ(slurp(dir / "a.csv"), "A old\n");
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"a.csv"});  // no c.csv, no temporary, no backup
+  {
+    AtomicFileSet files;  // the same set, committed, replaces both
+    files.add(dir / "a.csv", text("A new\n"));
+    files.add(dir / "c.csv", text("C new\n"));
+    files.commit();
+  }
+  EXPECT_EQ(slurp(dir / "a.csv"), "A new\n");
+  EXPECT_EQ(slurp(dir / "c.csv"), "C new\n");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.csv", "c.csv"}));
+  {
+    AtomicFileSet files;  // never committed: the destructor removes the temporaries
+    files.add(dir / "a.csv", text("A newer\n"));
+  }
+  EXPECT_EQ(slurp(dir / "a.csv"), "A new\n");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"a.csv", "c.csv"}));
+}
+
+TEST(Sweep, TheOldPairStaysWhenTheSidecarCannotBeWritten) {
+  ScratchDir dir("sweep_pair");
+  put(dir / "out.csv", "old csv\n");
+  ASSERT_EQ(::mkdir((dir / "out.csv.json").c_str(), 0700), 0);
+  const std::string msg = input_error_of([&] { run_sweep(small_sweep(), dir / "out.csv"); });
+  EXPECT_NE(msg.find("out.csv.json"), std::string::npos) << msg;
+  EXPECT_EQ(slurp(dir / "out.csv"), "old csv\n");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.csv", "out.csv.json"}));
+}
+
+TEST(Sweep, NegativeThreadCountsAreRefused) {
+  ScratchDir dir("threads");
+  SweepSpec s = small_sweep();
+  for (int threads : {-1, -8, kMaxThreads + 1}) {
+    s.threads = threads;
+    try {
+      run_sweep(s, dir / "t.csv");
+      FAIL() << threads;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.parameter(), "--threads");
+      EXPECT_NE(std::string(e.what()).find("[0, 1024]"), std::string::npos) << e.what();
+    }
+    RegionSpec r;
+    r.kf = "0.5";
+    r.kl = "1";
+    r.progress = false;
+    r.threads = threads;
+    EXPECT_EQ(input_error_of([&] { compute_region(r); }).rfind("--threads", 0), 0u);
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// ---- Merge: every shard's sidecar and CSV are checked before they are used.
+
+// A sweep in 3 shards (and unsharded) in a scratch directory.
+struct Shards {
+  explicit Shards(const std::string& tag, bool eigenvalues = false) : dir(tag) {
+    SweepSpec s = small_sweep();
+    s.eigenvalues = eigenvalues;
+    run_sweep(s, dir / "whole.csv");
+    s.shard_count = 3;
+    for (int i = 0; i < 3; ++i) {
+      s.shard_index = i;
+      parts.push_back(dir / ("s" + std::to_string(i) + ".csv"));
+      run_sweep(s, parts.back());
+    }
+  }
+  std::string merge_error() {
+    const std::string msg = input_error_of([&] { merge_shards(parts, dir / "merged.csv"); });
+    EXPECT_FALSE(std::ifstream(dir / "merged.csv").good()) << msg;
+    return msg;
+  }
+  // Rewrites a shard's CSV and makes its sidecar agree with the new bytes (as a faulty
+  // producer would): only the checks of the content itself can catch it.
+  void replace_and_resign(int i, const std::string& csv) {
+    put(parts[i], csv);
+    nlohmann::json j = nlohmann::json::parse(slurp(parts[i] + ".json"));
+    Fnv1a64 h;
+    h.update(csv);
+    j["csv"] = {{"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
+    put(parts[i] + ".json", j.dump(2) + "\n");
+  }
+  ScratchDir dir;
+  std::vector<std::string> parts;
+};
+
+std::vector<std::string> lines_of(const std::string& s) {
+  std::vector<std::string> out;
+  std::stringstream ss(s);
+  std::string line;
+  while (std::getline(ss, line)) out.push_back(line + "\n");
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l;
+  return s;
+}
+
+TEST(Checksum, Fnv1a64MatchesItsReferenceValues) {
+  const auto hex = [](const std::string& s) {
+    Fnv1a64 h;
+    h.update(s);
+    return h.hex();
+  };
+  EXPECT_EQ(hex(""), "cbf29ce484222325");
+  EXPECT_EQ(hex("a"), "af63dc4c8601ec8c");
+  EXPECT_EQ(hex("foobar"), "85944171f73967e8");
+}
+
+TEST(Merge, TheSidecarRecordsTheRowsBytesAndChecksumOfItsCsv) {
+  Shards sh("merge_record");
+  for (const std::string& csv : {sh.dir / "whole.csv", sh.parts[1]}) {
+    const std::string bytes = slurp(csv);
+    const auto j = nlohmann::json::parse(slurp(csv + ".json"));
+    Fnv1a64 h;
+    h.update(bytes);
+    EXPECT_EQ(j["csv"]["fnv1a64"], h.hex());
+    EXPECT_EQ(j["csv"]["bytes"], bytes.size());
+    EXPECT_EQ(j["csv"]["rows"], std::count(bytes.begin(), bytes.end(), '\n') - 1);
+  }
+  EXPECT_EQ(nlohmann::json::parse(slurp(sh.parts[1] + ".json"))["csv"]["rows"], 72);
+}
+
+TEST(Merge, RefusesATruncatedShardNamingIt) {
+  Shards sh("merge_truncated");
+  const auto lines = lines_of(slurp(sh.parts[1]));
+  put(sh.parts[1], joined({lines.begin(), lines.begin() + 30}));  // head -30
+  const std::string msg = sh.merge_error();
+  EXPECT_NE(msg.find(sh.parts[1]), std::string::npos) << msg;
+  sh.replace_and_resign(1, joined({lines.begin(), lines.begin() + 30}));  // even with a matching checksum
+  EXPECT_NE(sh.merge_error().find(sh.parts[1]), std::string::npos);
+}
+
+TEST(Merge, RefusesAShardHoldingAnotherShardsRows) {
+  Shards sh("merge_copied");
+  put(sh.parts[2], slurp(sh.parts[0]));
+  EXPECT_NE(sh.merge_error().find(sh.parts[2]), std::string::npos);
+  sh.replace_and_resign(2, slurp(sh.parts[0]));
+  EXPECT_NE(sh.merge_error().find("outside the shard's configurations"), std::string::npos);
+}
+
+TEST(Merge, RefusesEmptyGarbageAndNonFiniteShards) {
+  for (bool resign : {false, true}) {
+    Shards sh(resign ? "merge_bad_resigned" : "merge_bad");
+    const std::string good = slurp(sh.parts[1]);
+    auto lines = lines_of(good);
+    std::string with_nan = lines[5];
+    with_nan.replace(with_nan.rfind(','), std::string::npos, ",nan\n");
+    std::string with_inf = lines[5];
+    with_inf.replace(with_inf.rfind(','), std::string::npos, ",inf\n");
+    std::string with_text = lines[5];
+    with_text.replace(with_text.rfind(','), std::string::npos, ",0.5x\n");
+    std::string short_row = lines[5].substr(0, lines[5].rfind(',')) + "\n";
+    auto with = [&](const std::string& row) {
+      auto l = lines;
+      l[5] = row;
+      return joined(l);
+    };
+    for (const std::string& bad : {std::string(), std::string("garbage\n"), std::string("\x01\x02\xff"),
+                                   with(with_nan), with(with_inf), with(with_text), with(short_row),
+                                   good.substr(0, good.size() - 1)}) {
+      if (resign) {
+        sh.replace_and_resign(1, bad);
+      } else {
+        put(sh.parts[1], bad);
+      }
+      const std::string msg = sh.merge_error();
+      EXPECT_NE(msg.find(sh.parts[1]), std::string::npos) << msg;
+    }
+    if (resign) {
+      sh.replace_and_resign(1, with(with_nan));
+      EXPECT_NE(sh.merge_error().find("not a finite number"), std::string::npos);
+    }
+  }
+}
+
+TEST(Merge, RefusesRowsOutOfOrderOrTwiceEvenWithAMatchingChecksum) {
+  for (bool eigenvalues : {false, true}) {
+    Shards sh(eigenvalues ? "merge_order_eig" : "merge_order", eigenvalues);
+    const auto lines = lines_of(slurp(sh.parts[1]));
+    auto swapped = lines;
+    std::swap(swapped[3], swapped[4]);
+    auto twice = lines;
+    twice[4] = twice[3];
+    auto missing_last = lines;
+    missing_last.pop_back();
+    auto extra = lines;
+    extra.push_back(lines.back());
+    for (const auto& bad : {swapped, twice, missing_last, extra}) {
+      sh.replace_and_resign(1, joined(bad));
+      const std::string msg = sh.merge_error();
+      EXPECT_NE(msg.find(sh.parts[1]), std::string::npos) << msg;
+    }
+    sh.replace_and_resign(1, joined(lines));  // the same bytes again: accepted
+    merge_shards(sh.parts, sh.dir / "merged.csv");
+    EXPECT_EQ(slurp(sh.dir / "merged.csv"), slurp(sh.dir / "whole.csv"));
+  }
+}
+
+TEST(Merge, RefusesMalformedSidecarFieldsNamingFileAndField) {
+  Shards sh("merge_fields");
+  const nlohmann::json good = nlohmann::json::parse(slurp(sh.parts[1] + ".json"));
+  struct Case {
+    const char* field;
+    std::function<void(nlohmann::json&)> change;
+  };
+  const std::vector<Case> cases = {
+      {"shard", [](nlohmann::json& j) { j["shard"] = nullptr; }},
+      {"shard", [](nlohmann::json& j) { j["shard"] = "1/3"; }},
+      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = "3"; }},
+      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = -3; }},
+      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 4294967299LL; }},  // 3 as a 32-bit int
+      {"shard.count", [](nlohmann::json& j) { j["shard"].erase("count"); }},
+      {"shard.index", [](nlohmann::json& j) { j["shard"]["index"] = 3; }},
+      {"shard.index", [](nlohmann::json& j) { j["shard"]["index"] = 1.0; }},
+      {"shard.begin", [](nlohmann::json& j) { j["shard"]["begin"] = 70; }},
+      {"configurations", [](nlohmann::json& j) { j["configurations"] = -216; }},
+      {"configurations", [](nlohmann::json& j) { j["configurations"] = 1e30; }},
+      {"configurations", [](nlohmann::json& j) { j["configurations"] = 18446744073709551615ULL; }},
+      {"csv", [](nlohmann::json& j) { j.erase("csv"); }},
+      {"csv.rows", [](nlohmann::json& j) { j["csv"]["rows"] = -1; }},
+      {"csv.rows", [](nlohmann::json& j) { j["csv"]["rows"] = nullptr; }},
+      {"csv.bytes", [](nlohmann::json& j) { j["csv"]["bytes"] = 9223372036854775808ULL; }},
+      {"csv.fnv1a64", [](nlohmann::json& j) { j["csv"]["fnv1a64"] = 12345; }},
+      {"csv.fnv1a64", [](nlohmann::json& j) { j["csv"]["fnv1a64"] = "XYZ"; }},
+      {"columns", [](nlohmann::json& j) { j["columns"] = nullptr; }},
+  };
+  for (const Case& c : cases) {
+    nlohmann::json j = good;
+    c.change(j);
+    put(sh.parts[1] + ".json", j.dump(2));
+    const std::string msg = sh.merge_error();
+    EXPECT_NE(msg.find(sh.parts[1] + ".json"), std::string::npos) << c.field << ": " << msg;
+    EXPECT_NE(msg.find("'" + std::string(c.field) + "'"), std::string::npos) << c.field << ": " << msg;
+  }
+  put(sh.parts[1] + ".json", "{\"shard\": ");
+  EXPECT_NE(sh.merge_error().find(sh.parts[1] + ".json"), std::string::npos);
+  put(sh.parts[1] + ".json", good.dump(2) + "\n");
+  merge_shards(sh.parts, sh.dir / "merged.csv");
+  EXPECT_EQ(slurp(sh.dir / "merged.csv.json"), slurp(sh.dir / "whole.csv.json"));
+}
+
+TEST(Merge, ASingleShardZeroOfOneMergesToTheUnshardedRun) {
+  ScratchDir dir("merge_one");
+  SweepSpec s = small_sweep();
+  run_sweep(s, dir / "whole.csv");
+  s.sharded = true;  // --shard 0/1
+  run_sweep(s, dir / "only.csv");
+  merge_shards({dir / "only.csv"}, dir / "merged.csv");
+  EXPECT_EQ(slurp(dir / "merged.csv"), slurp(dir / "whole.csv"));
+  EXPECT_EQ(slurp(dir / "merged.csv.json"), slurp(dir / "whole.csv.json"));
 }
 
 }  // namespace

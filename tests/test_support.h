@@ -1,7 +1,12 @@
 #pragma once
 // Helpers shared by the test suites.
+#include <stdlib.h>
+
 #include <algorithm>
 #include <complex>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -33,5 +38,33 @@ inline double matched_distance(std::vector<std::complex<double>> a, std::vector<
   }
   return worst;
 }
+
+/// A fresh directory under ::testing::TempDir(), removed with everything in it at the end.
+class ScratchDir {
+ public:
+  explicit ScratchDir(const std::string& tag) {
+    std::string t = ::testing::TempDir() + "/oilc_" + tag + "_XXXXXX";
+    if (::mkdtemp(t.data()) == nullptr) throw std::runtime_error("mkdtemp failed for " + t);
+    path_ = t;
+  }
+  ~ScratchDir() {
+    std::error_code ec;
+    std::filesystem::remove_all(path_, ec);
+  }
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::string operator/(const std::string& name) const { return path_ + "/" + name; }
+  const std::string& path() const { return path_; }
+  /// The names in the directory, sorted (to see that no temporary is left).
+  std::vector<std::string> entries() const {
+    std::vector<std::string> out;
+    for (const auto& e : std::filesystem::directory_iterator(path_)) out.push_back(e.path().filename().string());
+    std::sort(out.begin(), out.end());
+    return out;
+  }
+
+ private:
+  std::string path_;
+};
 
 }  // namespace oilc::testing_support
