@@ -1,13 +1,23 @@
 // End to end through the `oilc` binary: exit status 2 with the parameter named for bad input,
-// no output file left behind, JSON that parses with the promised fields.
+// no output file left behind, JSON that parses with the promised fields; outputs that are not
+// regular files refused, merges that check their shards, 130 / 143 on SIGINT / SIGTERM.
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
+
+#include "tests/test_support.h"
 
 namespace {
 
@@ -132,6 +142,196 @@ TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
   EXPECT_NE(b2.out.find("walking.dt_ilc"), std::string::npos);
   std::ofstream(bad_file) << "learning: {kl: 1}\n";
   EXPECT_EQ(run("check --gains " + bad_file).status, 2);  // unknown key
+}
+
+
+// ---- Output files, merge, signals and --threads, end to end.
+
+using oilc::testing_support::ScratchDir;
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+
+const char* const kSmallSweep = "sweep --quiet --waypoints 1,2,60 --t-iter 0.2:2.4:0.4 --kf 0.5,1 --kl -0.5:2:0.5";
+
+bool has_temporary(const ScratchDir& dir) {
+  for (const auto& name : dir.entries()) {
+    if (name.find(".tmp.") != std::string::npos || name.find(".old.") != std::string::npos) return true;
+  }
+  return false;
+}
+
+TEST(Cli, MergeRefusesAShardWhoseCsvDoesNotMatchItsSidecar) {
+  ScratchDir dir("cli_merge");
+  const std::string s[3] = {dir / "s0.csv", dir / "s1.csv", dir / "s2.csv"};
+  for (int i = 0; i < 3; ++i) {
+    ASSERT_EQ(run(std::string(kSmallSweep) + " --shard " + std::to_string(i) + "/3 --output " + s[i]).status, 0);
+  }
+  const std::string merge = "merge --output " + (dir / "m.csv") + " " + s[0] + " " + s[1] + " " + s[2];
+  const std::string good = slurp(s[1]);
+  std::string head30;
+  std::istringstream in(good);
+  std::string line;
+  for (int k = 0; k < 30 && std::getline(in, line); ++k) head30 += line + "\n";
+  for (const std::string& bad : {head30, slurp(s[0]), std::string(), std::string("garbage\n")}) {
+    put(s[1], bad);
+    const Outcome r = run(merge);
+    EXPECT_EQ(r.status, 2) << r.out;
+    EXPECT_NE(r.out.find(s[1]), std::string::npos) << r.out;
+    EXPECT_FALSE(exists(dir / "m.csv"));
+  }
+  put(s[1], good);
+  const std::string sidecar = slurp(s[1] + ".json");
+  auto j = nlohmann::json::parse(sidecar);
+  j["shard"] = nullptr;
+  put(s[1] + ".json", j.dump());
+  Outcome r = run(merge);
+  EXPECT_EQ(r.status, 2) << r.out;  // was 3, a raw JSON exception
+  EXPECT_NE(r.out.find(s[1] + ".json"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'shard'"), std::string::npos) << r.out;
+  j = nlohmann::json::parse(sidecar);
+  j["shard"]["count"] = 4294967299LL;  // 3 once cast to a 32-bit int
+  put(s[1] + ".json", j.dump());
+  r = run(merge);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("'shard.count'"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("got 4294967299"), std::string::npos) << r.out;  // not a negative count
+  put(s[1] + ".json", sidecar);
+  r = run(merge);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+TEST(Cli, ShardZeroOfOneMergesIntoTheUnshardedRun) {
+  ScratchDir dir("cli_shard01");
+  ASSERT_EQ(run(std::string(kSmallSweep) + " --output " + (dir / "whole.csv")).status, 0);
+  ASSERT_EQ(run(std::string(kSmallSweep) + " --shard 0/1 --output " + (dir / "only.csv")).status, 0);
+  const Outcome r = run("merge --output " + (dir / "m.csv") + " " + (dir / "only.csv"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_EQ(slurp(dir / "m.csv"), slurp(dir / "whole.csv"));
+  EXPECT_EQ(slurp(dir / "m.csv.json"), slurp(dir / "whole.csv.json"));
+}
+
+TEST(Cli, AnOutputThatIsNotARegularFileIsRefused) {
+  ScratchDir dir("cli_output");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  ASSERT_EQ(::mkdir((dir / "folder").c_str(), 0700), 0);
+  ASSERT_EQ(::symlink("fifo", (dir / "to_fifo").c_str()), 0);
+  const auto before = dir.entries();
+  for (const char* name : {"fifo", "folder", "to_fifo"}) {
+    const std::string out = " --output " + (dir / name);
+    for (const std::string& cmd : {std::string(kSmallSweep) + out,
+                                   "region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2" + out,
+                                   "locus --waypoints 2 --steps 5" + out}) {
+      const Outcome r = run(cmd);
+      EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+      EXPECT_NE(r.out.find("--output"), std::string::npos) << cmd << ": " << r.out;
+      EXPECT_NE(r.out.find(dir / name), std::string::npos) << cmd << ": " << r.out;
+    }
+  }
+  EXPECT_EQ(dir.entries(), before);
+  struct stat st;
+  ASSERT_EQ(::lstat((dir / "fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISFIFO(st.st_mode));
+  ASSERT_EQ(::lstat((dir / "to_fifo").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+}
+
+TEST(Cli, AnOutputSymlinkIsWrittenThroughAndKept) {
+  ScratchDir dir("cli_symlink");
+  ASSERT_EQ(run(std::string(kSmallSweep) + " --output " + (dir / "direct.csv")).status, 0);
+  put(dir / "target.csv", "old\n");
+  ASSERT_EQ(::symlink("target.csv", (dir / "link.csv").c_str()), 0);
+  const Outcome r = run(std::string(kSmallSweep) + " --output " + (dir / "link.csv"));
+  ASSERT_EQ(r.status, 0) << r.out;
+  struct stat st;
+  ASSERT_EQ(::lstat((dir / "link.csv").c_str(), &st), 0);
+  EXPECT_TRUE(S_ISLNK(st.st_mode));
+  EXPECT_EQ(slurp(dir / "target.csv"), slurp(dir / "direct.csv"));
+  EXPECT_FALSE(has_temporary(dir));
+}
+
+TEST(Cli, TheOldCsvStaysWhenItsSidecarCannotBeWritten) {
+  ScratchDir dir("cli_pair");
+  put(dir / "out.csv", "previous csv\n");
+  ASSERT_EQ(::mkdir((dir / "out.csv.json").c_str(), 0700), 0);
+  for (const std::string& cmd : {std::string(kSmallSweep), std::string("region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2"),
+                                 std::string("locus --waypoints 2 --steps 5")}) {
+    const Outcome r = run(cmd + " --output " + (dir / "out.csv"));
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("out.csv.json"), std::string::npos) << r.out;
+    EXPECT_EQ(slurp(dir / "out.csv"), "previous csv\n") << cmd;
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.csv", "out.csv.json"})) << cmd;
+  }
+}
+
+TEST(Cli, NegativeThreadsAreRefused) {
+  ScratchDir dir("cli_threads");
+  for (const std::string& cmd : {std::string(kSmallSweep) + " --output " + (dir / "t.csv") + " --threads -1",
+                                 std::string("region --quiet --kf 0.5 --kl 1 --threads -2"),
+                                 std::string("bench --quick --no-numpy --threads -1")}) {
+    const Outcome r = run(cmd);
+    EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
+    EXPECT_NE(r.out.find("--threads"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("[0, 1024]"), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+}
+
+// Starts `oilc ARGS` with SIGINT and SIGTERM at their defaults; its pid.
+pid_t spawn(const std::vector<std::string>& args) {
+  std::vector<char*> argv;
+  std::string binary = OILC_BINARY;
+  argv.push_back(binary.data());
+  std::vector<std::string> copy = args;
+  for (auto& a : copy) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawnattr_t attr;
+  posix_spawnattr_init(&attr);
+  sigset_t defaults, none;
+  sigemptyset(&defaults);
+  sigaddset(&defaults, SIGINT);
+  sigaddset(&defaults, SIGTERM);
+  sigemptyset(&none);
+  posix_spawnattr_setsigdefault(&attr, &defaults);
+  posix_spawnattr_setsigmask(&attr, &none);
+  posix_spawnattr_setflags(&attr, POSIX_SPAWN_SETSIGDEF | POSIX_SPAWN_SETSIGMASK);
+  pid_t pid = -1;
+  const int rc = posix_spawn(&pid, binary.c_str(), nullptr, &attr, argv.data(), environ);
+  posix_spawnattr_destroy(&attr);
+  return rc == 0 ? pid : -1;
+}
+
+TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
+  for (const auto& [sig, status] : {std::pair<int, int>{SIGTERM, 143}, std::pair<int, int>{SIGINT, 130}}) {
+    ScratchDir dir("cli_signal");
+    put(dir / "out.csv", "previous csv\n");
+    put(dir / "out.csv.json", "{}\n");
+    // About 24 million configurations: minutes of work, stopped as soon as the temporary exists.
+    const pid_t pid = spawn({"sweep", "--quiet", "--threads", "1", "--waypoints", "240", "--t-iter", "0.01:2.4:0.00001",
+                             "--kf", "0:1:0.01", "--kl", "1", "--output", dir / "out.csv"});
+    ASSERT_GT(pid, 0);
+    bool started = false;
+    for (int k = 0; k < 6000 && !started; ++k) {
+      started = has_temporary(dir);
+      if (!started) ::usleep(10000);
+    }
+    ASSERT_TRUE(started) << "no temporary appeared";
+    ASSERT_EQ(::kill(pid, sig), 0);
+    int rc = 0;
+    ASSERT_EQ(::waitpid(pid, &rc, 0), pid);
+    ASSERT_TRUE(WIFEXITED(rc)) << "ended by signal " << (WIFSIGNALED(rc) ? WTERMSIG(rc) : 0);
+    EXPECT_EQ(WEXITSTATUS(rc), status);
+    EXPECT_EQ(dir.entries(), (std::vector<std::string>{"out.csv", "out.csv.json"}));
+    EXPECT_EQ(slurp(dir / "out.csv"), "previous csv\n");
+    EXPECT_EQ(slurp(dir / "out.csv.json"), "{}\n");
+  }
 }
 
 }  // namespace
