@@ -1,6 +1,7 @@
 // oilc: analysis and verification of VRP-OILC (online iterative learning of the VRP for
 // DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check),
-// 2 bad input (the message names the parameter and its range), 3 a numerical failure.
+// 2 bad input (the message names the parameter and its range), 3 a numerical failure,
+// 130 / 143 SIGINT / SIGTERM (temporary files removed).
 #include <iostream>
 #include <map>
 
