@@ -39,8 +39,10 @@ class Sidecar {
     const nlohmann::json& v = member(parent, key, field);
     const std::string range = " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
     if (!v.is_number_integer()) refuse(file_, "field '" + field + "' must be an integer" + range + ", got " + shown(v));
-    if (v.is_number_unsigned() ? v.get<unsigned long long>() > static_cast<unsigned long long>(hi)
-                               : v.get<long long>() < lo || v.get<long long>() > hi) {
+    // The parser stores every non-negative integer as unsigned: compare it as such first.
+    const bool above = v.is_number_unsigned() ? v.get<unsigned long long>() > static_cast<unsigned long long>(hi)
+                                              : v.get<long long>() > hi;
+    if (above || v.get<long long>() < lo) {
       refuse(file_, "field '" + field + "' must be an integer" + range + ", got " + v.dump());
     }
     return static_cast<long>(v.get<long long>());

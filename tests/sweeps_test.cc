@@ -565,6 +565,7 @@ TEST(Merge, RefusesMalformedSidecarFieldsNamingFileAndField) {
       {"shard", [](nlohmann::json& j) { j["shard"] = "1/3"; }},
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = "3"; }},
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = -3; }},
+      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 0; }},  // parsed as unsigned
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 4294967299LL; }},  // 3 as a 32-bit int
       {"shard.count", [](nlohmann::json& j) { j["shard"].erase("count"); }},
       {"shard.index", [](nlohmann::json& j) { j["shard"]["index"] = 3; }},
