@@ -21,7 +21,8 @@ void check_output_pair(const std::string& csv_path, const std::string& option = 
 /// A set of files committed together. `add` writes the content to a temporary file beside the
 /// (resolved) target, flushes and fsyncs it; `commit` renames every temporary over its target.
 /// If a write or a rename fails, no target is left replaced (targets renamed already are put
-/// back from a hard link of their previous version) and every temporary is removed; the
+/// back from a hard link of their previous version; a file system without hard links loses
+/// that fallback, only for a rename failing after the checks) and every temporary is removed; the
 /// destructor removes the temporaries of an uncommitted set. Errors are InputErrors naming
 /// `option` with the path and the reason. SIGINT and SIGTERM are held back during the renames.
 class AtomicFileSet {
