@@ -1,14 +1,17 @@
 // oilc: analysis and verification of VRP-OILC (online iterative learning of the VRP for
 // DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check),
-// 2 bad input (the message names the parameter and its range), 3 a numerical failure.
+// 2 bad input (the message names the parameter and its range), 3 a numerical failure,
+// 130 / 143 SIGINT / SIGTERM (temporary files removed).
 #include <iostream>
 #include <map>
 
 #include "cli/commands.h"
 #include "model/errors.h"
 #include "oilc_version.h"
+#include "sweeps/atomic_file.h"
 
 int main(int argc, char** argv) {
+  oilc::install_temporary_file_cleanup();  // SIGINT / SIGTERM: no temporary left, exit 130 / 143
   CLI::App app{"oilc " OILC_VERSION
                ": analyse and verify VRP-OILC, the online iterative learning control of the VRP "
                "for DCM-based biped walking"};

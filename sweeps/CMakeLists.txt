@@ -1,9 +1,11 @@
 add_library(oilc_sweeps
   atomic_file.cc
+  threads.cc
   grid.cc
   progress.cc
   model_json.cc
   sweep.cc
+  merge.cc
   boundary.cc
   locus.cc
   region.cc)

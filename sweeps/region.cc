@@ -14,6 +14,7 @@
 #include "sweeps/atomic_file.h"
 #include "sweeps/model_json.h"
 #include "sweeps/progress.h"
+#include "sweeps/threads.h"
 
 namespace oilc {
 namespace {
@@ -41,11 +42,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   probe.kf_ss = map.kf.values.front();
   probe.kl_lateral = map.kl.values.front();
   validate(probe);
-  std::unique_ptr<tbb::global_control> limit;
-  if (spec.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(spec.threads));
-  }
+  const auto limit = limit_threads(spec.threads);
   map.rho.assign(static_cast<size_t>(map.cells), 0.0);
   Progress progress(std::cerr, "oilc region", nf, spec.progress);
   const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));
@@ -102,7 +99,8 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
 
 void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path) {
   const long nl = static_cast<long>(map.kl.values.size());
-  write_file_atomically(path, [&](std::ostream& os) {
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(path, [&](std::ostream& os) {
     os << "kf,kl,spectral_radius,stable,rule_stable\n";
     char buf[128];
     for (long c = 0; c < map.cells; ++c) {
@@ -139,7 +137,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
     }
     j["rows"] = rows;
   }
-  write_file_atomically(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.add(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+  files.commit();
 }
 
 }  // namespace oilc

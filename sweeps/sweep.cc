@@ -1,6 +1,5 @@
 #include "sweeps/sweep.h"
 
-#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
 #include <chrono>
@@ -17,6 +16,7 @@
 #include "sweeps/atomic_file.h"
 #include "sweeps/model_json.h"
 #include "sweeps/progress.h"
+#include "sweeps/threads.h"
 
 namespace oilc {
 namespace {
@@ -148,6 +148,9 @@ Grid sweep_grid(const SweepSpec& spec) {
 
 SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   if (csv_path.empty()) throw InputError("--output", "a sweep needs an output file");
+  const auto limit = limit_threads(spec.threads);
+  // Refuse an unusable output (or sidecar) path before any work, not after it.
+  check_output_pair(csv_path);
   const Grid grid = sweep_grid(spec);
   // Validate every value of every axis (the others at their first value) before any work.
   for (size_t a = 0; a < grid.axes().size(); ++a) {
@@ -158,19 +161,21 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
     }
   }
   const ShardRange range = shard_range(grid.size(), spec.shard_index, spec.shard_count);
-  std::unique_ptr<tbb::global_control> limit;
-  if (spec.threads > 0) {
-    limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
-                                                  static_cast<size_t>(spec.threads));
-  }
   const auto start = std::chrono::steady_clock::now();
   SweepOutcome outcome;
   outcome.configurations = range.end - range.begin;
   Progress progress(std::cerr, "oilc sweep", outcome.configurations, spec.progress);
-  write_file_atomically(csv_path, [&](std::ostream& os) {
+  Fnv1a64 checksum;
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(csv_path, [&](std::ostream& os) {
+    const auto put = [&](const std::string& text) {
+      os << text;
+      checksum.update(text);
+    };
     const auto cols = columns(spec);
-    for (size_t i = 0; i < cols.size(); ++i) os << (i ? "," : "") << cols[i];
-    os << '\n';
+    std::string header;
+    for (size_t i = 0; i < cols.size(); ++i) header += (i ? "," : "") + cols[i];
+    put(header + '\n');
     std::vector<std::string> block(static_cast<size_t>(kBlock));
     for (long b0 = range.begin; b0 < range.end; b0 += kBlock) {
       const long b1 = std::min(range.end, b0 + kBlock);
@@ -179,78 +184,27 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
       });
       for (long i = b0; i < b1; ++i) {
         const std::string& rows = block[static_cast<size_t>(i - b0)];
-        os << rows;
+        put(rows);
         for (char c : rows) outcome.rows += c == '\n';
       }
       progress.set_done(b1 - range.begin);
     }
   });
   nlohmann::json meta = sidecar(spec, grid);
-  if (spec.shard_count > 1) {
+  meta["csv"] = csv_content_json(outcome.rows, checksum);
+  if (spec.sharded || spec.shard_count > 1) {
     meta["shard"] = {{"index", spec.shard_index}, {"count", spec.shard_count},
                      {"begin", range.begin}, {"end", range.end}};
   }
-  write_file_atomically(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
+  files.add(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
+  files.commit();
   progress.finish();
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
 }
 
-void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output) {
-  if (shard_csvs.empty()) throw InputError("shards", "no shard files given");
-  struct Shard {
-    std::string csv;
-    nlohmann::json meta;
-  };
-  std::vector<Shard> shards;
-  for (const auto& path : shard_csvs) {
-    std::ifstream f(path + ".json");
-    if (!f) throw InputError("shards", "missing sidecar '" + path + ".json'");
-    nlohmann::json meta;
-    try {
-      meta = nlohmann::json::parse(f);
-    } catch (const nlohmann::json::exception& e) {
-      throw InputError("shards", "malformed sidecar '" + path + ".json': " + e.what());
-    }
-    if (!meta.contains("shard")) throw InputError("shards", "'" + path + "' is not a shard");
-    shards.push_back({path, meta});
-  }
-  const int count = shards.front().meta["shard"]["count"];
-  nlohmann::json common = shards.front().meta;
-  common.erase("shard");
-  if (static_cast<int>(shards.size()) != count) {
-    throw InputError("shards", "need all " + std::to_string(count) + " shards, got " +
-                                   std::to_string(shards.size()));
-  }
-  std::vector<const Shard*> ordered(static_cast<size_t>(count), nullptr);
-  for (const Shard& s : shards) {
-    nlohmann::json m = s.meta;
-    m.erase("shard");
-    if (m != common || s.meta["shard"]["count"] != count) {
-      throw InputError("shards", "'" + s.csv + "' belongs to a different sweep");
-    }
-    const int index = s.meta["shard"]["index"];
-    if (index < 0 || index >= count || ordered[static_cast<size_t>(index)]) {
-      throw InputError("shards", "shard index " + std::to_string(index) + " twice or out of range");
-    }
-    ordered[static_cast<size_t>(index)] = &s;
-  }
-  write_file_atomically(output, [&](std::ostream& os) {
-    for (int i = 0; i < count; ++i) {
-      std::ifstream in(ordered[static_cast<size_t>(i)]->csv, std::ios::binary);
-      if (!in) throw InputError("shards", "cannot read '" + ordered[static_cast<size_t>(i)]->csv + "'");
-      std::string line;
-      bool header = true;
-      while (std::getline(in, line)) {
-        if (header) {
-          header = false;
-          if (i > 0) continue;
-        }
-        os << line << '\n';
-      }
-    }
-  });
-  write_file_atomically(output + ".json", [&](std::ostream& os) { os << common.dump(2) << '\n'; });
+nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum) {
+  return {{"rows", rows}, {"bytes", checksum.bytes()}, {"fnv1a64", checksum.hex()}};
 }
 
 }  // namespace oilc
