@@ -6,11 +6,12 @@ add_library(oilc_analysis
   fixed_point.cc
   identification.cc
   iteration_model.cc
+  robustness.cc
   gain_check.cc
   gain_tuning.cc
   log_fit.cc)
 target_include_directories(oilc_analysis PUBLIC ${UMFPACK_INCLUDE_DIR})
-target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY} PRIVATE ${NLOPT_LIBRARIES} Ceres::ceres)
+target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY} PRIVATE ${NLOPT_LIBRARIES} Ceres::ceres TBB::tbb)
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's
 # inner loop; every result is checked for finiteness explicitly.
 set_source_files_properties(characteristic_polynomial.cc PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")

@@ -78,6 +78,13 @@ IterationModel gain_file_model(const ParameterSet& p) {
   m.plant.measurement = parse_measurement("measurement", p.text("measurement"));
   m.plant.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
   m.plant.sample_time = p.real("control.sample_time");
+  // The cross-key conditions, named as the file's keys (validate() names the flags).
+  if (m.plant.sample_time > 0.0) {
+    require_whole_multiple("control.sample_time", m.waypoint_duration(), m.plant.sample_time,
+                           "walking.dt_ilc must be a whole multiple of it");
+  } else if (m.plant.delay_samples > 0) {
+    throw InputError("model.delay_samples", "a delay in control samples needs control.sample_time > 0");
+  }
   validate(m);
   return m;
 }
@@ -89,18 +96,27 @@ UncertaintyBox gain_file_uncertainty(const ParameterSet& p) {
   box.actuation_lag = p.interval("uncertainty.actuation_lag");
   const auto delay = p.interval("uncertainty.delay_samples");
   box.delay_samples = {static_cast<int>(delay.first), static_cast<int>(delay.second)};
+  if (box.delay_samples.second > 0 && !(p.real("control.sample_time") > 0.0)) {
+    throw InputError("uncertainty.delay_samples", "a delay in control samples needs control.sample_time > 0");
+  }
   return box;
 }
 
-GainVerdict check_gains(const ParameterSet& p, double margin, int max_power) {
+GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
+                        const RobustOptions& robust) {
   require_in_range("--margin", margin, 0.0, 1.0);
   GainVerdict v;
   v.model = gain_file_model(p);
   v.margin = margin;
+  v.box = gain_file_uncertainty(p);
   SpectrumOptions o;
   o.max_power = max_power;
   v.spectrum = analyse_spectrum(v.model, o);
   v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
+  if (!v.box.is_point()) {
+    v.robust = worst_case(v.model, v.box, robust);
+    v.pass = v.pass && v.robust->spectral_radius <= 1.0 - margin;
+  }
   v.rule_says_stable = true;
   for (double kf : {v.model.kf_ss, v.model.kf_ds}) {
     for (double kl : {v.model.kl_sagittal, v.model.kl_lateral}) {

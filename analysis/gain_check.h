@@ -4,7 +4,10 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
 #include "model/parameters.h"
 
 namespace oilc {
@@ -18,13 +21,18 @@ IterationModel gain_file_model(const ParameterSet& p);
 
 struct GainVerdict {
   IterationModel model;
-  SpectrumReport spectrum;
+  SpectrumReport spectrum;    /**< at the nominal plant */
   double margin = 0.0;
-  bool pass = false;          /**< rho <= 1 - margin */
+  UncertaintyBox box;
+  std::optional<WorstCase> robust;  /**< over the box, when the file has one */
+  bool pass = false;          /**< rho <= 1 - margin (the worst case with a box) */
   bool rule_says_stable = false;  /**< |k_f - k_l| < 1 for every k_f and k_l in the file */
 };
 
-GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400);
+/// Without an uncertainty block the verdict is the nominal rho's; with one, the worst case
+/// over the box must also be <= 1 - margin.
+GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400,
+                        const RobustOptions& robust = {});
 
 /// The `uncertainty:` block of a gains file (a point at the nominal errors when absent).
 UncertaintyBox gain_file_uncertainty(const ParameterSet& p);

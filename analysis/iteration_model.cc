@@ -133,6 +133,23 @@ std::vector<FourTermPolynomial> polynomials(const IterationModel& m) {
           characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral, -m.turn_angle)};
 }
 
+// Without turning the two axes of a mismatched plane do not interact (diagonal learning gain,
+// one plant per axis): the spectrum is the union of the two one-axis spectra, at an eighth of
+// the dense work.
+bool axes_decouple(const IterationModel& m) {
+  return !m.plant.is_nominal() && m.needs_plane() && m.turn_angle == 0.0;
+}
+
+std::vector<Complex> dense_spectrum(const IterationModel& m) {
+  if (!axes_decouple(m)) return dense_eigenvalues(build_iteration_matrix(m));
+  std::vector<Complex> out;
+  for (bool sagittal : {true, false}) {
+    const std::vector<Complex> e = dense_eigenvalues(mismatch_iteration_matrix(lifted_spec(m, sagittal), m.plant));
+    out.insert(out.end(), e.begin(), e.end());
+  }
+  return out;
+}
+
 bool choose_polynomial(const IterationModel& m, SpectrumMethod method, std::string* reason) {
   std::string why_not;
   const bool applies = polynomial_route_applies(m, &why_not);
@@ -170,9 +187,14 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
     r.method = "poly (" + finder + ")";
   } else {
     require_dense_route_fits(dim);
-    A = build_iteration_matrix(m);
-    r.eigenvalues = dense_eigenvalues(*A);
-    r.method = "dense";
+    if (axes_decouple(m)) {
+      r.eigenvalues = dense_spectrum(m);
+      r.method = "dense (two decoupled axes)";
+    } else {
+      A = build_iteration_matrix(m);
+      r.eigenvalues = dense_eigenvalues(*A);
+      r.method = "dense";
+    }
   }
   sort_by_modulus(r.eigenvalues);
   r.spectral_radius = spectral_radius(r.eigenvalues);
@@ -198,7 +220,7 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
     for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
     return r;
   }
-  return spectral_radius(dense_eigenvalues(build_iteration_matrix(m)));
+  return spectral_radius(dense_spectrum(m));
 }
 
 }  // namespace oilc

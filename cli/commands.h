@@ -19,6 +19,7 @@ Action add_boundary(CLI::App& app);
 Action add_region(CLI::App& app);
 Action add_bench(CLI::App& app);
 Action add_check(CLI::App& app);
+Action add_robust(CLI::App& app);
 Action add_claims(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_tune(CLI::App& app);

@@ -42,6 +42,8 @@ int main(int argc, char** argv) {
       oilc::cli::add_region);
   reg("check", "gain check for a robot's CI: exit 0 if rho <= 1 - margin, 1 if not, 2 on a bad file",
       oilc::cli::add_check);
+  reg("robust", "worst-case rho over a gains file's uncertainty box, margin scale, sensitivities",
+      oilc::cli::add_robust);
   reg("tune", "learning gains with the smallest worst-case rho over the walking timings (NLopt)",
       oilc::cli::add_tune);
   reg("fit", "fit b and a constant VRP disturbance to a DCM log (Ceres)", oilc::cli::add_fit);

@@ -335,3 +335,82 @@ TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
 }
 
 }  // namespace
+
+namespace {
+
+// A small gains file (n = 12) for the robustness commands, with an optional extra block.
+std::string write_gains(const std::string& name, const std::string& extra) {
+  const std::string path = ::testing::TempDir() + "/" + name;
+  std::ofstream(path) << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+                         "learning: {kf_ss: 1.0, kf_ds: 1.0, kl_sagittal: 1.6, kl_lateral: 1.6, mode: measured}\n"
+                      << extra;
+  return path;
+}
+
+TEST(Cli, CheckWithAnUncertaintyBoxFailsWhereTheNominalPlantPasses) {
+  const std::string plain = write_gains("oilc_cli_plain.yaml", "");
+  const std::string boxed = write_gains("oilc_cli_boxed.yaml",
+                                        "uncertainty: {actuation_lag: [0, 0.06], mass_error: [-0.1, 0.1]}\n");
+  EXPECT_EQ(run("check --gains " + plain).status, 0);
+  const Outcome r = run("check --json --gains " + boxed);
+  ASSERT_EQ(r.status, 1) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_LT(j["spectral_radius"].get<double>(), 1.0);
+  const double worst = j["worst_spectral_radius"].get<double>();
+  EXPECT_GT(worst, 1.0);
+  // A second route to the worst point: oilc eig with the same timing, gains and errors.
+  const auto& w = j["worst_point"];
+  std::ostringstream args;
+  args.precision(17);
+  args << "eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 1.6 --mass-error "
+       << w["mass_error"].get<double>() << " --height-error " << w["height_error"].get<double>()
+       << " --actuation-lag " << w["actuation_lag"].get<double>();
+  const Outcome e = run(args.str());
+  ASSERT_EQ(e.status, 0) << e.out;
+  EXPECT_NEAR(nlohmann::json::parse(e.out)["spectral_radius"].get<double>(), worst, 1e-12);
+}
+
+TEST(Cli, RobustReportsTheWorstCaseTheMarginScaleAndTheSensitivities) {
+  const std::string boxed = write_gains("oilc_cli_robust.yaml",
+                                        "uncertainty: {actuation_lag: [0, 0.01], mass_error: [-0.1, 0.1]}\n");
+  const Outcome r = run("robust --json --quiet --gains " + boxed);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"worst_spectral_radius", "worst_point", "nominal_spectral_radius", "margin_scale",
+                          "sensitivities", "uncertainty", "search", "model"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_GE(j["worst_spectral_radius"].get<double>(), j["nominal_spectral_radius"].get<double>());
+  EXPECT_LT(j["worst_spectral_radius"].get<double>(), 1.0);
+  EXPECT_GT(j["margin_scale"].get<double>(), 1.0);  // the box itself is stable
+  EXPECT_TRUE(j["sensitivities"]["delay_samples"].is_null());  // continuous time
+  EXPECT_GT(j["sensitivities"]["actuation_lag"].get<double>(), 0.0);
+}
+
+TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
+  struct Case {
+    std::string extra, named;
+  };
+  const Case cases[] = {
+      {"", "--gains"},  // robust needs a box
+      {"uncertainty: {mass_error: [0.3, 0.1]}\n", "uncertainty.mass_error"},
+      {"uncertainty: {mass_error: [-0.1, 5]}\n", "uncertainty.mass_error"},
+      {"uncertainty: {delay_samples: [0, 2]}\n", "uncertainty.delay_samples"},
+      {"uncertainty: {delay_samples: [0, 1.5]}\ncontrol: {sample_time: 0.001}\n", "uncertainty.delay_samples"},
+      {"model: {delay_samples: 2}\n", "model.delay_samples"},
+      {"control: {sample_time: 0.003}\n", "control.sample_time"},
+      {"uncertainty: {actuation_lag: [0, nan]}\n", "uncertainty.actuation_lag"},
+  };
+  int i = 0;
+  for (const Case& c : cases) {
+    const std::string path = write_gains("oilc_cli_badbox_" + std::to_string(i++) + ".yaml", c.extra);
+    const Outcome r = run("robust --quiet --gains " + path);
+    EXPECT_EQ(r.status, 2) << c.extra << r.out;
+    EXPECT_NE(r.out.find(c.named), std::string::npos) << c.extra << r.out;
+  }
+  const Outcome grid = run("robust --grid 1 --gains " + write_gains("oilc_cli_grid.yaml", "uncertainty: {mass_error: [0, 0.1]}\n"));
+  EXPECT_EQ(grid.status, 2);
+  EXPECT_NE(grid.out.find("--grid"), std::string::npos) << grid.out;
+}
+
+}  // namespace

@@ -1,0 +1,265 @@
+#include "analysis/robustness.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <nlopt.hpp>
+
+#include "model/errors.h"
+#include "model/parameters.h"
+
+namespace oilc {
+namespace {
+
+// The three continuous errors, addressed uniformly.
+struct ContinuousError {
+  const char* name;
+  const char* key;  // the simulator key that holds its range
+  double PlantMismatch::*field;
+  std::pair<double, double> UncertaintyBox::*range;
+};
+constexpr ContinuousError kContinuous[] = {
+    {"mass_error", "model.mass_error", &PlantMismatch::mass_error, &UncertaintyBox::mass_error},
+    {"height_error", "model.height_error", &PlantMismatch::height_error, &UncertaintyBox::height_error},
+    {"actuation_lag", "model.actuation_lag", &PlantMismatch::actuation_lag, &UncertaintyBox::actuation_lag},
+};
+
+std::vector<double> grid_values(double lo, double hi, int points) {
+  if (lo == hi) return {lo};
+  std::vector<double> v(static_cast<size_t>(points));
+  for (int i = 0; i < points; ++i) v[static_cast<size_t>(i)] = lo + (hi - lo) * i / (points - 1);
+  v.back() = hi;
+  return v;
+}
+
+std::vector<int> delay_values(int lo, int hi, int points) {
+  std::vector<int> v;
+  if (hi - lo + 1 <= points) {
+    for (int k = lo; k <= hi; ++k) v.push_back(k);
+    return v;
+  }
+  for (int i = 0; i < points; ++i) {
+    v.push_back(static_cast<int>(std::lround(lo + static_cast<double>(hi - lo) * i / (points - 1))));
+  }
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+double rho_at(const IterationModel& base, const PlantMismatch& p) {
+  IterationModel m = base;
+  m.plant = p;
+  return spectral_radius_of(m);
+}
+
+// One BOBYQA run: the free continuous errors as v in [0, 1]^d, the rest of the plant fixed.
+struct Refinement {
+  const IterationModel* m;
+  const UncertaintyBox* box;
+  const std::vector<size_t>* free;
+  PlantMismatch p;
+  long evaluations = 0;
+
+  void set(const std::vector<double>& v) {
+    for (size_t i = 0; i < v.size(); ++i) {
+      const ContinuousError& e = kContinuous[(*free)[i]];
+      const auto [l, h] = (*box).*e.range;
+      p.*e.field = std::clamp(l + v[i] * (h - l), l, h);
+    }
+  }
+};
+
+}  // namespace
+
+void validate(const RobustOptions& o) {
+  require_int_in_range("--grid", o.grid, 2, 50);
+  require_int_in_range("--delay-points", o.delay_points, 2, 101);
+  require_int_in_range("--refine-starts", o.refine_starts, 0, 20);
+  require_int_in_range("--refine-evaluations", o.refine_evaluations, 5, 10000);
+  require_in_range("--scale-cap", o.scale_cap, 1e-3, 100.0);
+  require_in_range("--scale-tolerance", o.scale_tolerance, 1e-6, 0.1);
+  require_int_in_range("--scale-grid", o.scale_grid, 2, 20);
+}
+
+WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
+                     bool refine) {
+  validate(o);
+  std::vector<std::vector<double>> values;
+  for (const ContinuousError& e : kContinuous) {
+    const auto [lo, hi] = box.*e.range;
+    values.push_back(grid_values(lo, hi, refine ? o.grid : o.scale_grid));
+  }
+  const std::vector<int> delays = delay_values(box.delay_samples.first, box.delay_samples.second, o.delay_points);
+  long total = static_cast<long>(delays.size());
+  for (const auto& v : values) total *= static_cast<long>(v.size());
+  auto point = [&](long index) {
+    PlantMismatch p = m.plant;
+    for (size_t d = 0; d < values.size(); ++d) {
+      const long size = static_cast<long>(values[d].size());
+      p.*kContinuous[d].field = values[d][static_cast<size_t>(index % size)];
+      index /= size;
+    }
+    p.delay_samples = delays[static_cast<size_t>(index)];
+    return p;
+  };
+  // Validate every grid point before any work (the delay needs a sampled loop, ...).
+  validate(point(0), m.waypoint_duration());
+  validate(point(total - 1), m.waypoint_duration());
+
+  std::vector<double> rho(static_cast<size_t>(total));
+  const long block = 64;
+  const bool show = o.progress && refine;
+  for (long b0 = 0; b0 < total; b0 += block) {
+    const long b1 = std::min(total, b0 + block);
+    tbb::parallel_for(b0, b1, [&](long i) { rho[static_cast<size_t>(i)] = rho_at(m, point(i)); });
+    if (show) std::cerr << "oilc robust: grid " << b1 << " / " << total << "\n";
+  }
+  WorstCase out;
+  out.grid_points = static_cast<int>(total);
+  out.evaluations = total;
+  std::vector<long> order(static_cast<size_t>(total));
+  for (long i = 0; i < total; ++i) order[static_cast<size_t>(i)] = i;
+  // Largest first; ties by index, so that the result does not depend on the thread count.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](long a, long b) { return rho[static_cast<size_t>(a)] > rho[static_cast<size_t>(b)]; });
+  out.point = point(order.front());
+  out.spectral_radius = rho[static_cast<size_t>(order.front())];
+  if (!refine || o.refine_starts == 0) return out;
+
+  // Local maximisation in the continuous errors of positive width, the delay fixed.
+  std::vector<size_t> free;
+  for (size_t d = 0; d < values.size(); ++d) {
+    if (values[d].size() > 1) free.push_back(d);
+  }
+  if (free.empty()) return out;
+  const int starts = std::min<long>(o.refine_starts, total);
+  std::vector<WorstCase> refined(static_cast<size_t>(starts));
+  tbb::parallel_for(0, starts, [&](int s) {
+    Refinement ctx{&m, &box, &free, point(order[static_cast<size_t>(s)])};
+    std::vector<double> x;
+    for (size_t d : free) {  // scaled to [0, 1] so that one trust-region radius fits every error
+      const auto [l, h] = box.*kContinuous[d].range;
+      x.push_back((ctx.p.*kContinuous[d].field - l) / (h - l));
+    }
+    auto objective = [](const std::vector<double>& v, std::vector<double>&, void* data) {
+      auto* c = static_cast<Refinement*>(data);
+      c->set(v);
+      ++c->evaluations;
+      return rho_at(*c->m, c->p);
+    };
+    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
+    opt.set_lower_bounds(std::vector<double>(x.size(), 0.0));
+    opt.set_upper_bounds(std::vector<double>(x.size(), 1.0));
+    opt.set_max_objective(objective, &ctx);
+    opt.set_maxeval(o.refine_evaluations);
+    opt.set_xtol_abs(1e-6);
+    opt.set_initial_step(0.5 / (o.grid - 1));
+    double best = 0.0;
+    try {
+      opt.optimize(x, best);
+    } catch (const nlopt::roundoff_limited&) {
+      // x is still the best point found.
+    } catch (const std::invalid_argument& e) {
+      throw NumericalError(std::string("NLopt BOBYQA refused the refinement: ") + e.what());
+    }
+    ctx.set(x);
+    WorstCase& r = refined[static_cast<size_t>(s)];
+    r.point = ctx.p;
+    r.spectral_radius = rho_at(m, ctx.p);
+    r.evaluations = ctx.evaluations + 1;
+  });
+  for (const WorstCase& r : refined) {
+    out.evaluations += r.evaluations;
+    if (r.spectral_radius > out.spectral_radius) {
+      out.spectral_radius = r.spectral_radius;
+      out.point = r.point;
+    }
+  }
+  return out;
+}
+
+UncertaintyBox scaled_box(const PlantMismatch& nominal, const UncertaintyBox& box, double s) {
+  require_in_range("scale", s, 0.0, 1e3);
+  UncertaintyBox out;
+  for (const ContinuousError& e : kContinuous) {
+    const ParameterSpec& spec = simulation_parameter(e.key);
+    const double nom = nominal.*e.field;
+    const auto [lo, hi] = box.*e.range;
+    out.*e.range = {std::clamp(nom + s * (lo - nom), spec.min, spec.max),
+                    std::clamp(nom + s * (hi - nom), spec.min, spec.max)};
+  }
+  const ParameterSpec& delay = simulation_parameter("model.delay_samples");
+  const double nom = nominal.delay_samples;
+  out.delay_samples = {static_cast<int>(std::clamp(std::floor(nom + s * (box.delay_samples.first - nom)), delay.min, delay.max)),
+                       static_cast<int>(std::clamp(std::ceil(nom + s * (box.delay_samples.second - nom)), delay.min, delay.max))};
+  return out;
+}
+
+bool contains(const UncertaintyBox& box, const PlantMismatch& nominal) {
+  for (const ContinuousError& e : kContinuous) {
+    const double v = nominal.*e.field;
+    if (v < (box.*e.range).first || v > (box.*e.range).second) return false;
+  }
+  return nominal.delay_samples >= box.delay_samples.first && nominal.delay_samples <= box.delay_samples.second;
+}
+
+RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o) {
+  validate(m);
+  validate(o);
+  RobustReport r;
+  r.box = box;
+  r.options = o;
+  r.nominal_spectral_radius = spectral_radius_of(m);
+  r.evaluations = 1;
+  r.worst = worst_case(m, box, o);
+  r.evaluations += r.worst.evaluations;
+
+  // d rho / d error at the nominal plant: central differences inside the allowed range.
+  for (const ContinuousError& e : kContinuous) {
+    const ParameterSpec& spec = simulation_parameter(e.key);
+    const double nom = m.plant.*e.field;
+    const double h = 1e-4 * (spec.max - spec.min);
+    const double lo = std::max(spec.min, nom - h), hi = std::min(spec.max, nom + h);
+    PlantMismatch a = m.plant, b = m.plant;
+    a.*e.field = lo;
+    b.*e.field = hi;
+    r.sensitivities.push_back({e.name, (rho_at(m, b) - rho_at(m, a)) / (hi - lo), spec.unit, true});
+    r.evaluations += 2;
+  }
+  Sensitivity delay{"delay_samples", 0.0, "samples", m.plant.sample_time > 0.0};
+  if (delay.available) {
+    PlantMismatch b = m.plant;
+    b.delay_samples += 1;  // one sample more: the forward difference per sample
+    delay.value = rho_at(m, b) - r.nominal_spectral_radius;
+    r.evaluations += 1;
+  }
+  r.sensitivities.push_back(delay);
+
+  r.margin_scale_defined = contains(box, m.plant) && !box.is_point();
+  if (r.margin_scale_defined) {
+    auto stable = [&](double s) {
+      const WorstCase w = worst_case(m, scaled_box(m.plant, box, s), o, false);
+      r.evaluations += w.evaluations;
+      return w.spectral_radius < 1.0;
+    };
+    double lo = 0.0, hi = o.scale_cap;
+    if (!(r.nominal_spectral_radius < 1.0)) {
+      hi = 0.0;  // not even the nominal plant converges
+    } else if (stable(hi)) {
+      lo = hi;
+      r.margin_scale_capped = true;
+    } else {
+      if (stable(1.0)) lo = 1.0; else hi = 1.0;  // the box itself decides the first bracket
+      while (hi - lo > o.scale_tolerance * std::max(1.0, lo)) {
+        const double mid = 0.5 * (lo + hi);
+        if (o.progress) std::cerr << "oilc robust: margin scale in [" << lo << ", " << hi << "]\n";
+        if (stable(mid)) lo = mid; else hi = mid;
+      }
+    }
+    r.margin_scale = lo;
+  }
+  return r;
+}
+
+}  // namespace oilc

@@ -1,0 +1,73 @@
+#pragma once
+// Robust convergence: the spectral radius of the learning loop over a box of plant errors
+// (mass, CoM height, actuation lag, delay) about the robot's nominal plant (docs/robustness.md).
+//
+// The worst case need not lie at a vertex of the box, so it is searched on a grid (ends
+// included) and then refined by NLopt's BOBYQA from the best grid points, the delay held at its
+// grid value (it is a whole number of control samples). The margin scale is the largest s in
+// [0, cap] for which the box scaled by s about the nominal plant is stable throughout, found by
+// bisection on s (the scaled boxes are nested, so their worst case grows with s).
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+#include "analysis/plant_mismatch.h"
+
+namespace oilc {
+
+struct RobustOptions {
+  int grid = 5;                /**< points per continuous error range, ends included */
+  int delay_points = 4;        /**< delay values tried, ends included (all when fewer) */
+  int refine_starts = 3;       /**< best grid points refined by BOBYQA */
+  int refine_evaluations = 40; /**< BOBYQA evaluations per start */
+  double scale_cap = 10.0;     /**< largest margin scale searched */
+  double scale_tolerance = 1e-3;  /**< bisection stops when the bracket is this narrow */
+  int scale_grid = 3;          /**< grid points per range for each bisection step */
+  bool progress = false;       /**< progress lines on stderr for long runs */
+};
+
+/// InputError naming the option for values out of range.
+void validate(const RobustOptions& o);
+
+struct WorstCase {
+  double spectral_radius = 0.0;
+  PlantMismatch point;      /**< the plant where it is attained */
+  long evaluations = 0;     /**< spectral radii computed */
+  int grid_points = 0;      /**< of them on the grid */
+};
+
+/// The worst spectral radius of `m` (its plant is the nominal point) over `box`.
+/// @pre the box's ranges lie in the simulator's key ranges (gain files check that).
+WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
+                     bool refine = true);
+
+/// The box scaled by s about the nominal plant: [nom + s (lo - nom), nom + s (hi - nom)], each
+/// clipped to the key's allowed range; the delay is rounded outward to whole samples.
+UncertaintyBox scaled_box(const PlantMismatch& nominal, const UncertaintyBox& box, double s);
+
+/// Whether the nominal errors lie in the box (the margin scale is defined only then).
+bool contains(const UncertaintyBox& box, const PlantMismatch& nominal);
+
+struct Sensitivity {
+  std::string error;     /**< mass_error, height_error, actuation_lag, delay_samples */
+  double value = 0.0;    /**< d rho / d error at the nominal plant [1 / unit of the error] */
+  std::string unit;      /**< of the error */
+  bool available = true; /**< false: delay on a continuous-time model */
+};
+
+struct RobustReport {
+  UncertaintyBox box;
+  RobustOptions options;
+  double nominal_spectral_radius = 0.0;
+  WorstCase worst;
+  bool margin_scale_defined = false;  /**< the nominal errors lie in the box */
+  double margin_scale = 0.0;          /**< largest stable scale s of the box, <= cap */
+  bool margin_scale_capped = false;   /**< stable up to the cap */
+  std::vector<Sensitivity> sensitivities;
+  long evaluations = 0;               /**< all spectral radii computed */
+};
+
+RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
+                             const RobustOptions& o = {});
+
+}  // namespace oilc

@@ -1,0 +1,34 @@
+#include <iostream>
+
+#include "analysis/gain_check.h"
+#include "cli/commands.h"
+#include "reports/gain_check_output.h"
+
+namespace oilc::cli {
+
+Action add_check(CLI::App& app) {
+  struct Opts {
+    std::string gains;
+    double margin = 0.0;
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app.add_option("--gains", o->gains, "YAML file with walking:, model:, learning: (and uncertainty:) keys")
+      ->required();
+  app.add_option("--margin", o->margin, "pass only if rho <= 1 - margin (the worst case with a box)")
+      ->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    ParameterSet p(gain_file_parameters());
+    p.load_yaml(o->gains);
+    const GainVerdict v = check_gains(p, o->margin);
+    if (o->json) {
+      std::cout << check_json(v).dump(2) << "\n";
+    } else {
+      print_check(std::cout, v);
+    }
+    return v.pass ? 0 : 1;
+  };
+}
+
+}  // namespace oilc::cli

@@ -1,0 +1,42 @@
+#include <iostream>
+
+#include "cli/commands.h"
+#include "cli/model_options.h"
+#include "reports/analysis_output.h"
+
+namespace oilc::cli {
+
+Action add_eig(CLI::App& app) {
+  struct Opts {
+    ModelOptions model;
+    std::string method = "auto";
+    bool json = false;
+    bool no_norms = false;
+    int max_power = 400;
+    int list = 10;
+  };
+  auto o = std::make_shared<Opts>();
+  add_model_options(app, o->model);
+  add_method_option(app, o->method);
+  app.add_flag("--json", o->json, "print one JSON object");
+  app.add_flag("--no-norms", o->no_norms, "skip ||A||_2 and the transient peak (no dense matrix)");
+  app.add_option("--max-power", o->max_power, "powers A^k searched for the transient peak")
+      ->check(CLI::Range(1, 100000))->capture_default_str();
+  app.add_option("--list", o->list, "eigenvalues listed in the text output")->capture_default_str();
+  return [o]() {
+    const IterationModel m = o->model.model();
+    SpectrumOptions so;
+    so.method = parse_method(o->method);
+    so.norms = !o->no_norms;
+    so.max_power = o->max_power;
+    const SpectrumReport r = analyse_spectrum(m, so);
+    if (o->json) {
+      std::cout << spectrum_json(m, r).dump(2) << "\n";
+    } else {
+      print_spectrum(std::cout, m, r, o->list);
+    }
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

@@ -1,0 +1,57 @@
+#include <iostream>
+
+#include "analysis/gain_check.h"
+#include "analysis/robustness.h"
+#include "cli/commands.h"
+#include "model/errors.h"
+#include "reports/gain_check_output.h"
+#include "sweeps/threads.h"
+
+namespace oilc::cli {
+
+Action add_robust(CLI::App& app) {
+  struct Opts {
+    std::string gains;
+    RobustOptions robust;
+    int threads = 0;
+    bool json = false, quiet = false;
+  };
+  auto o = std::make_shared<Opts>();
+  app.add_option("--gains", o->gains, "gains YAML with an uncertainty: block (as for check)")->required();
+  app.add_option("--grid", o->robust.grid, "grid points per error range, ends included [2, 50]")->capture_default_str();
+  app.add_option("--delay-points", o->robust.delay_points, "delay values tried at most [2, 101]")->capture_default_str();
+  app.add_option("--refine-starts", o->robust.refine_starts, "best grid points refined by BOBYQA [0, 20]")
+      ->capture_default_str();
+  app.add_option("--refine-evaluations", o->robust.refine_evaluations, "BOBYQA evaluations per start [5, 10000]")
+      ->capture_default_str();
+  app.add_option("--scale-cap", o->robust.scale_cap, "largest margin scale searched [0.001, 100]")->capture_default_str();
+  app.add_option("--scale-tolerance", o->robust.scale_tolerance, "relative width of the final scale bracket")
+      ->capture_default_str();
+  app.add_option("--scale-grid", o->robust.scale_grid, "grid points per range in each bisection step [2, 20]")
+      ->capture_default_str();
+  app.add_option("--threads", o->threads, "worker threads, 0 = all cores")->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  return [o]() {
+    const auto limit = limit_threads(o->threads);
+    validate(o->robust);
+    ParameterSet p(gain_file_parameters());
+    p.load_yaml(o->gains);
+    const IterationModel m = gain_file_model(p);
+    const UncertaintyBox box = gain_file_uncertainty(p);
+    if (box.is_point()) {
+      throw InputError("--gains", "'" + o->gains + "' has no uncertainty: block with a range of positive width");
+    }
+    RobustOptions opts = o->robust;
+    opts.progress = !o->quiet;
+    const RobustReport r = robust_analysis(m, box, opts);
+    if (o->json) {
+      std::cout << robust_json(m, r).dump(2) << "\n";
+    } else {
+      print_robust(std::cout, m, r);
+    }
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

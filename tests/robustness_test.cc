@@ -1,0 +1,174 @@
+// The robust worst case against brute force: a fine grid over the same box must not find a
+// larger spectral radius than the search (beyond what the fine grid's own spacing allows) and
+// must give the same verdict; the margin scale must separate stable from unstable scaled boxes.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
+#include "model/errors.h"
+
+namespace oilc {
+namespace {
+
+IterationModel small_model(double kf, double kl) {
+  IterationModel m = constant_gain_model(24, 1.2, kf, kl);
+  return m;
+}
+
+double rho_at(IterationModel m, const PlantMismatch& p) {
+  m.plant = p;
+  return spectral_radius_of(m);
+}
+
+// Maximum of rho over a grid of `points` per continuous range of positive width (the delay at
+// its lower end).
+double brute_force(const IterationModel& m, const UncertaintyBox& box, int points) {
+  auto count = [points](std::pair<double, double> r) { return r.first == r.second ? 1 : points; };
+  auto at = [](std::pair<double, double> r, int q, int size) {
+    return size == 1 ? r.first : r.first + (r.second - r.first) * q / (size - 1);
+  };
+  const int ni = count(box.mass_error), nj = count(box.height_error), nk = count(box.actuation_lag);
+  double worst = 0.0;
+  for (int i = 0; i < ni; ++i) {
+    for (int j = 0; j < nj; ++j) {
+      for (int k = 0; k < nk; ++k) {
+        PlantMismatch p = m.plant;
+        p.mass_error = at(box.mass_error, i, ni);
+        p.height_error = at(box.height_error, j, nj);
+        p.actuation_lag = at(box.actuation_lag, k, nk);
+        p.delay_samples = box.delay_samples.first;
+        worst = std::max(worst, rho_at(m, p));
+      }
+    }
+  }
+  return worst;
+}
+
+bool inside(const UncertaintyBox& b, const PlantMismatch& p) {
+  return p.mass_error >= b.mass_error.first && p.mass_error <= b.mass_error.second &&
+         p.height_error >= b.height_error.first && p.height_error <= b.height_error.second &&
+         p.actuation_lag >= b.actuation_lag.first && p.actuation_lag <= b.actuation_lag.second &&
+         p.delay_samples >= b.delay_samples.first && p.delay_samples <= b.delay_samples.second;
+}
+
+TEST(Robustness, TheWorstCaseIsAttainedInTheBoxAndNoFineGridPointExceedsIt) {
+  UncertaintyBox box;
+  box.mass_error = {-0.2, 0.3};
+  box.height_error = {-0.1, 0.1};
+  box.actuation_lag = {0.0, 0.04};
+  for (auto [kf, kl] : {std::pair{1.0, 1.0}, std::pair{0.9, 0.5}, std::pair{1.0, 1.6}}) {
+    const IterationModel m = small_model(kf, kl);
+    const WorstCase w = worst_case(m, box, RobustOptions{});
+    EXPECT_TRUE(inside(box, w.point));
+    EXPECT_NEAR(rho_at(m, w.point), w.spectral_radius, 1e-12);  // the reported point attains it
+    const double fine = brute_force(m, box, 11);
+    // The search (5 per range + BOBYQA) may not miss what an 11-point grid finds.
+    EXPECT_GE(w.spectral_radius, fine - 1e-9) << "kf " << kf << " kl " << kl;
+  }
+}
+
+TEST(Robustness, TheBoxVerdictAgreesWithBruteForceOnBothSidesOfTheBoundary) {
+  // Gains whose nominal loop converges but which a long enough lag destabilises.
+  const IterationModel m = small_model(1.0, 1.6);
+  ASSERT_LT(rho_at(m, m.plant), 1.0);
+  for (double lag : {0.02, 0.05}) {
+    UncertaintyBox box;
+    box.actuation_lag = {0.0, lag};
+    box.mass_error = {-0.1, 0.1};
+    const WorstCase w = worst_case(m, box, RobustOptions{});
+    const double fine = brute_force(m, box, 21);
+    EXPECT_EQ(w.spectral_radius < 1.0, fine < 1.0) << "lag " << lag;
+    EXPECT_GE(w.spectral_radius, fine - 1e-9) << "lag " << lag;
+    EXPECT_EQ(w.spectral_radius < 1.0, lag == 0.02);  // one box on each side of the boundary
+  }
+}
+
+TEST(Robustness, TheMarginScaleSeparatesStableFromUnstableScaledBoxes) {
+  const IterationModel m = small_model(1.0, 1.0);
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.1};
+  box.actuation_lag = {0.0, 0.01};
+  RobustOptions o;
+  o.scale_tolerance = 1e-4;
+  const RobustReport r = robust_analysis(m, box, o);
+  ASSERT_TRUE(r.margin_scale_defined);
+  ASSERT_FALSE(r.margin_scale_capped);
+  ASSERT_GT(r.margin_scale, 0.0);
+  const double below = brute_force(m, scaled_box(m.plant, box, r.margin_scale * 0.99), 9);
+  const double above = brute_force(m, scaled_box(m.plant, box, r.margin_scale * 1.02), 9);
+  EXPECT_LT(below, 1.0);
+  EXPECT_GT(above, 1.0);
+}
+
+TEST(Robustness, ScaledBoxesAreNestedAboutTheNominalPlantAndClippedToTheKeyRanges) {
+  PlantMismatch nominal;
+  nominal.mass_error = 0.05;
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.actuation_lag = {0.0, 0.02};
+  box.delay_samples = {0, 3};
+  const UncertaintyBox one = scaled_box(nominal, box, 1.0);
+  EXPECT_DOUBLE_EQ(one.mass_error.first, -0.1);
+  EXPECT_DOUBLE_EQ(one.mass_error.second, 0.2);
+  EXPECT_EQ(one.delay_samples, box.delay_samples);
+  const UncertaintyBox zero = scaled_box(nominal, box, 0.0);
+  EXPECT_DOUBLE_EQ(zero.mass_error.first, 0.05);
+  EXPECT_DOUBLE_EQ(zero.mass_error.second, 0.05);
+  EXPECT_EQ(zero.delay_samples, std::make_pair(0, 0));
+  const UncertaintyBox half = scaled_box(nominal, box, 0.5);
+  EXPECT_DOUBLE_EQ(half.mass_error.first, -0.025);
+  EXPECT_EQ(half.delay_samples, std::make_pair(0, 2));  // rounded outward
+  const UncertaintyBox huge = scaled_box(nominal, box, 100.0);
+  EXPECT_DOUBLE_EQ(huge.mass_error.first, -0.5);  // model.mass_error allows [-0.5, 1]
+  EXPECT_DOUBLE_EQ(huge.mass_error.second, 1.0);
+}
+
+TEST(Robustness, SensitivitiesMatchASecondDifferenceStep) {
+  IterationModel m = small_model(1.0, 0.8);
+  m.plant.actuation_lag = 0.01;
+  m.plant.sample_time = 0.001;
+  UncertaintyBox box;
+  box.actuation_lag = {0.0, 0.02};
+  const RobustReport r = robust_analysis(m, box);
+  ASSERT_EQ(r.sensitivities.size(), 4u);
+  const double h = 2e-4;
+  PlantMismatch a = m.plant, b = m.plant;
+  a.actuation_lag -= h;
+  b.actuation_lag += h;
+  const double slope = (rho_at(m, b) - rho_at(m, a)) / (2 * h);
+  EXPECT_EQ(r.sensitivities[2].error, "actuation_lag");
+  EXPECT_NEAR(r.sensitivities[2].value, slope, 0.02 * std::abs(slope) + 1e-9);
+  PlantMismatch d = m.plant;
+  d.delay_samples = 1;
+  EXPECT_TRUE(r.sensitivities[3].available);
+  EXPECT_NEAR(r.sensitivities[3].value, rho_at(m, d) - r.nominal_spectral_radius, 1e-12);
+}
+
+TEST(Robustness, ADelayRangeOnAContinuousModelIsRefusedByName) {
+  const IterationModel m = small_model(1.0, 1.0);
+  UncertaintyBox box;
+  box.delay_samples = {0, 2};
+  try {
+    worst_case(m, box, RobustOptions{});
+    FAIL() << "a delay without --sample-time was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "delay-samples");
+  }
+}
+
+TEST(Robustness, ThePlanarSpectrumOfAMismatchedPlaneIsTheUnionOfItsAxes) {
+  // The decoupled route (two one-axis problems) against the planar matrix itself.
+  IterationModel m = constant_gain_model(24, 1.2, 1.0, 0.5);
+  m.kl_sagittal = 1.0;
+  m.kf_ds = 0.5;
+  m.plant.actuation_lag = 0.02;
+  m.plant.mass_error = 0.1;
+  const double split = spectral_radius_of(m);
+  const double planar = spectral_radius(dense_eigenvalues(build_iteration_matrix(m)));
+  EXPECT_NEAR(split, planar, 1e-10);
+}
+
+}  // namespace
+}  // namespace oilc
