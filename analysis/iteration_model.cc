@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/mismatch_model.h"
+#include "analysis/mismatch_polynomial.h"
 #include "model/errors.h"
 #include "model/step_plan.h"
 
@@ -150,23 +151,61 @@ std::vector<Complex> dense_spectrum(const IterationModel& m) {
   return out;
 }
 
-bool choose_polynomial(const IterationModel& m, SpectrumMethod method, std::string* reason) {
+// The largest plant block whose characteristic polynomials are computed from eigenvalues.
+constexpr int kMaxPolynomialPlantStates = 24;
+
+bool mismatch_polynomial_applies(const IterationModel& m, std::string* why_not) {
+  auto no = [&](const std::string& why) {
+    *why_not = why;
+    return false;
+  };
+  if (m.plant.is_nominal()) return no("nominal plant");
+  if (!m.constant_gains()) return no("k_f varies between SS and DS: no polynomial for the product");
+  if (m.terminal != TerminalAnchor::kAnalysis) return no("the printed terminal changes the polynomial");
+  if (m.needs_plane() && m.turn_angle != 0.0) return no("turning couples the axes of the mismatched plane");
+  const long states = iteration_matrix_dimension(m) / (m.needs_plane() ? 2 : 1) - m.n;
+  if (states > kMaxPolynomialPlantStates) return no("more than 24 plant states (a long delay)");
+  return true;
+}
+
+enum class Route { kDense, kFourTerm, kMismatch };
+
+Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* reason) {
   std::string why_not;
-  const bool applies = polynomial_route_applies(m, &why_not);
+  const bool mismatch = !m.plant.is_nominal();
+  const bool applies = mismatch ? mismatch_polynomial_applies(m, &why_not) : polynomial_route_applies(m, &why_not);
+  const Route poly = mismatch ? Route::kMismatch : Route::kFourTerm;
   switch (method) {
     case SpectrumMethod::kDense:
       *reason = "requested";
-      return false;
+      return Route::kDense;
     case SpectrumMethod::kPolynomial:
       if (!applies) throw InputError("method", "poly does not apply: " + why_not);
       *reason = "requested";
-      return true;
+      return poly;
     case SpectrumMethod::kAuto:
-      *reason = applies ? "auto: constant gains, four-term characteristic polynomial"
-                        : "auto: " + why_not;
-      return applies;
+      *reason = !applies ? "auto: " + why_not
+                : mismatch ? "auto: constant gains, mismatch polynomial lambda^n P - Q"
+                           : "auto: constant gains, four-term characteristic polynomial";
+      return applies ? poly : Route::kDense;
   }
-  return false;
+  return Route::kDense;
+}
+
+// The eigenvalues mu = lambda^n of the mismatched loop, axis by axis (NumericalError when the
+// root finder's validation fails).
+std::vector<Complex> mismatch_polynomial_spectrum(const IterationModel& m) {
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  const PlantBlock block = plant_block(m.plant, w, m.mode);
+  std::vector<double> gains{m.kl_lateral};
+  if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
+  std::vector<Complex> out;
+  for (double kl : gains) {
+    for (Complex lambda : mismatch_polynomial_roots(mismatch_polynomial(block, w, m.n, m.kf_ss, kl))) {
+      out.push_back(std::polar(std::pow(std::abs(lambda), m.n), m.n * std::arg(lambda)));
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -174,10 +213,20 @@ bool choose_polynomial(const IterationModel& m, SpectrumMethod method, std::stri
 SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& o) {
   validate(m);
   SpectrumReport r;
-  const bool poly = choose_polynomial(m, o.method, &r.reason);
+  Route route = choose_route(m, o.method, &r.reason);
   const long dim = iteration_matrix_dimension(m);
   std::optional<Eigen::MatrixXd> A;
-  if (poly) {
+  if (route == Route::kMismatch) {
+    try {
+      r.eigenvalues = mismatch_polynomial_spectrum(m);
+      r.method = "poly (mismatch, aberth)";
+    } catch (const NumericalError& e) {
+      if (o.method == SpectrumMethod::kPolynomial) throw;
+      r.reason = std::string("auto: the mismatch polynomial failed its validation (") + e.what() + "), dense";
+      route = Route::kDense;
+    }
+  }
+  if (route == Route::kFourTerm) {
     std::string finder;
     for (const FourTermPolynomial& p : polynomials(m)) {
       const PolynomialSpectrum s = polynomial_spectrum(p);
@@ -185,7 +234,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       if (finder.find(s.method) == std::string::npos) finder += (finder.empty() ? "" : "+") + s.method;
     }
     r.method = "poly (" + finder + ")";
-  } else {
+  } else if (route == Route::kDense) {
     require_dense_route_fits(dim);
     if (axes_decouple(m)) {
       r.eigenvalues = dense_spectrum(m);
@@ -215,10 +264,21 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
   validate(m);
   std::string reason;
-  if (choose_polynomial(m, method, &reason)) {
-    double r = 0.0;
-    for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
-    return r;
+  switch (choose_route(m, method, &reason)) {
+    case Route::kFourTerm: {
+      double r = 0.0;
+      for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
+      return r;
+    }
+    case Route::kMismatch:
+      try {
+        return spectral_radius(mismatch_polynomial_spectrum(m));
+      } catch (const NumericalError&) {
+        if (method == SpectrumMethod::kPolynomial) throw;  // auto falls back to the dense route
+      }
+      break;
+    case Route::kDense:
+      break;
   }
   return spectral_radius(dense_spectrum(m));
 }

@@ -333,6 +333,14 @@ Eigen::MatrixXd MismatchPropagator::states() const {
   return out;
 }
 
+Eigen::MatrixXd mismatch_step_map(const LiftedSpec& s, const PlantMismatch& plant, int waypoint) {
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1));
+  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  prop.step(step_gains(s, waypoint));
+  return prop.states();
+}
+
 Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& s, const PlantMismatch& plant) {
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1));

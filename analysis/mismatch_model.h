@@ -60,6 +60,9 @@ class MismatchPropagator {
   int offset_ = 0;
 };
 
+/// The mismatched step map of waypoint `waypoint` (one axis), (P + n) x (P + n).
+Eigen::MatrixXd mismatch_step_map(const LiftedSpec& spec, const PlantMismatch& plant, int waypoint = 0);
+
 /// Dimension of the lifted state: axes * (plant states + n).
 long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes);
 

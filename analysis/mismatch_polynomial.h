@@ -1,0 +1,46 @@
+#pragma once
+// The characteristic polynomial of the mismatched step map for constant gains, and its roots:
+// the fast route of the mismatch model (docs/robustness.md derives it).
+//
+// With u_m = lambda^m u_0 on the shift register and Y = (lambda I - Phi)^{-1} (Gamma_0 +
+// lambda Gamma_1 + lambda S(lambda) Gamma_2) u_0, the learning row gives
+//   chi(lambda) = D (lambda^n - k_f) + k_l [N_0 + lambda N_1 + lambda S N_2 + (d_u + d_r S) D],
+// D = det(lambda I - Phi), N_i = C adj(lambda I - Phi) Gamma_i, S(lambda) = sum_m w_m lambda^m
+// the learned-DCM weights. With the geometric weights of the analysis terminal,
+// (1 - gamma lambda) S = s_0 + s_1 lambda + s_n lambda^n, so
+//   (1 - gamma lambda) chi(lambda) = lambda^n P(lambda) + Q(lambda)
+// with P and Q of degree P_plant + 1: n + P_plant + 1 roots, of which lambda = 1/gamma (outside
+// the unit circle) comes from the factor and is not an eigenvalue. The eigenvalues of the
+// iteration matrix are mu = lambda^n over the other n + P_plant roots.
+#include <vector>
+
+#include "analysis/mismatch_model.h"
+#include "analysis/spectrum.h"
+
+namespace oilc {
+
+struct SplitPolynomial {
+  int n = 1;
+  std::vector<double> P;  /**< coefficients, ascending powers */
+  std::vector<double> Q;  /**< coefficients, ascending powers */
+  double spurious = 1.0;  /**< 1/gamma, the root the factor (1 - gamma lambda) adds */
+
+  Complex operator()(Complex lambda) const;  /**< lambda^n P(lambda) + Q(lambda) */
+  int degree() const;
+};
+
+/// The polynomial of the step map of `block` for constant gains (analysis terminal).
+SplitPolynomial mismatch_polynomial(const PlantBlock& block, const WaypointInterval& w, int n,
+                                    double kf, double kl);
+
+/// det(lambda I - M) of the same step map, evaluated from the polynomial (for tests).
+Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointInterval& w,
+                                      Complex lambda);
+
+/// The n + P_plant roots that are eigenvalues of the step map, by Aberth-Ehrlich iteration
+/// from guesses on the circle |lambda|^n |P| = |Q| and at the roots of P and Q, validated a
+/// posteriori (backward error, the sum of the roots, the spurious root found and removed).
+/// NumericalError when the validation fails; callers fall back to the dense route.
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p);
+
+}  // namespace oilc
