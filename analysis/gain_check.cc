@@ -89,14 +89,14 @@ IterationModel gain_file_model(const ParameterSet& p) {
   return m;
 }
 
-UncertaintyBox gain_file_uncertainty(const ParameterSet& p) {
+UncertaintyBox gain_file_uncertainty(const ParameterSet& p, bool with_file_model) {
   UncertaintyBox box;
   box.mass_error = p.interval("uncertainty.mass_error");
   box.height_error = p.interval("uncertainty.height_error");
   box.actuation_lag = p.interval("uncertainty.actuation_lag");
   const auto delay = p.interval("uncertainty.delay_samples");
   box.delay_samples = {static_cast<int>(delay.first), static_cast<int>(delay.second)};
-  if (box.delay_samples.second > 0 && !(p.real("control.sample_time") > 0.0)) {
+  if (with_file_model && box.delay_samples.second > 0 && !(p.real("control.sample_time") > 0.0)) {
     throw InputError("uncertainty.delay_samples", "a delay in control samples needs control.sample_time > 0");
   }
   return box;

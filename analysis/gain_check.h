@@ -35,6 +35,9 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 40
                         const RobustOptions& robust = {});
 
 /// The `uncertainty:` block of a gains file (a point at the nominal errors when absent).
-UncertaintyBox gain_file_uncertainty(const ParameterSet& p);
+/// `with_file_model`: the box goes with the file's own model, so a delay range needs the
+/// file's control.sample_time (InputError naming uncertainty.delay_samples); false when the
+/// model comes from elsewhere (region --robust).
+UncertaintyBox gain_file_uncertainty(const ParameterSet& p, bool with_file_model = true);
 
 }  // namespace oilc

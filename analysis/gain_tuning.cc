@@ -7,7 +7,7 @@
 
 namespace oilc {
 
-double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vector<double>* per) {
+double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vector<double>* per, bool full) {
   double worst = 0.0;
   if (per) per->clear();
   for (double t : s.t_iters) {
@@ -16,7 +16,7 @@ double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vect
     m.n = static_cast<int>(std::lround(t / s.dt_ilc));
     m.kl_lateral = m.kl_sagittal = kl;
     m.kf_ds = kf_ds;
-    const double r = spectral_radius_of(m);
+    const double r = s.box.is_point() ? spectral_radius_of(m) : worst_case(m, s.box, s.robust, !full).spectral_radius;
     worst = std::max(worst, r);
     if (per) per->push_back(r);
   }
@@ -93,7 +93,7 @@ TuningResult tune_gains(const TuningSpec& s) {
     throw NumericalError(std::string("NLopt BOBYQA failed: ") + e.what());
   }
   unpack(x, out.kl, out.kf_ds);
-  out.worst_rho = worst_case_radius(s, out.kl, out.kf_ds, &out.rho_per_t_iter);
+  out.worst_rho = worst_case_radius(s, out.kl, out.kf_ds, &out.rho_per_t_iter, true);
   out.algorithm = "NLopt DIRECT-L + BOBYQA";
   return out;
 }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
 
 namespace oilc {
 
@@ -22,6 +23,10 @@ struct TuningSpec {
   double kl_lo = 0.05, kl_hi = 2.5;
   double kf_ds_lo = 0.3, kf_ds_hi = 1.0;
   int max_evaluations = 200;
+  /// A robot that is not the model: the objective becomes the worst case over the box as well
+  /// (the quick grid of `robust` inside the search; the full search for the result).
+  UncertaintyBox box;
+  RobustOptions robust;
 };
 
 struct TuningResult {
@@ -35,8 +40,9 @@ struct TuningResult {
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
 TuningResult tune_gains(const TuningSpec& spec);
 
-/// The objective: max over the spec's T_iter values of rho at (k_l, k_f in DS).
+/// The objective: max over the spec's T_iter values (and the box, by the quick or with `full`
+/// the full robust search) of rho at (k_l, k_f in DS).
 double worst_case_radius(const TuningSpec& spec, double kl, double kf_ds,
-                         std::vector<double>* per_t_iter = nullptr);
+                         std::vector<double>* per_t_iter = nullptr, bool full = false);
 
 }  // namespace oilc

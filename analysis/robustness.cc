@@ -79,16 +79,17 @@ void validate(const RobustOptions& o) {
   require_int_in_range("--refine-evaluations", o.refine_evaluations, 5, 10000);
   require_in_range("--scale-cap", o.scale_cap, 1e-3, 100.0);
   require_in_range("--scale-tolerance", o.scale_tolerance, 1e-6, 0.1);
-  require_int_in_range("--scale-grid", o.scale_grid, 2, 20);
+  require_int_in_range("--quick-grid", o.quick_grid, 2, 20);
 }
 
 WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
-                     bool refine) {
+                     bool quick) {
+  const bool refine = !quick;
   validate(o);
   std::vector<std::vector<double>> values;
   for (const ContinuousError& e : kContinuous) {
     const auto [lo, hi] = box.*e.range;
-    values.push_back(grid_values(lo, hi, refine ? o.grid : o.scale_grid));
+    values.push_back(grid_values(lo, hi, refine ? o.grid : o.quick_grid));
   }
   const std::vector<int> delays = delay_values(box.delay_samples.first, box.delay_samples.second, o.delay_points);
   long total = static_cast<long>(delays.size());
@@ -239,7 +240,7 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
   r.margin_scale_defined = contains(box, m.plant) && !box.is_point();
   if (r.margin_scale_defined) {
     auto stable = [&](double s) {
-      const WorstCase w = worst_case(m, scaled_box(m.plant, box, s), o, false);
+      const WorstCase w = worst_case(m, scaled_box(m.plant, box, s), o, true);
       r.evaluations += w.evaluations;
       return w.spectral_radius < 1.0;
     };

@@ -22,7 +22,7 @@ struct RobustOptions {
   int refine_evaluations = 40; /**< BOBYQA evaluations per start */
   double scale_cap = 10.0;     /**< largest margin scale searched */
   double scale_tolerance = 1e-3;  /**< bisection stops when the bracket is this narrow */
-  int scale_grid = 3;          /**< grid points per range for each bisection step */
+  int quick_grid = 3;          /**< grid points per range of the quick search (no refinement): each bisection step of the margin scale and each objective of a robust tune */
   bool progress = false;       /**< progress lines on stderr for long runs */
 };
 
@@ -36,10 +36,11 @@ struct WorstCase {
   int grid_points = 0;      /**< of them on the grid */
 };
 
-/// The worst spectral radius of `m` (its plant is the nominal point) over `box`.
+/// The worst spectral radius of `m` (its plant is the nominal point) over `box`: the full
+/// search (grid + refinement), or with `quick` the quick grid alone.
 /// @pre the box's ranges lie in the simulator's key ranges (gain files check that).
 WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
-                     bool refine = true);
+                     bool quick = false);
 
 /// The box scaled by s about the nominal plant: [nom + s (lo - nom), nom + s (hi - nom)], each
 /// clipped to the key's allowed range; the delay is rounded outward to whole samples.

@@ -27,7 +27,7 @@ Action add_robust(CLI::App& app) {
   app.add_option("--scale-cap", o->robust.scale_cap, "largest margin scale searched [0.001, 100]")->capture_default_str();
   app.add_option("--scale-tolerance", o->robust.scale_tolerance, "relative width of the final scale bracket")
       ->capture_default_str();
-  app.add_option("--scale-grid", o->robust.scale_grid, "grid points per range in each bisection step [2, 20]")
+  app.add_option("--quick-grid", o->robust.quick_grid, "grid points per range of the quick search (margin-scale steps) [2, 20]")
       ->capture_default_str();
   app.add_option("--threads", o->threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");

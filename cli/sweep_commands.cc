@@ -3,6 +3,7 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "model/errors.h"
+#include "analysis/gain_check.h"
 #include "model/parameters.h"
 #include "reports/sweep_output.h"
 #include "sweeps/atomic_file.h"
@@ -163,11 +164,13 @@ Action add_region(CLI::App& app) {
   struct Opts {
     ModelOptions model;
     RegionSpec spec;
-    std::string output;
+    std::string output, robust;
     bool json = false, quiet = false;
   };
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model, false);
+  app.add_option("--robust", o->robust,
+                 "YAML with an uncertainty: block (a gains file): map the worst case over its box");
   app.add_option("--kf", o->spec.kf, "k_f grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kl", o->spec.kl, "k_l grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--output", o->output, "CSV of the map (and a JSON sidecar)");
@@ -178,6 +181,12 @@ Action add_region(CLI::App& app) {
     RegionSpec s = o->spec;
     s.base = o->model.model();
     s.progress = !o->quiet;
+    if (!o->robust.empty()) {
+      ParameterSet p(gain_file_parameters());
+      p.load_yaml(o->robust);
+      s.box = gain_file_uncertainty(p, false);
+      if (s.box.is_point()) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: range of positive width");
+    }
     if (!o->output.empty()) check_output_pair(o->output);
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);

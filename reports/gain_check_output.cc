@@ -24,20 +24,6 @@ std::string errors_text(const PlantMismatch& p) {
 
 }  // namespace
 
-nlohmann::json plant_errors_json(const PlantMismatch& p) {
-  return {{"mass_error", p.mass_error},
-          {"height_error", p.height_error},
-          {"actuation_lag", p.actuation_lag},
-          {"delay_samples", p.delay_samples}};
-}
-
-nlohmann::json box_json(const UncertaintyBox& box) {
-  return {{"mass_error", {box.mass_error.first, box.mass_error.second}},
-          {"height_error", {box.height_error.first, box.height_error.second}},
-          {"actuation_lag", {box.actuation_lag.first, box.actuation_lag.second}},
-          {"delay_samples", {box.delay_samples.first, box.delay_samples.second}}};
-}
-
 nlohmann::json check_json(const GainVerdict& v) {
   const SpectrumReport& s = v.spectrum;
   nlohmann::json j;
@@ -104,7 +90,7 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
                  {"grid_points", r.worst.grid_points},
                  {"refine_starts", r.options.refine_starts},
                  {"refine_evaluations", r.options.refine_evaluations},
-                 {"scale_grid_per_range", r.options.scale_grid},
+                 {"quick_grid_per_range", r.options.quick_grid},
                  {"scale_tolerance", r.options.scale_tolerance},
                  {"evaluations", r.evaluations}};
   j["model"] = model_json(m);

@@ -9,11 +9,6 @@
 
 namespace oilc {
 
-/// {"mass_error": ..., "height_error": ..., "actuation_lag": ..., "delay_samples": ...}
-nlohmann::json plant_errors_json(const PlantMismatch& p);
-/// {"mass_error": [lo, hi], ...}
-nlohmann::json box_json(const UncertaintyBox& box);
-
 nlohmann::json check_json(const GainVerdict& v);
 void print_check(std::ostream& out, const GainVerdict& v);
 

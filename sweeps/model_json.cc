@@ -28,4 +28,18 @@ nlohmann::json model_json(const IterationModel& m) {
           {"sample_time", m.plant.sample_time}};
 }
 
+nlohmann::json plant_errors_json(const PlantMismatch& p) {
+  return {{"mass_error", p.mass_error},
+          {"height_error", p.height_error},
+          {"actuation_lag", p.actuation_lag},
+          {"delay_samples", p.delay_samples}};
+}
+
+nlohmann::json box_json(const UncertaintyBox& box) {
+  return {{"mass_error", {box.mass_error.first, box.mass_error.second}},
+          {"height_error", {box.height_error.first, box.height_error.second}},
+          {"actuation_lag", {box.actuation_lag.first, box.actuation_lag.second}},
+          {"delay_samples", {box.delay_samples.first, box.delay_samples.second}}};
+}
+
 }  // namespace oilc

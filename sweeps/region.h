@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
 #include "sweeps/boundary.h"
 #include "sweeps/grid.h"
 
@@ -18,6 +19,10 @@ struct RegionSpec {
   std::string kl = "-1:2.5:0.01";
   int threads = 0;
   bool progress = true;
+  /// With a box of positive width every cell holds the worst case over it (the quick grid of
+  /// `robust`), and "stable" means stable for every plant in the box.
+  UncertaintyBox box;
+  RobustOptions robust;
 };
 
 struct RowBoundary {
@@ -43,7 +48,8 @@ struct RegionMap {
 
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows = true);
 
-/// CSV kf,kl,spectral_radius,stable,rule_stable and a JSON sidecar with the summary.
+/// CSV kf,kl,spectral_radius,stable,rule_stable (worst_spectral_radius over the box when the
+/// map is robust) and a JSON sidecar with the summary.
 void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path);
 
 }  // namespace oilc

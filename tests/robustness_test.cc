@@ -5,9 +5,11 @@
 
 #include <cmath>
 
+#include "analysis/gain_tuning.h"
 #include "analysis/iteration_model.h"
 #include "analysis/robustness.h"
 #include "model/errors.h"
+#include "sweeps/region.h"
 
 namespace oilc {
 namespace {
@@ -168,6 +170,50 @@ TEST(Robustness, ThePlanarSpectrumOfAMismatchedPlaneIsTheUnionOfItsAxes) {
   const double split = spectral_radius_of(m);
   const double planar = spectral_radius(dense_eigenvalues(build_iteration_matrix(m)));
   EXPECT_NEAR(split, planar, 1e-10);
+}
+
+TEST(Robustness, ARobustTuneDoesAtLeastAsWellOverTheBoxAsTheNominalTune) {
+  TuningSpec s;
+  s.base = small_model(1.0, 1.0);
+  s.dt_ilc = 0.05;
+  s.t_iters = {1.2};
+  s.max_evaluations = 60;
+  const TuningResult nominal = tune_gains(s);
+  s.box.actuation_lag = {0.0, 0.03};
+  s.box.mass_error = {-0.1, 0.2};
+  const TuningResult robust = tune_gains(s);
+  // Both judged by the full search over the box at their chosen k_l.
+  auto over_box = [&](double kl) {
+    IterationModel m = s.base;
+    m.kl_lateral = m.kl_sagittal = kl;
+    return worst_case(m, s.box, s.robust).spectral_radius;
+  };
+  EXPECT_NEAR(robust.worst_rho, over_box(robust.kl), 1e-12);
+  EXPECT_LE(robust.worst_rho, over_box(nominal.kl) + 1e-3);
+  EXPECT_NE(robust.kl, nominal.kl);  // the lag moves the best gain
+}
+
+TEST(Robustness, ARobustRegionIsInsideTheNominalOneAndHoldsTheWorstCasePerCell) {
+  RegionSpec s;
+  s.base = small_model(1.0, 1.0);
+  s.kf = "0.6:1:0.2";
+  s.kl = "0.2:2:0.3";
+  s.progress = false;
+  const RegionMap nominal = compute_region(s, false);
+  s.box.actuation_lag = {0.0, 0.03};
+  s.box.mass_error = {-0.2, 0.2};
+  const RegionMap robust = compute_region(s, false);
+  ASSERT_EQ(robust.rho.size(), nominal.rho.size());
+  int shrunk = 0;
+  for (size_t c = 0; c < robust.rho.size(); ++c) {
+    EXPECT_GE(robust.rho[c], nominal.rho[c] - 1e-12);  // the nominal plant is a grid point of the box
+    shrunk += nominal.rho[c] < 1.0 && robust.rho[c] >= 1.0;
+  }
+  EXPECT_GT(shrunk, 0);  // the box removes cells the nominal map calls stable
+  IterationModel m = s.base;
+  m.kf_ss = m.kf_ds = 1.0;
+  m.kl_lateral = m.kl_sagittal = 2.0;  // the last cell
+  EXPECT_DOUBLE_EQ(robust.rho.back(), worst_case(m, s.box, s.robust, true).spectral_radius);
 }
 
 }  // namespace
