@@ -234,7 +234,7 @@ Action add_tune(CLI::App& app) {
 Action add_fit(CLI::App& app) {
   struct Opts {
     std::string log;
-    double b = 0.3, from = -1e300, to = 1e300;
+    double b = defaults::kTimeConstant, from = -1e300, to = 1e300;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -247,7 +247,9 @@ Action add_fit(CLI::App& app) {
     const DcmFit f = fit_dcm_model(read_dcm_log(o->log), o->b, o->from, o->to);
     if (o->json) {
       std::cout << nlohmann::json{{"b", f.b}, {"d", {f.d.x(), f.d.y()}}, {"rms", f.rms}, {"samples", f.samples},
-                                  {"iterations", f.iterations}, {"units", {{"b", "s"}, {"d", "m"}, {"rms", "m"}}}}.dump(2)
+                                  {"b_std", f.b_std}, {"d_std", {f.d_std.x(), f.d_std.y()}},
+                                  {"iterations", f.iterations},
+                                  {"units", {{"b", "s"}, {"d", "m"}, {"rms", "m"}, {"b_std", "s"}, {"d_std", "m"}}}}.dump(2)
                 << "\n";
     } else {
       std::cout << "oilc fit (Ceres, " << f.samples << " samples): b = " << f.b << " s, d = (" << f.d.x() << ", "

@@ -27,3 +27,4 @@ add_test(NAME report_renders
 set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 600)
 oilc_test(tuning_fit_test tuning_fit_test.cc)
 oilc_test(mismatch_model_test mismatch_model_test.cc)
+oilc_test(log_fit_test log_fit_test.cc)

@@ -335,3 +335,32 @@ TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
 }
 
 }  // namespace
+
+namespace {
+
+using oilc::testing_support::ScratchDir;
+
+TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
+  ScratchDir dir("cli_fit");
+  const std::string log = dir / "walk.csv";
+  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " + log).status, 0);
+  const Outcome ok = run("fit --log " + log + " --json");
+  ASSERT_EQ(ok.status, 0) << ok.out;
+  const auto j = nlohmann::json::parse(ok.out);
+  EXPECT_NEAR(j["b"].get<double>(), 0.3112, 0.002);
+  const Outcome b = run("fit --log " + log + " --b-initial 1e5");
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.out.find("--b-initial: must lie in [0.05, 2] s"), std::string::npos) << b.out;
+  const std::string huge = dir / "huge.csv";
+  {
+    std::ofstream f(huge);
+    f << "t,v_c_x,v_c_y,xi_x,xi_y\n";
+    for (int i = 0; i < 100; ++i) f << i * 1e-3 << ",0," << 0.01 * (i / 20) << ",0,1e300\n";
+  }
+  const Outcome h = run("fit --log " + huge);
+  EXPECT_EQ(h.status, 2) << h.out;
+  EXPECT_NE(h.out.find("--log: '" + huge + "'"), std::string::npos) << h.out;
+  EXPECT_EQ(h.out.find("inf"), std::string::npos) << h.out;
+}
+
+}  // namespace

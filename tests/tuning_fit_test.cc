@@ -1,16 +1,11 @@
-// Gain selection (NLopt) against the structure of the problem and a grid search; the DCM model
-// fit (Ceres) against a simulation whose b and push are known.
+// Gain selection (NLopt) against the structure of the problem and a grid search. The log fits
+// (Ceres) are tested in log_fit_test.cc.
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
-#include <fstream>
 
 #include "analysis/gain_tuning.h"
-#include "analysis/log_fit.h"
 #include "model/errors.h"
-#include "model/simulator.h"
-#include "reports/simulation_output.h"
 
 namespace oilc {
 namespace {
@@ -47,37 +42,6 @@ TEST(GainTuning, RefusesTimingsOffTheWaypointGrid) {
   EXPECT_THROW(tune_gains(s), InputError);
   s.t_iters.clear();
   EXPECT_THROW(tune_gains(s), InputError);
-}
-
-TEST(DcmFit, RecoversTheTimeConstantAndThePushFromASimulatedLog) {
-  SimulationConfig c;
-  c.walk.iterations = 2;
-  c.ilc_enabled = false;
-  c.disturbances.force = {0.0, 30.0};
-  SimulationOptions o;
-  o.record_trajectory = true;
-  const SimulationResult r = simulate(c, o);
-  const std::string path = ::testing::TempDir() + "/oilc_fit_log.csv";
-  {
-    std::ofstream f(path);
-    write_trajectory_csv(f, r);
-  }
-  const DcmFit fit = fit_dcm_model(read_dcm_log(path), 0.25, 1.0, 1e9);
-  const double d = -c.walk.b * c.walk.b * 30.0 / c.mass;  // (SPEC section 6)
-  EXPECT_NEAR(fit.b, c.walk.b, 0.005 * c.walk.b);  // ZOH sampling biases b slightly
-  EXPECT_NEAR(fit.d.y(), d, 1e-4);
-  EXPECT_NEAR(fit.d.x(), 0.0, 1e-4);
-  EXPECT_LT(fit.rms, 1e-5);
-  std::remove(path.c_str());
-}
-
-TEST(DcmFit, RefusesLogsItCannotUse) {
-  const std::string path = ::testing::TempDir() + "/oilc_fit_bad.csv";
-  std::ofstream(path) << "t,v_c_x\n0,1\n";
-  EXPECT_THROW(read_dcm_log(path), InputError);  // columns missing
-  std::vector<LogSample> few(5, LogSample{0.0, {0, 0}, {0, 0}});
-  EXPECT_THROW(fit_dcm_model(few, 0.3, 0, 1), InputError);
-  std::remove(path.c_str());
 }
 
 }  // namespace
