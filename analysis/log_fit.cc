@@ -112,40 +112,40 @@ std::pair<size_t, size_t> window(const DcmLog& log, double from, double to) {
   return {first, last};
 }
 
-struct Fitted {
-  Eigen::MatrixXd covariance;  // scaled by the residual variance
+/// Refuses a log whose one-step residuals at the initial guess overflow; `sample_of(i)` is the
+/// log sample residual i predicts.
+void check_finite_start(ceres::Problem& problem, const DcmLog& log,
+                        const std::function<const LogSample&(int)>& sample_of, int residuals_per_sample) {
   double cost = 0.0;
-  int residuals = 0;
-  int iterations = 0;
-  std::string summary;
-};
-
-/// Solves and checks the fit: finite residuals at the start (else the log is unusable), Ceres'
-/// CONVERGENCE (else a numerical failure with its reason), a full-rank Jacobian (else the log
-/// does not excite the model). `sample_of(i)` is the log sample residual i predicts.
-Fitted solve_checked(ceres::Problem& problem, double* parameters, int size, const DcmLog& log,
-                     const std::function<const LogSample&(int)>& sample_of, const std::string& what,
-                     const std::vector<std::string>& names, int residuals_per_sample) {
-  {
-    double cost = 0.0;
-    std::vector<double> r;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &r, nullptr, nullptr);
-    for (size_t i = 0; i < r.size(); ++i) {
-      if (!std::isfinite(r[i] * r[i])) {
-        refuse(log, row_text(sample_of(static_cast<int>(i) / residuals_per_sample)) +
-                        ": the one-step prediction overflows (values out of any physical range?)");
-      }
+  std::vector<double> r;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, &r, nullptr, nullptr);
+  for (size_t i = 0; i < r.size(); ++i) {
+    if (!std::isfinite(r[i] * r[i])) {
+      refuse(log, row_text(sample_of(static_cast<int>(i) / residuals_per_sample)) +
+                      ": the one-step prediction overflows (values out of any physical range?)");
     }
-    if (!std::isfinite(cost)) refuse(log, "the sum of squared residuals overflows (values out of any physical range?)");
   }
+  if (!std::isfinite(cost)) refuse(log, "the sum of squared residuals overflows (values out of any physical range?)");
+}
+
+ceres::Solver::Summary solve(ceres::Problem& problem) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::DENSE_QR;
   options.max_num_iterations = 100;
   options.function_tolerance = 1e-14;
   options.parameter_tolerance = 1e-12;
+  // Ceres' gradient tolerance is absolute: with residuals of 1e-11 m it would stop far from the
+  // minimum (a lag of 80 us fitted to a plant without one). Stop on the cost and the step.
+  options.gradient_tolerance = 1e-30;
   options.logging_type = ceres::SILENT;
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
+  return summary;
+}
+
+/// Ceres' CONVERGENCE (else a numerical failure with its reason) and finite parameters.
+void check_converged(const ceres::Solver::Summary& summary, const double* parameters, int size,
+                     const std::string& what) {
   if (summary.termination_type != ceres::CONVERGENCE) {
     throw NumericalError(what + ": Ceres did not converge (" +
                          ceres::TerminationTypeToString(summary.termination_type) + ": " + summary.message + ")");
@@ -154,11 +154,13 @@ Fitted solve_checked(ceres::Problem& problem, double* parameters, int size, cons
     if (!std::isfinite(parameters[i])) throw NumericalError(what + ": Ceres returned a non-finite parameter");
   }
   if (!std::isfinite(summary.final_cost)) throw NumericalError(what + ": the final cost is not finite");
-  Fitted out;
-  out.cost = summary.final_cost;
-  out.residuals = summary.num_residuals;
-  out.iterations = static_cast<int>(summary.iterations.size());
-  out.summary = summary.BriefReport();
+}
+
+/// The covariance of the parameters at the solution, scaled by the residual variance, after a
+/// full-rank, well-conditioned Jacobian (else the log does not excite the model).
+Eigen::MatrixXd checked_covariance(ceres::Problem& problem, double* parameters, int size, double cost,
+                                   int residuals, const DcmLog& log, const std::string& what,
+                                   const std::vector<std::string>& names) {
   {
     // The rank and the conditioning of the Jacobian with its columns scaled to unit length (free
     // of the parameters' units), before Ceres' covariance (which would only log its refusal).
@@ -187,20 +189,19 @@ Fitted solve_checked(ceres::Problem& problem, double* parameters, int size, cons
   }
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
-  co.min_reciprocal_condition_number = 1e-12;
+  co.min_reciprocal_condition_number = 1e-14;
   co.null_space_rank = 0;
   ceres::Covariance covariance(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{parameters, parameters}};
   if (!covariance.Compute(blocks, &problem)) {
-    refuse(log, "does not excite the model enough to identify " + what +
-                    " (the Jacobian is rank-deficient: the regressors are constant or collinear)");
+    refuse(log, "does not excite the model enough to identify " + what + " (Ceres' covariance is rank-deficient)");
   }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(size, size);
   covariance.GetCovarianceBlock(parameters, parameters, c.data());
-  const double dof = std::max(1, out.residuals - size);
-  out.covariance = c * (2.0 * out.cost / dof);
+  const double dof = std::max(1, residuals - size);
+  Eigen::MatrixXd out = c * (2.0 * cost / dof);
   for (int i = 0; i < size; ++i) {
-    if (!std::isfinite(out.covariance(i, i)) || out.covariance(i, i) < 0.0) {
+    if (!std::isfinite(out(i, i)) || out(i, i) < 0.0) {
       refuse(log, "does not identify " + what + " (the covariance is not finite)");
     }
   }
@@ -238,27 +239,191 @@ DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to
   }
   problem.SetParameterLowerBound(p, 0, range.min);
   problem.SetParameterUpperBound(p, 0, range.max);
-  const Fitted f = solve_checked(
-      problem, p, 3, log, [&](int i) -> const LogSample& { return s[first + 1 + static_cast<size_t>(i)]; },
-      "b and d", {"b", "d_x", "d_y"}, 2);
+  check_finite_start(problem, log, [&](int i) -> const LogSample& { return s[first + 1 + static_cast<size_t>(i)]; }, 2);
+  const ceres::Solver::Summary summary = solve(problem);
+  check_converged(summary, p, 3, "b and d");
   if (p[0] <= range.min * (1.0 + 1e-9) || p[0] >= range.max * (1.0 - 1e-9)) {
     refuse(log, "the fitted b ran into the bound " + std::to_string(p[0]) +
                     " s of model.b: the log does not follow the DCM model");
   }
+  const Eigen::MatrixXd cov = checked_covariance(problem, p, 3, summary.final_cost, summary.num_residuals, log,
+                                                 "b and d", {"b", "d_x", "d_y"});
   DcmFit out;
   out.b = p[0];
   out.d = {p[1], p[2]};
-  out.b_std = std::sqrt(f.covariance(0, 0));
-  out.d_std = {std::sqrt(f.covariance(1, 1)), std::sqrt(f.covariance(2, 2))};
+  out.b_std = std::sqrt(cov(0, 0));
+  out.d_std = {std::sqrt(cov(1, 1)), std::sqrt(cov(2, 2))};
   if (!(out.b_std <= kMaxRelativeStd * out.b) || !(out.d_std.maxCoeff() <= kMaxDisturbanceStd)) {
     refuse(log, "does not excite the model enough to identify b and d (standard deviations b " +
                     std::to_string(out.b_std) + " s, d " + std::to_string(out.d_std.maxCoeff()) + " m)");
   }
   out.samples = static_cast<int>(last - first + 1);
-  out.iterations = f.iterations;
-  out.rms = std::sqrt(2.0 * f.cost / static_cast<double>(f.residuals));
-  out.summary = f.summary;
+  out.iterations = static_cast<int>(summary.iterations.size());
+  out.rms = std::sqrt(2.0 * summary.final_cost / static_cast<double>(summary.num_residuals));
+  out.summary = summary.BriefReport();
   return out;
+}
+
+namespace {
+
+// One-step prediction of x and xi by the sampled plant (see log_fit.h); parameters kappa, a,
+// d_x, d_y. The lag runs over the whole log up to the window's end.
+struct PlantPrediction {
+  const std::vector<LogSample>* log;
+  std::vector<Eigen::Vector2d> f;  // x - v_c of every sample up to the window's last
+  size_t first, last;
+  double dt, b;
+  size_t delay;
+
+  template <typename T>
+  bool operator()(T const* const* parameters, T* residual) const {
+    const T* p = parameters[0];
+    const T kappa = p[0], a = p[1];
+    std::vector<T> lag_x(last), lag_y(last);
+    T lx = T(f[0].x()), ly = T(f[0].y());
+    for (size_t k = 0; k < last; ++k) {
+      lx = a * lx + (T(1.0) - a) * T(f[k].x());
+      ly = a * ly + (T(1.0) - a) * T(f[k].y());
+      lag_x[k] = lx;
+      lag_y[k] = ly;
+    }
+    const auto& s = *log;
+    for (size_t k = first; k < last; ++k) {
+      const size_t source = k >= delay ? k - delay : 0;
+      for (int i = 0; i < 2; ++i) {
+        const T acc = (kappa * (i == 0 ? lag_x[source] : lag_y[source]) - p[2 + i]) / (b * b);
+        const double x = s[k].x[i];
+        const double v = (s[k].xi[i] - x) / b;  // (2.1)
+        const T x_next = x + v * dt + 0.5 * dt * dt * acc;
+        const T v_next = v + dt * acc;
+        residual[4 * (k - first) + static_cast<size_t>(i)] = T(s[k + 1].x[i]) - x_next;
+        residual[4 * (k - first) + 2 + static_cast<size_t>(i)] = T(s[k + 1].xi[i]) - (x_next + b * v_next);
+      }
+    }
+    return true;
+  }
+};
+
+struct PlantProblem {
+  ceres::Problem problem;
+  double p[4];
+};
+
+void build_plant_problem(PlantProblem& out, const DcmLog& log, size_t first, size_t last, double dt, double b,
+                         int delay, const double* start) {
+  auto* functor = new PlantPrediction{&log.samples, {}, first, last, dt, b, static_cast<size_t>(delay)};
+  for (size_t k = 0; k <= last; ++k) functor->f.push_back(log.samples[k].x - log.samples[k].v_c);
+  auto* cost = new ceres::DynamicAutoDiffCostFunction<PlantPrediction, 4>(functor);
+  cost->AddParameterBlock(4);
+  cost->SetNumResiduals(static_cast<int>(4 * (last - first)));
+  std::copy(start, start + 4, out.p);
+  out.problem.AddResidualBlock(cost, nullptr, out.p);
+  const ParameterSpec& lag = simulation_parameter("model.actuation_lag");
+  out.problem.SetParameterLowerBound(out.p, 0, kKappaRange[0]);
+  out.problem.SetParameterUpperBound(out.p, 0, kKappaRange[1]);
+  out.problem.SetParameterLowerBound(out.p, 1, 0.0);
+  out.problem.SetParameterUpperBound(out.p, 1, std::exp(-dt / lag.max));
+}
+
+double lag_of(double a, double dt) { return a <= 0.0 ? 0.0 : a >= 1.0 ? HUGE_VAL : -dt / std::log(a); }
+
+}  // namespace
+
+PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
+  const ParameterSpec& b_range = simulation_parameter("model.b");
+  require_in_range("--b", o.b, b_range.min, b_range.max, "s");
+  const ParameterSpec& delay_range = simulation_parameter("model.delay_samples");
+  require_int_in_range("--max-delay", o.max_delay, static_cast<long>(delay_range.min),
+                       static_cast<long>(delay_range.max));
+  if (!log.has_com) {
+    refuse(log, "has no columns x_x, x_y: the plant stage needs the CoM (--stage dcm fits b and d from t, v_c, xi)");
+  }
+  const double dt = check_sampling(log);
+  const auto [first, last] = window(log, o.from, o.to);
+  const double start[4] = {1.0, std::exp(-dt / 0.005), 0.0, 0.0};  // kappa, a, d_x, d_y
+  {
+    PlantProblem probe;
+    build_plant_problem(probe, log, first, last, dt, o.b, 0, start);
+    check_finite_start(probe.problem, log,
+                       [&](int i) -> const LogSample& { return log.samples[first + 1 + static_cast<size_t>(i)]; }, 4);
+  }
+  PlantFit out;
+  out.model_b = o.b;
+  out.dt = dt;
+  out.samples = static_cast<int>(last - first + 1);
+  double best_cost = HUGE_VAL;
+  double best[4] = {};
+  ceres::Solver::Summary best_summary;
+  for (int k = 0; k <= o.max_delay; ++k) {
+    PlantProblem fit;
+    build_plant_problem(fit, log, first, last, dt, o.b, k, start);
+    const ceres::Solver::Summary summary = solve(fit.problem);
+    const bool ok = summary.termination_type == ceres::CONVERGENCE && std::isfinite(summary.final_cost);
+    out.rms_per_delay.push_back(ok ? std::sqrt(2.0 * summary.final_cost / summary.num_residuals) : HUGE_VAL);
+    if (ok && summary.final_cost < best_cost) {
+      best_cost = summary.final_cost;
+      std::copy(fit.p, fit.p + 4, best);
+      best_summary = summary;
+      out.delay_samples = k;
+    }
+  }
+  if (!std::isfinite(best_cost)) {
+    // Report Ceres' reason for the delay 0.
+    PlantProblem fit;
+    build_plant_problem(fit, log, first, last, dt, o.b, 0, start);
+    const ceres::Solver::Summary summary = solve(fit.problem);
+    check_converged(summary, fit.p, 4, "the plant (kappa, lag, d)");
+    throw NumericalError("the plant (kappa, lag, d): Ceres converged at no delay 0.." + std::to_string(o.max_delay));
+  }
+  PlantProblem fit;
+  build_plant_problem(fit, log, first, last, dt, o.b, out.delay_samples, best);
+  const Eigen::MatrixXd cov = checked_covariance(fit.problem, fit.p, 4, best_summary.final_cost,
+                                                 best_summary.num_residuals, log, "the plant (kappa, lag, d)",
+                                                 {"kappa", "the lag", "d_x", "d_y"});
+  const double a = best[1], a_std = std::sqrt(cov(1, 1));
+  out.kappa = best[0];
+  out.kappa_std = std::sqrt(cov(0, 0));
+  out.lag_coefficient = a;
+  out.lag_coefficient_std = a_std;
+  out.actuation_lag = lag_of(a, dt);
+  out.actuation_lag_std = 0.5 * (lag_of(a + a_std, dt) - lag_of(std::max(0.0, a - a_std), dt));
+  out.d = {best[2], best[3]};
+  out.d_std = {std::sqrt(cov(2, 2)), std::sqrt(cov(3, 3))};
+  out.rms = std::sqrt(2.0 * best_summary.final_cost / best_summary.num_residuals);
+  out.iterations = static_cast<int>(best_summary.iterations.size());
+  out.summary = best_summary.BriefReport();
+  const double lag_max = simulation_parameter("model.actuation_lag").max;
+  if (out.kappa <= kKappaRange[0] * (1.0 + 1e-9) || out.kappa >= kKappaRange[1] * (1.0 - 1e-9) ||
+      out.actuation_lag >= lag_max * (1.0 - 1e-6)) {
+    refuse(log, "the plant fit ran into a bound (kappa " + std::to_string(out.kappa) + ", lag " +
+                    std::to_string(out.actuation_lag) + " s): the log does not follow the plant model");
+  }
+  if (!(out.kappa_std <= kMaxRelativeStd * out.kappa) || !(out.actuation_lag_std <= kMaxLagStd) ||
+      !(out.d_std.maxCoeff() <= kMaxDisturbanceStd)) {
+    refuse(log, "does not excite the model enough to identify the plant (standard deviations kappa " +
+                    std::to_string(out.kappa_std) + ", lag " + std::to_string(out.actuation_lag_std) + " s, d " +
+                    std::to_string(out.d_std.maxCoeff()) + " m)");
+  }
+  return out;
+}
+
+UncertaintyBox uncertainty_from_fit(const PlantFit& f, double sigmas) {
+  require_in_range("--sigmas", sigmas, 0.0, 10.0);
+  auto clip = [](const std::string& key, double lo, double hi) {
+    const ParameterSpec& s = simulation_parameter(key);
+    lo = std::min(std::max(lo, s.min), s.max);
+    hi = std::min(std::max(hi, s.min), s.max);
+    return std::pair<double, double>{lo, std::max(lo, hi)};
+  };
+  const double k_hi = f.kappa + sigmas * f.kappa_std, k_lo = f.kappa - sigmas * f.kappa_std;
+  UncertaintyBox box;
+  box.mass_error = clip("model.mass_error", 1.0 / k_hi - 1.0, k_lo > 0.0 ? 1.0 / k_lo - 1.0 : HUGE_VAL);
+  box.height_error = {0.0, 0.0};
+  const double a = f.lag_coefficient, a_std = f.lag_coefficient_std;
+  box.actuation_lag = clip("model.actuation_lag", lag_of(std::max(0.0, a - sigmas * a_std), f.dt),
+                           lag_of(a + sigmas * a_std, f.dt));
+  box.delay_samples = {f.delay_samples, f.delay_samples};
+  return box;
 }
 
 }  // namespace oilc

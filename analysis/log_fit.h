@@ -12,8 +12,12 @@
 // and the file (the log cannot identify the model: exit 2) or a NumericalError with Ceres'
 // reason (exit 3).
 #include <Eigen/Core>
+#include <limits>
 #include <string>
 #include <vector>
+
+#include "analysis/plant_mismatch.h"
+#include "model/defaults.h"
 
 namespace oilc {
 
@@ -40,6 +44,8 @@ DcmLog read_dcm_log(const std::string& path);
 inline constexpr double kMaxRelativeStd = 0.1;       /**< of b and of kappa [-] */
 inline constexpr double kMaxDisturbanceStd = 0.05;   /**< of d [m] */
 inline constexpr double kMaxLagStd = 0.05;           /**< of the actuation lag [s] */
+/// Bounds of the fitted force scale kappa (a fit on a bound is refused) [-].
+inline constexpr double kKappaRange[2] = {0.2, 5.0};
 /// Smallest reciprocal condition number of the Jacobian with unit-length columns.
 inline constexpr double kMinJacobianConditioning = 1e-8;
 
@@ -59,5 +65,59 @@ struct DcmFit {
 /// InputError for fewer than 10 samples in the window (`--from/--to`) and for a log that cannot
 /// identify b and d; NumericalError if Ceres does not converge.
 DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to);
+
+// The plant stage: with the model's b (the controller's), the log's CoM x, its velocity from the
+// DCM x_dot = (xi - x) / b (2.1) and the commanded VRP v_c, the sampled plant of
+// analysis/plant_mismatch.h,
+//   f_k = x_k - v_c,k,   l_k = a l_{k-1} + (1 - a) f_k,  l_0 = f_0,  a = e^{-dt/tau}  (lag tau),
+//   x_dd = (kappa l_{k-K} - d) / b^2 held over [t_k, t_k + dt]   (delay K samples, l_j = l_0 for j < 0),
+// predicts x and xi one sample ahead from the logged x_k, x_dot_k. The lag and the delay line run
+// over the whole log from its first sample (as the simulator starts them at the first force);
+// the residuals (x and xi, both axes) cover the window. kappa, tau and d are fitted by Ceres for
+// each delay K = 0..max_delay; the delay with the smallest cost is kept. d is the constant VRP
+// disturbance: a constant external force F on the true mass gives d = -b^2 F / m_true.
+
+struct PlantFitOptions {
+  double b = defaults::kTimeConstant;  /**< the model's b [s] (`--b`, range of model.b) */
+  double from = -std::numeric_limits<double>::infinity();  /**< window [s] */
+  double to = std::numeric_limits<double>::infinity();
+  int max_delay = 10;                  /**< delays tried 0..max_delay (`--max-delay`) [samples] */
+};
+
+struct PlantFit {
+  double model_b = 0.0;                 /**< b used for the velocity and the model [s] */
+  double dt = 0.0;                      /**< sample time of the log [s] */
+  double kappa = 1.0, kappa_std = 0.0;  /**< force scale x_dd = kappa f / b^2 [-] */
+  double actuation_lag = 0.0;           /**< tau [s] */
+  /// Half the width of the image of a +- sigma_a under tau(a) = -dt / ln a (the delta method
+  /// where that is linear; finite at tau = 0, where a lag far below dt is invisible) [s].
+  double actuation_lag_std = 0.0;
+  /// The lag as fitted: a = e^{-dt/tau} in [0, 1) and its standard deviation [-]. Intervals of
+  /// tau are the images of intervals of a (tau(a) is steep near a = 0).
+  double lag_coefficient = 0.0, lag_coefficient_std = 0.0;
+  int delay_samples = 0;                /**< the best K [control samples] */
+  std::vector<double> rms_per_delay;    /**< one-step RMS for K = 0..max_delay; inf if that fit failed [m] */
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();      /**< constant VRP disturbance [m] */
+  Eigen::Vector2d d_std = Eigen::Vector2d::Zero();  /**< [m] */
+  double rms = 0.0;                     /**< one-step residual RMS of x and xi at the best K [m] */
+  int samples = 0;                      /**< samples in the window */
+  int iterations = 0;                   /**< Ceres iterations at the best K */
+  std::string summary;                  /**< Ceres' brief report at the best K */
+
+  /// The mass error that gives kappa with height_error 0: 1 / kappa - 1, and its std.
+  double mass_error_equivalent() const { return 1.0 / kappa - 1.0; }
+  double mass_error_equivalent_std() const { return kappa_std / (kappa * kappa); }
+};
+
+/// The plant stage. InputError (`--b`, `--max-delay`, `--from/--to`, or `--log` with the file)
+/// for bad options, a log without the CoM columns x_x, x_y, and a log that cannot identify the
+/// plant; NumericalError if Ceres does not converge at any delay.
+PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
+
+/// The uncertainty box of a gains file from a plant fit: each estimate +- `sigmas` standard
+/// deviations (the lag: the image of a +- sigmas std), clipped to the range of its simulator key. kappa becomes a mass_error range
+/// (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are one force scale
+/// to the learning. The delay is the fitted integer, [K, K].
+UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = 3.0);
 
 }  // namespace oilc

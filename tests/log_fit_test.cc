@@ -170,5 +170,104 @@ TEST(DcmFit, RefusesLogsItCannotRead) {
   EXPECT_THROW(fit_dcm_model(few, 0.3, 0, 1), InputError);
 }
 
+// Round trips: the simulator's plant with known errors, its log through the CSV writer and
+// reader, the plant fit. Measurement noise is off (the ideal VRP measurement: the log's x and
+// xi are the plant's state, printed with 10 significant digits).
+struct PlantCase {
+  const char* name;
+  ModelErrors errors;
+};
+
+class PlantRoundTrip : public ::testing::TestWithParam<PlantCase> {};
+
+TEST_P(PlantRoundTrip, RecoversThePlantErrorsWithinTheReportedUncertainty) {
+  const PlantCase& pc = GetParam();
+  ScratchDir dir("fit_plant");
+  SimulationConfig c;
+  c.walk.iterations = 3;  // the learning walk (ILC on): steps, the start and the stop excite the plant
+  c.disturbances.force = {0.0, 30.0};
+  c.model_errors = pc.errors;
+  const DcmLog log = read_dcm_log(write_simulated_log(dir, c, "walk.csv"));
+  ASSERT_TRUE(log.has_com);
+  PlantFitOptions o;
+  o.b = c.walk.b;
+  const PlantFit f = fit_plant_model(log, o);
+  const double dz = c.walk.b * c.walk.b * c.walk.gravity;
+  const double kappa = (1.0 + pc.errors.height_error / dz) / (1.0 + pc.errors.mass_error);
+  const double d = -c.walk.b * c.walk.b * 30.0 / (c.mass * (1.0 + pc.errors.mass_error));
+  std::printf("%s: kappa %.12f vs %.12f +- %.2e, lag %.12f vs %.12f +- %.2e s, delay %d vs %d, "
+              "d_y %.12f vs %.12f +- %.2e m, d_x %.2e +- %.2e m, rms %.2e m\n",
+              pc.name, kappa, f.kappa, f.kappa_std, pc.errors.actuation_lag, f.actuation_lag, f.actuation_lag_std,
+              pc.errors.delay_samples, f.delay_samples, d, f.d.y(), f.d_std.y(), f.d.x(), f.d_std.x(), f.rms);
+  EXPECT_EQ(f.delay_samples, pc.errors.delay_samples);
+  EXPECT_NEAR(f.kappa, kappa, 3.0 * f.kappa_std);
+  EXPECT_NEAR(f.kappa, kappa, 1e-4);
+  const double a = pc.errors.actuation_lag > 0.0 ? std::exp(-f.dt / pc.errors.actuation_lag) : 0.0;
+  EXPECT_NEAR(f.lag_coefficient, a, 3.0 * f.lag_coefficient_std);
+  EXPECT_NEAR(f.actuation_lag, pc.errors.actuation_lag, 1e-4);
+  EXPECT_NEAR(f.d.y(), d, 3.0 * f.d_std.y());
+  EXPECT_NEAR(f.d.y(), d, 1e-5);
+  EXPECT_NEAR(f.d.x(), 0.0, 3.0 * f.d_std.x());
+  EXPECT_GT(f.kappa_std, 0.0);
+  EXPECT_LT(f.kappa_std, 1e-3);
+  EXPECT_LT(f.actuation_lag_std, 1e-3);
+  // The other delays explain the log worse.
+  for (size_t k = 0; k < f.rms_per_delay.size(); ++k) {
+    if (static_cast<int>(k) != f.delay_samples) {
+      EXPECT_GT(f.rms_per_delay[k], 2.0 * f.rms) << "delay " << k;
+    }
+  }
+  // The uncertainty block holds the truth (as a mass error with height_error 0).
+  const UncertaintyBox box = uncertainty_from_fit(f);
+  const double mass_equivalent = 1.0 / kappa - 1.0;
+  EXPECT_LE(box.mass_error.first, mass_equivalent);
+  EXPECT_GE(box.mass_error.second, mass_equivalent);
+  EXPECT_LE(box.actuation_lag.first, pc.errors.actuation_lag);
+  EXPECT_GE(box.actuation_lag.second, pc.errors.actuation_lag);
+  EXPECT_EQ(box.delay_samples.first, pc.errors.delay_samples);
+  EXPECT_EQ(box.delay_samples.second, pc.errors.delay_samples);
+}
+
+ModelErrors errors(double mass, double height, double lag, int delay) {
+  ModelErrors e;
+  e.mass_error = mass;
+  e.height_error = height;
+  e.actuation_lag = lag;
+  e.delay_samples = delay;
+  return e;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    KnownErrors, PlantRoundTrip,
+    ::testing::Values(PlantCase{"nominal", errors(0.0, 0.0, 0.0, 0)},
+                      PlantCase{"lag_and_mass", errors(0.1, 0.0, 0.02, 0)},
+                      PlantCase{"delay_and_height", errors(0.0, 0.05, 0.0, 2)},
+                      PlantCase{"all", errors(0.1, 0.05, 0.02, 2)}),
+    [](const ::testing::TestParamInfo<PlantCase>& i) { return std::string(i.param.name); });
+
+TEST(PlantFit, NeedsTheCoMAndBoundedOptions) {
+  ScratchDir dir("fit_plant_opts");
+  const std::string no_com = write_log(dir, "no_com.csv", "t,v_c_x,v_c_y,xi_x,xi_y", 200,
+                                       [](int i) { return dcm_row(i * 1e-3, 1.0); });
+  EXPECT_NE(message_of([&] { fit_plant_model(read_dcm_log(no_com), {}); }).find("has no columns x_x, x_y"),
+            std::string::npos);
+  const DcmLog log = read_dcm_log(write_simulated_log(dir, short_push_walk(), "log.csv"));
+  PlantFitOptions o;
+  o.b = 1e5;
+  EXPECT_EQ(message_of([&] { fit_plant_model(log, o); }).rfind("--b: must lie in [0.05, 2] s", 0), 0u);
+  o = {};
+  o.max_delay = 101;
+  EXPECT_EQ(message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [0, 100]", 0), 0u);
+}
+
+TEST(PlantFit, ALogWithoutExcitationIsRefused) {
+  ScratchDir dir("fit_plant_still");
+  const std::string path = write_log(dir, "still.csv", "t,v_c_x,v_c_y,xi_x,xi_y,x_x,x_y", 500,
+                                     [](int i) { return csv({i * 1e-3, 0.1, 0.2, 0.1, 0.2, 0.1, 0.2}); });
+  const std::string m = message_of([&] { fit_plant_model(read_dcm_log(path), {}); });
+  EXPECT_NE(m.find("excite"), std::string::npos) << m;
+  EXPECT_THROW(fit_plant_model(read_dcm_log(path), {}), InputError);
+}
+
 }  // namespace
 }  // namespace oilc
