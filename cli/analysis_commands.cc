@@ -181,7 +181,6 @@ Action add_report(CLI::App& app) {
 
 #include "analysis/gain_tuning.h"
 #include "model/errors.h"
-#include "analysis/log_fit.h"
 #include "sweeps/grid.h"
 
 namespace oilc::cli {
@@ -226,34 +225,6 @@ Action add_tune(CLI::App& app) {
         std::cout << "  T_iter = " << s.t_iters[i] << " s: rho = " << r.rho_per_t_iter[i] << "\n";
       }
       std::cout << "  worst-case rho = " << r.worst_rho << "\n";
-    }
-    return 0;
-  };
-}
-
-Action add_fit(CLI::App& app) {
-  struct Opts {
-    std::string log;
-    double b = defaults::kTimeConstant, from = -1e300, to = 1e300;
-    bool json = false;
-  };
-  auto o = std::make_shared<Opts>();
-  app.add_option("--log", o->log, "CSV with t, v_c_x, v_c_y, xi_x, xi_y (oilc simulate --trajectory-csv)")->required();
-  app.add_option("--b-initial", o->b, "initial guess of b [s]")->capture_default_str();
-  app.add_option("--from", o->from, "first time used [s]");
-  app.add_option("--to", o->to, "last time used [s]");
-  app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() {
-    const DcmFit f = fit_dcm_model(read_dcm_log(o->log), o->b, o->from, o->to);
-    if (o->json) {
-      std::cout << nlohmann::json{{"b", f.b}, {"d", {f.d.x(), f.d.y()}}, {"rms", f.rms}, {"samples", f.samples},
-                                  {"b_std", f.b_std}, {"d_std", {f.d_std.x(), f.d_std.y()}},
-                                  {"iterations", f.iterations},
-                                  {"units", {{"b", "s"}, {"d", "m"}, {"rms", "m"}, {"b_std", "s"}, {"d_std", "m"}}}}.dump(2)
-                << "\n";
-    } else {
-      std::cout << "oilc fit (Ceres, " << f.samples << " samples): b = " << f.b << " s, d = (" << f.d.x() << ", "
-                << f.d.y() << ") m, one-step residual RMS " << f.rms << " m\n  " << f.summary << "\n";
     }
     return 0;
   };

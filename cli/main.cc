@@ -44,7 +44,8 @@ int main(int argc, char** argv) {
       oilc::cli::add_check);
   reg("tune", "learning gains with the smallest worst-case rho over the walking timings (NLopt)",
       oilc::cli::add_tune);
-  reg("fit", "fit b and a constant VRP disturbance to a DCM log (Ceres)", oilc::cli::add_fit);
+  reg("fit", "fit b, the plant errors (force scale, lag, delay) and a VRP disturbance to a log (Ceres)",
+      oilc::cli::add_fit);
   reg("claims", "the thesis's claims of Sections 3.2, 3.3 and 4.1 against the toolkit's numbers",
       oilc::cli::add_claims);
   reg("report", "write the data behind the report's figures (see reports/make_report.py)",

@@ -364,3 +364,53 @@ TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
+  ScratchDir dir("cli_fit_plant");
+  const std::string log = dir / "walk.csv", block = dir / "uncertainty.yaml", gains = dir / "gains.yaml";
+  ASSERT_EQ(run("simulate --set walk.iterations=2 --set disturbance.force_lateral=30 --set model.mass_error=0.1 "
+                "--set model.actuation_lag=0.02 --set model.delay_samples=2 --trajectory-csv " + log).status, 0);
+  const Outcome r = run("fit --log " + log + " --json --uncertainty-out " + block);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"b", "d", "rms", "samples", "kappa", "kappa_std", "actuation_lag", "actuation_lag_std",
+                          "delay_samples", "mass_error_equivalent", "units"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["delay_samples"], 2);
+  EXPECT_NEAR(j["mass_error_equivalent"].get<double>(), 0.1, 1e-6);
+  EXPECT_EQ(j["units"]["actuation_lag"], "s");
+  EXPECT_EQ(dir.entries(), (std::vector<std::string>{"uncertainty.yaml", "walk.csv"}));  // no temporary left
+  {
+    std::ofstream g(gains);
+    g << std::ifstream(std::string(OILC_SOURCE_DIR) + "/examples/toro_gains.yaml").rdbuf()
+      << std::ifstream(block).rdbuf();
+  }
+  const Outcome c = run("check --gains " + gains);
+  EXPECT_NE(c.status, 2) << c.out;
+  // The plant stage needs the CoM; the DCM stage alone does not.
+  const std::string dcm_only = dir / "dcm.csv";
+  {
+    std::ofstream f(dcm_only);
+    std::ifstream in(log);
+    std::string line;
+    std::getline(in, line);
+    f << "t,v_c_x,v_c_y,xi_x,xi_y\n";
+    // columns of the simulator's CSV: t, v_d (3), v_l (3), v_c (3), v_m (3), xi_d (3), xi_l (3), xi (3), x (3)
+    while (std::getline(in, line)) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      std::string cell;
+      while (std::getline(ss, cell, ',')) cells.push_back(cell);
+      f << cells[0] << ',' << cells[7] << ',' << cells[8] << ',' << cells[19] << ',' << cells[20] << '\n';
+    }
+  }
+  const Outcome plant = run("fit --log " + dcm_only);
+  EXPECT_EQ(plant.status, 2);
+  EXPECT_NE(plant.out.find("has no columns x_x, x_y"), std::string::npos) << plant.out;
+  EXPECT_EQ(run("fit --stage dcm --log " + dcm_only).status, 0);
+}
+
+}  // namespace
