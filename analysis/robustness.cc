@@ -263,4 +263,74 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
   return r;
 }
 
+const std::vector<std::string>& plant_error_names() {
+  static const std::vector<std::string> names{"mass_error", "height_error", "actuation_lag", "delay_samples"};
+  return names;
+}
+
+PlantMismatch with_error(PlantMismatch p, const std::string& error, double value) {
+  for (const ContinuousError& e : kContinuous) {
+    if (error == e.name) {
+      p.*e.field = value;
+      return p;
+    }
+  }
+  if (error != "delay_samples") throw InputError("error", "unknown plant error '" + error + "'");
+  p.delay_samples = static_cast<int>(std::lround(value));
+  return p;
+}
+
+double error_value(const PlantMismatch& p, const std::string& error) {
+  for (const ContinuousError& e : kContinuous) {
+    if (error == e.name) return p.*e.field;
+  }
+  if (error != "delay_samples") throw InputError("error", "unknown plant error '" + error + "'");
+  return p.delay_samples;
+}
+
+Tolerance tolerance(const IterationModel& m, const std::string& error, double direction, int scan,
+                    double tol) {
+  validate(m);
+  require_int_in_range("scan", scan, 2, 100000);
+  Tolerance out{error, direction >= 0.0 ? 1.0 : -1.0};
+  const ParameterSpec& spec = simulation_parameter("model." + error);
+  const bool whole = error == "delay_samples";
+  const double nominal = error_value(m.plant, error);
+  const double end = out.direction > 0 ? spec.max : spec.min;
+  auto unstable = [&](double v) { return !(rho_at(m, with_error(m.plant, error, v)) < 1.0); };
+  if (unstable(nominal)) {
+    out.limit = nominal;
+    out.within_range = true;
+    return out;
+  }
+  if (whole) {
+    for (int k = static_cast<int>(nominal) + 1; k <= static_cast<int>(end); ++k) {
+      if (unstable(k)) {
+        out.limit = k;
+        out.within_range = true;
+        return out;
+      }
+    }
+    out.limit = end;
+    return out;
+  }
+  double prev = nominal;
+  for (int i = 1; i <= scan; ++i) {
+    const double v = nominal + (end - nominal) * i / scan;
+    if (unstable(v)) {
+      double a = prev, b = v;  // stable at a, not at b
+      while (std::abs(b - a) > tol * (spec.max - spec.min)) {
+        const double mid = 0.5 * (a + b);
+        (unstable(mid) ? b : a) = mid;
+      }
+      out.limit = 0.5 * (a + b);
+      out.within_range = true;
+      return out;
+    }
+    prev = v;
+  }
+  out.limit = end;
+  return out;
+}
+
 }  // namespace oilc

@@ -71,4 +71,24 @@ struct RobustReport {
 RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
                              const RobustOptions& o = {});
 
+/// The plant errors by name: "mass_error", "height_error", "actuation_lag", "delay_samples".
+const std::vector<std::string>& plant_error_names();
+/// The plant with one error set to `value`, and the value of one error (InputError for an
+/// unknown name).
+PlantMismatch with_error(PlantMismatch p, const std::string& error, double value);
+double error_value(const PlantMismatch& p, const std::string& error);
+
+struct Tolerance {
+  std::string error;
+  double direction = 1.0;   /**< +1: growing error, -1: shrinking (mass and height only) */
+  double limit = 0.0;       /**< the error where rho first reaches 1 (bracket mid-point) */
+  bool within_range = false;  /**< false: stable up to the end of the key's range (limit = that end) */
+};
+
+/// How much of one error, alone, the loop tolerates: walking from the nominal value in
+/// `direction` over the key's range (a scan of `scan` points, then bisection to `tolerance`
+/// of the range; whole samples for the delay, which needs a sampled model).
+Tolerance tolerance(const IterationModel& m, const std::string& error, double direction,
+                    int scan = 40, double tolerance = 1e-4);
+
 }  // namespace oilc

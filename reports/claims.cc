@@ -8,6 +8,7 @@
 
 #include "analysis/fixed_point.h"
 #include "analysis/iteration_model.h"
+#include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "sweeps/boundary.h"
 
@@ -322,6 +323,7 @@ std::vector<Claim> evaluate_claims() {
                    r.iterations.back().e_true > r.iterations[2].e_true ? "holds" : "not reproduced",
                    "oilc simulate --set walk.iterations=12 --set disturbance.force_lateral=30 --set measurement=dcm-model --set measurement.lowpass_cutoff=2 --set ilc.dt=0.1 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=0.5"});
   }
+  for (Claim& c : robustness_claims()) out.push_back(std::move(c));
   return out;
 }
 
@@ -329,7 +331,7 @@ nlohmann::json claims_json(const std::vector<Claim>& claims) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& c : claims) {
     j.push_back({{"id", c.id}, {"source", c.source}, {"statement", c.statement}, {"measured", c.measured},
-                 {"verdict", c.verdict}, {"command", c.command}});
+                 {"verdict", c.verdict}, {"command", c.command}, {"criterion", c.criterion}});
   }
   return j;
 }
@@ -345,7 +347,7 @@ void print_claims_markdown(std::ostream& out, const std::vector<Claim>& claims) 
 void print_claims_text(std::ostream& out, const std::vector<Claim>& claims) {
   for (const auto& c : claims) {
     out << "[" << c.verdict << "] " << c.source << ": " << c.statement << "\n    measured: " << c.measured
-        << "\n    reproduce: " << c.command << "\n";
+        << (c.criterion.empty() ? "" : "\n    criterion: " + c.criterion) << "\n    reproduce: " << c.command << "\n";
   }
 }
 

@@ -16,6 +16,7 @@ struct Claim {
   std::string measured;   /**< what the toolkit measured, with numbers */
   std::string verdict;    /**< "holds", "approximately", "fails" */
   std::string command;    /**< an oilc command that shows it */
+  std::string criterion = {};  /**< how the verdict follows from the measured values (where stated) */
 };
 
 /// Computes every claim (a few seconds: spectra, boundaries, short simulations).

@@ -1,0 +1,296 @@
+#include "reports/robustness_report.h"
+
+#include <tbb/parallel_for.h>
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "analysis/robustness.h"
+#include "reports/scenarios.h"
+#include "sweeps/atomic_file.h"
+#include "sweeps/region.h"
+
+namespace oilc {
+namespace {
+
+constexpr double kControlPeriod = 0.001;  // [s] the simulator's and TORO's 1 kHz loop
+
+std::string num(const char* f, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, f, v);
+  return b;
+}
+
+std::string growth_text(double g) { return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.3g", g); }
+
+const char* mode_name(ErrorSignal m) { return m == ErrorSignal::kMeasured ? "measured" : "commanded"; }
+
+// The values of one error the report plots (continuous errors in continuous time; the delay in
+// samples of the 1 kHz loop).
+std::vector<double> report_values(const std::string& error) {
+  std::vector<double> v;
+  auto span = [&v](double lo, double hi, int n) {
+    for (int i = 0; i < n; ++i) v.push_back(lo + (hi - lo) * i / (n - 1));
+  };
+  if (error == "mass_error") span(-0.3, 0.3, 13);
+  if (error == "height_error") span(-0.15, 0.15, 13);
+  if (error == "actuation_lag") span(0.0, 0.05, 11);
+  if (error == "delay_samples") span(0.0, 8.0, 9);
+  return v;
+}
+
+IterationModel for_error(IterationModel m, const std::string& error) {
+  if (error == "delay_samples") m.plant.sample_time = kControlPeriod;
+  return m;
+}
+
+double rho_with(const IterationModel& m, const std::string& error, double value) {
+  IterationModel x = for_error(m, error);
+  x.plant = with_error(x.plant, error, value);
+  return spectral_radius_of(x);
+}
+
+// Long enough that the non-normal transients of the learning have passed (with k_f = 0.5 in DS
+// they last about 200 iterations: a pulse travelling through the waypoint list) before the
+// windows compared below, and ending before the plan stops.
+constexpr int kLongRun = 400;
+constexpr const char* kGrowthWindow = " (sum of |e_{i+1} - e_i| over iterations 350-353 against 250-253)";
+
+// How the iteration-to-iteration change of the average error evolves in the long run: > 1 when
+// a mode grows (the learning diverges), < 1 when every mode decays (the changes die out), 0
+// when the changes have reached rounding level.
+double change_growth(const SimulationResult& r, bool true_error, int early = 250, int late = 350) {
+  auto e = [&](int i) {
+    const IterationErrors& it = r.iterations[static_cast<size_t>(i)];
+    return true_error ? it.e_true : it.e_m;
+  };
+  auto changes = [&](int from) {
+    double s = 0.0;
+    for (int i = from; i < from + 4; ++i) s += std::abs(e(i + 1) - e(i));
+    return s;
+  };
+  // Changes at rounding level have converged: they neither grow nor shrink.
+  constexpr double kConverged = 1e-12;  // [m], summed over four iterations
+  if (changes(late) < kConverged) return 0.0;
+  return changes(late) / changes(early);
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, IterationModel>> thesis_gain_sets() {
+  IterationModel toro = constant_gain_model(240, 2.4, 1.0, 0.5);
+  toro.kl_sagittal = 1.0;
+  toro.kf_ds = 0.5;
+  return {{"toro", toro}, {"section-4.1", constant_gain_model(240, 2.4, 1.0, 1.0)}};
+}
+
+std::vector<std::string> write_robustness_data(const std::string& folder) {
+  struct Row {
+    std::string gains, error;
+    ErrorSignal mode;
+    double value, rho = 0.0;
+  };
+  std::vector<Row> rows;
+  std::vector<IterationModel> models;
+  for (const auto& [name, base] : thesis_gain_sets()) {
+    for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+      for (const std::string& error : plant_error_names()) {
+        for (double v : report_values(error)) rows.push_back({name, error, mode, v});
+      }
+    }
+  }
+  auto model_of = [](const std::string& gains, ErrorSignal mode) {
+    for (auto [name, m] : thesis_gain_sets()) {
+      if (name == gains) {
+        m.mode = mode;
+        return m;
+      }
+    }
+    return IterationModel{};
+  };
+  tbb::parallel_for(size_t{0}, rows.size(), [&](size_t i) {
+    rows[i].rho = rho_with(model_of(rows[i].gains, rows[i].mode), rows[i].error, rows[i].value);
+  });
+  write_file_atomically(folder + "/robust_sensitivity.csv", [&](std::ostream& os) {
+    os << "gains,mode,error,value,spectral_radius\n";
+    for (const Row& r : rows) {
+      os << r.gains << ',' << mode_name(r.mode) << ',' << r.error << ',' << num("%.10g", r.value) << ','
+         << num("%.17g", r.rho) << '\n';
+    }
+  });
+
+  struct Limit {
+    std::string gains, error;
+    ErrorSignal mode;
+    double direction;
+    Tolerance t;
+  };
+  std::vector<Limit> limits;
+  for (const auto& [name, base] : thesis_gain_sets()) {
+    for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+      for (const std::string& error : plant_error_names()) {
+        const bool both = error == "mass_error" || error == "height_error";
+        for (double d : both ? std::vector<double>{-1.0, 1.0} : std::vector<double>{1.0}) limits.push_back({name, error, mode, d, {}});
+      }
+    }
+  }
+  tbb::parallel_for(size_t{0}, limits.size(), [&](size_t i) {
+    Limit& l = limits[i];
+    l.t = tolerance(for_error(model_of(l.gains, l.mode), l.error), l.error, l.direction, 12, 1e-3);
+  });
+  write_file_atomically(folder + "/robust_tolerance.csv", [&](std::ostream& os) {
+    os << "gains,mode,error,direction,limit,within_range\n";
+    for (const Limit& l : limits) {
+      os << l.gains << ',' << mode_name(l.mode) << ',' << l.error << ',' << (l.direction > 0 ? "+" : "-") << ','
+         << num("%.6g", l.t.limit) << ',' << (l.t.within_range ? 1 : 0) << '\n';
+    }
+  });
+
+  RegionSpec region;
+  region.base = constant_gain_model(240, 2.4, 1.0, 1.0);
+  region.kf = "0.4:1:0.2";
+  region.kl = "0.1:1.9:0.2";
+  region.progress = false;
+  region.box.actuation_lag = {0.0, 0.02};
+  region.box.mass_error = {-0.1, 0.2};
+  region.box.height_error = {-0.05, 0.05};
+  write_region_csv(region, compute_region(region, false), folder + "/robust_region_2.4.csv");
+  return {"robust_sensitivity.csv", "robust_tolerance.csv", "robust_region_2.4.csv"};
+}
+
+std::vector<Claim> robustness_claims() {
+  std::vector<Claim> out;
+  {  // Figure 4.5: k_l = 1.4 diverges in the thesis's simulation
+    IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.4);
+    m.kf_ds = 0.5;
+    m.plant.sample_time = kControlPeriod;  // the loop as the simulator and the robot run it
+    const Tolerance t = tolerance(m, "height_error", 1.0, 40, 1e-4);
+    IterationModel lower = m;
+    lower.kl_lateral = lower.kl_sagittal = 1.2;
+    lower.plant.height_error = t.limit;
+    const double rho_lower = spectral_radius_of(lower);
+    const double h = t.limit + 0.03;  // clearly past the limit
+    double growth[2] = {0.0, 0.0};
+    int k = 0;
+    for (double kl : {1.4, 1.2}) {
+      SimulationConfig c = pushed_walk(kLongRun);
+      c.gains.kf_double_support = 0.5;
+      c.gains.kl_lateral = c.gains.kl_sagittal = kl;
+      c.model_errors.height_error = h;
+      growth[k++] = change_growth(simulate(c), false);
+    }
+    const double dz = 0.3112 * 0.3112 * 9.81;
+    const bool reproduced = t.within_range && rho_lower < 1.0 && growth[0] > 1.0 && growth[1] < 1.0;
+    out.push_back({"fig4.5-mismatch", "Section 4.1.1, Figure 4.5 (revisited with plant errors)",
+                   "the framework starts to diverge for k_l = 1.4 (while smaller k_l converge)",
+                   "lifted model of the 1 kHz loop, k_f = 1/0.5, n = 240: k_l = 1.4 diverges once the realised force exceeds "
+                   "the commanded one by " + num("%.1f", 100.0 * t.limit / dz) + " % (CoM height error " + num("%.4f", t.limit) +
+                       " m, or a robot " + num("%.1f", 100.0 * (1.0 - dz / (dz + t.limit))) +
+                       " % lighter than its model), where k_l = 1.2 still has rho = " + num("%.3f", rho_lower) +
+                       "; simulated at " + num("%.3f", h) + " m: the change of e_m between iterations " +
+                       growth_text(growth[0]) + " (k_l = 1.4) and " + growth_text(growth[1]) + " (k_l = 1.2)" + kGrowthWindow,
+                   reproduced ? "reproduced by a force-scale error" : "not reproduced",
+                   "oilc eig --waypoints 240 --kf 1 --kf-ds 0.5 --kl 1.4 --sample-time 0.001 --height-error " + num("%.3f", h),
+                   "reproduced when rho(k_l = 1.4) reaches 1 inside the height-error range while rho(k_l = 1.2) < 1 there, "
+                   "and past that error the simulated changes grow for k_l = 1.4 and shrink for k_l = 1.2"});
+  }
+  {  // Figure 4.4: constant k_f drifts, varying k_f does not
+    int found = 0;
+    double rho_constant = 0.0, rho_varying = 0.0;
+    IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
+    m.plant.sample_time = kControlPeriod;
+    for (int K = 1; K <= 10 && !found; ++K) {
+      m.plant.delay_samples = K;
+      IterationModel v = m;
+      v.kf_ds = 0.5;
+      rho_constant = spectral_radius_of(m);
+      rho_varying = spectral_radius_of(v);
+      if (rho_constant >= 1.0 && rho_varying < 1.0) found = K;
+    }
+    double growth[2] = {0.0, 0.0}, early[2] = {0.0, 0.0};
+    if (found) {
+      int k = 0;
+      for (double kf_ds : {1.0, 0.5}) {
+        SimulationConfig c = pushed_walk(kLongRun);
+        c.gains.kf_double_support = kf_ds;
+        c.model_errors.delay_samples = found;
+        const SimulationResult r = simulate(c);
+        growth[k] = change_growth(r, false);
+        early[k++] = r.iterations[11].e_m / r.iterations[2].e_m;  // the thesis's horizon
+      }
+    }
+    const bool asymptotic = found > 0 && growth[0] > 1.0 && growth[1] < 1.0;
+    const bool short_window = early[0] > 1.0 && early[1] <= 1.0;
+    out.push_back({"fig4.4-mismatch", "Section 4.1.1, Figures 4.3, 4.4 (revisited with plant errors)",
+                   "with a constant k_f = 1 the average error grows again from the second iteration; k_f = 0.5 in DS keeps it from drifting",
+                   found ? "lifted model of the 1 kHz loop, k_l = 1: a contact-force delay of " + std::to_string(found) +
+                               " ms gives rho = " + num("%.4f", rho_constant) + " with constant k_f and " +
+                               num("%.4f", rho_varying) + " with k_f = 0.5 in DS; simulated: e_m from iteration 2 to 11 x" +
+                               num("%.3f", early[0]) + " (constant) and x" + num("%.3f", early[1]) +
+                               " (varying); in the long run the change of e_m between iterations " + growth_text(growth[0]) +
+                               " (constant) and " + growth_text(growth[1]) + " (varying)" + kGrowthWindow
+                         : "no delay of 1-10 ms separates constant from varying k_f",
+                   asymptotic && short_window ? "reproduced by an actuation delay"
+                   : asymptotic                ? "asymptotically only: both drift at first"
+                                               : "not reproduced",
+                   "oilc eig --waypoints 240 --kf 1 --kl 1 --sample-time 0.001 --delay-samples " + std::to_string(found),
+                   "reproduced when some delay of 1-10 control samples makes constant k_f unstable and varying k_f stable, "
+                   "the simulated long-run changes grow with constant and shrink with varying k_f, and within the "
+                   "thesis's 10 iterations e_m grows with constant and not with varying k_f"});
+  }
+  {  // Section 4.2.1: the DCM-model measurement diverges
+    IterationModel m = constant_gain_model(24, 2.4, 1.0, 0.5);  // the claim's dt_ILC = 0.1 s
+    m.kl_sagittal = 1.0;
+    m.kf_ds = 0.5;
+    m.plant.measurement = MeasurementKind::kDcmModel;
+    m.plant.lowpass_cutoff = 2.0;
+    m.plant.sample_time = kControlPeriod;
+    const double predicted = spectral_radius_of(m);
+    // The highest cutoff at which the filters still destabilise k_f = k_l = 1 at dt_ILC = 0.01 s
+    // (rho is not monotone in the cutoff: search down from 1 kHz, then bisect).
+    IterationModel f = constant_gain_model(240, 2.4, 1.0, 1.0);
+    f.plant.measurement = MeasurementKind::kDcmModel;
+    f.plant.sample_time = kControlPeriod;
+    auto unstable_at = [&](double fc) {
+      f.plant.lowpass_cutoff = fc;
+      return !(spectral_radius_of(f) < 1.0);
+    };
+    double hi = 1000.0, lo = hi;
+    while (lo > 0.2 && !unstable_at(lo)) {
+      hi = lo;
+      lo /= 1.25;
+    }
+    const bool found = unstable_at(lo) && !unstable_at(hi);
+    while (found && hi / lo > 1.001) {
+      const double mid = std::sqrt(lo * hi);
+      (unstable_at(mid) ? lo : hi) = mid;
+    }
+    double growth[2] = {0.0, 0.0};
+    int k = 0;
+    for (double fc : {0.5 * hi, 2.0 * hi}) {
+      SimulationConfig c = pushed_walk(kLongRun);
+      c.measurement.kind = MeasurementKind::kDcmModel;
+      c.measurement.lowpass_cutoff = fc;
+      c.measurement.noise_position = c.measurement.noise_velocity = 0.0;  // the filters alone
+      growth[k++] = change_growth(simulate(c), true);
+    }
+    const bool holds = predicted > 1.0 && found && growth[0] > 1.0 && growth[1] < 1.0;
+    out.push_back({"dcm-model-lifted", "Sections 4.2.1 and 5 (predicted by the lifted model)",
+                   "the VRP computed with the DCM model from strongly filtered signals makes the learning diverge",
+                   "lifted model of the 1 kHz loop with the filters: rho = " + num("%.4f", predicted) +
+                       " for the claim's 2 Hz filters (dt_ILC = 0.1 s, k_f = 1/0.5, k_l,la = 0.5); with k_f = k_l = 1 at "
+                       "dt_ILC = 0.01 s it diverges for cutoffs up to " + num("%.1f", hi) +
+                       " Hz; simulated without noise: the change of the true error between iterations " + growth_text(growth[0]) +
+                       " at " + num("%.0f", 0.5 * hi) + " Hz and " + growth_text(growth[1]) + " at " + num("%.0f", 2.0 * hi) +
+                       " Hz" + kGrowthWindow,
+                   holds ? "holds" : "not reproduced",
+                   "oilc eig --waypoints 240 --kf 1 --kl 1 --measurement dcm-model --sample-time 0.001 --lowpass-cutoff " +
+                       num("%.0f", 0.5 * hi),
+                   "holds when the lifted model with the filters predicts rho > 1 and the simulation diverges below the "
+                   "predicted critical cutoff and converges above it"});
+  }
+  return out;
+}
+
+}  // namespace oilc
