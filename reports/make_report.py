@@ -220,6 +220,67 @@ def previous_iteration(folder):
     return save(fig, folder, "sim_fig3_2.png")
 
 
+ERROR_UNITS = {"mass_error": "true / model mass - 1 [-]", "height_error": "CoM height error [m]",
+               "actuation_lag": "actuation lag [s]", "delay_samples": "delay [ms at 1 kHz]"}
+
+
+def robustness(folder):
+    """rho of the thesis's gains against each plant error alone (both error signals)."""
+    rows = read_csv(folder, "robust_sensitivity.csv")
+    fig, axes = plt.subplots(1, 4, figsize=(19, 4.2), sharey=True)
+    series = defaultdict(list)
+    for r in rows:
+        series[(r["error"], r["gains"], r["mode"])].append((float(r["value"]), float(r["spectral_radius"])))
+    styles = {("toro", "measured"): "C0-", ("toro", "commanded"): "C0--",
+              ("section-4.1", "measured"): "C1-", ("section-4.1", "commanded"): "C1--"}
+    for ax, error in zip(axes, ERROR_UNITS):
+        for (gains, mode), style in styles.items():
+            pts = sorted(series[(error, gains, mode)])
+            ax.plot([p[0] for p in pts], [p[1] for p in pts], style, marker=".", label=f"{gains}, {mode} error")
+        ax.axhline(1.0, color="k", lw=0.8)
+        ax.set_xlabel(ERROR_UNITS[error])
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("spectral radius rho [-]")
+    axes[0].set_ylim(0, 1.6)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("The thesis's gains on a robot that is not the model: rho against each plant error alone "
+                 "(n = 240, T_iter = 2.4 s)")
+    return save(fig, folder, "robust_sensitivity.png")
+
+
+def tolerance_table(folder):
+    rows = read_csv(folder, "robust_tolerance.csv")
+    out = ["<table><tr><th>gains</th><th>error signal</th><th>error</th><th>direction</th>"
+           "<th>largest tolerated (rho reaches 1)</th></tr>"]
+    for r in rows:
+        limit = r["limit"] if r["within_range"] == "1" else f"stable to the end of the range ({r['limit']})"
+        out.append(f"<tr><td>{html.escape(r['gains'])}</td><td>{html.escape(r['mode'])}</td>"
+                   f"<td>{html.escape(ERROR_UNITS[r['error']])}</td><td>{html.escape(r['direction'])}</td>"
+                   f"<td>{html.escape(limit)}</td></tr>")
+    out.append("</table>")
+    return "".join(out)
+
+
+def robust_region(folder):
+    rows = read_csv(folder, "robust_region_2.4.csv")
+    meta = read_json(folder, "robust_region_2.4.csv.json")
+    kf = sorted({float(r["kf"]) for r in rows})
+    kl = sorted({float(r["kl"]) for r in rows})
+    rho = np.zeros((len(kl), len(kf)))
+    for r in rows:
+        rho[kl.index(float(r["kl"])), kf.index(float(r["kf"]))] = float(r["worst_spectral_radius"])
+    fig, ax = plt.subplots(figsize=(6.5, 4.8))
+    im = ax.pcolormesh(kf, kl, np.minimum(rho, 2.0), shading="nearest", cmap="viridis")
+    ax.contour(kf, kl, rho, levels=[1.0], colors="white", linewidths=1.2)
+    ax.set_xlabel("k_f [-]")
+    ax.set_ylabel("k_l [-]")
+    box = meta["uncertainty"]
+    ax.set_title("worst rho over mass %s, height %s m, lag %s s" % (box["mass_error"], box["height_error"],
+                                                                  box["actuation_lag"]), fontsize=8)
+    fig.colorbar(im, ax=ax, label="worst-case spectral radius (clipped at 2)")
+    return save(fig, folder, "robust_region.png")
+
+
 def main(folder):
     claims = read_json(folder, "claims.json")
     figs = []
@@ -268,9 +329,18 @@ def main(folder):
                  "with k_l and k_l = 1.4 does not diverge (rho = 0.90).", "sim_fig4_5.csv"))
     figs.append((previous_iteration(folder), "Reproduces Figure 3.2: the deviations grow from iteration to "
                  "iteration when the VRP is learned from the previous iteration.", "sim_fig3_2.csv"))
+    robust_figs = [
+        (robustness(folder), "The two gain sets of the thesis (TORO: k_l,sa = 1, k_l,la = 0.5, k_f = 1 / 0.5; "
+         "Section 4.1: k_f = k_l = 1) against one plant error at a time, in continuous time (the delay in the "
+         "1 kHz loop), for measured- (solid) and commanded-error (dashed) learning.", "robust_sensitivity.csv"),
+        (robust_region(folder), "Robust (k_f, k_l) map at n = 240, T_iter = 2.4 s: every cell holds the "
+         "worst spectral radius over the uncertainty box (quick grid); inside the white contour every plant "
+         "in the box converges.", "robust_region_2.4.csv"),
+    ]
 
     verdict_colour = {"holds": "#d7f5d7", "approximately": "#fff3c4", "fails": "#f8d0d0",
-                      "not reproduced": "#e4e4f4"}
+                      "not reproduced": "#e4e4f4", "reproduced by a force-scale error": "#d7f5d7",
+                      "reproduced by an actuation delay": "#d7f5d7"}
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>oilc report</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
              "figure{margin:2em 0}img{max-width:100%}td,th{border:1px solid #bbb;padding:4px;vertical-align:top;"
@@ -287,14 +357,21 @@ def main(folder):
                      f"<td style='background:{verdict_colour.get(c['verdict'], '#fff')}'><b>"
                      f"{html.escape(c['verdict'])}</b></td></tr>")
     parts.append("</table><h2>Figures</h2>")
+    robust_parts = ["<h2>Robustness: a robot that is not the model</h2>",
+                    "<p>How much of each plant error the thesis's gains tolerate alone (scan and bisection "
+                    "on rho = 1; from <code>oilc report</code>):</p>", tolerance_table(folder)]
+    for png, caption, data in robust_figs:
+        robust_parts.append(f"<figure><img src='{png}' alt='{html.escape(png)}'><figcaption>{html.escape(caption)} "
+                            f"Data: <a href='{data}'>{data}</a>.</figcaption></figure>")
     for png, caption, data in figs:
         parts.append(f"<figure><img src='{png}' alt='{html.escape(png)}'><figcaption>{html.escape(caption)} "
                      f"Data: <a href='{data}'>{data}</a>.</figcaption></figure>")
+    parts.extend(robust_parts)
     parts.append("</body></html>")
     with open(os.path.join(folder, "index.html.tmp"), "w") as f:
         f.write("\n".join(parts))
     os.replace(os.path.join(folder, "index.html.tmp"), os.path.join(folder, "index.html"))
-    print(f"make_report: wrote {os.path.join(folder, 'index.html')} with {len(figs)} figures")
+    print(f"make_report: wrote {os.path.join(folder, 'index.html')} with {len(figs) + len(robust_figs)} figures")
 
 
 if __name__ == "__main__":
