@@ -17,6 +17,7 @@
 
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/threads.h"
@@ -210,6 +211,52 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
 
 }  // namespace
 
+// The mismatch model: its fast route against dense on random lagged / delayed plants at
+// n = 240, and a robust worst case over a 5 x 5 x 5 x 4 box plus refinement.
+nlohmann::json bench_mismatch(std::ostream& out, int configs) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> kf(0.3, 1.0), kl(0.1, 1.8), u(0.0, 1.0);
+  std::vector<IterationModel> ms;
+  for (int i = 0; i < configs; ++i) {
+    const double f = kf(rng), l = kl(rng);
+    IterationModel m = constant_gain_model(240, 2.4, f, l);
+    m.plant.actuation_lag = 0.03 * u(rng);
+    m.plant.mass_error = 0.4 * u(rng) - 0.2;
+    m.plant.height_error = 0.1 * u(rng) - 0.05;
+    m.plant.sample_time = 0.001;
+    m.plant.delay_samples = static_cast<int>(4 * u(rng));
+    ms.push_back(m);
+  }
+  std::vector<double> rho_dense(ms.size()), rho_poly(ms.size());
+  auto t0 = Clock::now();
+  for (size_t i = 0; i < ms.size(); ++i) rho_dense[i] = spectral_radius_of(ms[i], SpectrumMethod::kDense);
+  const double dense = seconds_since(t0) / configs;
+  t0 = Clock::now();
+  for (size_t i = 0; i < ms.size(); ++i) rho_poly[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
+  const double poly = seconds_since(t0) / configs;
+  double worst = 0.0;
+  for (size_t i = 0; i < ms.size(); ++i) worst = std::max(worst, std::abs(rho_dense[i] - rho_poly[i]));
+  IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
+  m.plant.sample_time = 0.001;
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  box.actuation_lag = {0.0, 0.02};
+  box.delay_samples = {0, 3};
+  t0 = Clock::now();
+  const WorstCase w = worst_case(m, box, RobustOptions{});
+  const double robust = seconds_since(t0);
+  out << std::setprecision(3) << "mismatch model, n = 240, sampled at 1 ms, random lag/delay/mass/height errors ("
+      << configs << " configs), one core\n"
+      << "  dense " << dense * 1e3 << " ms, split polynomial " << poly * 1e3 << " ms per spectral radius ("
+      << dense / poly << "x); max |rho_dense - rho_poly| = " << worst << "\n"
+      << "  robust worst case, k_f = k_l = 1, 5 x 5 x 5 x 4 grid + BOBYQA (" << w.evaluations << " spectra): "
+      << robust << " s, worst rho " << w.spectral_radius << "\n";
+  out << std::setprecision(6);
+  return {{"dense_ms", dense * 1e3}, {"poly_ms", poly * 1e3}, {"max_rho_difference", worst},
+          {"robust_seconds", robust}, {"robust_evaluations", w.evaluations}, {"robust_worst_rho", w.spectral_radius}};
+}
+
 nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   const auto limit = limit_threads(o.threads);
   nlohmann::json j;
@@ -219,6 +266,7 @@ nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   j["figure_3_7"] = bench_figure37(out);
   j["map"] = bench_map(out, o.quick ? 200 : 1000);
   j["large_n"] = bench_large_n(out);
+  j["mismatch"] = bench_mismatch(out, o.quick ? 10 : 40);
   j["numpy"] = bench_numpy(out, o);
   return j;
 }
