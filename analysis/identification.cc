@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "analysis/iteration_model.h"
+#include "analysis/mismatch_model.h"
 #include "model/errors.h"
 
 namespace oilc {
@@ -116,21 +117,22 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
   require_positive("mass", mass, "kg");
   require_in_range("sim-dt", max_sim_dt, 1e-6, 0.01, "s");
   if (m.needs_plane()) throw InputError("kl-sagittal", "fixed points are computed for one axis");
-  if (!m.plant.is_nominal()) {
-    throw InputError(first_mismatch_flag(m.plant),
-                     "fixed points are computed for a plant equal to the learner's model only "
-                     "(the mismatch model has no disturbance response yet); drop the plant options");
-  }
   FixedPointComparison out;
   out.d = disturbance_of_force(force_lateral, m.b, mass);
   out.spectral_radius = spectral_radius_of(m);
   const LiftedSpec s = lifted_spec(m);
-  if (m.n == 1 && m.constant_gains()) {
-    out.closed_form = closed_form_fixed_point(s.T, m.b, m.kxi, m.kf_ss, m.kl_lateral, m.mode, out.d);
-  }
-  out.lifted = lifted_fixed_point(s, out.d).per_waypoint.front();
-  if (m.terminal == TerminalAnchor::kAnalysis) {
-    out.sparse = sparse_periodic_fixed_point(s, out.d).per_waypoint.front();
+  if (!m.plant.is_nominal()) {
+    // The closed forms and the sparse route know the nominal plant only.
+    const MismatchFixedPoint f = mismatch_fixed_point(s, m.plant, out.d);
+    out.lifted = {f.measured, f.commanded};
+  } else {
+    if (m.n == 1 && m.constant_gains()) {
+      out.closed_form = closed_form_fixed_point(s.T, m.b, m.kxi, m.kf_ss, m.kl_lateral, m.mode, out.d);
+    }
+    out.lifted = lifted_fixed_point(s, out.d).per_waypoint.front();
+    if (m.terminal == TerminalAnchor::kAnalysis) {
+      out.sparse = sparse_periodic_fixed_point(s, out.d).per_waypoint.front();
+    }
   }
   if (run_simulation) {
     if (out.spectral_radius >= 1.0) {
@@ -148,8 +150,12 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
       e.mode = m.mode;
       e.terminal = m.terminal;
       e.ds_share = m.ds_share;
+      e.errors = {m.plant.mass_error, m.plant.height_error, m.plant.actuation_lag, m.plant.delay_samples};
+      e.measurement.kind = m.plant.measurement;
+      e.measurement.lowpass_cutoff = m.plant.lowpass_cutoff;
       const double T = m.waypoint_duration();
-      e.dt_s = T / std::ceil(T / max_sim_dt - 1e-9);
+      // A sampled model is simulated at its own period (the same loop); otherwise finely.
+      e.dt_s = m.plant.sample_time > 0.0 ? m.plant.sample_time : T / std::ceil(T / max_sim_dt - 1e-9);
       // Enough iterations for rho^k to fall below 1e-12, within reason.
       const int needed = static_cast<int>(std::ceil(std::log(1e-12) / std::log(std::max(out.spectral_radius, 1e-3)))) + 8;
       out.simulated = simulated_fixed_point(e, force_lateral, 1e-11, std::min(std::max(needed, 16), 4000));

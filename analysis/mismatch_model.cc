@@ -1,5 +1,6 @@
 #include "analysis/mismatch_model.h"
 
+#include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 
@@ -86,7 +87,7 @@ namespace {
 
 // Indices of the plant states; -1 where a state is absent.
 struct Layout {
-  int p = 0, q = 1, z = -1, delay = -1, vf = -1, dprev = -1, rf = -1, e = -1;
+  int p = 0, q = 1, z = -1, delay = -1, vf = -1, dprev = -1, rf = -1, em = -1, ec = -1;
   int size = 2;
   std::vector<std::string> names{"com", "com_velocity"};
 
@@ -108,7 +109,10 @@ Layout layout(const PlantMismatch& pl, bool sampled) {
     if (sampled) L.dprev = L.add("previous_dcm");
     L.rf = L.add("filtered_dcm_rate");
   }
-  if (sampled) L.e = L.add("error_sample");
+  if (sampled) {  // the sample before the waypoint instant, which the learner reads
+    L.em = L.add("measured_sample");
+    L.ec = L.add("commanded_sample");
+  }
   return L;
 }
 
@@ -116,13 +120,16 @@ Layout layout(const PlantMismatch& pl, bool sampled) {
 // v_r' = s, s' = 0, xi_r' = (xi_r - v_r) / b started at (u_k, (u_{k+1} - u_k)/T, r*_k).
 PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, ErrorSignal mode) {
   const Layout L = layout(pl, false);
-  const int P = L.size, vr = P, s = P + 1, xr = P + 2;
+  // Z = (Y, v_r, s, xi_r, d): the plant, the reference generator v_r' = s, s' = 0,
+  // xi_r' = (xi_r - v_r) / b started at (u_k, (u_{k+1} - u_k)/T, r*_k), and the constant VRP
+  // disturbance d, which an external force F = -d m / b^2 adds to the CoM acceleration.
+  const int P = L.size, vr = P, s = P + 1, xr = P + 2, dd = P + 3;
   const double b = w.b, zeta = w.zeta;
   const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
   const double wc = 2.0 * M_PI * pl.lowpass_cutoff;
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(P + 3, P + 3);
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(P + 4, P + 4);
   // f = x - v_c, v_c = v_r + zeta (x + b x_dot - xi_r)  (3.3), (2.5)
-  Eigen::RowVectorXd f = Eigen::RowVectorXd::Zero(P + 3);
+  Eigen::RowVectorXd f = Eigen::RowVectorXd::Zero(P + 4);
   f(L.p) = 1.0 - zeta;
   f(L.q) = -zeta * b;
   f(vr) = -1.0;
@@ -136,6 +143,7 @@ PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, 
   }
   F(L.p, L.q) = 1.0;
   F.row(L.q) = contact / (b * b * mass);
+  F(L.q, dd) = -1.0 / (b * b * mass);
   if (L.vf >= 0) {
     F(L.vf, L.q) = wc;
     F(L.vf, L.vf) = -wc;
@@ -156,48 +164,53 @@ PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, 
   PlantBlock out;
   out.states = L.names;
   out.Phi = G.topLeftCorner(P, P);
-  out.Gamma = G.topRightCorner(P, 3) * start;
+  out.Gamma = G.block(0, P, P, 3) * start;
+  out.Gamma_d = G.block(0, dd, P, 1);
 
-  // The error at the waypoint instant (left limit: v_r = u_k, xi_r = r_k before the update).
-  out.C = Eigen::RowVectorXd::Zero(P);
-  if (mode == ErrorSignal::kCommanded || pl.measurement != MeasurementKind::kDcmModel) {
-    // v_c = u_k + zeta (x + b x_dot - r_k)  (3.22)
-    out.C(L.p) = zeta;
-    out.C(L.q) = zeta * b;
-    out.d_u = 1.0;
-    out.d_r = -zeta;
-  }
-  if (mode == ErrorSignal::kMeasured) {
-    const double scale = pl.measurement == MeasurementKind::kForceSensor ? 1.0 : 1.0 / mass;
-    switch (pl.measurement) {
-      case MeasurementKind::kIdeal:         // x - b^2 x_dd: the VRP of the total force
-      case MeasurementKind::kForceSensor:   // (2.16): x - b^2 F_contact / m_model
-        if (L.z >= 0) {
-          out.C.setZero();
-          out.d_u = out.d_r = 0.0;
-          out.C(L.p) = 1.0;
-          out.C(L.z) = -scale;
-        } else {  // x - scale h (x - v_c)
-          out.C *= scale * h;
-          out.d_u *= scale * h;
-          out.d_r *= scale * h;
-          out.C(L.p) += 1.0 - scale * h;
-        }
-        break;
-      case MeasurementKind::kDcmModel:  // (2.17): (x + b v_f) - b (filtered DCM rate)
-        out.C(L.p) = 1.0;
-        out.C(L.vf) = b;
-        out.C(L.rf) = -b;
-        break;
+  // The VRPs at the waypoint instant (left limit: v_r = u_k, xi_r = r_k before the update).
+  PlantOutput& c = out.commanded;  // v_c = u_k + zeta (x + b x_dot - r_k)  (3.22)
+  c.C = Eigen::RowVectorXd::Zero(P);
+  c.C(L.p) = zeta;
+  c.C(L.q) = zeta * b;
+  c.d_u = 1.0;
+  c.d_r = -zeta;
+  PlantOutput& m = out.measured;
+  m.C = Eigen::RowVectorXd::Zero(P);
+  switch (pl.measurement) {
+    case MeasurementKind::kIdeal:        // x - b^2 x_dd: the VRP of the total force
+    case MeasurementKind::kForceSensor: {  // (2.16): x - b^2 F_contact / m_model, blind to pushes
+      const double scale = pl.measurement == MeasurementKind::kForceSensor ? 1.0 : 1.0 / mass;
+      if (L.z >= 0) {
+        m.C(L.p) = 1.0;
+        m.C(L.z) = -scale;
+      } else {  // x - scale h (x - v_c)
+        m.C = scale * h * c.C;
+        m.d_u = scale * h * c.d_u;
+        m.d_r = scale * h * c.d_r;
+        m.C(L.p) += 1.0 - scale * h;
+      }
+      // The push is part of the total force (d (m_model / m_true)), not of the contact force.
+      m.d_d = pl.measurement == MeasurementKind::kIdeal ? 1.0 / mass : 0.0;
+      break;
     }
+    case MeasurementKind::kDcmModel:  // (2.17): (x + b v_f) - b (filtered DCM rate)
+      m.C(L.p) = 1.0;
+      m.C(L.vf) = b;
+      m.C(L.rf) = -b;
+      break;
   }
+  const PlantOutput& learner = mode == ErrorSignal::kMeasured ? m : c;
+  out.C = learner.C;
+  out.d_u = learner.d_u;
+  out.d_r = learner.d_r;
+  out.d_d = learner.d_d;
   return out;
 }
 
 // Sampled: the simulator's control loop, one sample at a time, on the columns of Y.
 void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInterval& w,
-                    ErrorSignal mode, Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
-                    const Eigen::RowVectorXd& xi_r) {
+                    Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
+                    const Eigen::RowVectorXd& d) {
   const double b = w.b, zeta = w.zeta, dt = pl.sample_time;
   const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
   const Eigen::RowVectorXd x = Y.row(L.p), v = Y.row(L.q);
@@ -215,10 +228,11 @@ void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInte
     Y.row(L.delay) = realised;
     realised = oldest;
   }
-  const Eigen::RowVectorXd a = realised / (b * b * mass);
+  // An external force F = -d m_model / b^2 acts on the true mass beside the contacts.
+  const Eigen::RowVectorXd a = (realised - d) / (b * b * mass);
   Eigen::RowVectorXd v_m;
   switch (pl.measurement) {
-    case MeasurementKind::kIdeal: v_m = x - realised / mass; break;
+    case MeasurementKind::kIdeal: v_m = x - (realised - d) / mass; break;
     case MeasurementKind::kForceSensor: v_m = x - realised; break;
     case MeasurementKind::kDcmModel: {
       const double g = 1.0 - std::exp(-2.0 * M_PI * pl.lowpass_cutoff * dt);
@@ -230,7 +244,8 @@ void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInte
       break;
     }
   }
-  Y.row(L.e) = mode == ErrorSignal::kMeasured ? v_m : v_c;
+  Y.row(L.em) = v_m;
+  Y.row(L.ec) = v_c;
   Y.row(L.p) += v * dt + 0.5 * dt * dt * a;
   Y.row(L.q) += dt * a;
 }
@@ -240,10 +255,11 @@ PlantBlock sampled_block(const PlantMismatch& pl, const WaypointInterval& w, Err
   const int P = L.size;
   const long ticks = require_whole_multiple("sample-time", w.T, pl.sample_time,
                                             "the waypoint duration must be a whole multiple of it");
-  // Columns: the P plant states, then u_k, u_{k+1}, r_{k+1}.
-  Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(P, P + 3);
+  // Columns: the P plant states, then u_k, u_{k+1}, r_{k+1} and d.
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(P, P + 4);
   Y.leftCols(P).setIdentity();
-  Eigen::RowVectorXd v_r(P + 3), xi_r(P + 3);
+  Eigen::RowVectorXd v_r(P + 4), xi_r(P + 4), d = Eigen::RowVectorXd::Zero(P + 4);
+  d(P + 3) = 1.0;
   for (long q = 0; q < ticks; ++q) {
     const double t = pl.sample_time * static_cast<double>(q);
     const double f = vrp_weight(PolynomialOrder::kLinear, t, w.T);
@@ -255,14 +271,17 @@ PlantBlock sampled_block(const PlantMismatch& pl, const WaypointInterval& w, Err
     xi_r(P) = c.alpha;
     xi_r(P + 1) = c.beta;
     xi_r(P + 2) = c.gamma;
-    sample_columns(pl, L, w, mode, Y, v_r, xi_r);
+    sample_columns(pl, L, w, Y, v_r, xi_r, d);
   }
   PlantBlock out;
   out.states = L.names;
   out.Phi = Y.leftCols(P);
-  out.Gamma = Y.rightCols(3);
-  out.C = Eigen::RowVectorXd::Zero(P);
-  out.C(L.e) = 1.0;  // the learner learns from the sample before the waypoint instant
+  out.Gamma = Y.middleCols(P, 3);
+  out.Gamma_d = Y.col(P + 3);
+  // The learner learns from the sample before the waypoint instant.
+  out.measured.C = Eigen::RowVectorXd::Unit(P, L.em);
+  out.commanded.C = Eigen::RowVectorXd::Unit(P, L.ec);
+  out.C = mode == ErrorSignal::kMeasured ? out.measured.C : out.commanded.C;
   return out;
 }
 
@@ -273,16 +292,16 @@ PlantBlock plant_block(const PlantMismatch& plant, const WaypointInterval& w, Er
   return plant.sample_time > 0.0 ? sampled_block(plant, w, mode) : continuous_block(plant, w, mode);
 }
 
-void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode,
-                          Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
-                          const Eigen::RowVectorXd& xi_r) {
+void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, Eigen::MatrixXd& Y,
+                          const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
+                          const Eigen::RowVectorXd& d) {
   validate(plant, w.T);
   if (!(plant.sample_time > 0.0)) throw InputError("sample-time", "needs a sampled plant (> 0 s)");
   const Layout L = layout(plant, true);
-  if (Y.rows() != L.size || v_r.size() != Y.cols() || xi_r.size() != Y.cols()) {
+  if (Y.rows() != L.size || v_r.size() != Y.cols() || xi_r.size() != Y.cols() || d.size() != Y.cols()) {
     throw InputError("plant state", "needs " + std::to_string(L.size) + " rows and matching references");
   }
-  sample_columns(plant, L, w, mode, Y, v_r, xi_r);
+  sample_columns(plant, L, w, Y, v_r, xi_r, d);
 }
 
 long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes) {
@@ -291,10 +310,11 @@ long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, i
 }
 
 MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant,
-                                       const ReferenceWeights& rw)
-    : n_(n), a_(axes), P_(plant.size()), plant_(plant), rw_(rw) {
+                                       const ReferenceWeights& rw, const Eigen::VectorXd& disturbance)
+    : n_(n), a_(axes), P_(plant.size()), plant_(plant), rw_(rw), d_(disturbance) {
+  if (d_.size() != 0 && d_.size() != a_) throw InputError("disturbance", "needs one entry per axis");
   const int dim = a_ * (P_ + n_);
-  S_ = RowMatrix::Identity(dim, dim);
+  S_ = RowMatrix::Identity(dim, dim + (d_.size() ? 1 : 0));  // the last column starts at zero
 }
 
 void MismatchPropagator::step(const StepGains& g) {
@@ -310,6 +330,7 @@ void MismatchPropagator::step(const StepGains& g) {
   for (int j = 0; j < P_; ++j) {
     if (plant_.C(j) != 0.0) e.noalias() += plant_.C(j) * S_.middleRows(a_ * j, a_);
   }
+  if (d_.size()) e.col(cols - 1) += plant_.d_d * d_;  // the affine column
   const RowMatrix u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
   r_next.noalias() += rw_.before[n_ - 1] * u_new;        // r_{k+1}, the newest waypoint included
   const RowMatrix u1 = n_ >= 2 ? RowMatrix(S_.middleRows(u_row(1), a_)) : u_new;
@@ -320,6 +341,7 @@ void MismatchPropagator::step(const StepGains& g) {
       if (plant_.Phi(j, i) != 0.0) out.noalias() += plant_.Phi(j, i) * S_.middleRows(a_ * i, a_);
     }
     out.noalias() += plant_.Gamma(j, 0) * u0 + plant_.Gamma(j, 1) * u1 + plant_.Gamma(j, 2) * r_next;
+    if (d_.size()) out.col(cols - 1) += plant_.Gamma_d(j) * d_;
   }
   S_.middleRows(u_row(0), a_) = u_new;  // the oldest waypoint's slot takes the newest
   offset_ = (offset_ + 1) % n_;
@@ -347,6 +369,40 @@ Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& s, const PlantMismat
   MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
   for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
   return prop.states();
+}
+
+AffineIterationMap mismatch_affine_iteration_map(const LiftedSpec& s, const PlantMismatch& plant, double d) {
+  require_finite("disturbance", d);
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  const long dim = mismatch_dimension(plant, w, s.n, 1);
+  require_dense_route_fits(dim);
+  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal),
+                          Eigen::VectorXd::Constant(1, d));
+  for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
+  const Eigen::MatrixXd S = prop.states();
+  return {S.leftCols(dim), S.col(dim)};
+}
+
+MismatchFixedPoint mismatch_fixed_point(const LiftedSpec& s, const PlantMismatch& plant, double d) {
+  const AffineIterationMap m = mismatch_affine_iteration_map(s, plant, d);
+  const Eigen::Index dim = m.A.rows();
+  Eigen::FullPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(dim, dim) - m.A);
+  if (!lu.isInvertible()) throw NumericalError("I - A is singular: no unique fixed point");
+  MismatchFixedPoint out;
+  out.state = lu.solve(m.c);
+  if (!out.state.allFinite()) throw NumericalError("mismatched fixed point is not finite");
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  const PlantBlock b = plant_block(plant, w, s.mode);
+  const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
+  const int P = b.size();
+  double r = 0.0;  // the learned DCM at the first waypoint, before its update
+  for (int k = 0; k < s.n; ++k) r += rw.before[static_cast<size_t>(k)] * out.state[P + k];
+  auto read = [&](const PlantOutput& o) {
+    return o.C.dot(out.state.head(P)) + o.d_u * out.state[P] + o.d_r * r + o.d_d * d;
+  };
+  out.measured = read(b.measured);
+  out.commanded = read(b.commanded);
+  return out;
 }
 
 Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& s, const PlantMismatch& plant) {

@@ -22,14 +22,27 @@
 
 namespace oilc {
 
+/// A VRP read at the waypoint instant: C Y + d_u u_k + d_r r_k + d_d d (d: a constant VRP
+/// disturbance, -b^2 F / m for an external force F on the model mass m).
+struct PlantOutput {
+  Eigen::RowVectorXd C;
+  double d_u = 0.0;
+  double d_r = 0.0;
+  double d_d = 0.0;
+};
+
 /// One waypoint interval of the plant, per axis (the plant is the same on both axes).
 struct PlantBlock {
   std::vector<std::string> states;  /**< names of the entries of Y, in order */
   Eigen::MatrixXd Phi;              /**< P x P */
   Eigen::MatrixXd Gamma;            /**< P x 3: responses to u_k, u_{k+1}, r_{k+1} */
+  Eigen::VectorXd Gamma_d;          /**< P: response to a constant VRP disturbance d */
   Eigen::RowVectorXd C;             /**< the learner's error signal read from Y */
   double d_u = 0.0;                 /**< its feed-through of u_k */
   double d_r = 0.0;                 /**< its feed-through of r_k */
+  double d_d = 0.0;                 /**< its feed-through of d */
+  PlantOutput measured;             /**< v_m - v_d as the learner's measurement reads it */
+  PlantOutput commanded;            /**< v_c - v_d */
   int size() const { return static_cast<int>(states.size()); }
 };
 
@@ -43,7 +56,10 @@ PlantBlock plant_block(const PlantMismatch& plant, const WaypointInterval& w, Er
 /// offsets u_0..u_{n-1} (stored circularly).
 class MismatchPropagator {
  public:
-  MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw);
+  /// With `disturbance` (one entry per axis, [m]) a last column carries the affine response to
+  /// that constant VRP disturbance.
+  MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw,
+                     const Eigen::VectorXd& disturbance = Eigen::VectorXd());
   /// One waypoint: learn (3.23)/(3.41) from e_k, then the plant over the interval.
   void step(const StepGains& g);
   /// The propagated states in logical order (Y, u_0, ..., u_{n-1}).
@@ -56,6 +72,7 @@ class MismatchPropagator {
   int n_, a_, P_;
   PlantBlock plant_;
   ReferenceWeights rw_;
+  Eigen::VectorXd d_;  // empty: homogeneous only
   RowMatrix S_;
   int offset_ = 0;
 };
@@ -72,12 +89,27 @@ Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& spec, const PlantMis
 Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& spec,
                                                  const PlantMismatch& plant);
 
+/// The affine iteration map of the mismatched loop under a constant lateral VRP disturbance d
+/// [m] (one axis): s_{i+1} = A s_i + c.
+AffineIterationMap mismatch_affine_iteration_map(const LiftedSpec& spec, const PlantMismatch& plant,
+                                                 double d);
+
+/// Where the mismatched learning converges under d: s* = (I - A)^{-1} c and the offsets of the
+/// measured and commanded VRP at the first waypoint instant (before its update; the sample
+/// before it for a sampled loop). NumericalError when I - A is singular.
+struct MismatchFixedPoint {
+  Eigen::VectorXd state;
+  double measured = 0.0;   /**< v_m - v_d [m] */
+  double commanded = 0.0;  /**< v_c - v_d [m] */
+};
+MismatchFixedPoint mismatch_fixed_point(const LiftedSpec& spec, const PlantMismatch& plant, double d);
+
 /// One sample of the sampled loop, applied to plant states Y (P x columns, one axis) under the
-/// reference values v_r and xi_r of that sample (rows over the same columns): what the
-/// simulator does in one control period. Exposed so that tests can start the lifted model in
-/// the simulator's state.
-void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, ErrorSignal mode,
-                          Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r,
-                          const Eigen::RowVectorXd& xi_r);
+/// reference values v_r, xi_r and the VRP disturbance d of that sample (rows over the same
+/// columns): what the simulator does in one control period. Exposed so that tests can start
+/// the lifted model in the simulator's state.
+void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w, Eigen::MatrixXd& Y,
+                          const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
+                          const Eigen::RowVectorXd& d);
 
 }  // namespace oilc

@@ -3,42 +3,47 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <map>
 
 #include "model/errors.h"
 
 namespace oilc {
 namespace {
 
-using Poly = std::vector<double>;  // ascending powers
+using Poly = std::vector<long double>;  // ascending powers, extended precision
 
 Poly add(const Poly& a, const Poly& b) {
-  Poly out(std::max(a.size(), b.size()), 0.0);
+  Poly out(std::max(a.size(), b.size()), 0.0L);
   for (size_t i = 0; i < a.size(); ++i) out[i] += a[i];
   for (size_t i = 0; i < b.size(); ++i) out[i] += b[i];
   return out;
 }
 
 Poly mul(const Poly& a, const Poly& b) {
-  Poly out(a.size() + b.size() - 1, 0.0);
+  Poly out(a.size() + b.size() - 1, 0.0L);
   for (size_t i = 0; i < a.size(); ++i) {
     for (size_t j = 0; j < b.size(); ++j) out[i + j] += a[i] * b[j];
   }
   return out;
 }
 
-Poly scale(double s, Poly a) {
-  for (double& c : a) c *= s;
+Poly scale(long double s, Poly a) {
+  for (long double& c : a) c *= s;
   return a;
 }
 
-// det(lambda I - X): monic, from the eigenvalues of the small matrix X.
+// det(lambda I - X): monic, from the eigenvalues of the small matrix X, in extended precision
+// (the coefficients bound the accuracy of every root: mu = lambda^n multiplies a root's
+// relative error by n).
 Poly characteristic(const Eigen::MatrixXd& X) {
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(X, false);
+  using LMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
+  using LComplex = std::complex<long double>;
+  const Eigen::EigenSolver<LMatrix> es(X.cast<long double>(), false);
   if (es.info() != Eigen::Success) throw NumericalError("mismatch polynomial: eigenvalues of the plant block failed");
-  std::vector<Complex> c{Complex(1.0)};
+  std::vector<LComplex> c{LComplex(1.0L)};
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
-    const Complex r = es.eigenvalues()(i);
-    std::vector<Complex> next(c.size() + 1, Complex(0.0));
+    const LComplex r = es.eigenvalues()(i);
+    std::vector<LComplex> next(c.size() + 1, LComplex(0.0L));
     for (size_t k = 0; k < c.size(); ++k) {
       next[k + 1] += c[k];
       next[k] -= r * c[k];
@@ -50,19 +55,21 @@ Poly characteristic(const Eigen::MatrixXd& X) {
   return out;
 }
 
-Complex horner(const Poly& a, Complex z) {
-  Complex v(0.0);
+template <typename T, typename Z>
+Z horner(const std::vector<T>& a, Z z) {
+  Z v(0.0);
   for (size_t k = a.size(); k-- > 0;) v = v * z + a[k];
   return v;
 }
 
-Complex horner_derivative(const Poly& a, Complex z) {
-  Complex v(0.0);
-  for (size_t k = a.size(); k-- > 1;) v = v * z + static_cast<double>(k) * a[k];
+template <typename T, typename Z>
+Z horner_derivative(const std::vector<T>& a, Z z) {
+  Z v(0.0);
+  for (size_t k = a.size(); k-- > 1;) v = v * z + static_cast<T>(k) * a[k];
   return v;
 }
 
-double horner_abs(const Poly& a, double r) {
+double horner_abs(const std::vector<double>& a, double r) {
   double v = 0.0;
   for (size_t k = a.size(); k-- > 0;) v = v * r + std::abs(a[k]);
   return v;
@@ -82,27 +89,32 @@ Complex newton_ratio(const SplitPolynomial& p, Complex z) {
   return (zn * P + Q) / (static_cast<double>(p.n) * zn / z * P + zn * dP + dQ);
 }
 
+// |p(z)| over the sum of the moduli of its terms: of the double coefficients (the polynomial
+// the iteration solves), and in extended precision of the untruncated ones.
 double backward_error(const SplitPolynomial& p, Complex z) {
   const double r = std::abs(z);
-  const double scale = std::pow(r, p.n) * horner_abs(p.P, r) + horner_abs(p.Q, r);
-  return std::abs(p(z)) / scale;
+  return std::abs(p(z)) / (std::pow(r, p.n) * horner_abs(p.P, r) + horner_abs(p.Q, r));
+}
+
+double extended_backward_error(const SplitPolynomial& p, Complex z) {
+  using LC = std::complex<long double>;
+  const LC x(z.real(), z.imag());
+  const long double r = std::abs(x);
+  long double ap = 0.0L, aq = 0.0L;
+  for (size_t k = p.P_extended.size(); k-- > 0;) ap = ap * r + std::abs(p.P_extended[k]);
+  for (size_t k = p.Q_extended.size(); k-- > 0;) aq = aq * r + std::abs(p.Q_extended[k]);
+  const LC value = std::pow(x, p.n) * horner(p.P_extended, x) + horner(p.Q_extended, x);
+  return static_cast<double>(std::abs(value) / (std::pow(r, static_cast<long double>(p.n)) * ap + aq));
 }
 
 // Aberth's initial guesses from the Newton polygon of the sparse coefficient list.
 std::vector<Complex> initial_guesses(const SplitPolynomial& p) {
+  std::map<int, double> coefficient;  // power -> a_k = P_{k-n} + Q_k, where either is present
+  for (size_t k = 0; k < p.Q.size(); ++k) coefficient[static_cast<int>(k)] += p.Q[k];
+  for (size_t k = 0; k < p.P.size(); ++k) coefficient[p.n + static_cast<int>(k)] += p.P[k];
   std::vector<std::pair<int, double>> pts;  // (power, log |coefficient|)
-  for (size_t k = 0; k < p.Q.size(); ++k) {
-    if (p.Q[k] != 0.0) pts.push_back({static_cast<int>(k), std::log(std::abs(p.Q[k]))});
-  }
-  for (size_t k = 0; k < p.P.size(); ++k) {
-    if (p.P[k] != 0.0) {
-      const int power_k = p.n + static_cast<int>(k);
-      if (!pts.empty() && pts.back().first == power_k) {
-        pts.back().second = std::log(std::abs(std::exp(pts.back().second) + std::abs(p.P[k])));
-      } else {
-        pts.push_back({power_k, std::log(std::abs(p.P[k]))});
-      }
-    }
+  for (const auto& [k, a] : coefficient) {
+    if (a != 0.0) pts.push_back({k, std::log(std::abs(a))});
   }
   std::sort(pts.begin(), pts.end());
   std::vector<std::pair<int, double>> hull;  // upper convex hull
@@ -134,9 +146,12 @@ Complex SplitPolynomial::operator()(Complex lambda) const {
 }
 
 int SplitPolynomial::degree() const {
-  int d = static_cast<int>(Q.size()) - 1;
-  for (size_t k = P.size(); k-- > 0;) {
-    if (P[k] != 0.0) return std::max(d, n + static_cast<int>(k));
+  int d = -1;
+  for (size_t k = 0; k < Q.size(); ++k) {
+    if (Q[k] != 0.0) d = std::max(d, static_cast<int>(k));
+  }
+  for (size_t k = 0; k < P.size(); ++k) {
+    if (P[k] != 0.0) d = std::max(d, n + static_cast<int>(k));
   }
   return d;
 }
@@ -147,18 +162,21 @@ SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval&
   Poly N[3];
   for (int i = 0; i < 3; ++i) {
     // Determinant lemma: det(lambda I - Phi - Gamma_i C) = D - C adj(lambda I - Phi) Gamma_i.
-    N[i] = add(D, scale(-1.0, characteristic(b.Phi + b.Gamma.col(i) * b.C)));
+    N[i] = add(D, scale(-1.0L, characteristic(b.Phi + b.Gamma.col(i) * b.C)));
     N[i].pop_back();  // the monic terms cancel exactly
   }
-  const double g = w.gamma, c = w.beta + w.gamma * w.alpha;
-  const double s0 = w.alpha, s1 = c - w.alpha * g, sn = -c * std::pow(g, n - 1);
-  const Poly lam{0.0, 1.0}, one_minus{1.0, -g};
+  const long double g = w.gamma, c = w.beta + w.gamma * w.alpha;
+  const long double s0 = w.alpha, s1 = c - w.alpha * g, sn = -c * std::pow(g, static_cast<long double>(n - 1));
+  const long double kfl = kf, kll = kl;
+  const Poly lam{0.0L, 1.0L}, one_minus{1.0L, -g};
   const Poly tail = add(mul(lam, N[2]), scale(b.d_r, D));  // lambda N_2 + d_r D
   SplitPolynomial p;
   p.n = n;
-  p.P = add(mul(one_minus, D), scale(kl * sn, tail));
+  p.P_extended = add(mul(one_minus, D), scale(kll * sn, tail));
   const Poly learn = add(add(N[0], mul(lam, N[1])), scale(b.d_u, D));  // N_0 + lambda N_1 + d_u D
-  p.Q = add(mul(one_minus, add(scale(-kf, D), scale(kl, learn))), scale(kl, mul(tail, Poly{s0, s1})));
+  p.Q_extended = add(mul(one_minus, add(scale(-kfl, D), scale(kll, learn))), scale(kll, mul(tail, Poly{s0, s1})));
+  p.P.assign(p.P_extended.begin(), p.P_extended.end());
+  p.Q.assign(p.Q_extended.begin(), p.Q_extended.end());
   p.spurious = 1.0 / g;
   return p;
 }
@@ -194,16 +212,51 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
       }
       const Complex step = ratio / (1.0 - ratio * sum);  // Aberth-Ehrlich
       z[k] -= step;
-      if (std::abs(step) <= 1e-14 * std::max(1e-3, std::abs(z[k]))) done[k] = 1; else all = false;
+      if (std::abs(step) <= 1e-14 * std::abs(z[k])) done[k] = 1; else all = false;  // relative, also for tiny roots
     }
     if (all) break;
   }
-  // Validation: finite, small backward error, distinct, the spurious root present.
+  // Newton steps in extended precision against the untruncated coefficients: the plant's
+  // poles near 1 make the double coefficients cancel there, for the roots within 1 % of the
+  // largest modulus (their mu = lambda^n are within a factor 0.99^n of rho). The polished root is kept where it
+  // converged and lowers the extended backward error (not at the roots the truncation put at or
+  // near zero, which stay roots of the truncated polynomial).
+  double largest = 0.0;
+  for (const Complex& r : z) largest = std::max(largest, std::abs(r));
+  for (Complex& r : z) {
+    if (r == Complex(0.0) || input.P_extended.empty()) continue;
+    if (!(backward_error(p, r) <= 1e-10)) {
+      throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, r)));
+    }
+    // Only the roots near the largest modulus decide rho (mu = lambda^n): polish those.
+    if (std::abs(r) < 0.99 * largest) continue;
+    using LC = std::complex<long double>;
+    LC x(r.real(), r.imag());
+    for (int it = 0; it < 3; ++it) {
+      const LC P = horner(input.P_extended, x), dP = horner_derivative(input.P_extended, x);
+      const LC Q = horner(input.Q_extended, x), dQ = horner_derivative(input.Q_extended, x);
+      const long double nn = static_cast<long double>(input.n);
+      LC step;
+      if (std::abs(x) > 1.0L) {
+        const LC t = std::pow(1.0L / x, input.n);
+        step = (P + t * Q) / (nn * P / x + dP + t * dQ);
+      } else {
+        const LC xn = std::pow(x, input.n);
+        step = (xn * P + Q) / (nn * xn / x * P + xn * dP + dQ);
+      }
+      if (!std::isfinite(std::abs(step))) break;
+      x -= step;
+    }
+    const Complex polished(static_cast<double>(x.real()), static_cast<double>(x.imag()));
+    const double polished_error = extended_backward_error(input, polished);
+    if (polished_error <= 1e-10 && polished_error < extended_backward_error(input, r)) r = polished;
+  }
+  // Validation: finite, small backward error, the sum of the roots, the spurious root present.
   size_t spurious = z.size();
   double nearest = 1e300;
   for (size_t k = 0; k < z.size(); ++k) {
     if (!std::isfinite(z[k].real()) || !std::isfinite(z[k].imag())) throw NumericalError("mismatch polynomial: a root is not finite");
-    if (z[k] != Complex(0.0) && backward_error(p, z[k]) > 1e-10) {
+    if (z[k] != Complex(0.0) && !(std::min(backward_error(p, z[k]), extended_backward_error(input, z[k])) <= 1e-10)) {
       throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, z[k])));
     }
     const double d = std::abs(z[k] - p.spurious);

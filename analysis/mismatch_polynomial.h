@@ -23,6 +23,9 @@ struct SplitPolynomial {
   int n = 1;
   std::vector<double> P;  /**< coefficients, ascending powers */
   std::vector<double> Q;  /**< coefficients, ascending powers */
+  /// The same in extended precision: the plant's poles cluster near 1, where the monomial
+  /// coefficients cancel, so the roots are polished against these.
+  std::vector<long double> P_extended, Q_extended;
   double spurious = 1.0;  /**< 1/gamma, the root the factor (1 - gamma lambda) adds */
 
   Complex operator()(Complex lambda) const;  /**< lambda^n P(lambda) + Q(lambda) */

@@ -7,6 +7,7 @@
 #include <Eigen/LU>
 #include <cmath>
 
+#include "analysis/fixed_point.h"
 #include "analysis/identification.h"
 #include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
@@ -123,9 +124,11 @@ Eigen::MatrixXd lifted_projection_power(const StandingExperiment& e, const Plant
   Eigen::RowVectorXd v_r = Eigen::RowVectorXd::Zero(n + 1), xi_r = v_r;
   v_r(1) = 1.0;
   for (int m = 0; m < n; ++m) xi_r(m + 1) = rw.before[static_cast<size_t>(m)];
-  sampled_plant_sample(plant, w, e.mode, Y, v_r, xi_r);
-  const int err = state_index(block, "error_sample");
-  E(err, Eigen::all) = Y.row(err);
+  sampled_plant_sample(plant, w, Y, v_r, xi_r, Eigen::RowVectorXd::Zero(n + 1));
+  for (const char* sample : {"measured_sample", "commanded_sample"}) {
+    const int err = state_index(block, sample);
+    E(err, Eigen::all) = Y.row(err);
+  }
   Eigen::MatrixXd R = Eigen::MatrixXd::Zero(n + 1, P + n);
   R(0, state_index(block, "com")) = 1.0;
   R(0, state_index(block, "com_velocity")) = e.b;
@@ -253,6 +256,49 @@ TEST(MismatchModel, OverSeveralIterationsTheSimulatorFollowsThePowersOfTheLagged
   const Eigen::MatrixXd predicted = lifted_projection_power(e, p, k);
   EXPECT_LT(max_abs(identified - predicted), 1e-9 * std::max(1.0, max_abs(predicted)));
   EXPECT_GT(max_abs(predicted), 0.1 * max_abs(one));
+}
+
+TEST(MismatchModel, AnEqualPlantHasTheNominalFixedPointAndAMismatchedOneTheSimulatedOne) {
+  // The affine part (a constant push): with a nominal plant the mismatch model's fixed point is
+  // the nominal lifted one; with errors it is where the sampled simulation converges.
+  const IterationModel nominal = [] {
+    IterationModel m = constant_gain_model(12, 0.6, 0.9, 0.7);
+    m.kf_ds = 0.6;
+    return m;
+  }();
+  const double d = disturbance_of_force(30.0, kB, 77.5);
+  const FixedPoint reference = lifted_fixed_point(lifted_spec(nominal), d);
+  const MismatchFixedPoint same = mismatch_fixed_point(lifted_spec(nominal), PlantMismatch{}, d);
+  EXPECT_NEAR(same.measured, reference.per_waypoint.front().measured, 1e-12);
+  EXPECT_NEAR(same.commanded, reference.per_waypoint.front().commanded, 1e-12);
+  struct Case {
+    double mass, height, lag;
+    int delay;
+    MeasurementKind kind;
+    ErrorSignal mode;
+  };
+  for (const Case& c : {Case{0.1, 0.0, 0.02, 0, MeasurementKind::kIdeal, ErrorSignal::kMeasured},
+                        Case{-0.1, 0.05, 0.0, 2, MeasurementKind::kForceSensor, ErrorSignal::kMeasured},
+                        Case{0.0, 0.0, 0.002, 1, MeasurementKind::kDcmModel, ErrorSignal::kMeasured},
+                        Case{0.2, -0.03, 0.015, 3, MeasurementKind::kIdeal, ErrorSignal::kCommanded}}) {
+    IterationModel m = nominal;
+    m.mode = c.mode;
+    m.plant.mass_error = c.mass;
+    m.plant.height_error = c.height;
+    m.plant.actuation_lag = c.lag;
+    m.plant.delay_samples = c.delay;
+    m.plant.measurement = c.kind;
+    m.plant.sample_time = 0.001;
+    const FixedPointComparison f = compare_fixed_points(m, 30.0, 77.5);
+    ASSERT_TRUE(f.simulated.has_value()) << f.simulation_note;
+    ASSERT_TRUE(f.simulated->converged);
+    EXPECT_NEAR(f.lifted.measured, f.simulated->first_waypoint.measured, 1e-9) << measurement_name(c.kind);
+    EXPECT_NEAR(f.lifted.commanded, f.simulated->first_waypoint.commanded, 1e-9) << measurement_name(c.kind);
+    // and the errors move it: the nominal plant converges elsewhere (the force sensor is blind
+    // to the push, the dcm-model sees it through its filters)
+    EXPECT_GT(std::abs(f.lifted.measured - reference.per_waypoint.front().measured) +
+                  std::abs(f.lifted.commanded - reference.per_waypoint.front().commanded), 1e-5);
+  }
 }
 
 TEST(MismatchModel, RefusesADelayWithoutSamplingAndASampleTimeThatDoesNotDivideT) {
