@@ -20,8 +20,8 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
   auto from_simulation = [](const std::string& key) { return simulation_parameter(key); };
   auto interval = [](std::string key, const std::string& of, bool whole) {
     const ParameterSpec& s = simulation_parameter(of);
-    return ParameterSpec{std::move(key), T::kInterval, "0,0", s.min, s.max, {}, s.unit,
-                         "uncertainty box: range of " + of, whole};
+    return ParameterSpec{std::move(key), T::kInterval, "", s.min, s.max, {}, s.unit,
+                         "uncertainty box: range of " + of + " (not given: the nominal value)", whole};
   };
   static const std::vector<ParameterSpec> specs = {
       real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS"),
@@ -80,6 +80,10 @@ IterationModel gain_file_model(const ParameterSet& p) {
   m.plant.sample_time = p.real("control.sample_time");
   // The cross-key conditions, named as the file's keys (validate() names the flags).
   if (m.plant.sample_time > 0.0) {
+    const ParameterSpec& dt = simulation_parameter("sim.dt");
+    if (m.plant.sample_time < dt.min) {
+      throw InputError("control.sample_time", "must be 0 (continuous time) or lie in " + dt.allowed());
+    }
     require_whole_multiple("control.sample_time", m.waypoint_duration(), m.plant.sample_time,
                            "walking.dt_ilc must be a whole multiple of it");
   } else if (m.plant.delay_samples > 0) {
@@ -89,13 +93,21 @@ IterationModel gain_file_model(const ParameterSet& p) {
   return m;
 }
 
-UncertaintyBox gain_file_uncertainty(const ParameterSet& p, bool with_file_model) {
+std::optional<UncertaintyBox> gain_file_uncertainty(const ParameterSet& p, const PlantMismatch& nominal,
+                                                    bool with_file_model) {
+  const auto mass = p.interval("uncertainty.mass_error"), height = p.interval("uncertainty.height_error"),
+             lag = p.interval("uncertainty.actuation_lag"), delay = p.interval("uncertainty.delay_samples");
+  if (!mass && !height && !lag && !delay) return std::nullopt;
+  // A range that is not given holds its error at the nominal plant's value.
+  auto or_nominal = [](const std::optional<std::pair<double, double>>& r, double nominal_value) {
+    return r ? *r : std::make_pair(nominal_value, nominal_value);
+  };
   UncertaintyBox box;
-  box.mass_error = p.interval("uncertainty.mass_error");
-  box.height_error = p.interval("uncertainty.height_error");
-  box.actuation_lag = p.interval("uncertainty.actuation_lag");
-  const auto delay = p.interval("uncertainty.delay_samples");
-  box.delay_samples = {static_cast<int>(delay.first), static_cast<int>(delay.second)};
+  box.mass_error = or_nominal(mass, nominal.mass_error);
+  box.height_error = or_nominal(height, nominal.height_error);
+  box.actuation_lag = or_nominal(lag, nominal.actuation_lag);
+  const auto k = or_nominal(delay, nominal.delay_samples);
+  box.delay_samples = {static_cast<int>(k.first), static_cast<int>(k.second)};
   if (with_file_model && box.delay_samples.second > 0 && !(p.real("control.sample_time") > 0.0)) {
     throw InputError("uncertainty.delay_samples", "a delay in control samples needs control.sample_time > 0");
   }
@@ -108,12 +120,13 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
   GainVerdict v;
   v.model = gain_file_model(p);
   v.margin = margin;
-  v.box = gain_file_uncertainty(p);
+  const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, v.model.plant);
   SpectrumOptions o;
   o.max_power = max_power;
   v.spectrum = analyse_spectrum(v.model, o);
   v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
-  if (!v.box.is_point()) {
+  if (box) {  // every given range, also one of zero width, is where the robot may be
+    v.box = *box;
     v.robust = worst_case(v.model, v.box, robust);
     v.pass = v.pass && v.robust->spectral_radius <= 1.0 - margin;
   }

@@ -34,10 +34,11 @@ struct GainVerdict {
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400,
                         const RobustOptions& robust = {});
 
-/// The `uncertainty:` block of a gains file (a point at the nominal errors when absent).
-/// `with_file_model`: the box goes with the file's own model, so a delay range needs the
-/// file's control.sample_time (InputError naming uncertainty.delay_samples); false when the
-/// model comes from elsewhere (region --robust).
-UncertaintyBox gain_file_uncertainty(const ParameterSet& p, bool with_file_model = true);
+/// The `uncertainty:` block of a gains file, empty when the file has none; a range the block
+/// does not give holds that error at `nominal`'s value. `with_file_model`: the box goes with
+/// the file's own model, so a delay range needs the file's control.sample_time (InputError
+/// naming uncertainty.delay_samples); false when the model comes from elsewhere (region --robust).
+std::optional<UncertaintyBox> gain_file_uncertainty(const ParameterSet& p, const PlantMismatch& nominal,
+                                                    bool with_file_model = true);
 
 }  // namespace oilc

@@ -16,7 +16,7 @@ double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vect
     m.n = static_cast<int>(std::lround(t / s.dt_ilc));
     m.kl_lateral = m.kl_sagittal = kl;
     m.kf_ds = kf_ds;
-    const double r = s.box.is_point() ? spectral_radius_of(m) : worst_case(m, s.box, s.robust, !full).spectral_radius;
+    const double r = s.box ? worst_case(m, *s.box, s.robust, !full).spectral_radius : spectral_radius_of(m);
     worst = std::max(worst, r);
     if (per) per->push_back(r);
   }

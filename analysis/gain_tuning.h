@@ -6,6 +6,7 @@
 // not smooth (a maximum over eigenvalues and over timings), and with SS/DS-varying k_f every
 // evaluation is a dense eigen-decomposition: the setting for a global derivative-free search
 // (DIRECT-L) polished by a local one (BOBYQA).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -25,7 +26,7 @@ struct TuningSpec {
   int max_evaluations = 200;
   /// A robot that is not the model: the objective becomes the worst case over the box as well
   /// (the quick grid of `robust` inside the search; the full search for the result).
-  UncertaintyBox box;
+  std::optional<UncertaintyBox> box;
   RobustOptions robust;
 };
 

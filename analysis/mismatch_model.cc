@@ -41,6 +41,10 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
   require_key_range("mass-error", "model.mass_error", p.mass_error);
   require_key_range("height-error", "model.height_error", p.height_error);
   require_key_range("actuation-lag", "model.actuation_lag", p.actuation_lag);
+  if (p.sample_time == 0.0 && p.actuation_lag > 0.0 && p.actuation_lag < kShortestContinuousLag) {
+    throw InputError("actuation-lag", "in continuous time a lag must be 0 or >= 1e-06 s (shorter ones are no lag to "
+                                      "the learning), got " + std::to_string(p.actuation_lag));
+  }
   const ParameterSpec& delay = simulation_parameter("model.delay_samples");
   require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(delay.min),
                        static_cast<long>(delay.max));

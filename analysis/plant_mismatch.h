@@ -15,6 +15,11 @@
 
 namespace oilc {
 
+/// The shortest lag the continuous-time model resolves [s]: below it the matrix exponential of
+/// the stiff lag loses accuracy, and the learning cannot tell such a lag from none (a 1 us lag
+/// changes rho by about 5e-5 at n = 12, T_iter = 0.6 s). Shorter positive lags are refused.
+inline constexpr double kShortestContinuousLag = 1e-6;
+
 struct PlantMismatch {
   double mass_error = 0.0;     /**< true mass / model mass - 1 [-] */
   double height_error = 0.0;   /**< CoM height estimate minus true height [m] */

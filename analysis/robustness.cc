@@ -47,6 +47,13 @@ std::vector<int> delay_values(int lo, int hi, int points) {
   return v;
 }
 
+// A lag the continuous model cannot resolve is no lag (plant_mismatch.h): the search may step
+// there from a box that starts at 0.
+PlantMismatch resolvable(PlantMismatch p) {
+  if (p.sample_time == 0.0 && p.actuation_lag < kShortestContinuousLag) p.actuation_lag = 0.0;
+  return p;
+}
+
 double rho_at(const IterationModel& base, const PlantMismatch& p) {
   IterationModel m = base;
   m.plant = p;
@@ -67,6 +74,7 @@ struct Refinement {
       const auto [l, h] = (*box).*e.range;
       p.*e.field = std::clamp(l + v[i] * (h - l), l, h);
     }
+    p = resolvable(p);
   }
 };
 
@@ -102,7 +110,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       index /= size;
     }
     p.delay_samples = delays[static_cast<size_t>(index)];
-    return p;
+    return resolvable(p);
   };
   // Validate every grid point before any work (the delay needs a sampled loop, ...).
   validate(point(0), m.waypoint_duration());
@@ -161,8 +169,12 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       opt.optimize(x, best);
     } catch (const nlopt::roundoff_limited&) {
       // x is still the best point found.
-    } catch (const std::invalid_argument& e) {
-      throw NumericalError(std::string("NLopt BOBYQA refused the refinement: ") + e.what());
+    } catch (const InputError&) {
+      throw;
+    } catch (const NumericalError&) {
+      throw;
+    } catch (const std::exception& e) {
+      throw NumericalError(std::string("NLopt BOBYQA failed in the refinement: ") + e.what());
     }
     ctx.set(x);
     WorstCase& r = refined[static_cast<size_t>(s)];
@@ -216,23 +228,40 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
   r.worst = worst_case(m, box, o);
   r.evaluations += r.worst.evaluations;
 
-  // d rho / d error at the nominal plant: central differences inside the allowed range.
+  // d rho / d error at the nominal plant: one-sided differences each way inside the allowed
+  // range (rho is a maximum over eigenvalues: where two cross it has a kink, and then the
+  // slopes differ); the value is their mean where both exist.
   for (const ContinuousError& e : kContinuous) {
     const ParameterSpec& spec = simulation_parameter(e.key);
     const double nom = m.plant.*e.field;
     const double h = 1e-4 * (spec.max - spec.min);
-    const double lo = std::max(spec.min, nom - h), hi = std::min(spec.max, nom + h);
-    PlantMismatch a = m.plant, b = m.plant;
-    a.*e.field = lo;
-    b.*e.field = hi;
-    r.sensitivities.push_back({e.name, (rho_at(m, b) - rho_at(m, a)) / (hi - lo), spec.unit, true});
-    r.evaluations += 2;
+    Sensitivity s;
+    s.error = e.name;
+    s.unit = spec.unit;
+    auto slope = [&](double to) {
+      PlantMismatch q = m.plant;
+      q.*e.field = to;
+      ++r.evaluations;
+      return (rho_at(m, resolvable(q)) - r.nominal_spectral_radius) / (to - nom);
+    };
+    if (nom + h <= spec.max) s.up = slope(nom + h);
+    if (nom - h >= spec.min) s.down = slope(nom - h);
+    s.value = s.up && s.down ? 0.5 * (*s.up + *s.down) : s.up ? *s.up : *s.down;
+    s.smooth = !(s.up && s.down) || std::abs(*s.up - *s.down) <= 0.1 * std::max(std::abs(*s.up), std::abs(*s.down)) + 1e-9;
+    r.sensitivities.push_back(s);
   }
-  Sensitivity delay{"delay_samples", 0.0, "samples", m.plant.sample_time > 0.0};
+  Sensitivity delay;
+  delay.error = "delay_samples";
+  delay.unit = "samples";
+  delay.available = m.plant.sample_time > 0.0;
   if (delay.available) {
-    PlantMismatch b = m.plant;
-    b.delay_samples += 1;  // one sample more: the forward difference per sample
-    delay.value = rho_at(m, b) - r.nominal_spectral_radius;
+    // Per sample: one more, or one fewer at the top of the key's range.
+    const int top = static_cast<int>(simulation_parameter("model.delay_samples").max);
+    PlantMismatch q = m.plant;
+    const int step = m.plant.delay_samples < top ? 1 : -1;
+    q.delay_samples += step;
+    delay.value = (rho_at(m, q) - r.nominal_spectral_radius) / step;
+    (step > 0 ? delay.up : delay.down) = delay.value;
     r.evaluations += 1;
   }
   r.sensitivities.push_back(delay);
@@ -251,7 +280,7 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
       lo = hi;
       r.margin_scale_capped = true;
     } else {
-      if (stable(1.0)) lo = 1.0; else hi = 1.0;  // the box itself decides the first bracket
+      if (hi > 1.0) (stable(1.0) ? lo : hi) = 1.0;  // the box itself decides the first bracket
       while (hi - lo > o.scale_tolerance * std::max(1.0, lo)) {
         const double mid = 0.5 * (lo + hi);
         if (o.progress) std::cerr << "oilc robust: margin scale in [" << lo << ", " << hi << "]\n";

@@ -7,6 +7,7 @@
 // grid value (it is a whole number of control samples). The margin scale is the largest s in
 // [0, cap] for which the box scaled by s about the nominal plant is stable throughout, found by
 // bisection on s (the scaled boxes are nested, so their worst case grows with s).
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,8 @@ struct Sensitivity {
   double value = 0.0;    /**< d rho / d error at the nominal plant [1 / unit of the error] */
   std::string unit;      /**< of the error */
   bool available = true; /**< false: delay on a continuous-time model */
+  std::optional<double> up, down;  /**< the one-sided slopes (absent at an end of the range) */
+  bool smooth = true;    /**< the two agree to 10 %: no eigenvalue crossing at the nominal plant */
 };
 
 struct RobustReport {

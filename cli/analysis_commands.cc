@@ -39,13 +39,13 @@ Action add_tune(CLI::App& app) {
     std::tie(s.kl_lo, s.kl_hi) = parse_range("--kl-range", o->kl_range);
     std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;
-    s.box = gain_file_uncertainty(p);
+    s.box = gain_file_uncertainty(p, s.base.plant);
     const TuningResult r = tune_gains(s);
     if (o->json) {
       std::cout << nlohmann::json{{"kl", r.kl}, {"kf_ds", r.kf_ds}, {"worst_spectral_radius", r.worst_rho},
                                   {"t_iter", s.t_iters}, {"spectral_radius_per_t_iter", r.rho_per_t_iter},
                                   {"evaluations", r.evaluations}, {"algorithm", r.algorithm},
-                                  {"over_uncertainty_box", !s.box.is_point()}}.dump(2)
+                                  {"over_uncertainty_box", s.box.has_value()}}.dump(2)
                 << "\n";
     } else {
       std::cout << "oilc tune (" << r.algorithm << ", " << r.evaluations << " evaluations): k_l = " << r.kl
@@ -54,7 +54,7 @@ Action add_tune(CLI::App& app) {
         std::cout << "  T_iter = " << s.t_iters[i] << " s: rho = " << r.rho_per_t_iter[i] << "\n";
       }
       std::cout << "  worst-case rho = " << r.worst_rho
-                << (s.box.is_point() ? "" : " (over the timings and the gains file's uncertainty box)") << "\n";
+                << (s.box ? " (over the timings and the gains file's uncertainty box)" : "") << "\n";
     }
     return 0;
   };

@@ -38,13 +38,11 @@ Action add_robust(CLI::App& app) {
     ParameterSet p(gain_file_parameters());
     p.load_yaml(o->gains);
     const IterationModel m = gain_file_model(p);
-    const UncertaintyBox box = gain_file_uncertainty(p);
-    if (box.is_point()) {
-      throw InputError("--gains", "'" + o->gains + "' has no uncertainty: block with a range of positive width");
-    }
+    const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, m.plant);
+    if (!box) throw InputError("--gains", "'" + o->gains + "' has no uncertainty: block");
     RobustOptions opts = o->robust;
     opts.progress = !o->quiet;
-    const RobustReport r = robust_analysis(m, box, opts);
+    const RobustReport r = robust_analysis(m, *box, opts);
     if (o->json) {
       std::cout << robust_json(m, r).dump(2) << "\n";
     } else {

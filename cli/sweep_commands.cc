@@ -184,8 +184,11 @@ Action add_region(CLI::App& app) {
     if (!o->robust.empty()) {
       ParameterSet p(gain_file_parameters());
       p.load_yaml(o->robust);
-      s.box = gain_file_uncertainty(p, false);
-      if (s.box.is_point()) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: range of positive width");
+      s.box = gain_file_uncertainty(p, s.base.plant, false);
+      if (!s.box) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: block");
+      if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {
+        throw InputError("--robust", "'" + o->robust + "' has a delay range (uncertainty.delay_samples): it needs --sample-time > 0");
+      }
     }
     if (!o->output.empty()) check_output_pair(o->output);
     const RegionMap map = compute_region(s);

@@ -269,13 +269,12 @@ long ParameterSet::integer(const std::string& key) const {
   return parse_integer(key, text(key));
 }
 bool ParameterSet::boolean(const std::string& key) const { return text(key) == "true"; }
-std::pair<double, double> ParameterSet::interval(const std::string& key) const {
+std::optional<std::pair<double, double>> ParameterSet::interval(const std::string& key) const {
   const std::string& v = text(key);
+  if (spec(key).type != ParameterSpec::Type::kInterval) throw InputError(key, "is not an interval");
+  if (v.empty()) return std::nullopt;
   const auto comma = v.find(',');
-  if (spec(key).type != ParameterSpec::Type::kInterval || comma == std::string::npos) {
-    throw InputError(key, "is not an interval");
-  }
-  return {parse_real(key, v.substr(0, comma)), parse_real(key, v.substr(comma + 1))};
+  return std::make_pair(parse_real(key, v.substr(0, comma)), parse_real(key, v.substr(comma + 1)));
 }
 const std::string& ParameterSet::text(const std::string& key) const {
   spec(key);

@@ -3,6 +3,7 @@
 // meaning of each (docs/configuration.md is generated from it by `oilc keys --markdown`).
 #include <map>
 #include <string>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -48,7 +49,8 @@ class ParameterSet {
   long integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
   const std::string& text(const std::string& key) const;
-  std::pair<double, double> interval(const std::string& key) const;
+  /// An interval key's [lo, hi]; empty when the key was not given (its default is "").
+  std::optional<std::pair<double, double>> interval(const std::string& key) const;
 
   const std::vector<ParameterSpec>& specs() const { return specs_; }
 

@@ -45,6 +45,13 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
   out << ", k_l = " << m.kl_lateral;
   if (m.needs_plane()) out << " (lateral) / " << m.kl_sagittal << " (sagittal), turn " << m.turn_angle * 180 / M_PI << " deg";
+  if (!m.plant.is_nominal()) {
+    const PlantMismatch& p = m.plant;
+    out << "\n  plant: mass_error " << p.mass_error << ", height_error " << p.height_error << " m, actuation_lag "
+        << p.actuation_lag << " s, delay " << p.delay_samples << " samples, measurement " << measurement_name(p.measurement);
+    if (p.measurement == MeasurementKind::kDcmModel) out << " (" << p.lowpass_cutoff << " Hz)";
+    out << (p.sample_time > 0.0 ? ", sampled at " + std::to_string(p.sample_time) + " s" : std::string(", continuous time"));
+  }
   out << "\n  method: " << r.method << " (" << r.reason << ")\n";
   out << std::setprecision(10);
   out << "  spectral radius rho = " << r.spectral_radius << (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)") << "\n";

@@ -64,8 +64,8 @@ void print_check(std::ostream& out, const GainVerdict& v) {
         << " grid points + refinement, " << v.robust->evaluations << " spectra)\n";
   }
   if (v.rule_says_stable && decisive >= 1.0) {
-    out << "note: the thesis's rule |k_f - k_l| < 1 accepts these gains, but rho >= 1: the learning "
-           "diverges\n";
+    out << "note: the thesis's rule |k_f - k_l| < 1 accepts these gains, but rho >= 1"
+        << (s.spectral_radius < 1.0 ? " for a plant in the uncertainty box" : "") << ": the learning diverges\n";
   }
 }
 
@@ -77,12 +77,16 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
   j["margin_scale"] = r.margin_scale_defined ? nlohmann::json(r.margin_scale) : nlohmann::json(nullptr);
   j["margin_scale_capped"] = r.margin_scale_capped;
   j["margin_scale_cap"] = r.options.scale_cap;
-  nlohmann::json sens = nlohmann::json::object(), units = nlohmann::json::object();
+  nlohmann::json sens = nlohmann::json::object(), units = nlohmann::json::object(),
+                 sides = nlohmann::json::object();
+  auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
   for (const Sensitivity& s : r.sensitivities) {
     sens[s.error] = s.available ? nlohmann::json(s.value) : nlohmann::json(nullptr);
     units[s.error] = "1/" + (s.unit.empty() ? std::string("(-)") : s.unit);
+    sides[s.error] = {{"up", opt(s.up)}, {"down", opt(s.down)}, {"smooth", s.smooth}};
   }
   j["sensitivities"] = sens;
+  j["sensitivities_one_sided"] = sides;
   j["sensitivity_units"] = units;
   j["uncertainty"] = box_json(r.box);
   j["search"] = {{"grid_per_range", r.options.grid},
@@ -119,6 +123,7 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
   for (const Sensitivity& s : r.sensitivities) {
     out << "  " << s.error << " ";
     if (s.available) out << s.value << (s.unit.empty() ? "" : " /" + s.unit); else out << "n/a (continuous time)";
+    if (!s.smooth) out << " (kink: up " << *s.up << ", down " << *s.down << ")";
   }
   out << "\n  " << r.evaluations << " spectra computed\n";
 }

@@ -152,9 +152,11 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
   region.kf = "0.4:1:0.2";
   region.kl = "0.1:1.9:0.2";
   region.progress = false;
-  region.box.actuation_lag = {0.0, 0.02};
-  region.box.mass_error = {-0.1, 0.2};
-  region.box.height_error = {-0.05, 0.05};
+  UncertaintyBox box;
+  box.actuation_lag = {0.0, 0.02};
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  region.box = box;
   write_region_csv(region, compute_region(region, false), folder + "/robust_region_2.4.csv");
   return {"robust_sensitivity.csv", "robust_tolerance.csv", "robust_region_2.4.csv"};
 }

@@ -15,8 +15,8 @@ nlohmann::json parameters_json(const ParameterSet& p) {
       case ParameterSpec::Type::kBoolean: j[s.key] = p.boolean(s.key); break;
       case ParameterSpec::Type::kChoice: j[s.key] = p.text(s.key); break;
       case ParameterSpec::Type::kInterval: {
-        const auto [lo, hi] = p.interval(s.key);
-        j[s.key] = {lo, hi};
+        const auto range = p.interval(s.key);
+        j[s.key] = range ? nlohmann::json{range->first, range->second} : nlohmann::json(nullptr);
         break;
       }
     }

@@ -74,7 +74,7 @@ nlohmann::json region_json(const RegionSpec& spec, const RegionMap& map) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
   j["model"] = model_json(spec.base);
-  j["uncertainty"] = spec.box.is_point() ? nlohmann::json(nullptr) : box_json(spec.box);
+  j["uncertainty"] = spec.box ? box_json(*spec.box) : nlohmann::json(nullptr);
   j["kf"] = map.kf.text;
   j["kl"] = map.kl.text;
   j["cells"] = map.cells;
@@ -94,7 +94,7 @@ nlohmann::json region_json(const RegionSpec& spec, const RegionMap& map) {
 void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& map) {
   out << "oilc region: n = " << spec.base.n << ", T_iter = " << spec.base.t_iter << " s, k_f " << map.kf.text
       << " x k_l " << map.kl.text << " (" << map.cells << " cells"
-      << (spec.box.is_point() ? "" : "; each the worst case over the uncertainty box") << ")\n";
+      << (spec.box ? "; each the worst case over the uncertainty box" : "") << ")\n";
   out << "  rule |k_f - k_l| < 1 says stable, system is not: " << map.false_stable << " cells ("
       << map.false_stable * map.cell_area << " in k_f k_l area)\n";
   out << "  rule says unstable, system is stable:          " << map.false_unstable << " cells ("

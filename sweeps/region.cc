@@ -57,7 +57,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       m.kl_lateral = kl;
       m.kl_sagittal = spec.base.kl_sagittal == spec.base.kl_lateral ? kl : spec.base.kl_sagittal;
       map.rho[static_cast<size_t>(c)] =
-          spec.box.is_point() ? spectral_radius_of(m) : worst_case(m, spec.box, spec.robust, true).spectral_radius;
+          spec.box ? worst_case(m, *spec.box, spec.robust, true).spectral_radius : spectral_radius_of(m);
     });
     progress.set_done(r1);
   }
@@ -70,7 +70,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     map.false_unstable += !rule && stable;
   }
   map.cell_area = step_of(map.kf) * step_of(map.kl);
-  if (exact_rows && spec.box.is_point() && polynomial_route_applies(spec.base) && !spec.base.needs_plane()) {
+  if (exact_rows && !spec.box && polynomial_route_applies(spec.base) && !spec.base.needs_plane()) {
     const double lo = map.kl.values.front(), hi = map.kl.values.back();
     map.rows.resize(static_cast<size_t>(nf));
     tbb::parallel_for(0L, nf, [&](long i) {
@@ -102,8 +102,7 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   const long nl = static_cast<long>(map.kl.values.size());
   AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
   files.add(path, [&](std::ostream& os) {
-    os << (spec.box.is_point() ? "kf,kl,spectral_radius,stable,rule_stable\n"
-                               : "kf,kl,worst_spectral_radius,stable,rule_stable\n");
+    os << (spec.box ? "kf,kl,worst_spectral_radius,stable,rule_stable\n" : "kf,kl,spectral_radius,stable,rule_stable\n");
     char buf[128];
     for (long c = 0; c < map.cells; ++c) {
       const double kf = map.kf.values[static_cast<size_t>(c / nl)];
@@ -119,7 +118,7 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   j["oilc_version"] = OILC_VERSION;
   j["command"] = "region";
   j["model"] = model_json(spec.base);
-  j["uncertainty"] = spec.box.is_point() ? nlohmann::json(nullptr) : box_json(spec.box);
+  j["uncertainty"] = spec.box ? box_json(*spec.box) : nlohmann::json(nullptr);
   j["kf"] = {{"text", map.kf.text}, {"count", map.kf.values.size()}};
   j["kl"] = {{"text", map.kl.text}, {"count", map.kl.values.size()}};
   j["cells"] = map.cells;

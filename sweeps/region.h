@@ -3,6 +3,7 @@
 // |k_f - k_l| < 1 (3.39): cells where the rule says stable and the system is not ("false
 // stable"), and the reverse ("false unstable"), as counts and areas on the grid, and the exact
 // mismatch of the rule's k_l interval (k_f - 1, k_f + 1) against the true intervals per k_f.
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,7 @@ struct RegionSpec {
   bool progress = true;
   /// With a box of positive width every cell holds the worst case over it (the quick grid of
   /// `robust`), and "stable" means stable for every plant in the box.
-  UncertaintyBox box;
+  std::optional<UncertaintyBox> box;
   RobustOptions robust;
 };
 

@@ -179,14 +179,16 @@ TEST(Robustness, ARobustTuneDoesAtLeastAsWellOverTheBoxAsTheNominalTune) {
   s.t_iters = {1.2};
   s.max_evaluations = 60;
   const TuningResult nominal = tune_gains(s);
-  s.box.actuation_lag = {0.0, 0.03};
-  s.box.mass_error = {-0.1, 0.2};
+  UncertaintyBox box;
+  box.actuation_lag = {0.0, 0.03};
+  box.mass_error = {-0.1, 0.2};
+  s.box = box;
   const TuningResult robust = tune_gains(s);
   // Both judged by the full search over the box at their chosen k_l.
   auto over_box = [&](double kl) {
     IterationModel m = s.base;
     m.kl_lateral = m.kl_sagittal = kl;
-    return worst_case(m, s.box, s.robust).spectral_radius;
+    return worst_case(m, *s.box, s.robust).spectral_radius;
   };
   EXPECT_NEAR(robust.worst_rho, over_box(robust.kl), 1e-12);
   EXPECT_LE(robust.worst_rho, over_box(nominal.kl) + 1e-3);
@@ -200,8 +202,10 @@ TEST(Robustness, ARobustRegionIsInsideTheNominalOneAndHoldsTheWorstCasePerCell) 
   s.kl = "0.2:2:0.3";
   s.progress = false;
   const RegionMap nominal = compute_region(s, false);
-  s.box.actuation_lag = {0.0, 0.03};
-  s.box.mass_error = {-0.2, 0.2};
+  UncertaintyBox box;
+  box.actuation_lag = {0.0, 0.03};
+  box.mass_error = {-0.2, 0.2};
+  s.box = box;
   const RegionMap robust = compute_region(s, false);
   ASSERT_EQ(robust.rho.size(), nominal.rho.size());
   int shrunk = 0;
@@ -213,7 +217,7 @@ TEST(Robustness, ARobustRegionIsInsideTheNominalOneAndHoldsTheWorstCasePerCell) 
   IterationModel m = s.base;
   m.kf_ss = m.kf_ds = 1.0;
   m.kl_lateral = m.kl_sagittal = 2.0;  // the last cell
-  EXPECT_DOUBLE_EQ(robust.rho.back(), worst_case(m, s.box, s.robust, true).spectral_radius);
+  EXPECT_DOUBLE_EQ(robust.rho.back(), worst_case(m, *s.box, s.robust, true).spectral_radius);
 }
 
 }  // namespace
