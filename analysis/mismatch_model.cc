@@ -3,6 +3,7 @@
 #include <Eigen/LU>
 #include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
+#include <sstream>
 
 #include "model/defaults.h"
 #include "model/errors.h"
@@ -42,8 +43,10 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
   require_key_range("height-error", "model.height_error", p.height_error);
   require_key_range("actuation-lag", "model.actuation_lag", p.actuation_lag);
   if (p.sample_time == 0.0 && p.actuation_lag > 0.0 && p.actuation_lag < kShortestContinuousLag) {
-    throw InputError("actuation-lag", "in continuous time a lag must be 0 or >= 1e-06 s (shorter ones are no lag to "
-                                      "the learning), got " + std::to_string(p.actuation_lag));
+    std::ostringstream os;
+    os << "in continuous time a lag must be 0 or >= " << kShortestContinuousLag
+       << " s (shorter ones are no lag to the learning), got " << p.actuation_lag;
+    throw InputError("actuation-lag", os.str());
   }
   const ParameterSpec& delay = simulation_parameter("model.delay_samples");
   require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(delay.min),

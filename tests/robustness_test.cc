@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
 #include "analysis/iteration_model.h"
 #include "analysis/robustness.h"
@@ -218,6 +219,53 @@ TEST(Robustness, ARobustRegionIsInsideTheNominalOneAndHoldsTheWorstCasePerCell) 
   m.kf_ss = m.kf_ds = 1.0;
   m.kl_lateral = m.kl_sagittal = 2.0;  // the last cell
   EXPECT_DOUBLE_EQ(robust.rho.back(), worst_case(m, *s.box, s.robust, true).spectral_radius);
+}
+
+ParameterSet small_gains_file() {
+  ParameterSet p(gain_file_parameters());
+  p.set("walking.t_ss", "0.25");
+  p.set("walking.t_ds", "0.05");
+  p.set("walking.dt_ilc", "0.05");
+  return p;
+}
+
+TEST(Robustness, AZeroWidthRangeIsStillWhereTheRobotMayBe) {
+  // A fitted box can be a point; check must evaluate it, not skip it.
+  ParameterSet p = small_gains_file();
+  p.set("uncertainty.actuation_lag", "0.15,0.15");
+  const GainVerdict v = check_gains(p, 0.0);
+  ASSERT_TRUE(v.robust.has_value());
+  EXPECT_LT(v.spectrum.spectral_radius, 1.0);
+  EXPECT_GT(v.robust->spectral_radius, 1.0);
+  EXPECT_FALSE(v.pass);
+}
+
+TEST(Robustness, ARangeTheBoxDoesNotGiveHoldsTheNominalError) {
+  ParameterSet p = small_gains_file();
+  p.set("model.mass_error", "0.8");
+  p.set("model.actuation_lag", "0.05");
+  p.set("uncertainty.height_error", "-0.01,0.01");
+  const IterationModel m = gain_file_model(p);
+  const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, m.plant);
+  ASSERT_TRUE(box.has_value());
+  EXPECT_EQ(box->mass_error, std::make_pair(0.8, 0.8));
+  EXPECT_EQ(box->actuation_lag, std::make_pair(0.05, 0.05));
+  const WorstCase w = worst_case(m, *box, RobustOptions{});
+  EXPECT_GE(w.spectral_radius, spectral_radius_of(m) - 1e-12);  // the nominal plant lies in the box
+  EXPECT_DOUBLE_EQ(w.point.mass_error, 0.8);
+  ParameterSet none = small_gains_file();
+  EXPECT_FALSE(gain_file_uncertainty(none, gain_file_model(none).plant).has_value());
+}
+
+TEST(Robustness, ALagTheContinuousModelCannotResolveIsRefusedAndTheSearchSnapsIt) {
+  IterationModel m = small_model(1.0, 1.0);
+  m.plant.actuation_lag = 1e-9;
+  EXPECT_THROW(spectral_radius_of(m), InputError);
+  m.plant.actuation_lag = 0.0;
+  UncertaintyBox box;
+  box.actuation_lag = {0.0, 2e-6};  // its grid has 5e-7 and 1e-6
+  const WorstCase w = worst_case(m, box, RobustOptions{});
+  EXPECT_TRUE(w.point.actuation_lag == 0.0 || w.point.actuation_lag >= kShortestContinuousLag);
 }
 
 }  // namespace
