@@ -6,6 +6,7 @@
 #include <map>
 
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "sweeps/atomic_file.h"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   reg("report", "write the data behind the report's figures (see reports/make_report.py)",
       oilc::cli::add_report);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
+  oilc::cli::require_finite_numbers(app);  // no empty, NaN or infinite number reaches a command
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

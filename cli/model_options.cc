@@ -1,6 +1,8 @@
 #include "cli/model_options.h"
 
+#include <cerrno>
 #include <cmath>
+#include <cstdlib>
 
 #include "model/errors.h"
 #include "model/parameters.h"
@@ -14,9 +16,9 @@ IterationModel ModelOptions::model() const {
   m.b = b;
   m.kxi = kxi;
   m.kf_ss = kf;
-  m.kf_ds = std::isnan(kf_ds) ? kf : kf_ds;
+  m.kf_ds = kf_ds.value_or(kf);
   m.kl_lateral = kl;
-  m.kl_sagittal = std::isnan(kl_sagittal) ? kl : kl_sagittal;
+  m.kl_sagittal = kl_sagittal.value_or(kl);
   m.turn_angle = turn_angle_deg * M_PI / 180.0;
   m.ds_share = ds_share;
   m.planar = planar;
@@ -47,8 +49,8 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains) {
   app.add_option("--terminal", o.terminal, "learned-DCM anchor: analysis or Algorithm 1 as printed")
       ->check(CLI::IsMember({"analysis", "printed"}))
       ->capture_default_str();
-  app.add_option("--kf-ds", o.kf_ds, "forgetting factor in DS (varying k_f, Section 4.1.1)");
-  app.add_option("--kl-sagittal", o.kl_sagittal, "sagittal learning gain (planar model)");
+  add_optional_real(app, "--kf-ds", o.kf_ds, "forgetting factor in DS (varying k_f, Section 4.1.1)");
+  add_optional_real(app, "--kl-sagittal", o.kl_sagittal, "sagittal learning gain (planar model)");
   app.add_option("--turn-angle", o.turn_angle_deg, "Delta alpha per iteration [deg] (planar model)")
       ->capture_default_str();
   app.add_option("--ds-share", o.ds_share, "T_DS / (T_SS + T_DS) for the SS/DS pattern")->capture_default_str();
@@ -91,6 +93,34 @@ SpectrumMethod parse_method(const std::string& method) {
   if (method == "dense") return SpectrumMethod::kDense;
   if (method == "poly") return SpectrumMethod::kPolynomial;
   return SpectrumMethod::kAuto;
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty()) return "expected a number, got an empty value";
+        const char* begin = text.c_str();
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(begin, &end);
+        if (end == begin || *end != '\0') return "";  // not a number at all: CLI11's conversion names it
+        if (!std::isfinite(v) || errno == ERANGE) return "must be a finite number, got '" + text + "'";
+        return "";
+      },
+      "");
+}
+
+void require_finite_numbers(CLI::App& app) {
+  for (CLI::Option* opt : app.get_options()) {
+    const std::string type = opt->get_type_name();
+    if (type == "FLOAT" || type == "INT" || type == "UINT") opt->check(finite_number());
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite_numbers(*sub);
+}
+
+CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
+                               const std::string& description) {
+  return app.add_option_function<double>(name, [&target](const double& v) { target = v; }, description);
 }
 
 std::pair<double, double> parse_range(const std::string& name, const std::string& text) {

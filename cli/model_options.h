@@ -2,6 +2,7 @@
 // Command-line options that describe an iteration model (shared by eig, fixed-point, sweeps).
 #include <CLI/CLI.hpp>
 #include <memory>
+#include <optional>
 #include <string>
 #include <utility>
 
@@ -18,8 +19,8 @@ struct ModelOptions {
   double kxi = 4.0;
   std::string mode = "measured";
   std::string terminal = "analysis";
-  double kf_ds = std::nan("");        // default: = kf
-  double kl_sagittal = std::nan("");  // default: = kl
+  std::optional<double> kf_ds;        // not given: = kf
+  std::optional<double> kl_sagittal;  // not given: = kl
   double turn_angle_deg = 0.0;
   double ds_share = 0.25;
   bool planar = false;
@@ -41,6 +42,16 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains = true);
 void add_plant_options(CLI::App& app, ModelOptions& o);
 void add_method_option(CLI::App& app, std::string& method);
 SpectrumMethod parse_method(const std::string& method);
+/// The one check of every numeric option's text: refuses an empty value (CLI11 would read it
+/// as 0) and, for reals, NaN and infinity (which would otherwise leak into the model). The
+/// message names the flag as typed (CLI11 prefixes the option name).
+CLI::Validator finite_number();
+/// Adds finite_number() to every real and integer option of `app` and its sub-commands; run
+/// once after every command has registered its options.
+void require_finite_numbers(CLI::App& app);
+/// An option whose absence is told apart from every value (no NaN sentinel).
+CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
+                               const std::string& description);
 /// "FROM:TO" as two reals; InputError naming `name` otherwise.
 std::pair<double, double> parse_range(const std::string& name, const std::string& text);
 

@@ -1,4 +1,5 @@
 #include <iostream>
+#include <optional>
 
 #include "cli/commands.h"
 #include "cli/model_options.h"
@@ -42,8 +43,8 @@ Action add_sweep(CLI::App& app) {
   return [o]() {
     SweepSpec s = o->spec;
     s.base = o->model.model();
-    s.kf_ds_follows_kf = std::isnan(o->model.kf_ds);
-    s.kl_sagittal_follows_kl = std::isnan(o->model.kl_sagittal);
+    s.kf_ds_follows_kf = !o->model.kf_ds;
+    s.kl_sagittal_follows_kl = !o->model.kl_sagittal;
     if (!o->t.empty()) {
       s.sweep_waypoint_duration = true;
       s.duration = o->t;
@@ -120,7 +121,7 @@ Action add_locus(CLI::App& app) {
 Action add_boundary(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    double kf = std::nan(""), kl = std::nan("");
+    std::optional<double> kf, kl;
     std::string range = "-5:5";
     bool critical = false, json = false;
     std::string t_range = "0.01:10";
@@ -128,8 +129,8 @@ Action add_boundary(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model, false);
-  app.add_option("--kf", o->kf, "fix k_f and find the stable k_l intervals");
-  app.add_option("--kl", o->kl, "fix k_l and find the stable k_f intervals");
+  add_optional_real(app, "--kf", o->kf, "fix k_f and find the stable k_l intervals");
+  add_optional_real(app, "--kl", o->kl, "fix k_l and find the stable k_f intervals");
   app.add_option("--range", o->range, "search range FROM:TO of the free gain")->capture_default_str();
   app.add_flag("--critical-t-iter", o->critical, "with --kf and --kl: T_iter where rho crosses 1");
   app.add_option("--t-range", o->t_range, "search range FROM:TO of T_iter [s]")->capture_default_str();
@@ -137,11 +138,11 @@ Action add_boundary(CLI::App& app) {
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
     IterationModel m = o->model.model();
-    const bool has_kf = !std::isnan(o->kf), has_kl = !std::isnan(o->kl);
-    if (has_kf) m.kf_ss = m.kf_ds = o->kf;
-    if (!std::isnan(o->model.kf_ds)) m.kf_ds = o->model.kf_ds;
-    if (has_kl) m.kl_lateral = m.kl_sagittal = o->kl;
-    if (!std::isnan(o->model.kl_sagittal)) m.kl_sagittal = o->model.kl_sagittal;
+    const bool has_kf = o->kf.has_value(), has_kl = o->kl.has_value();
+    if (has_kf) m.kf_ss = m.kf_ds = *o->kf;
+    if (o->model.kf_ds) m.kf_ds = *o->model.kf_ds;
+    if (has_kl) m.kl_lateral = m.kl_sagittal = *o->kl;
+    if (o->model.kl_sagittal) m.kl_sagittal = *o->model.kl_sagittal;
     if (o->critical) {
       if (!has_kf || !has_kl) throw InputError("--critical-t-iter", "needs both --kf and --kl");
       const auto [lo, hi] = parse_range("--t-range", o->t_range);

@@ -38,6 +38,8 @@ Outcome run(const std::string& args) {
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 
+using oilc::testing_support::ScratchDir;
+
 TEST(Cli, UnknownKeyIsRefusedWithExitTwoAndNoOutputFile) {
   const std::string csv = ::testing::TempDir() + "/oilc_cli_unknown.csv";
   std::remove(csv.c_str());
@@ -86,6 +88,44 @@ TEST(Cli, EigRefusesBadParametersByName) {
   }
   EXPECT_NE(run("eig --t-iter 0").out.find("t-iter"), std::string::npos);
   EXPECT_NE(run("eig --kf nan").out.find("kf"), std::string::npos);
+}
+
+// NaN once meant "not given" and an empty value became 0: every real option of every command
+// now refuses both by its flag (one validator, cli/model_options.cc).
+TEST(Cli, NanInfinityAndEmptyValuesAreRefusedByTheirFlag) {
+  ScratchDir dir("cli_finite");
+  const std::string csv = dir / "s.csv";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"eig --kf-ds nan", "--kf-ds"},
+      {"eig --kl-sagittal nan", "--kl-sagittal"},
+      {"region --quiet --kf 0.5 --kl 1 --kl-sagittal nan", "--kl-sagittal"},
+      {"locus --kf-ds nan", "--kf-ds"},
+      {"boundary --kf 1 --kf-ds nan", "--kf-ds"},
+      {"sweep --quiet --kl-sagittal nan --output " + csv, "--kl-sagittal"},
+      {"fixed-point --kf-ds nan --no-simulation", "--kf-ds"},
+      {"eig --kf ''", "--kf"},
+      {"eig --waypoints ''", "--waypoints"},
+      {"check --margin '' --gains " OILC_SOURCE_DIR "/examples/toro_gains.yaml", "--margin"},
+      {"fixed-point --force-lateral ''", "--force-lateral"},
+      {"locus --from ''", "--from"},
+      {"boundary --kf ''", "--kf"},
+      {"boundary --kl nan", "--kl"},
+      {"eig --b inf", "--b"},
+      {"fit --log x.csv --sigmas -inf", "--sigmas"},
+      {"robust --gains x.yaml --scale-cap nan", "--scale-cap"},
+  };
+  for (const auto& [args, flag] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(flag + ":"), std::string::npos) << args << ": " << r.out;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+  // Not giving the option still means "equal to --kf / --kl".
+  const Outcome given = run("eig --kf 0.8 --kl 1 --kf-ds 0.8 --json --no-norms");
+  const Outcome absent = run("eig --kf 0.8 --kl 1 --json --no-norms");
+  ASSERT_EQ(given.status, 0) << given.out;
+  ASSERT_EQ(absent.status, 0) << absent.out;
+  EXPECT_EQ(nlohmann::json::parse(given.out)["spectral_radius"], nlohmann::json::parse(absent.out)["spectral_radius"]);
 }
 
 TEST(Cli, EigJsonHasTheSpectrumFields) {
