@@ -29,8 +29,11 @@ double rho_with_gain(const IterationModel& base, FreeGain free, double g, Spectr
 
 double bisect_sign_change(const std::function<double(double)>& f, double a, double b, double tol) {
   double fa = f(a);
-  for (int it = 0; it < 200 && std::abs(b - a) > tol; ++it) {
+  // Halve until the bracket is within tol or no double lies strictly inside it; a fixed count
+  // of halvings (it was 200) leaves a wide bracket [1e-3, 1e60] wider than 0.1.
+  for (int it = 0; it < 4400 && std::abs(b - a) > tol; ++it) {
     const double mid = 0.5 * (a + b);
+    if (!(mid > std::min(a, b) && mid < std::max(a, b))) break;
     const double fm = f(mid);
     if ((fm < 0) == (fa < 0)) {
       a = mid;

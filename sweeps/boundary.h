@@ -19,7 +19,9 @@
 namespace oilc {
 
 /// Bisection of a continuous f with f(a) and f(b) of different signs (f < 0 against f >= 0)
-/// down to |b - a| <= tol; returns the midpoint.
+/// down to |b - a| <= tol (or to adjacent doubles where tol is below their spacing); returns
+/// the midpoint. It does not check that f is small there: a discontinuity or a non-finite f
+/// also changes sign, so callers that report the point as a root check f at it.
 double bisect_sign_change(const std::function<double(double)>& f, double a, double b, double tol);
 
 struct GainInterval {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <sstream>
 
 #include "model/errors.h"
 #include "sweeps/boundary.h"
@@ -208,6 +209,16 @@ LocusResult compute_locus(const LocusSpec& s) {
     o.method = s.method;
     o.norms = false;
     const SpectrumReport sr = analyse_spectrum(locus_model(s, p), o);
+    const double residual = std::abs(std::abs(sr.eigenvalues.front()) - 1.0);
+    if (!(residual <= s.crossing_residual)) {
+      std::ostringstream msg;
+      msg.precision(12);
+      msg << "locus: could not resolve the crossing of the unit circle between "
+          << locus_parameter_name(s.over) << " = " << r.parameters[k] << " and " << r.parameters[k + 1]
+          << ": the bisection ends at " << p << " with |lambda| = " << std::abs(sr.eigenvalues.front())
+          << " (more than " << s.crossing_residual << " from 1); use more --steps or a narrower range";
+      throw NumericalError(msg.str());
+    }
     r.crossings.push_back({p, sr.eigenvalues.front(), ra < 0});
   }
   return r;

@@ -19,7 +19,10 @@ struct LocusSpec {
   double to = 2.2;
   int steps = 341;      /**< parameter values, both ends included */
   SpectrumMethod method = SpectrumMethod::kAuto;
-  double crossing_tolerance = 1e-9;
+  double crossing_tolerance = 1e-9;  /**< bisection bracket of a crossing's parameter */
+  /// A crossing is reported only where | |lambda_max| - 1 | <= this; a bracket whose bisection
+  /// ends farther from the unit circle is a NumericalError, not a number.
+  double crossing_residual = 1e-6;
   int max_refinement = 10;  /**< step halvings allowed where an assignment is ambiguous */
 };
 
@@ -39,6 +42,8 @@ struct LocusResult {
   int hungarian_assignments = 0;                  /**< steps that needed the optimal assignment */
 };
 
+/// NumericalError where a sign change of rho - 1 does not bisect to a point on the unit circle
+/// (within crossing_residual), e.g. a non-finite spectrum at one end of a wide step.
 LocusResult compute_locus(const LocusSpec& spec);
 
 /// The model with the locus parameter set to `value`.

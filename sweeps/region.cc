@@ -3,7 +3,9 @@
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -26,8 +28,12 @@ double uncovered(double a0, double a1, const std::vector<GainInterval>& cover) {
   return std::max(0.0, (a1 - a0) - covered);
 }
 
+// The mean spacing of the grid values, whatever their order (a range FROM:TO:STEP with a
+// negative step and a descending list have the same cells as their ascending forms).
 double step_of(const ParameterValues& p) {
-  return p.values.size() > 1 ? std::abs(p.values[1] - p.values[0]) : 0.0;
+  if (p.values.size() < 2) return 0.0;
+  const auto [lo, hi] = std::minmax_element(p.values.begin(), p.values.end());
+  return (*hi - *lo) / static_cast<double>(p.values.size() - 1);
 }
 
 }  // namespace
@@ -85,13 +91,20 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       for (const auto& iv : row.true_intervals.intervals) true_len += iv.hi - iv.lo;
       row.true_only = true_len - ((a1 > a0 ? a1 - a0 : 0.0) - row.rule_only);
     });
-    for (size_t i = 0; i < map.rows.size(); ++i) {
-      map.max_rule_only = std::max(map.max_rule_only, map.rows[i].rule_only);
-      map.max_true_only = std::max(map.max_true_only, map.rows[i].true_only);
-      if (i > 0) {
-        const double dk = map.rows[i].kf - map.rows[i - 1].kf;
-        map.area_rule_only += 0.5 * dk * (map.rows[i].rule_only + map.rows[i - 1].rule_only);
-        map.area_true_only += 0.5 * dk * (map.rows[i].true_only + map.rows[i - 1].true_only);
+    // Trapezoids over the rows in ascending k_f: the area does not depend on the order the
+    // k_f values were given in (the rows themselves stay in the given order).
+    std::vector<size_t> order(map.rows.size());
+    std::iota(order.begin(), order.end(), size_t{0});
+    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return map.rows[a].kf < map.rows[b].kf; });
+    for (size_t k = 0; k < order.size(); ++k) {
+      const RowBoundary& row = map.rows[order[k]];
+      map.max_rule_only = std::max(map.max_rule_only, row.rule_only);
+      map.max_true_only = std::max(map.max_true_only, row.true_only);
+      if (k > 0) {
+        const RowBoundary& prev = map.rows[order[k - 1]];
+        const double dk = row.kf - prev.kf;
+        map.area_rule_only += 0.5 * dk * (row.rule_only + prev.rule_only);
+        map.area_true_only += 0.5 * dk * (row.true_only + prev.true_only);
       }
     }
   }

@@ -236,6 +236,30 @@ TEST(Locus, BranchesMoveContinuously) {
   }
 }
 
+TEST(Bisection, ConvergesOnAWideBracket) {
+  // 200 halvings of [1e-3, 1e60] left a bracket wider than 0.1; the bisection runs to tol.
+  const double x = bisect_sign_change([](double t) { return t - 0.1789; }, 1e-3, 1e60, 1e-12);
+  EXPECT_NEAR(x, 0.1789, 1e-12);
+}
+
+TEST(Locus, AWideStepStillResolvesTheCrossingOnTheUnitCircle) {
+  LocusSpec s;
+  s.base = constant_gain_model(24, 2.4, 1.0, 1.0);
+  s.over = LocusParameter::kIterationDuration;
+  s.from = 1e-3;
+  s.to = 1e60;
+  s.steps = 2;
+  const LocusResult r = compute_locus(s);
+  ASSERT_EQ(r.crossings.size(), 1u);
+  EXPECT_NEAR(std::abs(r.crossings[0].eigenvalue), 1.0, s.crossing_residual);
+  const CriticalDuration c = critical_iteration_duration(s.base, 0.01, 10.0);
+  EXPECT_NEAR(r.crossings[0].parameter, c.critical, 1e-6);
+  // A crossing that does not bisect onto the unit circle is refused, not reported.
+  s.crossing_tolerance = 1e-2;
+  s.crossing_residual = 1e-12;
+  EXPECT_THROW(compute_locus(s), NumericalError);
+}
+
 TEST(Locus, OptimalAssignmentFindsThePermutation) {
   const std::vector<Complex> a = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   const std::vector<int> perm = {2, 0, 3, 1};
@@ -262,6 +286,24 @@ TEST(Region, CellCountsAgreeWithTheExactRows) {
   EXPECT_NEAR(static_cast<double>(map.false_stable), static_cast<double>(expected), 3.0);
   EXPECT_GT(map.false_stable, 0);
   EXPECT_GT(map.max_rule_only, 1e-3);  // at k_f = 1 the rule accepts k_l in (1.99858, 2)
+}
+
+TEST(Region, TheAreasDoNotDependOnTheOrderOfTheGrid) {
+  RegionSpec s;
+  s.base = constant_gain_model(240, 2.4, 1.0, 1.0);
+  s.progress = false;
+  s.kl = "0:1:0.5";
+  s.kf = "0,0.5,1";
+  const RegionMap up = compute_region(s);
+  for (const char* kf : {"1,0.5,0", "1:0:-0.5", "0.5,1,0"}) {
+    s.kf = kf;
+    const RegionMap other = compute_region(s);
+    EXPECT_DOUBLE_EQ(other.area_rule_only, up.area_rule_only) << kf;
+    EXPECT_DOUBLE_EQ(other.area_true_only, up.area_true_only) << kf;
+    EXPECT_DOUBLE_EQ(other.cell_area, up.cell_area) << kf;
+  }
+  EXPECT_GT(up.area_rule_only, 0.0);
+  EXPECT_DOUBLE_EQ(up.cell_area, 0.25);
 }
 
 
