@@ -2,13 +2,17 @@
 
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <iomanip>
 #include <memory>
@@ -144,6 +148,64 @@ nlohmann::json bench_large_n(std::ostream& out) {
   return {{"n", n}, {"seconds", t}, {"spectral_radius", r}, {"dense_refusal", refusal}};
 }
 
+}  // namespace
+
+ProgramOutput run_program(const std::vector<std::string>& argv) {
+  ProgramOutput r;
+  if (argv.empty() || argv[0].empty()) {
+    r.error = "no program given";
+    return r;
+  }
+  int fds[2];
+  if (::pipe(fds) != 0) {
+    r.error = std::string("pipe: ") + std::strerror(errno);
+    return r;
+  }
+  std::vector<char*> args;
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDERR_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[1]);
+  pid_t pid = 0;
+  const int rc = ::posix_spawnp(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  ::close(fds[1]);
+  if (rc != 0) {
+    ::close(fds[0]);
+    r.error = "cannot run '" + argv[0] + "': " + std::strerror(rc);
+    return r;
+  }
+  std::array<char, 4096> buf{};
+  while (true) {
+    const ssize_t k = ::read(fds[0], buf.data(), buf.size());
+    if (k > 0) {
+      r.output.append(buf.data(), static_cast<size_t>(k));
+    } else if (k == 0 || errno != EINTR) {
+      break;
+    }
+  }
+  ::close(fds[0]);
+  int status = 0;
+  while (::waitpid(pid, &status, 0) < 0) {
+    if (errno != EINTR) {
+      r.error = std::string("waitpid: ") + std::strerror(errno);
+      return r;
+    }
+  }
+  if (WIFEXITED(status)) {
+    r.status = WEXITSTATUS(status);
+  } else {
+    r.error = "'" + argv[0] + "' was killed by signal " + std::to_string(WTERMSIG(status));
+  }
+  return r;
+}
+
+namespace {
+
 nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
   if (o.numpy_script.empty()) return nullptr;
   const int count = 20;
@@ -171,20 +233,27 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
       f.write(reinterpret_cast<const char*>(R.data()), static_cast<std::streamsize>(R.size() * sizeof(double)));
     }
   }
-  const std::string cmd = o.python + " " + o.numpy_script + " " + path + " 2>&1";
-  std::string text;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    std::array<char, 4096> buf{};
-    while (size_t k = fread(buf.data(), 1, buf.size(), p)) text.append(buf.data(), k);
-    ::pclose(p);
-  }
+  // --python is one program, not a shell command line: it is run with an argument vector.
+  const ProgramOutput run = run_program({o.python, o.numpy_script, path});
   std::remove(path);
+  const std::string& text = run.output;
+  std::string failure;
+  if (!run.error.empty()) {
+    failure = run.error;
+  } else if (run.status != 0) {
+    failure = "'" + o.python + "' exited with status " + std::to_string(run.status) + ": " + text.substr(0, 200);
+  }
   nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::exception&) {
-    out << "numpy: not available (" << text.substr(0, 200) << ")\n";
-    return {{"error", text.substr(0, 500)}};
+  if (failure.empty()) {
+    try {
+      j = nlohmann::json::parse(text);
+    } catch (const nlohmann::json::exception&) {
+      failure = "unreadable output: " + text.substr(0, 200);
+    }
+  }
+  if (!failure.empty()) {
+    out << "numpy: not available (" << failure << ")\n";
+    return {{"error", failure.substr(0, 500)}};
   }
   double worst = 0.0;
   for (int i = 0; i < count; ++i) worst = std::max(worst, std::abs(j["spectral_radii"][i].get<double>() - ours[i]));

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -530,6 +531,25 @@ TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
   EXPECT_EQ(plant.status, 2);
   EXPECT_NE(plant.out.find("has no columns x_x, x_y"), std::string::npos) << plant.out;
   EXPECT_EQ(run("fit --stage dcm --log " + dcm_only).status, 0);
+}
+
+// `bench --python X` ran "X script file 2>&1" through a shell; now X is one program, run with an
+// argument vector, and its exit status is checked.
+TEST(Bench, ThePythonProgramRunsWithoutAShell) {
+  ScratchDir dir("cli_bench");
+  const std::string marker = dir / "marker";
+  const oilc::ProgramOutput injected = oilc::run_program({"touch " + marker + "; true", "script", "file"});
+  EXPECT_EQ(injected.status, -1);
+  EXPECT_NE(injected.error.find("cannot run"), std::string::npos) << injected.error;
+  EXPECT_FALSE(exists(marker));
+  const oilc::ProgramOutput failed = oilc::run_program({"/bin/sh", "-c", "echo out; echo err >&2; exit 3"});
+  EXPECT_EQ(failed.status, 3);
+  EXPECT_TRUE(failed.error.empty()) << failed.error;
+  EXPECT_NE(failed.output.find("out"), std::string::npos);
+  EXPECT_NE(failed.output.find("err"), std::string::npos);
+  const oilc::ProgramOutput literal = oilc::run_program({"/bin/echo", "a;b", "$HOME"});
+  EXPECT_EQ(literal.status, 0);
+  EXPECT_EQ(literal.output, "a;b $HOME\n");
 }
 
 }  // namespace
