@@ -29,7 +29,7 @@ Action add_tune(CLI::App& app) {
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
     ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains);
+    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
     TuningSpec s;
     s.base = gain_file_model(p);
     s.dt_ilc = p.real("walking.dt_ilc");

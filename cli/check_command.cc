@@ -20,7 +20,7 @@ Action add_check(CLI::App& app) {
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
     ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains);
+    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
     const GainVerdict v = check_gains(p, o->margin);
     if (o->json) {
       std::cout << check_json(v).dump(2) << "\n";

@@ -36,7 +36,7 @@ Action add_robust(CLI::App& app) {
     const auto limit = limit_threads(o->threads);
     validate(o->robust);
     ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains);
+    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
     const IterationModel m = gain_file_model(p);
     const UncertaintyBox box = gain_file_uncertainty(p);
     if (box.is_point()) {

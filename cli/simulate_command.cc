@@ -24,7 +24,7 @@ Action add_simulate(CLI::App& app) {
       ->check(CLI::Range(1, 1000000));
   return [o]() {
     ParameterSet p;
-    if (!o->config.empty()) p.load_yaml(o->config);
+    if (!o->config.empty()) p.load_yaml(o->config, "--config", true);  // empty: every default
     for (const auto& s : o->sets) p.set_assignment(s);
     SimulationOptions opt;
     opt.record_trajectory = !o->trajectory_csv.empty();

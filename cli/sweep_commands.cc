@@ -184,7 +184,7 @@ Action add_region(CLI::App& app) {
     s.progress = !o->quiet;
     if (!o->robust.empty()) {
       ParameterSet p(gain_file_parameters());
-      p.load_yaml(o->robust);
+      p.load_yaml(o->robust, "--robust", false);
       s.box = gain_file_uncertainty(p, false);
       if (s.box.is_point()) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: range of positive width");
     }

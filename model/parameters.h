@@ -42,7 +42,11 @@ class ParameterSet {
   /// "KEY=VALUE" as given to --set.
   void set_assignment(const std::string& assignment);
   /// Reads a YAML file of nested maps (walk: {t_ss: 0.7}) or dotted keys (walk.t_ss: 0.7).
-  void load_yaml(const std::string& path);
+  /// Errors about the file itself (unreadable, a directory, malformed, more than one document,
+  /// not a map, empty where `empty_ok` is false) name `option`, the flag that gave the path;
+  /// errors about a key name the key. A key given twice (also as a nested and a dotted key,
+  /// `walk: {t_ss: 1}` and `walk.t_ss: 2`) and a key that is not a plain name are refused.
+  void load_yaml(const std::string& path, const std::string& option = "--config", bool empty_ok = true);
 
   double real(const std::string& key) const;
   long integer(const std::string& key) const;

@@ -552,4 +552,32 @@ TEST(Bench, ThePythonProgramRunsWithoutAShell) {
   EXPECT_EQ(literal.output, "a;b $HOME\n");
 }
 
+// Gains and configuration files: a directory, a complex key, a missing file, an empty gains file
+// are bad input (exit 2) naming the option that gave the file, never an exception text (exit 3).
+TEST(Cli, BadFilesAreRefusedByTheOptionThatGaveThem) {
+  ScratchDir dir("cli_files");
+  std::ofstream(dir / "complex.yaml") << "{[a]: 1}\n";
+  std::ofstream(dir / "empty.yaml") << "";
+  std::ofstream(dir / "dup.yaml") << "learning:\n  kf_ss: 1\nlearning.kf_ss: 0.5\n";
+  const std::string missing = dir / "missing.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"check --gains " + dir.path(), "--gains:"},
+      {"simulate --config " + dir.path(), "--config:"},
+      {"check --gains " + (dir / "complex.yaml"), "--gains:"},
+      {"check --gains " + missing, "--gains:"},
+      {"tune --gains " + missing, "--gains:"},
+      {"robust --gains " + missing, "--gains:"},
+      {"region --quiet --kf 1 --kl 0,1 --robust " + missing, "--robust:"},
+      {"check --gains " + (dir / "empty.yaml"), "--gains:"},
+      {"check --gains " + (dir / "dup.yaml"), "learning.kf_ss:"},
+  };
+  for (const auto& [args, name] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("oilc: " + name, 0), 0u) << args << ": " << r.out;
+  }
+  // An empty configuration is every default.
+  EXPECT_EQ(run("simulate --set walk.iterations=1 --config " + (dir / "empty.yaml")).status, 0);
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {
@@ -89,6 +90,43 @@ TEST(Parameters, BadYamlNamesTheFile) {
   EXPECT_NE(message_of([&] { p.load_yaml(path + ".missing"); }).find("cannot read"),
             std::string::npos);
   std::remove(path.c_str());
+}
+
+// Which parameter an InputError names, and that it is one (not a yaml-cpp exception).
+std::string parameter_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.parameter();
+  }
+  return "(no InputError)";
+}
+
+TEST(Parameters, FileErrorsNameTheOptionAndKeyErrorsTheKey) {
+  testing_support::ScratchDir dir("parameters_yaml");
+  auto file = [&](const std::string& name, const std::string& text) {
+    std::ofstream(dir / name) << text;
+    return dir / name;
+  };
+  ParameterSet p;
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(dir.path(), "--gains"); }), "--gains");
+  EXPECT_NE(message_of([&] { p.load_yaml(dir.path(), "--gains"); }).find("directory"), std::string::npos);
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(dir / "missing.yaml", "--gains"); }), "--gains");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("bad.yaml", "walk: [1, 2\n"), "--gains"); }), "--gains");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("complex.yaml", "{[a]: 1}\n"), "--gains"); }), "--gains");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("nested_complex.yaml", "walk: {[a]: 1}\n")); }), "walk");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("two.yaml", "walk.t_ss: 0.8\n---\nwalk.t_ss: 0.9\n")); }),
+            "--config");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("dup.yaml", "walk.t_ss: 0.8\nwalk.t_ss: 0.9\n")); }), "walk.t_ss");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("both.yaml", "walk: {t_ss: 1}\nwalk.t_ss: 2\n")); }), "walk.t_ss");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("type.yaml", "measurement: ideal\nmeasurement: {type: dcm-model}\n")); }),
+            "measurement");
+  // An empty file: every default where that is allowed (simulate), refused where not (gains).
+  const std::string empty = file("empty.yaml", "# nothing\n");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(empty, "--gains", false); }), "--gains");
+  ParameterSet defaults;
+  defaults.load_yaml(empty);
+  EXPECT_EQ(defaults.text("walk.t_ss"), ParameterSet().text("walk.t_ss"));
 }
 
 TEST(Parameters, MapOntoTheSimulationConfiguration) {
