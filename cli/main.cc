@@ -1,5 +1,6 @@
 // oilc: analysis and verification of VRP-OILC (online iterative learning of the VRP for
-// DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check),
+// DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check; oilc
+// fixed-point with rho >= 1, which has no converged offsets),
 // 2 bad input (the message names the parameter and its range), 3 a numerical failure,
 // 130 / 143 SIGINT / SIGTERM (temporary files removed).
 #include <iostream>

@@ -157,6 +157,20 @@ TEST(Cli, FixedPointJsonComparesTheRoutes) {
   EXPECT_TRUE(nlohmann::json::parse(n4.out)["closed_form"].is_null());  // N = 1 only
 }
 
+TEST(Cli, FixedPointOfADivergingIterationIsNotReportedAsConverged) {
+  // k_f = 1, k_l = 2.3 at one waypoint: rho = 1.3.
+  const Outcome text = run("fixed-point --kf 1 --kl 2.3");
+  EXPECT_EQ(text.status, 1) << text.out;
+  EXPECT_EQ(text.out.find("converged VRP offsets at the first waypoint"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("diverges"), std::string::npos) << text.out;
+  const Outcome json = run("fixed-point --kf 1 --kl 2.3 --json");
+  EXPECT_EQ(json.status, 1) << json.out;
+  EXPECT_FALSE(nlohmann::json::parse(json.out)["converges"].get<bool>());
+  const Outcome stable = run("fixed-point --kf 0.8 --kl 1 --no-simulation --json");
+  ASSERT_EQ(stable.status, 0) << stable.out;
+  EXPECT_TRUE(nlohmann::json::parse(stable.out)["converges"].get<bool>());
+}
+
 TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
   const std::string dir = OILC_SOURCE_DIR "/examples/";
   // The thesis's TORO gains (varying k_f, per-axis k_l): stable, exit 0.
