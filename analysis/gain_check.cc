@@ -111,7 +111,14 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
   v.box = gain_file_uncertainty(p);
   SpectrumOptions o;
   o.max_power = max_power;
-  v.spectrum = analyse_spectrum(v.model, o);
+  try {
+    v.spectrum = analyse_spectrum(v.model, o);
+  } catch (const InputError& e) {
+    // The library names the model's waypoint count; a gains file sets it with walking.dt_ilc.
+    if (e.parameter() != "waypoints") throw;
+    throw InputError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
+                                           " waypoints: " + std::string(e.what()).substr(e.parameter().size() + 2));
+  }
   v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
   if (!v.box.is_point()) {
     v.robust = worst_case(v.model, v.box, robust);

@@ -1,8 +1,12 @@
 #include "analysis/gain_tuning.h"
 
 #include <cmath>
+#include <exception>
+#include <sstream>
+#include <stdexcept>
 #include <nlopt.hpp>
 
+#include "analysis/gain_check.h"
 #include "model/errors.h"
 
 namespace oilc {
@@ -23,6 +27,29 @@ double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vect
   return worst;
 }
 
+namespace {
+
+// A search range FROM:TO of `option` must lie inside the range of the gains-file key it tunes
+// (the spec in gain_file_parameters() is the one home of that range).
+void require_range_within_key(const std::string& option, double lo, double hi, const std::string& key) {
+  const ParameterSpec* spec = nullptr;
+  for (const ParameterSpec& k : gain_file_parameters()) {
+    if (k.key == key) spec = &k;
+  }
+  if (spec == nullptr) throw std::logic_error("tune: no gains-file key " + key);
+  require_finite(option, lo);
+  require_finite(option, hi);
+  std::ostringstream got;
+  got.precision(12);
+  got << lo << ":" << hi;
+  if (!(lo < hi)) throw InputError(option, "needs FROM < TO, got " + got.str());
+  if (lo < spec->min || hi > spec->max) {
+    throw InputError(option, "must lie within " + spec->allowed() + " (the range of " + key + "), got " + got.str());
+  }
+}
+
+}  // namespace
+
 TuningResult tune_gains(const TuningSpec& s) {
   if (s.t_iters.empty()) throw InputError("--t-iter", "needs at least one iteration duration");
   require_positive("dt-ilc", s.dt_ilc, "s");
@@ -31,8 +58,8 @@ TuningResult tune_gains(const TuningSpec& s) {
     require_whole_multiple("--t-iter", t, s.dt_ilc, std::to_string(t) + " s is not a multiple of dt_ILC");
   }
   if (!s.tune_kl && !s.tune_kf_ds) throw InputError("tune", "nothing to tune");
-  if (!(s.kl_lo < s.kl_hi)) throw InputError("--kl-range", "needs FROM < TO");
-  if (!(s.kf_ds_lo < s.kf_ds_hi)) throw InputError("--kf-ds-range", "needs FROM < TO");
+  require_range_within_key("--kl-range", s.kl_lo, s.kl_hi, "learning.kl_lateral");
+  require_range_within_key("--kf-ds-range", s.kf_ds_lo, s.kf_ds_hi, "learning.kf_ds");
   require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
 
   std::vector<double> lo, hi, x;
@@ -46,11 +73,32 @@ TuningResult tune_gains(const TuningSpec& s) {
     hi.push_back(s.kf_ds_hi);
     x.push_back(0.5 * (s.kf_ds_lo + s.kf_ds_hi));
   }
+  // Every timing must be computable at the start point before NLopt runs: an exception inside
+  // the objective would reach the caller as NLopt's "invalid argument" (InputError is an
+  // std::invalid_argument), naming nothing the user typed.
+  {
+    const double kl0 = s.tune_kl ? x.front() : s.base.kl_lateral;
+    const double kf0 = s.tune_kf_ds ? x.back() : s.base.kf_ds;
+    for (double t : s.t_iters) {
+      TuningSpec one = s;
+      one.t_iters = {t};
+      try {
+        worst_case_radius(one, kl0, kf0);
+      } catch (const InputError& e) {
+        const std::string why = std::string(e.what()).substr(e.parameter().size() + 2);
+        std::ostringstream os;
+        os.precision(12);
+        os << "T_iter = " << t << " s (n = " << std::lround(t / s.dt_ilc) << " waypoints) cannot be evaluated: " << why;
+        throw InputError("--t-iter", os.str());
+      }
+    }
+  }
   TuningResult out;
   struct Context {
     const TuningSpec* spec;
     int* evaluations;
-  } ctx{&s, &out.evaluations};
+    std::exception_ptr error;  // an exception of the objective, rethrown after NLopt stops
+  } ctx{&s, &out.evaluations, nullptr};
   auto unpack = [&s](const std::vector<double>& v, double& kl, double& kf_ds) {
     size_t i = 0;
     kl = s.tune_kl ? v[i++] : s.base.kl_lateral;
@@ -62,7 +110,12 @@ TuningResult tune_gains(const TuningSpec& s) {
     size_t i = 0;
     const double kl = c->spec->tune_kl ? v[i++] : c->spec->base.kl_lateral;
     const double kf_ds = c->spec->tune_kf_ds ? v[i] : c->spec->base.kf_ds;
-    return worst_case_radius(*c->spec, kl, kf_ds);
+    try {
+      return worst_case_radius(*c->spec, kl, kf_ds);
+    } catch (...) {
+      c->error = std::current_exception();
+      throw nlopt::forced_stop();
+    }
   };
   const unsigned dim = static_cast<unsigned>(x.size());
   // Global search over the box, then a local polish from its best point.
@@ -76,6 +129,9 @@ TuningResult tune_gains(const TuningSpec& s) {
   try {
     global.optimize(x, best);
   } catch (const nlopt::roundoff_limited&) {
+  } catch (const nlopt::forced_stop&) {
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    throw NumericalError("NLopt DIRECT-L stopped");
   } catch (const std::exception& e) {
     throw NumericalError(std::string("NLopt DIRECT-L failed: ") + e.what());
   }
@@ -89,6 +145,9 @@ TuningResult tune_gains(const TuningSpec& s) {
     local.optimize(x, best);
   } catch (const nlopt::roundoff_limited&) {
     // BOBYQA stops when rounding limits progress: x is still its best point.
+  } catch (const nlopt::forced_stop&) {
+    if (ctx.error) std::rethrow_exception(ctx.error);
+    throw NumericalError("NLopt BOBYQA stopped");
   } catch (const std::exception& e) {
     throw NumericalError(std::string("NLopt BOBYQA failed: ") + e.what());
   }

@@ -23,8 +23,8 @@ Action add_tune(CLI::App& app) {
   app.add_option("--t-iter", o->t_iters, "iteration durations to cover, a list [s] (default: the file's)");
   app.add_option("--tune", o->tune, "kl, kf-ds or both")->check(CLI::IsMember({"kl", "kf-ds", "both"}))
       ->capture_default_str();
-  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l")->capture_default_str();
-  app.add_option("--kf-ds-range", o->kf_ds_range, "search range FROM:TO of k_f in DS")->capture_default_str();
+  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l, inside learning.kl_lateral's range")->capture_default_str();
+  app.add_option("--kf-ds-range", o->kf_ds_range, "search range FROM:TO of k_f in DS, inside learning.kf_ds's range")->capture_default_str();
   app.add_option("--max-evaluations", o->max_evaluations, "objective evaluations")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {

@@ -594,4 +594,25 @@ TEST(Cli, BadFilesAreRefusedByTheOptionThatGaveThem) {
   EXPECT_EQ(run("simulate --set walk.iterations=1 --config " + (dir / "empty.yaml")).status, 0);
 }
 
+// tune validated its ranges and timings inside NLopt's objective (exit 3, "NLopt ... invalid
+// argument"); check suggested --method poly, an option it does not have.
+TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
+  const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 1 in SS, 0.5 in DS
+  for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
+           {"tune --gains " + gains + " --kl-range -1e7:1e7", "oilc: --kl-range: must lie within [-5, 5]"},
+           {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3", "oilc: --kf-ds-range: must lie within [-2, 2]"},
+           {"tune --gains " + gains + " --t-iter 100", "oilc: --t-iter: T_iter = 100 s"}}) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+    EXPECT_EQ(r.out.find("NLopt"), std::string::npos) << r.out;
+  }
+  ScratchDir dir("cli_check_big");
+  std::ofstream(dir / "big.yaml") << "walking: {t_ss: 9, t_ds: 3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
+  const Outcome big = run("check --gains " + (dir / "big.yaml"));
+  EXPECT_EQ(big.status, 2) << big.out;
+  EXPECT_EQ(big.out.rfind("oilc: walking.dt_ilc: n = 2 (T_SS + T_DS) / dt_ILC = 24000 waypoints", 0), 0u) << big.out;
+  EXPECT_EQ(big.out.find("--method"), std::string::npos) << big.out;
+}
+
 }  // namespace

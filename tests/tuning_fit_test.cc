@@ -44,5 +44,35 @@ TEST(GainTuning, RefusesTimingsOffTheWaypointGrid) {
   EXPECT_THROW(tune_gains(s), InputError);
 }
 
+// Bad ranges and uncomputable timings are refused by their flags before NLopt runs (inside the
+// objective they became NLopt's "invalid argument", exit 3).
+TEST(GainTuning, RefusesBadRangesAndTimingsByTheirFlagsBeforeNLopt) {
+  auto refusal = [](const TuningSpec& s) -> std::string {
+    try {
+      tune_gains(s);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "(no InputError)";
+  };
+  TuningSpec s = varying_forgetting();
+  s.kl_lo = -1e7;
+  s.kl_hi = 1e7;
+  EXPECT_EQ(refusal(s).rfind("--kl-range: must lie within [-5, 5] (the range of learning.kl_lateral)", 0), 0u)
+      << refusal(s);
+  s = varying_forgetting();
+  s.tune_kf_ds = true;
+  s.kf_ds_hi = 3.0;
+  EXPECT_EQ(refusal(s).rfind("--kf-ds-range: must lie within [-2, 2] (the range of learning.kf_ds)", 0), 0u)
+      << refusal(s);
+  s = varying_forgetting();
+  s.kl_lo = s.kl_hi = 1.0;
+  EXPECT_EQ(refusal(s).rfind("--kl-range: needs FROM < TO", 0), 0u) << refusal(s);
+  s = varying_forgetting();
+  s.dt_ilc = 0.01;
+  s.t_iters = {100.0};  // 10000 waypoints with k_f varying: a dense matrix too large to hold
+  EXPECT_EQ(refusal(s).rfind("--t-iter: T_iter = 100 s (n = 10000 waypoints)", 0), 0u) << refusal(s);
+}
+
 }  // namespace
 }  // namespace oilc
