@@ -1,9 +1,11 @@
 #include "analysis/identification.h"
 
 #include <cmath>
+#include <sstream>
 
 #include "analysis/iteration_model.h"
 #include "model/errors.h"
+#include "model/parameters.h"
 
 namespace oilc {
 
@@ -112,9 +114,24 @@ namespace oilc {
 FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral,
                                           double mass, bool run_simulation, double max_sim_dt) {
   validate(m);
-  require_finite("force-lateral", force_lateral);
-  require_positive("mass", mass, "kg");
-  require_in_range("sim-dt", max_sim_dt, 1e-6, 0.01, "s");
+  require_finite("--force-lateral", force_lateral);
+  // The robot's mass within the simulator's key robot.mass (the one home of that range), named
+  // as the flag: the simulation would otherwise refuse it as "robot.mass".
+  const ParameterSpec& mass_key = simulation_parameter("robot.mass");
+  require_in_range("--mass", mass, mass_key.min, mass_key.max, mass_key.unit);
+  require_in_range("--sim-dt", max_sim_dt, 1e-6, 0.01, "s");
+  if (run_simulation) {
+    // The simulation's ILC interval is T_iter / n: inside the range of ilc.dt, named as --t-iter.
+    const ParameterSpec& dt_key = simulation_parameter("ilc.dt");
+    const double T = m.waypoint_duration();
+    if (!(T >= dt_key.min && T <= dt_key.max)) {
+      std::ostringstream os;
+      os.precision(12);
+      os << "the closed-loop simulation needs T_iter / waypoints in " << dt_key.allowed() << " (the range of ilc.dt), got "
+         << m.t_iter << " s / " << m.n << " = " << T << " s; or pass --no-simulation";
+      throw InputError("--t-iter", os.str());
+    }
+  }
   if (m.needs_plane()) throw InputError("kl-sagittal", "fixed points are computed for one axis");
   if (!m.plant.is_nominal()) {
     throw InputError(first_mismatch_flag(m.plant),

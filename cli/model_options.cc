@@ -10,6 +10,8 @@
 namespace oilc::cli {
 
 IterationModel ModelOptions::model() const {
+  // The flag is in degrees: its range is stated in degrees (validate() checks radians).
+  require_in_range("--turn-angle", turn_angle_deg, -180.0, 180.0, "deg");
   IterationModel m;
   m.n = waypoints;
   m.t_iter = t_iter;

@@ -27,8 +27,9 @@ Action add_sweep(CLI::App& app) {
   app.remove_option(app.get_option("--b"));
   app.remove_option(app.get_option("--kxi"));
   app.add_option("--waypoints", o->spec.waypoints, "n: value, FROM:TO:STEP or list")->capture_default_str();
-  app.add_option("--t-iter", o->spec.duration, "T_iter [s]: value, FROM:TO:STEP or list")->capture_default_str();
-  app.add_option("--t", o->t, "sweep the waypoint duration T [s] instead of T_iter");
+  CLI::Option* t_iter =
+      app.add_option("--t-iter", o->spec.duration, "T_iter [s]: value, FROM:TO:STEP or list")->capture_default_str();
+  app.add_option("--t", o->t, "sweep the waypoint duration T [s] instead of T_iter")->excludes(t_iter);
   app.add_option("--kf", o->spec.kf, "k_f: value, FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kl", o->spec.kl, "k_l: value, FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--b", o->spec.b, "b [s]: value, FROM:TO:STEP or list")->capture_default_str();

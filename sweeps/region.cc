@@ -76,8 +76,11 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     map.false_unstable += !rule && stable;
   }
   map.cell_area = step_of(map.kf) * step_of(map.kl);
-  if (exact_rows && spec.box.is_point() && polynomial_route_applies(spec.base) && !spec.base.needs_plane()) {
-    const double lo = map.kl.values.front(), hi = map.kl.values.back();
+  const auto [kl_min, kl_max] = std::minmax_element(map.kl.values.begin(), map.kl.values.end());
+  // The exact rows need a k_l range of positive width; a single k_l value has no area.
+  if (exact_rows && *kl_max > *kl_min && spec.box.is_point() && polynomial_route_applies(spec.base) &&
+      !spec.base.needs_plane()) {
+    const double lo = *kl_min, hi = *kl_max;
     map.rows.resize(static_cast<size_t>(nf));
     tbb::parallel_for(0L, nf, [&](long i) {
       RowBoundary& row = map.rows[static_cast<size_t>(i)];

@@ -47,9 +47,14 @@ IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v
   IterationModel m = spec.base;
   const double n = v[0];
   if (n != std::floor(n) || n < 1 || n > 1e8) {
-    throw InputError("waypoints", "must be whole numbers >= 1, got " + std::to_string(n));
+    std::ostringstream got;
+    got.precision(12);
+    got << n;
+    throw InputError("--waypoints", "must be whole numbers in [1, 100000000], got " + got.str());
   }
   m.n = static_cast<int>(n);
+  // The swept duration is named as typed: --t is the waypoint duration T, not T_iter = n T.
+  require_positive(spec.sweep_waypoint_duration ? "--t" : "--t-iter", v[1], "s");
   m.t_iter = spec.sweep_waypoint_duration ? v[1] * m.n : v[1];
   m.kf_ss = v[2];
   if (spec.kf_ds_follows_kf) m.kf_ds = v[2];

@@ -615,4 +615,29 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   EXPECT_EQ(big.out.find("--method"), std::string::npos) << big.out;
 }
 
+// Each refusal names what the user typed, in its units: not the derived T_iter for --t, not the
+// simulator's keys for fixed-point's flags, degrees for --turn-angle.
+TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
+  ScratchDir dir("cli_names");
+  const std::string out = " --output " + (dir / "s.csv");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sweep --quiet --t -1" + out, "oilc: --t: must be > 0 s, got -1"},
+      {"sweep --quiet --t 0.01 --t-iter 2.4" + out, "oilc: --t-iter excludes --t"},
+      {"sweep --quiet --waypoints 100000001" + out, "oilc: --waypoints: must be whole numbers in [1, 100000000]"},
+      {"fixed-point --t-iter 1e300", "oilc: --t-iter: the closed-loop simulation needs T_iter / waypoints in [0.0001, 10] s"},
+      {"fixed-point --mass 1e-300", "oilc: --mass: must lie in [1, 1000] kg"},
+      {"eig --turn-angle 181", "oilc: --turn-angle: must lie in [-180, 180] deg, got 181"},
+  };
+  for (const auto& [args, prefix] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+  // One k_l value is a map of one column, not a "range: needs FROM < TO" error.
+  const Outcome column = run("region --quiet --kf 0:1:0.5 --kl 1 --json");
+  ASSERT_EQ(column.status, 0) << column.out;
+  EXPECT_EQ(nlohmann::json::parse(column.out)["cells"], 3);
+}
+
 }  // namespace
