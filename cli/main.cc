@@ -1,11 +1,13 @@
 // oilc: analysis and verification of VRP-OILC (online iterative learning of the VRP for
-// DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check),
+// DCM-based biped walking). Exit status: 0 success, 1 a check that failed (oilc check; oilc
+// fixed-point with rho >= 1, which has no converged offsets),
 // 2 bad input (the message names the parameter and its range), 3 a numerical failure,
 // 130 / 143 SIGINT / SIGTERM (temporary files removed).
 #include <iostream>
 #include <map>
 
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "sweeps/atomic_file.h"
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
   reg("report", "write the data behind the report's figures (see reports/make_report.py)",
       oilc::cli::add_report);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
+  oilc::cli::require_finite_numbers(app);  // no empty, NaN or infinite number reaches a command
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -17,6 +17,7 @@
 #include <utility>
 #include <vector>
 
+#include "bench/bench.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -37,6 +38,8 @@ Outcome run(const std::string& args) {
 }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
+
+using oilc::testing_support::ScratchDir;
 
 TEST(Cli, UnknownKeyIsRefusedWithExitTwoAndNoOutputFile) {
   const std::string csv = ::testing::TempDir() + "/oilc_cli_unknown.csv";
@@ -88,6 +91,44 @@ TEST(Cli, EigRefusesBadParametersByName) {
   EXPECT_NE(run("eig --kf nan").out.find("kf"), std::string::npos);
 }
 
+// NaN once meant "not given" and an empty value became 0: every real option of every command
+// now refuses both by its flag (one validator, cli/model_options.cc).
+TEST(Cli, NanInfinityAndEmptyValuesAreRefusedByTheirFlag) {
+  ScratchDir dir("cli_finite");
+  const std::string csv = dir / "s.csv";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"eig --kf-ds nan", "--kf-ds"},
+      {"eig --kl-sagittal nan", "--kl-sagittal"},
+      {"region --quiet --kf 0.5 --kl 1 --kl-sagittal nan", "--kl-sagittal"},
+      {"locus --kf-ds nan", "--kf-ds"},
+      {"boundary --kf 1 --kf-ds nan", "--kf-ds"},
+      {"sweep --quiet --kl-sagittal nan --output " + csv, "--kl-sagittal"},
+      {"fixed-point --kf-ds nan --no-simulation", "--kf-ds"},
+      {"eig --kf ''", "--kf"},
+      {"eig --waypoints ''", "--waypoints"},
+      {"check --margin '' --gains " OILC_SOURCE_DIR "/examples/toro_gains.yaml", "--margin"},
+      {"fixed-point --force-lateral ''", "--force-lateral"},
+      {"locus --from ''", "--from"},
+      {"boundary --kf ''", "--kf"},
+      {"boundary --kl nan", "--kl"},
+      {"eig --b inf", "--b"},
+      {"fit --log x.csv --sigmas -inf", "--sigmas"},
+      {"robust --gains x.yaml --scale-cap nan", "--scale-cap"},
+  };
+  for (const auto& [args, flag] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find(flag + ":"), std::string::npos) << args << ": " << r.out;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+  // Not giving the option still means "equal to --kf / --kl".
+  const Outcome given = run("eig --kf 0.8 --kl 1 --kf-ds 0.8 --json --no-norms");
+  const Outcome absent = run("eig --kf 0.8 --kl 1 --json --no-norms");
+  ASSERT_EQ(given.status, 0) << given.out;
+  ASSERT_EQ(absent.status, 0) << absent.out;
+  EXPECT_EQ(nlohmann::json::parse(given.out)["spectral_radius"], nlohmann::json::parse(absent.out)["spectral_radius"]);
+}
+
 TEST(Cli, EigJsonHasTheSpectrumFields) {
   const Outcome r = run("eig --waypoints 240 --t-iter 2.4 --kf 0.8 --kl 1 --json");
   ASSERT_EQ(r.status, 0) << r.out;
@@ -114,6 +155,20 @@ TEST(Cli, FixedPointJsonComparesTheRoutes) {
   }
   const Outcome n4 = run("fixed-point --waypoints 4 --t-iter 2.4 --kf 0.8 --kl 1 --force-lateral 30 --json");
   EXPECT_TRUE(nlohmann::json::parse(n4.out)["closed_form"].is_null());  // N = 1 only
+}
+
+TEST(Cli, FixedPointOfADivergingIterationIsNotReportedAsConverged) {
+  // k_f = 1, k_l = 2.3 at one waypoint: rho = 1.3.
+  const Outcome text = run("fixed-point --kf 1 --kl 2.3");
+  EXPECT_EQ(text.status, 1) << text.out;
+  EXPECT_EQ(text.out.find("converged VRP offsets at the first waypoint"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("diverges"), std::string::npos) << text.out;
+  const Outcome json = run("fixed-point --kf 1 --kl 2.3 --json");
+  EXPECT_EQ(json.status, 1) << json.out;
+  EXPECT_FALSE(nlohmann::json::parse(json.out)["converges"].get<bool>());
+  const Outcome stable = run("fixed-point --kf 0.8 --kl 1 --no-simulation --json");
+  ASSERT_EQ(stable.status, 0) << stable.out;
+  EXPECT_TRUE(nlohmann::json::parse(stable.out)["converges"].get<bool>());
 }
 
 TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
@@ -490,6 +545,99 @@ TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
   EXPECT_EQ(plant.status, 2);
   EXPECT_NE(plant.out.find("has no columns x_x, x_y"), std::string::npos) << plant.out;
   EXPECT_EQ(run("fit --stage dcm --log " + dcm_only).status, 0);
+}
+
+// `bench --python X` ran "X script file 2>&1" through a shell; now X is one program, run with an
+// argument vector, and its exit status is checked.
+TEST(Bench, ThePythonProgramRunsWithoutAShell) {
+  ScratchDir dir("cli_bench");
+  const std::string marker = dir / "marker";
+  const oilc::ProgramOutput injected = oilc::run_program({"touch " + marker + "; true", "script", "file"});
+  EXPECT_EQ(injected.status, -1);
+  EXPECT_NE(injected.error.find("cannot run"), std::string::npos) << injected.error;
+  EXPECT_FALSE(exists(marker));
+  const oilc::ProgramOutput failed = oilc::run_program({"/bin/sh", "-c", "echo out; echo err >&2; exit 3"});
+  EXPECT_EQ(failed.status, 3);
+  EXPECT_TRUE(failed.error.empty()) << failed.error;
+  EXPECT_NE(failed.output.find("out"), std::string::npos);
+  EXPECT_NE(failed.output.find("err"), std::string::npos);
+  const oilc::ProgramOutput literal = oilc::run_program({"/bin/echo", "a;b", "$HOME"});
+  EXPECT_EQ(literal.status, 0);
+  EXPECT_EQ(literal.output, "a;b $HOME\n");
+}
+
+// Gains and configuration files: a directory, a complex key, a missing file, an empty gains file
+// are bad input (exit 2) naming the option that gave the file, never an exception text (exit 3).
+TEST(Cli, BadFilesAreRefusedByTheOptionThatGaveThem) {
+  ScratchDir dir("cli_files");
+  std::ofstream(dir / "complex.yaml") << "{[a]: 1}\n";
+  std::ofstream(dir / "empty.yaml") << "";
+  std::ofstream(dir / "dup.yaml") << "learning:\n  kf_ss: 1\nlearning.kf_ss: 0.5\n";
+  const std::string missing = dir / "missing.yaml";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"check --gains " + dir.path(), "--gains:"},
+      {"simulate --config " + dir.path(), "--config:"},
+      {"check --gains " + (dir / "complex.yaml"), "--gains:"},
+      {"check --gains " + missing, "--gains:"},
+      {"tune --gains " + missing, "--gains:"},
+      {"robust --gains " + missing, "--gains:"},
+      {"region --quiet --kf 1 --kl 0,1 --robust " + missing, "--robust:"},
+      {"check --gains " + (dir / "empty.yaml"), "--gains:"},
+      {"check --gains " + (dir / "dup.yaml"), "learning.kf_ss:"},
+  };
+  for (const auto& [args, name] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("oilc: " + name, 0), 0u) << args << ": " << r.out;
+  }
+  // An empty configuration is every default.
+  EXPECT_EQ(run("simulate --set walk.iterations=1 --config " + (dir / "empty.yaml")).status, 0);
+}
+
+// tune validated its ranges and timings inside NLopt's objective (exit 3, "NLopt ... invalid
+// argument"); check suggested --method poly, an option it does not have.
+TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
+  const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 1 in SS, 0.5 in DS
+  for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
+           {"tune --gains " + gains + " --kl-range -1e7:1e7", "oilc: --kl-range: must lie within [-5, 5]"},
+           {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3", "oilc: --kf-ds-range: must lie within [-2, 2]"},
+           {"tune --gains " + gains + " --t-iter 100", "oilc: --t-iter: T_iter = 100 s"}}) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+    EXPECT_EQ(r.out.find("NLopt"), std::string::npos) << r.out;
+  }
+  ScratchDir dir("cli_check_big");
+  std::ofstream(dir / "big.yaml") << "walking: {t_ss: 9, t_ds: 3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
+  const Outcome big = run("check --gains " + (dir / "big.yaml"));
+  EXPECT_EQ(big.status, 2) << big.out;
+  EXPECT_EQ(big.out.rfind("oilc: walking.dt_ilc: n = 2 (T_SS + T_DS) / dt_ILC = 24000 waypoints", 0), 0u) << big.out;
+  EXPECT_EQ(big.out.find("--method"), std::string::npos) << big.out;
+}
+
+// Each refusal names what the user typed, in its units: not the derived T_iter for --t, not the
+// simulator's keys for fixed-point's flags, degrees for --turn-angle.
+TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
+  ScratchDir dir("cli_names");
+  const std::string out = " --output " + (dir / "s.csv");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"sweep --quiet --t -1" + out, "oilc: --t: must be > 0 s, got -1"},
+      {"sweep --quiet --t 0.01 --t-iter 2.4" + out, "oilc: --t-iter excludes --t"},
+      {"sweep --quiet --waypoints 100000001" + out, "oilc: --waypoints: must be whole numbers in [1, 100000000]"},
+      {"fixed-point --t-iter 1e300", "oilc: --t-iter: the closed-loop simulation needs T_iter / waypoints in [0.0001, 10] s"},
+      {"fixed-point --mass 1e-300", "oilc: --mass: must lie in [1, 1000] kg"},
+      {"eig --turn-angle 181", "oilc: --turn-angle: must lie in [-180, 180] deg, got 181"},
+  };
+  for (const auto& [args, prefix] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+  }
+  EXPECT_TRUE(dir.entries().empty());
+  // One k_l value is a map of one column, not a "range: needs FROM < TO" error.
+  const Outcome column = run("region --quiet --kf 0:1:0.5 --kl 1 --json");
+  ASSERT_EQ(column.status, 0) << column.out;
+  EXPECT_EQ(nlohmann::json::parse(column.out)["cells"], 3);
 }
 
 }  // namespace
