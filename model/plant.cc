@@ -63,7 +63,7 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
   Eigen::Vector3d external = Eigen::Vector3d::Zero();
   if (t >= dist_.force_start) external.head<2>() = dist_.force;
   if (phase.kind == PhaseKind::kDoubleSupport && phase.iteration >= 0 && phase.side != 0 &&
-      phase.transition_index != last_touchdown_phase_ && t >= phase.t_start) {
+      phase.transition_index != last_touchdown_phase_ && t + kPhaseTimeTolerance >= phase.t_start) {
     last_touchdown_phase_ = phase.transition_index;
     const double impulse = dist_.touchdown_impulse + dist_.touchdown_impulse_std * normal_(rng_);
     impulse_force_ = impulse / dist_.impulse_duration;

@@ -138,7 +138,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     const double t = static_cast<double>(j) * dt;
     const PointMassState& st = plant.state();
     const Eigen::Vector3d xi = st.com + b * st.velocity;
-    while (phase_index + 1 < plan.phases().size() && t >= plan.phases()[phase_index + 1].t_start) {
+    while (phase_index + 1 < plan.phases().size() &&
+           t + kPhaseTimeTolerance >= plan.phases()[phase_index + 1].t_start) {
       ++phase_index;  // phases advance monotonically: no search per tick
     }
     const Phase& phase = plan.phase_at(t, phase_index);

@@ -130,7 +130,7 @@ double StepPlan::iteration_duration() const {
 }
 
 const Phase& StepPlan::phase_at(double t) const {
-  auto it = std::upper_bound(phases_.begin(), phases_.end(), t,
+  auto it = std::upper_bound(phases_.begin(), phases_.end(), t + kPhaseTimeTolerance,
                              [](double value, const Phase& ph) { return value < ph.t_start; });
   if (it == phases_.begin()) return phases_.front();
   return *(it - 1);
@@ -179,7 +179,7 @@ std::vector<WaypointSample> StepPlan::waypoint_samples(double dt_ilc, long count
   std::vector<WaypointSample> out(static_cast<size_t>(count));
   for (long j = 0; j < count; ++j) {
     const double t = oilc_start_ + static_cast<double>(j) * dt_ilc;
-    const Phase& ph = phase_at(t + 1e-9 * dt_ilc);
+    const Phase& ph = phase_at(t);
     WaypointSample& w = out[static_cast<size_t>(j)];
     w.vrp = evaluate(t).vrp;
     w.single_support = ph.kind == PhaseKind::kSingleSupport;

@@ -17,6 +17,10 @@
 
 namespace oilc {
 
+/// Tolerance of the plan's phase boundaries [s]: far above the rounding of a start time summed
+/// over an hour of walking (about 1e-10 s), far below any sample time (>= 1e-5 s).
+inline constexpr double kPhaseTimeTolerance = 1e-7;
+
 enum class PhaseKind { kStartTransfer, kDoubleSupport, kSingleSupport, kStand };
 
 struct WalkParameters {
@@ -77,6 +81,9 @@ class StepPlan {
   /// The same with the phase already looked up (`phase` must be phase_at(t)); without
   /// `with_dcm` the DCM is left zero as well.
   PlanSample evaluate(double t, const Phase& phase, bool with_com, bool with_dcm = true) const;
+  /// A time within kPhaseTimeTolerance before a phase's start counts as that phase: phase
+  /// starts are sums of durations and sample times multiples of dt, and over a long walk the
+  /// two roundings drift apart by more than an ulp.
   const Phase& phase_at(double t) const;
   /// The same, given the index of the phase that holds t (as found by a caller stepping
   /// forward through time); checked in debug builds.

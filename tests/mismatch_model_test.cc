@@ -279,7 +279,7 @@ TEST(MismatchModel, AnEqualPlantHasTheNominalFixedPointAndAMismatchedOneTheSimul
   };
   for (const Case& c : {Case{0.1, 0.0, 0.02, 0, MeasurementKind::kIdeal, ErrorSignal::kMeasured},
                         Case{-0.1, 0.05, 0.0, 2, MeasurementKind::kForceSensor, ErrorSignal::kMeasured},
-                        Case{0.0, 0.0, 0.002, 1, MeasurementKind::kDcmModel, ErrorSignal::kMeasured},
+                        Case{0.0, 0.0, 0.01, 1, MeasurementKind::kDcmModel, ErrorSignal::kMeasured},
                         Case{0.2, -0.03, 0.015, 3, MeasurementKind::kIdeal, ErrorSignal::kCommanded}}) {
     IterationModel m = nominal;
     m.mode = c.mode;

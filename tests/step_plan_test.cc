@@ -128,6 +128,26 @@ TEST(StepPlan, LearningStopsFourPhasesBeforeTheEnd) {
   EXPECT_FALSE(samples[95].single_support);  // 0.95 s lies in the first DS
 }
 
+TEST(StepPlan, TheSupportPatternOfTheWaypointsRepeatsExactlyOverALongWalk) {
+  // Phase starts are summed durations, waypoint times multiples of dt_ILC: after thousands of
+  // iterations the two roundings differ by more than an ulp, and a waypoint on a boundary must
+  // still fall into the same phase in every iteration (the per-phase k_f depends on it).
+  WalkParameters p = straight();
+  p.single_support = 0.25;  // T_iter = 0.6 s, 60 waypoints; 3000 iterations = 30 min of walking
+  p.double_support = 0.05;
+  p.iterations = 3002;
+  const StepPlan plan(p);
+  const int n = 60;
+  const auto samples = plan.waypoint_samples(0.01, 3000L * n);
+  long mismatched = 0;
+  for (long j = n; j < 3000L * n; ++j) {
+    mismatched += samples[static_cast<size_t>(j)].single_support != samples[static_cast<size_t>(j % n)].single_support;
+  }
+  EXPECT_EQ(mismatched, 0);
+  const Phase& boundary = plan.phase_at(plan.phases()[5000].t_start - 1e-9);  // within the tolerance
+  EXPECT_EQ(&boundary, &plan.phases()[5000]);
+}
+
 TEST(StepPlan, RefusesNonPositiveDurations) {
   WalkParameters p = straight();
   p.single_support = 0.0;
