@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "model/errors.h"
 
@@ -370,6 +371,37 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
     out.eigenvalues[i] = mu;
   }
   return out;
+}
+
+double spectral_radius_uncertainty(const FourTermPolynomial& p, const std::vector<Complex>& roots) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const double n = static_cast<double>(p.n);
+  const Complex a = p.E + p.K;
+  const double rounding = (n + 4.0 * std::log2(n + 1.0) + 2.0) * eps;
+  double worst = 0.0;
+  for (const Complex& l : roots) {
+    const double ml = modulus(l);
+    if (ml == 0.0) continue;  // mu = 0 exactly (the closed-form roots at 0)
+    const double eta = std::max(backward_error(p, l), eps);
+    // S / |p'| in the form p = lambda^n (lambda - a) - c (lambda - E), p' = (n+1) lambda^n -
+    // n a lambda^{n-1} - c; for |lambda| > 1 both divided by lambda^n (no overflow).
+    double S, dp;
+    if (ml > 1.0) {
+      const Complex t = p.c * ipow(fast_div(1.0, l), p.n);
+      S = ml + modulus(a) + modulus(t) * (ml + p.E);
+      dp = modulus((n + 1.0) - n * a / l - t);
+    } else {
+      const Complex ln = ipow(l, p.n);
+      S = modulus(ln) * (ml + modulus(a)) + modulus(p.c) * (ml + p.E);
+      dp = modulus((n + 1.0) * ln - n * a * ln / l - p.c);
+    }
+    const double first_order = dp > 0.0 ? eta * S / dp : std::numeric_limits<double>::infinity();
+    const double dlambda = std::min(first_order, std::sqrt(eta) * std::max(1.0, ml));  // an absolute change of lambda
+    const double rel = n * dlambda / ml + rounding;  // relative uncertainty of |mu| = |lambda|^n
+    const double mu = std::pow(ml, n);
+    if (std::isfinite(mu)) worst = std::max(worst, 2.0 * rel * mu);  // an overflowing mu is far from 1
+  }
+  return worst;
 }
 
 double polynomial_spectral_radius(const FourTermPolynomial& p) {

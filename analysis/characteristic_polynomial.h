@@ -56,4 +56,13 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
 /// Spectral radius alone (the same roots; no eigenvalue list is kept).
 double polynomial_spectral_radius(const FourTermPolynomial& p);
 
+/// Numerical uncertainty of every |mu| = |lambda|^n from the roots' backward errors: to first
+/// order a root moves by eta S / |p'(lambda)| (eta its backward error, at least eps; S the sum of
+/// the moduli of p's terms), which |lambda|^n multiplies by n |lambda|^{n-1}; plus the rounding
+/// of lambda itself and of the power (about (n + 4 log2 n) eps relative), times a safety factor
+/// of 2. Returns the largest absolute uncertainty over the roots, a bound on the error of
+/// max |mu| (|max a - max b| <= max |a - b|). A double root (p' = 0) gets the sqrt(eta) of a
+/// root of multiplicity two.
+double spectral_radius_uncertainty(const FourTermPolynomial& p, const std::vector<Complex>& roots);
+
 }  // namespace oilc

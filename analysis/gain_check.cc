@@ -103,7 +103,7 @@ UncertaintyBox gain_file_uncertainty(const ParameterSet& p, bool with_file_model
 }
 
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
-                        const RobustOptions& robust) {
+                        const RobustOptions& robust, SpectrumMethod method) {
   require_in_range("--margin", margin, 0.0, 1.0);
   GainVerdict v;
   v.model = gain_file_model(p);
@@ -111,8 +111,10 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
   v.box = gain_file_uncertainty(p);
   SpectrumOptions o;
   o.max_power = max_power;
+  o.method = method;
   v.spectrum = analyse_spectrum(v.model, o);
-  v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
+  v.marginal = v.spectrum.marginal;
+  v.pass = !v.marginal && v.spectrum.spectral_radius <= 1.0 - margin;
   if (!v.box.is_point()) {
     v.robust = worst_case(v.model, v.box, robust);
     v.pass = v.pass && v.robust->spectral_radius <= 1.0 - margin;

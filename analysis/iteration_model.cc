@@ -1,6 +1,8 @@
 #include "analysis/iteration_model.h"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
@@ -141,11 +143,24 @@ bool axes_decouple(const IterationModel& m) {
   return !m.plant.is_nominal() && m.needs_plane() && m.turn_angle == 0.0;
 }
 
-std::vector<Complex> dense_spectrum(const IterationModel& m) {
-  if (!axes_decouple(m)) return dense_eigenvalues(build_iteration_matrix(m));
+// The dense route's uncertainty of any eigenvalue: dim eps ||A||_F, a backward-stable QR
+// algorithm's backward error (exact for normal matrices, to first order).
+double dense_uncertainty(const Eigen::MatrixXd& A) {
+  return static_cast<double>(A.rows()) * std::numeric_limits<double>::epsilon() * A.norm();
+}
+
+std::vector<Complex> dense_spectrum(const IterationModel& m, double* uncertainty = nullptr) {
+  if (!axes_decouple(m)) {
+    const Eigen::MatrixXd A = build_iteration_matrix(m);
+    if (uncertainty) *uncertainty = dense_uncertainty(A);
+    return dense_eigenvalues(A);
+  }
   std::vector<Complex> out;
+  if (uncertainty) *uncertainty = 0.0;
   for (bool sagittal : {true, false}) {
-    const std::vector<Complex> e = dense_eigenvalues(mismatch_iteration_matrix(lifted_spec(m, sagittal), m.plant));
+    const Eigen::MatrixXd A = mismatch_iteration_matrix(lifted_spec(m, sagittal), m.plant);
+    if (uncertainty) *uncertainty = std::max(*uncertainty, dense_uncertainty(A));
+    const std::vector<Complex> e = dense_eigenvalues(A);
     out.insert(out.end(), e.begin(), e.end());
   }
   return out;
@@ -220,6 +235,9 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
     try {
       r.eigenvalues = mismatch_polynomial_spectrum(m);
       r.method = "poly (mismatch, aberth)";
+      // No backward error comes out of that route: a heuristic of the dense route's size.
+      r.rho_uncertainty = static_cast<double>(dim) * std::numeric_limits<double>::epsilon() *
+                          std::max(1.0, spectral_radius(r.eigenvalues));
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kPolynomial) throw;
       r.reason = std::string("auto: the mismatch polynomial failed its validation (") + e.what() + "), dense";
@@ -231,22 +249,25 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
     for (const FourTermPolynomial& p : polynomials(m)) {
       const PolynomialSpectrum s = polynomial_spectrum(p);
       r.eigenvalues.insert(r.eigenvalues.end(), s.eigenvalues.begin(), s.eigenvalues.end());
+      r.rho_uncertainty = std::max(r.rho_uncertainty, spectral_radius_uncertainty(p, s.roots));
       if (finder.find(s.method) == std::string::npos) finder += (finder.empty() ? "" : "+") + s.method;
     }
     r.method = "poly (" + finder + ")";
   } else if (route == Route::kDense) {
     require_dense_route_fits(dim);
     if (axes_decouple(m)) {
-      r.eigenvalues = dense_spectrum(m);
+      r.eigenvalues = dense_spectrum(m, &r.rho_uncertainty);
       r.method = "dense (two decoupled axes)";
     } else {
       A = build_iteration_matrix(m);
       r.eigenvalues = dense_eigenvalues(*A);
+      r.rho_uncertainty = dense_uncertainty(*A);
       r.method = "dense";
     }
   }
   sort_by_modulus(r.eigenvalues);
   r.spectral_radius = spectral_radius(r.eigenvalues);
+  r.marginal = is_marginal(r.spectral_radius, r.rho_uncertainty);
   if (o.norms) {
     try {
       require_dense_route_fits(dim);
@@ -281,6 +302,24 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
       break;
   }
   return spectral_radius(dense_spectrum(m));
+}
+
+bool is_marginal(double rho, double uncertainty) { return std::abs(rho - 1.0) <= uncertainty; }
+
+RadiusEstimate spectral_radius_estimate(const IterationModel& m, SpectrumMethod method) {
+  RadiusEstimate e;
+  e.rho = spectral_radius_of(m, method);
+  e.uncertainty = std::numeric_limits<double>::quiet_NaN();
+  if (std::abs(e.rho - 1.0) <= kMarginalScreen) {
+    SpectrumOptions o;
+    o.method = method;
+    o.norms = false;
+    const SpectrumReport r = analyse_spectrum(m, o);
+    e.rho = r.spectral_radius;
+    e.uncertainty = r.rho_uncertainty;
+    e.marginal = r.marginal;
+  }
+  return e;
 }
 
 }  // namespace oilc

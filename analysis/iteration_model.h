@@ -68,6 +68,12 @@ struct SpectrumReport {
   std::string reason;                /**< why that route */
   std::optional<double> norm2;       /**< ||A||_2, when the matrix was built */
   std::optional<TransientPeak> transient;  /**< absent when rho >= 1 (unbounded) */
+  /// Numerical uncertainty of spectral_radius from the route's error: the polynomial route's
+  /// backward errors (spectral_radius_uncertainty), dim eps ||A||_F for the dense route, a
+  /// heuristic dim eps max(1, rho) for the mismatch polynomial (docs/lifted-model.md).
+  double rho_uncertainty = 0.0;
+  /// |rho - 1| <= rho_uncertainty: whether rho < 1 is not decided by the arithmetic.
+  bool marginal = false;
 };
 
 struct SpectrumOptions {
@@ -80,5 +86,23 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 
 /// Spectral radius only, by the fastest route that applies (no sorting, no norms).
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
+
+/// A result within its numerical uncertainty of 1 is "marginal": neither stable nor unstable.
+bool is_marginal(double rho, double uncertainty);
+
+struct RadiusEstimate {
+  double rho = 0.0;
+  /// Computed (as in SpectrumReport) only when rho is within kMarginalScreen of 1; NaN otherwise
+  /// (the verdict does not need it there).
+  double uncertainty = 0.0;
+  bool marginal = false;
+};
+/// Uncertainties above this are not looked for by spectral_radius_estimate (they would mean a
+/// root finder that failed its validation).
+constexpr double kMarginalScreen = 1e-6;
+
+/// The spectral radius with the marginal flag, by the route of spectral_radius_of: the sweeps'
+/// verdicts (region's marginal cells, boundary's stable stretches) go through here.
+RadiusEstimate spectral_radius_estimate(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
 
 }  // namespace oilc

@@ -29,6 +29,8 @@ nlohmann::json check_json(const GainVerdict& v) {
   nlohmann::json j;
   j["pass"] = v.pass;
   j["spectral_radius"] = s.spectral_radius;
+  j["spectral_radius_uncertainty"] = s.rho_uncertainty;
+  j["marginal"] = v.marginal;
   j["margin"] = v.margin;
   j["norm2"] = s.norm2 ? nlohmann::json(*s.norm2) : nlohmann::json(nullptr);
   j["transient_peak"] = s.transient ? nlohmann::json(s.transient->peak) : nlohmann::json(nullptr);
@@ -52,6 +54,13 @@ void print_check(std::ostream& out, const GainVerdict& v) {
   const SpectrumReport& s = v.spectrum;
   const double bound = 1.0 - v.margin;
   const double decisive = v.robust ? std::max(v.robust->spectral_radius, s.spectral_radius) : s.spectral_radius;
+  if (v.marginal) {
+    out << "FAIL (marginal)  rho = " << exact(s.spectral_radius) << " lies within its numerical uncertainty "
+        << s.rho_uncertainty << " of 1: the spectrum cannot tell stable from unstable (no learning "
+        << "contraction, at best bounded powers)  [n = " << v.model.n << ", T_iter = " << v.model.t_iter
+        << " s, " << s.method << "]\n";
+    return;
+  }
   out << (v.pass ? "PASS" : "FAIL") << "  rho = " << s.spectral_radius;
   if (v.robust) out << " nominal, worst case over the uncertainty box " << v.robust->spectral_radius;
   out << (v.pass ? " <= " : " > ") << bound << " (margin " << v.margin << ")";

@@ -12,17 +12,22 @@ namespace {
 
 using Cx = std::complex<double>;
 
-double rho_with_gain(const IterationModel& base, FreeGain free, double g, SpectrumMethod method) {
+IterationModel with_gain(const IterationModel& base, FreeGain free, double g) {
   IterationModel m = base;
   if (free == FreeGain::kLearningGain) {
     m.kl_lateral = g;
     m.kl_sagittal = base.kl_sagittal == base.kl_lateral ? g : base.kl_sagittal;
   } else {
-    const double shift = g - base.kf_ss;
+    // Constant gains stay constant: kf_ds + (g - kf_ss) rounds to a value next to g, which
+    // would turn the model into a varying-gain one (dense route, no polynomial).
+    m.kf_ds = base.constant_gains() ? g : base.kf_ds + (g - base.kf_ss);
     m.kf_ss = g;
-    m.kf_ds = base.kf_ds + shift;
   }
-  return spectral_radius_of(m, method);
+  return m;
+}
+
+double rho_with_gain(const IterationModel& base, FreeGain free, double g, SpectrumMethod method) {
+  return spectral_radius_of(with_gain(base, free, g), method);
 }
 
 }  // namespace
@@ -131,7 +136,10 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
   for (size_t i = 0; i + 1 < pts.size(); ++i) {
     const double a = pts[i], b = pts[i + 1];
     if (b - a <= 0.0) continue;
-    if (f(0.5 * (a + b)) >= 0.0) continue;
+    // A stretch is stable when rho < 1 beyond doubt at its midpoint: a marginal midpoint (rho = 1
+    // within its uncertainty, e.g. k_l = 0 with |k_f| = 1 along a whole stretch) is not.
+    const RadiusEstimate mid = spectral_radius_estimate(with_gain(m, free, 0.5 * (a + b)), method);
+    if (mid.marginal || mid.rho >= 1.0) continue;
     if (!out.intervals.empty() && out.intervals.back().hi == a) {
       out.intervals.back().hi = b;  // a tangency inside a stable stretch
     } else {

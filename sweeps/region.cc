@@ -44,6 +44,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   validate(probe);
   const auto limit = limit_threads(spec.threads);
   map.rho.assign(static_cast<size_t>(map.cells), 0.0);
+  map.marginal_cell.assign(static_cast<size_t>(map.cells), 0);
   Progress progress(std::cerr, "oilc region", nf, spec.progress);
   const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));
   for (long r0 = 0; r0 < nf; r0 += rows_per_block) {
@@ -56,8 +57,13 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       m.kf_ds = kf + (spec.base.kf_ds - spec.base.kf_ss);
       m.kl_lateral = kl;
       m.kl_sagittal = spec.base.kl_sagittal == spec.base.kl_lateral ? kl : spec.base.kl_sagittal;
-      map.rho[static_cast<size_t>(c)] =
-          spec.box.is_point() ? spectral_radius_of(m) : worst_case(m, spec.box, spec.robust, true).spectral_radius;
+      if (spec.box.is_point()) {
+        const RadiusEstimate e = spectral_radius_estimate(m);
+        map.rho[static_cast<size_t>(c)] = e.rho;
+        map.marginal_cell[static_cast<size_t>(c)] = e.marginal;
+      } else {
+        map.rho[static_cast<size_t>(c)] = worst_case(m, spec.box, spec.robust, true).spectral_radius;
+      }
     });
     progress.set_done(r1);
   }
@@ -66,6 +72,10 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     const double kf = map.kf.values[static_cast<size_t>(c / nl)];
     const double kl = map.kl.values[static_cast<size_t>(c % nl)];
     const bool rule = std::abs(kf - kl) < 1.0, stable = map.rho[static_cast<size_t>(c)] < 1.0;
+    if (map.marginal_cell[static_cast<size_t>(c)]) {
+      ++map.marginal;
+      continue;
+    }
     map.false_stable += rule && !stable;
     map.false_unstable += !rule && stable;
   }
@@ -110,7 +120,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
       const double kl = map.kl.values[static_cast<size_t>(c % nl)];
       const double r = map.rho[static_cast<size_t>(c)];
       if (!std::isfinite(r)) throw NumericalError("region: non-finite spectral radius");
-      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%d\n", kf, kl, r, r < 1.0 ? 1 : 0,
+      const bool stable = r < 1.0 && !map.marginal_cell[static_cast<size_t>(c)];
+      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%d\n", kf, kl, r, stable ? 1 : 0,
                     std::abs(kf - kl) < 1.0 ? 1 : 0);
       os << buf;
     }
@@ -125,6 +136,7 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   j["cells"] = map.cells;
   j["false_stable_cells"] = map.false_stable;
   j["false_unstable_cells"] = map.false_unstable;
+  j["marginal_cells"] = map.marginal;
   j["cell_area"] = map.cell_area;
   j["exact_rows"] = !map.rows.empty();
   if (!map.rows.empty()) {

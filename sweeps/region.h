@@ -38,6 +38,10 @@ struct RegionMap {
   long cells = 0;
   long false_stable = 0;    /**< rule stable, rho >= 1 */
   long false_unstable = 0;  /**< rule unstable, rho < 1 */
+  /// Cells whose rho lies within its numerical uncertainty of 1 (docs/lifted-model.md): neither
+  /// stable nor unstable, counted here and in neither false_* count; "stable" 0 in the CSV.
+  long marginal = 0;
+  std::vector<char> marginal_cell;  /**< row-major like rho */
   double cell_area = 0.0;   /**< dk_f dk_l of the grid (0 for lists) */
   std::vector<RowBoundary> rows;  /**< exact per-k_f comparison (constant gains only) */
   double max_rule_only = 0.0;     /**< largest per-row length the rule wrongly accepts */
