@@ -109,7 +109,7 @@ IterationModel locus_model(const LocusSpec& s, double v) {
       m.kl_sagittal = s.base.kl_sagittal == s.base.kl_lateral ? v : s.base.kl_sagittal;
       break;
     case LocusParameter::kForgettingFactor:
-      m.kf_ds = s.base.kf_ds + (v - s.base.kf_ss);
+      m.kf_ds = s.base.constant_gains() ? v : s.base.kf_ds + (v - s.base.kf_ss);  // constant stays constant
       m.kf_ss = v;
       break;
     case LocusParameter::kIterationDuration:
