@@ -111,11 +111,23 @@ TEST(CharacteristicPolynomial, ScalesToVeryManyWaypoints) {
   const PolynomialSpectrum p = polynomial_spectrum(characteristic_polynomial(w, n, 0.8, 1.0));
   ASSERT_EQ(p.eigenvalues.size(), static_cast<size_t>(n + 1));
   EXPECT_LT(p.max_backward_error, 1e-11);
-  // Sum of the roots equals E + K (Vieta), a check independent of how they were found.
-  Complex sum = 0.0;
-  for (const Complex& r : p.roots) sum += r;
+  // (The sum of the roots, E + K by Vieta, is one of the route's own acceptance checks, so a
+  // test of it cannot fail.) A second evaluation instead: a Newton step on p in long double,
+  // written from the definition, moves no root of the largest moduli or a sample of the rest.
   const FourTermPolynomial q = characteristic_polynomial(w, n, 0.8, 1.0);
-  EXPECT_LT(std::abs(sum - (q.E + q.K)), 1e-8);
+  using LC = std::complex<long double>;
+  auto newton_step = [&](Complex r) {
+    const LC l(r.real(), r.imag()), E(q.E), c(q.c.real(), q.c.imag()), K(q.K.real(), q.K.imag());
+    const LC ln = std::pow(l, n), dln = static_cast<long double>(n) * ln / l;
+    const LC value = (l - E) * (ln - c) - K * ln;
+    const LC slope = (ln - c) + (l - E) * dln - K * dln;
+    return std::abs(value / slope);
+  };
+  std::vector<Complex> roots = p.roots;
+  std::sort(roots.begin(), roots.end(), [](Complex a, Complex b) { return std::abs(a) > std::abs(b); });
+  for (size_t i = 0; i < roots.size(); i += (i < 8 ? 1 : 997)) {
+    EXPECT_LT(newton_step(roots[i]), 1e-12L * std::abs(roots[i])) << i;
+  }
   // For long iterations the eigenvalues approach k_f - k_l ((3.37), whatever n is).
   EXPECT_NEAR(spectral_radius(p.eigenvalues), 0.2, 5e-3);
 }

@@ -26,7 +26,10 @@ struct Fixture {
 
 TEST(VrpOilcLearner, ReproducesThePlanWhenItLearnsNothing) {
   Fixture f;
-  f.settings.gains.kl_sagittal = f.settings.gains.kl_lateral = 0.0;  // k_f = 1, k_l = 0
+  f.settings.gains.kl_sagittal = f.settings.gains.kl_lateral = 0.0;  // k_l = 0
+  // Zero offsets stay zero whatever k_f is (k_f itself: LearnsTheNextIterationsWaypoint...).
+  f.settings.gains.kf_single_support = 0.6;
+  f.settings.gains.kf_double_support = 0.3;
   const StepPlan plan(f.walk);
   VrpOilcLearner learner(f.settings, plan.waypoint_samples(0.01, f.samples()));
   ErrorSample err;
@@ -49,10 +52,19 @@ TEST(VrpOilcLearner, LearnsTheNextIterationsWaypointByEquation32) {
   ErrorSample err;
   err.measured = {0.02, -0.01};
   const long k = 5;  // waypoint 5 lies in SS
-  for (long tick = 0; tick <= k * 10; ++tick) learner.update(tick, plan.evaluate(0), err);
-  // v_l,1(k) - v_d,1(k) = k_f (v_l,0 - v_d,0) + K_l (v_d - v_m) with v_l,0 = v_d,0.
-  const Eigen::Vector2d expected(1.3 * 0.02, 0.7 * -0.01);
+  ASSERT_TRUE(samples[k].single_support);
+  long kds = 1;  // the first learning waypoint in DS
+  while (samples[static_cast<size_t>(kds)].single_support || !samples[static_cast<size_t>(kds)].can_learn) ++kds;
+  // Offsets of iteration 0 that are not zero, so that k_f (0.8 in SS, 0.5 in DS) matters.
+  const Eigen::Vector2d u0(0.004, -0.003), u0ds(-0.002, 0.005);
+  learner.set_initial_deviation(static_cast<int>(k), u0);
+  learner.set_initial_deviation(static_cast<int>(kds), u0ds);
+  for (long tick = 0; tick <= std::max(k, kds) * 10; ++tick) learner.update(tick, plan.evaluate(0), err);
+  // v_l,1(k) - v_d,1(k) = k_f (v_l,0 - v_d,0) + K_l (v_d - v_m).
+  const Eigen::Vector2d expected(0.8 * 0.004 + 1.3 * 0.02, 0.8 * -0.003 + 0.7 * -0.01);
   EXPECT_LT((learner.deviation(k + 240) - expected).norm(), 1e-15);
+  const Eigen::Vector2d expected_ds(0.5 * -0.002 + 1.3 * 0.02, 0.5 * 0.005 + 0.7 * -0.01);
+  EXPECT_LT((learner.deviation(kds + 240) - expected_ds).norm(), 1e-15) << "DS waypoint " << kds;
   // Waypoint 0 is not learned (Algorithm 1 starts at i = 0, t = 0 without a measurement).
   EXPECT_LT((learner.deviation(240)).norm(), 1e-15);
 }
