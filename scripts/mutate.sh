@@ -78,7 +78,7 @@ while IFS='|' read -r id file expr; do
     if ctest --test-dir "$BUILD" $CTEST_ARGS >"$LOGS/$id.log" 2>&1; then
       verdict="SURVIVED"
     else
-      verdict="KILLED ($(grep -c ' - .*(Failed\|Timeout\|SEGFAULT\|Exception)' "$LOGS/$id.log") tests: $(grep -o '[0-9]* - [A-Za-z_.]*' "$LOGS/$id.log" | head -3 | sed 's/^[0-9]* - //' | paste -sd, -))"
+      verdict="KILLED ($(grep -c ' - .*(Failed\|Timeout\|SEGFAULT\|Exception)' "$LOGS/$id.log") tests: $(grep -o '[0-9]* - [A-Za-z0-9_.]*' "$LOGS/$id.log" | head -3 | sed 's/^[0-9]* - //' | paste -sd, -))"
     fi
   fi
   mv "$target.orig" "$target"

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/iteration_model.h"
@@ -97,6 +98,25 @@ TEST(SecondRoute, LocusOverKfKeepsConstantGainsOnThePolynomialRoute) {
     for (const auto& branch : r.branches) largest = std::max(largest, std::abs(branch[k]));
     EXPECT_NEAR(largest, dense_rho(constant_gain_model(30, 2.4, r.parameters[k], 0.5)), 1e-9);
   }
+}
+
+TEST(SecondRoute, VaryingForgettingFactorGoesToTheSupportPhaseItNames) {
+  // k_f in SS and DS differ: the model's matrix against a LiftedSpec with per-waypoint gains
+  // assigned by hand from the step plan's SS/DS pattern (n = 15: no waypoint on a phase change).
+  IterationModel m = constant_gain_model(15, 2.4, 0.95, 0.6);
+  m.kf_ds = 0.4;
+  const std::vector<bool> ss = single_support_pattern(15, 2.4, 0.25);
+  const long in_ss = std::count(ss.begin(), ss.end(), true);
+  // 0.9 s SS and 0.3 s DS per step at 0.16 s per waypoint: 11 or 12 of 15 in SS.
+  EXPECT_GE(in_ss, 11);
+  EXPECT_LE(in_ss, 12);
+  LiftedSpec hand;
+  hand.n = 15;
+  hand.T = 2.4 / 15;
+  hand.gains.clear();
+  for (bool s_phase : ss) hand.gains.push_back({s_phase ? 0.95 : 0.4, 0.6});
+  EXPECT_LT((build_iteration_matrix(m) - iteration_matrix(hand)).cwiseAbs().maxCoeff(), 1e-13);
+  EXPECT_NEAR(spectral_radius_of(m), spectral_radius(dense_eigenvalues(iteration_matrix(hand))), 1e-12);
 }
 
 Eigen::MatrixXd some_iteration_matrix(double kf, double kl) {

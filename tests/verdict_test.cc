@@ -7,10 +7,12 @@
 #include <sstream>
 #include <string>
 
+#include "analysis/characteristic_polynomial.h"
 #include "analysis/gain_check.h"
 #include "analysis/iteration_model.h"
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "model/errors.h"
 #include "reports/gain_check_output.h"
 #include "sweeps/boundary.h"
 #include "sweeps/region.h"
@@ -123,6 +125,38 @@ TEST(Marginal, RegionCountsMarginalCellsApart) {
   long flagged = 0;
   for (char c : map.marginal_cell) flagged += c;
   EXPECT_EQ(flagged, 1);
+}
+
+TEST(Marginal, PolynomialUncertaintyCoversPerturbedRoots) {
+  // Roots scaled by (1 + delta): |mu| = (1 + delta)^n, so max |mu| is off by about n delta from
+  // the true rho = 1 (k_f = 1, k_l = 0). The uncertainty from those roots' backward errors must
+  // cover that, and not by orders of magnitude more.
+  for (int n : {60, 400}) {
+    const WaypointInterval w = waypoint_interval(2.4 / n, 0.3112, 4.0);
+    const FourTermPolynomial p = characteristic_polynomial(w, n, 1.0, 0.0);
+    std::vector<Complex> roots = polynomial_spectrum(p).roots;
+    for (double delta : {1e-12, 1e-9}) {
+      std::vector<Complex> moved = roots;
+      for (Complex& r : moved) r *= 1.0 + delta;
+      double rho = 0.0;
+      for (const Complex& r : moved) rho = std::max(rho, std::pow(std::abs(r), n));
+      const double u = spectral_radius_uncertainty(p, moved);
+      EXPECT_GE(u, std::abs(rho - 1.0)) << n << " " << delta;
+      EXPECT_LT(u, 100.0 * std::abs(rho - 1.0)) << n << " " << delta;
+    }
+  }
+}
+
+TEST(GainFile, MarginOutsideZeroToOneIsRefusedByName) {
+  for (double margin : {-0.01, 1.01, std::nan("")}) {
+    try {
+      check_gains(gains_file({}), margin, 10);
+      ADD_FAILURE() << "margin " << margin << " accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("--margin"), std::string::npos) << e.what();
+    }
+  }
+  EXPECT_NO_THROW(check_gains(gains_file({}), 1.0, 10));
 }
 
 // ---- The gains file's mapping (gain_file_model) against models built by hand -------------
