@@ -59,7 +59,11 @@ void print_check(std::ostream& out, const GainVerdict& v) {
         << s.rho_uncertainty << " of 1: the spectrum cannot tell stable from unstable (no learning "
         << "contraction, at best bounded powers)  [n = " << v.model.n << ", T_iter = " << v.model.t_iter
         << " s, " << s.method << "]\n";
-    return;
+    if (v.robust) {
+      out << "  worst case over the uncertainty box: rho = " << v.robust->spectral_radius << " at "
+          << errors_text(v.robust->point) << "\n";
+    }
+    return;  // no "diverges" note: rho = 1 within the arithmetic is not divergence
   }
   out << (v.pass ? "PASS" : "FAIL") << "  rho = " << s.spectral_radius;
   if (v.robust) out << " nominal, worst case over the uncertainty box " << v.robust->spectral_radius;
