@@ -115,7 +115,7 @@ std::optional<UncertaintyBox> gain_file_uncertainty(const ParameterSet& p, const
 }
 
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
-                        const RobustOptions& robust) {
+                        const RobustOptions& robust, SpectrumMethod method) {
   require_in_range("--margin", margin, 0.0, 1.0);
   GainVerdict v;
   v.model = gain_file_model(p);
@@ -123,6 +123,7 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
   const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, v.model.plant);
   SpectrumOptions o;
   o.max_power = max_power;
+  o.method = method;
   try {
     v.spectrum = analyse_spectrum(v.model, o);
   } catch (const InputError& e) {
@@ -131,7 +132,8 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
     throw InputError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
                                            " waypoints: " + std::string(e.what()).substr(e.parameter().size() + 2));
   }
-  v.pass = v.spectrum.spectral_radius <= 1.0 - margin;
+  v.marginal = v.spectrum.marginal;
+  v.pass = !v.marginal && v.spectrum.spectral_radius <= 1.0 - margin;
   if (box) {  // every given range, also one of zero width, is where the robot may be
     v.box = *box;
     v.robust = worst_case(v.model, v.box, robust);
