@@ -218,11 +218,13 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   }
   // Newton steps in extended precision against the untruncated coefficients: the plant's
   // poles near 1 make the double coefficients cancel there, for the roots within 1 % of the
-  // largest modulus (their mu = lambda^n are within a factor 0.99^n of rho). The polished root is kept where it
-  // converged and lowers the extended backward error (not at the roots the truncation put at or
-  // near zero, which stay roots of the truncated polynomial).
-  double largest = 0.0;
-  for (const Complex& r : z) largest = std::max(largest, std::abs(r));
+  // largest modulus (their mu = lambda^n are within a factor 0.99^n of rho; the roots the
+  // truncation put at or near zero stay roots of the truncated polynomial). The polished root
+  // is kept where it lowers the extended backward error.
+  double largest = 0.0;  // over the eigenvalue roots: 1/gamma is larger and not one of them
+  for (const Complex& r : z) {
+    if (std::abs(r - p.spurious) > 1e-7 * p.spurious) largest = std::max(largest, std::abs(r));
+  }
   for (Complex& r : z) {
     if (r == Complex(0.0) || input.P_extended.empty()) continue;
     if (!(backward_error(p, r) <= 1e-10)) {
@@ -248,8 +250,7 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
       x -= step;
     }
     const Complex polished(static_cast<double>(x.real()), static_cast<double>(x.imag()));
-    const double polished_error = extended_backward_error(input, polished);
-    if (polished_error <= 1e-10 && polished_error < extended_backward_error(input, r)) r = polished;
+    if (extended_backward_error(input, polished) < extended_backward_error(input, r)) r = polished;
   }
   // Validation: finite, small backward error, the sum of the roots, the spurious root present.
   size_t spurious = z.size();
