@@ -1,0 +1,89 @@
+#!/usr/bin/python3
+"""Checks the data behind the report (`oilc report --output DIR`): each figure's CSV has the
+promised columns, finite numbers in their physical ranges and internally consistent values,
+and each claim has a verdict and the numbers it was computed from. Usage: check_report_data.py DIR
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+folder = sys.argv[1]
+failures = []
+
+
+def rows(name, header):
+    with open(os.path.join(folder, name), newline="") as f:
+        reader = csv.reader(f)
+        got = next(reader)
+        if got != header:
+            failures.append(f"{name}: header {got}, expected {header}")
+            return []
+        out = [dict(zip(header, r)) for r in reader]
+    if not out:
+        failures.append(f"{name}: no rows")
+    return out
+
+
+def number(name, row, key, lo=-math.inf, hi=math.inf):
+    try:
+        v = float(row[key])
+    except ValueError:
+        failures.append(f"{name}: {key} = {row[key]!r} is not a number")
+        return 0.0
+    if not math.isfinite(v) or not lo <= v <= hi:
+        failures.append(f"{name}: {key} = {v} outside [{lo}, {hi}]")
+    return v
+
+
+EIG = ["config", "waypoints", "t_iter", "T", "kf", "kl", "b", "kxi", "eig", "re", "im", "abs"]
+for name in ["fig3_4.csv", "fig3_5.csv", "fig3_7.csv"]:
+    for r in rows(name, EIG):
+        a = number(name, r, "abs", 0.0)
+        re, im = number(name, r, "re"), number(name, r, "im")
+        if abs(math.hypot(re, im) - a) > 1e-9 * max(1.0, a):
+            failures.append(f"{name}: |re + i im| != abs in config {r['config']}")
+        number(name, r, "T", 0.0)
+LOCUS = ["kl", "branch", "re", "im", "abs", "is_max"]
+for name in ["fig3_6.csv", "fig3_8.csv"]:
+    for r in rows(name, LOCUS):
+        a = number(name, r, "abs", 0.0)
+        if abs(math.hypot(number(name, r, "re"), number(name, r, "im")) - a) > 1e-9 * max(1.0, a):
+            failures.append(f"{name}: |re + i im| != abs at k_l = {r['kl']}")
+REGION = ["kf", "kl", "spectral_radius", "stable", "rule_stable"]
+for name in ["region_240_1.2.csv", "region_240_1.8.csv", "region_240_2.4.csv"]:
+    for r in rows(name, REGION):
+        rho = number(name, r, "spectral_radius", 0.0)
+        if r["stable"] == "1" and not rho < 1.0:
+            failures.append(f"{name}: stable cell with rho = {rho}")
+        if (r["rule_stable"] == "1") != (abs(float(r["kf"]) - float(r["kl"])) < 1.0):
+            failures.append(f"{name}: rule flag wrong at ({r['kf']}, {r['kl']})")
+for r in rows("robust_region_2.4.csv", ["kf", "kl", "worst_spectral_radius", "stable", "rule_stable"]):
+    if r["stable"] == "1" and not number("robust_region_2.4.csv", r, "worst_spectral_radius", 0.0) < 1.0:
+        failures.append("robust_region_2.4.csv: stable cell with worst rho >= 1")
+ITER = ["run", "iteration", "e_m", "e_c", "e_true"]
+for name in ["sim_fig4_4.csv", "sim_fig4_5.csv"]:
+    for r in rows(name, ITER):
+        for key in ["e_m", "e_c", "e_true"]:
+            number(name, r, key, 0.0, 10.0)  # average VRP errors [m]
+for r in rows("robust_sensitivity.csv", ["gains", "mode", "error", "value", "spectral_radius"]):
+    number("robust_sensitivity.csv", r, "spectral_radius", 0.0, 1e6)
+for r in rows("robust_tolerance.csv", ["gains", "mode", "error", "direction", "limit", "within_range"]):
+    number("robust_tolerance.csv", r, "limit")
+
+with open(os.path.join(folder, "claims.json")) as f:
+    claims = json.load(f)
+if len(claims) < 15:
+    failures.append(f"claims.json: {len(claims)} claims")
+for c in claims:
+    for key in ["id", "source", "statement", "measured", "verdict", "command"]:
+        if not c.get(key):
+            failures.append(f"claim {c.get('id')}: empty {key}")
+    if not any(ch.isdigit() for ch in c.get("measured", "")):
+        failures.append(f"claim {c.get('id')}: the measured text holds no number")
+
+if failures:
+    print("\n".join(failures[:40]))
+    sys.exit(1)
+print(f"report data ok: {len(claims)} claims")
