@@ -1,5 +1,5 @@
 #pragma once
-// The four-term characteristic polynomial of the step map M for constant gains (SPEC section 3):
+// The four-term characteristic polynomial of the step map M for constant gains (docs/lifted-model.md):
 //
 //   p(lambda) = (lambda - E)(lambda^n - c) - K lambda^n,   c = k_f - k_l,
 //                                                          K = k_l zeta E w_n,

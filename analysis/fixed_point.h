@@ -21,7 +21,7 @@ struct VrpOffsets {
 };
 
 /// (3.65)-(3.73) with v_d = xi_d = 0 (deviations): the thesis's phi, kappa, psi, varpi, eta,
-/// e (the "rho with a tail" of (3.72), SPEC section 4) and F, then (3.72) for v_m and (3.73) for
+/// e (the "rho with a tail" of (3.72), read as in docs/thesis-claims.md) and F, then (3.72) for v_m and (3.73) for
 /// v_c. In the measured mode v_c follows from v_m - d; in the commanded mode v_m = v_c + d.
 /// InputError when eta = 1 (no fixed point).
 VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, double kl,
@@ -40,7 +40,7 @@ FixedPoint lifted_fixed_point(const LiftedSpec& spec, double d);
 /// UMFPACK. Analysis terminal only (InputError for the printed one).
 FixedPoint sparse_periodic_fixed_point(const LiftedSpec& spec, double d);
 
-/// The VRP disturbance of a constant external force: d = v_m - v_c = -b^2 F / m [m] (SPEC 6).
+/// The VRP disturbance of a constant external force: d = v_m - v_c = -b^2 F / m [m] (docs/model.md).
 double disturbance_of_force(double force, double b, double mass);
 
 }  // namespace oilc

@@ -1,5 +1,5 @@
 #pragma once
-// The lifted model of VRP-OILC (thesis Section 3.2, SPEC section 3), built numerically.
+// The lifted model of VRP-OILC (thesis Section 3.2, docs/lifted-model.md), built numerically.
 //
 // Deviations from the original reference: u_j = v_l(j) - v_d(j) at waypoint j and
 // x = xi - xi_d (measured DCM). State at waypoint instant k: s_k = (x_k, u_k, ..., u_{k+n-1}).
@@ -97,7 +97,7 @@ struct AffineIterationMap {
 Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf,
                                                 double kl);
 
-/// The step map M of one waypoint (SPEC section 3), (n+1) x (n+1).
+/// The step map M of one waypoint (docs/lifted-model.md), (n+1) x (n+1).
 Eigen::MatrixXd step_map(const LiftedSpec& spec, int waypoint);
 
 /// The iteration matrix A, product of the n step maps of one iteration, (n+1) x (n+1).
@@ -111,7 +111,7 @@ AffineIterationMap iteration_affine_map(const LiftedSpec& spec, double d);
 Eigen::MatrixXd planar_iteration_matrix(const PlanarLiftedSpec& spec);
 
 /// Weights of the learned DCM before (n entries) and after (n+1 entries) learning at a
-/// waypoint; the printed terminal of Algorithm 1 changes the last ones (SPEC section 5).
+/// waypoint; the printed terminal of Algorithm 1 changes the last ones (docs/model.md).
 struct ReferenceWeights {
   std::vector<double> before;
   std::vector<double> after;

@@ -1,8 +1,8 @@
 #pragma once
 // The one place where the thesis's numbers live. Every other file refers to these names.
 // Source: S. Wang, "Online Virtual Repellent Point Adaptation for Biped Walking Using
-// Iterative Learning Control", master's thesis, TUM/DLR 2021 (shared/thesis), and
-// shared/SPEC.md section 1.
+// Iterative Learning Control", master's thesis, TUM/DLR 2021; docs/configuration.md
+// lists these values beside the toolkit's own choices.
 
 namespace oilc::defaults {
 

@@ -1,8 +1,8 @@
 #pragma once
 // Online learners of the VRP reference.
 //
-// VrpOilcLearner is Algorithm 1 of the thesis (Section 3.1.2) with the analysis semantics of
-// SPEC section 5: at waypoint instant k it learns waypoint k+n of the next iteration (3.2) or
+// VrpOilcLearner is Algorithm 1 of the thesis (Section 3.1.2) with the semantics of the
+// analysis (docs/model.md): at waypoint instant k it learns waypoint k+n of the next iteration (3.2) or
 // (3.13), stores it in a list of n+1 waypoints and recomputes the learned DCM through all known
 // waypoints (lines 23-26), the newest learned one included, anchored at the original reference
 // beyond it. The printed terminal of line 20 (anchor at the original DCM of the newest
@@ -22,7 +22,7 @@
 namespace oilc {
 
 enum class ErrorSignal { kMeasured, kCommanded };    /**< (3.2) or (3.13) */
-enum class TerminalAnchor { kAnalysis, kPrinted };   /**< SPEC section 5 */
+enum class TerminalAnchor { kAnalysis, kPrinted };   /**< docs/model.md */
 
 struct LearnerGains {
   double kf_single_support = 1.0;  /**< forgetting factor k_f in SS [-] */

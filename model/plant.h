@@ -1,5 +1,5 @@
 #pragma once
-// Point-mass plant of the closed-loop simulation (SPEC section 6): the CoM x with
+// Point-mass plant of the closed-loop simulation (docs/model.md): the CoM x with
 // m x_dd = F_contact + m g + F_ext, the realisation of the commanded force F_c (2.5) by the
 // contacts with model errors, the disturbances, and the three VRP measurements of Section 2.1.4.
 #include <Eigen/Core>

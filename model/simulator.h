@@ -1,5 +1,5 @@
 #pragma once
-// Closed-loop point-mass simulation of DCM walking with an online VRP learner (SPEC section 6):
+// Closed-loop point-mass simulation of DCM walking with an online VRP learner (docs/model.md):
 // step plan -> learner (Algorithm 1) -> DCM controller (3.3) -> commanded force (2.5) ->
 // contacts with model errors -> point mass with disturbances -> VRP measurement -> learner.
 #include <Eigen/Core>

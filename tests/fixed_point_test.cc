@@ -24,7 +24,7 @@ LiftedSpec spec(int n, double t_iter, double kf, double kl, ErrorSignal mode) {
 }
 
 TEST(FixedPoint, DisturbanceOfAPushIsMinusBSquaredFOverM) {
-  EXPECT_NEAR(kD, -0.0375, 1e-4);  // SPEC section 6: 30 N on 77.5 kg
+  EXPECT_NEAR(kD, -0.0375, 1e-4);  // docs/model.md: 30 N on 77.5 kg
 }
 
 TEST(FixedPoint, ClosedFormsOf372And373MatchTheLiftedFixedPoint) {

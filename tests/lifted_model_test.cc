@@ -207,7 +207,7 @@ TEST(LiftedModel, PrintedTerminalChangesTheSpectrum) {
   s.terminal = TerminalAnchor::kPrinted;
   const double printed = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
   EXPECT_GT(std::abs(analysis - printed), 1e-4);
-  // The printed matrix by the recurrences with the printed weights (SPEC section 5).
+  // The printed matrix by the recurrences with the printed weights (docs/model.md).
   const ReferenceWeights rw = reference_weights(waypoint_interval(s.T, s.b, s.kxi), s.n, s.terminal);
   EXPECT_LT((iteration_matrix(s) - matrix_by_hand(s, s.n, 0, &rw)).cwiseAbs().maxCoeff(), 1e-12);
   // The weights from the recursion xi_k = alpha v_k + beta v_{k+1} + gamma xi_{k+1} (2.8) with
