@@ -24,7 +24,7 @@ oilc_test(sweeps_test sweeps_test.cc)
 add_test(NAME report_renders
          COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
                  $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
-set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 600)
+set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500)  # about 8 min under ASan
 oilc_test(tuning_fit_test tuning_fit_test.cc)
 oilc_test(mismatch_model_test mismatch_model_test.cc)
 oilc_test(robustness_test robustness_test.cc)
