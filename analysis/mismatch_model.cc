@@ -27,10 +27,6 @@ double height_scale(const PlantMismatch& p, double b, double gravity) {
   return (dz + p.height_error) / dz;
 }
 
-double force_scale(const PlantMismatch& p, double b, double gravity) {
-  return height_scale(p, b, gravity) / (1.0 + p.mass_error);
-}
-
 namespace {
 void require_key_range(const std::string& flag, const std::string& key, double value) {
   const ParameterSpec& s = simulation_parameter(key);
@@ -62,16 +58,6 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
   } else if (p.delay_samples > 0) {
     throw InputError("delay-samples", "a delay in control samples needs --sample-time > 0");
   }
-}
-
-std::string first_mismatch_flag(const PlantMismatch& p) {
-  if (p.mass_error != 0.0) return "mass-error";
-  if (p.height_error != 0.0) return "height-error";
-  if (p.actuation_lag != 0.0) return "actuation-lag";
-  if (p.delay_samples != 0) return "delay-samples";
-  if (p.measurement != MeasurementKind::kIdeal) return "measurement";
-  if (p.sample_time != 0.0) return "sample-time";
-  return "";
 }
 
 const char* measurement_name(MeasurementKind kind) {

@@ -48,17 +48,11 @@ struct UncertaintyBox {
 
 /// h = (dz + height_error) / dz, the scale of the realised horizontal force, dz = b^2 g.
 double height_scale(const PlantMismatch& p, double b, double gravity);
-/// kappa = h / (1 + mass_error): x_dd = kappa f / b^2.
-double force_scale(const PlantMismatch& p, double b, double gravity);
 
 /// The parameter names and ranges are the simulator's keys (model.mass_error, ...), named as
 /// the command-line flags (--mass-error, ...). A sampled plant needs T / sample_time whole; a
 /// delay needs sample_time > 0. InputError otherwise.
 void validate(const PlantMismatch& p, double waypoint_duration);
-
-/// The command-line flag of the first field that differs from the nominal plant ("" if none),
-/// for messages that must name what the user typed.
-std::string first_mismatch_flag(const PlantMismatch& p);
 
 /// "ideal", "force-sensor", "dcm-model" and back (InputError naming `name` for other text).
 const char* measurement_name(MeasurementKind kind);
