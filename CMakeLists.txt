@@ -38,13 +38,14 @@ include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(model)
 add_subdirectory(analysis)
+add_subdirectory(io)
 add_subdirectory(sweeps)
 add_subdirectory(reports)
 add_subdirectory(bench)
 
 # Everything the front end, the benchmarks and the tests link against.
 add_library(oilc_all INTERFACE)
-target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_sweeps oilc_reports oilc_bench)
+target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_io oilc_sweeps oilc_reports oilc_bench)
 
 add_subdirectory(cli)
 

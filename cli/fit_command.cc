@@ -8,7 +8,7 @@
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "reports/fit_output.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 
 namespace oilc::cli {
 

@@ -10,7 +10,7 @@
 #include "cli/model_options.h"
 #include "model/errors.h"
 #include "oilc_version.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 
 int main(int argc, char** argv) {
   oilc::install_temporary_file_cleanup();  // SIGINT / SIGTERM: no temporary left, exit 130 / 143

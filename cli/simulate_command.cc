@@ -3,7 +3,7 @@
 #include "cli/commands.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 
 namespace oilc::cli {
 

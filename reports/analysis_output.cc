@@ -4,7 +4,7 @@
 #include <iomanip>
 
 #include "oilc_version.h"
-#include "sweeps/model_json.h"
+#include "io/model_json.h"
 
 namespace oilc {
 

@@ -3,7 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "sweeps/model_json.h"
+#include "io/model_json.h"
 
 namespace oilc {
 namespace {

@@ -14,7 +14,7 @@
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "reports/simulation_output.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"

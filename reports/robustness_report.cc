@@ -8,7 +8,7 @@
 
 #include "analysis/robustness.h"
 #include "reports/scenarios.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sweeps/region.h"
 
 namespace oilc {

@@ -15,6 +15,9 @@ PACKAGES=(
   nlohmann-json3-dev       # JSON output
   libyaml-cpp-dev          # YAML configuration files
   libtbb-dev               # parallel sweeps
+  libspectra-dev           # Arnoldi eigenvalues of large lifted systems
+  pybind11-dev python3-pybind11 python3-pytest   # the Python module and its tests
+  python3-scipy            # independent cross-checks in the Python tests
   python3 python3-numpy python3-matplotlib   # report figures, numpy cross-check in bench
 )
 

@@ -230,8 +230,8 @@ LocusResult compute_locus(const LocusSpec& s) {
 #include <nlohmann/json.hpp>
 
 #include "oilc_version.h"
-#include "sweeps/atomic_file.h"
-#include "sweeps/model_json.h"
+#include "io/atomic_file.h"
+#include "io/model_json.h"
 
 namespace oilc {
 

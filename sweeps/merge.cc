@@ -10,8 +10,8 @@
 #include <nlohmann/json.hpp>
 
 #include "model/errors.h"
-#include "sweeps/atomic_file.h"
-#include "sweeps/checksum.h"
+#include "io/atomic_file.h"
+#include "io/checksum.h"
 #include "sweeps/grid.h"
 #include "sweeps/sweep.h"
 

@@ -13,8 +13,8 @@
 
 #include "model/errors.h"
 #include "oilc_version.h"
-#include "sweeps/atomic_file.h"
-#include "sweeps/model_json.h"
+#include "io/atomic_file.h"
+#include "io/model_json.h"
 #include "sweeps/progress.h"
 #include "sweeps/threads.h"
 

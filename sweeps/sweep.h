@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
-#include "sweeps/checksum.h"
+#include "io/checksum.h"
 #include "sweeps/grid.h"
 
 namespace oilc {

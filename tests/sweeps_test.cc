@@ -15,9 +15,9 @@
 
 #include "analysis/iteration_model.h"
 #include "model/errors.h"
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 #include "sweeps/boundary.h"
-#include "sweeps/checksum.h"
+#include "io/checksum.h"
 #include "sweeps/grid.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"

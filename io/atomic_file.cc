@@ -1,4 +1,4 @@
-#include "sweeps/atomic_file.h"
+#include "io/atomic_file.h"
 
 #include <fcntl.h>
 #include <signal.h>

@@ -1,4 +1,4 @@
-#include "sweeps/model_json.h"
+#include "io/model_json.h"
 
 #include <cmath>
 

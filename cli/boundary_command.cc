@@ -1,0 +1,58 @@
+#include <iostream>
+#include <optional>
+
+#include "analysis/gain_check.h"
+#include "cli/commands.h"
+#include "cli/model_options.h"
+#include "io/atomic_file.h"
+#include "model/errors.h"
+#include "model/parameters.h"
+#include "reports/sweep_output.h"
+#include "sweeps/sweep.h"
+
+namespace oilc::cli {
+
+Action add_boundary(CLI::App& app) {
+  struct Opts {
+    ModelOptions model;
+    std::optional<double> kf, kl;
+    std::string range = "-5:5";
+    bool critical = false, json = false;
+    std::string t_range = "0.01:10";
+    double tolerance = 1e-9;
+  };
+  auto o = std::make_shared<Opts>();
+  add_model_options(app, o->model, false);
+  add_optional_real(app, "--kf", o->kf, "fix k_f and find the stable k_l intervals");
+  add_optional_real(app, "--kl", o->kl, "fix k_l and find the stable k_f intervals");
+  app.add_option("--range", o->range, "search range FROM:TO of the free gain")->capture_default_str();
+  app.add_flag("--critical-t-iter", o->critical, "with --kf and --kl: T_iter where rho crosses 1");
+  app.add_option("--t-range", o->t_range, "search range FROM:TO of T_iter [s]")->capture_default_str();
+  app.add_option("--tolerance", o->tolerance, "accuracy of the ends")->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    IterationModel m = o->model.model();
+    const bool has_kf = o->kf.has_value(), has_kl = o->kl.has_value();
+    if (has_kf) m.kf_ss = m.kf_ds = *o->kf;
+    if (o->model.kf_ds) m.kf_ds = *o->model.kf_ds;
+    if (has_kl) m.kl_lateral = m.kl_sagittal = *o->kl;
+    if (o->model.kl_sagittal) m.kl_sagittal = *o->model.kl_sagittal;
+    if (o->critical) {
+      if (!has_kf || !has_kl) throw InputError("--critical-t-iter", "needs both --kf and --kl");
+      const auto [lo, hi] = parse_range("--t-range", o->t_range);
+      const CriticalDuration c = critical_iteration_duration(m, lo, hi, 600, o->tolerance);
+      if (o->json) std::cout << critical_json(m, c).dump(2) << "\n";
+      else print_critical(std::cout, m, c);
+      return 0;
+    }
+    if (has_kf == has_kl) throw InputError("--kf/--kl", "give exactly one of them (the other is free)");
+    const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
+    const auto [lo, hi] = parse_range("--range", o->range);
+    const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
+    if (o->json) std::cout << intervals_json(m, free, s).dump(2) << "\n";
+    else print_intervals(std::cout, m, free, s);
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

@@ -1,0 +1,54 @@
+#include <iostream>
+#include <optional>
+
+#include "analysis/gain_check.h"
+#include "cli/commands.h"
+#include "cli/model_options.h"
+#include "io/atomic_file.h"
+#include "model/errors.h"
+#include "model/parameters.h"
+#include "reports/sweep_output.h"
+#include "sweeps/sweep.h"
+
+namespace oilc::cli {
+
+Action add_region(CLI::App& app) {
+  struct Opts {
+    ModelOptions model;
+    RegionSpec spec;
+    std::string output, robust;
+    bool json = false, quiet = false;
+  };
+  auto o = std::make_shared<Opts>();
+  add_model_options(app, o->model, false);
+  app.add_option("--robust", o->robust,
+                 "YAML with an uncertainty: block (a gains file): map the worst case over its box");
+  app.add_option("--kf", o->spec.kf, "k_f grid FROM:TO:STEP or list")->capture_default_str();
+  app.add_option("--kl", o->spec.kl, "k_l grid FROM:TO:STEP or list")->capture_default_str();
+  app.add_option("--output", o->output, "CSV of the map (and a JSON sidecar)");
+  app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
+  app.add_flag("--json", o->json, "print the summary as JSON");
+  app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  return [o]() {
+    RegionSpec s = o->spec;
+    s.base = o->model.model();
+    s.progress = !o->quiet;
+    if (!o->robust.empty()) {
+      ParameterSet p(gain_file_parameters());
+      p.load_yaml(o->robust, "--robust", false);
+      s.box = gain_file_uncertainty(p, s.base.plant, false);
+      if (!s.box) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: block");
+      if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {
+        throw InputError("--robust", "'" + o->robust + "' has a delay range (uncertainty.delay_samples): it needs --sample-time > 0");
+      }
+    }
+    if (!o->output.empty()) check_output_pair(o->output);
+    const RegionMap map = compute_region(s);
+    if (!o->output.empty()) write_region_csv(s, map, o->output);
+    if (o->json) std::cout << region_json(s, map).dump(2) << "\n";
+    else print_region(std::cout, s, map);
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

@@ -1,0 +1,6 @@
+# General input/output used by sweeps/, reports/ and cli/: files committed whole or not at all,
+# checksums of their bytes, and the JSON form of a model's parameters.
+add_library(oilc_io
+  atomic_file.cc
+  model_json.cc)
+target_link_libraries(oilc_io PUBLIC oilc_analysis nlohmann_json::nlohmann_json)
