@@ -48,6 +48,8 @@ add_library(oilc_all INTERFACE)
 target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_io oilc_sweeps oilc_reports oilc_bench)
 
 add_subdirectory(cli)
+add_subdirectory(python)
+include(cmake/oilc_install.cmake)
 
 enable_testing()
 add_subdirectory(tests)

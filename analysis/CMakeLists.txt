@@ -16,3 +16,4 @@ target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LI
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's
 # inner loop; every result is checked for finiteness explicitly.
 set_source_files_properties(characteristic_polynomial.cc PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
+add_library(oilc::analysis ALIAS oilc_analysis)  # the name it has when installed (cmake/oilc_install.cmake)

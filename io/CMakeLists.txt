@@ -4,3 +4,4 @@ add_library(oilc_io
   atomic_file.cc
   model_json.cc)
 target_link_libraries(oilc_io PUBLIC oilc_analysis nlohmann_json::nlohmann_json)
+add_library(oilc::io ALIAS oilc_io)  # the name it has when installed (cmake/oilc_install.cmake)

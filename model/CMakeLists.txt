@@ -6,5 +6,6 @@ add_library(oilc_model
   plant.cc
   simulator.cc
   parameters.cc)
-target_include_directories(oilc_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_include_directories(oilc_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(oilc_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+add_library(oilc::model ALIAS oilc_model)  # the name it has when installed (cmake/oilc_install.cmake)

@@ -32,3 +32,4 @@ oilc_test(mismatch_polynomial_test mismatch_polynomial_test.cc)
 oilc_test(log_fit_test log_fit_test.cc)
 oilc_test(verdict_test verdict_test.cc)
 oilc_test(second_route_test second_route_test.cc)
+include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel

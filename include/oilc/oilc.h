@@ -1,0 +1,18 @@
+#pragma once
+// Umbrella header of the oilc library (docs/library.md): the robot-side entry points of the
+// model and analysis modules. Link oilc::model and oilc::analysis.
+//
+// Stable entry points:
+//   oilc::VrpOilcLearner        the online learner of Algorithm 1 (model/learner.h); update()
+//                               allocates nothing, for a real-time loop
+//   oilc::StepPlan              the step plan that gives the learner its waypoints (model/step_plan.h)
+//   oilc::constant_gain_model   the one-axis iteration model with constant gains
+//   oilc::spectral_radius_of    rho of the iteration matrix by the fastest route that applies
+//   oilc::analyse_spectrum      rho, eigenvalues, ||A||_2, transient peak (analysis/iteration_model.h)
+//   oilc::InputError            bad input, naming the parameter (model/errors.h)
+// Higher modules (io, sweeps, reports) are included by their own headers, e.g. "sweeps/sweep.h".
+#include "oilc_version.h"
+#include "model/errors.h"
+#include "model/learner.h"
+#include "model/step_plan.h"
+#include "analysis/iteration_model.h"

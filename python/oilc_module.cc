@@ -1,0 +1,623 @@
+// The compiled part of the Python module `oilc` (docs/python.md). Each function does what the
+// matching `oilc` command does with the same library calls (cli/*_command.cc) and returns the
+// command's JSON object as a dict, with the arrays as numpy arrays; python/oilc/__init__.py
+// wraps the dicts into result objects. Keyword arguments are the command's options with '-'
+// written '_'. oilc::InputError becomes oilc.InputError (a ValueError) naming the argument as
+// the Python caller wrote it; oilc::NumericalError becomes oilc.NumericalError (a RuntimeError).
+#include <pybind11/complex.h>
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "analysis/gain_check.h"
+#include "analysis/identification.h"
+#include "analysis/iteration_model.h"
+#include "model/defaults.h"
+#include "model/errors.h"
+#include "model/parameters.h"
+#include "oilc_version.h"
+#include "reports/analysis_output.h"
+#include "reports/gain_check_output.h"
+#include "reports/simulation_output.h"
+#include "reports/sweep_output.h"
+#include "sweeps/locus.h"
+#include "sweeps/region.h"
+#include "sweeps/sweep.h"
+
+namespace py = pybind11;
+using namespace oilc;
+
+namespace {
+
+// ---- JSON to Python -------------------------------------------------------------------------
+
+py::object to_python(const nlohmann::json& j) {
+  switch (j.type()) {
+    case nlohmann::json::value_t::null: return py::none();
+    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer: return py::int_(j.get<long long>());
+    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::array: {
+      py::list l;
+      for (const auto& e : j) l.append(to_python(e));
+      return std::move(l);
+    }
+    case nlohmann::json::value_t::object: {
+      py::dict d;
+      for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value());
+      return std::move(d);
+    }
+    default: return py::none();
+  }
+}
+
+py::array_t<std::complex<double>> complex_array(const std::vector<Complex>& z) {
+  py::array_t<std::complex<double>> a(static_cast<py::ssize_t>(z.size()));
+  auto w = a.mutable_unchecked<1>();
+  for (size_t i = 0; i < z.size(); ++i) w(static_cast<py::ssize_t>(i)) = z[i];
+  return a;
+}
+
+py::array_t<double> real_array(const std::vector<double>& v) {
+  py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
+  auto w = a.mutable_unchecked<1>();
+  for (size_t i = 0; i < v.size(); ++i) w(static_cast<py::ssize_t>(i)) = v[i];
+  return a;
+}
+
+// ---- Python arguments to the library's types ---------------------------------------------
+
+// The Python name of a library parameter name: "--t-iter" and "t-iter" are `t_iter`.
+std::string python_name(std::string name) {
+  while (!name.empty() && name[0] == '-') name.erase(0, 1);
+  for (char& c : name) {
+    if (c == '-') c = '_';
+  }
+  for (std::string::size_type p; (p = name.find("/_")) != std::string::npos;) name.erase(p + 1, 1);
+  return name;
+}
+
+double real_arg(const std::string& name, const py::handle& v) {
+  // Numbers and numpy scalars (anything with __float__), but not True/False or text.
+  if (py::isinstance<py::bool_>(v) || py::isinstance<py::str>(v) || !py::hasattr(v, "__float__")) {
+    throw InputError(name, "expected a number, got " + py::repr(v).cast<std::string>());
+  }
+  const double x = py::float_(py::reinterpret_borrow<py::object>(v));
+  if (!std::isfinite(x)) throw InputError(name, "must be a finite number, got " + py::repr(v).cast<std::string>());
+  return x;
+}
+
+long integer_arg(const std::string& name, const py::handle& v) {
+  const double x = real_arg(name, v);
+  if (x != std::floor(x) || std::abs(x) > 2e9) {
+    throw InputError(name, "expected a whole number, got " + py::repr(v).cast<std::string>());
+  }
+  return static_cast<long>(x);
+}
+
+bool bool_arg(const std::string& name, const py::handle& v) {
+  if (!py::isinstance<py::bool_>(v)) throw InputError(name, "expected True or False, got " + py::repr(v).cast<std::string>());
+  return v.cast<bool>();
+}
+
+std::string choice_arg(const std::string& name, const py::handle& v, const std::vector<std::string>& choices) {
+  std::string allowed;
+  for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + c;
+  if (!py::isinstance<py::str>(v)) throw InputError(name, "expected one of " + allowed + ", got " + py::repr(v).cast<std::string>());
+  const std::string s = v.cast<std::string>();
+  for (const auto& c : choices) {
+    if (s == c) return s;
+  }
+  throw InputError(name, "expected one of " + allowed + ", got '" + s + "'");
+}
+
+// A number as the shortest text that reads back as the same double (Python's repr), so that
+// a grid's text in a sidecar is the one the command line would have been given.
+std::string number_text(const std::string& name, const py::handle& v) {
+  if (py::isinstance<py::int_>(v) && !py::isinstance<py::bool_>(v)) return py::str(v).cast<std::string>();
+  return py::repr(py::float_(real_arg(name, v))).cast<std::string>();
+}
+
+// A number, a sequence of numbers or the CLI's "FROM:TO:STEP" / "a,b,c" text, as grid text.
+std::string grid_arg(const std::string& name, const py::handle& v) {
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::sequence>(v) || py::hasattr(v, "__array__")) {
+    py::list l = py::list(py::iter(v));
+    if (l.empty()) throw InputError(name, "expected at least one value");
+    std::string out;
+    for (size_t i = 0; i < l.size(); ++i) out += (i ? "," : "") + number_text(name, l[i]);
+    return out;
+  }
+  return number_text(name, v);
+}
+
+// Keyword arguments, each taken once; unknown ones are a TypeError as for any Python function.
+class Kwargs {
+ public:
+  Kwargs(const std::string& function, py::kwargs kw) : function_(function), kw_(std::move(kw)) {}
+  bool has(const char* key) const { return kw_.contains(key) && !kw_[key].is_none(); }
+  py::object take(const char* key) {
+    used_.emplace_back(key);
+    return kw_.contains(key) ? py::reinterpret_borrow<py::object>(kw_[key]) : py::none();
+  }
+  double real(const char* key, double def) {
+    py::object v = take(key);
+    return v.is_none() ? def : real_arg(key, v);
+  }
+  std::optional<double> optional_real(const char* key) {
+    py::object v = take(key);
+    if (v.is_none()) return std::nullopt;
+    return real_arg(key, v);
+  }
+  long integer(const char* key, long def) {
+    py::object v = take(key);
+    return v.is_none() ? def : integer_arg(key, v);
+  }
+  bool flag(const char* key, bool def) {
+    py::object v = take(key);
+    return v.is_none() ? def : bool_arg(key, v);
+  }
+  std::string choice(const char* key, const std::string& def, const std::vector<std::string>& choices) {
+    py::object v = take(key);
+    return v.is_none() ? def : choice_arg(key, v, choices);
+  }
+  std::string text(const char* key, const std::string& def) {
+    py::object v = take(key);
+    if (v.is_none()) return def;
+    if (!py::isinstance<py::str>(v)) throw InputError(key, "expected a string, got " + py::repr(v).cast<std::string>());
+    return v.cast<std::string>();
+  }
+  std::string grid(const char* key, const std::string& def) {
+    py::object v = take(key);
+    return v.is_none() ? def : grid_arg(key, v);
+  }
+  std::pair<double, double> range(const char* key, std::pair<double, double> def) {
+    py::object v = take(key);
+    if (v.is_none()) return def;
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2) {
+      throw InputError(key, "expected (FROM, TO), got " + py::repr(v).cast<std::string>());
+    }
+    py::sequence s = v.cast<py::sequence>();
+    return {real_arg(key, s[0]), real_arg(key, s[1])};
+  }
+  /// TypeError for every keyword not taken.
+  void finish() const {
+    for (auto item : kw_) {
+      const std::string k = item.first.cast<std::string>();
+      bool known = false;
+      for (const auto& u : used_) known = known || u == k;
+      if (!known) throw py::type_error(function_ + "() got an unexpected keyword argument '" + k + "'");
+    }
+  }
+
+ private:
+  std::string function_;
+  py::kwargs kw_;
+  std::vector<std::string> used_;
+};
+
+// The model options of `oilc eig` and the other model commands (cli/model_options.cc), with the
+// CLI's defaults. `with_gains` false leaves kf and kl to the caller.
+// `with_axes` false leaves waypoints, t_iter, b and kxi to a sweep.
+IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 240, bool with_axes = true) {
+  IterationModel m;
+  if (with_axes) {
+    m.n = static_cast<int>(a.integer("waypoints", default_waypoints));
+    m.t_iter = a.real("t_iter", 2.4);
+    m.b = a.real("b", 0.3112);
+    m.kxi = a.real("kxi", 4.0);
+  }
+  if (with_gains) {
+    m.kf_ss = a.real("kf", 1.0);
+    m.kl_lateral = a.real("kl", 1.0);
+  }
+  const std::optional<double> kf_ds = a.optional_real("kf_ds");
+  const std::optional<double> kl_sagittal = a.optional_real("kl_sagittal");
+  m.kf_ds = kf_ds.value_or(m.kf_ss);
+  m.kl_sagittal = kl_sagittal.value_or(m.kl_lateral);
+  const double turn_deg = a.real("turn_angle", 0.0);
+  require_in_range("turn_angle", turn_deg, -180.0, 180.0, "deg");
+  m.turn_angle = turn_deg * M_PI / 180.0;
+  m.ds_share = a.real("ds_share", 0.25);
+  m.planar = a.flag("planar", false);
+  m.mode = a.choice("mode", "measured", {"measured", "commanded"}) == "commanded" ? ErrorSignal::kCommanded
+                                                                               : ErrorSignal::kMeasured;
+  m.terminal = a.choice("terminal", "analysis", {"analysis", "printed"}) == "printed" ? TerminalAnchor::kPrinted
+                                                                                     : TerminalAnchor::kAnalysis;
+  m.plant.mass_error = a.real("mass_error", 0.0);
+  m.plant.height_error = a.real("height_error", 0.0);
+  m.plant.actuation_lag = a.real("actuation_lag", 0.0);
+  m.plant.delay_samples = static_cast<int>(a.integer("delay_samples", 0));
+  m.plant.measurement = parse_measurement("measurement", a.choice("measurement", "ideal", {"ideal", "force-sensor", "dcm-model"}));
+  m.plant.lowpass_cutoff = a.real("lowpass_cutoff", 5.0);
+  m.plant.sample_time = a.real("sample_time", 0.0);
+  return m;
+}
+
+SpectrumMethod method_from(Kwargs& a) {
+  const std::string s = a.choice("method", "auto", {"auto", "dense", "poly"});
+  return s == "dense" ? SpectrumMethod::kDense : s == "poly" ? SpectrumMethod::kPolynomial : SpectrumMethod::kAuto;
+}
+
+// A configuration as nested dicts ({"walk": {"t_ss": 0.7}}) or dotted keys ({"walk.t_ss": 0.7})
+// into a parameter set; each value is validated by the set (InputError naming the key).
+std::string value_text(const std::string& key, const py::handle& v) {
+  if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::sequence>(v)) {  // an interval [lo, hi]
+    std::string out;
+    py::sequence s = v.cast<py::sequence>();
+    for (size_t i = 0; i < s.size(); ++i) out += (i ? "," : "") + number_text(key, s[i]);
+    return out;
+  }
+  return number_text(key, v);
+}
+
+void set_from_dict(ParameterSet& p, const py::dict& d, const std::string& prefix) {
+  for (auto item : d) {
+    if (!py::isinstance<py::str>(item.first)) throw InputError(prefix.empty() ? "config" : prefix, "keys must be strings");
+    const std::string key = prefix + item.first.cast<std::string>();
+    if (py::isinstance<py::dict>(item.second)) {
+      set_from_dict(p, item.second.cast<py::dict>(), key + ".");
+    } else {
+      p.set(key, value_text(key, item.second));
+    }
+  }
+}
+
+bool is_path(const py::handle& v) {
+  return py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__");
+}
+
+std::string path_text(const py::handle& v) {
+  return py::str(py::module_::import("os").attr("fspath")(v)).cast<std::string>();
+}
+
+// ---- the functions ------------------------------------------------------------------------
+
+py::dict py_eig(py::kwargs kw) {
+  Kwargs a("eig", kw);
+  const IterationModel m = model_from(a, true);
+  SpectrumOptions so;
+  so.method = method_from(a);
+  so.norms = a.flag("norms", true);
+  so.max_power = static_cast<int>(a.integer("max_power", 400));
+  require_int_in_range("max_power", so.max_power, 1, 100000);
+  a.finish();
+  SpectrumReport r;
+  {
+    py::gil_scoped_release unlocked;
+    r = analyse_spectrum(m, so);
+  }
+  py::dict d = to_python(spectrum_json(m, r));
+  d["eigenvalues"] = complex_array(r.eigenvalues);
+  d["spectral_radius_uncertainty"] = r.rho_uncertainty;
+  d["marginal"] = r.marginal;
+  return d;
+}
+
+Eigen::MatrixXd py_iteration_matrix(py::kwargs kw) {
+  Kwargs a("iteration_matrix", kw);
+  const IterationModel m = model_from(a, true);
+  a.finish();
+  validate(m);
+  py::gil_scoped_release unlocked;
+  return build_iteration_matrix(m);
+}
+
+py::dict py_boundary(py::kwargs kw) {
+  Kwargs a("boundary", kw);
+  IterationModel m = model_from(a, false);
+  const std::optional<double> kf = a.optional_real("kf"), kl = a.optional_real("kl");
+  const std::pair<double, double> range = a.range("range", {-5.0, 5.0});
+  const bool critical = a.flag("critical_t_iter", false);
+  const std::pair<double, double> t_range = a.range("t_range", {0.01, 10.0});
+  const double tolerance = a.real("tolerance", 1e-9);
+  const bool given_kf_ds = a.has("kf_ds"), given_kl_sagittal = a.has("kl_sagittal");
+  a.finish();
+  // As `oilc boundary`: the fixed gain applies to both phases / axes unless those were given.
+  const double kf_ds = m.kf_ds, kl_sagittal = m.kl_sagittal;
+  if (kf) m.kf_ss = m.kf_ds = *kf;
+  if (given_kf_ds) m.kf_ds = kf_ds;
+  if (kl) m.kl_lateral = m.kl_sagittal = *kl;
+  if (given_kl_sagittal) m.kl_sagittal = kl_sagittal;
+  if (critical) {
+    if (!kf || !kl) throw InputError("critical_t_iter", "needs both kf and kl");
+    CriticalDuration c;
+    {
+      py::gil_scoped_release unlocked;
+      c = critical_iteration_duration(m, t_range.first, t_range.second, 600, tolerance);
+    }
+    py::dict d = to_python(critical_json(m, c));
+    d["crossings"] = real_array(c.crossings);
+    return d;
+  }
+  if (kf.has_value() == kl.has_value()) throw InputError("kf/kl", "give exactly one of them (the other is free)");
+  const FreeGain free = kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
+  StabilityIntervals s;
+  {
+    py::gil_scoped_release unlocked;
+    s = stability_intervals(m, free, range.first, range.second, tolerance);
+  }
+  py::dict d = to_python(intervals_json(m, free, s));
+  py::list intervals;
+  for (const auto& i : s.intervals) intervals.append(py::make_tuple(i.lo, i.hi));
+  d["intervals"] = intervals;
+  d["crossings"] = real_array(s.crossings);
+  return d;
+}
+
+// Writes the sweep's CSV and sidecar (python/oilc/__init__.py reads them back), as `oilc sweep`.
+void py_sweep_to(const std::string& csv_path, py::kwargs kw) {
+  Kwargs a("sweep", kw);
+  SweepSpec s;
+  s.waypoints = a.grid("waypoints", s.waypoints);
+  const bool has_t = a.has("t");
+  if (has_t && a.has("t_iter")) throw InputError("t", "excludes t_iter (sweep T or T_iter, not both)");
+  s.duration = has_t ? a.grid("t", "") : a.grid("t_iter", s.duration);
+  if (has_t) a.take("t_iter");
+  else a.take("t");
+  s.sweep_waypoint_duration = has_t;
+  s.kf = a.grid("kf", s.kf);
+  s.kl = a.grid("kl", s.kl);
+  s.b = a.grid("b", s.b);
+  s.kxi = a.grid("kxi", s.kxi);
+  s.kf_ds_follows_kf = !a.has("kf_ds");
+  s.kl_sagittal_follows_kl = !a.has("kl_sagittal");
+  s.base = model_from(a, false, 240, false);
+  s.method = method_from(a);
+  s.eigenvalues = a.flag("eigenvalues", false);
+  s.norms = a.flag("norms", false);
+  s.threads = static_cast<int>(a.integer("threads", 0));
+  s.progress = false;
+  a.finish();
+  py::gil_scoped_release unlocked;
+  run_sweep(s, csv_path);
+}
+
+py::dict py_region(py::kwargs kw) {
+  Kwargs a("region", kw);
+  RegionSpec s;
+  s.kf = a.grid("kf", s.kf);
+  s.kl = a.grid("kl", s.kl);
+  s.threads = static_cast<int>(a.integer("threads", 0));
+  py::object robust = a.take("robust");
+  s.base = model_from(a, false);
+  a.finish();
+  s.progress = false;
+  if (!robust.is_none()) {
+    ParameterSet p(gain_file_parameters());
+    if (py::isinstance<py::dict>(robust)) {
+      set_from_dict(p, robust.cast<py::dict>(), "");
+    } else if (is_path(robust)) {
+      p.load_yaml(path_text(robust), "robust", false);
+    } else {
+      throw InputError("robust", "expected a gains dict or the path of a gains file");
+    }
+    s.box = gain_file_uncertainty(p, s.base.plant, false);
+    if (!s.box) throw InputError("robust", "has no uncertainty block");
+    if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {
+      throw InputError("robust", "has a delay range (uncertainty.delay_samples): it needs sample_time > 0");
+    }
+  }
+  RegionMap map;
+  {
+    py::gil_scoped_release unlocked;
+    map = compute_region(s);
+  }
+  py::dict d = to_python(region_json(s, map));
+  const auto nk = static_cast<py::ssize_t>(map.kf.values.size()), nl = static_cast<py::ssize_t>(map.kl.values.size());
+  py::array_t<double> rho({nk, nl});
+  py::array_t<bool> marginal({nk, nl});
+  auto r = rho.mutable_unchecked<2>();
+  auto mc = marginal.mutable_unchecked<2>();
+  for (py::ssize_t i = 0; i < nk; ++i) {
+    for (py::ssize_t j = 0; j < nl; ++j) {
+      const size_t c = static_cast<size_t>(i * nl + j);
+      r(i, j) = map.rho[c];
+      mc(i, j) = map.marginal_cell.empty() ? false : map.marginal_cell[c] != 0;
+    }
+  }
+  d["kf_values"] = real_array(map.kf.values);
+  d["kl_values"] = real_array(map.kl.values);
+  d["spectral_radius"] = rho;
+  d["marginal"] = marginal;
+  return d;
+}
+
+py::dict py_locus(py::kwargs kw) {
+  Kwargs a("locus", kw);
+  LocusSpec s;
+  const std::string over = a.choice("over", "kl", {"kl", "kf", "t_iter"});
+  s.over = over == "kl" ? LocusParameter::kLearningGain
+           : over == "kf" ? LocusParameter::kForgettingFactor
+                          : LocusParameter::kIterationDuration;
+  s.from = a.real("from_", -1.2);
+  s.to = a.real("to", 2.2);
+  s.steps = static_cast<int>(a.integer("steps", 341));
+  s.method = method_from(a);
+  s.base = model_from(a, true);
+  a.finish();
+  LocusResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = compute_locus(s);
+  }
+  const auto nb = static_cast<py::ssize_t>(r.branches.size()), ns = static_cast<py::ssize_t>(r.parameters.size());
+  py::array_t<std::complex<double>> branches({nb, ns});
+  auto w = branches.mutable_unchecked<2>();
+  for (py::ssize_t b = 0; b < nb; ++b) {
+    for (py::ssize_t k = 0; k < ns; ++k) w(b, k) = r.branches[static_cast<size_t>(b)][static_cast<size_t>(k)];
+  }
+  py::list crossings;
+  for (const auto& c : r.crossings) {
+    py::dict e;
+    e["parameter"] = c.parameter;
+    e["eigenvalue"] = c.eigenvalue;
+    e["leaving"] = c.leaving;
+    crossings.append(e);
+  }
+  py::dict d;
+  d["over"] = over;
+  d["parameters"] = real_array(r.parameters);
+  d["branches"] = branches;
+  d["max_branch"] = py::array_t<int>(static_cast<py::ssize_t>(r.max_branch.size()), r.max_branch.data());
+  d["crossings"] = crossings;
+  d["method"] = r.method;
+  d["refinements"] = r.refinements;
+  return d;
+}
+
+py::dict py_fixed_point(py::kwargs kw) {
+  Kwargs a("fixed_point", kw);
+  const IterationModel m = model_from(a, true, 1);
+  const double force = a.real("force_lateral", defaults::kLateralForce);
+  const double mass = a.real("mass", defaults::kMass);
+  const double sim_dt = a.real("sim_dt", 1e-4);
+  const bool simulation = a.flag("simulation", true);
+  a.finish();
+  FixedPointComparison c;
+  {
+    py::gil_scoped_release unlocked;
+    c = compare_fixed_points(m, force, mass, simulation, sim_dt);
+  }
+  nlohmann::json j = fixed_point_json(m, force, mass, c);
+  const bool converges = c.spectral_radius < 1.0;
+  j["converges"] = converges;
+  if (!converges) j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
+  return to_python(j);
+}
+
+py::dict py_simulate_config(py::object config, py::kwargs kw) {
+  Kwargs a("simulate", kw);
+  const bool trajectory = a.flag("trajectory", true);
+  const long decimation = a.integer("decimation", 1);
+  a.finish();
+  require_int_in_range("decimation", decimation, 1, 1000000);
+  ParameterSet p;
+  if (config.is_none()) {
+  } else if (py::isinstance<py::dict>(config)) {
+    set_from_dict(p, config.cast<py::dict>(), "");
+  } else if (is_path(config)) {
+    p.load_yaml(path_text(config), "config", true);
+  } else {
+    throw InputError("config", "expected a dict of configuration keys or the path of a YAML file");
+  }
+  SimulationOptions opt;
+  opt.record_trajectory = trajectory;
+  opt.trajectory_decimation = static_cast<int>(decimation);
+  SimulationResult r;
+  {
+    const SimulationConfig c = to_simulation_config(p);
+    py::gil_scoped_release unlocked;
+    r = simulate(c, opt);
+  }
+  py::dict d = to_python(simulation_json(p, r));
+  // The per-iteration errors as arrays, one per field of the JSON's "iterations" entries.
+  const auto ni = static_cast<py::ssize_t>(r.iterations.size());
+  py::dict errors;
+  auto column = [&](const char* name, auto get) {
+    py::array_t<double> c(ni);
+    auto w = c.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < ni; ++i) w(i) = get(r.iterations[static_cast<size_t>(i)]);
+    errors[name] = c;
+  };
+  column("index", [](const IterationErrors& e) { return static_cast<double>(e.index); });
+  column("e_m", [](const IterationErrors& e) { return e.e_m; });
+  column("e_c", [](const IterationErrors& e) { return e.e_c; });
+  column("e_m_sagittal", [](const IterationErrors& e) { return e.e_m_sagittal; });
+  column("e_m_lateral", [](const IterationErrors& e) { return e.e_m_lateral; });
+  column("e_c_sagittal", [](const IterationErrors& e) { return e.e_c_sagittal; });
+  column("e_c_lateral", [](const IterationErrors& e) { return e.e_c_lateral; });
+  column("e_true", [](const IterationErrors& e) { return e.e_true; });
+  d["errors"] = errors;
+  if (trajectory) {
+    const auto nt = static_cast<py::ssize_t>(r.trajectory.size());
+    py::dict tr;
+    py::array_t<double> t(nt);
+    auto tw = t.mutable_unchecked<1>();
+    for (py::ssize_t i = 0; i < nt; ++i) tw(i) = r.trajectory[static_cast<size_t>(i)].t;
+    tr["t"] = t;
+    auto vec = [&](const char* name, Eigen::Vector3d TrajectoryRow::*field) {
+      py::array_t<double> v({nt, static_cast<py::ssize_t>(3)});
+      auto w = v.mutable_unchecked<2>();
+      for (py::ssize_t i = 0; i < nt; ++i) {
+        for (py::ssize_t k = 0; k < 3; ++k) w(i, k) = (r.trajectory[static_cast<size_t>(i)].*field)(k);
+      }
+      tr[name] = v;
+    };
+    vec("v_d", &TrajectoryRow::v_d);
+    vec("v_l", &TrajectoryRow::v_l);
+    vec("v_c", &TrajectoryRow::v_c);
+    vec("v_m", &TrajectoryRow::v_m);
+    vec("xi_d", &TrajectoryRow::xi_d);
+    vec("xi_l", &TrajectoryRow::xi_l);
+    vec("xi", &TrajectoryRow::xi);
+    vec("x", &TrajectoryRow::x);
+    d["trajectory"] = tr;
+  }
+  return d;
+}
+
+py::dict py_check(py::object gains, py::kwargs kw) {
+  Kwargs a("check", kw);
+  const double margin = a.real("margin", 0.0);
+  a.finish();
+  ParameterSet p(gain_file_parameters());
+  if (py::isinstance<py::dict>(gains)) {
+    set_from_dict(p, gains.cast<py::dict>(), "");
+  } else if (is_path(gains)) {
+    p.load_yaml(path_text(gains), "gains", false);
+  } else {
+    throw InputError("gains", "expected a dict of gains-file keys or the path of a gains file");
+  }
+  GainVerdict v;
+  {
+    py::gil_scoped_release unlocked;
+    v = check_gains(p, margin);
+  }
+  return to_python(check_json(v));
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_oilc, m) {
+  m.doc() = "oilc: analysis of VRP-OILC (compiled part; use the package `oilc`)";
+  m.attr("__version__") = OILC_VERSION;
+  // The exception types live as long as the interpreter (no static destructor after it ends).
+  static PyObject* input_error = py::exception<InputError>(m, "InputError", PyExc_ValueError).release().ptr();
+  static PyObject* numerical_error =
+      py::exception<NumericalError>(m, "NumericalError", PyExc_RuntimeError).release().ptr();
+  py::register_exception_translator([](std::exception_ptr p) {
+    try {
+      if (p) std::rethrow_exception(p);
+    } catch (const InputError& e) {
+      const std::string name = python_name(e.parameter());
+      const std::string what = e.what();
+      const std::string tail = what.substr(std::min(what.size(), e.parameter().size() + 2));
+      py::object err = py::reinterpret_borrow<py::object>(input_error)(name + ": " + tail);
+      err.attr("parameter") = name;
+      PyErr_SetObject(input_error, err.ptr());
+    } catch (const NumericalError& e) {
+      PyErr_SetString(numerical_error, e.what());
+    }
+  });
+  m.def("eig", &py_eig);
+  m.def("iteration_matrix", &py_iteration_matrix);
+  m.def("boundary", &py_boundary);
+  m.def("sweep_to", &py_sweep_to, py::arg("csv_path"));
+  m.def("region", &py_region);
+  m.def("locus", &py_locus);
+  m.def("fixed_point", &py_fixed_point);
+  m.def("simulate", &py_simulate_config, py::arg("config") = py::none());
+  m.def("check", &py_check, py::arg("gains"));
+}

@@ -1,0 +1,98 @@
+"""oilc.eig, iteration_matrix, boundary, fixed_point and check against `oilc ... --json` for
+the same input, and against independent routes (numpy's LAPACK on the same matrix)."""
+import numpy as np
+import pytest
+
+import oilc
+from conftest import SOURCE_DIR, cli_json
+
+
+def cli_eigenvalues(j):
+    return np.array([complex(re, im) for re, im in j["eigenvalues"]])
+
+
+@pytest.mark.parametrize("kw,flags", [
+    (dict(waypoints=240, t_iter=2.4, kf=0.8, kl=1.0), ["--waypoints", 240, "--t-iter", 2.4, "--kf", 0.8, "--kl", 1]),
+    (dict(waypoints=24, t_iter=1.2, kf=1.0, kl=1.0, actuation_lag=0.02),
+     ["--waypoints", 24, "--t-iter", 1.2, "--kf", 1, "--kl", 1, "--actuation-lag", 0.02]),
+    (dict(waypoints=12, kf=1.0, kf_ds=0.5, kl=0.5, kl_sagittal=1.0, mode="commanded", turn_angle=10),
+     ["--waypoints", 12, "--kf", 1, "--kf-ds", 0.5, "--kl", 0.5, "--kl-sagittal", 1, "--mode", "commanded",
+      "--turn-angle", 10]),
+])
+def test_eig_is_the_commands_json(kw, flags):
+    r = oilc.eig(**kw)
+    j = cli_json("eig", *flags)
+    assert r.spectral_radius == j["spectral_radius"]
+    assert r.method == j["method"] and r.stable == j["stable"]
+    assert r.norm2 == j["norm2"] and r.transient_peak == j["transient_peak"]
+    assert r.parameters == j["parameters"]
+    assert r.eigenvalues.dtype == complex
+    np.testing.assert_array_equal(r.eigenvalues, cli_eigenvalues(j))
+    # numpy (LAPACK) on the matrix oilc builds: the same spectral radius and 2-norm.
+    A = oilc.iteration_matrix(**kw)
+    assert A.shape[0] == A.shape[1] == r.eigenvalues.size
+    assert np.max(np.abs(np.linalg.eigvals(A))) == pytest.approx(r.spectral_radius, rel=1e-7, abs=1e-9)
+    assert np.linalg.norm(A, 2) == pytest.approx(r.norm2, rel=1e-9)
+
+
+def test_iteration_matrix_dimensions():
+    assert oilc.iteration_matrix(waypoints=10).shape == (11, 11)          # n + 1, one axis
+    assert oilc.iteration_matrix(waypoints=10, planar=True).shape == (22, 22)  # both axes
+    assert oilc.iteration_matrix(waypoints=10, kl_sagittal=0.5).shape == (22, 22)  # per-axis gains: the plane
+
+
+def test_boundary_is_the_commands_json_and_brackets_rho_equal_one():
+    r = oilc.boundary(waypoints=240, t_iter=2.4, kf=1)
+    j = cli_json("boundary", "--waypoints", 240, "--t-iter", 2.4, "--kf", 1)
+    assert r.intervals == [tuple(i) for i in j["intervals"]]
+    assert r.route == j["route"] and r.rule_interval == j["rule_interval"]
+    assert len(r.intervals) == 1
+    lo, hi = r.intervals[0]
+    assert hi == pytest.approx(1.99858, abs=1e-5)
+    # The dense route (shares nothing with the boundary's polynomial) on either side of the end.
+    inside = oilc.eig(waypoints=240, t_iter=2.4, kf=1, kl=hi - 1e-6, method="dense", norms=False)
+    outside = oilc.eig(waypoints=240, t_iter=2.4, kf=1, kl=hi + 1e-6, method="dense", norms=False)
+    assert inside.spectral_radius < 1 < outside.spectral_radius
+
+
+def test_critical_t_iter_is_the_commands_json():
+    r = oilc.boundary(waypoints=240, kf=1, kl=1.97, critical_t_iter=True)
+    j = cli_json("boundary", "--waypoints", 240, "--kf", 1, "--kl", 1.97, "--critical-t-iter")
+    assert r.critical_t_iter == j["critical_t_iter"]
+    np.testing.assert_array_equal(r.crossings, j["crossings"])
+
+
+def test_fixed_point_is_the_commands_json_and_the_routes_agree():
+    r = oilc.fixed_point(kf=0.8, kl=1.0, force_lateral=30, simulation=False)
+    j = cli_json("fixed-point", "--kf", 0.8, "--kl", 1, "--force-lateral", 30, "--no-simulation", expect=0)
+    assert r.lifted == j["lifted"] and r.closed_form == j["closed_form"] and r.converges == j["converges"]
+    assert r.closed_form["v_m"] == pytest.approx(r.lifted["v_m"], abs=1e-12)
+    diverging = oilc.fixed_point(kf=1.0, kl=2.5, simulation=False)
+    assert diverging.converges is False and "diverges" in diverging.note
+
+
+def test_check_from_a_file_and_from_a_dict_is_the_commands_json():
+    path = SOURCE_DIR / "examples" / "toro_gains.yaml"
+    r = oilc.check(path, margin=0.05)
+    j = cli_json("check", "--gains", path, "--margin", 0.05)
+    assert r["pass"] == j["pass"] and r.passed == j["pass"]
+    assert r.spectral_radius == j["spectral_radius"] and r.model == j["model"]
+    same = oilc.check({"walking": {"t_ss": 0.9, "t_ds": 0.3, "dt_ilc": 0.01}, "model": {"b": 0.3112, "kxi": 4.0},
+                       "learning": {"kf_ss": 1.0, "kf_ds": 0.5, "kl_sagittal": 1.0, "kl_lateral": 0.5,
+                                    "mode": "commanded", "turn_angle": 0}}, margin=0.05)
+    assert same.spectral_radius == r.spectral_radius and same["pass"] == r["pass"]
+    # Dotted keys; gains beyond the boundary fail like `oilc check` (exit 1).
+    bad = oilc.check({"learning.kf_ss": 1.0, "learning.kl_lateral": 2.1, "learning.kl_sagittal": 2.1})
+    assert bad["pass"] is False and bad.spectral_radius > 1
+
+
+def test_boundary_end_by_scipy_root_finding_on_the_dense_route():
+    # A second route to the end of the stable interval: Brent's method (scipy) on
+    # rho(k_l) - 1 with rho from the dense eigensolver, against the boundary's theta route.
+    from scipy.optimize import brentq
+
+    def excess(kl):
+        return oilc.eig(waypoints=240, t_iter=1.2, kf=1, kl=kl, method="dense", norms=False).spectral_radius - 1
+
+    hi = oilc.boundary(waypoints=240, t_iter=1.2, kf=1).intervals[0][1]
+    assert brentq(excess, 1.5, 2.2, xtol=1e-10) == pytest.approx(hi, abs=1e-7)

@@ -1,0 +1,35 @@
+#!/usr/bin/env bash
+# Installs the build into a fresh prefix, builds examples/consumer against it (nothing from the
+# source or build tree on its paths) and runs the consumer's own tests.
+#   tests/consumer_install.sh BUILD_DIR SOURCE_DIR WORK_DIR
+set -euo pipefail
+BUILD=$1
+SRC=$2
+WORK=$3
+rm -rf "$WORK" && mkdir -p "$WORK"
+PREFIX="$WORK/prefix"
+cmake --install "$BUILD" --prefix "$PREFIX" >"$WORK/install.log"
+for f in include/oilc/oilc.h include/oilc/oilc_version.h include/oilc/model/learner.h \
+         include/oilc/analysis/iteration_model.h lib/cmake/oilc/oilcConfig.cmake lib/cmake/oilc/oilcConfigVersion.cmake \
+         lib/liboilc_model.a lib/liboilc_analysis.a bin/oilc; do
+  test -e "$PREFIX/$f" || { echo "not installed: $f"; exit 1; }
+done
+# The installed package must not point back into the source or build tree.
+if grep -rlF -e "$SRC" -e "$BUILD" "$PREFIX/lib/cmake/oilc"; then echo "installed CMake files refer to the build or source tree"; exit 1; fi
+# A copy of the consumer, so that its build cannot see the oilc sources beside it.
+cp -r "$SRC/examples/consumer" "$WORK/consumer"
+cmake -S "$WORK/consumer" -B "$WORK/consumer-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/configure.log"
+cmake --build "$WORK/consumer-build" -j "${JOBS:-2}" >"$WORK/build.log"
+ctest --test-dir "$WORK/consumer-build" --output-on-failure
+# Also with only the components it links (the package then needs no nlohmann_json).
+mkdir -p "$WORK/components"
+cat >"$WORK/components/CMakeLists.txt" <<'CMAKE'
+cmake_minimum_required(VERSION 3.25)
+project(oilc_components LANGUAGES CXX)
+find_package(oilc CONFIG REQUIRED COMPONENTS analysis)
+if(NOT TARGET oilc::model OR NOT TARGET oilc::analysis OR TARGET oilc::sweeps)
+  message(FATAL_ERROR "COMPONENTS analysis should load model and analysis only")
+endif()
+CMAKE
+cmake -S "$WORK/components" -B "$WORK/components-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/components.log"
+echo "consumer_install: built and tested against $PREFIX"
