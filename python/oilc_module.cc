@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <cctype>
 #include <cmath>
 #include <optional>
 #include <sstream>
@@ -84,6 +85,26 @@ std::string python_name(std::string name) {
   }
   for (std::string::size_type p; (p = name.find("/_")) != std::string::npos;) name.erase(p + 1, 1);
   return name;
+}
+
+// A message's command-line flags as keyword arguments: "needs --sample-time > 0" reads
+// "needs sample_time > 0".
+std::string python_flags(const std::string& message) {
+  std::string out;
+  for (size_t i = 0; i < message.size(); ++i) {
+    const bool flag = message.compare(i, 2, "--") == 0 && i + 2 < message.size() && std::islower(static_cast<unsigned char>(message[i + 2])) &&
+                      (i == 0 || !std::isalnum(static_cast<unsigned char>(message[i - 1])));
+    if (!flag) {
+      out += message[i];
+      continue;
+    }
+    size_t j = i + 2;
+    for (; j < message.size() && (std::isalnum(static_cast<unsigned char>(message[j])) || message[j] == '-'); ++j) {
+      out += message[j] == '-' ? '_' : message[j];
+    }
+    i = j - 1;
+  }
+  return out;
 }
 
 double real_arg(const std::string& name, const py::handle& v) {
@@ -603,7 +624,7 @@ PYBIND11_MODULE(_oilc, m) {
     } catch (const InputError& e) {
       const std::string name = python_name(e.parameter());
       const std::string what = e.what();
-      const std::string tail = what.substr(std::min(what.size(), e.parameter().size() + 2));
+      const std::string tail = python_flags(what.substr(std::min(what.size(), e.parameter().size() + 2)));
       py::object err = py::reinterpret_borrow<py::object>(input_error)(name + ": " + tail);
       err.attr("parameter") = name;
       PyErr_SetObject(input_error, err.ptr());

@@ -32,4 +32,13 @@ if(NOT TARGET oilc::model OR NOT TARGET oilc::analysis OR TARGET oilc::sweeps)
 endif()
 CMAKE
 cmake -S "$WORK/components" -B "$WORK/components-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/components.log"
+
+# The installed Python module imports from the prefix alone (when the build has it).
+if ls "$BUILD"/python/oilc/_oilc*.so >/dev/null 2>&1; then
+  (cd "$WORK" && PYTHONPATH="$PREFIX/lib/python3/dist-packages" PYTHONDONTWRITEBYTECODE=1 /usr/bin/python3 -c "
+import oilc, sys
+assert oilc.__file__.startswith(sys.argv[1]), oilc.__file__
+assert oilc.eig(waypoints=1, kf=0.5, kl=0.5).spectral_radius < 1
+print('installed Python module:', oilc.__file__)" "$PREFIX")
+fi
 echo "consumer_install: built and tested against $PREFIX"

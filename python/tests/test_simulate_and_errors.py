@@ -81,3 +81,11 @@ def test_wrong_types_and_unknown_keywords():
         oilc.eig(t_itre=2.4)
     # After errors the module still works.
     assert oilc.eig(waypoints=1, kf=0.5, kl=0.5).spectral_radius < 1
+
+
+def test_messages_name_keywords_not_flags():
+    # The library's message names the command-line flag; from Python it names the keyword.
+    with pytest.raises(oilc.InputError) as e:
+        oilc.eig(delay_samples=3)
+    assert e.value.parameter == "delay_samples" and "sample_time" in str(e.value) and "--" not in str(e.value)
+    run_cli("eig", "--delay-samples", 3, expect=2)
