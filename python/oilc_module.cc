@@ -227,19 +227,19 @@ class Kwargs {
 };
 
 // The model options of `oilc eig` and the other model commands (cli/model_options.cc), with the
-// CLI's defaults. `with_gains` false leaves kf and kl to the caller.
+// defaults of IterationModel and PlantMismatch (the CLI's). `with_gains` false leaves kf and kl to the caller.
 // `with_axes` false leaves waypoints, t_iter, b and kxi to a sweep.
 IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 240, bool with_axes = true) {
   IterationModel m;
   if (with_axes) {
     m.n = static_cast<int>(a.integer("waypoints", default_waypoints));
-    m.t_iter = a.real("t_iter", 2.4);
-    m.b = a.real("b", 0.3112);
-    m.kxi = a.real("kxi", 4.0);
+    m.t_iter = a.real("t_iter", m.t_iter);
+    m.b = a.real("b", m.b);
+    m.kxi = a.real("kxi", m.kxi);
   }
   if (with_gains) {
-    m.kf_ss = a.real("kf", 1.0);
-    m.kl_lateral = a.real("kl", 1.0);
+    m.kf_ss = a.real("kf", m.kf_ss);
+    m.kl_lateral = a.real("kl", m.kl_lateral);
   }
   const std::optional<double> kf_ds = a.optional_real("kf_ds");
   const std::optional<double> kl_sagittal = a.optional_real("kl_sagittal");
@@ -248,19 +248,19 @@ IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 24
   const double turn_deg = a.real("turn_angle", 0.0);
   require_in_range("turn_angle", turn_deg, -180.0, 180.0, "deg");
   m.turn_angle = turn_deg * M_PI / 180.0;
-  m.ds_share = a.real("ds_share", 0.25);
+  m.ds_share = a.real("ds_share", m.ds_share);
   m.planar = a.flag("planar", false);
   m.mode = a.choice("mode", "measured", {"measured", "commanded"}) == "commanded" ? ErrorSignal::kCommanded
                                                                                : ErrorSignal::kMeasured;
   m.terminal = a.choice("terminal", "analysis", {"analysis", "printed"}) == "printed" ? TerminalAnchor::kPrinted
                                                                                      : TerminalAnchor::kAnalysis;
-  m.plant.mass_error = a.real("mass_error", 0.0);
-  m.plant.height_error = a.real("height_error", 0.0);
-  m.plant.actuation_lag = a.real("actuation_lag", 0.0);
-  m.plant.delay_samples = static_cast<int>(a.integer("delay_samples", 0));
+  m.plant.mass_error = a.real("mass_error", m.plant.mass_error);
+  m.plant.height_error = a.real("height_error", m.plant.height_error);
+  m.plant.actuation_lag = a.real("actuation_lag", m.plant.actuation_lag);
+  m.plant.delay_samples = static_cast<int>(a.integer("delay_samples", m.plant.delay_samples));
   m.plant.measurement = parse_measurement("measurement", a.choice("measurement", "ideal", {"ideal", "force-sensor", "dcm-model"}));
-  m.plant.lowpass_cutoff = a.real("lowpass_cutoff", 5.0);
-  m.plant.sample_time = a.real("sample_time", 0.0);
+  m.plant.lowpass_cutoff = a.real("lowpass_cutoff", m.plant.lowpass_cutoff);
+  m.plant.sample_time = a.real("sample_time", m.plant.sample_time);
   return m;
 }
 
@@ -462,9 +462,9 @@ py::dict py_locus(py::kwargs kw) {
   s.over = over == "kl" ? LocusParameter::kLearningGain
            : over == "kf" ? LocusParameter::kForgettingFactor
                           : LocusParameter::kIterationDuration;
-  s.from = a.real("from_", -1.2);
-  s.to = a.real("to", 2.2);
-  s.steps = static_cast<int>(a.integer("steps", 341));
+  s.from = a.real("from_", s.from);
+  s.to = a.real("to", s.to);
+  s.steps = static_cast<int>(a.integer("steps", s.steps));
   s.method = method_from(a);
   s.base = model_from(a, true);
   a.finish();

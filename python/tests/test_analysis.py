@@ -96,3 +96,11 @@ def test_boundary_end_by_scipy_root_finding_on_the_dense_route():
 
     hi = oilc.boundary(waypoints=240, t_iter=1.2, kf=1).intervals[0][1]
     assert brentq(excess, 1.5, 2.2, xtol=1e-10) == pytest.approx(hi, abs=1e-7)
+
+
+def test_defaults_are_the_commands():
+    # No arguments: the model the command builds without options.
+    assert oilc.eig(norms=False).to_dict()["parameters"] == cli_json("eig", "--no-norms")["parameters"]
+    assert oilc.fixed_point(simulation=False).lifted == cli_json("fixed-point", "--no-simulation")["lifted"]
+    r = oilc.region(kf="0.5,1", kl="0.5,1")
+    assert r.model == cli_json("region", "--kf", "0.5,1", "--kl", "0.5,1", "--quiet")["model"]
