@@ -104,3 +104,32 @@ def test_defaults_are_the_commands():
     assert oilc.fixed_point(simulation=False).lifted == cli_json("fixed-point", "--no-simulation")["lifted"]
     r = oilc.region(kf="0.5,1", kl="0.5,1")
     assert r.model == cli_json("region", "--kf", "0.5,1", "--kl", "0.5,1", "--quiet")["model"]
+
+
+@pytest.mark.parametrize("name,value", [
+    ("t_iter", 1.8), ("b", 0.35), ("kxi", 3.0), ("mode", "commanded"), ("terminal", "printed"), ("kf_ds", 0.5),
+    ("kl_sagittal", 0.7), ("turn_angle", 15.0), ("ds_share", 0.3), ("planar", True), ("mass_error", 0.1),
+    ("height_error", 0.02), ("actuation_lag", 0.01), ("measurement", "force-sensor"),
+    ("lowpass_cutoff", 20.0), ("sample_time", 0.001),
+])
+def test_every_model_keyword_is_the_commands_option(name, value):
+    kw = {"waypoints": 12, "kf": 0.9, "kl": 0.8, name: value}
+    flags = ["--waypoints", 12, "--kf", 0.9, "--kl", 0.8, "--no-norms"]
+    if value is True:
+        flags.append("--" + name.replace("_", "-"))
+    else:
+        flags += ["--" + name.replace("_", "-"), value]
+    if name == "lowpass_cutoff":  # the cutoff acts on the dcm-model measurement
+        kw["measurement"] = "dcm-model"
+        flags += ["--measurement", "dcm-model"]
+    r = oilc.eig(norms=False, **kw)
+    j = cli_json("eig", *flags)
+    assert r.parameters == j["parameters"] and r.spectral_radius == j["spectral_radius"]
+    assert r.parameters != oilc.eig(norms=False, waypoints=12, kf=0.9, kl=0.8).parameters  # the keyword took effect
+
+
+def test_delay_samples_is_the_commands_option():
+    r = oilc.eig(norms=False, waypoints=12, kf=0.9, kl=0.8, sample_time=0.001, delay_samples=4)
+    j = cli_json("eig", "--waypoints", 12, "--kf", 0.9, "--kl", 0.8, "--sample-time", 0.001, "--delay-samples", 4,
+                 "--no-norms")
+    assert r.parameters == j["parameters"] and r.spectral_radius == j["spectral_radius"]
