@@ -6,6 +6,7 @@ set -euo pipefail
 OILC=$1
 WORK=$2
 rm -rf "$WORK" && mkdir -p "$WORK" && cd "$WORK"
+export PARALLEL_HOME="$WORK/parallel-home"  # GNU parallel keeps its state here, not in $HOME
 GRID=(--waypoints 240 --t-iter 0.1:2.4:0.1 --kf 0.8 --kl 0.5:2.5:0.25 --quiet --threads 1)
 "$OILC" sweep "${GRID[@]}" --output whole.csv
 # The docs/cluster.md line, with this test's grid:
