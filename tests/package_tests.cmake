@@ -4,7 +4,9 @@ if(TARGET oilc_python)
   add_test(NAME python_pytest
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${OILC_PYTHON_DIR} OILC_BINARY=$<TARGET_FILE:oilc>
                    OILC_SOURCE_DIR=${CMAKE_SOURCE_DIR} PYTHONDONTWRITEBYTECODE=1 MPLBACKEND=Agg
-                   ${OILC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_SOURCE_DIR}/python/tests)
+                   MPLCONFIGDIR=${CMAKE_BINARY_DIR}/python_test_matplotlib
+                   ${OILC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_BINARY_DIR}/python_test_tmp
+                   ${CMAKE_SOURCE_DIR}/python/tests)
   set_tests_properties(python_pytest PROPERTIES LABELS python TIMEOUT 900)
 endif()
 # A sweep sharded with GNU parallel and merged equals the unsharded run byte for byte.
