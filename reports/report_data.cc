@@ -8,6 +8,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "model/defaults.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "reports/claims.h"
@@ -33,8 +34,6 @@ void make_folder(const std::string& folder) {
     if (i < folder.size()) partial += folder[i];
   }
 }
-
-
 
 // One row per iteration: label, index, e_m, e_c, e_true [m].
 void write_iteration_errors(const std::string& path,
@@ -118,27 +117,23 @@ void write_report_data(const std::string& folder, std::ostream& log) {
     for (const char* f : {"sim_fig4_2_off.csv", "sim_fig4_2_on.csv", "sim_fig3_2.csv"}) manifest["files"].push_back(f);
   }
   {
-    SimulationConfig c = pushed_walk(20);
-    c.disturbances.touchdown_impulse_std = 2.0;
+    SimulationConfig c = fig4_4_walk();
     std::vector<std::pair<std::string, SimulationResult>> runs;
     c.ilc_enabled = false;
     runs.emplace_back("no learning", simulate(c));
     c.ilc_enabled = true;
     runs.emplace_back("constant k_f = 1", simulate(c));
-    c.gains.kf_double_support = 0.5;
+    c.gains.kf_double_support = defaults::kForgettingFactorDs;
     runs.emplace_back("k_f = 0.5 in DS", simulate(c));
     write_iteration_errors(folder + "/sim_fig4_4.csv", runs);
     manifest["files"].push_back("sim_fig4_4.csv");
   }
   {
     std::vector<std::pair<std::string, SimulationResult>> runs;
-    for (double kl : {0.4, 0.6, 0.8, 1.0, 1.2, 1.4}) {
-      SimulationConfig c = pushed_walk(14);
-      c.gains.kf_double_support = 0.5;
-      c.gains.kl_lateral = c.gains.kl_sagittal = kl;
+    for (double kl : kFig45LearningGains) {
       char label[32];
       std::snprintf(label, sizeof label, "k_l = %.1f", kl);
-      runs.emplace_back(label, simulate(c));
+      runs.emplace_back(label, simulate(fig4_5_walk(kl)));
     }
     write_iteration_errors(folder + "/sim_fig4_5.csv", runs);
     manifest["files"].push_back("sim_fig4_5.csv");

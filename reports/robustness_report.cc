@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "analysis/robustness.h"
+#include "model/defaults.h"
 #include "reports/scenarios.h"
 #include "io/atomic_file.h"
 #include "sweeps/region.h"
@@ -14,7 +15,7 @@
 namespace oilc {
 namespace {
 
-constexpr double kControlPeriod = 0.001;  // [s] the simulator's and TORO's 1 kHz loop
+constexpr double kControlPeriod = defaults::kSampleTime;  // [s] the simulator's and TORO's 1 kHz loop
 
 std::string num(const char* f, double v) {
   char b[64];
@@ -161,138 +162,162 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
   return {"robust_sensitivity.csv", "robust_tolerance.csv", "robust_region_2.4.csv"};
 }
 
-std::vector<Claim> robustness_claims() {
-  std::vector<Claim> out;
-  {  // Figure 4.5: k_l = 1.4 diverges in the thesis's simulation
-    IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.4);
-    m.kf_ds = 0.5;
-    m.plant.sample_time = kControlPeriod;  // the loop as the simulator and the robot run it
-    const Tolerance t = tolerance(m, "height_error", 1.0, 40, 1e-4);
-    IterationModel lower = m;
-    lower.kl_lateral = lower.kl_sagittal = 1.2;
-    lower.plant.height_error = t.limit;
-    const double rho_lower = spectral_radius_of(lower);
-    const double h = t.limit + 0.03;  // clearly past the limit
-    double growth[2] = {0.0, 0.0};
+Claim fig45_mismatch_claim() {  // Figure 4.5: k_l = 1.4 diverges in the thesis's simulation
+  IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.4);
+  m.kf_ds = 0.5;
+  m.plant.sample_time = kControlPeriod;  // the loop as the simulator and the robot run it
+  const Tolerance t = tolerance(m, "height_error", 1.0, 40, 1e-4);
+  IterationModel lower = m;
+  lower.kl_lateral = lower.kl_sagittal = 1.2;
+  lower.plant.height_error = t.limit;
+  const double rho_lower = spectral_radius_of(lower);
+  const double h = t.limit + 0.03;  // clearly past the limit
+  double growth[2] = {0.0, 0.0};
+  int k = 0;
+  for (double kl : {1.4, 1.2}) {
+    SimulationConfig c = pushed_walk(kLongRun);
+    c.gains.kf_double_support = 0.5;
+    c.gains.kl_lateral = c.gains.kl_sagittal = kl;
+    c.model_errors.height_error = h;
+    growth[k++] = change_growth(simulate(c), false);
+  }
+  // dz_vrp = b^2 g: the height error that scales the realised force by 1 + error / dz_vrp.
+  const double dz = defaults::kTimeConstant * defaults::kTimeConstant * defaults::kGravity;
+  return judged_claim(
+      "fig4.5-mismatch", "Section 4.1.1, Figure 4.5 (revisited with plant errors)",
+      "the framework starts to diverge for k_l = 1.4 (while smaller k_l converge)",
+      "lifted model of the 1 kHz loop, k_f = 1/0.5, n = 240: k_l = 1.4 diverges once the realised force exceeds "
+      "the commanded one by " + num("%.1f", 100.0 * t.limit / dz) + " % (CoM height error " + num("%.4f", t.limit) +
+          " m, or a robot " + num("%.1f", 100.0 * (1.0 - dz / (dz + t.limit))) +
+          " % lighter than its model), where k_l = 1.2 still has rho = " + num("%.3f", rho_lower) +
+          "; simulated at " + num("%.3f", h) + " m: the change of e_m between iterations " +
+          growth_text(growth[0]) + " (k_l = 1.4) and " + growth_text(growth[1]) + " (k_l = 1.2)" + kGrowthWindow,
+      {{"limit_within_range", "rho(k_l = 1.4) reaches 1 inside the height-error range", t.within_range ? 1.0 : 0.0},
+       {"height_error_limit", "the height error where rho(k_l = 1.4) reaches 1 [m]", t.limit},
+       {"rho_kl_1.2_at_limit", "rho(k_l = 1.2) at that height error", rho_lower},
+       {"growth_kl_1.4", "the long-run growth of the simulated changes past the limit, k_l = 1.4 (0: converged)", growth[0]},
+       {"growth_kl_1.2", "the long-run growth of the simulated changes past the limit, k_l = 1.2 (0: converged)", growth[1]}},
+      {{{"reproduced by a force-scale error",
+         {{"limit_within_range", Condition::Test::kYes, 0.0},
+          {"rho_kl_1.2_at_limit", Condition::Test::kBelow, 1.0},
+          {"growth_kl_1.4", Condition::Test::kAbove, 1.0},
+          {"growth_kl_1.2", Condition::Test::kBelow, 1.0}}}},
+       "not reproduced"},
+      "oilc eig --waypoints 240 --kf 1 --kf-ds 0.5 --kl 1.4 --sample-time 0.001 --height-error " + num("%.3f", h));
+}
+
+Claim fig44_mismatch_claim() {  // Figure 4.4: constant k_f drifts, varying k_f does not
+  constexpr int kLargestDelay = 10;  // [control samples]
+  int found = 0;
+  double rho_constant = 0.0, rho_varying = 0.0;
+  IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
+  m.plant.sample_time = kControlPeriod;
+  for (int K = 1; K <= kLargestDelay && !found; ++K) {
+    m.plant.delay_samples = K;
+    IterationModel v = m;
+    v.kf_ds = 0.5;
+    rho_constant = spectral_radius_of(m);
+    rho_varying = spectral_radius_of(v);
+    if (rho_constant >= 1.0 && rho_varying < 1.0) found = K;
+  }
+  double growth[2] = {0.0, 0.0}, early[2] = {0.0, 0.0};
+  if (found) {
     int k = 0;
-    for (double kl : {1.4, 1.2}) {
+    for (double kf_ds : {1.0, 0.5}) {
       SimulationConfig c = pushed_walk(kLongRun);
-      c.gains.kf_double_support = 0.5;
-      c.gains.kl_lateral = c.gains.kl_sagittal = kl;
-      c.model_errors.height_error = h;
-      growth[k++] = change_growth(simulate(c), false);
+      c.gains.kf_double_support = kf_ds;
+      c.model_errors.delay_samples = found;
+      const SimulationResult r = simulate(c);
+      growth[k] = change_growth(r, false);
+      early[k++] = r.iterations[11].e_m / r.iterations[2].e_m;  // the thesis's horizon
     }
-    const double dz = 0.3112 * 0.3112 * 9.81;
-    const bool reproduced = t.within_range && rho_lower < 1.0 && growth[0] > 1.0 && growth[1] < 1.0;
-    out.push_back({"fig4.5-mismatch", "Section 4.1.1, Figure 4.5 (revisited with plant errors)",
-                   "the framework starts to diverge for k_l = 1.4 (while smaller k_l converge)",
-                   "lifted model of the 1 kHz loop, k_f = 1/0.5, n = 240: k_l = 1.4 diverges once the realised force exceeds "
-                   "the commanded one by " + num("%.1f", 100.0 * t.limit / dz) + " % (CoM height error " + num("%.4f", t.limit) +
-                       " m, or a robot " + num("%.1f", 100.0 * (1.0 - dz / (dz + t.limit))) +
-                       " % lighter than its model), where k_l = 1.2 still has rho = " + num("%.3f", rho_lower) +
-                       "; simulated at " + num("%.3f", h) + " m: the change of e_m between iterations " +
-                       growth_text(growth[0]) + " (k_l = 1.4) and " + growth_text(growth[1]) + " (k_l = 1.2)" + kGrowthWindow,
-                   reproduced ? "reproduced by a force-scale error" : "not reproduced",
-                   "oilc eig --waypoints 240 --kf 1 --kf-ds 0.5 --kl 1.4 --sample-time 0.001 --height-error " + num("%.3f", h),
-                   "reproduced when rho(k_l = 1.4) reaches 1 inside the height-error range while rho(k_l = 1.2) < 1 there, "
-                   "and past that error the simulated changes grow for k_l = 1.4 and shrink for k_l = 1.2"});
   }
-  {  // Figure 4.4: constant k_f drifts, varying k_f does not
-    int found = 0;
-    double rho_constant = 0.0, rho_varying = 0.0;
-    IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
-    m.plant.sample_time = kControlPeriod;
-    for (int K = 1; K <= 10 && !found; ++K) {
-      m.plant.delay_samples = K;
-      IterationModel v = m;
-      v.kf_ds = 0.5;
-      rho_constant = spectral_radius_of(m);
-      rho_varying = spectral_radius_of(v);
-      if (rho_constant >= 1.0 && rho_varying < 1.0) found = K;
-    }
-    double growth[2] = {0.0, 0.0}, early[2] = {0.0, 0.0};
-    if (found) {
-      int k = 0;
-      for (double kf_ds : {1.0, 0.5}) {
-        SimulationConfig c = pushed_walk(kLongRun);
-        c.gains.kf_double_support = kf_ds;
-        c.model_errors.delay_samples = found;
-        const SimulationResult r = simulate(c);
-        growth[k] = change_growth(r, false);
-        early[k++] = r.iterations[11].e_m / r.iterations[2].e_m;  // the thesis's horizon
-      }
-    }
-    const bool asymptotic = found > 0 && growth[0] > 1.0 && growth[1] < 1.0;
-    const bool short_window = early[0] > 1.0 && early[1] <= 1.0;
-    out.push_back({"fig4.4-mismatch", "Section 4.1.1, Figures 4.3, 4.4 (revisited with plant errors)",
-                   "with a constant k_f = 1 the average error grows again from the second iteration; k_f = 0.5 in DS keeps it from drifting",
-                   found ? "lifted model of the 1 kHz loop, k_l = 1: a contact-force delay of " + std::to_string(found) +
-                               " ms gives rho = " + num("%.4f", rho_constant) + " with constant k_f and " +
-                               num("%.4f", rho_varying) + " with k_f = 0.5 in DS; simulated: e_m from iteration 2 to 11 x" +
-                               num("%.3f", early[0]) + " (constant) and x" + num("%.3f", early[1]) +
-                               " (varying); in the long run the change of e_m between iterations " + growth_text(growth[0]) +
-                               " (constant) and " + growth_text(growth[1]) + " (varying)" + kGrowthWindow
-                         : "no delay of 1-10 ms separates constant from varying k_f",
-                   asymptotic && short_window ? "reproduced by an actuation delay"
-                   : asymptotic                ? "asymptotically only: both drift at first"
-                                               : "not reproduced",
-                   "oilc eig --waypoints 240 --kf 1 --kl 1 --sample-time 0.001 --delay-samples " + std::to_string(found),
-                   "reproduced when some delay of 1-10 control samples makes constant k_f unstable and varying k_f stable, "
-                   "the simulated long-run changes grow with constant and shrink with varying k_f, and within the "
-                   "thesis's 10 iterations e_m grows with constant and not with varying k_f"});
+  using T = Condition::Test;
+  const std::vector<Condition> asymptotic = {
+      {"delay_samples", T::kAtLeast, 1.0}, {"growth_constant", T::kAbove, 1.0}, {"growth_varying", T::kBelow, 1.0}};
+  std::vector<Condition> both = asymptotic;
+  both.push_back({"early_constant", T::kAbove, 1.0});
+  both.push_back({"early_varying", T::kAtMost, 1.0});
+  return judged_claim(
+      "fig4.4-mismatch", "Section 4.1.1, Figures 4.3, 4.4 (revisited with plant errors)",
+      "with a constant k_f = 1 the average error grows again from the second iteration; k_f = 0.5 in DS keeps it from drifting",
+      found ? "lifted model of the 1 kHz loop, k_l = 1: a contact-force delay of " + std::to_string(found) +
+                  " ms gives rho = " + num("%.4f", rho_constant) + " with constant k_f and " +
+                  num("%.4f", rho_varying) + " with k_f = 0.5 in DS; simulated: e_m from iteration 2 to 11 x" +
+                  num("%.3f", early[0]) + " (constant) and x" + num("%.3f", early[1]) +
+                  " (varying); in the long run the change of e_m between iterations " + growth_text(growth[0]) +
+                  " (constant) and " + growth_text(growth[1]) + " (varying)" + kGrowthWindow
+            : "no delay of 1-" + std::to_string(kLargestDelay) + " ms separates constant from varying k_f",
+      {{"delay_samples", "the smallest delay (1 kHz samples) that makes constant k_f unstable and varying k_f stable (0: none)",
+        static_cast<double>(found)},
+       {"growth_constant", "the long-run growth of the simulated changes with constant k_f (0: converged)", growth[0]},
+       {"growth_varying", "the long-run growth of the simulated changes with varying k_f (0: converged)", growth[1]},
+       {"early_constant", "e_m of iteration 11 over iteration 2 with constant k_f", early[0]},
+       {"early_varying", "e_m of iteration 11 over iteration 2 with varying k_f", early[1]}},
+      {{{"reproduced by an actuation delay", both}, {"asymptotically only: both drift at first", asymptotic}},
+       "not reproduced"},
+      "oilc eig --waypoints 240 --kf 1 --kl 1 --sample-time 0.001 --delay-samples " + std::to_string(found));
+}
+
+Claim dcm_model_lifted_claim() {  // Section 4.2.1: the DCM-model measurement diverges
+  IterationModel m = constant_gain_model(24, 2.4, 1.0, 0.5);  // the claim's dt_ILC = 0.1 s
+  m.kl_sagittal = 1.0;
+  m.kf_ds = 0.5;
+  m.plant.measurement = MeasurementKind::kDcmModel;
+  m.plant.lowpass_cutoff = 2.0;
+  m.plant.sample_time = kControlPeriod;
+  const double predicted = spectral_radius_of(m);
+  // The highest cutoff at which the filters still destabilise k_f = k_l = 1 at dt_ILC = 0.01 s
+  // (rho is not monotone in the cutoff: search down from 1 kHz, then bisect).
+  IterationModel f = constant_gain_model(240, 2.4, 1.0, 1.0);
+  f.plant.measurement = MeasurementKind::kDcmModel;
+  f.plant.sample_time = kControlPeriod;
+  auto unstable_at = [&](double fc) {
+    f.plant.lowpass_cutoff = fc;
+    return !(spectral_radius_of(f) < 1.0);
+  };
+  double hi = 1000.0, lo = hi;
+  while (lo > 0.2 && !unstable_at(lo)) {
+    hi = lo;
+    lo /= 1.25;
   }
-  {  // Section 4.2.1: the DCM-model measurement diverges
-    IterationModel m = constant_gain_model(24, 2.4, 1.0, 0.5);  // the claim's dt_ILC = 0.1 s
-    m.kl_sagittal = 1.0;
-    m.kf_ds = 0.5;
-    m.plant.measurement = MeasurementKind::kDcmModel;
-    m.plant.lowpass_cutoff = 2.0;
-    m.plant.sample_time = kControlPeriod;
-    const double predicted = spectral_radius_of(m);
-    // The highest cutoff at which the filters still destabilise k_f = k_l = 1 at dt_ILC = 0.01 s
-    // (rho is not monotone in the cutoff: search down from 1 kHz, then bisect).
-    IterationModel f = constant_gain_model(240, 2.4, 1.0, 1.0);
-    f.plant.measurement = MeasurementKind::kDcmModel;
-    f.plant.sample_time = kControlPeriod;
-    auto unstable_at = [&](double fc) {
-      f.plant.lowpass_cutoff = fc;
-      return !(spectral_radius_of(f) < 1.0);
-    };
-    double hi = 1000.0, lo = hi;
-    while (lo > 0.2 && !unstable_at(lo)) {
-      hi = lo;
-      lo /= 1.25;
-    }
-    const bool found = unstable_at(lo) && !unstable_at(hi);
-    while (found && hi / lo > 1.001) {
-      const double mid = std::sqrt(lo * hi);
-      (unstable_at(mid) ? lo : hi) = mid;
-    }
-    double growth[2] = {0.0, 0.0};
-    int k = 0;
-    for (double fc : {0.5 * hi, 2.0 * hi}) {
-      SimulationConfig c = pushed_walk(kLongRun);
-      c.measurement.kind = MeasurementKind::kDcmModel;
-      c.measurement.lowpass_cutoff = fc;
-      c.measurement.noise_position = c.measurement.noise_velocity = 0.0;  // the filters alone
-      growth[k++] = change_growth(simulate(c), true);
-    }
-    const bool holds = predicted > 1.0 && found && growth[0] > 1.0 && growth[1] < 1.0;
-    out.push_back({"dcm-model-lifted", "Sections 4.2.1 and 5 (predicted by the lifted model)",
-                   "the VRP computed with the DCM model from strongly filtered signals makes the learning diverge",
-                   "lifted model of the 1 kHz loop with the filters: rho = " + num("%.4f", predicted) +
-                       " for the claim's 2 Hz filters (dt_ILC = 0.1 s, k_f = 1/0.5, k_l,la = 0.5); with k_f = k_l = 1 at "
-                       "dt_ILC = 0.01 s it diverges for cutoffs up to " + num("%.1f", hi) +
-                       " Hz; simulated without noise: the change of the true error between iterations " + growth_text(growth[0]) +
-                       " at " + num("%.0f", 0.5 * hi) + " Hz and " + growth_text(growth[1]) + " at " + num("%.0f", 2.0 * hi) +
-                       " Hz" + kGrowthWindow,
-                   holds ? "holds" : "not reproduced",
-                   "oilc eig --waypoints 240 --kf 1 --kl 1 --measurement dcm-model --sample-time 0.001 --lowpass-cutoff " +
-                       num("%.0f", 0.5 * hi),
-                   "holds when the lifted model with the filters predicts rho > 1 and the simulation diverges below the "
-                   "predicted critical cutoff and converges above it"});
+  const bool found = unstable_at(lo) && !unstable_at(hi);
+  while (found && hi / lo > 1.001) {
+    const double mid = std::sqrt(lo * hi);
+    (unstable_at(mid) ? lo : hi) = mid;
   }
-  return out;
+  double growth[2] = {0.0, 0.0};
+  int k = 0;
+  for (double fc : {0.5 * hi, 2.0 * hi}) {
+    SimulationConfig c = pushed_walk(kLongRun);
+    c.measurement.kind = MeasurementKind::kDcmModel;
+    c.measurement.lowpass_cutoff = fc;
+    c.measurement.noise_position = c.measurement.noise_velocity = 0.0;  // the filters alone
+    growth[k++] = change_growth(simulate(c), true);
+  }
+  using T = Condition::Test;
+  return judged_claim(
+      "dcm-model-lifted", "Sections 4.2.1 and 5 (predicted by the lifted model)",
+      "the VRP computed with the DCM model from strongly filtered signals makes the learning diverge",
+      "lifted model of the 1 kHz loop with the filters: rho = " + num("%.4f", predicted) +
+          " for the claim's 2 Hz filters (dt_ILC = 0.1 s, k_f = 1/0.5, k_l,la = 0.5); with k_f = k_l = 1 at "
+          "dt_ILC = 0.01 s it diverges for cutoffs up to " + num("%.1f", hi) +
+          " Hz; simulated without noise: the change of the true error between iterations " + growth_text(growth[0]) +
+          " at " + num("%.0f", 0.5 * hi) + " Hz and " + growth_text(growth[1]) + " at " + num("%.0f", 2.0 * hi) +
+          " Hz" + kGrowthWindow,
+      {{"rho_2hz", "rho of the lifted model with the claim's 2 Hz filters", predicted},
+       {"critical_cutoff_found", "a critical cutoff below 1 kHz was found", found ? 1.0 : 0.0},
+       {"critical_cutoff", "the highest cutoff at which k_f = k_l = 1 diverges [Hz]", hi},
+       {"growth_below", "the long-run growth of the simulated changes at half the critical cutoff (0: converged)", growth[0]},
+       {"growth_above", "the long-run growth of the simulated changes at twice the critical cutoff (0: converged)", growth[1]}},
+      {{{"holds",
+         {{"rho_2hz", T::kAbove, 1.0},
+          {"critical_cutoff_found", T::kYes, 0.0},
+          {"growth_below", T::kAbove, 1.0},
+          {"growth_above", T::kBelow, 1.0}}}},
+       "not reproduced"},
+      "oilc eig --waypoints 240 --kf 1 --kl 1 --measurement dcm-model --sample-time 0.001 --lowpass-cutoff " +
+          num("%.0f", 0.5 * hi));
 }
 
 }  // namespace oilc

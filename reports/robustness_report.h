@@ -19,9 +19,12 @@ std::vector<std::pair<std::string, IterationModel>> thesis_gain_sets();
 /// into `folder`; returns the file names.
 std::vector<std::string> write_robustness_data(const std::string& folder);
 
-/// The computed claims: Figure 4.5's divergence at k_l = 1.4, Figure 4.4's drift with a
-/// constant k_f, Section 4.2.1's DCM-model divergence, each with the plant error that
-/// reproduces it.
-std::vector<Claim> robustness_claims();
+/// The thesis observations the nominal model could not reproduce, revisited with the mismatch
+/// model, each a row of the claims table (reports/claims.h) with the plant error that
+/// reproduces it: Figure 4.5's divergence at k_l = 1.4, Figure 4.4's drift with a constant k_f,
+/// Section 4.2.1's DCM-model divergence.
+Claim fig45_mismatch_claim();
+Claim fig44_mismatch_claim();
+Claim dcm_model_lifted_claim();
 
 }  // namespace oilc

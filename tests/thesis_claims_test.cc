@@ -1,16 +1,136 @@
-// The observations the thesis draws from Figures 3.4, 3.5 and 3.7, tested as claims. Where the
-// toolkit's numbers disagree, the test asserts what the numbers say; docs/thesis-claims.md
-// reports the disagreement with figures (regenerate with `oilc claims`).
+// The observations the thesis draws from Figures 3.4, 3.5 and 3.7, tested as claims, in two
+// ways. First the claims table itself (reports/claims.h, what `oilc claims` and
+// docs/thesis-claims.md show): every verdict follows from its measured values and criterion, and
+// moving a value across its bound changes the verdict. Then independent re-derivations of the
+// numbers the table's verdicts rest on, by other calls than the table's (a second route).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <stdexcept>
 
 #include "analysis/iteration_model.h"
+#include "reports/claims.h"
 #include "sweeps/boundary.h"
 #include "sweeps/locus.h"
 
 namespace oilc {
 namespace {
+
+using Cond = Condition::Test;
+
+// A value on the side of `c` where it holds, and one just across its bound.
+double satisfying(const Condition& c) {
+  const double step = std::max(1e-3 * std::abs(c.bound), 1e-15);
+  switch (c.test) {
+    case Cond::kBelow: return c.bound - step;
+    case Cond::kAtMost: return c.bound;
+    case Cond::kAbove: return c.bound + step;
+    case Cond::kAtLeast: return c.bound;
+    case Cond::kMagnitudeBelow: return c.target + 0.5 * c.bound;
+    case Cond::kYes: return 1.0;
+  }
+  return 0.0;
+}
+double violating(const Condition& c) {
+  const double step = std::max(1e-3 * std::abs(c.bound), 1e-15);
+  switch (c.test) {
+    case Cond::kBelow: return c.bound;
+    case Cond::kAtMost: return c.bound + step;
+    case Cond::kAbove: return c.bound;
+    case Cond::kAtLeast: return c.bound - step;
+    case Cond::kMagnitudeBelow: return c.target - c.bound - step;
+    case Cond::kYes: return 0.0;
+  }
+  return 0.0;
+}
+
+void set_value(std::vector<Measurement>& values, const std::string& key, double v) {
+  for (Measurement& m : values) {
+    if (m.key == key) m.value = v;
+  }
+}
+
+TEST(ClaimsCriterion, FirstRuleWhoseConditionsAllHoldDecides) {
+  const std::vector<Measurement> values = {{"x", "x", 0.5}, {"y", "y", 3.0}};
+  const Criterion c = {{{"holds", {{"x", Cond::kBelow, 0.1}}},
+                        {"approximately", {{"x", Cond::kBelow, 1.0}, {"y", Cond::kAtLeast, 3.0}}}},
+                       "fails"};
+  EXPECT_EQ(judge(c, values), "approximately");
+  EXPECT_EQ(judge(c, {{"x", "x", 0.05}, {"y", "y", -1.0}}), "holds");
+  EXPECT_EQ(judge(c, {{"x", "x", 0.5}, {"y", "y", 2.9}}), "fails");
+  EXPECT_EQ(judge(c, {{"x", "x", 1.0}, {"y", "y", 3.0}}), "fails");  // bounds are strict where stated
+  EXPECT_EQ(describe(c, values), "holds if x < 0.1; approximately if x < 1 and y >= 3; fails otherwise");
+  // |x - 2| < 0.5, and a yes/no value.
+  EXPECT_TRUE(condition_holds({"x", Cond::kMagnitudeBelow, 0.5, 2.0}, {{"x", "x", 1.6}}));
+  EXPECT_FALSE(condition_holds({"x", Cond::kMagnitudeBelow, 0.5, 2.0}, {{"x", "x", 1.5}}));
+  EXPECT_TRUE(condition_holds({"x", Cond::kYes, 0.0}, {{"x", "x", 1.0}}));
+  EXPECT_FALSE(condition_holds({"x", Cond::kYes, 0.0}, {{"x", "x", 0.0}}));
+  // A criterion naming a value the claim did not measure is an error, not a verdict.
+  EXPECT_THROW(judge(c, {{"x", "x", 0.5}}), std::invalid_argument);
+}
+
+TEST(ClaimsTable, EveryVerdictFollowsFromItsValuesAndMovesWithThem) {
+  const std::vector<Claim> claims = evaluate_claims();
+  ASSERT_EQ(claims.size(), claims_table().size());
+  std::set<std::string> ids;
+  for (size_t i = 0; i < claims.size(); ++i) {
+    const Claim& c = claims[i];
+    SCOPED_TRACE(c.id);
+    EXPECT_EQ(c.id, claims_table()[i].id);
+    EXPECT_TRUE(ids.insert(c.id).second) << "duplicate id";
+    for (const std::string* text : {&c.source, &c.statement, &c.measured, &c.command}) EXPECT_FALSE(text->empty());
+    ASSERT_FALSE(c.values.empty());
+    for (const Measurement& m : c.values) EXPECT_TRUE(std::isfinite(m.value)) << m.key;
+    ASSERT_FALSE(c.rule.rules.empty());
+    // The verdict and the words are those of the criterion applied to the measured values.
+    EXPECT_EQ(c.verdict, judge(c.rule, c.values));
+    EXPECT_EQ(c.criterion, describe(c.rule, c.values));
+    // Every possible verdict differs from the fallback, so that each rule decides something.
+    for (const Rule& r : c.rule.rules) EXPECT_NE(r.verdict, c.rule.otherwise);
+
+    // The first rule's verdict follows when its conditions hold, and another verdict as soon
+    // as one of them is moved across its bound.
+    const Rule& first = c.rule.rules.front();
+    std::vector<Measurement> v = c.values;
+    for (const Condition& k : first.all) set_value(v, k.key, satisfying(k));
+    EXPECT_EQ(judge(c.rule, v), first.verdict);
+    for (const Condition& k : first.all) {
+      std::vector<Measurement> w = v;
+      set_value(w, k.key, violating(k));
+      EXPECT_NE(judge(c.rule, w), first.verdict) << k.key;
+    }
+    // The measured values themselves: moving one of them across a bound of the criterion, or
+    // the values a rule tests all onto its side, changes the verdict (it is not fixed whatever
+    // the numbers).
+    bool moves = false;
+    for (const Rule& r : c.rule.rules) {
+      std::vector<Measurement> all = c.values;
+      for (const Condition& k : r.all) {
+        std::vector<Measurement> w = c.values;
+        set_value(w, k.key, condition_holds(k, c.values) ? violating(k) : satisfying(k));
+        moves = moves || judge(c.rule, w) != c.verdict;
+        set_value(all, k.key, satisfying(k));
+      }
+      moves = moves || judge(c.rule, all) != c.verdict;
+    }
+    EXPECT_TRUE(moves);
+  }
+}
+
+const ClaimEntry& entry(const std::string& id) {
+  for (const ClaimEntry& e : claims_table()) {
+    if (e.id == id) return e;
+  }
+  throw std::invalid_argument("no claim " + id);
+}
+
+double value_of(const Claim& c, const std::string& key) {
+  for (const Measurement& m : c.values) {
+    if (m.key == key) return m.value;
+  }
+  throw std::invalid_argument(c.id + " has no value " + key);
+}
 
 double rho(int n, double t_iter, double kf, double kl) {
   return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl));
@@ -155,6 +275,41 @@ TEST(ThesisClaims, Section411_VaryingForgettingFactorConvergesForKlBelow15) {
   EXPECT_NEAR(s.intervals[0].lo, 0.0, 1e-6);
   EXPECT_GT(s.intervals[0].hi, 1.499);
   EXPECT_LT(s.intervals[0].hi, 1.5);
+}
+
+TEST(ThesisClaims, TheTablesLocusNumbersAreTheBoundarySearchesOfThisFile) {
+  // The table's Figure 3.6 / 3.8 values against this file's own boundary searches (other
+  // starting gains and range), and the verdicts against what those numbers mean.
+  const Claim f36 = entry("fig3.6").evaluate(), f38 = entry("fig3.8").evaluate();
+  const GainInterval two = stable_kl(2, 2.4, 1.0), many = stable_kl(240, 2.4, 1.0);
+  EXPECT_NEAR(value_of(f36, "upper_crossing"), two.hi, 1e-8);
+  EXPECT_NEAR(value_of(f36, "lower_crossing"), two.lo, 1e-8);
+  EXPECT_NEAR(value_of(f38, "upper_crossing_240"), many.hi, 1e-8);
+  EXPECT_EQ(f36.verdict, std::abs(two.hi - 2.0) < 1e-4 && std::abs(two.lo) < 1e-4 ? "holds" : "fails");
+  EXPECT_EQ(f38.verdict, std::abs(two.hi - many.hi) < 1e-6 ? "holds" : "fails");
+  const Claim rule = entry("rule-any-n").evaluate();
+  EXPECT_NEAR(value_of(rule, "upper_end_240_1.2"), stable_kl(240, 1.2, 1.0).hi, 1e-8);
+  // The rule accepts k_l up to 2 for k_f = 1; the unstable stretch is at least 2 - that end.
+  EXPECT_GE(value_of(rule, "widest_unstable_stretch"), 2.0 - stable_kl(240, 1.2, 1.0).hi - 1e-8);
+  EXPECT_EQ(rule.verdict, 2.0 - stable_kl(240, 1.2, 1.0).hi > 1e-6 ? "fails" : "holds");
+}
+
+TEST(ThesisClaims, TheTablesSpectralNumbersAreThisFilesSpectra) {
+  const Claim f37 = entry("fig3.7").evaluate();
+  EXPECT_NEAR(value_of(f37, "deviation_1.2"), rho(240, 1.2, 0.8, 1.0) - 0.2, 1e-12);
+  double worst12 = 0.0;
+  for (double kf : kGains) {
+    for (double kl : kGains) worst12 = std::max(worst12, std::abs(rho(1, 1.2, kf, kl) - std::abs(kf - kl)));
+  }
+  const Claim f34 = entry("fig3.4-ii").evaluate();
+  EXPECT_NEAR(value_of(f34, "deviation_1.2"), worst12, 1e-12);
+  // Converged to within a few percent but visibly not at 1.2 s (Figure34_ConvergedByT12...).
+  EXPECT_EQ(f34.verdict, worst12 < 1e-3 ? "holds" : worst12 < 5e-2 ? "approximately" : "fails");
+  const Claim f34i = entry("fig3.4-i").evaluate();
+  EXPECT_GT(value_of(f34i, "last_unstable_t_other"), 0.0);
+  EXPECT_GT(rho(1, value_of(f34i, "last_unstable_t_other"), 0.5, 1.0), 1.0);
+  // "Only k_f = 1 is unstable": a second unstable grid point makes it fail.
+  EXPECT_EQ(f34i.verdict, rho(1, 0.02, 0.5, 1.0) > 1.0 ? "fails" : "holds");
 }
 
 }  // namespace
