@@ -44,6 +44,154 @@ class LocalFrame {
   Eigen::Matrix2d to_local_ = Eigen::Matrix2d::Identity();
 };
 
+// The sensor's random stream is seeded apart from the plant's (which uses the seed itself): a
+// prime offset, so that no small seed of one equals the other's.
+constexpr unsigned kSensorSeedOffset = 7919u;
+
+// The run's clock: sampling time, waypoints and the tick ranges of the whole run and of OILC.
+struct Timing {
+  double dt = 0.0;      /**< dt_s [s] */
+  double t_iter = 0.0;  /**< [s] */
+  int n = 0;            /**< waypoints per iteration */
+  long tpw = 0;         /**< control ticks per waypoint */
+  long ticks_per_iteration = 0;
+  long j_oilc = 0;      /**< first tick of OILC iteration 0 */
+  long j_begin = 0, j_end = 0;  /**< the simulated ticks [j_begin, j_end) */
+  int iterations = 0;   /**< iterations whose errors are recorded */
+};
+
+Timing simulation_timing(const SimulationConfig& cfg, const SimulationOptions& opt, const StepPlan& plan) {
+  Timing tm;
+  tm.dt = cfg.dt_s;
+  tm.t_iter = plan.iteration_duration();
+  tm.n = waypoints_per_iteration(cfg);
+  tm.tpw = require_whole_multiple("ilc.dt", cfg.dt_ilc, tm.dt, "must be an integer multiple of sim.dt");
+  tm.ticks_per_iteration = tm.tpw * tm.n;
+  tm.j_oilc = require_whole_multiple("walk.start_transfer", plan.oilc_start(), tm.dt,
+                                     "start transfer + T_DS must be a multiple of sim.dt");
+  const double t_end = opt.stop_after_iterations >= 0
+                           ? plan.oilc_start() + opt.stop_after_iterations * tm.t_iter
+                           : plan.end_time();
+  tm.j_begin = opt.start_at_oilc ? tm.j_oilc : 0;
+  tm.j_end = std::lround(t_end / tm.dt);
+  tm.iterations = opt.stop_after_iterations >= 0 ? opt.stop_after_iterations : cfg.walk.iterations;
+  return tm;
+}
+
+// The learner the configuration asks for (none without learning); `active` points at it.
+struct Learners {
+  std::unique_ptr<VrpOilcLearner> oilc;
+  std::unique_ptr<PreviousIterationLearner> previous;
+  Learner* active = nullptr;
+};
+
+Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt, const StepPlan& plan,
+                      const Timing& tm) {
+  LearnerSettings ls;
+  ls.waypoints = tm.n;
+  ls.ticks_per_waypoint = static_cast<int>(tm.tpw);
+  ls.dt_ilc = cfg.dt_ilc;
+  ls.dt_s = tm.dt;
+  ls.b = cfg.walk.b;
+  ls.turn_angle = cfg.walk.turn_angle;
+  ls.gains = cfg.gains;
+  ls.signal = cfg.signal;
+  ls.terminal = cfg.terminal;
+
+  Learners l;
+  if (!cfg.ilc_enabled) return l;
+  if (cfg.learner == LearnerKind::kVrpOilc) {
+    const long horizon = (tm.j_end - tm.j_oilc) / tm.tpw + tm.n + 4;
+    l.oilc = std::make_unique<VrpOilcLearner>(ls, plan.waypoint_samples(cfg.dt_ilc, horizon));
+    l.oilc->set_learn_at_first_waypoint(opt.learn_at_first_waypoint);
+    if (!opt.initial_deviations.empty()) {
+      if (static_cast<int>(opt.initial_deviations.size()) != tm.n) {
+        throw InputError("initial deviations", "need exactly n = " + std::to_string(tm.n));
+      }
+      for (int m = 0; m < tm.n; ++m) l.oilc->set_initial_deviation(m, opt.initial_deviations[m]);
+    }
+    l.active = l.oilc.get();
+  } else {
+    l.previous = std::make_unique<PreviousIterationLearner>(ls, plan);
+    l.active = l.previous.get();
+  }
+  return l;
+}
+
+// Initial state: standing at the start, or the prescribed DCM offset at iteration 0.
+void set_initial_state(const SimulationConfig& cfg, const SimulationOptions& opt, const StepPlan& plan,
+                       const Timing& tm, PointMassPlant& plant, VrpSensor& sensor) {
+  const double t0 = static_cast<double>(tm.j_begin) * tm.dt;
+  const PlanSample d = plan.evaluate(t0);
+  PointMassState s;
+  s.com = d.com;
+  Eigen::Vector3d xi = d.dcm;
+  if (opt.start_at_oilc) xi.head<2>() += opt.initial_dcm_offset;
+  s.velocity = (xi - s.com) / cfg.walk.b;  // xi = x + b x_dot (2.1)
+  plant.set_state(s);
+  sensor.reset(s);
+}
+
+// The result before the run: one zeroed IterationErrors per recorded iteration.
+SimulationResult empty_result(const SimulationOptions& opt, const Timing& tm) {
+  SimulationResult out;
+  out.waypoints_per_iteration = tm.n;
+  out.iterations.resize(static_cast<size_t>(std::max(tm.iterations, 0)));
+  for (int i = 0; i < tm.iterations; ++i) out.iterations[static_cast<size_t>(i)].index = i;
+  if (opt.record_trajectory) {
+    out.trajectory.reserve(static_cast<size_t>((tm.j_end - tm.j_begin) / std::max(1, opt.trajectory_decimation) + 1));
+  }
+  return out;
+}
+
+// At the very first waypoint no earlier sample exists: the errors the pre-update reference
+// gives now, from copies of the plant and the sensor (the run itself is not advanced).
+ErrorSample first_waypoint_errors(const SimulationConfig& cfg, const VrpOilcLearner& oilc,
+                                  const DcmController& controller, const PointMassPlant& plant,
+                                  const VrpSensor& sensor, const PlanSample& desired, const Phase& phase,
+                                  const Eigen::Vector3d& xi, double t, double dt) {
+  const PointMassState& st = plant.state();
+  const LearnedReference pre = oilc.preview(0);
+  const Eigen::Vector3d vc = controller.commanded_vrp(pre.vrp, pre.dcm, xi);
+  PointMassPlant probe = plant;
+  const ForceBreakdown f = probe.forces(t, dt, controller.commanded_force(cfg.mass, st.com, vc), phase);
+  VrpSensor probe_sensor = sensor;
+  const Eigen::Vector3d vm = probe_sensor.measure(st, f, plant.true_mass());
+  ErrorSample e;
+  e.measured = (desired.vrp - vm).head<2>();
+  e.commanded = (desired.vrp - vc).head<2>();
+  return e;
+}
+
+// One tick's share of the iteration's average errors (3.14), (3.15), in the iteration's frame,
+// and of the error of the VRP of the true total force.
+void accumulate_errors(IterationErrors& e, const Eigen::Vector2d& em, const Eigen::Vector2d& ec,
+                       const Eigen::Vector2d& e_true, double w) {
+  e.e_m += w * em.norm();
+  e.e_c += w * ec.norm();
+  e.e_m_sagittal += w * std::abs(em.x());
+  e.e_m_lateral += w * std::abs(em.y());
+  e.e_c_sagittal += w * std::abs(ec.x());
+  e.e_c_lateral += w * std::abs(ec.y());
+  e.e_true += w * e_true.norm();
+}
+
+// After the run: its length, the final DCM offset and (stopped runs) the learned deviations of
+// the next iteration.
+void finish_result(SimulationResult& out, const SimulationOptions& opt, const StepPlan& plan, const Timing& tm,
+                   const PointMassPlant& plant, const VrpOilcLearner* oilc, double b) {
+  out.ticks = tm.j_end - tm.j_begin;
+  out.simulated_time = static_cast<double>(out.ticks) * tm.dt;
+  const PointMassState& st = plant.state();
+  const PlanSample d = plan.evaluate(static_cast<double>(tm.j_end) * tm.dt);
+  out.final_dcm_offset = (st.com + b * st.velocity - d.dcm).head<2>();
+  if (oilc && opt.stop_after_iterations >= 0) {
+    const long first = static_cast<long>(opt.stop_after_iterations) * tm.n;
+    out.final_deviations.resize(static_cast<size_t>(tm.n));
+    for (int m = 0; m < tm.n; ++m) out.final_deviations[static_cast<size_t>(m)] = oilc->deviation(first + m);
+  }
+}
+
 }  // namespace
 
 int waypoints_per_iteration(const SimulationConfig& c) {
@@ -56,85 +204,24 @@ int waypoints_per_iteration(const SimulationConfig& c) {
 SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& opt) {
   validate(cfg);
   const StepPlan plan(cfg.walk);
-  const double dt = cfg.dt_s;
-  const double t_iter = plan.iteration_duration();
-  const int n = waypoints_per_iteration(cfg);
-  const long tpw = require_whole_multiple("ilc.dt", cfg.dt_ilc, dt, "must be an integer multiple of sim.dt");
-  const long ticks_per_iteration = tpw * n;
-  const long j_oilc = require_whole_multiple("walk.start_transfer", plan.oilc_start(), dt,
-                                    "start transfer + T_DS must be a multiple of sim.dt");
-  const double t_end = opt.stop_after_iterations >= 0
-                           ? plan.oilc_start() + opt.stop_after_iterations * t_iter
-                           : plan.end_time();
-  const long j_begin = opt.start_at_oilc ? j_oilc : 0;
-  const long j_end = std::lround(t_end / dt);
+  const Timing tm = simulation_timing(cfg, opt, plan);
+  const double dt = tm.dt;
 
   const DcmController controller{cfg.walk.b, cfg.kxi};
   PointMassPlant plant(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(),
                        cfg.model_errors, cfg.disturbances, cfg.seed);
   if (opt.actuation_at_rest) plant.start_actuation_at_rest();
-  VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + 7919u);
-
-  LearnerSettings ls;
-  ls.waypoints = n;
-  ls.ticks_per_waypoint = static_cast<int>(tpw);
-  ls.dt_ilc = cfg.dt_ilc;
-  ls.dt_s = dt;
-  ls.b = cfg.walk.b;
-  ls.turn_angle = cfg.walk.turn_angle;
-  ls.gains = cfg.gains;
-  ls.signal = cfg.signal;
-  ls.terminal = cfg.terminal;
-
-  std::unique_ptr<VrpOilcLearner> oilc;
-  std::unique_ptr<PreviousIterationLearner> previous;
-  Learner* learner = nullptr;
-  if (cfg.ilc_enabled) {
-    if (cfg.learner == LearnerKind::kVrpOilc) {
-      const long horizon = (j_end - j_oilc) / tpw + n + 4;
-      oilc = std::make_unique<VrpOilcLearner>(ls, plan.waypoint_samples(cfg.dt_ilc, horizon));
-      oilc->set_learn_at_first_waypoint(opt.learn_at_first_waypoint);
-      if (!opt.initial_deviations.empty()) {
-        if (static_cast<int>(opt.initial_deviations.size()) != n) {
-          throw InputError("initial deviations", "need exactly n = " + std::to_string(n));
-        }
-        for (int m = 0; m < n; ++m) oilc->set_initial_deviation(m, opt.initial_deviations[m]);
-      }
-      learner = oilc.get();
-    } else {
-      previous = std::make_unique<PreviousIterationLearner>(ls, plan);
-      learner = previous.get();
-    }
-  }
-
-  // Initial state: standing at the start, or the prescribed DCM offset at iteration 0.
-  {
-    const double t0 = static_cast<double>(j_begin) * dt;
-    const PlanSample d = plan.evaluate(t0);
-    PointMassState s;
-    s.com = d.com;
-    Eigen::Vector3d xi = d.dcm;
-    if (opt.start_at_oilc) xi.head<2>() += opt.initial_dcm_offset;
-    s.velocity = (xi - s.com) / cfg.walk.b;  // xi = x + b x_dot (2.1)
-    plant.set_state(s);
-    sensor.reset(s);
-  }
-
-  SimulationResult out;
-  out.waypoints_per_iteration = n;
-  const int iterations = opt.stop_after_iterations >= 0 ? opt.stop_after_iterations
-                                                        : cfg.walk.iterations;
-  out.iterations.resize(static_cast<size_t>(std::max(iterations, 0)));
-  for (int i = 0; i < iterations; ++i) out.iterations[static_cast<size_t>(i)].index = i;
-  if (opt.record_trajectory) {
-    out.trajectory.reserve(static_cast<size_t>((j_end - j_begin) / std::max(1, opt.trajectory_decimation) + 1));
-  }
+  VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + kSensorSeedOffset);
+  const Learners learners = make_learner(cfg, opt, plan, tm);
+  const VrpOilcLearner* oilc = learners.oilc.get();
+  set_initial_state(cfg, opt, plan, tm, plant, sensor);
+  SimulationResult out = empty_result(opt, tm);
 
   ErrorSample last;
   LocalFrame frame;
   size_t phase_index = 0;  // advanced monotonically with t inside the loop
   const double b = cfg.walk.b;
-  for (long j = j_begin; j < j_end; ++j) {
+  for (long j = tm.j_begin; j < tm.j_end; ++j) {
     const double t = static_cast<double>(j) * dt;
     const PointMassState& st = plant.state();
     const Eigen::Vector3d xi = st.com + b * st.velocity;
@@ -143,27 +230,18 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       ++phase_index;  // phases advance monotonically: no search per tick
     }
     const Phase& phase = plan.phase_at(t, phase_index);
-    const bool learning = learner != nullptr && j >= j_oilc;
+    const bool learning = learners.active != nullptr && j >= tm.j_oilc;
     // With VRP-OILC running, the plan's DCM is needed only for the records.
     const PlanSample desired =
         plan.evaluate(t, phase, opt.record_trajectory,
                       !learning || !oilc || opt.record_trajectory || opt.record_waypoints);
     LearnedReference ref{desired.vrp, desired.dcm};
+    const long lt = j - tm.j_oilc;  // ticks since the start of OILC iteration 0
     if (learning) {
-      const long lt = j - j_oilc;
       if (lt == 0 && oilc && opt.learn_at_first_waypoint) {
-        // No earlier sample exists: take the errors the pre-update reference gives now.
-        const LearnedReference pre = oilc->preview(0);
-        const Eigen::Vector3d vc = controller.commanded_vrp(pre.vrp, pre.dcm, xi);
-        PointMassPlant probe = plant;
-        const ForceBreakdown f =
-            probe.forces(t, dt, controller.commanded_force(cfg.mass, st.com, vc), phase);
-        VrpSensor probe_sensor = sensor;
-        const Eigen::Vector3d vm = probe_sensor.measure(st, f, plant.true_mass());
-        last.measured = (desired.vrp - vm).head<2>();
-        last.commanded = (desired.vrp - vc).head<2>();
+        last = first_waypoint_errors(cfg, *oilc, controller, plant, sensor, desired, phase, xi, t, dt);
       }
-      ref = learner->update(lt, desired, last);
+      ref = learners.active->update(lt, desired, last);
     }
     const ErrorSample used = last;  // what the learner saw at this tick
     const Eigen::Vector3d v_c = controller.commanded_vrp(ref.vrp, ref.dcm, xi);
@@ -174,30 +252,21 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     last.commanded = (desired.vrp - v_c).head<2>();
     out.max_dcm_error = std::max(out.max_dcm_error, (xi - ref.dcm).norm());
 
-    const long lt = j - j_oilc;
     if (lt >= 0) {
-      const long i = lt / ticks_per_iteration;
-      if (i < iterations) {
-        IterationErrors& e = out.iterations[static_cast<size_t>(i)];
-        const Eigen::Vector2d em = frame.to_local(phase.heading, last.measured);
-        const Eigen::Vector2d ec = frame.to_local(phase.heading, last.commanded);
-        const double w = dt / t_iter;  // (3.14), (3.15)
-        e.e_m += w * em.norm();
-        e.e_c += w * ec.norm();
-        e.e_m_sagittal += w * std::abs(em.x());
-        e.e_m_lateral += w * std::abs(em.y());
-        e.e_c_sagittal += w * std::abs(ec.x());
-        e.e_c_lateral += w * std::abs(ec.y());
+      const long i = lt / tm.ticks_per_iteration;
+      if (i < tm.iterations) {
         const Eigen::Vector3d v_true = st.com - b * b * forces.total / plant.true_mass();
-        e.e_true += w * (desired.vrp - v_true).head<2>().norm();
+        accumulate_errors(out.iterations[static_cast<size_t>(i)], frame.to_local(phase.heading, last.measured),
+                          frame.to_local(phase.heading, last.commanded), (desired.vrp - v_true).head<2>(),
+                          dt / tm.t_iter);
       }
-      if (opt.record_waypoints && lt % tpw == 0) {
-        out.waypoints.push_back({lt / tpw, t, -last.measured, -last.commanded,
+      if (opt.record_waypoints && lt % tm.tpw == 0) {
+        out.waypoints.push_back({lt / tm.tpw, t, -last.measured, -last.commanded,
                                  (ref.vrp - desired.vrp).head<2>(), (xi - desired.dcm).head<2>(),
                                  -used.measured, -used.commanded});
       }
     }
-    if (opt.record_trajectory && (j - j_begin) % std::max(1, opt.trajectory_decimation) == 0) {
+    if (opt.record_trajectory && (j - tm.j_begin) % std::max(1, opt.trajectory_decimation) == 0) {
       out.trajectory.push_back({t, desired.vrp, ref.vrp, v_c, v_m, desired.dcm, ref.dcm, xi, st.com});
     }
     plant.integrate(forces.total, dt);
@@ -207,18 +276,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
                            " s");
     }
   }
-  out.ticks = j_end - j_begin;
-  out.simulated_time = static_cast<double>(out.ticks) * dt;
-  {
-    const PointMassState& st = plant.state();
-    const PlanSample d = plan.evaluate(static_cast<double>(j_end) * dt);
-    out.final_dcm_offset = (st.com + b * st.velocity - d.dcm).head<2>();
-  }
-  if (oilc && opt.stop_after_iterations >= 0) {
-    const long first = static_cast<long>(opt.stop_after_iterations) * n;
-    out.final_deviations.resize(static_cast<size_t>(n));
-    for (int m = 0; m < n; ++m) out.final_deviations[static_cast<size_t>(m)] = oilc->deviation(first + m);
-  }
+  finish_result(out, opt, plan, tm, plant, oilc, b);
   return out;
 }
 
