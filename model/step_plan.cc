@@ -6,15 +6,14 @@
 
 #include "model/errors.h"
 #include "model/geometry.h"
+#include "model/limits.h"
 
 namespace oilc {
 namespace {
 
 Eigen::Vector3d planar(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
 
-}  // namespace
-
-StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
+void validate(const WalkParameters& p) {
   require_positive("walk.t_ss", p.single_support, "s");
   require_positive("walk.t_ds", p.double_support, "s");
   require_positive("walk.start_transfer", p.start_transfer, "s");
@@ -22,13 +21,41 @@ StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
   if (p.stand_hold < 0) throw InputError("walk.stand_hold", "must be >= 0 s");
   require_positive("model.b", p.b, "s");
   require_positive("model.gravity", p.gravity, "m/s^2");
-  require_int_in_range("walk.iterations", p.iterations, 1, 100000);
+  require_int_in_range("walk.iterations", p.iterations, 1, limits::kMaxWalkIterations);
   require_finite("walk.step_length", p.step_length);
   require_finite("walk.step_lateral", p.step_lateral);
   require_finite("walk.foot_separation", p.foot_separation);
   require_finite("walk.turn_angle", p.turn_angle);
+}
 
+}  // namespace
+
+StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
+  validate(p);
   vrp_height_ = p.b * p.b * p.gravity;
+  lay_out_phases();
+  place_dcm_waypoints();
+  place_continuity_waypoint();
+  place_com();
+}
+
+void StepPlan::add_phase(PhaseKind kind, double duration, const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
+                         int iteration, double heading, bool transition, int side) {
+  Phase ph{};
+  ph.side = side;
+  ph.kind = kind;
+  ph.t_start = phases_.empty() ? 0.0 : phases_.back().t_start + phases_.back().duration;
+  ph.duration = duration;
+  ph.v_start = v0;
+  ph.v_end = v1;
+  ph.iteration = iteration;
+  ph.heading = heading;
+  ph.transition_index = transition ? ++transition_count_ : 0;
+  phases_.push_back(ph);
+}
+
+void StepPlan::lay_out_phases() {
+  const WalkParameters& p = params_;
   const double half = 0.5 * p.foot_separation;
 
   // Walker frames of the steps: frame j has heading psi_j = j * dalpha / 2 and origin p_j.
@@ -49,78 +76,71 @@ StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
   const Eigen::Vector3d start =
       planar(origin[0], vrp_height_);  // standing: VRP = DCM = CoM at the midpoint
 
-  auto add = [&](PhaseKind kind, double duration, const Eigen::Vector3d& v0,
-                 const Eigen::Vector3d& v1, int iteration, double head, bool transition,
-                 int side) {
-    Phase ph{};
-    ph.side = side;
-    ph.kind = kind;
-    ph.t_start = phases_.empty() ? 0.0 : phases_.back().t_start + phases_.back().duration;
-    ph.duration = duration;
-    ph.v_start = v0;
-    ph.v_end = v1;
-    ph.iteration = iteration;
-    ph.heading = head;
-    ph.transition_index = transition ? ++transition_count_ : 0;
-    phases_.push_back(ph);
-  };
-
   const Eigen::Vector3d left0 = foot(0);
-  add(PhaseKind::kStartTransfer, p.start_transfer, start, start, -1, 0.0, true, 0);  // v_end below
-  add(PhaseKind::kDoubleSupport, p.double_support, start, left0, -1, 0.0, true, +1);
+  add_phase(PhaseKind::kStartTransfer, p.start_transfer, start, start, -1, 0.0, true, 0);  // v_end: continuity
+  add_phase(PhaseKind::kDoubleSupport, p.double_support, start, left0, -1, 0.0, true, +1);
   for (int i = 0; i < p.iterations; ++i) {
     const Eigen::Vector3d left = foot(2 * i), right = foot(2 * i + 1), next = foot(2 * i + 2);
     const double h = heading[2 * i];
-    add(PhaseKind::kSingleSupport, p.single_support, left, left, i, h, true, +1);
-    add(PhaseKind::kDoubleSupport, p.double_support, left, right, i, h, true, -1);
-    add(PhaseKind::kSingleSupport, p.single_support, right, right, i, h, true, -1);
-    add(PhaseKind::kDoubleSupport, p.double_support, right, next, i, h, true, +1);
+    add_phase(PhaseKind::kSingleSupport, p.single_support, left, left, i, h, true, +1);
+    add_phase(PhaseKind::kDoubleSupport, p.double_support, left, right, i, h, true, -1);
+    add_phase(PhaseKind::kSingleSupport, p.single_support, right, right, i, h, true, -1);
+    add_phase(PhaseKind::kDoubleSupport, p.double_support, right, next, i, h, true, +1);
   }
   // Closing step: the right foot is set beside the left one, then the VRP moves to their middle.
   const Eigen::Vector3d last_left = foot(steps);
   const Eigen::Vector3d middle = planar(origin[steps], vrp_height_);
-  add(PhaseKind::kSingleSupport, p.single_support, last_left, last_left, p.iterations,
-      heading[steps], true, +1);
-  add(PhaseKind::kDoubleSupport, p.double_support, last_left, middle, p.iterations,
-      heading[steps], true, 0);
+  add_phase(PhaseKind::kSingleSupport, p.single_support, last_left, last_left, p.iterations,
+            heading[steps], true, +1);
+  add_phase(PhaseKind::kDoubleSupport, p.double_support, last_left, middle, p.iterations,
+            heading[steps], true, 0);
   walk_end_ = phases_.back().t_start + phases_.back().duration;
-  add(PhaseKind::kStand, std::max(p.stand_hold, 1e-9), middle, middle, p.iterations,
-      heading[steps], false, 0);
+  // The stand phase needs a positive duration even without a hold.
+  constexpr double kShortestStand = 1e-9;  // [s]
+  add_phase(PhaseKind::kStand, std::max(p.stand_hold, kShortestStand), middle, middle, p.iterations,
+            heading[steps], false, 0);
   end_time_ = walk_end_ + p.stand_hold;
   oilc_start_ = phases_[2].t_start;
+}
 
-  // DCM waypoints backward from the terminal standing DCM (2.8).
-  Eigen::Vector3d xi = middle;
+void StepPlan::place_dcm_waypoints() {
+  // Backward from the terminal standing DCM (2.8): the stand phase ends at the feet's middle.
+  Eigen::Vector3d xi = phases_.back().v_end;
   for (int k = static_cast<int>(phases_.size()) - 1; k >= 2; --k) {
     Phase& ph = phases_[k];
     ph.xi_end = xi;
-    const DcmCoefficients c = dcm_coefficients(p.order, 0.0, ph.duration, p.b);
+    const DcmCoefficients c = dcm_coefficients(params_.order, 0.0, ph.duration, params_.b);
     xi = c.alpha * ph.v_start + c.beta * ph.v_end + c.gamma * xi;
     ph.xi_start = xi;
   }
+}
+
+void StepPlan::place_continuity_waypoint() {
   // Continuity waypoint of [EMO17]: choose v_e of phase 1 (= v_s of phase 2) so that the DCM of
   // phase 1 starts at the standing point:
   //   xi_2(0) = a2 v_e + b2 v_L + g2 xi_L,   xi_1(0) = a1 v_s + b1 v_e + g1 xi_2(0) = v_s.
-  {
-    Phase& p1 = phases_[0];
-    Phase& p2 = phases_[1];
-    const DcmCoefficients c1 = dcm_coefficients(p.order, 0.0, p1.duration, p.b);
-    const DcmCoefficients c2 = dcm_coefficients(p.order, 0.0, p2.duration, p.b);
-    const Eigen::Vector3d& xi_l = phases_[2].xi_start;
-    continuity_waypoint_ = ((1.0 - c1.alpha) * start - c1.gamma * (c2.beta * left0 + c2.gamma * xi_l)) /
-                           (c1.beta + c1.gamma * c2.alpha);
-    p1.v_end = continuity_waypoint_;
-    p2.v_start = continuity_waypoint_;
-    p2.xi_end = xi_l;
-    p2.xi_start = c2.alpha * p2.v_start + c2.beta * p2.v_end + c2.gamma * xi_l;
-    p1.xi_end = p2.xi_start;
-    p1.xi_start = c1.alpha * p1.v_start + c1.beta * p1.v_end + c1.gamma * p1.xi_end;
-  }
-  // CoM forward from standing (2.10).
-  Eigen::Vector3d x = start;
+  Phase& p1 = phases_[0];
+  Phase& p2 = phases_[1];
+  const Eigen::Vector3d start = p1.v_start, left0 = p2.v_end;
+  const DcmCoefficients c1 = dcm_coefficients(params_.order, 0.0, p1.duration, params_.b);
+  const DcmCoefficients c2 = dcm_coefficients(params_.order, 0.0, p2.duration, params_.b);
+  const Eigen::Vector3d& xi_l = phases_[2].xi_start;
+  continuity_waypoint_ = ((1.0 - c1.alpha) * start - c1.gamma * (c2.beta * left0 + c2.gamma * xi_l)) /
+                         (c1.beta + c1.gamma * c2.alpha);
+  p1.v_end = continuity_waypoint_;
+  p2.v_start = continuity_waypoint_;
+  p2.xi_end = xi_l;
+  p2.xi_start = c2.alpha * p2.v_start + c2.beta * p2.v_end + c2.gamma * xi_l;
+  p1.xi_end = p2.xi_start;
+  p1.xi_start = c1.alpha * p1.v_start + c1.beta * p1.v_end + c1.gamma * p1.xi_end;
+}
+
+void StepPlan::place_com() {
+  // Forward from standing (2.10): the CoM starts at the standing point, the start VRP.
+  Eigen::Vector3d x = phases_.front().v_start;
   for (Phase& ph : phases_) {
     ph.x_start = x;
-    const ComCoefficients c = com_coefficients(p.order, ph.duration, ph.duration, p.b);
+    const ComCoefficients c = com_coefficients(params_.order, ph.duration, ph.duration, params_.b);
     x = c.alpha * ph.v_start + c.beta * ph.v_end + c.gamma * ph.xi_end + c.delta * ph.x_start;
   }
 }

@@ -105,6 +105,14 @@ class StepPlan {
   std::vector<WaypointSample> waypoint_samples(double dt_ilc, long count) const;
 
  private:
+  // The constructor's steps, in order.
+  void lay_out_phases();             /**< the phases and their VRP waypoints */
+  void place_dcm_waypoints();        /**< DCM backward from the terminal standing DCM (2.8) */
+  void place_continuity_waypoint();  /**< the [EMO17] waypoint: the DCM starts at rest */
+  void place_com();                  /**< CoM forward from standing (2.10) */
+  void add_phase(PhaseKind kind, double duration, const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
+                 int iteration, double heading, bool transition, int side);
+
   WalkParameters params_;
   std::vector<Phase> phases_;
   double oilc_start_ = 0.0;
