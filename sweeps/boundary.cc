@@ -12,22 +12,8 @@ namespace {
 
 using Cx = std::complex<double>;
 
-IterationModel with_gain(const IterationModel& base, FreeGain free, double g) {
-  IterationModel m = base;
-  if (free == FreeGain::kLearningGain) {
-    m.kl_lateral = g;
-    m.kl_sagittal = base.kl_sagittal == base.kl_lateral ? g : base.kl_sagittal;
-  } else {
-    // Constant gains stay constant: kf_ds + (g - kf_ss) rounds to a value next to g, which
-    // would turn the model into a varying-gain one (dense route, no polynomial).
-    m.kf_ds = base.constant_gains() ? g : base.kf_ds + (g - base.kf_ss);
-    m.kf_ss = g;
-  }
-  return m;
-}
-
 double rho_with_gain(const IterationModel& base, FreeGain free, double g, SpectrumMethod method) {
-  return spectral_radius_of(with_gain(base, free, g), method);
+  return spectral_radius_of(with_free_gain(base, free, g), method);
 }
 
 }  // namespace
@@ -96,6 +82,20 @@ std::vector<double> theta_crossings(const IterationModel& m, FreeGain free) {
 
 }  // namespace
 
+IterationModel with_free_gain(const IterationModel& base, FreeGain free, double g) {
+  IterationModel m = base;
+  if (free == FreeGain::kLearningGain) {
+    m.kl_lateral = g;
+    m.kl_sagittal = base.kl_sagittal == base.kl_lateral ? g : base.kl_sagittal;
+  } else {
+    // Constant gains stay constant: kf_ds + (g - kf_ss) rounds to a value next to g, which
+    // would turn the model into a varying-gain one (dense route, no polynomial).
+    m.kf_ds = base.constant_gains() ? g : base.kf_ds + (g - base.kf_ss);
+    m.kf_ss = g;
+  }
+  return m;
+}
+
 StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, double lo, double hi,
                                        double tolerance, int scan_points, bool force_scan,
                                        SpectrumMethod method) {
@@ -141,7 +141,7 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
     if (b - a <= 0.0) continue;
     // A stretch is stable when rho < 1 beyond doubt at its midpoint: a marginal midpoint (rho = 1
     // within its uncertainty, e.g. k_l = 0 with |k_f| = 1 along a whole stretch) is not.
-    const RadiusEstimate mid = spectral_radius_estimate(with_gain(m, free, 0.5 * (a + b)), method);
+    const RadiusEstimate mid = spectral_radius_estimate(with_free_gain(m, free, 0.5 * (a + b)), method);
     if (mid.marginal || mid.rho >= 1.0) continue;
     if (!out.intervals.empty() && out.intervals.back().hi == a) {
       out.intervals.back().hi = b;  // a tangency inside a stable stretch

@@ -41,6 +41,11 @@ struct StabilityIntervals {
 
 enum class FreeGain { kLearningGain, kForgettingFactor };
 
+/// `base` with the free gain set to g: k_l on the lateral axis (and the sagittal one when both
+/// are equal), or k_f in SS with k_f in DS moved by the same amount (equal gains stay equal).
+/// The one place that sets the free gain, for the boundaries and the loci.
+IterationModel with_free_gain(const IterationModel& base, FreeGain free, double g);
+
 /// Intervals of the free gain (the other one fixed in `m`) inside [lo, hi].
 /// For k_f free the model's k_f in SS and DS move together.
 /// `scan_points` 0 picks 4000 samples where rho is cheap (polynomial) and 200 where every

@@ -2,10 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/atomic_file.h"
+#include "io/model_json.h"
 #include "model/errors.h"
+#include "oilc_version.h"
 #include "sweeps/boundary.h"
 
 namespace oilc {
@@ -105,14 +110,8 @@ Snapshot advance(const LocusSpec& s, double pa, const Snapshot& a, double pb, in
 IterationModel locus_model(const LocusSpec& s, double v) {
   IterationModel m = s.base;
   switch (s.over) {
-    case LocusParameter::kLearningGain:
-      m.kl_lateral = v;
-      m.kl_sagittal = s.base.kl_sagittal == s.base.kl_lateral ? v : s.base.kl_sagittal;
-      break;
-    case LocusParameter::kForgettingFactor:
-      m.kf_ds = s.base.constant_gains() ? v : s.base.kf_ds + (v - s.base.kf_ss);  // constant stays constant
-      m.kf_ss = v;
-      break;
+    case LocusParameter::kLearningGain: return with_free_gain(s.base, FreeGain::kLearningGain, v);
+    case LocusParameter::kForgettingFactor: return with_free_gain(s.base, FreeGain::kForgettingFactor, v);
     case LocusParameter::kIterationDuration:
       m.t_iter = v;
       break;
@@ -224,16 +223,6 @@ LocusResult compute_locus(const LocusSpec& s) {
   return r;
 }
 
-}  // namespace oilc
-
-#include <cstdio>
-#include <nlohmann/json.hpp>
-
-#include "oilc_version.h"
-#include "io/atomic_file.h"
-#include "io/model_json.h"
-
-namespace oilc {
 
 const char* locus_parameter_name(LocusParameter p) {
   switch (p) {

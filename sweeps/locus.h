@@ -53,9 +53,6 @@ IterationModel locus_model(const LocusSpec& spec, double value);
 /// result[i] = column assigned to row i.
 std::vector<int> optimal_assignment(const std::vector<std::vector<double>>& cost);
 
-}  // namespace oilc
-
-namespace oilc {
 /// CSV parameter,branch,re,im,abs,is_max (one row per branch and step) and a JSON sidecar
 /// with the parameters and the crossings.
 void write_locus_csv(const LocusSpec& spec, const LocusResult& result, const std::string& path);
