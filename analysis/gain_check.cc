@@ -5,6 +5,7 @@
 
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/limits.h"
 
 namespace oilc {
 
@@ -29,10 +30,10 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
       real("walking.dt_ilc", d::kIlcInterval, 1e-5, 10.0, "s", "ILC update interval dt_ILC"),
       real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b"),
       real("model.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi"),
-      real("learning.kf_ss", d::kForgettingFactor, -2.0, 2.0, "", "forgetting factor in SS"),
-      real("learning.kf_ds", d::kForgettingFactor, -2.0, 2.0, "", "forgetting factor in DS"),
-      real("learning.kl_sagittal", d::kLearningGain, -5.0, 5.0, "", "learning gain, sagittal"),
-      real("learning.kl_lateral", d::kLearningGain, -5.0, 5.0, "", "learning gain, lateral"),
+      real("learning.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "", "forgetting factor in SS"),
+      real("learning.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "", "forgetting factor in DS"),
+      real("learning.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain, sagittal"),
+      real("learning.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain, lateral"),
       ParameterSpec{"learning.mode", T::kChoice, "measured", 0, 0, {"measured", "commanded"}, "",
                     "error signal (the homogeneous matrix is the same for both)"},
       real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
@@ -131,6 +132,9 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
     if (e.parameter() != "waypoints") throw;
     throw InputError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
                                            " waypoints: " + std::string(e.what()).substr(e.parameter().size() + 2));
+  } catch (const ResourceLimitError& e) {
+    throw ResourceLimitError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
+                                                   " waypoints: " + e.reason());
   }
   v.marginal = v.spectrum.marginal;
   v.pass = !v.marginal && v.spectrum.spectral_radius <= 1.0 - margin;

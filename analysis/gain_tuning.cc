@@ -79,17 +79,21 @@ TuningResult tune_gains(const TuningSpec& s) {
   {
     const double kl0 = s.tune_kl ? x.front() : s.base.kl_lateral;
     const double kf0 = s.tune_kf_ds ? x.back() : s.base.kf_ds;
+    auto not_evaluable = [&](double t) {
+      std::ostringstream os;
+      os.precision(12);
+      os << "T_iter = " << t << " s (n = " << std::lround(t / s.dt_ilc) << " waypoints) cannot be evaluated: ";
+      return os.str();
+    };
     for (double t : s.t_iters) {
       TuningSpec one = s;
       one.t_iters = {t};
       try {
         worst_case_radius(one, kl0, kf0);
       } catch (const InputError& e) {
-        const std::string why = std::string(e.what()).substr(e.parameter().size() + 2);
-        std::ostringstream os;
-        os.precision(12);
-        os << "T_iter = " << t << " s (n = " << std::lround(t / s.dt_ilc) << " waypoints) cannot be evaluated: " << why;
-        throw InputError("--t-iter", os.str());
+        throw InputError("--t-iter", not_evaluable(t) + std::string(e.what()).substr(e.parameter().size() + 2));
+      } catch (const ResourceLimitError& e) {
+        throw ResourceLimitError("--t-iter", not_evaluable(t) + e.reason());
       }
     }
   }

@@ -171,6 +171,8 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       // x is still the best point found.
     } catch (const InputError&) {
       throw;
+    } catch (const ResourceLimitError&) {
+      throw;
     } catch (const NumericalError&) {
       throw;
     } catch (const std::exception& e) {

@@ -140,7 +140,7 @@ nlohmann::json bench_large_n(std::ostream& out) {
   std::string refusal;
   try {
     require_dense_route_fits(n + 1);
-  } catch (const InputError& e) {
+  } catch (const ResourceLimitError& e) {
     refusal = e.what();
   }
   out << "n = 100000 by the polynomial route: " << std::setprecision(3) << t * 1e3 << " ms (rho = "

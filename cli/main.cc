@@ -73,6 +73,9 @@ int main(int argc, char** argv) {
   } catch (const oilc::InputError& e) {
     std::cerr << "oilc: " << e.what() << "\n";
     return 2;
+  } catch (const oilc::ResourceLimitError& e) {  // the message names the size and the limit
+    std::cerr << "oilc: " << e.what() << "\n";
+    return 2;
   } catch (const oilc::NumericalError& e) {
     std::cerr << "oilc: numerical failure: " << e.what() << "\n";
     return 3;

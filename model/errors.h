@@ -1,6 +1,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace oilc {
 
@@ -16,8 +17,24 @@ class InputError : public std::invalid_argument {
   std::string parameter_;
 };
 
-/// A numerical route could not deliver a trustworthy result (e.g. a matrix too large to hold,
-/// a root finder that failed its own validation). Never silently replaced by NaN.
+/// A problem too large for this machine (a dense matrix beyond the memory the toolkit may use):
+/// neither bad input nor a numerical failure, and not caught as either. Names the parameter
+/// that sets the size (the caller may rename it as the user typed it); `oilc` exits with
+/// status 2, as the remedy is a smaller input or another route.
+class ResourceLimitError : public std::runtime_error {
+ public:
+  ResourceLimitError(std::string parameter, const std::string& message)
+      : std::runtime_error(parameter + ": " + message), parameter_(std::move(parameter)) {}
+  const std::string& parameter() const { return parameter_; }
+  /// The message without the parameter's name.
+  std::string reason() const { return std::string(what()).substr(parameter_.size() + 2); }
+
+ private:
+  std::string parameter_;
+};
+
+/// A numerical route could not deliver a trustworthy result (e.g. a root finder that failed
+/// its own validation). Never silently replaced by NaN.
 class NumericalError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -238,7 +238,8 @@ TEST(LiftedModel, DenseRouteRefusesMatricesItCannotHold) {
   try {
     require_dense_route_fits(100001);
     FAIL();
-  } catch (const InputError& e) {
+  } catch (const ResourceLimitError& e) {
+    EXPECT_EQ(e.parameter(), "waypoints");
     EXPECT_NE(std::string(e.what()).find("GiB"), std::string::npos);
   }
   EXPECT_NO_THROW(require_dense_route_fits(241));

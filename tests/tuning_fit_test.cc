@@ -52,6 +52,8 @@ TEST(GainTuning, RefusesBadRangesAndTimingsByTheirFlagsBeforeNLopt) {
       tune_gains(s);
     } catch (const InputError& e) {
       return e.what();
+    } catch (const ResourceLimitError& e) {  // a T_iter whose dense matrix is too large
+      return e.what();
     }
     return "(no InputError)";
   };
