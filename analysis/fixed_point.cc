@@ -20,20 +20,15 @@ VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, do
   const WaypointInterval w = waypoint_interval(T, b, kxi);
   require_finite("d", d);
   if (kl == 0.0) throw InputError("k_l", "(3.72) divides by k_l: must be non-zero");
-  const double alpha = w.alpha, beta = w.beta, gamma = w.gamma, zeta = w.zeta, E = w.E;
+  const double alpha = w.alpha, gamma = w.gamma, zeta = w.zeta, E = w.E;
   const double D = d * (1.0 - E) / kxi;  // D(T) of (3.32) for constant d
-  // (3.70)
+  // (3.70); its kappa and psi enter only the e and F of (3.71), which multiply the desired VRP
+  // and DCM: both are zero for the offsets from the reference, so neither is needed here.
   const double phi = (alpha - E * (1 - gamma + alpha * gamma)) / (1 - E);
-  const double kappa = (beta - E * beta * gamma) / (1 - E);
-  const double psi = (gamma - E * gamma * gamma) / (1 - E);
   const double varpi = D / (b * (1 - E));
   // (3.71)
   const double eta = kf - kl + alpha * kl * zeta - kl * phi * zeta;
   if (std::abs(1.0 - eta) < 1e-14) throw InputError("gains", "eta = 1 in (3.71): no fixed point");
-  const double e = -(kf - kl * (beta * zeta + 1) + kl * kappa * zeta - 1) / (1 - eta);
-  const double F = (gamma * kl * zeta - kl * psi * zeta) / (1 - eta);
-  (void)e;  // v_d = 0: the e and F terms multiply the desired VRP and DCM, both zero here
-  (void)F;
   VrpOffsets out;
   if (mode == ErrorSignal::kMeasured) {
     out.measured = (d - varpi * zeta) * (kf - 1) / (eta - 1);  // (3.72)
@@ -47,34 +42,12 @@ VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, do
 
 namespace {
 
-// Offsets at each waypoint of one pass through the iteration from state s (affine steps).
+// Offsets at each waypoint of one pass through the iteration from state s (the lifted model's
+// step maps; the sparse route below is the independent one).
 std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::VectorXd& s, double d) {
-  const int n = spec.n;
-  const WaypointInterval w = waypoint_interval(spec.T, spec.b, spec.kxi);
-  const ReferenceWeights rw = reference_weights(w, n, spec.terminal);
-  std::vector<double> u(static_cast<size_t>(2 * n));  // u_k for k = 0 .. 2n-1
-  for (int m = 0; m < n; ++m) u[static_cast<size_t>(m)] = s[m + 1];
-  double x = s[0];
-  std::vector<VrpOffsets> out(static_cast<size_t>(n));
-  for (int k = 0; k < n; ++k) {
-    double r = 0.0, r_after = 0.0, r_next = 0.0;
-    for (int m = 0; m < n; ++m) {
-      const double um = u[static_cast<size_t>(k + m)];
-      r += rw.before[m] * um;
-      r_after += rw.after[m] * um;
-      if (m >= 1) r_next += rw.before[m - 1] * um;
-    }
-    const WaypointGains& g = spec.gains.size() == 1 ? spec.gains.front() : spec.gains[k];
-    const double c = u[static_cast<size_t>(k)] + w.zeta * (x - r);
-    const double measured = c + d;
-    const double u_new = g.kf * u[static_cast<size_t>(k)] -
-                         g.kl * (spec.mode == ErrorSignal::kMeasured ? measured : c);
-    u[static_cast<size_t>(k + n)] = u_new;
-    r_after += rw.after[n] * u_new;
-    r_next += rw.before[n - 1] * u_new;
-    x = r_next + w.E * (x - r_after) - w.disturbance_drift(d);
-    out[static_cast<size_t>(k)] = {measured, c};
-  }
+  const std::vector<double> c = commanded_offsets_along(spec, s, d);
+  std::vector<VrpOffsets> out(c.size());
+  for (size_t k = 0; k < c.size(); ++k) out[k] = {c[k] + d, c[k]};  // m = c + d (3.25)
   return out;
 }
 

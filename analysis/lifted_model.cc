@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "model/limits.h"
 #include "model/geometry.h"
 #include "model/trajectory.h"
 
@@ -27,7 +28,16 @@ class StepPropagator {
     if (affine_) S_.col(dim).setZero();
   }
 
-  void step(const StepGains& g) {
+  /// Starts from one state (x, u_0, ..., u_{n-1}) instead of the identity: column 0 carries it,
+  /// the affine column (if any) the response to the disturbance from zero.
+  void start_from(const Eigen::VectorXd& state) {
+    S_ = RowMatrix::Zero(S_.rows(), affine_ ? 2 : 1);
+    S_.col(0) = state;
+    offset_ = 0;
+  }
+
+  /// One waypoint step; `commanded` (if given) receives c_k of every column (3.22).
+  void step(const StepGains& g, RowMatrix* commanded = nullptr) {
     const Eigen::Index cols = S_.cols();
     RowMatrix r = RowMatrix::Zero(a_, cols), r_after = r, r_next = r;
     for (int m = 0; m < n_; ++m) {
@@ -39,6 +49,7 @@ class StepPropagator {
     const auto x = S_.topRows(a_);
     const auto u0 = block(0);
     const RowMatrix c = u0 + w_.zeta * (x - r);  // (3.22)
+    if (commanded) *commanded = c;
     RowMatrix u_new = g.R * (g.kf * u0 - g.K * c);  // (3.23) / (3.41)
     if (affine_ && mode_ == ErrorSignal::kMeasured) {
       u_new.col(cols - 1) -= g.R * g.K * d_;  // m = c + d (3.25)
@@ -80,7 +91,7 @@ class StepPropagator {
 };
 
 void validate(int n, double T, double b, double kxi) {
-  require_int_in_range("waypoints", n, 1, 100000000);
+  require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
   require_positive("waypoint duration T", T, "s");
   require_positive("b", b, "s");
   require_positive("kxi", kxi, "1/s");
@@ -98,7 +109,7 @@ const typename V::value_type& per_waypoint(const V& v, int j, const char* name, 
 
 void require_gain(const std::string& name, double g) {
   require_finite(name, g);
-  if (std::abs(g) > 1e6) throw InputError(name, "must lie in [-1e6, 1e6]");
+  require_in_range(name, g, -limits::kAnalysisGain, limits::kAnalysisGain);
 }
 
 }  // namespace
@@ -190,6 +201,27 @@ AffineIterationMap iteration_affine_map(const LiftedSpec& spec, double d) {
   return propagate(spec, true, d, 0, spec.n);
 }
 
+std::vector<double> commanded_offsets_along(const LiftedSpec& s, const Eigen::VectorXd& state, double d) {
+  validate(s.n, s.T, s.b, s.kxi);
+  require_finite("disturbance", d);
+  if (state.size() != s.n + 1) {
+    throw InputError("state", "needs n + 1 = " + std::to_string(s.n + 1) + " entries, got " + std::to_string(state.size()));
+  }
+  const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
+  const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
+  Eigen::VectorXd dv(1);
+  dv << d;
+  StepPropagator prop(s.n, 1, w, rw, s.mode, true, dv);
+  prop.start_from(state);
+  std::vector<double> out(static_cast<size_t>(s.n));
+  RowMatrix c;
+  for (int k = 0; k < s.n; ++k) {
+    prop.step(step_gains(s, k), &c);
+    out[static_cast<size_t>(k)] = c(0, 0) + c(0, 1);  // from the state, plus the disturbance's share
+  }
+  return out;
+}
+
 Eigen::MatrixXd planar_iteration_matrix(const PlanarLiftedSpec& s) {
   validate(s.n, s.T, s.b, s.kxi);
   require_finite("turn angle", s.turn_angle);
@@ -247,7 +279,7 @@ void require_dense_route_fits(long dimension) {
        << need / (1024.0 * 1024 * 1024) << " GiB, more than the " << limit / (1024.0 * 1024 * 1024)
        << " GiB it may use (only constant gains, k_f in DS equal to k_f in SS on one axis, take the "
           "polynomial route, which needs no matrix)";
-    throw InputError("waypoints", os.str());
+    throw ResourceLimitError("waypoints", os.str());
   }
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "model/learner.h"
+#include "model/defaults.h"
 
 namespace oilc {
 
@@ -47,8 +48,8 @@ struct WaypointGains {
 struct LiftedSpec {
   int n = 1;          /**< waypoints per iteration */
   double T = 2.4;     /**< waypoint duration T = T_iter / n [s] */
-  double b = 0.3112;  /**< [s] */
-  double kxi = 4.0;   /**< [1/s] */
+  double b = defaults::kTimeConstant;  /**< [s] */
+  double kxi = defaults::kDcmGain;     /**< [1/s] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
   /// One entry (constant gains) or n entries (waypoint j of the iteration uses gains[j]).
@@ -60,8 +61,8 @@ struct LiftedSpec {
 struct PlanarLiftedSpec {
   int n = 1;
   double T = 2.4;
-  double b = 0.3112;
-  double kxi = 4.0;
+  double b = defaults::kTimeConstant;
+  double kxi = defaults::kDcmGain;
   double turn_angle = 0.0;  /**< Delta alpha per iteration [rad] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
@@ -107,6 +108,11 @@ Eigen::MatrixXd iteration_matrix(const LiftedSpec& spec);
 /// (the affine parts of (3.34), (3.61)): s_{i+1} = A s_i + c.
 AffineIterationMap iteration_affine_map(const LiftedSpec& spec, double d);
 
+/// The commanded offsets c_k = v_c - v_d (3.22) at the waypoints k = 0 .. n-1 of one iteration
+/// from the state (x, u_0, ..., u_{n-1}) under the constant VRP disturbance d [m], by the same
+/// step maps as iteration_affine_map; the measured offsets are c_k + d (3.25).
+std::vector<double> commanded_offsets_along(const LiftedSpec& spec, const Eigen::VectorXd& state, double d);
+
 /// The planar iteration matrix in the frame of the iteration, 2(n+1) x 2(n+1).
 Eigen::MatrixXd planar_iteration_matrix(const PlanarLiftedSpec& spec);
 
@@ -119,7 +125,7 @@ struct ReferenceWeights {
 ReferenceWeights reference_weights(const WaypointInterval& w, int n, TerminalAnchor terminal);
 
 /// Memory [bytes] a dense (n+1) x (n+1) iteration matrix and its eigen-decomposition need,
-/// and the largest size the dense route accepts (InputError beyond, with the estimate).
+/// and the largest size the dense route accepts (ResourceLimitError beyond, with the estimate).
 double dense_route_memory_bytes(long dimension);
 void require_dense_route_fits(long dimension);
 
