@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "model/errors.h"
+#include "model/limits.h"
 
 namespace oilc {
 namespace {
@@ -297,7 +298,7 @@ Complex FourTermPolynomial::operator()(Complex lambda) const {
 
 FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, double kf,
                                              double kl, double turn_angle) {
-  require_int_in_range("waypoints", n, 1, 100000000);
+  require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
   require_finite("k_f", kf);
   require_finite("k_l", kl);
   FourTermPolynomial p;

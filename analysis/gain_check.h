@@ -12,7 +12,7 @@
 
 namespace oilc {
 
-/// The keys of a gains file, with thesis defaults and ranges (docs/gain-check.md).
+/// The keys of a gains file, with thesis defaults and ranges (docs/configuration.md, "Keys of a gains file").
 const std::vector<ParameterSpec>& gain_file_parameters();
 
 /// The iteration model of a gains file: n = 2 (T_SS + T_DS) / dt_ILC (must be whole),

@@ -6,12 +6,13 @@
 #include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "model/errors.h"
+#include "model/limits.h"
 #include "model/parameters.h"
 
 namespace oilc {
 
 SimulationConfig standing_configuration(const StandingExperiment& e, int iterations) {
-  require_int_in_range("waypoints", e.n, 1, 100000);
+  require_int_in_range("waypoints", e.n, 1, limits::kMaxIdentifiedWaypoints);
   require_positive("t_iter", e.t_iter, "s");
   require_in_range("ds_share", e.ds_share, 0.01, 0.99);
   SimulationConfig c;

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "analysis/fixed_point.h"
+#include "model/defaults.h"
 #include "model/simulator.h"
 
 namespace oilc {
@@ -18,9 +19,9 @@ namespace oilc {
 struct StandingExperiment {
   int n = 1;                /**< waypoints per iteration */
   double t_iter = 2.4;      /**< iteration duration [s] */
-  double b = 0.3112;        /**< [s] */
-  double kxi = 4.0;         /**< [1/s] */
-  double mass = 77.5;       /**< [kg] */
+  double b = defaults::kTimeConstant;  /**< [s] */
+  double kxi = defaults::kDcmGain;     /**< [1/s] */
+  double mass = defaults::kMass;       /**< [kg] */
   double kf_ss = 1.0, kf_ds = 1.0;  /**< forgetting factor in the SS / DS part of the iteration */
   double kl = 1.0;          /**< learning gain (lateral) */
   ErrorSignal mode = ErrorSignal::kMeasured;

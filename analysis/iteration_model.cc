@@ -7,6 +7,7 @@
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "model/errors.h"
+#include "model/limits.h"
 #include "model/step_plan.h"
 
 namespace oilc {
@@ -21,15 +22,15 @@ IterationModel constant_gain_model(int n, double t_iter, double kf, double kl) {
 }
 
 void validate(const IterationModel& m) {
-  require_int_in_range("waypoints", m.n, 1, 100000000);
+  require_int_in_range("waypoints", m.n, 1, limits::kMaxAnalysisWaypoints);
   require_positive("t-iter", m.t_iter, "s");
   require_in_range("ds-share", m.ds_share, 0.01, 0.99);
   require_positive("b", m.b, "s");
   require_positive("kxi", m.kxi, "1/s");
-  require_in_range("kf", m.kf_ss, -1e6, 1e6);
-  require_in_range("kf-ds", m.kf_ds, -1e6, 1e6);
-  require_in_range("kl", m.kl_lateral, -1e6, 1e6);
-  require_in_range("kl-sagittal", m.kl_sagittal, -1e6, 1e6);
+  require_in_range("kf", m.kf_ss, -limits::kAnalysisGain, limits::kAnalysisGain);
+  require_in_range("kf-ds", m.kf_ds, -limits::kAnalysisGain, limits::kAnalysisGain);
+  require_in_range("kl", m.kl_lateral, -limits::kAnalysisGain, limits::kAnalysisGain);
+  require_in_range("kl-sagittal", m.kl_sagittal, -limits::kAnalysisGain, limits::kAnalysisGain);
   require_in_range("turn-angle", m.turn_angle, -M_PI, M_PI, "rad");
   if (m.terminal == TerminalAnchor::kPrinted && m.n < 2) {
     throw InputError("terminal", "the printed terminal needs waypoints >= 2");
@@ -275,7 +276,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       r.norm2 = norm2(*A);
       // With rho >= 1 the powers grow without bound: there is no peak to report.
       if (r.spectral_radius < 1.0) r.transient = transient_peak(*A, o.max_power);
-    } catch (const InputError&) {
+    } catch (const ResourceLimitError&) {
       // The matrix is too large to hold: the norms stay absent and the caller says so.
     }
   }

@@ -10,15 +10,16 @@
 #include "analysis/lifted_model.h"
 #include "analysis/plant_mismatch.h"
 #include "analysis/spectrum.h"
+#include "model/defaults.h"
 
 namespace oilc {
 
 struct IterationModel {
-  int n = 240;               /**< waypoints per iteration, T_iter / dt_ILC */
-  double t_iter = 2.4;       /**< iteration duration 2 (T_SS + T_DS) [s] */
-  double ds_share = 0.25;    /**< T_DS / (T_SS + T_DS) (thesis: 0.3 / 1.2) */
-  double b = 0.3112;         /**< [s] */
-  double kxi = 4.0;          /**< [1/s] */
+  int n = defaults::kWaypointsPerIteration;  /**< waypoints per iteration, T_iter / dt_ILC */
+  double t_iter = defaults::kIterationDuration;  /**< iteration duration 2 (T_SS + T_DS) [s] */
+  double ds_share = defaults::kDsShare;  /**< T_DS / (T_SS + T_DS) (thesis: 0.3 / 1.2) */
+  double b = defaults::kTimeConstant;  /**< [s] */
+  double kxi = defaults::kDcmGain;  /**< [1/s] */
   double kf_ss = 1.0;        /**< forgetting factor in SS */
   double kf_ds = 1.0;        /**< forgetting factor in DS */
   double kl_sagittal = 1.0;  /**< learning gain, sagittal */

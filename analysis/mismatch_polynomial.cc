@@ -6,6 +6,7 @@
 #include <map>
 
 #include "model/errors.h"
+#include "model/limits.h"
 
 namespace oilc {
 namespace {
@@ -157,7 +158,7 @@ int SplitPolynomial::degree() const {
 }
 
 SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval& w, int n, double kf, double kl) {
-  require_int_in_range("waypoints", n, 1, 100000000);
+  require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
   const Poly D = characteristic(b.Phi);
   Poly N[3];
   for (int i = 0; i < 3; ++i) {

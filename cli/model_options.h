@@ -7,16 +7,17 @@
 #include <utility>
 
 #include "analysis/iteration_model.h"
+#include "model/defaults.h"
 
 namespace oilc::cli {
 
 struct ModelOptions {
-  int waypoints = 240;
-  double t_iter = 2.4;
+  int waypoints = defaults::kWaypointsPerIteration;
+  double t_iter = defaults::kIterationDuration;
   double kf = 1.0;
   double kl = 1.0;
-  double b = 0.3112;
-  double kxi = 4.0;
+  double b = defaults::kTimeConstant;
+  double kxi = defaults::kDcmGain;
   std::string mode = "measured";
   std::string terminal = "analysis";
   std::optional<double> kf_ds;        // not given: = kf

@@ -39,6 +39,16 @@ inline constexpr double kForgettingFactorDs = 0.5;  /**< varying k_f in DS [-] (
 
 // The iteration of Section 3.1.1: two SS and two DS phases.
 inline constexpr int kPhasesPerIteration = 4;
+inline constexpr double kIterationDuration = 2.4;  /**< T_iter = 2 (T_SS + T_DS) [s] */
+inline constexpr int kWaypointsPerIteration = 240;  /**< n = T_iter / dt_ILC */
+inline constexpr double kDsShare = 0.25;            /**< T_DS / (T_SS + T_DS) [-] */
+static_assert(kIterationDuration == 2.0 * (kSingleSupport + kDoubleSupport), "T_iter = 2 (T_SS + T_DS)");
+static_assert(kWaypointsPerIteration * kIlcInterval > kIterationDuration - 1e-12 &&
+                  kWaypointsPerIteration * kIlcInterval < kIterationDuration + 1e-12,
+              "n = T_iter / dt_ILC");
+static_assert(kDsShare * (kSingleSupport + kDoubleSupport) > kDoubleSupport - 1e-12 &&
+                  kDsShare * (kSingleSupport + kDoubleSupport) < kDoubleSupport + 1e-12,
+              "T_DS / (T_SS + T_DS)");
 
 // Disturbance of Figure 3.2: a constant 30 N lateral force on the CoM.
 inline constexpr double kLateralForce = 30.0;  /**< [N] */

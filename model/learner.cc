@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "model/errors.h"
+#include "model/limits.h"
 #include "model/trajectory.h"
 
 namespace oilc {
@@ -18,8 +19,8 @@ Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading) 
 VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings,
                                std::vector<WaypointSample> samples)
     : s_(settings), samples_(std::move(samples)), n_(settings.waypoints) {
-  require_int_in_range("waypoints", n_, 1, 10000000);
-  require_int_in_range("ticks per waypoint", s_.ticks_per_waypoint, 1, 100000000);
+  require_int_in_range("waypoints", n_, 1, limits::kMaxLearnerWaypoints);
+  require_int_in_range("ticks per waypoint", s_.ticks_per_waypoint, 1, limits::kMaxTicksPerWaypoint);
   if (s_.terminal == TerminalAnchor::kPrinted && n_ < 2) {
     throw InputError("ilc.terminal", "the printed terminal of Algorithm 1 needs n >= 2 waypoints");
   }

@@ -16,6 +16,7 @@
 #include <array>
 #include <vector>
 
+#include "model/defaults.h"
 #include "model/geometry.h"
 #include "model/step_plan.h"
 
@@ -25,18 +26,18 @@ enum class ErrorSignal { kMeasured, kCommanded };    /**< (3.2) or (3.13) */
 enum class TerminalAnchor { kAnalysis, kPrinted };   /**< docs/model.md */
 
 struct LearnerGains {
-  double kf_single_support = 1.0;  /**< forgetting factor k_f in SS [-] */
-  double kf_double_support = 1.0;  /**< forgetting factor k_f in DS [-] (Section 4.1.1) */
-  double kl_sagittal = 1.0;        /**< learning gain k_l,sa [-] */
-  double kl_lateral = 1.0;         /**< learning gain k_l,la [-] */
+  double kf_single_support = defaults::kForgettingFactor;  /**< forgetting factor k_f in SS [-] */
+  double kf_double_support = defaults::kForgettingFactor;  /**< forgetting factor k_f in DS [-] (Section 4.1.1) */
+  double kl_sagittal = defaults::kLearningGain;  /**< learning gain k_l,sa [-] */
+  double kl_lateral = defaults::kLearningGain;  /**< learning gain k_l,la [-] */
 };
 
 struct LearnerSettings {
-  int waypoints = 240;           /**< n = T_iter / dt_ILC */
+  int waypoints = defaults::kWaypointsPerIteration;  /**< n = T_iter / dt_ILC */
   int ticks_per_waypoint = 10;   /**< dt_ILC / dt_s */
-  double dt_ilc = 0.01;          /**< [s] */
-  double dt_s = 0.001;           /**< [s] */
-  double b = 0.3112;             /**< [s] */
+  double dt_ilc = defaults::kIlcInterval;  /**< [s] */
+  double dt_s = defaults::kSampleTime;  /**< [s] */
+  double b = defaults::kTimeConstant;  /**< [s] */
   double turn_angle = 0.0;       /**< Delta alpha of R_Delta (3.1) [rad] */
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;

@@ -11,6 +11,7 @@
 
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/limits.h"
 
 namespace oilc {
 namespace {
@@ -76,7 +77,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "lateral distance between the feet centres (not in the thesis; toolkit choice)"),
       real("walk.turn_angle", 0.0, -90.0, 90.0, "deg",
            "heading change per iteration, Delta alpha of R_Delta (3.1) (Table A.2: +-10 deg)"),
-      integer("walk.iterations", 10, 1, 100000, "walking iterations K (2 steps each, Section 3.1.1)"),
+      integer("walk.iterations", 10, 1, limits::kMaxWalkIterations, "walking iterations K (2 steps each, Section 3.1.1)"),
       choice("walk.polynomial_order", {"1", "3", "5"},
              "order of the VRP interpolation polynomial f of (2.7)"),
       real("walk.start_transfer", d::kStartTransfer, 0.05, 10.0, "s",
@@ -87,12 +88,12 @@ const std::vector<ParameterSpec>& simulation_parameters() {
              "Algorithm 1, or the failed design (3.16)-(3.19) of Section 3.1.5"),
       choice("ilc.mode", {"measured", "commanded"},
              "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
-      real("ilc.kf_ss", d::kForgettingFactor, -2.0, 2.0, "",
+      real("ilc.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in single support (thesis: 0 < k_f <= 1)"),
-      real("ilc.kf_ds", d::kForgettingFactor, -2.0, 2.0, "",
+      real("ilc.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in double support (Section 4.1.1 uses 0.5)"),
-      real("ilc.kl_sagittal", d::kLearningGain, -5.0, 5.0, "", "learning gain k_l,sa (sagittal)"),
-      real("ilc.kl_lateral", d::kLearningGain, -5.0, 5.0, "",
+      real("ilc.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain k_l,sa (sagittal)"),
+      real("ilc.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "",
            "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
       real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
            "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
@@ -111,7 +112,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       integer("model.delay_samples", 0, 0, 100,
               "pure delay of the realised contact force, in control samples of sim.dt"),
       real("controller.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi (2.14)"),
-      real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: 77.5 kg)"),
+      real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: TORO's total mass)"),
       real("disturbance.force_lateral", 0.0, -2000.0, 2000.0, "N",
            "constant external force along world y (Figure 3.2: 30 N)"),
       real("disturbance.force_sagittal", 0.0, -2000.0, 2000.0, "N",

@@ -6,6 +6,7 @@
 #include "model/dcm_controller.h"
 #include "model/errors.h"
 #include "model/geometry.h"
+#include "model/limits.h"
 
 namespace oilc {
 namespace {
@@ -16,10 +17,10 @@ void validate(const SimulationConfig& c) {
   require_in_range("controller.kxi", c.kxi, 1e-6, 1e3, "1/s");
   require_in_range("model.b", c.walk.b, 1e-3, 10.0, "s");
   require_in_range("robot.mass", c.mass, 1e-3, 1e5, "kg");
-  require_in_range("ilc.kf_ss", c.gains.kf_single_support, -10.0, 10.0);
-  require_in_range("ilc.kf_ds", c.gains.kf_double_support, -10.0, 10.0);
-  require_in_range("ilc.kl_sagittal", c.gains.kl_sagittal, -10.0, 10.0);
-  require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -10.0, 10.0);
+  require_in_range("ilc.kf_ss", c.gains.kf_single_support, -limits::kSimulatorGain, limits::kSimulatorGain);
+  require_in_range("ilc.kf_ds", c.gains.kf_double_support, -limits::kSimulatorGain, limits::kSimulatorGain);
+  require_in_range("ilc.kl_sagittal", c.gains.kl_sagittal, -limits::kSimulatorGain, limits::kSimulatorGain);
+  require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -limits::kSimulatorGain, limits::kSimulatorGain);
   require_finite("disturbance.force_sagittal", c.disturbances.force.x());
   require_finite("disturbance.force_lateral", c.disturbances.force.y());
   if (c.dt_s > c.dt_ilc * (1.0 + 1e-9)) {

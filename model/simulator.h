@@ -5,6 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/defaults.h"
 #include "model/learner.h"
 #include "model/plant.h"
 #include "model/step_plan.h"
@@ -20,10 +21,10 @@ struct SimulationConfig {
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  double dt_ilc = 0.01;  /**< ILC update interval [s] */
-  double dt_s = 0.001;   /**< control and simulation sampling time [s] */
-  double kxi = 4.0;      /**< DCM gain [1/s] */
-  double mass = 77.5;    /**< model mass [kg] */
+  double dt_ilc = defaults::kIlcInterval;  /**< ILC update interval [s] */
+  double dt_s = defaults::kSampleTime;  /**< control and simulation sampling time [s] */
+  double kxi = defaults::kDcmGain;  /**< DCM gain [1/s] */
+  double mass = defaults::kMass;  /**< model mass [kg] */
   ModelErrors model_errors;
   Disturbances disturbances;
   MeasurementSettings measurement;

@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "model/defaults.h"
 #include "model/trajectory.h"
 
 namespace oilc {
@@ -24,18 +25,18 @@ inline constexpr double kPhaseTimeTolerance = 1e-7;
 enum class PhaseKind { kStartTransfer, kDoubleSupport, kSingleSupport, kStand };
 
 struct WalkParameters {
-  double single_support = 0.9;   /**< T_SS [s] */
-  double double_support = 0.3;   /**< T_DS [s] */
-  double step_length = 0.15;     /**< sagittal advance per step [m] */
+  double single_support = defaults::kSingleSupport;  /**< T_SS [s] */
+  double double_support = defaults::kDoubleSupport;  /**< T_DS [s] */
+  double step_length = defaults::kStepLength;  /**< sagittal advance per step [m] */
   double step_lateral = 0.0;     /**< lateral advance per step, + = left [m] */
-  double foot_separation = 0.2;  /**< lateral distance of the feet centres [m] */
+  double foot_separation = defaults::kFootSeparation;  /**< lateral distance of the feet centres [m] */
   double turn_angle = 0.0;       /**< Delta alpha, heading change per iteration [rad] */
   int iterations = 10;           /**< K walking iterations */
   PolynomialOrder order = PolynomialOrder::kLinear;  /**< f_phi of (2.7) */
-  double start_transfer = 0.6;   /**< duration of phase 1 [s] */
-  double stand_hold = 1.0;       /**< standing after the last transfer [s] */
-  double b = 0.3112;             /**< DCM time constant [s] */
-  double gravity = 9.81;         /**< [m/s^2] */
+  double start_transfer = defaults::kStartTransfer;  /**< duration of phase 1 [s] */
+  double stand_hold = defaults::kStandHold;  /**< standing after the last transfer [s] */
+  double b = defaults::kTimeConstant;  /**< DCM time constant [s] */
+  double gravity = defaults::kGravity;  /**< [m/s^2] */
 };
 
 struct Phase {

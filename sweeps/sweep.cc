@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "model/limits.h"
 #include "oilc_version.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
@@ -46,11 +47,11 @@ std::vector<std::string> columns(const SweepSpec& spec) {
 IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v) {
   IterationModel m = spec.base;
   const double n = v[0];
-  if (n != std::floor(n) || n < 1 || n > 1e8) {
+  if (n != std::floor(n) || n < 1 || n > limits::kMaxAnalysisWaypoints) {
     std::ostringstream got;
     got.precision(12);
     got << n;
-    throw InputError("--waypoints", "must be whole numbers in [1, 100000000], got " + got.str());
+    throw InputError("--waypoints", "must be whole numbers in [1, " + std::to_string(limits::kMaxAnalysisWaypoints) + "], got " + got.str());
   }
   m.n = static_cast<int>(n);
   // The swept duration is named as typed: --t is the waypoint duration T, not T_iter = n T.

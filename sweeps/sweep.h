@@ -4,21 +4,32 @@
 // parameters and the toolkit version, parallel (TBB) and deterministic: the bytes written do
 // not depend on the thread count. --shard I/N computes a contiguous part of the grid;
 // merge_shards rebuilds the file of the unsharded run byte for byte.
+#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "analysis/iteration_model.h"
 #include "io/checksum.h"
+#include "model/defaults.h"
 #include "sweeps/grid.h"
 
 namespace oilc {
+
+/// A default of the sweep grid as a user would type it (%.10g, the shortest text of the number).
+inline std::string grid_default(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", v);
+  return text;
+}
 
 struct SweepSpec {
   IterationModel base;  /**< everything not swept (k_f in DS, turning, mode, ...) */
   bool kf_ds_follows_kf = true;       /**< constant k_f unless --kf-ds was given */
   bool kl_sagittal_follows_kl = true; /**< one axis unless --kl-sagittal was given */
-  std::string waypoints = "240", duration = "2.4", kf = "1", kl = "1", b = "0.3112", kxi = "4";
+  std::string waypoints = grid_default(defaults::kWaypointsPerIteration), duration = grid_default(defaults::kIterationDuration),
+              kf = grid_default(defaults::kForgettingFactor), kl = grid_default(defaults::kLearningGain),
+              b = grid_default(defaults::kTimeConstant), kxi = grid_default(defaults::kDcmGain);
   bool sweep_waypoint_duration = false;  /**< `duration` is T (waypoint) instead of T_iter */
   SpectrumMethod method = SpectrumMethod::kAuto;
   bool eigenvalues = false;  /**< one row per eigenvalue instead of one per configuration */
