@@ -44,7 +44,8 @@ const Measurement& find_value(const std::vector<Measurement>& values, const std:
 constexpr double kOnThePlot = 1e-3;
 // "Approximately": true to within a few percent of the unit circle's radius.
 constexpr double kFewPercent = 5e-2;
-// A crossing or end read off a plot (Figures 3.6, 4.1.1): agrees to this in the gain.
+// A crossing or an end of a stable interval read off a plot (Figure 3.6, Section 4.1.1): agrees
+// to this in the gain.
 constexpr double kCrossingTolerance = 1e-4;
 // "Exactly" for numbers the routes compute to rounding or to the boundary search's 1e-9 ends.
 constexpr double kExactEnds = 1e-6;
