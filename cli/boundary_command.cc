@@ -1,14 +1,11 @@
 #include <iostream>
 #include <optional>
 
-#include "analysis/gain_check.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
-#include "io/atomic_file.h"
 #include "model/errors.h"
-#include "model/parameters.h"
 #include "reports/sweep_output.h"
-#include "sweeps/sweep.h"
+#include "sweeps/boundary.h"
 
 namespace oilc::cli {
 
@@ -25,9 +22,15 @@ Action add_boundary(CLI::App& app) {
   add_model_options(app, o->model, false);
   add_optional_real(app, "--kf", o->kf, "fix k_f and find the stable k_l intervals");
   add_optional_real(app, "--kl", o->kl, "fix k_l and find the stable k_f intervals");
-  app.add_option("--range", o->range, "search range FROM:TO of the free gain")->capture_default_str();
-  app.add_flag("--critical-t-iter", o->critical, "with --kf and --kl: T_iter where rho crosses 1");
-  app.add_option("--t-range", o->t_range, "search range FROM:TO of T_iter [s]")->capture_default_str();
+  CLI::Option* range =
+      app.add_option("--range", o->range, "search range FROM:TO of the free gain")->capture_default_str();
+  CLI::Option* critical =
+      app.add_flag("--critical-t-iter", o->critical, "with --kf and --kl: T_iter where rho crosses 1");
+  // Each range belongs to one mode: given in the other, it would be ignored, bad value or not.
+  app.add_option("--t-range", o->t_range, "search range FROM:TO of T_iter [s] (with --critical-t-iter)")
+      ->capture_default_str()
+      ->needs(critical);
+  range->excludes(critical);
   app.add_option("--tolerance", o->tolerance, "accuracy of the ends")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
@@ -40,6 +43,7 @@ Action add_boundary(CLI::App& app) {
     if (o->critical) {
       if (!has_kf || !has_kl) throw InputError("--critical-t-iter", "needs both --kf and --kl");
       const auto [lo, hi] = parse_range("--t-range", o->t_range);
+      if (!(hi > lo)) throw InputError("--t-range", "needs FROM < TO, got '" + o->t_range + "'");
       const CriticalDuration c = critical_iteration_duration(m, lo, hi, 600, o->tolerance);
       if (o->json) std::cout << critical_json(m, c).dump(2) << "\n";
       else print_critical(std::cout, m, c);
@@ -48,6 +52,7 @@ Action add_boundary(CLI::App& app) {
     if (has_kf == has_kl) throw InputError("--kf/--kl", "give exactly one of them (the other is free)");
     const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
     const auto [lo, hi] = parse_range("--range", o->range);
+    if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
     if (o->json) std::cout << intervals_json(m, free, s).dump(2) << "\n";
     else print_intervals(std::cout, m, free, s);

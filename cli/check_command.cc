@@ -2,6 +2,7 @@
 
 #include "analysis/gain_check.h"
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "reports/gain_check_output.h"
 
 namespace oilc::cli {
@@ -10,7 +11,8 @@ Action add_check(CLI::App& app) {
   struct Opts {
     std::string gains;
     double margin = 0.0;
-    bool json = false;
+    bool json = false, force = false;
+    ModelOptions plant;  // only the plant flags: they override the gains file's keys
   };
   auto o = std::make_shared<Opts>();
   app.add_option("--gains", o->gains, "YAML file with walking:, model:, learning: (and uncertainty:) keys")
@@ -18,10 +20,18 @@ Action add_check(CLI::App& app) {
   app.add_option("--margin", o->margin, "pass only if rho <= 1 - margin (the worst case with a box)")
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() {
+  add_plant_options(app, o->plant);
+  add_force_option(app, o->force);
+  return [o, &app]() {
     ParameterSet p(gain_file_parameters());
     p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
-    const GainVerdict v = check_gains(p, o->margin);
+    const auto renamed = apply_plant_flags(app, p);
+    const GainVerdict v = with_flag_names(renamed, [&] {
+      // The iteration's size comes from walking.dt_ilc: the check's spectrum with its norms.
+      require_spectrum_feasible(gain_file_model(p), SpectrumMethod::kAuto, true, 400, "walking.dt_ilc",
+                                o->force, "oilc check");
+      return check_gains(p, o->margin);
+    });
     if (o->json) {
       std::cout << check_json(v).dump(2) << "\n";
     } else {

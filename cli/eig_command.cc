@@ -12,6 +12,7 @@ Action add_eig(CLI::App& app) {
     std::string method = "auto";
     bool json = false;
     bool no_norms = false;
+    bool force = false;
     int max_power = 400;
     int list = 10;
   };
@@ -22,13 +23,18 @@ Action add_eig(CLI::App& app) {
   app.add_flag("--no-norms", o->no_norms, "skip ||A||_2 and the transient peak (no dense matrix)");
   app.add_option("--max-power", o->max_power, "powers A^k searched for the transient peak")
       ->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--list", o->list, "eigenvalues listed in the text output")->capture_default_str();
+  app.add_option("--list", o->list, "eigenvalues listed in the text output")
+      ->check(CLI::Range(0, 100000000))->capture_default_str();
+  add_force_option(app, o->force);
   return [o]() {
     const IterationModel m = o->model.model();
     SpectrumOptions so;
     so.method = parse_method(o->method);
     so.norms = !o->no_norms;
     so.max_power = o->max_power;
+    require_spectrum_feasible(m, so.method, so.norms, so.max_power, "--waypoints", o->force, "oilc eig",
+                              "--no-norms skips ||A||_2 and the transient peak, --method auto takes the "
+                              "polynomial route where it applies");
     const SpectrumReport r = analyse_spectrum(m, so);
     if (o->json) {
       std::cout << spectrum_json(m, r).dump(2) << "\n";

@@ -5,10 +5,10 @@
 
 #include "analysis/log_fit.h"
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "reports/fit_output.h"
-#include "io/atomic_file.h"
 
 namespace oilc::cli {
 

@@ -1,16 +1,36 @@
+#include <algorithm>
 #include <iostream>
-#include <optional>
+#include <string>
+#include <utility>
 
-#include "analysis/gain_check.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "io/atomic_file.h"
 #include "model/errors.h"
-#include "model/parameters.h"
 #include "reports/sweep_output.h"
-#include "sweeps/sweep.h"
+#include "sweeps/locus.h"
+#include "sweeps/progress.h"
 
 namespace oilc::cli {
+namespace {
+
+// Each step: a spectrum at the step's value and the assignment of its eigenvalues to the
+// branches (about 10 b^2 for b branches); the branches are held in memory (16 bytes per
+// eigenvalue and step) and, with --output, written as one CSV row of about 90 bytes each.
+WorkEstimate locus_cost(const LocusSpec& s, bool output) {
+  const WorkEstimate each = spectrum_cost(s.base, s.method);
+  const double branches = static_cast<double>(iteration_matrix_dimension(s.base));
+  const double steps = std::max(s.steps, 0);
+  WorkEstimate e;
+  e.flops = steps * (each.flops + 10.0 * branches * branches);
+  e.memory_bytes = each.memory_bytes + steps * branches * 16.0;
+  e.output_bytes = output ? steps * branches * 90.0 : 0.0;
+  e.route = std::to_string(s.steps) + " steps of " + each.route + ", " +
+            std::to_string(static_cast<long>(branches)) + " branches";
+  return e;
+}
+
+}  // namespace
 
 Action add_locus(CLI::App& app) {
   struct Opts {
@@ -18,7 +38,7 @@ Action add_locus(CLI::App& app) {
     std::string over = "kl", method = "auto", output;
     double from = -1.2, to = 2.2;
     int steps = 341;
-    bool json = false;
+    bool json = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   o->model.kf = 1.0;
@@ -31,6 +51,7 @@ Action add_locus(CLI::App& app) {
   add_method_option(app, o->method);
   app.add_option("--output", o->output, "CSV of every branch (and a JSON sidecar)");
   app.add_flag("--json", o->json, "print the crossings as JSON");
+  add_force_option(app, o->force);
   return [o]() {
     LocusSpec s;
     s.base = o->model.model();
@@ -41,15 +62,24 @@ Action add_locus(CLI::App& app) {
     s.to = o->to;
     s.steps = o->steps;
     s.method = parse_method(o->method);
+    // The ends are typed as --from and --to, whatever parameter they set.
+    if (!(s.to > s.from)) {
+      throw InputError("--from", "must be below --to, got --from " + std::to_string(s.from) + " --to " +
+                                     std::to_string(s.to));
+    }
+    for (const auto& [flag, value] : {std::pair<const char*, double>{"--from", s.from}, {"--to", s.to}}) {
+      try {
+        validate(locus_model(s, value));
+      } catch (const InputError& e) {
+        throw InputError(flag, std::string(e.what()));
+      }
+    }
     if (!o->output.empty()) check_output_pair(o->output);
+    require_feasible(locus_cost(s, !o->output.empty()), "--steps", o->force, std::cerr, "oilc locus");
     const LocusResult r = compute_locus(s);
     if (!o->output.empty()) write_locus_csv(s, r, o->output);
     if (o->json) {
-      nlohmann::json j = nlohmann::json::array();
-      for (const auto& c : r.crossings) {
-        j.push_back({{"parameter", c.parameter}, {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}}, {"leaving", c.leaving}});
-      }
-      std::cout << nlohmann::json{{"crossings", j}, {"method", r.method}}.dump(2) << "\n";
+      std::cout << locus_json(s, r).dump(2) << "\n";
     } else {
       print_locus(std::cout, s, r);
     }

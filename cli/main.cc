@@ -8,9 +8,9 @@
 
 #include "cli/commands.h"
 #include "cli/model_options.h"
+#include "io/atomic_file.h"
 #include "model/errors.h"
 #include "oilc_version.h"
-#include "io/atomic_file.h"
 
 int main(int argc, char** argv) {
   oilc::install_temporary_file_cleanup();  // SIGINT / SIGTERM: no temporary left, exit 130 / 143
@@ -66,12 +66,15 @@ int main(int argc, char** argv) {
     std::cerr << "oilc: " << e.what() << "\n";
     return 2;
   }
+  CLI::App* parsed = nullptr;
+  for (auto& [sub, action] : actions) {
+    if (sub->parsed()) parsed = sub;
+  }
+  if (parsed == nullptr) return 2;
   try {
-    for (auto& [sub, action] : actions) {
-      if (sub->parsed()) return action();
-    }
+    return actions[parsed]();
   } catch (const oilc::InputError& e) {
-    std::cerr << "oilc: " << e.what() << "\n";
+    std::cerr << "oilc: " << oilc::cli::as_typed(e, parsed).what() << "\n";
     return 2;
   } catch (const oilc::NumericalError& e) {
     std::cerr << "oilc: numerical failure: " << e.what() << "\n";
@@ -80,5 +83,4 @@ int main(int argc, char** argv) {
     std::cerr << "oilc: error: " << e.what() << "\n";
     return 3;
   }
-  return 2;
 }

@@ -1,13 +1,4 @@
-#include <iostream>
-#include <optional>
-
-#include "analysis/gain_check.h"
 #include "cli/commands.h"
-#include "cli/model_options.h"
-#include "io/atomic_file.h"
-#include "model/errors.h"
-#include "model/parameters.h"
-#include "reports/sweep_output.h"
 #include "sweeps/sweep.h"
 
 namespace oilc::cli {

@@ -1,11 +1,12 @@
 #include "cli/model_options.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 
-#include "model/errors.h"
-#include "model/parameters.h"
+#include "sweeps/progress.h"
 
 namespace oilc::cli {
 
@@ -36,15 +37,19 @@ IterationModel ModelOptions::model() const {
   return m;
 }
 
-void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains) {
-  app.add_option("--waypoints", o.waypoints, "waypoints per iteration n = T_iter / dt_ILC")->capture_default_str();
-  app.add_option("--t-iter", o.t_iter, "iteration duration T_iter = 2 (T_SS + T_DS) [s]")->capture_default_str();
+void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool with_scalars) {
+  if (with_scalars) {
+    app.add_option("--waypoints", o.waypoints, "waypoints per iteration n = T_iter / dt_ILC")->capture_default_str();
+    app.add_option("--t-iter", o.t_iter, "iteration duration T_iter = 2 (T_SS + T_DS) [s]")->capture_default_str();
+  }
   if (with_gains) {
     app.add_option("--kf", o.kf, "forgetting factor k_f (in SS when --kf-ds is given)")->capture_default_str();
     app.add_option("--kl", o.kl, "learning gain k_l (lateral when --kl-sagittal is given)")->capture_default_str();
   }
-  app.add_option("--b", o.b, "DCM time constant b [s]")->capture_default_str();
-  app.add_option("--kxi", o.kxi, "DCM controller gain k_xi [1/s]")->capture_default_str();
+  if (with_scalars) {
+    app.add_option("--b", o.b, "DCM time constant b [s]")->capture_default_str();
+    app.add_option("--kxi", o.kxi, "DCM controller gain k_xi [1/s]")->capture_default_str();
+  }
   app.add_option("--mode", o.mode, "learn from the measured or the commanded VRP error")
       ->check(CLI::IsMember({"measured", "commanded"}))
       ->capture_default_str();
@@ -97,25 +102,41 @@ SpectrumMethod parse_method(const std::string& method) {
   return SpectrumMethod::kAuto;
 }
 
-CLI::Validator finite_number() {
+CLI::Validator finite_number(bool integer) {
   return CLI::Validator(
-      [](std::string& text) -> std::string {
+      [integer](std::string& text) -> std::string {
         if (text.empty()) return "expected a number, got an empty value";
         const char* begin = text.c_str();
         char* end = nullptr;
         errno = 0;
+        if (integer) {
+          const long long v = std::strtoll(begin, &end, 10);
+          if (end == begin || *end != '\0') return "expected a whole number, got '" + text + "'";
+          if (errno == ERANGE || v < std::numeric_limits<int>::min() || v > std::numeric_limits<int>::max()) {
+            return "must be a whole number in [" + std::to_string(std::numeric_limits<int>::min()) + ", " +
+                   std::to_string(std::numeric_limits<int>::max()) + "], got '" + text + "'";
+          }
+          return "";
+        }
         const double v = std::strtod(begin, &end);
-        if (end == begin || *end != '\0') return "";  // not a number at all: CLI11's conversion names it
+        if (end == begin || *end != '\0') return "expected a number, got '" + text + "'";
         if (!std::isfinite(v) || errno == ERANGE) return "must be a finite number, got '" + text + "'";
         return "";
       },
       "");
 }
 
+CLI::Validator non_empty_text() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string { return text.empty() ? "expected a value, got an empty one" : ""; }, "");
+}
+
 void require_finite_numbers(CLI::App& app) {
   for (CLI::Option* opt : app.get_options()) {
     const std::string type = opt->get_type_name();
-    if (type == "FLOAT" || type == "INT" || type == "UINT") opt->check(finite_number());
+    if (type == "FLOAT") opt->check(finite_number(false));
+    if (type == "INT" || type == "UINT") opt->check(finite_number(true));
+    if (type.rfind("TEXT", 0) == 0) opt->check(non_empty_text());
   }
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite_numbers(*sub);
 }
@@ -123,6 +144,92 @@ void require_finite_numbers(CLI::App& app) {
 CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
                                const std::string& description) {
   return app.add_option_function<double>(name, [&target](const double& v) { target = v; }, description);
+}
+
+namespace {
+// The plant flags and the gains-file keys they override.
+const std::vector<std::pair<std::string, std::string>>& plant_flag_keys() {
+  static const std::vector<std::pair<std::string, std::string>> k = {
+      {"--mass-error", "model.mass_error"},
+      {"--height-error", "model.height_error"},
+      {"--actuation-lag", "model.actuation_lag"},
+      {"--delay-samples", "model.delay_samples"},
+      {"--measurement", "measurement"},
+      {"--lowpass-cutoff", "measurement.lowpass_cutoff"},
+      {"--sample-time", "control.sample_time"}};
+  return k;
+}
+}  // namespace
+
+std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, ParameterSet& p) {
+  std::map<std::string, std::string> renamed;
+  for (const auto& [flag, key] : plant_flag_keys()) {
+    const CLI::Option* opt = app.get_option_no_throw(flag);
+    if (opt == nullptr || opt->count() == 0) continue;
+    renamed[key] = flag;
+    try {
+      p.set(key, opt->results().back());  // the text as typed, checked against the key's range
+    } catch (const InputError& e) {
+      throw as_typed(e, nullptr, renamed);
+    }
+  }
+  return renamed;
+}
+
+InputError as_typed(const InputError& e, const CLI::App* command, const std::map<std::string, std::string>& renamed) {
+  const std::string& name = e.parameter();
+  const std::string message = std::string(e.what()).substr(name.size() + 2);
+  if (const auto it = renamed.find(name); it != renamed.end()) return InputError(it->second, message);
+  if (command == nullptr || name.empty() || name[0] == '-' || name.find('.') != std::string::npos) return e;
+  // The library's spellings of a quantity a flag sets.
+  static const std::map<std::string, std::string> aliases = {
+      {"k_f", "--kf"}, {"k_l", "--kl"}, {"k_l,la", "--kl"}, {"k_l,sa", "--kl-sagittal"},
+      {"force", "--force-lateral"}, {"force_lateral", "--force-lateral"}, {"mass", "--mass"},
+      {"T", "--t"}};
+  std::string flag = "--" + name;
+  std::replace(flag.begin(), flag.end(), '_', '-');
+  if (const auto a = aliases.find(name); a != aliases.end()) flag = a->second;
+  if (command->get_option_no_throw(flag) == nullptr) return e;
+  return InputError(flag, message);
+}
+
+void add_force_option(CLI::App& app, bool& force) {
+  app.add_flag("--force", force,
+               "run work estimated beyond the time, memory or output limits (see docs/configuration.md)");
+}
+
+void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,
+                               const std::string& parameter, bool force, const std::string& label,
+                               const std::string& hint) {
+  validate(m);
+  const WorkLimits limits = work_limits();
+  const WorkEstimate values = spectrum_cost(m, method, false);
+  std::ostream quiet(nullptr);  // the intermediate check below prints nothing
+  const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
+    try {
+      require_feasible(e, parameter, force, log, label, limits);
+    } catch (const InputError& err) {
+      if (hint.empty()) throw;
+      throw InputError(parameter, std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
+    }
+  };
+  if (!norms) return refuse_with_hint(values);
+  const WorkEstimate worst = spectrum_cost(m, method, true, max_power);
+  if (worst.seconds() <= limits.seconds && worst.memory_bytes <= limits.memory_bytes) {
+    return refuse_with_hint(values);  // within the limits even at max_power: say what is certain
+  }
+  if (force) return refuse_with_hint(worst);
+  // rho for the estimate costs the eigenvalues once more: only when that is cheap.
+  if (values.seconds() > 0.1 * limits.seconds) return refuse_with_hint(worst);
+  refuse_with_hint(values, quiet);
+  const double rho = spectral_radius_of(m, method);
+  int powers = max_power;
+  if (rho < 1.0 && rho > 0.0) {
+    powers = static_cast<int>(std::min<double>(max_power, std::ceil(std::log(1e-6) / std::log(rho)) + 10.0));
+  } else if (rho == 0.0) {
+    powers = std::min(max_power, 10);
+  }
+  refuse_with_hint(spectrum_cost(m, method, true, powers));
 }
 
 std::pair<double, double> parse_range(const std::string& name, const std::string& text) {

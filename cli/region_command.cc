@@ -1,5 +1,5 @@
+#include <cmath>
 #include <iostream>
-#include <optional>
 
 #include "analysis/gain_check.h"
 #include "cli/commands.h"
@@ -8,16 +8,33 @@
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "reports/sweep_output.h"
-#include "sweeps/sweep.h"
+#include "sweeps/grid.h"
+#include "sweeps/progress.h"
+#include "sweeps/region.h"
 
 namespace oilc::cli {
+namespace {
+
+// A spectral radius per (k_f, k_l) cell (over the box's quick grid, up to quick_grid^4 plants,
+// with --robust), held as 8 bytes and written as a CSV row of about 80 bytes.
+WorkEstimate region_cost(const RegionSpec& s, bool output) {
+  const double cells = static_cast<double>(parse_values("--kf", s.kf).values.size()) *
+                       static_cast<double>(parse_values("--kl", s.kl).values.size());
+  const double plants = s.box ? std::pow(static_cast<double>(s.robust.quick_grid), 4.0) : 1.0;
+  WorkEstimate e = repeated(spectrum_cost(s.base), cells * plants);
+  e.memory_bytes += 8.0 * cells;
+  e.output_bytes = output ? 80.0 * cells : 0.0;
+  return e;
+}
+
+}  // namespace
 
 Action add_region(CLI::App& app) {
   struct Opts {
     ModelOptions model;
     RegionSpec spec;
     std::string output, robust;
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model, false);
@@ -29,6 +46,7 @@ Action add_region(CLI::App& app) {
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_flag("--json", o->json, "print the summary as JSON");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  add_force_option(app, o->force);
   return [o]() {
     RegionSpec s = o->spec;
     s.base = o->model.model();
@@ -43,6 +61,7 @@ Action add_region(CLI::App& app) {
       }
     }
     if (!o->output.empty()) check_output_pair(o->output);
+    require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, std::cerr, "oilc region");
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);
     if (o->json) std::cout << region_json(s, map).dump(2) << "\n";

@@ -1,9 +1,9 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "io/atomic_file.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
-#include "io/atomic_file.h"
 
 namespace oilc::cli {
 

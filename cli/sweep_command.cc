@@ -1,16 +1,31 @@
+#include <algorithm>
 #include <iostream>
-#include <optional>
 
-#include "analysis/gain_check.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
-#include "io/atomic_file.h"
-#include "model/errors.h"
-#include "model/parameters.h"
-#include "reports/sweep_output.h"
+#include "sweeps/grid.h"
+#include "sweeps/progress.h"
 #include "sweeps/sweep.h"
 
 namespace oilc::cli {
+namespace {
+
+// Every configuration of the shard costs at most a spectrum at the grid's largest n (with the
+// norms when asked) and writes a row of about 200 bytes, or one of about 250 bytes per
+// eigenvalue with --eigenvalues. One core is assumed (the threads divide the time).
+WorkEstimate sweep_cost(const SweepSpec& s) {
+  const Grid grid = sweep_grid(s);
+  IterationModel m = s.base;
+  const auto& n = grid.axes().front().values;
+  m.n = static_cast<int>(*std::max_element(n.begin(), n.end()));
+  const ShardRange range = shard_range(grid.size(), s.shard_index, s.shard_count);
+  const double configurations = static_cast<double>(range.end - range.begin);
+  WorkEstimate e = repeated(spectrum_cost(m, s.method, s.norms, s.max_power), configurations);
+  e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
+  return e;
+}
+
+}  // namespace
 
 Action add_sweep(CLI::App& app) {
   struct Opts {
@@ -18,14 +33,10 @@ Action add_sweep(CLI::App& app) {
     SweepSpec spec;
     std::string t;  // waypoint duration sweep
     std::string method = "auto", output, shard;
-    bool quiet = false;
+    bool quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
-  add_model_options(app, o->model, false);
-  app.remove_option(app.get_option("--waypoints"));
-  app.remove_option(app.get_option("--t-iter"));
-  app.remove_option(app.get_option("--b"));
-  app.remove_option(app.get_option("--kxi"));
+  add_model_options(app, o->model, false, false);  // the swept ones take lists below
   app.add_option("--waypoints", o->spec.waypoints, "n: value, FROM:TO:STEP or list")->capture_default_str();
   CLI::Option* t_iter =
       app.add_option("--t-iter", o->spec.duration, "T_iter [s]: value, FROM:TO:STEP or list")->capture_default_str();
@@ -41,6 +52,7 @@ Action add_sweep(CLI::App& app) {
   app.add_option("--shard", o->shard, "I/N: compute the I-th of N parts (0-based)");
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  add_force_option(app, o->force);
   return [o]() {
     SweepSpec s = o->spec;
     s.base = o->model.model();
@@ -56,6 +68,7 @@ Action add_sweep(CLI::App& app) {
       parse_shard(o->shard, s.shard_index, s.shard_count);
       s.sharded = true;
     }
+    require_feasible(sweep_cost(s), "--output", o->force, std::cerr, "oilc sweep");
     const SweepOutcome r = run_sweep(s, o->output);
     std::cerr << "oilc sweep: " << r.configurations << " configurations, " << r.rows << " rows in "
               << r.seconds << " s -> " << o->output << "\n";

@@ -295,7 +295,16 @@ void ParameterSet::load_yaml(const std::string& path, const std::string& option,
   if (!root.IsMap()) throw InputError(option, "'" + path + "' must hold a map of keys");
   Assignments assignments;
   flatten(root, "", assignments, path, option);
-  for (const auto& [key, value] : assignments) set(key, value);
+  for (const auto& [key, value] : assignments) {
+    // `walk: {t_ss: {a: 1}}` gives walk.t_ss.a: a map where walk.t_ss wants a value.
+    for (auto dot = key.rfind('.'); dot != std::string::npos && dot > 0; dot = key.rfind('.', dot - 1)) {
+      const std::string head = key.substr(0, dot);
+      if (values_.count(head) && !values_.count(key)) {
+        throw InputError(head, "expected a value, got a map (" + key + ") in " + path);
+      }
+    }
+    set(key, value);
+  }
 }
 
 double ParameterSet::real(const std::string& key) const {

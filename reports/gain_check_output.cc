@@ -141,4 +141,27 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
   out << "\n  " << r.evaluations << " spectra computed\n";
 }
 
+nlohmann::json tune_json(const TuningSpec& s, const TuningResult& r) {
+  return {{"kl", r.kl},
+          {"kf_ds", r.kf_ds},
+          {"worst_spectral_radius", r.worst_rho},
+          {"t_iter", s.t_iters},
+          {"spectral_radius_per_t_iter", r.rho_per_t_iter},
+          {"evaluations", r.evaluations},
+          {"algorithm", r.algorithm},
+          {"over_uncertainty_box", s.box.has_value()},
+          {"model", model_json(s.base)}};
+}
+
+void print_tune(std::ostream& out, const TuningSpec& s, const TuningResult& r) {
+  out << "oilc tune (" << r.algorithm << ", " << r.evaluations << " evaluations): k_l = " << r.kl
+      << ", k_f in DS = " << r.kf_ds << ", k_f in SS = " << s.base.kf_ss << "\n";
+  for (size_t i = 0; i < s.t_iters.size(); ++i) {
+    out << "  T_iter = " << s.t_iters[i] << " s: rho = " << r.rho_per_t_iter[i] << "\n";
+  }
+  out << "  worst-case rho = " << r.worst_rho
+      << (s.box ? " (over the timings and the gains file's uncertainty box)" : "") << "\n";
+  if (!s.base.plant.is_nominal()) out << "  plant: " << errors_text(s.base.plant) << "\n";
+}
+
 }  // namespace oilc

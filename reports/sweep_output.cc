@@ -106,6 +106,17 @@ void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& ma
   }
 }
 
+nlohmann::json locus_json(const LocusSpec& spec, const LocusResult& r) {
+  nlohmann::json crossings = nlohmann::json::array();
+  for (const auto& c : r.crossings) {
+    crossings.push_back(
+        {{"parameter", c.parameter}, {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}}, {"leaving", c.leaving}});
+  }
+  return {{"crossings", crossings}, {"method", r.method},   {"over", locus_parameter_name(spec.over)},
+          {"from", spec.from},      {"to", spec.to},        {"steps", spec.steps},
+          {"model", model_json(spec.base)}};
+}
+
 void print_locus(std::ostream& out, const LocusSpec& spec, const LocusResult& r) {
   out << "oilc locus: n = " << spec.base.n << ", T_iter = " << spec.base.t_iter << " s, over "
       << locus_parameter_name(spec.over) << " from " << spec.from << " to " << spec.to << " in "

@@ -15,6 +15,8 @@ nlohmann::json critical_json(const IterationModel& m, const CriticalDuration& c)
 void print_critical(std::ostream& out, const IterationModel& m, const CriticalDuration& c);
 nlohmann::json region_json(const RegionSpec& spec, const RegionMap& map);
 void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& map);
+/// Keys crossings (parameter, eigenvalue [re, im], leaving), method, over, from, to, steps, model.
+nlohmann::json locus_json(const LocusSpec& spec, const LocusResult& r);
 void print_locus(std::ostream& out, const LocusSpec& spec, const LocusResult& r);
 
 }  // namespace oilc

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
@@ -18,6 +19,8 @@
 #include <vector>
 
 #include "bench/bench.h"
+#include "model/errors.h"
+#include "sweeps/progress.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -29,6 +32,16 @@ struct Outcome {
 
 Outcome run(const std::string& args) {
   const std::string cmd = std::string(OILC_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
+
+Outcome run_env(const std::string& env, const std::string& args) {
+  const std::string cmd = env + std::string(OILC_BINARY) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   std::array<char, 4096> buf{};
@@ -176,7 +189,7 @@ TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
   // The thesis's TORO gains (varying k_f, per-axis k_l): stable, exit 0.
   const Outcome toro = run("check --json --gains " + dir + "toro_gains.yaml");
   EXPECT_EQ(toro.status, 0) << toro.out;
-  const auto jt = nlohmann::json::parse(toro.out);
+  const auto jt = nlohmann::json::parse(toro.out.substr(toro.out.find('{')));  // after the estimate on stderr
   const Outcome eig = run("eig --json --no-norms --waypoints 240 --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5 --kl-sagittal 1");
   EXPECT_NEAR(jt["spectral_radius"].get<double>(), nlohmann::json::parse(eig.out)["spectral_radius"].get<double>(), 1e-12);
   // Gains the rule |k_f - k_l| < 1 accepts but the true region rejects: exit 1, and boundary
@@ -369,7 +382,7 @@ TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
     put(dir / "out.csv", "previous csv\n");
     put(dir / "out.csv.json", "{}\n");
     // About 24 million configurations: minutes of work, stopped as soon as the temporary exists.
-    const pid_t pid = spawn({"sweep", "--quiet", "--threads", "1", "--waypoints", "240", "--t-iter", "0.01:2.4:0.00001",
+    const pid_t pid = spawn({"sweep", "--quiet", "--force", "--threads", "1", "--waypoints", "240", "--t-iter", "0.01:2.4:0.00001",
                              "--kf", "0:1:0.01", "--kl", "1", "--output", dir / "out.csv"});
     ASSERT_GT(pid, 0);
     bool started = false;
@@ -601,17 +614,20 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
            {"tune --gains " + gains + " --kl-range -1e7:1e7", "oilc: --kl-range: must lie within [-5, 5]"},
            {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3", "oilc: --kf-ds-range: must lie within [-2, 2]"},
-           {"tune --gains " + gains + " --t-iter 100", "oilc: --t-iter: T_iter = 100 s"}}) {
+           {"tune --gains " + gains + " --t-iter 100", "oilc: --t-iter: this needs about"}}) {
     const Outcome r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
-    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+    // The first line may be the work estimate (stderr, before the work).
+    EXPECT_TRUE(r.out.rfind(prefix, 0) == 0 || r.out.find("\n" + prefix) != std::string::npos) << args << ": " << r.out;
     EXPECT_EQ(r.out.find("NLopt"), std::string::npos) << r.out;
   }
   ScratchDir dir("cli_check_big");
   std::ofstream(dir / "big.yaml") << "walking: {t_ss: 9, t_ds: 3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
   const Outcome big = run("check --gains " + (dir / "big.yaml"));
   EXPECT_EQ(big.status, 2) << big.out;
-  EXPECT_EQ(big.out.rfind("oilc: walking.dt_ilc: n = 2 (T_SS + T_DS) / dt_ILC = 24000 waypoints", 0), 0u) << big.out;
+  // Refused before any work by its estimate (24001 x 24001 on the dense route), by the key.
+  EXPECT_EQ(big.out.rfind("oilc: walking.dt_ilc: this needs about", 0), 0u) << big.out;
+  EXPECT_NE(big.out.find("24001 x 24001"), std::string::npos) << big.out;
   EXPECT_EQ(big.out.find("--method"), std::string::npos) << big.out;
 }
 
@@ -623,7 +639,7 @@ TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"sweep --quiet --t -1" + out, "oilc: --t: must be > 0 s, got -1"},
       {"sweep --quiet --t 0.01 --t-iter 2.4" + out, "oilc: --t-iter excludes --t"},
-      {"sweep --quiet --waypoints 100000001" + out, "oilc: --waypoints: must be whole numbers in [1, 100000000]"},
+      {"sweep --quiet --waypoints 100000001" + out, "oilc: --waypoints: must be an integer in [1, 100000000]"},
       {"fixed-point --t-iter 1e300", "oilc: --t-iter: the closed-loop simulation needs T_iter / waypoints in [0.0001, 10] s"},
       {"fixed-point --mass 1e-300", "oilc: --mass: must lie in [1, 1000] kg"},
       {"eig --turn-angle 181", "oilc: --turn-angle: must lie in [-180, 180] deg, got 181"},
@@ -638,6 +654,141 @@ TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
   const Outcome column = run("region --quiet --kf 0:1:0.5 --kl 1 --json");
   ASSERT_EQ(column.status, 0) << column.out;
   EXPECT_EQ(nlohmann::json::parse(column.out)["cells"], 3);
+}
+
+}  // namespace
+
+namespace {
+
+using oilc::testing_support::ScratchDir;
+
+// Long work is refused before it starts unless --force (the cases of issue 9), by the
+// parameter that makes it large, with the limit and the way out named; no file is written.
+TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
+  ScratchDir dir("cli_limits");
+  std::ofstream(dir / "fine.yaml") << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
+  const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 0.5 in DS: the dense route
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"eig --waypoints 3000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
+      {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
+      {"check --gains " + (dir / "fine.yaml"), "oilc: walking.dt_ilc: this needs about"},
+      {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
+      {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
+      {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"), "oilc: --output: this needs about"},
+  };
+  for (const auto& [args, prefix] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("--force runs it anyway"), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("more than the limit of"), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(dir.entries() == std::vector<std::string>{"fine.yaml"});
+  // Below the limits nothing changes: the thesis's defaults run without --force.
+  EXPECT_EQ(run("eig --no-norms").status, 0);
+  EXPECT_EQ(run("check --gains " + gains).status, 0);
+}
+
+TEST(Cli, ForceRunsWhatATinyLimitRefuses) {
+  ScratchDir dir("cli_force");
+  const std::string tiny = "OILC_LIMIT_SECONDS=1e-9 ";
+  Outcome r = run_env(tiny, "eig --waypoints 24 --no-norms --json");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("oilc: --waypoints: this needs about", 0), 0u) << r.out;
+  r = run_env(tiny, "eig --waypoints 24 --no-norms --json --force");
+  ASSERT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("over the limit, run because of --force"), std::string::npos) << r.out;
+  EXPECT_EQ(nlohmann::json::parse(r.out.substr(r.out.find('{')))["eigenvalues"].size(), 25u);
+  // An output limit: refused without a file, written whole with --force.
+  const std::string csv = dir / "l.csv";
+  r = run_env("OILC_LIMIT_OUTPUT_BYTES=1000 ", "locus --waypoints 4 --steps 50 --output " + csv);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("of output, more than the limit of"), std::string::npos) << r.out;
+  EXPECT_TRUE(dir.entries().empty());
+  r = run_env("OILC_LIMIT_OUTPUT_BYTES=1000 ", "locus --waypoints 4 --steps 50 --force --output " + csv);
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("over the limit, run because of --force"), std::string::npos) << r.out;
+  EXPECT_GT(slurp(csv).size(), 1000u);
+  // The limit variables are input too.
+  r = run_env("OILC_LIMIT_SECONDS=nan ", "eig --waypoints 24");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.out.rfind("oilc: OILC_LIMIT_SECONDS:", 0), 0u) << r.out;
+}
+
+// The cost model: d^3 for the dense route, linear in n for the polynomial route, the
+// transient peak by its powers; and the estimate is what refuses, not a timer.
+TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
+  oilc::IterationModel m;
+  m.n = 500;
+  const double dense500 = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops;
+  m.n = 1000;
+  const double dense1000 = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops;
+  EXPECT_NEAR(dense1000 / dense500, std::pow(1001.0 / 501.0, 3), 1e-9);
+  const double poly1000 = oilc::spectrum_cost(m).flops;
+  m.n = 4000;
+  EXPECT_NEAR(oilc::spectrum_cost(m).flops / poly1000, 4.0, 1e-12);
+  m.n = 240;
+  m.kf_ds = 0.5;  // varying k_f: auto takes the dense route
+  EXPECT_EQ(oilc::spectrum_cost(m).flops, oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops);
+  const double one = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 1).flops;
+  const double many = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 101).flops;
+  EXPECT_NEAR(many - one, 100.0 * 6.0 * std::pow(241.0, 3), 1.0);  // a product and an SVD per power
+  oilc::WorkLimits limits;
+  limits.seconds = 1.0;
+  std::ostringstream log;
+  oilc::WorkEstimate big;
+  big.flops = 2.0 * oilc::kAssumedFlopRate;
+  big.route = "test";
+  EXPECT_THROW(oilc::require_feasible(big, "--x", false, log, "t", limits), oilc::InputError);
+  EXPECT_NO_THROW(oilc::require_feasible(big, "--x", true, log, "t", limits));
+  EXPECT_NE(log.str().find("run because of --force"), std::string::npos);
+}
+
+// check and tune take the plant flags; a flag replaces the gains file's key and shows in the
+// JSON's model object.
+TEST(Cli, CheckAndTuneTakeThePlantFlags) {
+  ScratchDir dir("cli_plant_flags");
+  const std::string gains = dir / "g.yaml";
+  std::ofstream(gains) << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+                          "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.8, kl_lateral: 0.8}\n"
+                          "model: {actuation_lag: 0.05}\n";
+  const Outcome c = run("check --json --gains " + gains + " --actuation-lag 0.02 --mass-error 0.1");
+  ASSERT_NE(c.status, 2) << c.out;
+  const auto jc = nlohmann::json::parse(c.out);
+  EXPECT_EQ(jc["model"]["actuation_lag"], 0.02);  // the flag, not the file's 0.05
+  EXPECT_EQ(jc["model"]["mass_error"], 0.1);
+  // Second route: eig with the same model.
+  const Outcome e = run("eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 0.8 --actuation-lag 0.02 "
+                        "--mass-error 0.1");
+  ASSERT_EQ(e.status, 0) << e.out;
+  EXPECT_NEAR(jc["spectral_radius"].get<double>(), nlohmann::json::parse(e.out)["spectral_radius"].get<double>(), 1e-12);
+  // Without the flag the file's key holds.
+  const auto jf = nlohmann::json::parse(run("check --json --gains " + gains).out);
+  EXPECT_EQ(jf["model"]["actuation_lag"], 0.05);
+  // tune: the tuned gains' rho is the rho of the flagged plant.
+  const Outcome t = run("tune --json --max-evaluations 20 --gains " + gains + " --sample-time 0.001 --delay-samples 3");
+  ASSERT_EQ(t.status, 0) << t.out;
+  const auto jt = nlohmann::json::parse(t.out);
+  EXPECT_EQ(jt["model"]["delay_samples"], 3);
+  EXPECT_EQ(jt["model"]["sample_time"], 0.001);
+  std::ostringstream args;
+  args.precision(17);
+  args << "eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl " << jt["kl"].get<double>()
+       << " --actuation-lag 0.05 --sample-time 0.001 --delay-samples 3";
+  const Outcome te = run(args.str());
+  ASSERT_EQ(te.status, 0) << te.out;
+  EXPECT_NEAR(jt["worst_spectral_radius"].get<double>(), nlohmann::json::parse(te.out)["spectral_radius"].get<double>(),
+              1e-12);
+  // Refusals name the flag, also for a conflict with another key.
+  for (const auto& [args2, prefix] : std::vector<std::pair<std::string, std::string>>{
+           {"check --gains " + gains + " --mass-error 5", "oilc: --mass-error: must lie in [-0.5, 1]"},
+           {"check --gains " + gains + " --delay-samples 2", "oilc: --delay-samples: "},
+           {"tune --gains " + gains + " --measurement nope", "oilc: --measurement: "},
+           {"tune --gains " + gains + " --sample-time 0.003", "oilc: --sample-time: "}}) {
+    const Outcome r = run(args2);
+    EXPECT_EQ(r.status, 2) << args2 << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args2 << ": " << r.out;
+  }
 }
 
 }  // namespace
