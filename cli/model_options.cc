@@ -208,9 +208,9 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
   const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
     try {
       require_feasible(e, parameter, force, log, label, limits);
-    } catch (const InputError& err) {
+    } catch (const WorkLimitError& err) {
       if (hint.empty()) throw;
-      throw InputError(parameter, std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
+      throw WorkLimitError(parameter, std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
     }
   };
   if (!norms) return refuse_with_hint(values);

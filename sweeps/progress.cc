@@ -8,7 +8,6 @@
 #include <cstdlib>
 #include <sstream>
 
-#include "model/errors.h"
 
 namespace oilc {
 
@@ -160,7 +159,7 @@ void require_feasible(const WorkEstimate& e, const std::string& parameter, bool 
            human_bytes(limits.output_bytes);
   }
   if (!over.empty() && !force) {
-    throw InputError(parameter, "this needs " + over + " (estimated from " + e.route +
+    throw WorkLimitError(parameter, "this needs " + over + " (estimated from " + e.route +
                                     "); --force runs it anyway");
   }
   if (!over.empty() || e.seconds() > kEstimateShownAbove) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "analysis/iteration_model.h"
+#include "model/errors.h"
 
 namespace oilc {
 
@@ -43,6 +44,13 @@ inline constexpr double kAssumedFlopRate = 1e9;              /**< flop/s, one co
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
 
+/// Work refused for its estimated cost: not a malformed value but a resource limit, told apart
+/// from other input errors by its type (exit status 2 all the same, `--force` overrides it).
+class WorkLimitError : public InputError {
+ public:
+  using InputError::InputError;
+};
+
 /// Estimates above this many seconds are printed before the work starts.
 inline constexpr double kEstimateShownAbove = 10.0;
 
@@ -71,7 +79,7 @@ struct WorkLimits {
 /// OILC_LIMIT_OUTPUT_BYTES replace them (positive numbers; for tests and batch machines).
 WorkLimits work_limits();
 
-/// Before long work: refuses it (InputError naming `parameter`, the estimate and the limit it
+/// Before long work: refuses it (WorkLimitError naming `parameter`, the estimate and the limit it
 /// exceeds, and that --force overrides) unless `force`; prints the estimate on `log` when it
 /// is above kEstimateShownAbove, so that the user knows what to expect.
 void require_feasible(const WorkEstimate& e, const std::string& parameter, bool force, std::ostream& log,

@@ -739,7 +739,7 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   oilc::WorkEstimate big;
   big.flops = 2.0 * oilc::kAssumedFlopRate;
   big.route = "test";
-  EXPECT_THROW(oilc::require_feasible(big, "--x", false, log, "t", limits), oilc::InputError);
+  EXPECT_THROW(oilc::require_feasible(big, "--x", false, log, "t", limits), oilc::WorkLimitError);
   EXPECT_NO_THROW(oilc::require_feasible(big, "--x", true, log, "t", limits));
   EXPECT_NE(log.str().find("run because of --force"), std::string::npos);
 }
