@@ -28,19 +28,12 @@ Action add_fixed_point(CLI::App& app) {
   return [o]() {
     const IterationModel m = o->model.model();
     const FixedPointComparison c = compare_fixed_points(m, o->force, o->mass, !o->no_simulation, o->sim_dt);
-    // With rho >= 1 the learning diverges: (I - A)^-1 c is an equilibrium it never reaches, so
-    // there are no converged offsets to print; exit 1 like a failed check.
+    // With rho >= 1 there are no converged offsets: exit 1 like a failed check.
     const bool converges = c.spectral_radius < 1.0;
     if (o->json) {
-      nlohmann::json j = fixed_point_json(m, o->force, o->mass, c);
-      j["converges"] = converges;
-      if (!converges) j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
-      std::cout << j.dump(2) << "\n";
-    } else if (converges) {
-      print_fixed_points(std::cout, m, o->force, c);
+      std::cout << fixed_point_json(m, o->force, o->mass, c).dump(2) << "\n";
     } else {
-      std::cout << "oilc fixed-point: rho = " << c.spectral_radius
-                << " >= 1: the learning diverges, there are no converged VRP offsets\n";
+      print_fixed_points(std::cout, m, o->force, c);
     }
     return converges ? 0 : 1;
   };

@@ -106,11 +106,21 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
   if (c.sparse) diff["sparse_minus_lifted"] = offsets({c.sparse->measured - c.lifted.measured, c.sparse->commanded - c.lifted.commanded});
   if (c.simulated) diff["simulated_minus_lifted"] = offsets({c.simulated->first_waypoint.measured - c.lifted.measured, c.simulated->first_waypoint.commanded - c.lifted.commanded});
   j["differences"] = diff;
+  // With rho >= 1 the learning diverges: (I - A)^-1 c is an equilibrium it never reaches.
+  j["converges"] = c.spectral_radius < 1.0;
+  if (!(c.spectral_radius < 1.0)) {
+    j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
+  }
   return j;
 }
 
 void print_fixed_points(std::ostream& out, const IterationModel& m, double force,
                         const FixedPointComparison& c) {
+  if (!(c.spectral_radius < 1.0)) {
+    out << "oilc fixed-point: rho = " << c.spectral_radius
+        << " >= 1: the learning diverges, there are no converged VRP offsets\n";
+    return;
+  }
   out << "oilc fixed-point: standing, n = " << m.n << ", T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss
       << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
       << " mode, lateral force " << force << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius << "\n";
