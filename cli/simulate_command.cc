@@ -1,11 +1,39 @@
 #include <iostream>
+#include <sstream>
 
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "io/atomic_file.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
+#include "sweeps/progress.h"
 
 namespace oilc::cli {
+namespace {
+
+// Each control step of sim.dt costs about kFlopsPerStep (0.15 s for the 240 000 steps of
+// `oilc simulate --set walk.iterations=100` on the machine this was written on); a recorded
+// sample is held as about 250 bytes and written as a CSV row of about 310.
+constexpr double kFlopsPerStep = 1e3;
+
+WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt) {
+  const WalkParameters& w = c.walk;
+  const double seconds =
+      w.start_transfer + w.iterations * 2.0 * (w.single_support + w.double_support) + w.stand_hold;
+  const double steps = seconds / c.dt_s;
+  const double samples = opt.record_trajectory ? steps / opt.trajectory_decimation : 0.0;
+  WorkEstimate e;
+  e.flops = steps * kFlopsPerStep;
+  e.memory_bytes = 250.0 * samples;
+  e.output_bytes = 310.0 * samples;
+  std::ostringstream os;
+  os.precision(3);
+  os << steps << " control steps of " << c.dt_s << " s";
+  e.route = os.str();
+  return e;
+}
+
+}  // namespace
 
 Action add_simulate(CLI::App& app) {
   struct Opts {
@@ -14,6 +42,7 @@ Action add_simulate(CLI::App& app) {
     bool json = false;
     std::string trajectory_csv;
     int decimation = 1;
+    bool force = false;
   };
   auto o = std::make_shared<Opts>();
   app.add_option("--config", o->config, "YAML file of configuration keys (see `oilc keys`)");
@@ -22,6 +51,7 @@ Action add_simulate(CLI::App& app) {
   app.add_option("--trajectory-csv", o->trajectory_csv, "write the sampled trajectories here");
   app.add_option("--decimation", o->decimation, "keep every k-th sample in the CSV")
       ->check(CLI::Range(1, 1000000));
+  add_force_option(app, o->force);
   return [o]() {
     ParameterSet p;
     if (!o->config.empty()) p.load_yaml(o->config, "--config", true);  // empty: every default
@@ -29,7 +59,9 @@ Action add_simulate(CLI::App& app) {
     SimulationOptions opt;
     opt.record_trajectory = !o->trajectory_csv.empty();
     opt.trajectory_decimation = o->decimation;
-    const SimulationResult r = simulate(to_simulation_config(p), opt);
+    const SimulationConfig config = to_simulation_config(p);
+    require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, std::cerr, "oilc simulate");
+    const SimulationResult r = simulate(config, opt);
     if (!o->trajectory_csv.empty()) {
       write_file_atomically(o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");
     }

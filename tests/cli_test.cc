@@ -675,6 +675,8 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
       {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"), "oilc: --output: this needs about"},
+      {"simulate --set walk.iterations=100000 --set sim.dt=1e-5", "oilc: walk.iterations: this needs about"},
+      {"simulate --set walk.iterations=3000 --trajectory-csv " + (dir / "t.csv"), "oilc: walk.iterations: this needs about"},
   };
   for (const auto& [args, prefix] : cases) {
     const Outcome r = run(args);
