@@ -39,4 +39,8 @@ oilc_test(mismatch_polynomial_test mismatch_polynomial_test.cc LIBS oilc_analysi
 oilc_test(log_fit_test log_fit_test.cc LIBS oilc_reports)
 oilc_test(verdict_test verdict_test.cc LIBS oilc_reports)
 oilc_test(second_route_test second_route_test.cc LIBS oilc_sweeps)
+oilc_test(cli_contract_test cli_contract_test.cc LIBS oilc_analysis)
+target_compile_definitions(cli_contract_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>")
+add_dependencies(cli_contract_test oilc)
+oilc_test(fuzz_test fuzz_test.cc LIBS oilc_sweeps)
 include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel
