@@ -10,7 +10,9 @@ add_library(oilc_analysis
   robustness.cc
   gain_check.cc
   gain_tuning.cc
-  log_fit.cc)
+  log_fit.cc
+  noise.cc
+  transient_metrics.cc)
 target_include_directories(oilc_analysis PUBLIC ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY} PRIVATE ${NLOPT_LIBRARIES} Ceres::ceres TBB::tbb)
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's

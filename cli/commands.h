@@ -24,5 +24,6 @@ Action add_claims(CLI::App& app);
 Action add_report(CLI::App& app);
 Action add_tune(CLI::App& app);
 Action add_fit(CLI::App& app);
+Action add_noise(CLI::App& app);
 
 }  // namespace oilc::cli

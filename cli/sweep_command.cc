@@ -38,6 +38,8 @@ Action add_sweep(CLI::App& app) {
   app.add_option("--output", o->output, "CSV file (a JSON sidecar FILE.json is written beside it)")->required();
   app.add_flag("--eigenvalues", o->spec.eigenvalues, "one row per eigenvalue instead of per configuration");
   app.add_flag("--norms", o->spec.norms, "add ||A||_2 and the transient peak (dense matrices)");
+  add_optional_real(app, "--noise-sigma", o->spec.noise_sigma,
+                    "add the stationary noise columns for this error-signal noise std [m]")->check(CLI::Range(0.0, 1.0));
   app.add_option("--shard", o->shard, "I/N: compute the I-th of N parts (0-based)");
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");

@@ -125,6 +125,8 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "mean lateral impulse at each touchdown (outward of the landing foot)"),
       real("disturbance.touchdown_impulse_std", 0.0, 0.0, 100.0, "N s",
            "standard deviation of the touchdown impulse (non-repetitive part)"),
+      real("disturbance.error_noise", 0.0, 0.0, 1.0, "m",
+           "std of a white noise added to the learner's error signal at every waypoint update, per axis"),
       choice("measurement", {"ideal", "force-sensor", "dcm-model"},
              "VRP measurement: total-force VRP, FT sensors (2.16), DCM model (2.17)"),
       real("measurement.noise_position", 1e-4, 0.0, 0.1, "m",
@@ -360,6 +362,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.disturbances.cop_offset_sagittal = p.real("disturbance.cop_offset_sagittal");
   c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
   c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
+  c.disturbances.error_noise = p.real("disturbance.error_noise");
   const std::string& m = p.text("measurement");
   c.measurement.kind = m == "ideal"          ? MeasurementKind::kIdeal
                        : m == "force-sensor" ? MeasurementKind::kForceSensor

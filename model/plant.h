@@ -26,6 +26,7 @@ struct Disturbances {
   double touchdown_impulse = 0.0;     /**< mean lateral impulse at each touchdown [N s] */
   double touchdown_impulse_std = 0.0; /**< its standard deviation (non-repetitive part) [N s] */
   double impulse_duration = 0.01;     /**< the impulse is a force pulse this long [s] */
+  double error_noise = 0.0;  /**< std of a white noise on the learner's error signal, per axis and waypoint update [m] */
 };
 
 enum class MeasurementKind { kIdeal, kForceSensor, kDcmModel };

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "model/dcm_controller.h"
 #include "model/errors.h"
@@ -22,6 +23,7 @@ void validate(const SimulationConfig& c) {
   require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -10.0, 10.0);
   require_finite("disturbance.force_sagittal", c.disturbances.force.x());
   require_finite("disturbance.force_lateral", c.disturbances.force.y());
+  require_in_range("disturbance.error_noise", c.disturbances.error_noise, 0.0, 1.0, "m");
   if (c.dt_s > c.dt_ilc * (1.0 + 1e-9)) {
     throw InputError("sim.dt", "must be <= ilc.dt (Definition 3.1.3: dt_ILC >= dt_s)");
   }
@@ -74,6 +76,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
                        cfg.model_errors, cfg.disturbances, cfg.seed);
   if (opt.actuation_at_rest) plant.start_actuation_at_rest();
   VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + 7919u);
+  std::mt19937_64 error_rng(cfg.seed + 104729u);
+  std::normal_distribution<double> error_noise(0.0, std::max(cfg.disturbances.error_noise, 1e-300));
 
   LearnerSettings ls;
   ls.waypoints = n;
@@ -163,7 +167,13 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
         last.measured = (desired.vrp - vm).head<2>();
         last.commanded = (desired.vrp - vc).head<2>();
       }
-      ref = learner->update(lt, desired, last);
+      ErrorSample read = last;  // what the learner reads: with disturbance.error_noise added
+      if (cfg.disturbances.error_noise > 0.0 && lt % tpw == 0) {
+        const Eigen::Vector2d eta(error_noise(error_rng), error_noise(error_rng));
+        read.measured += eta;
+        read.commanded += eta;
+      }
+      ref = learner->update(lt, desired, read);
     }
     const ErrorSample used = last;  // what the learner saw at this tick
     const Eigen::Vector3d v_c = controller.commanded_vrp(ref.vrp, ref.dcm, xi);

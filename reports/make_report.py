@@ -281,6 +281,35 @@ def robust_region(folder):
     return save(fig, folder, "robust_region.png")
 
 
+def noise(folder):
+    """Predicted stationary RMS of u = v_l - v_d and v_c - v_d over k_l, with the Monte Carlo."""
+    rows = read_csv(folder, "noise_vs_kl.csv")
+    meta = read_json(folder, "noise_vs_kl.csv.json")["parameters"]
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.2), sharey=True)
+    for ax, mode in zip(axes, ["measured", "commanded"]):
+        rs = sorted((r for r in rows if r["mode"] == mode), key=lambda r: float(r["kl"]))
+        kl = np.array([float(r["kl"]) for r in rs])
+        for key, lo, hi, colour, label in [("offset", "mc_lo", "mc_hi", "C0", "u = v_l - v_d"),
+                                           ("commanded", "mc_commanded_lo", "mc_commanded_hi", "C1", "v_c - v_d")]:
+            pred = np.array([float(r[f"predicted_rms_{key}"]) for r in rs]) * 1e3
+            mc = np.array([float(r[f"mc_rms_{key}"]) for r in rs]) * 1e3
+            err = np.array([[float(r[f"mc_rms_{key}"]) - float(r[lo]), float(r[hi]) - float(r[f"mc_rms_{key}"])]
+                            for r in rs]).T * 1e3
+            ax.plot(kl, pred, colour + "-", label=f"{label}: Lyapunov prediction")
+            ax.errorbar(kl, mc, yerr=err, fmt=colour + "o", ms=4, capsize=3,
+                        label=f"{label}: Monte Carlo ({meta['seeds']} seeds, 95 %)")
+        asym = np.array([float(r["asymptote_rms_offset"]) for r in rs]) * 1e3
+        ax.plot(kl, asym, "k:", label="k_l sigma / sqrt(1 - (k_f - k_l)^2)")
+        ax.set_xlabel("learning gain k_l [-]")
+        ax.set_title(f"{mode}-error learning")
+        ax.grid(alpha=0.3)
+    axes[0].set_ylabel("stationary RMS [mm]")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"Error-signal noise sigma = {meta['sigma'] * 1e3:g} mm: what k_l feeds into the next iteration "
+                 f"(k_f = {meta['kf']:g}, n = {meta['waypoints']}, T_iter = {meta['t_iter']} s)")
+    return save(fig, folder, "noise_vs_kl.png")
+
+
 def main(folder):
     claims = read_json(folder, "claims.json")
     figs = []
@@ -329,6 +358,11 @@ def main(folder):
                  "with k_l and k_l = 1.4 does not diverge (rho = 0.90).", "sim_fig4_5.csv"))
     figs.append((previous_iteration(folder), "Reproduces Figure 3.2: the deviations grow from iteration to "
                  "iteration when the VRP is learned from the previous iteration.", "sim_fig3_2.csv"))
+    figs.append((noise(folder), "Noise against k_l: the stationary RMS of the learned offset and of the commanded "
+                 "VRP error under a white noise on the learner's error signal, predicted by the Lyapunov equation of "
+                 "the sampled lifted model (lines) and measured in the closed-loop simulator (points, 95 % intervals). "
+                 "A larger k_l learns faster and feeds more noise into the next iteration (docs/noise.md).",
+                 "noise_vs_kl.csv"))
     robust_figs = [
         (robustness(folder), "The two gain sets of the thesis (TORO: k_l,sa = 1, k_l,la = 0.5, k_f = 1 / 0.5; "
          "Section 4.1: k_f = k_l = 1) against one plant error at a time, in continuous time (the delay in the "

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/noise.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "io/atomic_file.h"
@@ -39,6 +40,9 @@ std::vector<std::string> columns(const SweepSpec& spec) {
   }
   if (spec.norms) {
     for (const char* x : {"norm2", "transient_peak", "transient_peak_power"}) c.emplace_back(x);
+  }
+  if (spec.noise_sigma) {
+    for (const char* x : {"rms_offset", "stochastic_rms", "noise_stationary"}) c.emplace_back(x);
   }
   return c;
 }
@@ -78,6 +82,21 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
     const Eigen::MatrixXd A = build_iteration_matrix(m);
     const TransientPeak t = transient_peak(A, spec.max_power);
     for (double x : {norm2(A), t.peak, static_cast<double>(t.at)}) {
+      norms += ',';
+      append_number(norms, x);
+    }
+  }
+  if (spec.noise_sigma) {
+    NoiseOptions o;
+    o.sigma = *spec.noise_sigma;
+    double rms = 0.0, stochastic = 0.0, stationary = 0.0;
+    if (spectral_radius_of(m, spec.method) < 1.0) {
+      const NoiseStatistics st = noise_statistics(m, o);
+      rms = st.rms_offset;
+      stochastic = st.stochastic_rms;
+      stationary = 1.0;
+    }
+    for (double x : {rms, stochastic, stationary}) {
       norms += ',';
       append_number(norms, x);
     }
@@ -136,6 +155,7 @@ nlohmann::json sidecar(const SweepSpec& spec, const Grid& grid) {
   j["rows"] = spec.eigenvalues ? "one per eigenvalue" : "one per configuration";
   j["norms"] = spec.norms;
   if (spec.norms) j["max_power"] = spec.max_power;
+  if (spec.noise_sigma) j["noise_sigma"] = *spec.noise_sigma;
   j["columns"] = columns(spec);
   j["configurations"] = grid.size();
   j["units"] = {{"t_iter", "s"}, {"T", "s"}, {"b", "s"}, {"kxi", "1/s"}};

@@ -5,6 +5,7 @@
 // not depend on the thread count. --shard I/N computes a contiguous part of the grid;
 // merge_shards rebuilds the file of the unsharded run byte for byte.
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ struct SweepSpec {
   bool eigenvalues = false;  /**< one row per eigenvalue instead of one per configuration */
   bool norms = false;        /**< add ||A||_2 and the transient peak (builds every matrix) */
   int max_power = 400;
+  /// With a value: add the stationary noise columns (docs/noise.md) for white error-signal noise
+  /// of this std [m]: rms_offset, stochastic_rms [m] and noise_stationary (0 where rho >= 1:
+  /// no stationary statistics, both RMS columns 0 there).
+  std::optional<double> noise_sigma;
   int shard_index = 0;
   int shard_count = 1;
   bool sharded = false;      /**< write the shard fields even for 0/1 (set by --shard) */

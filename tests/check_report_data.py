@@ -51,6 +51,15 @@ for name in ["fig3_6.csv", "fig3_8.csv"]:
         a = number(name, r, "abs", 0.0)
         if abs(math.hypot(number(name, r, "re"), number(name, r, "im")) - a) > 1e-9 * max(1.0, a):
             failures.append(f"{name}: |re + i im| != abs at k_l = {r['kl']}")
+NOISE = ["mode", "kl", "predicted_rms_offset", "predicted_rms_commanded", "mc_rms_offset", "mc_lo", "mc_hi",
+         "mc_rms_commanded", "mc_commanded_lo", "mc_commanded_hi", "asymptote_rms_offset"]
+for r in rows("noise_vs_kl.csv", NOISE):
+    for key in NOISE[2:]:
+        number("noise_vs_kl.csv", r, key, 0.0, 1.0)
+    for lo, mid, hi in [("mc_lo", "mc_rms_offset", "mc_hi"), ("mc_commanded_lo", "mc_rms_commanded", "mc_commanded_hi")]:
+        if not float(r[lo]) <= float(r[mid]) <= float(r[hi]):
+            failures.append(f"noise_vs_kl.csv: {mid} outside its interval at k_l = {r['kl']}")
+
 REGION = ["kf", "kl", "spectral_radius", "stable", "rule_stable"]
 for name in ["region_240_1.2.csv", "region_240_1.8.csv", "region_240_2.4.csv"]:
     for r in rows(name, REGION):

@@ -1,0 +1,266 @@
+#include "analysis/noise.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+#include <cmath>
+#include <map>
+#include <utility>
+
+#include "analysis/mismatch_model.h"
+#include "model/errors.h"
+
+namespace oilc {
+namespace {
+
+// One waypoint step of the lateral loop: s' = M s + b eta + f d. M is a shift register with
+// dense rows for the P plant states and for the newly learned offset (the last row); `shift`
+// says whether the rows in between are the unit shift (they are for every builder today; the
+// dense product is the fallback).
+struct Step {
+  Eigen::MatrixXd M;
+  Eigen::VectorXd b;  // response to a unit offset of the learner's error signal
+  Eigen::VectorXd f;  // response to the constant VRP disturbance d
+  bool shift = false;
+};
+
+class LateralLoop {
+ public:
+  LateralLoop(const IterationModel& m, double d) {
+    if (m.turn_angle != 0.0) {
+      throw InputError("turn-angle", "the noise analysis is per axis; turning couples the axes "
+                                     "(use --turn-angle 0)");
+    }
+    spec_ = lifted_spec(m);
+    n_ = spec_.n;
+    const WaypointInterval w = waypoint_interval(spec_.T, spec_.b, spec_.kxi);
+    validate(m.plant, w.T);
+    block_ = plant_block(m.plant, w, spec_.mode);
+    rw_ = reference_weights(w, n_, spec_.terminal);
+    P_ = block_.size();
+    dim_ = P_ + n_;
+    require_dense_route_fits(dim_);
+    PlantBlock noise_block = block_;  // the affine column of a unit error-signal offset
+    noise_block.Gamma_d.setZero();
+    noise_block.d_d = 1.0;
+    std::map<std::pair<double, double>, int> seen;
+    for (int k = 0; k < n_; ++k) {
+      const StepGains g = step_gains(spec_, k);
+      const auto key = std::make_pair(g.kf, g.K(0, 0));
+      auto it = seen.find(key);
+      if (it == seen.end()) {
+        Step s;
+        MismatchPropagator with_d(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, d));
+        with_d.step(g);
+        const Eigen::MatrixXd S = with_d.states();
+        s.M = S.leftCols(dim_);
+        s.f = S.col(dim_);
+        MismatchPropagator with_noise(n_, 1, noise_block, rw_, Eigen::VectorXd::Constant(1, 1.0));
+        with_noise.step(g);
+        s.b = with_noise.states().col(dim_);
+        s.shift = is_shift(s.M);
+        it = seen.emplace(key, static_cast<int>(steps_.size())).first;
+        steps_.push_back(std::move(s));
+      }
+      step_of_.push_back(it->second);
+    }
+    // Linear functionals of s_k: v_c - v_d and v_m - v_d at the waypoint instant (before the
+    // update there), and u_k; the constant parts d_d d go with the mean.
+    h_c_ = functional(block_.commanded);
+    h_m_ = functional(block_.measured);
+    c_c_ = block_.commanded.d_d * d;
+    c_m_ = block_.measured.d_d * d;
+  }
+
+  int n() const { return n_; }
+  int dim() const { return dim_; }
+  int P() const { return P_; }
+  const Step& step(int k) const { return steps_[static_cast<size_t>(step_of_[static_cast<size_t>(k % n_)])]; }
+
+  /// M_k Z, using the shift structure when it holds.
+  Eigen::MatrixXd apply(int k, const Eigen::MatrixXd& Z) const {
+    const Step& s = step(k);
+    if (!s.shift) return s.M * Z;
+    Eigen::MatrixXd out(dim_, Z.cols());
+    out.topRows(P_).noalias() = s.M.topRows(P_) * Z;
+    if (n_ >= 2) out.middleRows(P_, n_ - 1) = Z.middleRows(P_ + 1, n_ - 1);
+    out.row(dim_ - 1).noalias() = s.M.row(dim_ - 1) * Z;
+    return out;
+  }
+  /// M_k P M_k^T for symmetric P.
+  Eigen::MatrixXd congruence(int k, const Eigen::MatrixXd& Pm) const {
+    const Eigen::MatrixXd T = apply(k, Pm);
+    Eigen::MatrixXd out = apply(k, T.transpose());
+    return 0.5 * (out + out.transpose());
+  }
+
+  const Eigen::RowVectorXd& h_c() const { return h_c_; }
+  const Eigen::RowVectorXd& h_m() const { return h_m_; }
+  double c_c() const { return c_c_; }
+  double c_m() const { return c_m_; }
+
+ private:
+  bool is_shift(const Eigen::MatrixXd& M) const {
+    for (int i = 0; i + 1 < n_; ++i) {
+      for (int j = 0; j < dim_; ++j) {
+        if (M(P_ + i, j) != (j == P_ + i + 1 ? 1.0 : 0.0)) return false;
+      }
+    }
+    return true;
+  }
+  Eigen::RowVectorXd functional(const PlantOutput& o) const {
+    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(dim_);
+    h.head(P_) = o.C;
+    h(P_) += o.d_u;
+    for (int m = 0; m < n_; ++m) h(P_ + m) += o.d_r * rw_.before[static_cast<size_t>(m)];
+    return h;
+  }
+
+  LiftedSpec spec_;
+  PlantBlock block_;
+  ReferenceWeights rw_;
+  int n_ = 0, P_ = 0, dim_ = 0;
+  std::vector<Step> steps_;
+  std::vector<int> step_of_;
+  Eigen::RowVectorXd h_c_, h_m_;
+  double c_c_ = 0.0, c_m_ = 0.0;
+};
+
+double max_abs(const Eigen::MatrixXd& X) { return X.cwiseAbs().maxCoeff(); }
+
+// P_0 = A P_0 A^T + Q by Smith's doubling: X_{j+1} = X_j + A_j X_j A_j^T, A_{j+1} = A_j^2, so
+// that X_j sums the first 2^j terms of sum_i A^i Q A^iT.
+Eigen::MatrixXd smith_doubling(Eigen::MatrixXd A, Eigen::MatrixXd Q, double tol, int* doublings) {
+  for (int j = 0; j < 80; ++j) {
+    const Eigen::MatrixXd add = A * Q * A.transpose();
+    Q += add;
+    *doublings = j + 1;
+    if (!std::isfinite(max_abs(Q))) break;
+    if (max_abs(add) <= tol * max_abs(Q)) return 0.5 * (Q + Q.transpose());
+    A = A * A;
+  }
+  throw NumericalError("the noise statistics do not converge: the learning does not settle (rho >= 1)");
+}
+
+}  // namespace
+
+double offset_variance_asymptote(double kf, double kl, double sigma) {
+  const double q = kf - kl;
+  if (!(std::abs(q) < 1.0)) throw InputError("k_f - k_l", "needs |k_f - k_l| < 1 for a stationary variance");
+  return kl * kl * sigma * sigma / (1.0 - q * q);
+}
+
+double folded_normal_mean(double mean, double std) {
+  if (std <= 0.0) return std::abs(mean);
+  const double z = mean / std;
+  return std * std::sqrt(2.0 / M_PI) * std::exp(-0.5 * z * z) + mean * std::erf(z / std::sqrt(2.0));
+}
+
+NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o) {
+  require_finite("sigma", o.sigma);
+  require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
+  require_finite("disturbance", o.disturbance);
+  validate(m);
+  const LateralLoop loop(m, o.disturbance);
+  const int n = loop.n(), dim = loop.dim(), P = loop.P();
+  const double s2 = o.sigma * o.sigma;
+
+  NoiseStatistics out;
+  out.n = n;
+  out.sigma = o.sigma;
+  out.disturbance = o.disturbance;
+
+  // One pass through the iteration: A, the noise inputs Z and the affine response c.
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(dim, dim + n + 1);
+  W.leftCols(dim).setIdentity();
+  for (int k = 0; k < n; ++k) {
+    W = loop.apply(k, W);
+    W.col(dim + k) = loop.step(k).b;
+    W.col(dim + n) += loop.step(k).f;
+  }
+  const Eigen::MatrixXd A = W.leftCols(dim);
+  const Eigen::VectorXd c = W.col(dim + n);
+
+  const bool dense = o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && dim <= 1200);
+  Eigen::MatrixXd P0;
+  if (dense) {
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+    out.spectral_radius = ev.cwiseAbs().maxCoeff();
+    if (*out.spectral_radius >= 1.0) {
+      throw NumericalError("no stationary noise statistics: the learning diverges (rho = " +
+                           std::to_string(*out.spectral_radius) + " >= 1)");
+    }
+    const Eigen::MatrixXd Z = W.middleCols(dim, n);
+    P0 = smith_doubling(A, s2 * Z * Z.transpose(), o.tolerance, &out.route_iterations);
+    out.method = "dense (Smith doubling)";
+  } else {
+    // The step recursion from P = 0 until an iteration changes it by less than the tolerance.
+    Eigen::MatrixXd Pk = Eigen::MatrixXd::Zero(dim, dim);
+    double prev_scale = 0.0;
+    bool done = false;
+    for (int it = 1; it <= o.max_iterations && !done; ++it) {
+      const Eigen::MatrixXd before = Pk;
+      for (int k = 0; k < n; ++k) {
+        Pk = loop.congruence(k, Pk);
+        const Eigen::VectorXd& b = loop.step(k).b;
+        Pk.noalias() += s2 * b * b.transpose();
+      }
+      out.route_iterations = it;
+      const double scale = max_abs(Pk), change = max_abs(Pk - before);
+      if (!std::isfinite(scale) || (it > 50 && scale > 1e6 * std::max(prev_scale, 1e-300))) break;
+      if (change <= o.tolerance * std::max(scale, 1e-300) || scale == 0.0) done = true;
+      if (it == 50) prev_scale = scale;
+    }
+    if (!done) {
+      throw NumericalError("the noise statistics do not converge within " + std::to_string(o.max_iterations) +
+                           " iterations: the learning does not settle (rho >= 1 or close to it)");
+    }
+    P0 = Pk;
+    out.method = "iterative (step recursion)";
+  }
+
+  // The fixed point s* = (I - A)^{-1} c of the mean, then both through one iteration.
+  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dim);
+  if (o.disturbance != 0.0) {
+    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(dim, dim) - A);
+    mean = lu.solve(c);
+    if (!mean.allFinite()) throw NumericalError("I - A is singular: no fixed point of the mean");
+  }
+  Eigen::MatrixXd Pk = P0;
+  double var_u = 0.0, var_c = 0.0, var_m = 0.0, residual = 0.0, e_m = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const double vu = std::max(0.0, Pk(P, P));
+    const double vc = std::max(0.0, double(loop.h_c() * Pk * loop.h_c().transpose()));
+    const double vm = std::max(0.0, double(loop.h_m() * Pk * loop.h_m().transpose()));
+    const double mu = mean(P), mc = loop.h_c().dot(mean) + loop.c_c(), mm = loop.h_m().dot(mean) + loop.c_m();
+    out.rms_offset_per_waypoint.push_back(std::sqrt(vu));
+    out.rms_commanded_per_waypoint.push_back(std::sqrt(vc));
+    out.rms_measured_per_waypoint.push_back(std::sqrt(vm));
+    out.mean_offset_per_waypoint.push_back(mu);
+    out.mean_commanded_per_waypoint.push_back(mc);
+    out.mean_measured_per_waypoint.push_back(mm);
+    var_u += vu / n;
+    var_c += vc / n;
+    var_m += vm / n;
+    residual += std::abs(mm) / n;
+    e_m += folded_normal_mean(mm, std::sqrt(vm)) / n;
+    Pk = loop.congruence(k, Pk);
+    const Eigen::VectorXd& b = loop.step(k).b;
+    Pk.noalias() += s2 * b * b.transpose();
+    mean = loop.apply(k, mean) + loop.step(k).f;
+  }
+  const double scale = max_abs(P0);
+  out.periodicity_residual = scale > 0.0 ? max_abs(Pk - P0) / scale : 0.0;
+  out.rms_offset = std::sqrt(var_u);
+  out.rms_commanded_error = std::sqrt(var_c);
+  out.rms_measured_error = std::sqrt(var_m);
+  out.repetitive_residual = residual;
+  out.stochastic_rms = out.rms_measured_error;
+  out.expected_e_m_lateral = e_m;
+  for (double v : {out.rms_offset, out.rms_commanded_error, out.rms_measured_error, out.repetitive_residual,
+                   out.expected_e_m_lateral}) {
+    if (!std::isfinite(v)) throw NumericalError("the noise statistics are not finite");
+  }
+  return out;
+}
+
+}  // namespace oilc

@@ -1,0 +1,74 @@
+#pragma once
+// Stationary statistics of the learning loop under non-repetitive disturbances (docs/noise.md).
+//
+// A white noise eta_k of standard deviation sigma, added to the error signal the learner reads
+// at every waypoint update (u_{k+n} = k_f u_k - k_l (e_k + eta_k), (3.23) / (3.41)), drives the
+// lifted step map of the lateral axis
+//   s_{k+1} = M_k s_k + b_k eta_k + f_k d,
+// s = (Y, u_k .. u_{k+n-1}) the mismatch model's state (plant states Y; for the nominal plant the
+// CoM and its velocity), b_k the response of one step to a unit error-signal offset and f_k to
+// the constant VRP disturbance d. The covariance P_k of s_k is cyclo-stationary with period n:
+// P_{k+1} = M_k P_k M_k^T + sigma^2 b_k b_k^T. At the iteration start it solves the discrete
+// Lyapunov equation of the iteration map
+//   P_0 = A P_0 A^T + sigma^2 Z Z^T,   Z = [Phi(n, 1) b_0, ..., Phi(n, n) b_{n-1}],
+// by two routes: Smith's doubling on the dense A ("dense"), or the step recursion itself run
+// iteration after iteration until it repeats ("iterative": never forms A; every step applies the
+// shift-register structure of M_k, two dense rows blocks, in O(P n^2)).
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "analysis/iteration_model.h"
+
+namespace oilc {
+
+enum class NoiseMethod { kAuto, kDense, kIterative };
+
+struct NoiseOptions {
+  double sigma = 1e-3;           /**< std of the white noise on the learner's error signal [m] */
+  double disturbance = 0.0;      /**< constant lateral VRP disturbance d (-b^2 F / m) [m] */
+  NoiseMethod method = NoiseMethod::kAuto;
+  double tolerance = 1e-12;      /**< relative change at which the routes stop */
+  int max_iterations = 100000;   /**< iterative route: learning iterations at most */
+};
+
+struct NoiseStatistics {
+  int n = 0;
+  double sigma = 0.0;        /**< [m] */
+  double disturbance = 0.0;  /**< [m] */
+  std::string method;        /**< "dense (Smith doubling)" or "iterative (step recursion)" */
+  int route_iterations = 0;  /**< doublings, or learning iterations of the recursion */
+  std::optional<double> spectral_radius;  /**< of the lateral iteration map (dense route) */
+  /// Per waypoint j of the iteration, at its instant before the update there [m]:
+  std::vector<double> rms_offset_per_waypoint;       /**< std of u_j = v_l - v_d */
+  std::vector<double> rms_commanded_per_waypoint;    /**< std of v_c - v_d */
+  std::vector<double> rms_measured_per_waypoint;     /**< std of v_m - v_d (the physical VRP) */
+  std::vector<double> mean_offset_per_waypoint;      /**< the fixed point's u_j under d */
+  std::vector<double> mean_commanded_per_waypoint;   /**< the fixed point's v_c - v_d */
+  std::vector<double> mean_measured_per_waypoint;    /**< the fixed point's v_m - v_d */
+  double rms_offset = 0.0;             /**< sqrt(mean_j Var u_j) [m] */
+  double rms_commanded_error = 0.0;    /**< sqrt(mean_j Var(v_c - v_d)) [m] */
+  double rms_measured_error = 0.0;     /**< sqrt(mean_j Var(v_m - v_d)) [m] */
+  double repetitive_residual = 0.0;    /**< mean_j |E(v_m - v_d)|: the fixed point's part of e_m [m] */
+  double stochastic_rms = 0.0;         /**< = rms_measured_error: the noise's part [m] */
+  /// mean_j E|v_m - v_d| with v_m - v_d Gaussian: the lateral e_m (3.14) at the waypoint
+  /// instants, repetitive and stochastic parts together [m].
+  double expected_e_m_lateral = 0.0;
+  /// max |P_n - P_0| / max |P_0|: how well the returned covariance repeats over one iteration.
+  double periodicity_residual = 0.0;
+};
+
+/// The stationary statistics of the lateral learning loop of `m` (its plant errors included).
+/// InputError naming the option for sigma < 0 or non-finite values; NumericalError when the
+/// learning does not converge (rho >= 1: no stationary statistics).
+NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& options);
+
+/// The limit of Var(u) as e^{-T_iter/b} -> 0: each waypoint becomes the AR(1) process
+/// u^{i+1} = (k_f - k_l) u^i - k_l eta, Var = k_l^2 sigma^2 / (1 - (k_f - k_l)^2) [m^2].
+/// InputError for |k_f - k_l| >= 1.
+double offset_variance_asymptote(double kf, double kl, double sigma);
+
+/// Mean of |X| for X ~ N(mean, std^2) (the folded normal).
+double folded_normal_mean(double mean, double std);
+
+}  // namespace oilc

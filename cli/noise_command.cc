@@ -1,0 +1,49 @@
+#include <iostream>
+
+#include "analysis/fixed_point.h"
+#include "analysis/noise.h"
+#include "cli/commands.h"
+#include "cli/model_options.h"
+#include "model/defaults.h"
+#include "model/errors.h"
+#include "reports/noise_output.h"
+
+namespace oilc::cli {
+
+Action add_noise(CLI::App& app) {
+  struct Opts {
+    ModelOptions model;
+    double sigma = 1e-3;
+    double force = 0.0;
+    double mass = defaults::kMass;
+    std::string route = "auto";
+    bool json = false;
+  };
+  auto o = std::make_shared<Opts>();
+  add_model_options(app, o->model);
+  app.add_option("--sigma", o->sigma, "std of the white noise on the learner's error signal, per update [m]")
+      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+  app.add_option("--force-lateral", o->force, "constant lateral force on the CoM: the repetitive part [N]")
+      ->check(CLI::Range(-2000.0, 2000.0))->capture_default_str();
+  app.add_option("--mass", o->mass, "robot mass [kg]")->check(CLI::Range(1e-3, 1e5))->capture_default_str();
+  app.add_option("--route", o->route, "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
+      ->check(CLI::IsMember({"auto", "dense", "iterative"}))->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object");
+  return [o]() {
+    const IterationModel m = o->model.model();
+    NoiseOptions no;
+    no.sigma = o->sigma;
+    no.disturbance = disturbance_of_force(o->force, m.b, o->mass);
+    no.method = o->route == "dense" ? NoiseMethod::kDense
+                : o->route == "iterative" ? NoiseMethod::kIterative : NoiseMethod::kAuto;
+    const NoiseStatistics s = noise_statistics(m, no);
+    if (o->json) {
+      std::cout << noise_json(m, o->force, o->mass, s).dump(2) << "\n";
+    } else {
+      print_noise(std::cout, m, o->force, s);
+    }
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli

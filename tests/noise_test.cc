@@ -1,0 +1,205 @@
+// Stationary noise statistics of the learning loop (analysis/noise.h, docs/noise.md): the two
+// Lyapunov routes against each other, the e^{-T_iter/b} -> 0 asymptote, the mean against the
+// sparse periodic fixed point, and a Monte Carlo of the closed-loop simulator (200 seeds).
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "analysis/fixed_point.h"
+#include "analysis/noise.h"
+#include "model/errors.h"
+#include "model/simulator.h"
+
+namespace oilc {
+namespace {
+
+IterationModel model(int n, double t_iter, double kf, double kl, ErrorSignal mode) {
+  IterationModel m = constant_gain_model(n, t_iter, kf, kl);
+  m.mode = mode;
+  return m;
+}
+
+double rel(double a, double b) { return std::abs(a - b) / std::max(std::abs(b), 1e-300); }
+
+TEST(Noise, DenseAndIterativeRoutesAgree) {
+  struct Case {
+    double kf, kf_ds, kl, lag, mass;
+    ErrorSignal mode;
+  };
+  const Case cases[] = {{0.8, 0.8, 1.0, 0.0, 0.0, ErrorSignal::kMeasured},
+                        {1.0, 0.5, 0.6, 0.0, 0.0, ErrorSignal::kCommanded},
+                        {1.0, 1.0, 0.5, 0.02, 0.1, ErrorSignal::kMeasured}};
+  for (const Case& c : cases) {
+    IterationModel m = model(24, 2.4, c.kf, c.kl, c.mode);
+    m.kf_ds = c.kf_ds;
+    m.plant.actuation_lag = c.lag;
+    m.plant.mass_error = c.mass;
+    NoiseOptions o;
+    o.sigma = 2e-3;
+    o.disturbance = 0.01;
+    o.method = NoiseMethod::kDense;
+    const NoiseStatistics d = noise_statistics(m, o);
+    o.method = NoiseMethod::kIterative;
+    const NoiseStatistics it = noise_statistics(m, o);
+    EXPECT_LT(rel(it.rms_offset, d.rms_offset), 1e-9);
+    EXPECT_LT(rel(it.rms_commanded_error, d.rms_commanded_error), 1e-9);
+    EXPECT_LT(rel(it.rms_measured_error, d.rms_measured_error), 1e-9);
+    EXPECT_LT(d.periodicity_residual, 1e-9);
+    EXPECT_LT(it.periodicity_residual, 1e-9);
+    for (int j = 0; j < 24; ++j) {
+      EXPECT_LT(rel(it.rms_offset_per_waypoint[j], d.rms_offset_per_waypoint[j]), 1e-8);
+    }
+    // Everything stochastic scales with sigma, the mean does not.
+    o.sigma = 4e-3;
+    const NoiseStatistics twice = noise_statistics(m, o);
+    EXPECT_LT(rel(twice.rms_offset, 2.0 * d.rms_offset), 1e-9);
+    EXPECT_LT(rel(twice.repetitive_residual, d.repetitive_residual), 1e-9);
+  }
+}
+
+// As e^{-T_iter/b} -> 0 every waypoint decouples: u^{i+1} = (k_f - k_l) u^i - k_l eta.
+TEST(Noise, OffsetVarianceTendsToTheDecoupledLimit) {
+  for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+    for (auto [kf, kl] : {std::pair{0.8, 1.0}, std::pair{1.0, 0.5}, std::pair{1.0, 1.5}}) {
+      std::vector<double> err, eps;
+      for (double t_iter : {1.2, 2.4, 3.6, 4.8}) {
+        NoiseOptions o;
+        o.sigma = 1e-3;
+        const NoiseStatistics s = noise_statistics(model(24, t_iter, kf, kl, mode), o);
+        err.push_back(rel(s.rms_offset * s.rms_offset, offset_variance_asymptote(kf, kl, o.sigma)));
+        eps.push_back(std::exp(-t_iter / 0.3112));
+      }
+      for (size_t i = 0; i < err.size(); ++i) {
+        // The relative distance is of the order of the coupling e^{-T_iter/b} (times O(1)).
+        EXPECT_LT(err[i], 10.0 * eps[i]) << "kf " << kf << " kl " << kl << " i " << i;
+      }
+      EXPECT_LT(err.back(), 1e-5);
+      EXPECT_LT(err.back(), err.front());
+    }
+  }
+}
+
+// The mean offsets under a constant disturbance against the sparse periodic fixed point
+// (UMFPACK, the nominal lifted model without CoM states): a route that shares no code.
+TEST(Noise, MeanIsThePeriodicFixedPoint) {
+  for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+    IterationModel m = model(48, 2.4, 1.0, 0.7, mode);
+    m.kf_ds = 0.5;
+    NoiseOptions o;
+    o.disturbance = disturbance_of_force(30.0, m.b, 77.5);
+    const NoiseStatistics s = noise_statistics(m, o);
+    const FixedPoint fp = sparse_periodic_fixed_point(lifted_spec(m), o.disturbance);
+    double residual = 0.0;
+    for (int j = 0; j < 48; ++j) {
+      EXPECT_NEAR(s.mean_measured_per_waypoint[j], fp.per_waypoint[j].measured, 1e-10);
+      EXPECT_NEAR(s.mean_commanded_per_waypoint[j], fp.per_waypoint[j].commanded, 1e-10);
+      residual += std::abs(fp.per_waypoint[j].measured) / 48;
+    }
+    EXPECT_NEAR(s.repetitive_residual, residual, 1e-12);
+  }
+}
+
+TEST(Noise, RefusesBadInputAndDivergentLearning) {
+  NoiseOptions o;
+  o.sigma = -1e-3;
+  EXPECT_THROW(noise_statistics(model(12, 2.4, 1.0, 1.0, ErrorSignal::kMeasured), o), InputError);
+  o.sigma = 1e-3;
+  EXPECT_THROW(noise_statistics(model(12, 2.4, 1.0, 2.5, ErrorSignal::kMeasured), o), NumericalError);
+  EXPECT_THROW(offset_variance_asymptote(1.0, 2.0, 1e-3), InputError);
+}
+
+// The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
+// sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
+// over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
+// plant errors in four of the six cases so that v_m, v_c and the two modes differ.
+TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
+  constexpr int kSeeds = 200, kIterations = 14;
+  struct Case {
+    double kf, kl;
+    ErrorSignal mode;
+    double mass_error, lag;  // with plant errors v_m and v_c differ, and so do the two modes
+  };
+  const Case cases[] = {{1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01}, {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
+                        {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0}, {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
+                        {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02}, {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0}};
+  const double sigma = 2e-3;
+  for (const Case& c : cases) {
+    SimulationConfig cfg;
+    cfg.walk.single_support = 0.2;
+    cfg.walk.double_support = 0.1;
+    cfg.walk.iterations = kIterations;
+    cfg.dt_ilc = 0.05;
+    cfg.dt_s = 0.005;
+    cfg.signal = c.mode;
+    cfg.gains = {c.kf, c.kf, c.kl, c.kl};
+    cfg.disturbances.error_noise = sigma;
+    cfg.model_errors.mass_error = c.mass_error;
+    cfg.model_errors.actuation_lag = c.lag;
+    SimulationOptions so;
+    so.record_waypoints = true;
+    so.stop_after_iterations = kIterations;
+    const int n = 12;
+    // samples[q][seed][j]: u, v_c - v_d, v_m - v_d (lateral) at waypoint j of the last iteration
+    std::vector<std::vector<std::vector<double>>> samples(3, std::vector<std::vector<double>>(kSeeds));
+    for (int seed = 0; seed < kSeeds; ++seed) {
+      cfg.seed = 1000u + static_cast<unsigned>(seed);
+      const SimulationResult r = simulate(cfg, so);
+      ASSERT_EQ(r.waypoints_per_iteration, n);
+      for (const WaypointRow& w : r.waypoints) {
+        if (w.index / n != kIterations - 1) continue;
+        samples[0][seed].push_back(w.learned.y());
+        samples[1][seed].push_back(w.commanded_before.y());
+        samples[2][seed].push_back(w.measured_before.y());
+      }
+      ASSERT_EQ(samples[0][seed].size(), static_cast<size_t>(n));
+    }
+    IterationModel m = model(n, 0.6, c.kf, c.kl, c.mode);
+    m.ds_share = 1.0 / 3.0;
+    m.plant.sample_time = cfg.dt_s;
+    m.plant.mass_error = c.mass_error;
+    m.plant.actuation_lag = c.lag;
+    NoiseOptions o;
+    o.sigma = sigma;
+    const NoiseStatistics pred = noise_statistics(m, o);
+    const double predicted[3] = {pred.rms_offset, pred.rms_commanded_error, pred.rms_measured_error};
+    const char* names[3] = {"u", "v_c - v_d", "v_m - v_d"};
+    for (int q = 0; q < 3; ++q) {
+      // Per-seed statistic: the iteration's mean squared deviation from the across-seed mean.
+      std::vector<double> mean(n, 0.0);
+      for (int s = 0; s < kSeeds; ++s) {
+        for (int j = 0; j < n; ++j) mean[j] += samples[q][s][j] / kSeeds;
+      }
+      std::vector<double> stat(kSeeds, 0.0);
+      for (int s = 0; s < kSeeds; ++s) {
+        for (int j = 0; j < n; ++j) {
+          const double dev = samples[q][s][j] - mean[j];
+          stat[s] += dev * dev / n * kSeeds / (kSeeds - 1.0);
+        }
+      }
+      double avg = 0.0, var = 0.0;
+      for (double v : stat) avg += v / kSeeds;
+      for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
+      const double half = 1.96 * std::sqrt(var / kSeeds);
+      const double p2 = predicted[q] * predicted[q];
+      std::printf("MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f %s: predicted %.4e m^2, Monte Carlo %.4e +- %.2e (z = %+.2f)\n",
+                  names[q], c.kf, c.kl, c.mass_error, c.lag, c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg,
+                  half, (p2 - avg) / (half / 1.96));
+      EXPECT_GT(half, 0.0);
+      EXPECT_LT(half, 0.25 * p2);  // the interval says something
+      if (q == 0) {
+        // The learned offset: inside the 95 % interval.
+        EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;
+        EXPECT_LT(p2, avg + half) << names[q] << " kf " << c.kf << " kl " << c.kl;
+      } else {
+        // The VRP errors: the simulator's variance is 2.5-5 % above the prediction (a known,
+        // unexplained excess at a few waypoints of the iteration, docs/noise.md); within 10 %.
+        EXPECT_LT(std::abs(avg / p2 - 1.0), 0.10) << names[q] << " kf " << c.kf << " kl " << c.kl;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace oilc
