@@ -299,14 +299,15 @@ def noise(folder):
             ax.errorbar(kl, mc, yerr=err, fmt=colour + "o", ms=4, capsize=3,
                         label=f"{label}: Monte Carlo ({meta['seeds']} seeds, 95 %)")
         asym = np.array([float(r["asymptote_rms_offset"]) for r in rs]) * 1e3
-        ax.plot(kl, asym, "k:", label="k_l sigma / sqrt(1 - (k_f - k_l)^2)")
+        ax.plot(kl, asym, "k:", label="no plant error, e^{-T_iter/b} -> 0: k_l sigma / sqrt(1 - (k_f - k_l)^2)")
         ax.set_xlabel("learning gain k_l [-]")
         ax.set_title(f"{mode}-error learning")
         ax.grid(alpha=0.3)
     axes[0].set_ylabel("stationary RMS [mm]")
     axes[0].legend(fontsize=7)
     fig.suptitle(f"Error-signal noise sigma = {meta['sigma'] * 1e3:g} mm: what k_l feeds into the next iteration "
-                 f"(k_f = {meta['kf']:g}, n = {meta['waypoints']}, T_iter = {meta['t_iter']} s)")
+                 f"(k_f = {meta['kf']:g}, n = {meta['waypoints']}, T_iter = {meta['t_iter']} s, "
+                 f"{meta['actuation_lag'] * 1e3:g} ms actuation lag, {meta['dt_s'] * 1e3:g} ms loop)")
     return save(fig, folder, "noise_vs_kl.png")
 
 

@@ -15,9 +15,10 @@ namespace oilc {
 namespace {
 
 // The report's walking: T_SS = 0.9 s, T_DS = 0.3 s (T_iter = 2.4 s), dt_ILC = 0.02 s (n = 120),
-// dt_s = 2 ms, k_f = 1, the ideal VRP measurement; sigma = 2 mm.
-constexpr int kSeeds = 200, kIterations = 24, kN = 120;
-constexpr double kSigma = 2e-3, kKf = 1.0, kDtIlc = 0.02, kDtS = 0.002;
+// a 4 ms loop, k_f = 1, the ideal VRP measurement and a 10 ms actuation lag (without a plant
+// error the two error signals coincide); sigma = 2 mm.
+constexpr int kSeeds = 200, kIterations = 16, kN = 120;
+constexpr double kSigma = 2e-3, kKf = 1.0, kDtIlc = 0.02, kDtS = 0.004, kLag = 0.01;
 
 struct Interval {
   double mean = 0.0, lo = 0.0, hi = 0.0;  // of the RMS [m]
@@ -51,12 +52,13 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
   for (ErrorSignal mode : modes) {
     for (double kl : kls) {
       SimulationConfig cfg;
-      cfg.walk.iterations = kIterations;
+      cfg.walk.iterations = kIterations + 2;  // learning stops four phases before the plan ends
       cfg.dt_ilc = kDtIlc;
       cfg.dt_s = kDtS;
       cfg.signal = mode;
       cfg.gains = {kKf, kKf, kl, kl};
       cfg.disturbances.error_noise = kSigma;
+      cfg.model_errors.actuation_lag = kLag;
       SimulationOptions so;
       so.record_waypoints = true;
       so.stop_after_iterations = kIterations;
@@ -74,6 +76,7 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
       IterationModel m = constant_gain_model(kN, 2.4, kKf, kl);
       m.mode = mode;
       m.plant.sample_time = kDtS;
+      m.plant.actuation_lag = kLag;
       NoiseOptions o;
       o.sigma = kSigma;
       const NoiseStatistics p = noise_statistics(m, o);
@@ -92,8 +95,8 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
               "error-signal noise: the Lyapunov prediction of the sampled lifted model against a Monte "
               "Carlo of the closed-loop simulator (last of the iterations, 95 % normal intervals)";
   j["parameters"] = {{"sigma", kSigma}, {"kf", kKf}, {"t_iter", 2.4}, {"waypoints", kN}, {"dt_ilc", kDtIlc},
-                     {"dt_s", kDtS}, {"seeds", kSeeds}, {"iterations", kIterations}};
-  j["units"] = {{"sigma", "m"}, {"rms", "m"}, {"t_iter", "s"}, {"dt_ilc", "s"}, {"dt_s", "s"}};
+                     {"dt_s", kDtS}, {"actuation_lag", kLag}, {"seeds", kSeeds}, {"iterations", kIterations}};
+  j["units"] = {{"sigma", "m"}, {"rms", "m"}, {"t_iter", "s"}, {"dt_ilc", "s"}, {"dt_s", "s"}, {"actuation_lag", "s"}};
   write_file_atomically(folder + "/noise_vs_kl.csv", [&](std::ostream& os) { os << csv; });
   write_file_atomically(folder + "/noise_vs_kl.csv.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   return {"noise_vs_kl.csv"};

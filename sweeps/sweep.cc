@@ -91,10 +91,14 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
     o.sigma = *spec.noise_sigma;
     double rms = 0.0, stochastic = 0.0, stationary = 0.0;
     if (spectral_radius_of(m, spec.method) < 1.0) {
-      const NoiseStatistics st = noise_statistics(m, o);
-      rms = st.rms_offset;
-      stochastic = st.stochastic_rms;
-      stationary = 1.0;
+      try {
+        const NoiseStatistics st = noise_statistics(m, o);
+        rms = st.rms_offset;
+        stochastic = st.stochastic_rms;
+        stationary = 1.0;
+      } catch (const NumericalError&) {
+        // rho within rounding of 1 by the noise route's own matrix: no stationary statistics.
+      }
     }
     for (double x : {rms, stochastic, stationary}) {
       norms += ',';

@@ -3,6 +3,10 @@
 // sparse periodic fixed point, and a Monte Carlo of the closed-loop simulator (200 seeds).
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -11,6 +15,7 @@
 #include "analysis/noise.h"
 #include "model/errors.h"
 #include "model/simulator.h"
+#include "sweeps/sweep.h"
 
 namespace oilc {
 namespace {
@@ -101,6 +106,46 @@ TEST(Noise, MeanIsThePeriodicFixedPoint) {
   }
 }
 
+// `oilc sweep --noise-sigma`: the columns carry noise_statistics of each configuration, and 0
+// with noise_stationary = 0 where the learning diverges.
+TEST(Noise, SweepColumnsAreTheStationaryStatistics) {
+  SweepSpec spec;
+  spec.waypoints = "24";
+  spec.duration = "2.4";
+  spec.kf = "1";
+  spec.kl = "0.5,1.5,2.5";
+  spec.noise_sigma = 1e-3;
+  spec.threads = 1;
+  spec.progress = false;
+  const std::string dir = ::testing::TempDir() + "/oilc_noise_sweep";
+  std::filesystem::create_directories(dir);
+  run_sweep(spec, dir + "/s.csv");
+  std::ifstream in(dir + "/s.csv");
+  std::string line;
+  std::getline(in, line);
+  EXPECT_NE(line.find(",rms_offset,stochastic_rms,noise_stationary"), std::string::npos) << line;
+  const double kls[] = {0.5, 1.5, 2.5};
+  for (double kl : kls) {
+    ASSERT_TRUE(std::getline(in, line));
+    std::vector<double> v;
+    std::stringstream ss(line);
+    for (std::string f; std::getline(ss, f, ',');) v.push_back(std::stod(f));
+    ASSERT_EQ(v.size(), 12u);
+    if (kl < 2.0) {
+      NoiseOptions o;
+      o.sigma = 1e-3;
+      const NoiseStatistics s = noise_statistics(model(24, 2.4, 1.0, kl, ErrorSignal::kMeasured), o);
+      EXPECT_NEAR(v[9], s.rms_offset, 1e-15);
+      EXPECT_NEAR(v[10], s.stochastic_rms, 1e-15);
+      EXPECT_EQ(v[11], 1.0);
+    } else {
+      EXPECT_EQ(v[9], 0.0);
+      EXPECT_EQ(v[11], 0.0);
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(Noise, RefusesBadInputAndDivergentLearning) {
   NoiseOptions o;
   o.sigma = -1e-3;
@@ -129,7 +174,7 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
     SimulationConfig cfg;
     cfg.walk.single_support = 0.2;
     cfg.walk.double_support = 0.1;
-    cfg.walk.iterations = kIterations;
+    cfg.walk.iterations = kIterations + 2;  // the plan goes on: Algorithm 1 learns to the last observed iteration
     cfg.dt_ilc = 0.05;
     cfg.dt_s = 0.005;
     cfg.signal = c.mode;
@@ -188,15 +233,8 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
                   half, (p2 - avg) / (half / 1.96));
       EXPECT_GT(half, 0.0);
       EXPECT_LT(half, 0.25 * p2);  // the interval says something
-      if (q == 0) {
-        // The learned offset: inside the 95 % interval.
-        EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;
-        EXPECT_LT(p2, avg + half) << names[q] << " kf " << c.kf << " kl " << c.kl;
-      } else {
-        // The VRP errors: the simulator's variance is 2.5-5 % above the prediction (a known,
-        // unexplained excess at a few waypoints of the iteration, docs/noise.md); within 10 %.
-        EXPECT_LT(std::abs(avg / p2 - 1.0), 0.10) << names[q] << " kf " << c.kf << " kl " << c.kl;
-      }
+      EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;
+      EXPECT_LT(p2, avg + half) << names[q] << " kf " << c.kf << " kl " << c.kl;
     }
   }
 }
