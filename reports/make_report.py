@@ -307,7 +307,7 @@ def noise(folder):
     axes[0].legend(fontsize=7)
     fig.suptitle(f"Error-signal noise sigma = {meta['sigma'] * 1e3:g} mm: what k_l feeds into the next iteration "
                  f"(k_f = {meta['kf']:g}, n = {meta['waypoints']}, T_iter = {meta['t_iter']} s, "
-                 f"{meta['actuation_lag'] * 1e3:g} ms actuation lag, {meta['dt_s'] * 1e3:g} ms loop)")
+                 f"{meta['mass_error'] * 100:g} % mass error, {meta['dt_s'] * 1e3:g} ms loop)")
     return save(fig, folder, "noise_vs_kl.png")
 
 

@@ -8,6 +8,7 @@
 
 #include "analysis/noise.h"
 #include "io/atomic_file.h"
+#include "model/errors.h"
 #include "model/simulator.h"
 #include "oilc_version.h"
 
@@ -15,10 +16,12 @@ namespace oilc {
 namespace {
 
 // The report's walking: T_SS = 0.9 s, T_DS = 0.3 s (T_iter = 2.4 s), dt_ILC = 0.02 s (n = 120),
-// a 4 ms loop, k_f = 1, the ideal VRP measurement and a 10 ms actuation lag (without a plant
-// error the two error signals coincide); sigma = 2 mm.
-constexpr int kSeeds = 200, kIterations = 16, kN = 120;
-constexpr double kSigma = 2e-3, kKf = 1.0, kDtIlc = 0.02, kDtS = 0.004, kLag = 0.01;
+// a 4 ms loop, k_f = 1, the ideal VRP measurement and a 10 % mass error (without a plant error
+// the two error signals coincide); sigma = 2 mm. rho <= 0.87 for these gains, so 20 iterations
+// are stationary to rho^40 < 0.4 %. (A 10 ms lag instead would give measured-error learning
+// rho = 0.94-0.98: far from stationary after any affordable number of iterations.)
+constexpr int kSeeds = 200, kIterations = 20, kN = 120;
+constexpr double kSigma = 2e-3, kKf = 1.0, kDtIlc = 0.02, kDtS = 0.004, kMassError = 0.1;
 
 struct Interval {
   double mean = 0.0, lo = 0.0, hi = 0.0;  // of the RMS [m]
@@ -58,7 +61,7 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
       cfg.signal = mode;
       cfg.gains = {kKf, kKf, kl, kl};
       cfg.disturbances.error_noise = kSigma;
-      cfg.model_errors.actuation_lag = kLag;
+      cfg.model_errors.mass_error = kMassError;
       SimulationOptions so;
       so.record_waypoints = true;
       so.stop_after_iterations = kIterations;
@@ -76,11 +79,14 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
       IterationModel m = constant_gain_model(kN, 2.4, kKf, kl);
       m.mode = mode;
       m.plant.sample_time = kDtS;
-      m.plant.actuation_lag = kLag;
+      m.plant.mass_error = kMassError;
       NoiseOptions o;
       o.sigma = kSigma;
       const NoiseStatistics p = noise_statistics(m, o);
       const Interval iu = monte_carlo(u), ic = monte_carlo(c);
+      if (p.spectral_radius && std::pow(*p.spectral_radius, 2 * kIterations) > 0.01) {
+        throw NumericalError("noise report: k_l = " + std::to_string(kl) + " is not stationary after the simulated iterations");
+      }
       char line[512];
       std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                     mode == ErrorSignal::kMeasured ? "measured" : "commanded", kl, p.rms_offset,
@@ -95,8 +101,8 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
               "error-signal noise: the Lyapunov prediction of the sampled lifted model against a Monte "
               "Carlo of the closed-loop simulator (last of the iterations, 95 % normal intervals)";
   j["parameters"] = {{"sigma", kSigma}, {"kf", kKf}, {"t_iter", 2.4}, {"waypoints", kN}, {"dt_ilc", kDtIlc},
-                     {"dt_s", kDtS}, {"actuation_lag", kLag}, {"seeds", kSeeds}, {"iterations", kIterations}};
-  j["units"] = {{"sigma", "m"}, {"rms", "m"}, {"t_iter", "s"}, {"dt_ilc", "s"}, {"dt_s", "s"}, {"actuation_lag", "s"}};
+                     {"dt_s", kDtS}, {"mass_error", kMassError}, {"seeds", kSeeds}, {"iterations", kIterations}};
+  j["units"] = {{"sigma", "m"}, {"rms", "m"}, {"t_iter", "s"}, {"dt_ilc", "s"}, {"dt_s", "s"}, {"mass_error", "-"}};
   write_file_atomically(folder + "/noise_vs_kl.csv", [&](std::ostream& os) { os << csv; });
   write_file_atomically(folder + "/noise_vs_kl.csv.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   return {"noise_vs_kl.csv"};
