@@ -153,6 +153,14 @@ TEST(Noise, RefusesBadInputAndDivergentLearning) {
   o.sigma = 1e-3;
   EXPECT_THROW(noise_statistics(model(12, 2.4, 1.0, 2.5, ErrorSignal::kMeasured), o), NumericalError);
   EXPECT_THROW(offset_variance_asymptote(1.0, 2.0, 1e-3), InputError);
+  SimulationConfig cfg;
+  cfg.disturbances.error_noise = -1e-3;
+  try {
+    simulate(cfg);
+    ADD_FAILURE() << "a negative disturbance.error_noise was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disturbance.error_noise"), std::string::npos) << e.what();
+  }
 }
 
 // The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
