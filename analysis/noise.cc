@@ -20,12 +20,13 @@ struct Step {
   Eigen::MatrixXd M;
   Eigen::VectorXd b;  // response to a unit offset of the learner's error signal
   Eigen::VectorXd f;  // response to the constant VRP disturbance d
+  Eigen::VectorXd g;  // response to a unit VRP disturbance over this interval only
   bool shift = false;
 };
 
 class LateralLoop {
  public:
-  LateralLoop(const IterationModel& m, double d) {
+  LateralLoop(const IterationModel& m, double d, double impulse_vrp_std) : impulse_std_(impulse_vrp_std) {
     if (m.turn_angle != 0.0) {
       throw InputError("turn-angle", "the noise analysis is per axis; turning couples the axes "
                                      "(use --turn-angle 0)");
@@ -43,7 +44,10 @@ class LateralLoop {
     noise_block.Gamma_d.setZero();
     noise_block.d_d = 1.0;
     std::map<std::pair<double, double>, int> seen;
+    const std::vector<bool> ss = single_support_pattern(m.n, m.t_iter, m.ds_share);
     for (int k = 0; k < n_; ++k) {
+      // A touchdown: the first waypoint of a DS phase (the plant's impulse starts there).
+      touchdown_.push_back(!ss[static_cast<size_t>(k)] && ss[static_cast<size_t>((k + n_ - 1) % n_)]);
       const StepGains g = step_gains(spec_, k);
       const auto key = std::make_pair(g.kf, g.K(0, 0));
       auto it = seen.find(key);
@@ -57,6 +61,9 @@ class LateralLoop {
         MismatchPropagator with_noise(n_, 1, noise_block, rw_, Eigen::VectorXd::Constant(1, 1.0));
         with_noise.step(g);
         s.b = with_noise.states().col(dim_);
+        MismatchPropagator with_unit(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, 1.0));
+        with_unit.step(g);
+        s.g = with_unit.states().col(dim_);
         s.shift = is_shift(s.M);
         it = seen.emplace(key, static_cast<int>(steps_.size())).first;
         steps_.push_back(std::move(s));
@@ -75,6 +82,17 @@ class LateralLoop {
   int dim() const { return dim_; }
   int P() const { return P_; }
   const Step& step(int k) const { return steps_[static_cast<size_t>(step_of_[static_cast<size_t>(k % n_)])]; }
+
+  /// sigma_k^2 of the input columns of step k: the error-signal noise and, at touchdowns, the
+  /// impulse's VRP disturbance.
+  bool touchdown(int k) const { return impulse_std_ > 0.0 && touchdown_[static_cast<size_t>(k % n_)]; }
+  double impulse_std() const { return impulse_std_; }
+  /// P += Q_k, the covariance step k adds.
+  void add_input(int k, double s2, Eigen::MatrixXd& Pm) const {
+    const Step& s = step(k);
+    Pm.noalias() += s2 * s.b * s.b.transpose();
+    if (touchdown(k)) Pm.noalias() += impulse_std_ * impulse_std_ * s.g * s.g.transpose();
+  }
 
   /// M_k Z, using the shift structure when it holds.
   Eigen::MatrixXd apply(int k, const Eigen::MatrixXd& Z) const {
@@ -123,6 +141,8 @@ class LateralLoop {
   std::vector<int> step_of_;
   Eigen::RowVectorXd h_c_, h_m_;
   double c_c_ = 0.0, c_m_ = 0.0;
+  double impulse_std_ = 0.0;
+  std::vector<bool> touchdown_;
 };
 
 double max_abs(const Eigen::MatrixXd& X) { return X.cwiseAbs().maxCoeff(); }
@@ -159,8 +179,12 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   require_finite("sigma", o.sigma);
   require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
   require_finite("disturbance", o.disturbance);
+  require_in_range("touchdown impulse std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
+  require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
   validate(m);
-  const LateralLoop loop(m, o.disturbance);
+  // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.
+  const double impulse_vrp_std = m.b * m.b * o.touchdown_impulse_std / (o.mass * m.waypoint_duration());
+  const LateralLoop loop(m, o.disturbance, impulse_vrp_std);
   const int n = loop.n(), dim = loop.dim(), P = loop.P();
   const double s2 = o.sigma * o.sigma;
 
@@ -168,17 +192,22 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   out.n = n;
   out.sigma = o.sigma;
   out.disturbance = o.disturbance;
+  out.touchdown_impulse_std = o.touchdown_impulse_std;
 
-  // One pass through the iteration: A, the noise inputs Z and the affine response c.
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(dim, dim + n + 1);
+  // One pass through the iteration: A, the noise inputs Z (scaled by their std), the affine
+  // response c.
+  int inputs = n;
+  for (int k = 0; k < n; ++k) inputs += loop.touchdown(k) ? 1 : 0;
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(dim, dim + inputs + 1);
   W.leftCols(dim).setIdentity();
-  for (int k = 0; k < n; ++k) {
+  for (int k = 0, col = dim; k < n; ++k) {
     W = loop.apply(k, W);
-    W.col(dim + k) = loop.step(k).b;
-    W.col(dim + n) += loop.step(k).f;
+    W.col(col++) = o.sigma * loop.step(k).b;
+    if (loop.touchdown(k)) W.col(col++) = loop.impulse_std() * loop.step(k).g;
+    W.col(dim + inputs) += loop.step(k).f;
   }
   const Eigen::MatrixXd A = W.leftCols(dim);
-  const Eigen::VectorXd c = W.col(dim + n);
+  const Eigen::VectorXd c = W.col(dim + inputs);
 
   const bool dense = o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && dim <= 1200);
   Eigen::MatrixXd P0;
@@ -189,8 +218,8 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
       throw NumericalError("no stationary noise statistics: the learning diverges (rho = " +
                            std::to_string(*out.spectral_radius) + " >= 1)");
     }
-    const Eigen::MatrixXd Z = W.middleCols(dim, n);
-    P0 = smith_doubling(A, s2 * Z * Z.transpose(), o.tolerance, &out.route_iterations);
+    const Eigen::MatrixXd Z = W.middleCols(dim, inputs);
+    P0 = smith_doubling(A, Z * Z.transpose(), o.tolerance, &out.route_iterations);
     out.method = "dense (Smith doubling)";
   } else {
     // The step recursion from P = 0 until an iteration changes it by less than the tolerance.
@@ -201,8 +230,7 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
       const Eigen::MatrixXd before = Pk;
       for (int k = 0; k < n; ++k) {
         Pk = loop.congruence(k, Pk);
-        const Eigen::VectorXd& b = loop.step(k).b;
-        Pk.noalias() += s2 * b * b.transpose();
+        loop.add_input(k, s2, Pk);
       }
       out.route_iterations = it;
       const double scale = max_abs(Pk), change = max_abs(Pk - before);
@@ -244,8 +272,7 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
     residual += std::abs(mm) / n;
     e_m += folded_normal_mean(mm, std::sqrt(vm)) / n;
     Pk = loop.congruence(k, Pk);
-    const Eigen::VectorXd& b = loop.step(k).b;
-    Pk.noalias() += s2 * b * b.transpose();
+    loop.add_input(k, s2, Pk);
     mean = loop.apply(k, mean) + loop.step(k).f;
   }
   const double scale = max_abs(P0);

@@ -27,6 +27,12 @@ enum class NoiseMethod { kAuto, kDense, kIterative };
 struct NoiseOptions {
   double sigma = 1e-3;           /**< std of the white noise on the learner's error signal [m] */
   double disturbance = 0.0;      /**< constant lateral VRP disturbance d (-b^2 F / m) [m] */
+  /// Random lateral touchdown impulses: std [N s] of the impulse at the first waypoint of every
+  /// DS phase, modelled as a force pulse held over that waypoint interval (J / T) on the mass
+  /// `mass`: a VRP disturbance of std b^2 J / (m T) for one interval. Exact for the simulator's
+  /// `disturbance.impulse_duration` = dt_ILC; the repetitive mean impulse is not included.
+  double touchdown_impulse_std = 0.0;
+  double mass = 77.5;            /**< [kg], for the impulses */
   NoiseMethod method = NoiseMethod::kAuto;
   double tolerance = 1e-12;      /**< relative change at which the routes stop */
   int max_iterations = 100000;   /**< iterative route: learning iterations at most */
@@ -36,6 +42,7 @@ struct NoiseStatistics {
   int n = 0;
   double sigma = 0.0;        /**< [m] */
   double disturbance = 0.0;  /**< [m] */
+  double touchdown_impulse_std = 0.0;  /**< [N s] */
   std::string method;        /**< "dense (Smith doubling)" or "iterative (step recursion)" */
   int route_iterations = 0;  /**< doublings, or learning iterations of the recursion */
   std::optional<double> spectral_radius;  /**< of the lateral iteration map (dense route) */

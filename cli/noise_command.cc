@@ -16,6 +16,7 @@ Action add_noise(CLI::App& app) {
     double sigma = 1e-3;
     double force = 0.0;
     double mass = defaults::kMass;
+    double impulse_std = 0.0;
     std::string route = "auto";
     bool json = false;
   };
@@ -26,6 +27,9 @@ Action add_noise(CLI::App& app) {
   app.add_option("--force-lateral", o->force, "constant lateral force on the CoM: the repetitive part [N]")
       ->check(CLI::Range(-2000.0, 2000.0))->capture_default_str();
   app.add_option("--mass", o->mass, "robot mass [kg]")->check(CLI::Range(1e-3, 1e5))->capture_default_str();
+  app.add_option("--touchdown-impulse-std", o->impulse_std,
+                 "std of a random lateral impulse at every touchdown, a pulse over one waypoint interval [N s]")
+      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
   app.add_option("--route", o->route, "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
       ->check(CLI::IsMember({"auto", "dense", "iterative"}))->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
@@ -34,6 +38,8 @@ Action add_noise(CLI::App& app) {
     NoiseOptions no;
     no.sigma = o->sigma;
     no.disturbance = disturbance_of_force(o->force, m.b, o->mass);
+    no.touchdown_impulse_std = o->impulse_std;
+    no.mass = o->mass;
     no.method = o->route == "dense" ? NoiseMethod::kDense
                 : o->route == "iterative" ? NoiseMethod::kIterative : NoiseMethod::kAuto;
     const NoiseStatistics s = noise_statistics(m, no);

@@ -15,6 +15,7 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
   j["force_lateral"] = force;
   j["mass"] = mass;
   j["disturbance"] = s.disturbance;
+  j["touchdown_impulse_std"] = s.touchdown_impulse_std;
   j["method"] = s.method;
   j["route_iterations"] = s.route_iterations;
   j["spectral_radius"] = s.spectral_radius ? nlohmann::json(*s.spectral_radius) : nlohmann::json(nullptr);
@@ -36,7 +37,7 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
                    {"mean_measured_error", s.mean_measured_per_waypoint[k]}});
   }
   j["per_waypoint"] = per;
-  j["units"] = {{"sigma", "m"}, {"force_lateral", "N"}, {"mass", "kg"}, {"disturbance", "m"},
+  j["units"] = {{"sigma", "m"}, {"force_lateral", "N"}, {"mass", "kg"}, {"disturbance", "m"}, {"touchdown_impulse_std", "N s"},
                 {"rms_offset", "m"}, {"rms_commanded_error", "m"}, {"rms_measured_error", "m"},
                 {"repetitive_residual", "m"}, {"stochastic_rms", "m"}, {"expected_e_m_lateral", "m"}};
   return j;
@@ -46,7 +47,9 @@ void print_noise(std::ostream& out, const IterationModel& m, double force, const
   out << "oilc noise: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss;
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
   out << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
-      << " error, sigma = " << s.sigma * 1e3 << " mm, lateral force " << force << " N\n";
+      << " error, sigma = " << s.sigma * 1e3 << " mm, lateral force " << force << " N";
+  if (s.touchdown_impulse_std > 0.0) out << ", touchdown impulses " << s.touchdown_impulse_std << " N s (std)";
+  out << "\n";
   out << "  route: " << s.method << " (" << s.route_iterations << ")";
   if (s.spectral_radius) out << ", rho = " << std::setprecision(6) << *s.spectral_radius;
   out << "\n" << std::fixed << std::setprecision(4);

@@ -44,6 +44,7 @@ TEST(Noise, DenseAndIterativeRoutesAgree) {
     NoiseOptions o;
     o.sigma = 2e-3;
     o.disturbance = 0.01;
+    o.touchdown_impulse_std = c.lag > 0.0 ? 0.5 : 0.0;
     o.method = NoiseMethod::kDense;
     const NoiseStatistics d = noise_statistics(m, o);
     o.method = NoiseMethod::kIterative;
@@ -56,8 +57,9 @@ TEST(Noise, DenseAndIterativeRoutesAgree) {
     for (int j = 0; j < 24; ++j) {
       EXPECT_LT(rel(it.rms_offset_per_waypoint[j], d.rms_offset_per_waypoint[j]), 1e-8);
     }
-    // Everything stochastic scales with sigma, the mean does not.
+    // Everything stochastic scales with sigma (and the impulse std), the mean does not.
     o.sigma = 4e-3;
+    o.touchdown_impulse_std *= 2.0;
     const NoiseStatistics twice = noise_statistics(m, o);
     EXPECT_LT(rel(twice.rms_offset, 2.0 * d.rms_offset), 1e-9);
     EXPECT_LT(rel(twice.repetitive_residual, d.repetitive_residual), 1e-9);
@@ -166,17 +168,20 @@ TEST(Noise, RefusesBadInputAndDivergentLearning) {
 // The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
 // sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
 // over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
-// plant errors in four of the six cases so that v_m, v_c and the two modes differ.
+// plant errors in five of the eight cases so that v_m, v_c and the two modes differ, and random
+// touchdown impulses (0.1 N s, a pulse over the touchdown waypoint's interval) in two.
 TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
   constexpr int kSeeds = 200, kIterations = 14;
   struct Case {
     double kf, kl;
     ErrorSignal mode;
     double mass_error, lag;  // with plant errors v_m and v_c differ, and so do the two modes
+    double impulse_std = 0.0;  // random touchdown impulses [N s]
   };
   const Case cases[] = {{1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01}, {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
                         {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0}, {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
-                        {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02}, {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0}};
+                        {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02}, {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0},
+                        {1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.1}, {0.8, 1.0, ErrorSignal::kCommanded, 0.1, 0.0, 0.1}};
   const double sigma = 2e-3;
   for (const Case& c : cases) {
     SimulationConfig cfg;
@@ -190,6 +195,8 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
     cfg.disturbances.error_noise = sigma;
     cfg.model_errors.mass_error = c.mass_error;
     cfg.model_errors.actuation_lag = c.lag;
+    cfg.disturbances.touchdown_impulse_std = c.impulse_std;
+    cfg.disturbances.impulse_duration = cfg.dt_ilc;  // the pulse fills the touchdown waypoint's interval
     SimulationOptions so;
     so.record_waypoints = true;
     so.stop_after_iterations = kIterations;
@@ -215,6 +222,8 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
     m.plant.actuation_lag = c.lag;
     NoiseOptions o;
     o.sigma = sigma;
+    o.touchdown_impulse_std = c.impulse_std;
+    o.mass = cfg.mass;
     const NoiseStatistics pred = noise_statistics(m, o);
     const double predicted[3] = {pred.rms_offset, pred.rms_commanded_error, pred.rms_measured_error};
     const char* names[3] = {"u", "v_c - v_d", "v_m - v_d"};
@@ -236,8 +245,8 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
       for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
       const double half = 1.96 * std::sqrt(var / kSeeds);
       const double p2 = predicted[q] * predicted[q];
-      std::printf("MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f %s: predicted %.4e m^2, Monte Carlo %.4e +- %.2e (z = %+.2f)\n",
-                  names[q], c.kf, c.kl, c.mass_error, c.lag, c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg,
+      std::printf("MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f impulse %.1f %s: predicted %.4e m^2, Monte Carlo %.4e +- %.2e (z = %+.2f)\n",
+                  names[q], c.kf, c.kl, c.mass_error, c.lag, c.impulse_std, c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg,
                   half, (p2 - avg) / (half / 1.96));
       EXPECT_GT(half, 0.0);
       EXPECT_LT(half, 0.25 * p2);  // the interval says something
