@@ -34,7 +34,8 @@ Action add_eig(CLI::App& app) {
     if (o->json) {
       nlohmann::json j = spectrum_json(m, r);
       // The physical transient figures (m per m, dt_ILC-invariant; docs/lifted-model.md), lateral axis.
-      const bool metrics = r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0;
+      // (Skipped above 2000 waypoints: each iteration examined costs two n^3 products.)
+      const bool metrics = r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000;
       TransientMetricOptions learned;
       learned.start_on_learned_reference = true;
       j["transient_metrics"] = metrics ? transient_metrics_json(transient_metrics(m)) : nlohmann::json(nullptr);
