@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <memory>
+#include <random>
 
 #include "model/dcm_controller.h"
 #include "model/errors.h"
@@ -23,6 +24,7 @@ void validate(const SimulationConfig& c) {
   require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -limits::kSimulatorGain, limits::kSimulatorGain);
   require_finite("disturbance.force_sagittal", c.disturbances.force.x());
   require_finite("disturbance.force_lateral", c.disturbances.force.y());
+  require_in_range("disturbance.error_noise", c.disturbances.error_noise, 0.0, 1.0, "m");
   if (c.dt_s > c.dt_ilc * (1.0 + 1e-9)) {
     throw InputError("sim.dt", "must be <= ilc.dt (Definition 3.1.3: dt_ILC >= dt_s)");
   }
@@ -48,6 +50,9 @@ class LocalFrame {
 // The sensor's random stream is seeded apart from the plant's (which uses the seed itself): a
 // prime offset, so that no small seed of one equals the other's.
 constexpr unsigned kSensorSeedOffset = 7919u;
+// The white noise on the learner's error signal (disturbance.error_noise) draws from its own stream,
+// so that adding it leaves the sensor's noise sequence unchanged.
+constexpr unsigned kErrorNoiseSeedOffset = 104729u;
 
 // The run's clock: sampling time, waypoints and the tick ranges of the whole run and of OILC.
 struct Timing {
@@ -213,6 +218,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
                        cfg.model_errors, cfg.disturbances, cfg.seed);
   if (opt.actuation_at_rest) plant.start_actuation_at_rest();
   VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + kSensorSeedOffset);
+  std::mt19937_64 error_rng(cfg.seed + kErrorNoiseSeedOffset);
+  std::normal_distribution<double> error_noise(0.0, std::max(cfg.disturbances.error_noise, 1e-300));
   const Learners learners = make_learner(cfg, opt, plan, tm);
   const VrpOilcLearner* oilc = learners.oilc.get();
   set_initial_state(cfg, opt, plan, tm, plant, sensor);
@@ -242,7 +249,13 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       if (lt == 0 && oilc && opt.learn_at_first_waypoint) {
         last = first_waypoint_errors(cfg, *oilc, controller, plant, sensor, desired, phase, xi, t, dt);
       }
-      ref = learners.active->update(lt, desired, last);
+      ErrorSample read = last;  // what the learner reads: with disturbance.error_noise added
+      if (cfg.disturbances.error_noise > 0.0 && lt % tm.tpw == 0) {
+        const Eigen::Vector2d eta(error_noise(error_rng), error_noise(error_rng));
+        read.measured += eta;
+        read.commanded += eta;
+      }
+      ref = learners.active->update(lt, desired, read);
     }
     const ErrorSample used = last;  // what the learner saw at this tick
     const Eigen::Vector3d v_c = controller.commanded_vrp(ref.vrp, ref.dcm, xi);

@@ -43,4 +43,6 @@ oilc_test(cli_contract_test cli_contract_test.cc LIBS oilc_analysis)
 target_compile_definitions(cli_contract_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>")
 add_dependencies(cli_contract_test oilc)
 oilc_test(fuzz_test fuzz_test.cc LIBS oilc_sweeps)
+oilc_test(noise_test noise_test.cc LIBS oilc_sweeps)
+oilc_test(transient_metrics_test transient_metrics_test.cc LIBS oilc_analysis)
 include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel
