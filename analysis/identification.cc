@@ -6,6 +6,7 @@
 #include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "model/errors.h"
+#include "model/geometry.h"
 #include "model/parameters.h"
 
 namespace oilc {
@@ -70,6 +71,55 @@ Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int ite
     A(0, col) = r.final_dcm_offset.y() / amplitude;
     for (int m = 0; m < n; ++m) A(m + 1, col) = r.final_deviations[static_cast<size_t>(m)].y() / amplitude;
   }
+  return A;
+}
+
+SimulationConfig planar_configuration(const PlanarExperiment& e, int iterations) {
+  require_finite("turn_angle", e.turn_angle);
+  require_finite("step_length", e.step_length);
+  require_finite("foot_separation", e.foot_separation);
+  SimulationConfig c = standing_configuration(e.base, iterations);
+  c.gains.kl_sagittal = e.kl_sagittal;
+  c.gains.kl_lateral = e.kl_lateral;
+  c.walk.turn_angle = e.turn_angle;
+  c.walk.step_length = e.step_length;
+  c.walk.foot_separation = e.foot_separation;
+  return c;
+}
+
+Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, int iterations) {
+  require_int_in_range("iterations", iterations, 1, 10000);
+  const SimulationConfig c = planar_configuration(e, iterations);
+  const int n = e.base.n;
+  const int dim = 2 * (n + 1);
+  const double amplitude = 0.01;  // [m]; the closed loop is affine, any size gives the same A
+  // The frame G_k of iteration k has heading k Delta alpha (the step plan turns by half of it
+  // per step and gives every phase of an iteration its frame's heading).
+  const Eigen::Matrix2d to_frame = rotation(iterations * e.turn_angle).transpose();
+  auto run = [&](int component) {  // component < 0: the unperturbed run
+    SimulationOptions o;
+    o.start_at_oilc = true;
+    o.learn_at_first_waypoint = true;
+    o.stop_after_iterations = iterations;
+    o.actuation_at_rest = true;
+    o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+    if (component >= 0) {
+      const int axis = component % 2, slot = component / 2;
+      if (slot == 0) {
+        o.initial_dcm_offset[axis] = amplitude;
+      } else {
+        o.initial_deviations[static_cast<size_t>(slot - 1)][axis] = amplitude;
+      }
+    }
+    const SimulationResult r = simulate(c, o);
+    Eigen::VectorXd s(dim);
+    s.head<2>() = to_frame * r.final_dcm_offset;
+    for (int m = 0; m < n; ++m) s.segment<2>(2 + 2 * m) = to_frame * r.final_deviations[static_cast<size_t>(m)];
+    return s;
+  };
+  const Eigen::VectorXd unperturbed = run(-1);
+  Eigen::MatrixXd A(dim, dim);
+  for (int col = 0; col < dim; ++col) A.col(col) = (run(col) - unperturbed) / amplitude;
   return A;
 }
 

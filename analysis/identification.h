@@ -4,6 +4,8 @@
 //  - identified_iteration_matrix: A column by column, from one simulated iteration per unit
 //    perturbation of the state (the closed loop is linear, so this is exact up to the
 //    simulator's time discretisation, O(dt_s));
+//  - identified_planar_iteration_matrix: the same on both axes, with per-axis learning gains and
+//    turning, standing or walking (then by differences from an unperturbed run);
 //  - simulated_fixed_point: the simulation run until the learned waypoints stop moving.
 #include <Eigen/Core>
 #include <optional>
@@ -44,6 +46,30 @@ std::vector<WaypointGains> standing_gains(const StandingExperiment& e);
 /// internally, this is the projection of the full iteration map onto (x, u). With
 /// `iterations` > 1 the simulations run that many iterations: the projection of A^iterations.
 Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int iterations = 1);
+
+/// Both axes: per-axis learning gains k_l,sa != k_l,la in the frame of each iteration, and
+/// turning by Delta alpha per iteration. Standing still (every VRP waypoint at one point) or,
+/// with a step length or a foot separation, a walk on the step plan.
+struct PlanarExperiment {
+  StandingExperiment base;     /**< timing, plant, k_f, mode, terminal, dt_s (its kl is unused) */
+  double kl_sagittal = 1.0;    /**< learning gain along the iteration frame's x axis */
+  double kl_lateral = 1.0;     /**< learning gain along its y axis */
+  double turn_angle = 0.0;     /**< Delta alpha per iteration [rad] */
+  double step_length = 0.0;    /**< sagittal advance per step [m]; 0 with no separation: standing */
+  double foot_separation = 0.0;  /**< [m] */
+};
+
+/// The simulation configuration of the planar experiment for `iterations` iterations.
+SimulationConfig planar_configuration(const PlanarExperiment& e, int iterations);
+
+/// The planar A, 2(n+1) x 2(n+1), state (x_x, x_y, u_0x, u_0y, ..., u_{n-1,x}, u_{n-1,y}),
+/// from 2(n+1) + 1 simulations: one per unit perturbation of a state component (both axes of
+/// the DCM offset and of every learned offset) minus an unperturbed run (the closed loop is
+/// affine; on a walk the unperturbed run learns as well). The start is expressed in the frame
+/// G_0 (the world), the result after `iterations` iterations in the frame of the iteration
+/// reached, G_iterations: the map that is A^iterations of the lifted planar builder (which
+/// maps the frame of one iteration into the next). Starts as identified_iteration_matrix.
+Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, int iterations = 1);
 
 struct SimulatedFixedPoint {
   VrpOffsets first_waypoint;     /**< at the first waypoint of the last iteration */
