@@ -201,17 +201,46 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   if (static_cast<int>(z.size()) != N) throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
   std::vector<char> done(z.size(), 0);
   for (size_t k = 0; k < z.size(); ++k) done[k] = z[k] == Complex(0.0);
+  // The real and imaginary parts apart, for the O(N^2) sums of the iteration: 1/d as
+  // conj(d)/|d|^2 in plain arithmetic (std::complex division goes through libgcc's __divdc3,
+  // which took 60 % of a robust worst case), with the library division where that is not finite.
+  std::vector<double> re(z.size()), im(z.size());
+  for (size_t k = 0; k < z.size(); ++k) {
+    re[k] = z[k].real();
+    im[k] = z[k].imag();
+  }
+  auto reciprocal_sum = [&](size_t k) {
+    const double xr = re[k], xi = im[k];
+    double sr = 0.0, si = 0.0;
+    auto range = [&](size_t from, size_t to) {
+      for (size_t j = from; j < to; ++j) {
+        const double dr = xr - re[j], di = xi - im[j];
+        const double q = dr * dr + di * di;
+        sr += dr / q;
+        si -= di / q;
+      }
+    };
+    range(0, k);
+    range(k + 1, z.size());
+    Complex sum(sr, si);
+    if (!std::isfinite(sr) || !std::isfinite(si)) {  // coincident or extreme roots
+      sum = 0.0;
+      for (size_t j = 0; j < z.size(); ++j) {
+        if (j != k) sum += 1.0 / (z[k] - z[j]);
+      }
+    }
+    return sum;
+  };
   for (int it = 0; it < 200; ++it) {
     bool all = true;
     for (size_t k = 0; k < z.size(); ++k) {
       if (done[k]) continue;
       const Complex ratio = newton_ratio(p, z[k]);
-      Complex sum(0.0);
-      for (size_t j = 0; j < z.size(); ++j) {
-        if (j != k) sum += 1.0 / (z[k] - z[j]);
-      }
+      const Complex sum = reciprocal_sum(k);
       const Complex step = ratio / (1.0 - ratio * sum);  // Aberth-Ehrlich
       z[k] -= step;
+      re[k] = z[k].real();
+      im[k] = z[k].imag();
       if (std::abs(step) <= 1e-14 * std::abs(z[k])) done[k] = 1; else all = false;  // relative, also for tiny roots
     }
     if (all) break;
