@@ -3,6 +3,7 @@ add_library(oilc_analysis
   mismatch_model.cc
   mismatch_polynomial.cc
   spectrum.cc
+  arnoldi.cc
   characteristic_polynomial.cc
   fixed_point.cc
   identification.cc
@@ -16,3 +17,6 @@ target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LI
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's
 # inner loop; every result is checked for finiteness explicitly.
 set_source_files_properties(characteristic_polynomial.cc PROPERTIES COMPILE_OPTIONS "-fcx-limited-range")
+# GCC 12 reports a false use-after-free inside Eigen's aligned_free as inlined into Spectra's
+# UpperHessenbergEigen (a known -Wuse-after-free false positive with inlined destructors).
+set_source_files_properties(arnoldi.cc PROPERTIES COMPILE_OPTIONS "-Wno-use-after-free")

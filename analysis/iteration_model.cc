@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/arnoldi.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "model/errors.h"
@@ -183,7 +184,7 @@ bool mismatch_polynomial_applies(const IterationModel& m, std::string* why_not) 
   return true;
 }
 
-enum class Route { kDense, kFourTerm, kMismatch };
+enum class Route { kDense, kFourTerm, kMismatch, kArnoldi };
 
 Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* reason) {
   std::string why_not;
@@ -198,11 +199,24 @@ Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* 
       if (!applies) throw InputError("method", "poly does not apply: " + why_not);
       *reason = "requested";
       return poly;
-    case SpectrumMethod::kAuto:
-      *reason = !applies ? "auto: " + why_not
-                : mismatch ? "auto: constant gains, mismatch polynomial lambda^n P - Q"
+    case SpectrumMethod::kArnoldi:
+      *reason = "requested";
+      return Route::kArnoldi;
+    case SpectrumMethod::kAuto: {
+      if (applies) {
+        *reason = mismatch ? "auto: constant gains, mismatch polynomial lambda^n P - Q"
                            : "auto: constant gains, four-term characteristic polynomial";
-      return applies ? poly : Route::kDense;
+        return poly;
+      }
+      const long dim = iteration_matrix_dimension(m);
+      if (dim >= kArnoldiMinDimension) {
+        *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) + " >= " +
+                  std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";
+        return Route::kArnoldi;
+      }
+      *reason = "auto: " + why_not;
+      return Route::kDense;
+    }
   }
   return Route::kDense;
 }
@@ -244,6 +258,20 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       route = Route::kDense;
     }
   }
+  if (route == Route::kArnoldi) {
+    try {
+      const ArnoldiSpectrum a = arnoldi_spectrum(m);
+      r.eigenvalues = a.eigenvalues;
+      r.rho_uncertainty = a.rho_uncertainty;
+      r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " + std::to_string(a.dimension) +
+                 " eigenvalues)";
+    } catch (const NumericalError& e) {
+      if (o.method == SpectrumMethod::kArnoldi) throw;
+      // auto: never a partial answer; the dense route if the matrix fits (else its refusal).
+      r.reason += std::string("; the Arnoldi iteration failed (") + e.what() + "), dense";
+      route = Route::kDense;
+    }
+  }
   if (route == Route::kFourTerm) {
     std::string finder;
     for (const FourTermPolynomial& p : polynomials(m)) {
@@ -268,7 +296,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
   sort_by_modulus(r.eigenvalues);
   r.spectral_radius = spectral_radius(r.eigenvalues);
   r.marginal = is_marginal(r.spectral_radius, r.rho_uncertainty);
-  if (o.norms) {
+  if (o.norms && route != Route::kArnoldi) {  // the matrix-free route does not build A
     try {
       require_dense_route_fits(dim);
       if (!A) A = build_iteration_matrix(m);
@@ -296,6 +324,13 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
         return spectral_radius(mismatch_polynomial_spectrum(m));
       } catch (const NumericalError&) {
         if (method == SpectrumMethod::kPolynomial) throw;  // auto falls back to the dense route
+      }
+      break;
+    case Route::kArnoldi:
+      try {
+        return arnoldi_spectrum(m).spectral_radius;
+      } catch (const NumericalError&) {
+        if (method == SpectrumMethod::kArnoldi) throw;  // auto falls back to the dense route
       }
       break;
     case Route::kDense:

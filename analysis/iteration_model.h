@@ -54,7 +54,10 @@ Eigen::MatrixXd build_iteration_matrix(const IterationModel& m);
 /// Its dimension, without building it.
 long iteration_matrix_dimension(const IterationModel& m);
 
-enum class SpectrumMethod { kAuto, kDense, kPolynomial };
+/// kArnoldi: the matrix-free route of analysis/arnoldi.h (the few eigenvalues of largest
+/// modulus); auto takes it where no polynomial applies and the dimension is at least
+/// kArnoldiMinDimension.
+enum class SpectrumMethod { kAuto, kDense, kPolynomial, kArnoldi };
 
 /// The polynomial route applies for a nominal plant, constant gains, the analysis terminal, and
 /// one axis, two uncoupled axes (no turning) or an isotropic plane. `why_not` gets the reason
@@ -62,7 +65,7 @@ enum class SpectrumMethod { kAuto, kDense, kPolynomial };
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not = nullptr);
 
 struct SpectrumReport {
-  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus */
+  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus (arnoldi: the few largest only) */
   double spectral_radius = 0.0;
   std::string method;                /**< "dense" or "poly (<root finder>)" */
   std::string reason;                /**< why that route */
@@ -70,7 +73,8 @@ struct SpectrumReport {
   std::optional<TransientPeak> transient;  /**< absent when rho >= 1 (unbounded) */
   /// Numerical uncertainty of spectral_radius from the route's error: the polynomial route's
   /// backward errors (spectral_radius_uncertainty), dim eps ||A||_F for the dense route, a
-  /// heuristic dim eps max(1, rho) for the mismatch polynomial (docs/lifted-model.md).
+  /// heuristic dim eps max(1, rho) for the mismatch polynomial, the dominant Ritz pair's
+  /// residual plus dim eps ||A v|| for the Arnoldi route (docs/lifted-model.md).
   double rho_uncertainty = 0.0;
   /// |rho - 1| <= rho_uncertainty: whether rho < 1 is not decided by the arithmetic.
   bool marginal = false;
