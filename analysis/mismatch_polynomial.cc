@@ -211,19 +211,31 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   }
   auto reciprocal_sum = [&](size_t k) {
     const double xr = re[k], xi = im[k];
-    double sr = 0.0, si = 0.0;
+    // Four independent partial sums, so that the divisions of neighbouring terms overlap.
+    double sr[4] = {0.0, 0.0, 0.0, 0.0}, si[4] = {0.0, 0.0, 0.0, 0.0};
     auto range = [&](size_t from, size_t to) {
-      for (size_t j = from; j < to; ++j) {
+      size_t j = from;
+      for (; j + 4 <= to; j += 4) {
+        for (int l = 0; l < 4; ++l) {
+          const double dr = xr - re[j + l], di = xi - im[j + l];
+          const double inv = 1.0 / (dr * dr + di * di);
+          sr[l] += dr * inv;
+          si[l] -= di * inv;
+        }
+      }
+      for (; j < to; ++j) {
         const double dr = xr - re[j], di = xi - im[j];
-        const double q = dr * dr + di * di;
-        sr += dr / q;
-        si -= di / q;
+        const double inv = 1.0 / (dr * dr + di * di);
+        sr[0] += dr * inv;
+        si[0] -= di * inv;
       }
     };
     range(0, k);
     range(k + 1, z.size());
-    Complex sum(sr, si);
-    if (!std::isfinite(sr) || !std::isfinite(si)) {  // coincident or extreme roots
+    const Complex sum_fast((sr[0] + sr[1]) + (sr[2] + sr[3]), (si[0] + si[1]) + (si[2] + si[3]));
+    Complex sum = sum_fast;
+    const double sr_total = sum_fast.real(), si_total = sum_fast.imag();
+    if (!std::isfinite(sr_total) || !std::isfinite(si_total)) {  // coincident or extreme roots
       sum = 0.0;
       for (size_t j = 0; j < z.size(); ++j) {
         if (j != k) sum += 1.0 / (z[k] - z[j]);
@@ -231,6 +243,11 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
     }
     return sum;
   };
+  // A root is done when its step falls below 1e-14 of it, or when the step has become small
+  // (1e-11) and stopped shrinking (it no longer converges quadratically: rounding noise, which
+  // otherwise kept most calls iterating to the cap). The roots that decide rho are polished in
+  // extended precision and every root is validated below.
+  std::vector<double> last_step(z.size(), 1e300);
   for (int it = 0; it < 200; ++it) {
     bool all = true;
     for (size_t k = 0; k < z.size(); ++k) {
@@ -241,7 +258,13 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
       z[k] -= step;
       re[k] = z[k].real();
       im[k] = z[k].imag();
-      if (std::abs(step) <= 1e-14 * std::abs(z[k])) done[k] = 1; else all = false;  // relative, also for tiny roots
+      const double size = std::abs(step), scale = std::abs(z[k]);  // relative, also for tiny roots
+      if (size <= 1e-14 * scale || (size <= 1e-11 * scale && size > 0.5 * last_step[k])) {
+        done[k] = 1;
+      } else {
+        all = false;
+      }
+      last_step[k] = size;
     }
     if (all) break;
   }
@@ -286,7 +309,8 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   double nearest = 1e300;
   for (size_t k = 0; k < z.size(); ++k) {
     if (!std::isfinite(z[k].real()) || !std::isfinite(z[k].imag())) throw NumericalError("mismatch polynomial: a root is not finite");
-    if (z[k] != Complex(0.0) && !(std::min(backward_error(p, z[k]), extended_backward_error(input, z[k])) <= 1e-10)) {
+    // The extended-precision backward error (powl) only where the double one does not pass.
+    if (z[k] != Complex(0.0) && !(backward_error(p, z[k]) <= 1e-10) && !(extended_backward_error(input, z[k]) <= 1e-10)) {
       throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, z[k])));
     }
     const double d = std::abs(z[k] - p.spurious);

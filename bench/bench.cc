@@ -19,6 +19,7 @@
 #include <random>
 #include <thread>
 
+#include "analysis/arnoldi.h"
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/iteration_model.h"
 #include "analysis/robustness.h"
@@ -326,6 +327,48 @@ nlohmann::json bench_mismatch(std::ostream& out, int configs) {
           {"robust_seconds", robust}, {"robust_evaluations", w.evaluations}, {"robust_worst_rho", w.spectral_radius}};
 }
 
+// Per-phase gains (k_f = 1 in SS, 0.5 in DS: no polynomial route) at growing n: the dense route
+// against the matrix-free Arnoldi route, one axis and the turning plane with the TORO gains.
+nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
+  nlohmann::json rows = nlohmann::json::array();
+  out << "per-phase gains (k_f 1 / 0.5, T_iter = 2.4 s): dense vs matrix-free Arnoldi (Spectra), one core\n";
+  const std::vector<int> sizes = quick ? std::vector<int>{240, 480, 4800} : std::vector<int>{240, 480, 960, 1920, 4800, 24000};
+  for (bool planar : {false, true}) {
+    for (int n : sizes) {
+      if (planar && n > (quick ? 480 : 1920)) continue;
+      IterationModel m = constant_gain_model(n, 2.4, 1.0, 1.0);
+      m.kf_ds = 0.5;
+      if (planar) {
+        m.kl_lateral = 0.5;
+        m.turn_angle = 10.0 * M_PI / 180.0;
+      }
+      const long dim = iteration_matrix_dimension(m);
+      auto t0 = Clock::now();
+      const ArnoldiSpectrum a = arnoldi_spectrum(m);
+      const double t_arnoldi = seconds_since(t0);
+      nlohmann::json row = {{"n", n}, {"planar", planar}, {"dimension", dim}, {"arnoldi_seconds", t_arnoldi},
+                            {"arnoldi_products", a.products}, {"rho", a.spectral_radius},
+                            {"rho_uncertainty", a.rho_uncertainty}};
+      out << "  " << (planar ? "plane, 10 deg, k_l 1 / 0.5" : "one axis, k_l 1") << ", n = " << n << " (dimension " << dim
+          << "): arnoldi " << std::setprecision(3) << t_arnoldi * 1e3 << " ms (" << a.products << " products), rho = "
+          << std::setprecision(12) << a.spectral_radius << " +- " << std::setprecision(2) << a.rho_uncertainty;
+      if (dim <= 2000) {
+        t0 = Clock::now();
+        const double dense = spectral_radius_of(m, SpectrumMethod::kDense);
+        const double t_dense = seconds_since(t0);
+        row["dense_seconds"] = t_dense;
+        row["abs_rho_difference"] = std::abs(dense - a.spectral_radius);
+        out << "; dense " << std::setprecision(3) << t_dense * 1e3 << " ms, |delta rho| = " << std::setprecision(2)
+            << std::abs(dense - a.spectral_radius);
+      }
+      out << "\n";
+      rows.push_back(row);
+    }
+  }
+  out << std::setprecision(6);
+  return rows;
+}
+
 nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   const auto limit = limit_threads(o.threads);
   nlohmann::json j;
@@ -336,6 +379,7 @@ nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   j["map"] = bench_map(out, o.quick ? 200 : 1000);
   j["large_n"] = bench_large_n(out);
   j["mismatch"] = bench_mismatch(out, o.quick ? 10 : 40);
+  j["arnoldi"] = bench_arnoldi(out, o.quick);
   j["numpy"] = bench_numpy(out, o);
   return j;
 }
