@@ -339,6 +339,43 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
   return spectral_radius(dense_spectrum(m));
 }
 
+double spectral_radius_of(const IterationModel& m, RootCache& cache) {
+  validate(m);
+  std::string reason;
+  if (choose_route(m, SpectrumMethod::kAuto, &reason) != Route::kMismatch) {
+    cache.roots.clear();
+    return spectral_radius_of(m);
+  }
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  const PlantBlock block = plant_block(m.plant, w, m.mode);
+  std::vector<double> gains{m.kl_lateral};
+  if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
+  if (cache.roots.size() != gains.size()) cache.roots.assign(gains.size(), {});
+  double rho = 0.0;
+  try {
+    for (size_t axis = 0; axis < gains.size(); ++axis) {
+      const SplitPolynomial p = mismatch_polynomial(block, w, m.n, m.kf_ss, gains[axis]);
+      std::vector<Complex>& roots = cache.roots[axis];
+      if (roots.empty()) {
+        roots = mismatch_polynomial_roots(p);
+      } else {
+        try {
+          roots = mismatch_polynomial_roots(p, roots);
+        } catch (const NumericalError&) {
+          roots = mismatch_polynomial_roots(p);  // cold, as spectral_radius_of would
+        }
+      }
+      for (Complex lambda : roots) {  // mu = lambda^n as in mismatch_polynomial_spectrum
+        rho = std::max(rho, std::abs(std::polar(std::pow(std::abs(lambda), m.n), m.n * std::arg(lambda))));
+      }
+    }
+  } catch (const NumericalError&) {
+    cache.roots.clear();
+    return spectral_radius(dense_spectrum(m));  // the automatic route's fallback
+  }
+  return rho;
+}
+
 bool is_marginal(double rho, double uncertainty) { return std::abs(rho - 1.0) <= uncertainty; }
 
 RadiusEstimate spectral_radius_estimate(const IterationModel& m, SpectrumMethod method) {

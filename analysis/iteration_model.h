@@ -91,6 +91,18 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 /// Spectral radius only, by the fastest route that applies (no sorting, no norms).
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
 
+/// The roots of the last mismatch polynomial(s) solved, one list per axis: searches over plants
+/// (robust worst cases) pass one cache along a line of neighbouring plants so that each root
+/// finder starts from its neighbour's roots.
+struct RootCache {
+  std::vector<std::vector<Complex>> roots;
+};
+
+/// spectral_radius_of(m) by the automatic route; where that is the mismatch polynomial, its roots
+/// are warm-started from `cache` (cold when the cache does not fit or the warm start fails its
+/// validation) and left in it. The same spectral radius to rounding.
+double spectral_radius_of(const IterationModel& m, RootCache& cache);
+
 /// A result within its numerical uncertainty of 1 is "marginal": neither stable nor unstable.
 bool is_marginal(double rho, double uncertainty);
 

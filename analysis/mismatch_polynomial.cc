@@ -185,7 +185,18 @@ Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointIn
   return p(lambda) / (1.0 - w.gamma * lambda);
 }
 
-std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
+namespace {
+std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm);
+}  // namespace
+
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) { return find_roots(input, nullptr); }
+
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input, const std::vector<Complex>& warm) {
+  return find_roots(input, &warm);
+}
+
+namespace {
+std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm) {
   // Coefficients at rounding level (below 1e-14 of the largest) carry no information: decays
   // over long intervals and states the plant overwrites every interval leave them. Zeroed,
   // they become exact roots at zero (eigenvalues mu = 0) instead of noise for the iteration;
@@ -199,6 +210,15 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   const int N = p.degree();
   std::vector<Complex> z = initial_guesses(p);
   if (static_cast<int>(z.size()) != N) throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
+  if (warm != nullptr && warm->size() + 1 == z.size()) {
+    const auto zeros = [](const std::vector<Complex>& v) { return std::count(v.begin(), v.end(), Complex(0.0)); };
+    bool finite = true;
+    for (const Complex& r : *warm) finite = finite && std::isfinite(r.real()) && std::isfinite(r.imag());
+    if (finite && zeros(*warm) == zeros(z)) {
+      z = *warm;  // the neighbour's roots, and the root 1/gamma its list no longer holds
+      z.push_back(p.spurious);
+    }
+  }
   std::vector<char> done(z.size(), 0);
   for (size_t k = 0; k < z.size(); ++k) done[k] = z[k] == Complex(0.0);
   // The real and imaginary parts apart, for the O(N^2) sums of the iteration: 1/d as
@@ -341,5 +361,6 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   z.erase(z.begin() + static_cast<long>(spurious));
   return z;
 }
+}  // namespace
 
 }  // namespace oilc

@@ -46,4 +46,10 @@ Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointIn
 /// NumericalError when the validation fails; callers fall back to the dense route.
 std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p);
 
+/// The same, the iteration started from `warm` (what a call returned for a neighbouring
+/// polynomial, e.g. the next point of a grid of plants) instead of the Newton polygon's guesses
+/// when the two match in the number of roots and of exact zeros (else the polygon's guesses).
+/// The validation is the same; a failure is a NumericalError as above.
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p, const std::vector<Complex>& warm);
+
 }  // namespace oilc

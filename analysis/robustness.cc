@@ -60,6 +60,13 @@ double rho_at(const IterationModel& base, const PlantMismatch& p) {
   return spectral_radius_of(m);
 }
 
+// The same, the root finder warm-started from the previous plant of a sequential search.
+double rho_at(const IterationModel& base, const PlantMismatch& p, RootCache& cache) {
+  IterationModel m = base;
+  m.plant = p;
+  return spectral_radius_of(m, cache);
+}
+
 // One BOBYQA run: the free continuous errors as v in [0, 1]^d, the rest of the plant fixed.
 struct Refinement {
   const IterationModel* m;
@@ -67,6 +74,7 @@ struct Refinement {
   const std::vector<size_t>* free;
   PlantMismatch p;
   long evaluations = 0;
+  RootCache cache;  // BOBYQA's evaluations are sequential and near each other
 
   void set(const std::vector<double>& v) {
     for (size_t i = 0; i < v.size(); ++i) {
@@ -117,12 +125,19 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
   validate(point(total - 1), m.waypoint_duration());
 
   std::vector<double> rho(static_cast<size_t>(total));
-  const long block = 64;
+  // Lines along the first error (the fastest index): in parallel, each line in order, its root
+  // finder warm-started from the previous point of the line. Each result depends only on its
+  // line, never on the thread count.
+  const long line = static_cast<long>(values[0].size()), lines = total / line;
+  const long block = std::max(1L, 64 / line);
   const bool show = o.progress && refine;
-  for (long b0 = 0; b0 < total; b0 += block) {
-    const long b1 = std::min(total, b0 + block);
-    tbb::parallel_for(b0, b1, [&](long i) { rho[static_cast<size_t>(i)] = rho_at(m, point(i)); });
-    if (show) std::cerr << "oilc robust: grid " << b1 << " / " << total << "\n";
+  for (long b0 = 0; b0 < lines; b0 += block) {
+    const long b1 = std::min(lines, b0 + block);
+    tbb::parallel_for(b0, b1, [&](long l) {
+      RootCache cache;
+      for (long i = l * line; i < (l + 1) * line; ++i) rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
+    });
+    if (show) std::cerr << "oilc robust: grid " << b1 * line << " / " << total << "\n";
   }
   WorstCase out;
   out.grid_points = static_cast<int>(total);
@@ -145,7 +160,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
   const int starts = std::min<long>(o.refine_starts, total);
   std::vector<WorstCase> refined(static_cast<size_t>(starts));
   tbb::parallel_for(0, starts, [&](int s) {
-    Refinement ctx{&m, &box, &free, point(order[static_cast<size_t>(s)])};
+    Refinement ctx{&m, &box, &free, point(order[static_cast<size_t>(s)]), 0, {}};
     std::vector<double> x;
     for (size_t d : free) {  // scaled to [0, 1] so that one trust-region radius fits every error
       const auto [l, h] = box.*kContinuous[d].range;
@@ -155,7 +170,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       auto* c = static_cast<Refinement*>(data);
       c->set(v);
       ++c->evaluations;
-      return rho_at(*c->m, c->p);
+      return rho_at(*c->m, c->p, c->cache);
     };
     nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
     opt.set_lower_bounds(std::vector<double>(x.size(), 0.0));
@@ -179,7 +194,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
     ctx.set(x);
     WorstCase& r = refined[static_cast<size_t>(s)];
     r.point = ctx.p;
-    r.spectral_radius = rho_at(m, ctx.p);
+    r.spectral_radius = rho_at(m, ctx.p, ctx.cache);
     r.evaluations = ctx.evaluations + 1;
   });
   for (const WorstCase& r : refined) {

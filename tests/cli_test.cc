@@ -601,7 +601,7 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
            {"tune --gains " + gains + " --kl-range -1e7:1e7", "oilc: --kl-range: must lie within [-5, 5]"},
            {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3", "oilc: --kf-ds-range: must lie within [-2, 2]"},
-           {"tune --gains " + gains + " --t-iter 100", "oilc: --t-iter: T_iter = 100 s"}}) {
+           {"tune --gains " + gains + " --t-iter 200", "oilc: --t-iter: T_iter = 200 s"}}) {  // T_iter / b > 575
     const Outcome r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
@@ -609,10 +609,10 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   }
   ScratchDir dir("cli_check_big");
   std::ofstream(dir / "big.yaml") << "walking: {t_ss: 9, t_ds: 3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
+  // 24000 waypoints with k_f varying: too large for the dense route, checked matrix-free.
   const Outcome big = run("check --gains " + (dir / "big.yaml"));
-  EXPECT_EQ(big.status, 2) << big.out;
-  EXPECT_EQ(big.out.rfind("oilc: walking.dt_ilc: n = 2 (T_SS + T_DS) / dt_ILC = 24000 waypoints", 0), 0u) << big.out;
-  EXPECT_EQ(big.out.find("--method"), std::string::npos) << big.out;
+  EXPECT_EQ(big.status, 0) << big.out;
+  EXPECT_NE(big.out.find("n = 24000, T_iter = 24 s, arnoldi"), std::string::npos) << big.out;
 }
 
 // Each refusal names what the user typed, in its units: not the derived T_iter for --t, not the

@@ -1,0 +1,77 @@
+// The warm-started mismatch root finder of the robust searches against the cold one: along a line
+// of neighbouring plants, across plants of different state counts (where the cache does not fit),
+// and the grid part of a worst case against cold spectra of the same grid points.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "analysis/iteration_model.h"
+#include "analysis/robustness.h"
+
+namespace oilc {
+namespace {
+
+IterationModel sampled_model(double kf, double kl, ErrorSignal mode) {
+  IterationModel m = constant_gain_model(240, 2.4, kf, kl);
+  m.mode = mode;
+  m.plant.sample_time = 0.001;
+  return m;
+}
+
+TEST(WarmStart, AlongALineOfPlantsItGivesTheColdSpectralRadius) {
+  for (auto mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+    IterationModel m = sampled_model(1.0, 1.0, mode);
+    m.plant.actuation_lag = 0.0123;
+    m.plant.delay_samples = 2;
+    RootCache cache;
+    for (int i = 0; i <= 6; ++i) {
+      m.plant.mass_error = -0.1 + 0.05 * i;
+      const double cold = spectral_radius_of(m);
+      const double warm = spectral_radius_of(m, cache);
+      EXPECT_NEAR(warm, cold, 1e-12 * std::max(1.0, cold)) << i;
+      ASSERT_EQ(cache.roots.size(), 1u);
+      EXPECT_GT(cache.roots.front().size(), 240u);  // n + plant states roots (minus 1/gamma)
+    }
+    // A plant with more states: the cached roots do not fit, the finder starts cold.
+    m.plant.delay_samples = 3;
+    EXPECT_NEAR(spectral_radius_of(m, cache), spectral_radius_of(m), 1e-12);
+    // and a model the polynomial does not cover empties the cache and takes the dense route
+    IterationModel varying = m;
+    varying.kf_ds = 0.5;
+    EXPECT_EQ(spectral_radius_of(varying, cache), spectral_radius_of(varying));
+    EXPECT_TRUE(cache.roots.empty());
+  }
+}
+
+TEST(WarmStart, TheGridOfAWorstCaseIsTheColdGrid) {
+  IterationModel m = sampled_model(1.0, 1.0, ErrorSignal::kMeasured);
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  box.actuation_lag = {0.0, 0.02};
+  box.delay_samples = {0, 3};
+  RobustOptions o;
+  o.refine_starts = 0;  // the grid alone
+  o.grid = 4;
+  const WorstCase w = worst_case(m, box, o);
+  double cold = 0.0;
+  for (int d = 0; d <= 3; ++d) {
+    for (int il = 0; il < 4; ++il) {
+      for (int ih = 0; ih < 4; ++ih) {
+        for (int im = 0; im < 4; ++im) {
+          IterationModel q = m;
+          q.plant.delay_samples = d;
+          q.plant.actuation_lag = 0.02 * il / 3.0;
+          q.plant.height_error = -0.05 + 0.1 * ih / 3.0;
+          q.plant.mass_error = -0.1 + (0.2 - -0.1) * im / 3.0;
+          cold = std::max(cold, spectral_radius_of(q));
+        }
+      }
+    }
+  }
+  EXPECT_EQ(w.grid_points, 256);
+  EXPECT_NEAR(w.spectral_radius, cold, 1e-12 * cold);
+}
+
+}  // namespace
+}  // namespace oilc
