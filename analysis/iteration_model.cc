@@ -186,6 +186,15 @@ bool mismatch_polynomial_applies(const IterationModel& m, std::string* why_not) 
 
 enum class Route { kDense, kFourTerm, kMismatch, kArnoldi };
 
+bool dense_route_fits(long dimension) {
+  try {
+    require_dense_route_fits(dimension);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* reason) {
   std::string why_not;
   const bool mismatch = !m.plant.is_nominal();
@@ -266,8 +275,8 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " + std::to_string(a.dimension) +
                  " eigenvalues)";
     } catch (const NumericalError& e) {
-      if (o.method == SpectrumMethod::kArnoldi) throw;
-      // auto: never a partial answer; the dense route if the matrix fits (else its refusal).
+      if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
+      // auto: the dense route, which fits.
       r.reason += std::string("; the Arnoldi iteration failed (") + e.what() + "), dense";
       route = Route::kDense;
     }
@@ -330,7 +339,8 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
       try {
         return arnoldi_spectrum(m).spectral_radius;
       } catch (const NumericalError&) {
-        if (method == SpectrumMethod::kArnoldi) throw;  // auto falls back to the dense route
+        // auto falls back to the dense route where the matrix fits; else the failure stands
+        if (method == SpectrumMethod::kArnoldi || !dense_route_fits(iteration_matrix_dimension(m))) throw;
       }
       break;
     case Route::kDense:
