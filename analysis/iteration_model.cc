@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "analysis/arnoldi.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "model/errors.h"
@@ -184,9 +185,22 @@ bool mismatch_polynomial_applies(const IterationModel& m, std::string* why_not) 
   return true;
 }
 
-enum class Route { kDense, kFourTerm, kMismatch };
+using Route = SpectrumRoute;
 
-Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* reason) {
+bool dense_route_fits(long dimension) {
+  try {
+    require_dense_route_fits(dimension);
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
+}  // namespace
+
+SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std::string* reason) {
+  std::string ignored;
+  if (reason == nullptr) reason = &ignored;
   std::string why_not;
   const bool mismatch = !m.plant.is_nominal();
   const bool applies = mismatch ? mismatch_polynomial_applies(m, &why_not) : polynomial_route_applies(m, &why_not);
@@ -199,14 +213,29 @@ Route choose_route(const IterationModel& m, SpectrumMethod method, std::string* 
       if (!applies) throw InputError("method", "poly does not apply: " + why_not);
       *reason = "requested";
       return poly;
-    case SpectrumMethod::kAuto:
-      *reason = !applies ? "auto: " + why_not
-                : mismatch ? "auto: constant gains, mismatch polynomial lambda^n P - Q"
+    case SpectrumMethod::kArnoldi:
+      *reason = "requested";
+      return Route::kArnoldi;
+    case SpectrumMethod::kAuto: {
+      if (applies) {
+        *reason = mismatch ? "auto: constant gains, mismatch polynomial lambda^n P - Q"
                            : "auto: constant gains, four-term characteristic polynomial";
-      return applies ? poly : Route::kDense;
+        return poly;
+      }
+      const long dim = iteration_matrix_dimension(m);
+      if (dim >= kArnoldiMinDimension) {
+        *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) + " >= " +
+                  std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";
+        return Route::kArnoldi;
+      }
+      *reason = "auto: " + why_not;
+      return Route::kDense;
+    }
   }
   return Route::kDense;
 }
+
+namespace {
 
 // The eigenvalues mu = lambda^n of the mismatched loop, axis by axis (NumericalError when the
 // root finder's validation fails).
@@ -229,7 +258,7 @@ std::vector<Complex> mismatch_polynomial_spectrum(const IterationModel& m) {
 SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& o) {
   validate(m);
   SpectrumReport r;
-  Route route = choose_route(m, o.method, &r.reason);
+  Route route = spectrum_route(m, o.method, &r.reason);
   const long dim = iteration_matrix_dimension(m);
   std::optional<Eigen::MatrixXd> A;
   if (route == Route::kMismatch) {
@@ -242,6 +271,20 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kPolynomial) throw;
       r.reason = std::string("auto: the mismatch polynomial failed its validation (") + e.what() + "), dense";
+      route = Route::kDense;
+    }
+  }
+  if (route == Route::kArnoldi) {
+    try {
+      const ArnoldiSpectrum a = arnoldi_spectrum(m);
+      r.eigenvalues = a.eigenvalues;
+      r.rho_uncertainty = a.rho_uncertainty;
+      r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " + std::to_string(a.dimension) +
+                 " eigenvalues)";
+    } catch (const NumericalError& e) {
+      if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
+      // auto: the dense route, which fits.
+      r.reason += std::string("; the Arnoldi iteration failed (") + e.what() + "), dense";
       route = Route::kDense;
     }
   }
@@ -269,7 +312,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
   sort_by_modulus(r.eigenvalues);
   r.spectral_radius = spectral_radius(r.eigenvalues);
   r.marginal = is_marginal(r.spectral_radius, r.rho_uncertainty);
-  if (o.norms) {
+  if (o.norms && route != Route::kArnoldi) {  // the matrix-free route does not build A
     try {
       require_dense_route_fits(dim);
       if (!A) A = build_iteration_matrix(m);
@@ -286,7 +329,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
   validate(m);
   std::string reason;
-  switch (choose_route(m, method, &reason)) {
+  switch (spectrum_route(m, method, &reason)) {
     case Route::kFourTerm: {
       double r = 0.0;
       for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
@@ -299,10 +342,55 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
         if (method == SpectrumMethod::kPolynomial) throw;  // auto falls back to the dense route
       }
       break;
+    case Route::kArnoldi:
+      try {
+        return arnoldi_spectrum(m).spectral_radius;
+      } catch (const NumericalError&) {
+        // auto falls back to the dense route where the matrix fits; else the failure stands
+        if (method == SpectrumMethod::kArnoldi || !dense_route_fits(iteration_matrix_dimension(m))) throw;
+      }
+      break;
     case Route::kDense:
       break;
   }
   return spectral_radius(dense_spectrum(m));
+}
+
+double spectral_radius_of(const IterationModel& m, RootCache& cache) {
+  validate(m);
+  std::string reason;
+  if (spectrum_route(m, SpectrumMethod::kAuto, &reason) != Route::kMismatch) {
+    cache.roots.clear();
+    return spectral_radius_of(m);
+  }
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  const PlantBlock block = plant_block(m.plant, w, m.mode);
+  std::vector<double> gains{m.kl_lateral};
+  if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
+  if (cache.roots.size() != gains.size()) cache.roots.assign(gains.size(), {});
+  double rho = 0.0;
+  try {
+    for (size_t axis = 0; axis < gains.size(); ++axis) {
+      const SplitPolynomial p = mismatch_polynomial(block, w, m.n, m.kf_ss, gains[axis]);
+      std::vector<Complex>& roots = cache.roots[axis];
+      if (roots.empty()) {
+        roots = mismatch_polynomial_roots(p);
+      } else {
+        try {
+          roots = mismatch_polynomial_roots(p, roots);
+        } catch (const NumericalError&) {
+          roots = mismatch_polynomial_roots(p);  // cold, as spectral_radius_of would
+        }
+      }
+      for (Complex lambda : roots) {  // mu = lambda^n as in mismatch_polynomial_spectrum
+        rho = std::max(rho, std::abs(std::polar(std::pow(std::abs(lambda), m.n), m.n * std::arg(lambda))));
+      }
+    }
+  } catch (const NumericalError&) {
+    cache.roots.clear();
+    return spectral_radius(dense_spectrum(m));  // the automatic route's fallback
+  }
+  return rho;
 }
 
 bool is_marginal(double rho, double uncertainty) { return std::abs(rho - 1.0) <= uncertainty; }

@@ -55,7 +55,18 @@ Eigen::MatrixXd build_iteration_matrix(const IterationModel& m);
 /// Its dimension, without building it.
 long iteration_matrix_dimension(const IterationModel& m);
 
-enum class SpectrumMethod { kAuto, kDense, kPolynomial };
+/// kArnoldi: the matrix-free route of analysis/arnoldi.h (the few eigenvalues of largest
+/// modulus); auto takes it where no polynomial applies and the dimension is at least
+/// kArnoldiMinDimension.
+enum class SpectrumMethod { kAuto, kDense, kPolynomial, kArnoldi };
+
+/// The route a spectrum of `m` takes for `method`: the four-term polynomial (nominal plant),
+/// the mismatch polynomial, the matrix-free Arnoldi route, or the dense eigensolver. `reason`
+/// gets why (e.g. "auto: constant gains, ..."). InputError when `method` is kPolynomial and no
+/// polynomial applies. The routes fall back to dense at run time only when their own
+/// validation fails (and the matrix fits).
+enum class SpectrumRoute { kDense, kFourTerm, kMismatch, kArnoldi };
+SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std::string* reason = nullptr);
 
 /// The polynomial route applies for a nominal plant, constant gains, the analysis terminal, and
 /// one axis, two uncoupled axes (no turning) or an isotropic plane. `why_not` gets the reason
@@ -63,7 +74,7 @@ enum class SpectrumMethod { kAuto, kDense, kPolynomial };
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not = nullptr);
 
 struct SpectrumReport {
-  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus */
+  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus (arnoldi: the few largest only) */
   double spectral_radius = 0.0;
   std::string method;                /**< "dense" or "poly (<root finder>)" */
   std::string reason;                /**< why that route */
@@ -71,7 +82,8 @@ struct SpectrumReport {
   std::optional<TransientPeak> transient;  /**< absent when rho >= 1 (unbounded) */
   /// Numerical uncertainty of spectral_radius from the route's error: the polynomial route's
   /// backward errors (spectral_radius_uncertainty), dim eps ||A||_F for the dense route, a
-  /// heuristic dim eps max(1, rho) for the mismatch polynomial (docs/lifted-model.md).
+  /// heuristic dim eps max(1, rho) for the mismatch polynomial, the dominant Ritz pair's
+  /// residual plus dim eps ||A v|| for the Arnoldi route (docs/lifted-model.md).
   double rho_uncertainty = 0.0;
   /// |rho - 1| <= rho_uncertainty: whether rho < 1 is not decided by the arithmetic.
   bool marginal = false;
@@ -87,6 +99,18 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 
 /// Spectral radius only, by the fastest route that applies (no sorting, no norms).
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
+
+/// The roots of the last mismatch polynomial(s) solved, one list per axis: searches over plants
+/// (robust worst cases) pass one cache along a line of neighbouring plants so that each root
+/// finder starts from its neighbour's roots.
+struct RootCache {
+  std::vector<std::vector<Complex>> roots;
+};
+
+/// spectral_radius_of(m) by the automatic route; where that is the mismatch polynomial, its roots
+/// are warm-started from `cache` (cold when the cache does not fit or the warm start fails its
+/// validation) and left in it. The same spectral radius to rounding.
+double spectral_radius_of(const IterationModel& m, RootCache& cache);
 
 /// A result within its numerical uncertainty of 1 is "marginal": neither stable nor unstable.
 bool is_marginal(double rho, double uncertainty);

@@ -186,7 +186,18 @@ Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointIn
   return p(lambda) / (1.0 - w.gamma * lambda);
 }
 
-std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
+namespace {
+std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm);
+}  // namespace
+
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) { return find_roots(input, nullptr); }
+
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input, const std::vector<Complex>& warm) {
+  return find_roots(input, &warm);
+}
+
+namespace {
+std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm) {
   // Coefficients at rounding level (below 1e-14 of the largest) carry no information: decays
   // over long intervals and states the plant overwrites every interval leave them. Zeroed,
   // they become exact roots at zero (eigenvalues mu = 0) instead of noise for the iteration;
@@ -200,20 +211,81 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   const int N = p.degree();
   std::vector<Complex> z = initial_guesses(p);
   if (static_cast<int>(z.size()) != N) throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
+  if (warm != nullptr && warm->size() + 1 == z.size()) {
+    const auto zeros = [](const std::vector<Complex>& v) { return std::count(v.begin(), v.end(), Complex(0.0)); };
+    bool finite = true;
+    for (const Complex& r : *warm) finite = finite && std::isfinite(r.real()) && std::isfinite(r.imag());
+    if (finite && zeros(*warm) == zeros(z)) {
+      z = *warm;  // the neighbour's roots, and the root 1/gamma its list no longer holds
+      z.push_back(p.spurious);
+    }
+  }
   std::vector<char> done(z.size(), 0);
   for (size_t k = 0; k < z.size(); ++k) done[k] = z[k] == Complex(0.0);
+  // The real and imaginary parts apart, for the O(N^2) sums of the iteration: 1/d as
+  // conj(d)/|d|^2 in plain arithmetic (std::complex division goes through libgcc's __divdc3,
+  // which took 60 % of a robust worst case), with the library division where that is not finite.
+  std::vector<double> re(z.size()), im(z.size());
+  for (size_t k = 0; k < z.size(); ++k) {
+    re[k] = z[k].real();
+    im[k] = z[k].imag();
+  }
+  auto reciprocal_sum = [&](size_t k) {
+    const double xr = re[k], xi = im[k];
+    // Four independent partial sums, so that the divisions of neighbouring terms overlap.
+    double sr[4] = {0.0, 0.0, 0.0, 0.0}, si[4] = {0.0, 0.0, 0.0, 0.0};
+    auto range = [&](size_t from, size_t to) {
+      size_t j = from;
+      for (; j + 4 <= to; j += 4) {
+        for (int l = 0; l < 4; ++l) {
+          const double dr = xr - re[j + l], di = xi - im[j + l];
+          const double inv = 1.0 / (dr * dr + di * di);
+          sr[l] += dr * inv;
+          si[l] -= di * inv;
+        }
+      }
+      for (; j < to; ++j) {
+        const double dr = xr - re[j], di = xi - im[j];
+        const double inv = 1.0 / (dr * dr + di * di);
+        sr[0] += dr * inv;
+        si[0] -= di * inv;
+      }
+    };
+    range(0, k);
+    range(k + 1, z.size());
+    const Complex sum_fast((sr[0] + sr[1]) + (sr[2] + sr[3]), (si[0] + si[1]) + (si[2] + si[3]));
+    Complex sum = sum_fast;
+    const double sr_total = sum_fast.real(), si_total = sum_fast.imag();
+    if (!std::isfinite(sr_total) || !std::isfinite(si_total)) {  // coincident or extreme roots
+      sum = 0.0;
+      for (size_t j = 0; j < z.size(); ++j) {
+        if (j != k) sum += 1.0 / (z[k] - z[j]);
+      }
+    }
+    return sum;
+  };
+  // A root is done when its step falls below 1e-14 of it, or when the step has become small
+  // (1e-11) and stopped shrinking (it no longer converges quadratically: rounding noise, which
+  // otherwise kept most calls iterating to the cap). The roots that decide rho are polished in
+  // extended precision and every root is validated below.
+  std::vector<double> last_step(z.size(), 1e300);
   for (int it = 0; it < 200; ++it) {
     bool all = true;
     for (size_t k = 0; k < z.size(); ++k) {
       if (done[k]) continue;
       const Complex ratio = newton_ratio(p, z[k]);
-      Complex sum(0.0);
-      for (size_t j = 0; j < z.size(); ++j) {
-        if (j != k) sum += 1.0 / (z[k] - z[j]);
-      }
+      const Complex sum = reciprocal_sum(k);
       const Complex step = ratio / (1.0 - ratio * sum);  // Aberth-Ehrlich
       z[k] -= step;
-      if (std::abs(step) <= 1e-14 * std::abs(z[k])) done[k] = 1; else all = false;  // relative, also for tiny roots
+      re[k] = z[k].real();
+      im[k] = z[k].imag();
+      const double size = std::abs(step), scale = std::abs(z[k]);  // relative, also for tiny roots
+      if (size <= 1e-14 * scale || (size <= 1e-11 * scale && size > 0.5 * last_step[k])) {
+        done[k] = 1;
+      } else {
+        all = false;
+      }
+      last_step[k] = size;
     }
     if (all) break;
   }
@@ -258,7 +330,8 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   double nearest = 1e300;
   for (size_t k = 0; k < z.size(); ++k) {
     if (!std::isfinite(z[k].real()) || !std::isfinite(z[k].imag())) throw NumericalError("mismatch polynomial: a root is not finite");
-    if (z[k] != Complex(0.0) && !(std::min(backward_error(p, z[k]), extended_backward_error(input, z[k])) <= 1e-10)) {
+    // The extended-precision backward error (powl) only where the double one does not pass.
+    if (z[k] != Complex(0.0) && !(backward_error(p, z[k]) <= 1e-10) && !(extended_backward_error(input, z[k]) <= 1e-10)) {
       throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, z[k])));
     }
     const double d = std::abs(z[k] - p.spurious);
@@ -289,5 +362,6 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
   z.erase(z.begin() + static_cast<long>(spurious));
   return z;
 }
+}  // namespace
 
 }  // namespace oilc

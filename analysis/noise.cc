@@ -179,7 +179,7 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   require_finite("sigma", o.sigma);
   require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
   require_finite("disturbance", o.disturbance);
-  require_in_range("touchdown impulse std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
+  require_in_range("touchdown_impulse_std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
   require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
   validate(m);
   // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.

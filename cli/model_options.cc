@@ -91,14 +91,17 @@ void add_plant_options(CLI::App& app, ModelOptions& o) {
 }
 
 void add_method_option(CLI::App& app, std::string& method) {
-  app.add_option("--method", method, "spectrum route: auto, dense (Eigen) or poly (four-term polynomial)")
-      ->check(CLI::IsMember({"auto", "dense", "poly"}))
+  app.add_option("--method", method,
+                 "spectrum route: auto, dense (Eigen), poly (the characteristic polynomial) or arnoldi "
+                 "(matrix-free, the few largest eigenvalues)")
+      ->check(CLI::IsMember({"auto", "dense", "poly", "arnoldi"}))
       ->capture_default_str();
 }
 
 SpectrumMethod parse_method(const std::string& method) {
   if (method == "dense") return SpectrumMethod::kDense;
   if (method == "poly") return SpectrumMethod::kPolynomial;
+  if (method == "arnoldi") return SpectrumMethod::kArnoldi;
   return SpectrumMethod::kAuto;
 }
 

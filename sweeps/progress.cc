@@ -53,14 +53,6 @@ namespace {
 // for SS/DS-varying k_f, the printed terminal, and a turning plane with per-axis gains or a
 // plant that is not the model; a polynomial route otherwise. A wrong guess only makes the
 // estimate wrong, never a result.
-bool takes_dense_route(const IterationModel& m, SpectrumMethod method) {
-  if (method == SpectrumMethod::kDense) return true;
-  if (method == SpectrumMethod::kPolynomial) return false;
-  if (!m.constant_gains() || m.terminal != TerminalAnchor::kAnalysis) return true;
-  const bool turning_plane = m.needs_plane() && m.turn_angle != 0.0;
-  return turning_plane && (m.kl_sagittal != m.kl_lateral || !m.plant.is_nominal());
-}
-
 std::string human_seconds(double s) {
   std::ostringstream os;
   os.precision(2);
@@ -97,23 +89,30 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
   WorkEstimate e;
   const double n = static_cast<double>(std::max(m.n, 1));
   const double d = static_cast<double>(iteration_matrix_dimension(m));
-  const bool dense = takes_dense_route(m, method);
+  const SpectrumRoute path = spectrum_route(m, method);
   // Two decoupled axes (a plane without turning) are two matrices of half the dimension.
   const bool two_axes = m.needs_plane() && m.turn_angle == 0.0;
   const double block = two_axes ? d / 2.0 : d;
   const double blocks = two_axes ? 2.0 : 1.0;
   std::ostringstream route;
-  if (dense) {
+  if (path == SpectrumRoute::kDense) {
     e.flops = blocks * 10.0 * block * block * block;
     e.memory_bytes = dense_route_memory_bytes(static_cast<long>(block));
     route << "dense " << static_cast<long>(block) << " x " << static_cast<long>(block)
           << (two_axes ? ", two axes" : "");
+  } else if (path == SpectrumRoute::kArnoldi) {
+    // Two runs (analysis/arnoldi.h) of a few hundred operator products each; a product
+    // propagates every coordinate through n step maps of (states per waypoint)^2 work.
+    const double per_waypoint = d / n;
+    e.flops = kArnoldiProducts * 2.0 * d * per_waypoint * per_waypoint;
+    e.memory_bytes = 8.0 * d * kArnoldiSubspace;
+    route << "matrix-free Arnoldi, dimension " << static_cast<long>(d);
   } else {
     e.flops = blocks * kPolynomialFlopsPerWaypoint * n;
     e.memory_bytes = 64.0 * n * blocks;
     route << "polynomial, n = " << m.n;
   }
-  if (norms) {  // the matrix is built: ||A||_2 and up to max_power products and SVDs
+  if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to max_power products and SVDs
     e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0));
     e.memory_bytes = std::max(e.memory_bytes, 4.0 * 8.0 * d * d);
     route << " + ||A||_2 and up to " << max_power << " powers of the " << static_cast<long>(d) << " x "

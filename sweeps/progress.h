@@ -39,6 +39,8 @@ class Progress {
 // assumed rate of kAssumedFlopRate, the memory held and the bytes written. docs/configuration.md
 // ("Long work") states the limits and how `--force` overrides them.
 
+inline constexpr double kArnoldiProducts = 600.0;  /**< operator products of the two Arnoldi runs */
+inline constexpr double kArnoldiSubspace = 40.0;   /**< Krylov vectors held */
 inline constexpr double kAssumedFlopRate = 1e9;              /**< flop/s, one core, conservative */
 /// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).

@@ -134,7 +134,13 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
 }
 
 std::string method_name(SpectrumMethod m) {
-  return m == SpectrumMethod::kDense ? "dense" : m == SpectrumMethod::kPolynomial ? "poly" : "auto";
+  switch (m) {
+    case SpectrumMethod::kDense: return "dense";
+    case SpectrumMethod::kPolynomial: return "poly";
+    case SpectrumMethod::kArnoldi: return "arnoldi";
+    case SpectrumMethod::kAuto: break;
+  }
+  return "auto";
 }
 
 nlohmann::json sidecar(const SweepSpec& spec, const Grid& grid) {
@@ -181,6 +187,7 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   const auto limit = limit_threads(spec.threads);
   // Refuse an unusable output (or sidecar) path before any work, not after it.
   check_output_pair(csv_path);
+  if (spec.noise_sigma) require_in_range("--noise-sigma", *spec.noise_sigma, 0.0, 1.0);
   const Grid grid = sweep_grid(spec);
   // Validate every value of every axis (the others at their first value) before any work.
   for (size_t a = 0; a < grid.axes().size(); ++a) {

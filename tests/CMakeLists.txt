@@ -45,4 +45,7 @@ add_dependencies(cli_contract_test oilc)
 oilc_test(fuzz_test fuzz_test.cc LIBS oilc_sweeps)
 oilc_test(noise_test noise_test.cc LIBS oilc_sweeps)
 oilc_test(transient_metrics_test transient_metrics_test.cc LIBS oilc_analysis)
+oilc_test(planar_identification_test planar_identification_test.cc LIBS oilc_analysis)
+oilc_test(arnoldi_test arnoldi_test.cc LIBS oilc_analysis)
+oilc_test(warm_start_test warm_start_test.cc LIBS oilc_analysis)
 include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel

@@ -149,15 +149,17 @@ class Contract : public ::testing::Test {
     dir_ = nullptr;
   }
 
+ public:
   // A valid invocation of each command that would run quickly; a bad value of one option
   // replaces that option. Every command of `oilc --help` must have one (a new command is not
-  // forgotten).
+  // forgotten), and every command that has one gets the option contract below.
   static const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& bases() {
     static const std::map<std::string, std::vector<std::pair<std::string, std::string>>> b = {
         {"simulate", {{"--set", "walk.iterations=1"}, {"--trajectory-csv", "traj.csv"}}},
         {"keys", {}},
         {"eig", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
         {"fixed-point", {{"--no-simulation", ""}}},
+        {"noise", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
         {"sweep", {{"--quiet", ""}, {"--waypoints", "2"}, {"--output", "out.csv"}}},
         {"merge", {{"--output", "merged.csv"}, {"", "s0.csv"}}},
         {"locus", {{"--waypoints", "4"}, {"--steps", "5"}, {"--output", "out.csv"}}},
@@ -173,6 +175,8 @@ class Contract : public ::testing::Test {
     };
     return b;
   }
+
+ protected:
 
   static std::vector<std::string> with(const std::string& command, const std::string& flag, const std::string& value) {
     std::vector<std::string> args{command};
@@ -286,10 +290,13 @@ TEST_P(ContractOptions, BadValuesOfEveryOptionAreRefusedByTheFlag) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(AllCommands, ContractOptions,
-                         ::testing::Values("simulate", "keys", "eig", "fixed-point", "sweep", "merge", "locus",
-                                           "boundary", "region", "check", "robust", "tune", "fit", "claims",
-                                           "report", "bench"),
+std::vector<std::string> commands_with_bases() {
+  std::vector<std::string> c;
+  for (const auto& entry : Contract::bases()) c.push_back(entry.first);
+  return c;
+}
+
+INSTANTIATE_TEST_SUITE_P(AllCommands, ContractOptions, ::testing::ValuesIn(commands_with_bases()),
                          [](const auto& info) {
                            std::string s = info.param;
                            for (char& c : s) c = c == '-' ? '_' : c;
