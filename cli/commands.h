@@ -17,6 +17,7 @@ Action add_merge(CLI::App& app);
 Action add_locus(CLI::App& app);
 Action add_boundary(CLI::App& app);
 Action add_region(CLI::App& app);
+Action add_prelearn(CLI::App& app);  // cli/prelearn_command.cc
 Action add_bench(CLI::App& app);
 Action add_check(CLI::App& app);
 Action add_robust(CLI::App& app);

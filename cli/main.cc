@@ -54,6 +54,7 @@ int main(int argc, char** argv) {
       oilc::cli::add_claims);
   reg("report", "write the data behind the report's figures (see reports/make_report.py)",
       oilc::cli::add_report);
+  reg("prelearn", "pre-learned knowledge database (3.4)-(3.12): build, predict, validate", oilc::cli::add_prelearn);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
   oilc::cli::require_finite_numbers(app);  // no empty, NaN or infinite number reaches a command
   try {

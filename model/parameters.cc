@@ -11,6 +11,7 @@
 
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/prelearn_config.h"
 
 namespace oilc {
 namespace {
@@ -52,6 +53,8 @@ std::string ParameterSpec::allowed() const {
              num(max) + (unit.empty() ? "" : " " + unit);
     case Type::kBoolean:
       return "true | false";
+    case Type::kPath:
+      return "a file path, empty for none";
     case Type::kChoice: {
       std::string s;
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
@@ -96,6 +99,13 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
       real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
            "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
+      {"ilc.prelearn", Type::kPath, "", 0, 0, {}, "",
+       "pre-learned knowledge database (oilc prelearn build): V_l of iteration 0 by (3.11)"},
+      integer("ilc.prelearn_k", 3, 1, 100000, "k nearest samples of the pre-learning prediction (3.7)"),
+      choice("ilc.prelearn_distance", {"mahalanobis", "standardised", "thesis"},
+             "distance (3.7): Sigma^-1 shrunk toward its diagonal, diag(Sigma)^-1, or Sigma as printed"),
+      choice("ilc.prelearn_resampling", {"phase", "index", "thesis"},
+             "(3.9): SS onto SS and DS onto DS, the index ratio, or (3.9) as printed"),
       choice("ilc.terminal", {"analysis", "printed"},
              "learned-DCM anchor: analysis (3.28)-(3.29) or Algorithm 1 line 20 as printed"),
       real("sim.dt", d::kSampleTime, 1e-5, 0.01, "s",
@@ -205,6 +215,8 @@ void ParameterSet::set(const std::string& key, const std::string& value) {
       }
       break;
     }
+    case Type::kPath:
+      break;
     case Type::kBoolean:
       if (value != "true" && value != "false") {
         throw InputError(key, "must be true or false, got '" + value + "'");
@@ -367,6 +379,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.measurement.noise_position = p.real("measurement.noise_position");
   c.measurement.noise_velocity = p.real("measurement.noise_velocity");
   c.measurement.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
+  c.prelearned = prelearned_offsets(p);  // ilc.prelearn: Delta V(theta*) for (3.11)
   return c;
 }
 

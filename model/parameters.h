@@ -13,7 +13,8 @@ namespace oilc {
 
 struct ParameterSpec {
   /// kInterval: two numbers [lo, hi] (YAML `[lo, hi]`, --set `lo,hi`), lo <= hi, inside [min, max].
-  enum class Type { kReal, kInteger, kBoolean, kChoice, kInterval };
+  /// kPath: a file name, any text ("" = none).
+  enum class Type { kReal, kInteger, kBoolean, kChoice, kInterval, kPath };
   std::string key;
   Type type;
   std::string default_value;

@@ -100,6 +100,12 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
         }
         for (int m = 0; m < n; ++m) oilc->set_initial_deviation(m, opt.initial_deviations[m]);
       }
+      if (!cfg.prelearned.empty() && opt.initial_deviations.empty()) {
+        // (3.11): V_l = V_d,0 + R_0 Delta V(theta*).
+        if (static_cast<int>(cfg.prelearned.size()) != n) throw InputError("ilc.prelearn", "need n = " + std::to_string(n) + " waypoints");
+        const Eigen::Matrix2d r0 = rotation(plan.phase_at(plan.oilc_start()).heading);
+        for (int m = 0; m < n; ++m) oilc->set_initial_deviation(m, r0 * cfg.prelearned[m]);
+      }
       learner = oilc.get();
     } else {
       previous = std::make_unique<PreviousIterationLearner>(ls, plan);

@@ -28,6 +28,9 @@ struct SimulationConfig {
   Disturbances disturbances;
   MeasurementSettings measurement;
   unsigned seed = 1;     /**< seed of every random source (noise, impulses) */
+  /// Pre-learned Delta V(theta*) in the frame G_0, one per waypoint of iteration 0 (3.11);
+  /// empty: V_l starts as V_d (docs/prelearning.md).
+  std::vector<Eigen::Vector2d> prelearned;
 };
 
 struct SimulationOptions {

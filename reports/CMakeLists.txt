@@ -1,2 +1,3 @@
 add_library(oilc_reports simulation_output.cc analysis_output.cc sweep_output.cc gain_check_output.cc fit_output.cc robustness_report.cc claims.cc report_data.cc)
+target_sources(oilc_reports PRIVATE prelearn_report.cc)
 target_link_libraries(oilc_reports PUBLIC oilc_model oilc_analysis oilc_sweeps nlohmann_json::nlohmann_json)

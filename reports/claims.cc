@@ -8,6 +8,7 @@
 
 #include "analysis/fixed_point.h"
 #include "analysis/iteration_model.h"
+#include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "sweeps/boundary.h"
@@ -323,6 +324,7 @@ std::vector<Claim> evaluate_claims() {
                    r.iterations.back().e_true > r.iterations[2].e_true ? "holds" : "not reproduced",
                    "oilc simulate --set walk.iterations=12 --set disturbance.force_lateral=30 --set measurement=dcm-model --set measurement.lowpass_cutoff=2 --set ilc.dt=0.1 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=0.5"});
   }
+  out.push_back(prelearn_claim());  // reports/prelearn_report.cc
   for (Claim& c : robustness_claims()) out.push_back(std::move(c));
   return out;
 }

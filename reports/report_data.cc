@@ -11,6 +11,7 @@
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "reports/claims.h"
+#include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "reports/simulation_output.h"
@@ -145,6 +146,8 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   }
   step("robustness: the thesis's gains against plant errors");
   for (const std::string& f : write_robustness_data(folder)) manifest["files"].push_back(f);
+  step("pre-learning: Figure 4.6 analog");
+  for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");
   const std::vector<Claim> claims = evaluate_claims();
   write_file_atomically(folder + "/claims.json", [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });

@@ -13,7 +13,7 @@ nlohmann::json parameters_json(const ParameterSet& p) {
       case ParameterSpec::Type::kReal: j[s.key] = p.real(s.key); break;
       case ParameterSpec::Type::kInteger: j[s.key] = p.integer(s.key); break;
       case ParameterSpec::Type::kBoolean: j[s.key] = p.boolean(s.key); break;
-      case ParameterSpec::Type::kChoice: j[s.key] = p.text(s.key); break;
+      case ParameterSpec::Type::kChoice: case ParameterSpec::Type::kPath: j[s.key] = p.text(s.key); break;
       case ParameterSpec::Type::kInterval: {
         const auto range = p.interval(s.key);
         j[s.key] = range ? nlohmann::json{range->first, range->second} : nlohmann::json(nullptr);

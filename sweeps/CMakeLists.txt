@@ -6,5 +6,6 @@ add_library(oilc_sweeps
   merge.cc
   boundary.cc
   locus.cc
-  region.cc)
+  region.cc
+  prelearn_build.cc)
 target_link_libraries(oilc_sweeps PUBLIC oilc_io oilc_analysis nlohmann_json::nlohmann_json TBB::tbb)

@@ -1,0 +1,26 @@
+#pragma once
+// The configuration keys ilc.prelearn* of `oilc simulate` on top of model/prelearn.h: theta* of
+// the walk a ParameterSet describes, and Delta V(theta*) for (3.11) (docs/prelearning.md).
+#include <Eigen/Core>
+#include <vector>
+
+#include "model/parameters.h"
+#include "model/prelearn.h"
+
+namespace oilc {
+
+/// The query for the walk of `p` (theta* on the database's axes, the walk's timing, the keys
+/// ilc.prelearn_k / _distance / _resampling). InputError naming `option` and the file when an axis
+/// is not a numeric configuration key or its unit differs from the key's.
+PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, const std::string& path,
+                             const std::string& option);
+
+/// predict_delta_v with its InputErrors naming `option` and the file.
+PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q, const std::string& path,
+                                     const std::string& option);
+
+/// Delta V(theta*) in the frame G_0 from the database named by ilc.prelearn; empty when the key
+/// is empty.
+std::vector<Eigen::Vector2d> prelearned_offsets(const ParameterSet& p);
+
+}  // namespace oilc

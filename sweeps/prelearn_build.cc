@@ -1,0 +1,165 @@
+#include "sweeps/prelearn_build.h"
+
+#include <tbb/parallel_for.h>
+
+#include <atomic>
+#include <cmath>
+#include <iostream>
+#include <mutex>
+
+#include "model/errors.h"
+#include "model/geometry.h"
+#include "model/simulator.h"
+#include "sweeps/progress.h"
+#include "sweeps/threads.h"
+
+namespace oilc {
+
+std::vector<PrelearnSampleSpec> thesis_prelearn_samples() {
+  std::vector<PrelearnSampleSpec> out;
+  const std::pair<const char*, const char*> timings[] = {{"0.8", "0.2"}, {"0.9", "0.3"}};
+  for (const auto& [ss, ds] : timings) {
+    const std::string t = std::string(" T_SS ") + ss + " T_DS " + ds;
+    auto walk = [&](std::string label, const char* d_sa, const char* d_la, const char* turn) {
+      out.push_back({std::move(label) + t,
+                     {{"walk.t_ss", ss}, {"walk.t_ds", ds}, {"walk.step_length", d_sa},
+                      {"walk.step_lateral", d_la}, {"walk.turn_angle", turn}}});
+    };
+    walk("SSW d_sa -0.10 m", "-0.10", "0", "0");
+    walk("SSW d_sa 0.15 m", "0.15", "0", "0");
+    walk("LSW d_la -0.08 m", "0", "-0.08", "0");
+    walk("LSW d_la 0.08 m", "0", "0.08", "0");
+    walk("circle -10 deg", "0.15", "0", "-10");
+    walk("circle 10 deg", "0.15", "0", "10");
+  }
+  return out;
+}
+
+std::vector<std::string> thesis_prelearn_axes() {
+  return {"walk.t_ss", "walk.t_ds", "walk.step_length", "walk.step_lateral", "walk.turn_angle"};
+}
+
+std::vector<std::string> split_prelearn_axes(const std::string& text) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  while (true) {
+    const size_t comma = text.find(',', start);
+    out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
+    if (out.back().empty()) throw InputError("--axes", "expected comma-separated configuration keys, got '" + text + "'");
+    if (comma == std::string::npos) return out;
+    start = comma + 1;
+  }
+}
+
+void apply_thesis_prelearn_defaults(ParameterSet& p) {
+  p.set("ilc.kl_sagittal", "1");
+  p.set("ilc.kl_lateral", "0.5");
+  p.set("ilc.kf_ss", "1");
+  p.set("ilc.kf_ds", "0.5");
+  p.set("walk.iterations", "3");
+}
+
+namespace {
+
+PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
+  ParameterSet p = spec.conditions;
+  for (const auto& [key, value] : sample.settings) p.set(key, value);
+  PrelearnSample s;
+  s.label = sample.label;
+  for (const auto& [key, value] : sample.settings) s.settings[key] = value;
+  for (const std::string& axis : spec.axes) s.theta.push_back(p.real(axis));
+  const SimulationConfig c = to_simulation_config(p);
+  if (c.walk.iterations < spec.extract_iteration + 2) {
+    throw InputError("walk.iterations", "must be >= the extract iteration + 2 = " +
+                                            std::to_string(spec.extract_iteration + 2) + " (sample '" +
+                                            sample.label + "')");
+  }
+  if (!c.ilc_enabled || c.learner != LearnerKind::kVrpOilc) {
+    throw InputError("ilc.learner", "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
+  }
+  s.t_ss = c.walk.single_support;
+  s.t_ds = c.walk.double_support;
+  s.dt_ilc = c.dt_ilc;
+  s.kf_ss = c.gains.kf_single_support;
+  s.kf_ds = c.gains.kf_double_support;
+  s.kl_sagittal = c.gains.kl_sagittal;
+  s.kl_lateral = c.gains.kl_lateral;
+  SimulationOptions o;
+  o.stop_after_iterations = spec.extract_iteration;  // t = 0 of iteration 1: V_l,1 (3.5)
+  const SimulationResult r = simulate(c, o);
+  // (3.4): into the frame G_i of the extract iteration (heading i Delta alpha, step_plan.h).
+  const Eigen::Matrix2d to_local = rotation(spec.extract_iteration * c.walk.turn_angle).transpose();
+  for (const Eigen::Vector2d& d : r.final_deviations) s.delta_v.push_back(to_local * d);
+  return s;
+}
+
+}  // namespace
+
+PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec) {
+  require_int_in_range("--extract-iteration", spec.extract_iteration, 1, 1000);
+  if (spec.samples.empty()) throw InputError("samples", "the sample set is empty");
+  if (spec.axes.empty()) throw InputError("--axes", "name at least one configuration key");
+  PrelearnDatabase db;
+  db.extract_iteration = spec.extract_iteration;
+  for (const std::string& axis : spec.axes) {
+    const ParameterSpec& ps = simulation_parameter(axis);
+    if (ps.type != ParameterSpec::Type::kReal && ps.type != ParameterSpec::Type::kInteger) {
+      throw InputError("--axes", "'" + axis + "' is not a numeric configuration key");
+    }
+    for (const auto& a : db.axes) {
+      if (a.key == axis) throw InputError("--axes", "'" + axis + "' is named twice");
+    }
+    db.axes.push_back({axis, ps.unit});
+  }
+  for (const ParameterSpec& ps : spec.conditions.specs()) db.conditions[ps.key] = spec.conditions.text(ps.key);
+  // Validate every sample's settings before any simulation (errors name the key).
+  for (const PrelearnSampleSpec& sample : spec.samples) {
+    ParameterSet p = spec.conditions;
+    for (const auto& [key, value] : sample.settings) p.set(key, value);
+  }
+  db.samples.resize(spec.samples.size());
+  const auto limit = limit_threads(spec.threads);
+  Progress progress(std::cerr, "oilc prelearn build", static_cast<long>(spec.samples.size()), spec.progress);
+  std::mutex mutex;
+  long done = 0;
+  tbb::parallel_for(size_t{0}, spec.samples.size(), [&](size_t i) {
+    db.samples[i] = learn_sample(spec, spec.samples[i]);
+    const std::lock_guard<std::mutex> lock(mutex);
+    progress.set_done(++done);
+  });
+  progress.finish();
+  return db;
+}
+
+std::vector<PrelearnValidationRow> validate_prelearn_database(const PrelearnDatabase& db, int k,
+                                                              PrelearnDistance distance,
+                                                              PrelearnResampling resampling) {
+  if (db.samples.size() < 2) throw InputError("samples", "leave-one-out needs at least two samples");
+  std::vector<PrelearnValidationRow> out;
+  for (int i = 0; i < static_cast<int>(db.samples.size()); ++i) {
+    const PrelearnSample& s = db.samples[static_cast<size_t>(i)];
+    PrelearnQuery q;
+    q.theta = s.theta;
+    q.timing = {s.t_ss, s.t_ds, s.dt_ilc};
+    q.k = k;
+    q.distance = distance;
+    q.resampling = resampling;
+    q.exclude = i;
+    const PrelearnPrediction p = predict_delta_v(db, q);
+    PrelearnValidationRow row;
+    row.sample = i;
+    row.label = s.label;
+    double e2 = 0.0, v2 = 0.0;
+    for (size_t j = 0; j < s.delta_v.size(); ++j) {
+      e2 += (p.delta_v[j] - s.delta_v[j]).squaredNorm();
+      v2 += s.delta_v[j].squaredNorm();
+    }
+    row.rms_error = std::sqrt(e2 / static_cast<double>(s.delta_v.size()));
+    row.rms_delta_v = std::sqrt(v2 / static_cast<double>(s.delta_v.size()));
+    row.neighbours = p.neighbours;
+    out.push_back(std::move(row));
+  }
+  return out;
+}
+
+}  // namespace oilc

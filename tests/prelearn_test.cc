@@ -1,0 +1,365 @@
+// The pre-learned knowledge database (3.4)-(3.12): the file, k-NN prediction, resampling, the
+// simulator key ilc.prelearn, and the Figure 4.6 analog.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "model/errors.h"
+#include "model/prelearn.h"
+#include "model/prelearn_config.h"
+#include "reports/prelearn_report.h"
+#include "sweeps/prelearn_build.h"
+#include "test_support.h"
+
+namespace oilc {
+namespace {
+
+using testing_support::ScratchDir;
+
+// Delta V of a sample given as a function of (phase 0..3, fraction of the phase in [0, 1)).
+PrelearnSample phase_signal(double t_ss, double t_ds, double dt,
+                            const std::function<Eigen::Vector2d(int, double)>& f) {
+  PrelearnSample s;
+  s.t_ss = t_ss;
+  s.t_ds = t_ds;
+  s.dt_ilc = dt;
+  const int n = prelearn_waypoints({t_ss, t_ds, dt});
+  const double b[5] = {0.0, t_ss, t_ss + t_ds, 2 * t_ss + t_ds, 2 * (t_ss + t_ds)};
+  for (int j = 0; j < n; ++j) {
+    const double t = j * dt;
+    int q = 0;
+    while (q < 3 && t + 1e-9 >= b[q + 1]) ++q;
+    s.delta_v.push_back(f(q, (t - b[q]) / (b[q + 1] - b[q])));
+  }
+  return s;
+}
+
+// Linear in the phase fraction within each phase and continuous over the iteration (also from
+// its end to its start): the learner's VRP is linear between waypoints, and so is this.
+Eigen::Vector2d ramp(int q, double phi) {
+  return {q < 2 ? q + phi : 4.0 - q - phi, q % 2 == 0 ? 0.03 * phi : 0.03 * (1.0 - phi)};
+}
+
+TEST(PrelearnResampling, PhaseAlignedMapsASampleOntoItselfExactly) {
+  for (auto [ss, ds, dt] : {std::tuple{0.8, 0.2, 0.01}, {0.9, 0.3, 0.01}, {0.7, 0.2, 0.005}, {0.75, 0.25, 0.05}}) {
+    PrelearnSample s = phase_signal(ss, ds, dt, [](int q, double phi) {
+      return Eigen::Vector2d(std::sin(7.0 * q + 3.0 * phi), std::cos(1.0 + q * phi));
+    });
+    for (auto mode : {PrelearnResampling::kPhase, PrelearnResampling::kIndex, PrelearnResampling::kThesis}) {
+      const auto r = resample_delta_v(s, {ss, ds, dt}, mode);
+      ASSERT_EQ(r.size(), s.delta_v.size());
+      for (size_t j = 0; j < r.size(); ++j) {
+        EXPECT_EQ(r[j], s.delta_v[j]) << "mode " << static_cast<int>(mode) << " waypoint " << j;
+      }
+    }
+  }
+}
+
+TEST(PrelearnResampling, PhaseAlignedCarriesSSOntoSSAndDSOntoDS) {
+  // A signal linear in the phase fraction is carried exactly (linear interpolation) from the
+  // database timing 0.8/0.2 onto the test walk 0.7/0.2 and 0.9/0.3, at another dt_ILC as well.
+  const PrelearnSample s = phase_signal(0.8, 0.2, 0.01, ramp);
+  for (auto [ss, ds, dt] : {std::tuple{0.7, 0.2, 0.01}, {0.9, 0.3, 0.01}, {0.7, 0.2, 0.005}}) {
+    const PrelearnSample expected = phase_signal(ss, ds, dt, ramp);
+    const auto r = resample_delta_v(s, {ss, ds, dt}, PrelearnResampling::kPhase);
+    ASSERT_EQ(r.size(), expected.delta_v.size());
+    for (size_t j = 0; j < r.size(); ++j) EXPECT_LT((r[j] - expected.delta_v[j]).norm(), 1e-12) << j;
+  }
+}
+
+TEST(PrelearnResampling, IndexRatioMisalignsThePhasesAndTheLiteralFormLeavesTheList) {
+  // Indicator of DS (1) versus SS (0): the index ratio of (3.9) maps SS waypoints of the new walk
+  // onto DS waypoints of the sample when T_SS / T_DS differ (0.8/0.2 onto 0.7/0.2).
+  const PrelearnSample s = phase_signal(0.8, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
+  const PrelearnSample truth = phase_signal(0.7, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
+  for (auto mode : {PrelearnResampling::kIndex, PrelearnResampling::kThesis}) {
+    const auto r = resample_delta_v(s, {0.7, 0.2, 0.01}, mode);
+    int wrong = 0;
+    for (size_t j = 0; j < r.size(); ++j) wrong += r[j].x() != truth.delta_v[j].x();
+    EXPECT_GE(wrong, 4) << "mode " << static_cast<int>(mode);
+  }
+  const auto p = resample_delta_v(s, {0.7, 0.2, 0.01}, PrelearnResampling::kPhase);
+  for (size_t j = 0; j < p.size(); ++j) EXPECT_EQ(p[j].x(), truth.delta_v[j].x()) << j;
+  // (3.9) as printed: j = n* gives entry floor(n* T_i / T*) = n_i + ... beyond the list when the
+  // sample is longer than the new walk; the clamp keeps it on the last entry.
+  PrelearnSample counting = s;
+  for (size_t j = 0; j < counting.delta_v.size(); ++j) counting.delta_v[j] = {static_cast<double>(j), 0.0};
+  const auto lit = resample_delta_v(counting, {0.7, 0.2, 0.01}, PrelearnResampling::kThesis);
+  EXPECT_EQ(lit.back().x(), static_cast<double>(counting.delta_v.size() - 1));
+  const auto idx = resample_delta_v(counting, {0.7, 0.2, 0.01}, PrelearnResampling::kIndex);
+  EXPECT_EQ(idx.front().x(), 0.0);
+  EXPECT_EQ(idx.back().x(), std::floor(179.0 * 200.0 / 180.0));
+}
+
+// A small database with hand-set theta (two axes) and Delta V.
+PrelearnDatabase toy_database() {
+  PrelearnDatabase db;
+  db.axes = {{"walk.step_length", "m"}, {"walk.turn_angle", "deg"}};
+  const double theta[4][2] = {{0.15, 0.0}, {-0.10, 0.0}, {0.15, 10.0}, {0.0, -10.0}};
+  for (int i = 0; i < 4; ++i) {
+    PrelearnSample s = phase_signal(0.8, 0.2, 0.05, [i](int q, double phi) {
+      return Eigen::Vector2d(0.001 * (i + 1) * (q + phi), -0.002 * i);
+    });
+    s.label = "s" + std::to_string(i);
+    s.theta = {theta[i][0], theta[i][1]};
+    db.samples.push_back(s);
+  }
+  return db;
+}
+
+TEST(PrelearnPrediction, AtADatabasePointReturnsThatSample) {
+  const PrelearnDatabase db = toy_database();
+  for (auto distance : {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
+    for (int i = 0; i < 4; ++i) {
+      PrelearnQuery q;
+      q.theta = db.samples[i].theta;
+      q.timing = {0.8, 0.2, 0.05};
+      q.k = 3;
+      q.distance = distance;
+      const PrelearnPrediction p = predict_delta_v(db, q);
+      EXPECT_EQ(p.neighbours.front().sample, i);
+      EXPECT_EQ(p.neighbours.front().weight, 1.0);
+      ASSERT_EQ(p.delta_v.size(), db.samples[i].delta_v.size());
+      for (size_t j = 0; j < p.delta_v.size(); ++j) EXPECT_EQ(p.delta_v[j], db.samples[i].delta_v[j]);
+    }
+  }
+}
+
+TEST(PrelearnPrediction, WeightsAreInverseDistancesAndTheSumIsWeighted) {
+  const PrelearnDatabase db = toy_database();
+  PrelearnQuery q;
+  q.theta = {0.05, 2.0};
+  q.timing = {0.8, 0.2, 0.05};
+  q.k = 3;
+  const PrelearnPrediction p = predict_delta_v(db, q);
+  ASSERT_EQ(p.neighbours.size(), 3u);
+  double sum = 0.0;
+  for (const auto& n : p.neighbours) sum += n.weight;
+  EXPECT_NEAR(sum, 1.0, 1e-15);
+  for (size_t a = 1; a < 3; ++a) {
+    EXPECT_LE(p.neighbours[a - 1].distance, p.neighbours[a].distance);
+    EXPECT_NEAR(p.neighbours[0].weight / p.neighbours[a].weight, p.neighbours[a].distance / p.neighbours[0].distance, 1e-12);
+  }
+  // (3.10) by hand from the neighbours (same timing: resampling is the identity).
+  for (size_t j = 0; j < p.delta_v.size(); j += 7) {
+    Eigen::Vector2d v = Eigen::Vector2d::Zero();
+    for (const auto& n : p.neighbours) v += n.weight * db.samples[n.sample].delta_v[j];
+    EXPECT_LT((v - p.delta_v[j]).norm(), 1e-15);
+  }
+}
+
+TEST(PrelearnPrediction, MahalanobisDistanceDoesNotDependOnTheAxisUnitsButThePrintedFormDoes) {
+  PrelearnDatabase db = toy_database(), scaled = db;
+  for (auto& s : scaled.samples) s.theta[1] *= M_PI / 180.0;  // the same angles in rad
+  PrelearnQuery q;
+  q.theta = {0.05, 2.0};
+  q.timing = {0.8, 0.2, 0.05};
+  q.k = 4;
+  PrelearnQuery qs = q;
+  qs.theta[1] *= M_PI / 180.0;
+  for (auto distance : {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
+    q.distance = qs.distance = distance;
+    const auto a = predict_delta_v(db, q), b = predict_delta_v(scaled, qs);
+    double diff = 0.0;
+    for (size_t i = 0; i < 4; ++i) diff = std::max(diff, std::abs(a.neighbours[i].distance - b.neighbours[i].distance));
+    if (distance == PrelearnDistance::kThesis) {
+      EXPECT_GT(diff, 1e-2);
+    } else {
+      EXPECT_LT(diff, 1e-9);
+    }
+  }
+  // Standardised by hand: sqrt(sum (dtheta_a / sigma_a)^2) with the population deviation.
+  q.distance = PrelearnDistance::kStandardised;
+  const auto p = predict_delta_v(db, q);
+  double mean[2] = {0, 0}, var[2] = {0, 0};
+  for (const auto& s : db.samples) for (int a = 0; a < 2; ++a) mean[a] += s.theta[a] / 4.0;
+  for (const auto& s : db.samples) for (int a = 0; a < 2; ++a) var[a] += std::pow(s.theta[a] - mean[a], 2) / 4.0;
+  for (const auto& n : p.neighbours) {
+    const auto& t = db.samples[n.sample].theta;
+    EXPECT_NEAR(n.distance, std::hypot((t[0] - q.theta[0]) / std::sqrt(var[0]), (t[1] - q.theta[1]) / std::sqrt(var[1])), 1e-12);
+  }
+}
+
+TEST(PrelearnPrediction, AConstantAxisIsRefusedByTheMahalanobisForms) {
+  PrelearnDatabase db = toy_database();
+  for (auto& s : db.samples) s.theta[1] = 5.0;
+  PrelearnQuery q;
+  q.theta = {0.05, 2.0};
+  q.timing = {0.8, 0.2, 0.05};
+  try {
+    predict_delta_v(db, q);
+    FAIL() << "a constant axis must be refused";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "axes[1]");
+    EXPECT_NE(std::string(e.what()).find("walk.turn_angle"), std::string::npos);
+  }
+  q.distance = PrelearnDistance::kThesis;  // Sigma itself needs no inverse
+  EXPECT_EQ(predict_delta_v(db, q).neighbours.size(), 3u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The file.
+
+TEST(PrelearnFile, TextRoundTripsExactly) {
+  PrelearnDatabase db = toy_database();
+  db.conditions = {{"disturbance.force_lateral", "30"}};
+  db.samples[0].settings = {{"walk.step_length", "0.15"}};
+  db.samples[1].delta_v[3] = {0.1 + 0.2, -1.0 / 3.0};  // not short decimals
+  const std::string text = prelearn_database_text(db);
+  const PrelearnDatabase back = parse_prelearn_database(text, "db.json", "--database");
+  EXPECT_EQ(prelearn_database_text(back), text);
+  EXPECT_EQ(back.samples[1].delta_v[3], db.samples[1].delta_v[3]);
+}
+
+void expect_refused(const std::function<void(nlohmann::json&)>& edit, const std::string& field) {
+  const std::string text = prelearn_database_text(toy_database());
+  nlohmann::json j = nlohmann::json::parse(text);
+  edit(j);
+  try {
+    parse_prelearn_database(j.dump(), "bad.json", "--database");
+    ADD_FAILURE() << "accepted a database with a bad " << field;
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "--database");
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'bad.json'"), std::string::npos) << m;
+    EXPECT_NE(m.find("field '" + field + "'"), std::string::npos) << m;
+  }
+}
+
+TEST(PrelearnFile, BadForeignOrIncompatibleFilesAreRefusedNamingTheField) {
+  expect_refused([](auto& j) { j["format"] = "something-else"; }, "format");
+  expect_refused([](auto& j) { j.erase("format"); }, "format");
+  expect_refused([](auto& j) { j["version"] = 2; }, "version");
+  expect_refused([](auto& j) { j.erase("axes"); }, "axes");
+  expect_refused([](auto& j) { j["samples"][1].erase("delta_v"); }, "samples[1].delta_v");
+  expect_refused([](auto& j) { j["samples"][2]["delta_v"].erase(0); }, "samples[2].delta_v");
+  expect_refused([](auto& j) { j["samples"][0]["theta"] = {1.0}; }, "samples[0].theta");
+  expect_refused([](auto& j) { j["samples"][3]["delta_v"][5] = {1.0, "x"}; }, "samples[3].delta_v[5]");
+  expect_refused([](auto& j) { j["samples"][0]["t_ss"] = -0.8; }, "samples[0].t_ss");
+  expect_refused([](auto& j) { j["samples"][0]["gains"].erase("kl_lateral"); }, "samples[0].gains.kl_lateral");
+  expect_refused([](auto& j) { j["extra"] = 1; }, "extra");
+  EXPECT_THROW(parse_prelearn_database("{not json", "x.json", "--database"), InputError);
+  EXPECT_THROW(read_prelearn_database("/nonexistent/db.json", "--database"), InputError);
+}
+
+TEST(PrelearnFile, OtherAxesAreRefusedByTheWalk) {
+  ScratchDir dir("prelearn_axes");
+  for (auto [key, unit] : {std::pair{"walk.nonsense", "m"}, {"walk.turn_angle", "rad"}, {"ilc.mode", ""}}) {
+    PrelearnDatabase db = toy_database();
+    db.axes[1] = {key, unit};
+    std::ofstream(dir / "db.json") << prelearn_database_text(db);
+    ParameterSet p;
+    p.set("ilc.prelearn", dir / "db.json");
+    try {
+      to_simulation_config(p);
+      ADD_FAILURE() << key;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.parameter(), "ilc.prelearn");
+      EXPECT_NE(std::string(e.what()).find("field 'axes[1]'"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(dir / "db.json"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// On the simulator.
+
+PrelearnBuildSpec small_build(int threads) {
+  PrelearnBuildSpec spec;
+  apply_thesis_prelearn_defaults(spec.conditions);
+  spec.conditions.set("disturbance.force_lateral", "30");
+  spec.conditions.set("disturbance.cop_offset_lateral", "0.01");
+  spec.axes = {"walk.t_ss", "walk.step_length"};
+  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}}},
+                  {"b", {{"walk.t_ss", "0.9"}, {"walk.t_ds", "0.3"}, {"walk.step_length", "-0.1"}}},
+                  {"c", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.step_length", "0.05"}}}};
+  spec.threads = threads;
+  return spec;
+}
+
+TEST(PrelearnBuild, TwiceIsByteIdenticalWhateverTheThreads) {
+  const std::string a = prelearn_database_text(build_prelearn_database(small_build(1)));
+  const std::string b = prelearn_database_text(build_prelearn_database(small_build(2)));
+  EXPECT_EQ(a, b);
+  const PrelearnDatabase db = parse_prelearn_database(a, "db.json", "--database");
+  ASSERT_EQ(db.samples.size(), 3u);
+  EXPECT_EQ(db.samples[1].delta_v.size(), 240u);
+  EXPECT_EQ(db.samples[0].delta_v.size(), 200u);
+  EXPECT_EQ(db.samples[1].theta, (std::vector<double>{0.9, -0.1}));
+  EXPECT_EQ(db.conditions.at("disturbance.force_lateral"), "30");
+  // Delta V of iteration 1 is learned from iteration 0: not zero under a 30 N push.
+  EXPECT_GT(std::abs(db.samples[0].delta_v[50].y()), 1e-3);
+}
+
+TEST(PrelearnBuild, DeltaVIsTheLearnedMinusTheOriginalListOfIterationOne) {
+  // (3.4) by a second route: the learned VRP recorded at the waypoints of iteration 1 of the
+  // same walk (without learning at its waypoint instants changing the list entries of iteration 1).
+  PrelearnBuildSpec spec = small_build(1);
+  spec.samples.resize(1);
+  const PrelearnDatabase db = build_prelearn_database(spec);
+  ParameterSet p = spec.conditions;
+  for (const auto& [k, v] : spec.samples[0].settings) p.set(k, v);
+  SimulationOptions o;
+  o.record_waypoints = true;
+  const SimulationResult r = simulate(to_simulation_config(p), o);
+  const int n = r.waypoints_per_iteration;
+  for (int m = 0; m < n; ++m) {
+    EXPECT_LT((r.waypoints[static_cast<size_t>(n + m)].learned - db.samples[0].delta_v[static_cast<size_t>(m)]).norm(), 1e-12) << m;
+  }
+}
+
+TEST(PrelearnSimulation, KeyInitialisesTheListBy311) {
+  // ilc.prelearn through a file and SimulationConfig::prelearned give the same walk, and the
+  // learned VRP of iteration 0 is V_d + Delta V(theta*) (3.11) at every waypoint.
+  ScratchDir dir("prelearn_key");
+  const PrelearnDatabase db = build_prelearn_database(small_build(0));
+  std::ofstream(dir / "db.json") << prelearn_database_text(db);
+  ParameterSet p = small_build(0).conditions;
+  p.set("walk.t_ss", "0.7");
+  p.set("walk.t_ds", "0.2");
+  p.set("walk.iterations", "3");
+  p.set("ilc.prelearn", dir / "db.json");
+  const SimulationConfig c = to_simulation_config(p);
+  ASSERT_EQ(c.prelearned.size(), 180u);
+  const PrelearnPrediction pred = predict_delta_v(db, prelearn_query(p, db, "db.json", "--database"));
+  for (size_t j = 0; j < 180; ++j) EXPECT_EQ(c.prelearned[j], pred.delta_v[j]);
+  SimulationOptions o;
+  o.record_waypoints = true;
+  const SimulationResult r = simulate(c, o);
+  for (int m = 1; m < 180; ++m) {
+    EXPECT_LT((r.waypoints[static_cast<size_t>(m)].learned - pred.delta_v[static_cast<size_t>(m)]).norm(), 1e-12) << m;
+  }
+}
+
+TEST(PrelearnSimulation, PredictionDoesNotChangeWhenDtIlcIsRefined) {
+  // The phase-aligned prediction on a grid twice as fine agrees with the coarse one at the
+  // common instants, and in between lies on the segment between them.
+  const PrelearnDatabase db = build_prelearn_database(small_build(0));
+  PrelearnQuery q;
+  q.theta = {0.7, 0.15};
+  q.timing = {0.7, 0.2, 0.01};
+  const auto coarse = predict_delta_v(db, q).delta_v;
+  q.timing.dt_ilc = 0.005;
+  const auto fine = predict_delta_v(db, q).delta_v;
+  ASSERT_EQ(fine.size(), 2 * coarse.size());
+  for (size_t j = 0; j < coarse.size(); ++j) EXPECT_LT((fine[2 * j] - coarse[j]).norm(), 1e-12) << j;
+}
+
+TEST(PrelearnFigure, FastWalkStartsLowerAndIsNoWorseLater) {
+  const PrelearnFigure f = compute_prelearn_figure(10);
+  ASSERT_EQ(f.database.samples.size(), 12u);
+  const auto& np = f.runs[0].iterations;
+  const auto& p = f.runs[1].iterations;
+  ASSERT_EQ(np.size(), 10u);
+  EXPECT_LT(p[0].e_m, 0.8 * np[0].e_m);
+  for (size_t i = 1; i < np.size(); ++i) EXPECT_LE(p[i].e_m, 1.05 * np[i].e_m) << i;
+  const Claim c = prelearn_claim(f);
+  EXPECT_EQ(c.verdict, "holds") << c.measured;
+  EXPECT_FALSE(c.criterion.empty());
+}
+
+}  // namespace
+}  // namespace oilc
