@@ -47,11 +47,12 @@ struct PrelearnDatabase {
 };
 
 /// (3.7): the matrix M of d = sqrt(dtheta^T M dtheta).
+///  kStandardised: M = diag(Sigma)^-1 (every axis in its own standard deviations; the default:
+///                 the correlations of a designed sample set are the design's, not the walks');
 ///  kMahalanobis: M = Sigma_s^-1, Sigma_s = (1 - s) Sigma + s diag(Sigma), s = kPrelearnShrinkage
 ///                (Sigma of Table A.2 is singular: T_SS and T_DS vary together);
-///  kStandardised: M = diag(Sigma)^-1 (every axis in its own standard deviations);
 ///  kThesis: M = Sigma as printed in (3.7).
-enum class PrelearnDistance { kMahalanobis, kStandardised, kThesis };
+enum class PrelearnDistance { kStandardised, kMahalanobis, kThesis };
 /// (3.9): how a sample's list is mapped onto the new walk's n* waypoints.
 ///  kPhase:  SS onto SS and DS onto DS, linear interpolation between the sample's waypoints;
 ///  kIndex:  entry floor(j n_i / n*) for j = 0 .. n*-1 (the index ratio, kept inside the list);
@@ -70,7 +71,7 @@ struct PrelearnQuery {
   std::vector<double> theta;  /**< theta* on the database's axes */
   PrelearnTiming timing;
   int k = 3;                  /**< neighbours; more than the samples means all of them */
-  PrelearnDistance distance = PrelearnDistance::kMahalanobis;
+  PrelearnDistance distance = PrelearnDistance::kStandardised;
   PrelearnResampling resampling = PrelearnResampling::kPhase;
   int exclude = -1;           /**< a sample left out (leave-one-out validation); -1: none */
 };

@@ -220,6 +220,42 @@ def previous_iteration(folder):
     return save(fig, folder, "sim_fig3_2.png")
 
 
+def prelearning(folder):
+    """Figure 4.6 analog: e_m per iteration without / with pre-learning, and the predicted Delta V."""
+    runs = defaultdict(list)
+    for r in read_csv(folder, "prelearn_fig4_6.csv"):
+        runs[r["run"]].append((int(r["iteration"]), 1e3 * float(r["e_m"])))
+    series = defaultdict(list)
+    for r in read_csv(folder, "prelearn_delta_v.csv"):
+        series[r["series"]].append((float(r["t"]), 1e3 * float(r["sagittal"]), 1e3 * float(r["lateral"])))
+    fig, axes = plt.subplots(1, 3, figsize=(17, 4.2))
+    for label, pts in runs.items():
+        axes[0].plot([p[0] for p in pts], [p[1] for p in pts], "o-", ms=3, label=label)
+    axes[0].set_xlabel("iteration i")
+    axes[0].set_ylabel("2-D average measured VRP error e_m,i (3.14) [mm]")
+    axes[0].set_title("T_SS 0.7 s, T_DS 0.2 s, k_l 0.4, k_f 1 / 0.5 (thesis Figure 4.6)", fontsize=9)
+    for k, name in ((1, "sagittal"), (2, "lateral")):
+        ax = axes[k]
+        for label, pts in series.items():
+            style = dict(lw=2, color="k") if label == "prediction" else dict(lw=0.8, alpha=0.7)
+            ax.plot([p[0] for p in pts], [p[k] for p in pts], label=label, **style)
+        ax.set_xlabel("t in the iteration [s] (each walk on its own timing)")
+        ax.set_ylabel(f"{name} Delta V [mm]")
+        ax.set_title(f"{name}: prediction (3.10) for the fast walk and its neighbours", fontsize=9)
+    for ax in axes:
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7)
+    np_run, p_run = list(runs.values())[0], list(runs.values())[1]
+    caption = ("Counterpart of Figure 4.6: a database of the 12 walks of Table A.2 (k_l,sa = 1, k_l,la = 0.5, "
+               "k_f = 1 / 0.5) learned under the same repetitive errors as the fast test walk (30 N lateral push, "
+               "10 mm CoP offsets, 3 N s touchdown impulses, 5 % mass error). Iteration 0: "
+               f"{p_run[0][1]:.2f} mm with pre-learning vs {np_run[0][1]:.2f} mm without; iteration 1: "
+               f"{p_run[1][1]:.2f} vs {np_run[1][1]:.2f} mm; last: {p_run[-1][1]:.2f} vs {np_run[-1][1]:.2f} mm. "
+               "The third run uses (3.7) and (3.9) as printed (Sigma, index ratio). Right: the phase-aligned "
+               "prediction and the samples it weights (time axes of their own walks).")
+    return save(fig, folder, "prelearn_fig4_6.png"), caption, "prelearn_fig4_6.csv"
+
+
 ERROR_UNITS = {"mass_error": "true / model mass - 1 [-]", "height_error": "CoM height error [m]",
                "actuation_lag": "actuation lag [s]", "delay_samples": "delay [ms at 1 kHz]"}
 
@@ -327,6 +363,7 @@ def main(folder):
                                   "(thesis Figure 4.5)"),
                  "Counterpart of Figure 4.5: higher k_l converges faster, but here the final error decreases "
                  "with k_l and k_l = 1.4 does not diverge (rho = 0.90).", "sim_fig4_5.csv"))
+    figs.append(prelearning(folder))  # pre-learning, Section 3.1.3
     figs.append((previous_iteration(folder), "Reproduces Figure 3.2: the deviations grow from iteration to "
                  "iteration when the VRP is learned from the previous iteration.", "sim_fig3_2.csv"))
     robust_figs = [

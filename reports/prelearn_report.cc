@@ -137,7 +137,7 @@ PrelearnFigure compute_prelearn_figure(int iterations) {
   literal.distance = PrelearnDistance::kThesis;
   literal.resampling = PrelearnResampling::kThesis;
   c.prelearned = predict_delta_v(f.database, literal).delta_v;
-  f.runs.push_back({"with pre-learning, (3.7) and (3.9) as printed", simulate(c).iterations});
+  f.runs.push_back({"with pre-learning; (3.7) and (3.9) as printed", simulate(c).iterations});
   return f;
 }
 

@@ -61,14 +61,11 @@ void apply_thesis_prelearn_defaults(ParameterSet& p) {
 
 namespace {
 
-PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
+// The sample's walk, checked: errors name the key (and the sample).
+SimulationConfig sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
   ParameterSet p = spec.conditions;
   for (const auto& [key, value] : sample.settings) p.set(key, value);
-  PrelearnSample s;
-  s.label = sample.label;
-  for (const auto& [key, value] : sample.settings) s.settings[key] = value;
-  for (const std::string& axis : spec.axes) s.theta.push_back(p.real(axis));
-  const SimulationConfig c = to_simulation_config(p);
+  SimulationConfig c = to_simulation_config(p);
   if (c.walk.iterations < spec.extract_iteration + 2) {
     throw InputError("walk.iterations", "must be >= the extract iteration + 2 = " +
                                             std::to_string(spec.extract_iteration + 2) + " (sample '" +
@@ -77,6 +74,18 @@ PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleS
   if (!c.ilc_enabled || c.learner != LearnerKind::kVrpOilc) {
     throw InputError("ilc.learner", "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
   }
+  waypoints_per_iteration(c);  // T_iter a multiple of dt_ILC
+  return c;
+}
+
+PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
+  ParameterSet p = spec.conditions;
+  for (const auto& [key, value] : sample.settings) p.set(key, value);
+  PrelearnSample s;
+  s.label = sample.label;
+  for (const auto& [key, value] : sample.settings) s.settings[key] = value;
+  for (const std::string& axis : spec.axes) s.theta.push_back(p.real(axis));
+  const SimulationConfig c = to_simulation_config(p);
   s.t_ss = c.walk.single_support;
   s.t_ds = c.walk.double_support;
   s.dt_ilc = c.dt_ilc;
@@ -112,11 +121,8 @@ PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec) {
     db.axes.push_back({axis, ps.unit});
   }
   for (const ParameterSpec& ps : spec.conditions.specs()) db.conditions[ps.key] = spec.conditions.text(ps.key);
-  // Validate every sample's settings before any simulation (errors name the key).
-  for (const PrelearnSampleSpec& sample : spec.samples) {
-    ParameterSet p = spec.conditions;
-    for (const auto& [key, value] : sample.settings) p.set(key, value);
-  }
+  // Validate every sample before any simulation, in order (the first bad one is reported).
+  for (const PrelearnSampleSpec& sample : spec.samples) sample_config(spec, sample);
   db.samples.resize(spec.samples.size());
   const auto limit = limit_threads(spec.threads);
   Progress progress(std::cerr, "oilc prelearn build", static_cast<long>(spec.samples.size()), spec.progress);

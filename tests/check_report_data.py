@@ -71,6 +71,17 @@ for r in rows("robust_sensitivity.csv", ["gains", "mode", "error", "value", "spe
     number("robust_sensitivity.csv", r, "spectral_radius", 0.0, 1e6)
 for r in rows("robust_tolerance.csv", ["gains", "mode", "error", "direction", "limit", "within_range"]):
     number("robust_tolerance.csv", r, "limit")
+PRE = ["run", "iteration", "e_m", "e_m_sagittal", "e_m_lateral", "e_true"]
+pre_runs = {}
+for r in rows("prelearn_fig4_6.csv", PRE):
+    for key in PRE[2:]:
+        number("prelearn_fig4_6.csv", r, key, 0.0, 10.0)  # average VRP errors [m]
+    pre_runs.setdefault(r["run"], []).append(float(r["e_m"]))
+if len(pre_runs) != 3 or len({len(v) for v in pre_runs.values()}) != 1:
+    failures.append(f"prelearn_fig4_6.csv: expected 3 runs of equal length, got {sorted(pre_runs)}")
+for r in rows("prelearn_delta_v.csv", ["series", "waypoint", "t", "sagittal", "lateral"]):
+    for key in ["t", "sagittal", "lateral"]:
+        number("prelearn_delta_v.csv", r, key, -1.0, 100.0)
 
 with open(os.path.join(folder, "claims.json")) as f:
     claims = json.load(f)

@@ -83,12 +83,18 @@ TEST(PrelearnResampling, IndexRatioMisalignsThePhasesAndTheLiteralFormLeavesTheL
   }
   const auto p = resample_delta_v(s, {0.7, 0.2, 0.01}, PrelearnResampling::kPhase);
   for (size_t j = 0; j < p.size(); ++j) EXPECT_EQ(p[j].x(), truth.delta_v[j].x()) << j;
-  // (3.9) as printed: j = n* gives entry floor(n* T_i / T*) = n_i + ... beyond the list when the
-  // sample is longer than the new walk; the clamp keeps it on the last entry.
+  // (3.9) as printed, 1-based: j = n* gives entry n_i (the last) for the same dt_ILC; j = 1 gives
+  // entry floor(T_iter,i / T_iter*) = 0, outside the list, when the sample's iteration is shorter
+  // than the new walk's (2.0 s onto 2.4 s): clamped to the first entry.
   PrelearnSample counting = s;
   for (size_t j = 0; j < counting.delta_v.size(); ++j) counting.delta_v[j] = {static_cast<double>(j), 0.0};
   const auto lit = resample_delta_v(counting, {0.7, 0.2, 0.01}, PrelearnResampling::kThesis);
+  EXPECT_EQ(lit.front().x(), 0.0);  // entry floor(2.0 / 1.8) = 1
   EXPECT_EQ(lit.back().x(), static_cast<double>(counting.delta_v.size() - 1));
+  const auto longer = resample_delta_v(counting, {0.9, 0.3, 0.01}, PrelearnResampling::kThesis);
+  EXPECT_EQ(longer[0].x(), 0.0);   // entry 0 clamped to 1
+  EXPECT_EQ(longer[5].x(), 4.0);   // j = 6: floor(6 * 2.0 / 2.4) = 5, the 5th entry
+  EXPECT_EQ(longer.back().x(), 199.0);
   const auto idx = resample_delta_v(counting, {0.7, 0.2, 0.01}, PrelearnResampling::kIndex);
   EXPECT_EQ(idx.front().x(), 0.0);
   EXPECT_EQ(idx.back().x(), std::floor(179.0 * 200.0 / 180.0));
