@@ -1,8 +1,13 @@
 // The pre-learned knowledge database (3.4)-(3.12): the file, k-NN prediction, resampling, the
 // simulator key ilc.prelearn, and the Figure 4.6 analog.
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
@@ -365,6 +370,94 @@ TEST(PrelearnFigure, FastWalkStartsLowerAndIsNoWorseLater) {
   const Claim c = prelearn_claim(f);
   EXPECT_EQ(c.verdict, "holds") << c.measured;
   EXPECT_FALSE(c.criterion.empty());
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command (the oilc binary beside the tests' folder: build/oilc for build/tests/prelearn_test).
+
+struct Outcome {
+  int status;
+  std::string out;  // stdout
+  std::string err;
+};
+
+Outcome oilc_cli(const std::string& args, const std::string& err_file) {
+  const std::string binary = std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "oilc";
+  EXPECT_TRUE(std::filesystem::exists(binary)) << binary;
+  FILE* p = popen((binary + " " + args + " 2>" + err_file).c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int rc = pclose(p);
+  std::ifstream e(err_file);
+  std::stringstream err;
+  err << e.rdbuf();
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out, err.str()};
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+TEST(PrelearnCli, BuildTwiceIsByteIdenticalAndPredictAtASampleReturnsIt) {
+  ScratchDir dir("prelearn_cli");
+  const std::string err = dir / "err.txt";
+  const std::string d = " --set disturbance.force_lateral=30 --set disturbance.cop_offset_sagittal=0.01 ";
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 1" + d + "--output " + (dir / "a.json"), err).status, 0);
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 2" + d + "--output " + (dir / "b.json"), err).status, 0);
+  const std::string a = slurp(dir / "a.json");
+  EXPECT_EQ(a, slurp(dir / "b.json"));
+  const PrelearnDatabase db = parse_prelearn_database(a, "a.json", "--database");
+  ASSERT_EQ(db.samples.size(), 12u);
+  // Sample 7: SSW d_sa 0.15 m at 0.9/0.3 (Table A.2 order); predicted at its own theta and timing.
+  const PrelearnSample& s = db.samples[7];
+  std::string at = " --set walk.t_ss=0.9 --set walk.t_ds=0.3 --set walk.step_length=0.15";
+  const Outcome r = oilc_cli("prelearn predict --json --database " + (dir / "a.json") + at, err);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["neighbours"][0]["sample"], 7);
+  EXPECT_EQ(j["neighbours"][0]["weight"], 1.0);
+  ASSERT_EQ(j["delta_v"].size(), s.delta_v.size());
+  for (size_t w = 0; w < s.delta_v.size(); ++w) {
+    EXPECT_EQ(j["delta_v"][w][0].get<double>(), s.delta_v[w].x()) << w;
+    EXPECT_EQ(j["delta_v"][w][1].get<double>(), s.delta_v[w].y()) << w;
+  }
+  const Outcome v = oilc_cli("prelearn validate --json --database " + (dir / "a.json"), err);
+  ASSERT_EQ(v.status, 0) << v.err;
+  EXPECT_EQ(nlohmann::json::parse(v.out)["samples"].size(), 12u);
+}
+
+TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
+  ScratchDir dir("prelearn_cli_bad");
+  const std::string err = dir / "err.txt";
+  nlohmann::json j = nlohmann::json::parse(prelearn_database_text(toy_database()));
+  j["samples"][2].erase("gains");
+  std::ofstream(dir / "missing.json") << j.dump();
+  j = nlohmann::json::parse(prelearn_database_text(toy_database()));
+  j["version"] = 99;
+  std::ofstream(dir / "version.json") << j.dump();
+  std::ofstream(dir / "foreign.json") << "{\"format\": \"oilc-sweep\"}";
+  const std::pair<std::string, std::string> cases[] = {
+      {"missing.json", "field 'samples[2].gains'"}, {"version.json", "field 'version'"},
+      {"foreign.json", "field 'format'"}, {"absent.json", "cannot read"}};
+  for (const auto& [file, field] : cases) {
+    for (const std::string& cmd : {"prelearn predict --database " + (dir / file),
+                                   "simulate --set walk.iterations=2 --set ilc.prelearn=" + (dir / file)}) {
+      const Outcome r = oilc_cli(cmd, err);
+      EXPECT_EQ(r.status, 2) << cmd;
+      EXPECT_NE(r.err.find(dir / file), std::string::npos) << r.err;
+      EXPECT_NE(r.err.find(field), std::string::npos) << r.err;
+    }
+  }
+  // A bad build leaves the previous database as it was.
+  std::ofstream(dir / "db.json") << "previous";
+  const Outcome b = oilc_cli("prelearn build --quiet --set walk.iterations=1 --output " + (dir / "db.json"), err);
+  EXPECT_EQ(b.status, 2);
+  EXPECT_NE(b.err.find("walk.iterations"), std::string::npos) << b.err;
+  EXPECT_EQ(slurp(dir / "db.json"), "previous");
 }
 
 }  // namespace
