@@ -45,8 +45,6 @@ VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, do
   return out;
 }
 
-namespace {
-
 // Offsets at each waypoint of one pass through the iteration from state s (affine steps).
 std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::VectorXd& s, double d) {
   const int n = spec.n;
@@ -77,8 +75,6 @@ std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::Vecto
   }
   return out;
 }
-
-}  // namespace
 
 FixedPoint lifted_fixed_point(const LiftedSpec& spec, double d) {
   const AffineIterationMap m = iteration_affine_map(spec, d);

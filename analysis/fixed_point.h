@@ -32,6 +32,10 @@ struct FixedPoint {
   std::vector<VrpOffsets> per_waypoint; /**< offsets at every waypoint instant of the iteration */
 };
 
+/// The offsets at every waypoint instant of one pass through the iteration from the state s
+/// (x, u_0, ..., u_{n-1}) under the constant disturbance d [m].
+std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::VectorXd& s, double d);
+
 /// s* = (I - A)^{-1} c (dense LU), then the offsets by one pass through the iteration.
 FixedPoint lifted_fixed_point(const LiftedSpec& spec, double d);
 

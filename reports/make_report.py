@@ -246,13 +246,18 @@ def prelearning(folder):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7)
     np_run, p_run = list(runs.values())[0], list(runs.values())[1]
+    lifted = "; ".join(f"{r['run']}, iteration {r['iteration']}: {1e3 * float(r['simulated_e_m_lateral']):.2f} mm "
+                       f"simulated, {1e3 * float(r['lifted_e_m_lateral']):.2f} mm lifted model"
+                       for r in read_csv(folder, "prelearn_lifted.csv"))
     caption = ("Counterpart of Figure 4.6: a database of the 12 walks of Table A.2 (k_l,sa = 1, k_l,la = 0.5, "
                "k_f = 1 / 0.5) learned under the same repetitive errors as the fast test walk (30 N lateral push, "
                "10 mm CoP offsets, 3 N s touchdown impulses, 5 % mass error). Iteration 0: "
                f"{p_run[0][1]:.2f} mm with pre-learning vs {np_run[0][1]:.2f} mm without; iteration 1: "
                f"{p_run[1][1]:.2f} vs {np_run[1][1]:.2f} mm; last: {p_run[-1][1]:.2f} vs {np_run[-1][1]:.2f} mm. "
                "The third run uses (3.7) and (3.9) as printed (Sigma, index ratio). Right: the phase-aligned "
-               "prediction and the samples it weights (time axes of their own walks).")
+               "prediction and the samples it weights (time axes of their own walks). Under the 30 N push alone "
+               "(the lifted model's constant disturbance), the iteration map from the initial list predicts the "
+               "lateral error of iterations 0 and 1: " + lifted + ".")
     return save(fig, folder, "prelearn_fig4_6.png"), caption, "prelearn_fig4_6.csv"
 
 

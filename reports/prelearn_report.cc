@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <sstream>
 
+#include "analysis/fixed_point.h"
 #include "io/atomic_file.h"
 #include "model/prelearn_config.h"
 
@@ -178,6 +179,59 @@ Claim prelearn_claim(const PrelearnFigure& f) {
 
 Claim prelearn_claim() { return prelearn_claim(compute_prelearn_figure()); }
 
+PrelearnLiftedComparison compare_prelearn_with_lifted_model() {
+  PrelearnBuildSpec spec;
+  apply_thesis_prelearn_defaults(spec.conditions);
+  spec.conditions.set("disturbance.force_lateral", "30");
+  const PrelearnDatabase db = build_prelearn_database(spec);
+  const ParameterSet walk = prelearn_fast_walk(spec.conditions, 3);
+  const PrelearnPrediction pred = predict_delta_v(db, prelearn_query(walk, db, "(in memory)", "prelearn"));
+  SimulationConfig c = to_simulation_config(walk);
+  const int n = waypoints_per_iteration(c);
+  LiftedSpec ls;
+  ls.n = n;
+  ls.T = c.dt_ilc;
+  ls.b = c.walk.b;
+  ls.kxi = c.kxi;
+  ls.mode = c.signal;
+  ls.terminal = c.terminal;
+  ls.gains.clear();
+  const double t_ss = c.walk.single_support, t_ds = c.walk.double_support;
+  for (int j = 0; j < n; ++j) {  // SS waypoints [0, T_SS) and [T_SS + T_DS, 2 T_SS + T_DS)
+    const double t = j * c.dt_ilc + 1e-9;
+    const bool ss = t < t_ss || (t >= t_ss + t_ds && t < 2 * t_ss + t_ds);
+    ls.gains.push_back({ss ? c.gains.kf_single_support : c.gains.kf_double_support, c.gains.kl_lateral});
+  }
+  const double d = disturbance_of_force(c.disturbances.force.y(), c.walk.b, c.mass);
+  const AffineIterationMap map = iteration_affine_map(ls, d);
+  SimulationOptions to_start;
+  to_start.stop_after_iterations = 0;
+  const double x0 = simulate(c, to_start).final_dcm_offset.y();  // the same in both runs
+  auto mean_abs = [&](const Eigen::VectorXd& s) {
+    double sum = 0.0;
+    for (const VrpOffsets& o : offsets_along(ls, s, d)) sum += std::abs(o.measured);
+    return sum / n;
+  };
+  PrelearnLiftedComparison out;
+  for (int with = 0; with < 2; ++with) {
+    Eigen::VectorXd s0 = Eigen::VectorXd::Zero(n + 1);
+    s0[0] = x0;
+    c.prelearned.clear();
+    if (with) {
+      c.prelearned = pred.delta_v;
+      for (int m = 0; m < n; ++m) s0[m + 1] = pred.delta_v[static_cast<size_t>(m)].y();
+    }
+    const SimulationResult r = simulate(c);
+    const Eigen::VectorXd s1 = map.A * s0 + map.c;
+    double* sim = with ? out.simulated_with : out.simulated_without;
+    double* lifted = with ? out.lifted_with : out.lifted_without;
+    for (int i = 0; i < 2; ++i) sim[i] = r.iterations[static_cast<size_t>(i)].e_m_lateral;
+    lifted[0] = mean_abs(s0);
+    lifted[1] = mean_abs(s1);
+  }
+  return out;
+}
+
 std::vector<std::string> write_prelearn_data(const std::string& folder) {
   const PrelearnFigure f = compute_prelearn_figure();
   write_file_atomically(folder + "/prelearn_fig4_6.csv", [&](std::ostream& os) {
@@ -204,9 +258,19 @@ std::vector<std::string> write_prelearn_data(const std::string& folder) {
       }
     }
   });
+  const PrelearnLiftedComparison l = compare_prelearn_with_lifted_model();
+  write_file_atomically(folder + "/prelearn_lifted.csv", [&](std::ostream& os) {
+    os << "run,iteration,simulated_e_m_lateral,lifted_e_m_lateral\n";
+    for (int i = 0; i < 2; ++i) {
+      os << "without pre-learning," << i << "," << fmt("%.10g", l.simulated_without[i]) << "," << fmt("%.10g", l.lifted_without[i]) << "\n";
+    }
+    for (int i = 0; i < 2; ++i) {
+      os << "with pre-learning," << i << "," << fmt("%.10g", l.simulated_with[i]) << "," << fmt("%.10g", l.lifted_with[i]) << "\n";
+    }
+  });
   const std::string text = prelearn_database_text(f.database);
   write_file_atomically(folder + "/prelearn_database.json", [&](std::ostream& os) { os << text; });
-  return {"prelearn_fig4_6.csv", "prelearn_delta_v.csv", "prelearn_database.json"};
+  return {"prelearn_fig4_6.csv", "prelearn_delta_v.csv", "prelearn_lifted.csv", "prelearn_database.json"};
 }
 
 }  // namespace oilc

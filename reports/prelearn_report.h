@@ -54,8 +54,20 @@ PrelearnFigure compute_prelearn_figure(int iterations = 10);
 Claim prelearn_claim(const PrelearnFigure& f);
 Claim prelearn_claim();
 
+/// The lifted model beside the simulation (docs/prelearning.md): the fast walk under the 30 N
+/// lateral push alone (the lifted model's constant disturbance), with a database learned under
+/// it. From the state at the start of iteration 0, s_0 = (x_0, u_0 = Delta V(theta*) or 0), the
+/// iteration map gives s_1 = A s_0 + c, and each iteration's predicted error is the mean over its
+/// waypoints of |v_m - v_d| (lateral); the simulation's is e_m,lateral (3.14).
+struct PrelearnLiftedComparison {
+  double simulated_without[2] = {0, 0}, lifted_without[2] = {0, 0};  /**< iterations 0, 1 [m] */
+  double simulated_with[2] = {0, 0}, lifted_with[2] = {0, 0};        /**< iterations 0, 1 [m] */
+};
+PrelearnLiftedComparison compare_prelearn_with_lifted_model();
+
 /// Writes prelearn_fig4_6.csv (run, iteration, e_m, e_m_sagittal, e_m_lateral, e_true [m]),
-/// prelearn_delta_v.csv (the prediction and its neighbours) and prelearn_database.json into
+/// prelearn_delta_v.csv (the prediction and its neighbours), prelearn_lifted.csv (the lifted
+/// model beside the simulation, [m]) and prelearn_database.json into
 /// `folder`; returns the file names.
 std::vector<std::string> write_prelearn_data(const std::string& folder);
 

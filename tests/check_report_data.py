@@ -79,6 +79,11 @@ for r in rows("prelearn_fig4_6.csv", PRE):
     pre_runs.setdefault(r["run"], []).append(float(r["e_m"]))
 if len(pre_runs) != 3 or len({len(v) for v in pre_runs.values()}) != 1:
     failures.append(f"prelearn_fig4_6.csv: expected 3 runs of equal length, got {sorted(pre_runs)}")
+for r in rows("prelearn_lifted.csv", ["run", "iteration", "simulated_e_m_lateral", "lifted_e_m_lateral"]):
+    sim = number("prelearn_lifted.csv", r, "simulated_e_m_lateral", 0.0, 10.0)
+    lif = number("prelearn_lifted.csv", r, "lifted_e_m_lateral", 0.0, 10.0)
+    if abs(sim - lif) > 0.05 * sim:
+        failures.append(f"prelearn_lifted.csv: lifted model {lif} vs simulation {sim} ({r['run']}, {r['iteration']})")
 for r in rows("prelearn_delta_v.csv", ["series", "waypoint", "t", "sagittal", "lateral"]):
     for key in ["t", "sagittal", "lateral"]:
         number("prelearn_delta_v.csv", r, key, -1.0, 100.0)

@@ -372,6 +372,18 @@ TEST(PrelearnFigure, FastWalkStartsLowerAndIsNoWorseLater) {
   EXPECT_FALSE(c.criterion.empty());
 }
 
+TEST(PrelearnFigure, LiftedModelPredictsIterationsZeroAndOne) {
+  // Two routes: the iteration map s_1 = A s_0 + c of the lifted model from the initial list, and
+  // the closed-loop simulation. Waypoint means against time averages, the first waypoint of
+  // iteration 1 (learned by the model, not by Algorithm 1): agreement to a few percent.
+  const PrelearnLiftedComparison c = compare_prelearn_with_lifted_model();
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_NEAR(c.lifted_without[i], c.simulated_without[i], 0.03 * c.simulated_without[i]) << i;
+    EXPECT_NEAR(c.lifted_with[i], c.simulated_with[i], 0.03 * c.simulated_with[i]) << i;
+    EXPECT_LT(c.lifted_with[i], 0.8 * c.lifted_without[i]) << i;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
 // The command (the oilc binary beside the tests' folder: build/oilc for build/tests/prelearn_test).
 
