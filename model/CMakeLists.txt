@@ -5,8 +5,8 @@ add_library(oilc_model
   learner.cc
   plant.cc
   simulator.cc
-  parameters.cc
-  prelearn.cc
-  prelearn_config.cc)
+  parameters.cc)
 target_include_directories(oilc_model PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
-target_link_libraries(oilc_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp nlohmann_json::nlohmann_json)
+target_link_libraries(oilc_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_sources(oilc_model PRIVATE prelearn.cc prelearn_config.cc)  # pre-learning, docs/prelearning.md
+target_link_libraries(oilc_model PRIVATE nlohmann_json::nlohmann_json)

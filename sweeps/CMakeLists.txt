@@ -6,6 +6,6 @@ add_library(oilc_sweeps
   merge.cc
   boundary.cc
   locus.cc
-  region.cc
-  prelearn_build.cc)
+  region.cc)
 target_link_libraries(oilc_sweeps PUBLIC oilc_io oilc_analysis nlohmann_json::nlohmann_json TBB::tbb)
+target_sources(oilc_sweeps PRIVATE prelearn_build.cc)  # pre-learning, docs/prelearning.md

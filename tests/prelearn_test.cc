@@ -372,6 +372,25 @@ TEST(PrelearnFigure, FastWalkStartsLowerAndIsNoWorseLater) {
   EXPECT_FALSE(c.criterion.empty());
 }
 
+TEST(PrelearnFigure, IterationZeroErrorDoesNotChangeWhenDtIsRefined) {
+  // Iteration 0 runs on the initial list alone: its e_m [m] is a property of the prediction and
+  // the plant, not of dt_ILC (the database stays at 0.01 s) or dt_s.
+  PrelearnBuildSpec spec;
+  spec.conditions = prelearn_figure_conditions();
+  const PrelearnDatabase db = build_prelearn_database(spec);
+  auto e0 = [&](const char* dt_ilc, const char* dt_s) {
+    ParameterSet walk = prelearn_fast_walk(spec.conditions, 2);
+    walk.set("ilc.dt", dt_ilc);
+    walk.set("sim.dt", dt_s);
+    SimulationConfig c = to_simulation_config(walk);
+    c.prelearned = predict_delta_v(db, prelearn_query(walk, db, "db", "prelearn")).delta_v;
+    return simulate(c).iterations.front().e_m;
+  };
+  const double base = e0("0.01", "0.001");
+  EXPECT_NEAR(e0("0.005", "0.001"), base, 0.01 * base);
+  EXPECT_NEAR(e0("0.01", "0.0005"), base, 0.01 * base);
+}
+
 TEST(PrelearnFigure, LiftedModelPredictsIterationsZeroAndOne) {
   // Two routes: the iteration map s_1 = A s_0 + c of the lifted model from the initial list, and
   // the closed-loop simulation. Waypoint means against time averages, the first waypoint of
