@@ -40,8 +40,6 @@ VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, do
   return out;
 }
 
-namespace {
-
 // Offsets at each waypoint of one pass through the iteration from state s (the lifted model's
 // step maps; the sparse route below is the independent one).
 std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::VectorXd& s, double d) {
@@ -50,8 +48,6 @@ std::vector<VrpOffsets> offsets_along(const LiftedSpec& spec, const Eigen::Vecto
   for (size_t k = 0; k < c.size(); ++k) out[k] = {c[k] + d, c[k]};  // m = c + d (3.25)
   return out;
 }
-
-}  // namespace
 
 FixedPoint lifted_fixed_point(const LiftedSpec& spec, double d) {
   const AffineIterationMap m = iteration_affine_map(spec, d);

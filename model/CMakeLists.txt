@@ -8,4 +8,6 @@ add_library(oilc_model
   parameters.cc)
 target_include_directories(oilc_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(oilc_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)
+target_sources(oilc_model PRIVATE prelearn.cc prelearn_config.cc)  # pre-learning, docs/prelearning.md
+target_link_libraries(oilc_model PRIVATE nlohmann_json::nlohmann_json)
 add_library(oilc::model ALIAS oilc_model)  # the name it has when installed (cmake/oilc_install.cmake)

@@ -116,6 +116,14 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
       }
       for (int m = 0; m < tm.n; ++m) l.oilc->set_initial_deviation(m, opt.initial_deviations[m]);
     }
+    if (!cfg.prelearned.empty() && opt.initial_deviations.empty()) {
+      // (3.11): V_l = V_d,0 + R_0 Delta V(theta*), the pre-learned list (docs/prelearning.md).
+      if (static_cast<int>(cfg.prelearned.size()) != tm.n) {
+        throw InputError("ilc.prelearn", "need n = " + std::to_string(tm.n) + " waypoints");
+      }
+      const Eigen::Matrix2d r0 = rotation(plan.phase_at(plan.oilc_start()).heading);
+      for (int m = 0; m < tm.n; ++m) l.oilc->set_initial_deviation(m, r0 * cfg.prelearned[m]);
+    }
     l.active = l.oilc.get();
   } else {
     l.previous = std::make_unique<PreviousIterationLearner>(ls, plan);

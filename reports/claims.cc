@@ -10,6 +10,7 @@
 #include "analysis/fixed_point.h"
 #include "analysis/iteration_model.h"
 #include "model/defaults.h"
+#include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "sweeps/boundary.h"
@@ -537,6 +538,7 @@ const std::vector<ClaimEntry>& claims_table() {
       {"fig4.4", fig44},
       {"fig3.2", fig32},
       {"dcm-model", dcm_model},
+      {"prelearn-fig4.6", prelearn_claim},  // reports/prelearn_report.cc
       {"fig4.5-mismatch", fig45_mismatch_claim},
       {"fig4.4-mismatch", fig44_mismatch_claim},
       {"dcm-model-lifted", dcm_model_lifted_claim},

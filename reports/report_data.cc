@@ -13,6 +13,7 @@
 #include "oilc_version.h"
 #include "reports/claims.h"
 #include "reports/noise_report.h"
+#include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "reports/simulation_output.h"
@@ -143,6 +144,8 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const std::string& f : write_robustness_data(folder)) manifest["files"].push_back(f);
   step("noise: predicted RMS against a Monte Carlo of the simulator");
   for (const std::string& f : write_noise_data(folder)) manifest["files"].push_back(f);
+  step("pre-learning: Figure 4.6 analog");
+  for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");
   const std::vector<Claim> claims = evaluate_claims();
   write_file_atomically(folder + "/claims.json", [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });

@@ -42,6 +42,14 @@ std::string quote(const std::string& s) {
 }
 
 // Runs oilc with `args` in `cwd` (so that a stray relative output would land there and be seen).
+// The words of a command: "eig" or a command with its subcommand, "prelearn predict".
+std::vector<std::string> words(const std::string& command) {
+  std::vector<std::string> w;
+  std::istringstream in(command);
+  for (std::string x; in >> x;) w.push_back(x);
+  return w;
+}
+
 Outcome run(const std::string& cwd, const std::vector<std::string>& args, const std::string& env = "") {
   std::string cmd = "cd " + quote(cwd) + " && " + env + " timeout 300 " + quote(OILC_BINARY);
   for (const auto& a : args) cmd += " " + quote(a);
@@ -93,7 +101,9 @@ struct OptionInfo {
 
 // The options of `oilc COMMAND --help` (CLI11's layout: "  --name TYPE[:...] [default] text").
 std::vector<OptionInfo> options_of(const std::string& cwd, const std::string& command) {
-  const Outcome help = run(cwd, {command, "--help"});
+  std::vector<std::string> args = words(command);
+  args.push_back("--help");
+  const Outcome help = run(cwd, args);
   EXPECT_EQ(help.status, 0) << command << ": " << help.out;
   std::vector<OptionInfo> out;
   const std::regex line(R"(^\s+(?:-[a-zA-Z],)?(--[a-z0-9][a-z0-9-]*)(?:\s+(INT|UINT|FLOAT|TEXT|BOOLEAN)(?=[\s:=]|$))?)");
@@ -106,8 +116,11 @@ std::vector<OptionInfo> options_of(const std::string& cwd, const std::string& co
   return out;
 }
 
-std::vector<std::string> commands_of(const std::string& cwd) {
-  const Outcome help = run(cwd, {"--help"});
+// The (sub)commands `oilc [COMMAND] --help` lists.
+std::vector<std::string> commands_of(const std::string& cwd, const std::string& command = "") {
+  std::vector<std::string> args = words(command);
+  args.push_back("--help");
+  const Outcome help = run(cwd, args);
   EXPECT_EQ(help.status, 0) << help.out;
   std::vector<std::string> out;
   const std::regex line(R"(^\s+([a-z][a-z-]*)\s{2,}\S)");
@@ -142,6 +155,7 @@ class Contract : public ::testing::Test {
     for (const char* f : {"out.csv", "out.csv.json", "traj.csv", "u.yaml", "merged.csv", "merged.csv.json"}) {
       std::ofstream(*dir_ / f) << "previous contents of " << f << "\n";
     }
+    ASSERT_EQ(run(d, {"prelearn", "build", "--quiet", "--output", "db.json"}).status, 0);
     fs::create_directory(*dir_ / "folder");
   }
   static void TearDownTestSuite() {
@@ -159,6 +173,9 @@ class Contract : public ::testing::Test {
         {"keys", {}},
         {"eig", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
         {"fixed-point", {{"--no-simulation", ""}}},
+        {"prelearn build", {{"--quiet", ""}, {"--output", "db.json"}}},
+        {"prelearn predict", {{"--database", "db.json"}}},
+        {"prelearn validate", {{"--database", "db.json"}}},
         {"noise", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
         {"sweep", {{"--quiet", ""}, {"--waypoints", "2"}, {"--output", "out.csv"}}},
         {"merge", {{"--output", "merged.csv"}, {"", "s0.csv"}}},
@@ -179,7 +196,7 @@ class Contract : public ::testing::Test {
  protected:
 
   static std::vector<std::string> with(const std::string& command, const std::string& flag, const std::string& value) {
-    std::vector<std::string> args{command};
+    std::vector<std::string> args = words(command);
     for (const auto& [f, v] : bases().at(command)) {
       if (f == flag) continue;
       if (!f.empty()) args.push_back(f);
@@ -219,7 +236,7 @@ ScratchDir* Contract::dir_ = nullptr;
 
 // Options whose value is a path or a program rather than a number, a list or a choice; each
 // gets the path cases instead.
-const std::set<std::string> kInputPaths = {"--config", "--gains", "--log", "--robust"};
+const std::set<std::string> kInputPaths = {"--config", "--gains", "--log", "--robust", "--database"};
 const std::set<std::string> kOutputPaths = {"--output", "--trajectory-csv", "--uncertainty-out"};
 // bench's Python and script are run only for the numpy comparison (the base turns it off).
 const std::set<std::string> kPrograms = {"--python", "--numpy-script"};
@@ -240,9 +257,18 @@ const std::vector<std::string> kBadTexts = {"", "nan", "inf", "1e400", "abc", "1
 TEST_F(Contract, EveryCommandHasABaseInvocation) {
   const auto commands = commands_of(dir_->path());
   ASSERT_GE(commands.size(), 16u) << "the --help parse found too few commands";
-  for (const auto& c : commands) EXPECT_TRUE(bases().count(c)) << "no base invocation for `oilc " << c << "`";
+  for (const auto& c : commands) {
+    // A command with subcommands has a base invocation for each ("prelearn build", ...).
+    const std::vector<std::string> subcommands = commands_of(dir_->path(), c);
+    if (subcommands.empty()) {
+      EXPECT_TRUE(bases().count(c)) << "no base invocation for `oilc " << c << "`";
+    }
+    for (const auto& sub : subcommands) {
+      EXPECT_TRUE(bases().count(c + " " + sub)) << "no base invocation for `oilc " << c << " " << sub << "`";
+    }
+  }
   for (const auto& [c, args] : bases()) {
-    EXPECT_NE(std::find(commands.begin(), commands.end(), c), commands.end()) << c;
+    EXPECT_NE(std::find(commands.begin(), commands.end(), words(c)[0]), commands.end()) << c;
   }
 }
 
@@ -299,7 +325,7 @@ std::vector<std::string> commands_with_bases() {
 INSTANTIATE_TEST_SUITE_P(AllCommands, ContractOptions, ::testing::ValuesIn(commands_with_bases()),
                          [](const auto& info) {
                            std::string s = info.param;
-                           for (char& c : s) c = c == '-' ? '_' : c;
+                           for (char& c : s) c = (c == '-' || c == ' ') ? '_' : c;
                            return s;
                          });
 
@@ -318,6 +344,8 @@ std::vector<std::string> bad_values(const ParameterSpec& s) {
       return {"", "nan", "1e400", "abc", "[1, 2]", "yes please"};
     case T::kChoice:
       return {"", "nan", "1e400", "abc", "[1, 2]"};
+    case T::kPath:  // a file that must exist and be readable as its kind (e.g. ilc.prelearn)
+      return {"", "missing.json", ".", "gains.yaml", "[1, 2]", "{a: 1}"};
   }
   return {};
 }

@@ -669,7 +669,6 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"eig --waypoints 3000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
       {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
-      {"check --gains " + (dir / "fine.yaml"), "oilc: walking.dt_ilc: this needs about"},
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
       {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"), "oilc: --output: this needs about"},
@@ -684,6 +683,11 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
     EXPECT_NE(r.out.find("more than the limit of"), std::string::npos) << r.out;
   }
   EXPECT_TRUE(dir.entries() == std::vector<std::string>{"fine.yaml"});
+  // Large work that a fast route can do is routed there, not refused: the check with
+  // dt_ilc = 1 ms and k_f 0.5 in DS (n = 2400, no polynomial) runs matrix-free.
+  const Outcome routed = run("check --gains " + (dir / "fine.yaml"));
+  EXPECT_EQ(routed.status, 0) << routed.out;
+  EXPECT_NE(routed.out.find("n = 2400, T_iter = 2.4 s, arnoldi"), std::string::npos) << routed.out;
   // Below the limits nothing changes: the thesis's defaults run without --force.
   EXPECT_EQ(run("eig --no-norms").status, 0);
   EXPECT_EQ(run("check --gains " + gains).status, 0);

@@ -59,7 +59,14 @@ TEST(Parameters, AssignmentNeedsAnEqualsSign) {
 
 TEST(Parameters, EveryDefaultIsAcceptedByItsOwnRange) {
   ParameterSet p;
-  for (const auto& s : p.specs()) EXPECT_NO_THROW(p.set(s.key, s.default_value)) << s.key;
+  for (const auto& s : p.specs()) {
+    if (s.type == ParameterSpec::Type::kPath && s.default_value.empty()) {
+      // A path's empty default means "not given"; given empty, it is refused by its key.
+      EXPECT_THROW(p.set(s.key, s.default_value), InputError) << s.key;
+      continue;
+    }
+    EXPECT_NO_THROW(p.set(s.key, s.default_value)) << s.key;
+  }
 }
 
 TEST(Parameters, ReadsNestedAndDottedYaml) {
