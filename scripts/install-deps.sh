@@ -18,6 +18,7 @@ PACKAGES=(
   libspectra-dev           # Arnoldi eigenvalues of large lifted systems
   pybind11-dev python3-pybind11 python3-pytest   # the Python module and its tests
   python3-scipy            # independent cross-checks in the Python tests
+  clang-format             # the style check of .ci/run (scripts/format.sh --check)
   parallel                 # GNU parallel: the sharded-sweep test (docs/cluster.md)
   python3 python3-numpy python3-matplotlib   # report figures, numpy cross-check in bench
 )
