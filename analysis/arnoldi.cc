@@ -24,8 +24,8 @@ struct IterationOperator::Impl {
   double turn = 0;
   bool rotate_out = false;
   PlantBlock block;
-  std::vector<double> kf;                // per step
-  std::vector<Eigen::Matrix2d> RK, R;    // R_Delta K and R_Delta per step
+  std::vector<double> kf;              // per step
+  std::vector<Eigen::Matrix2d> RK, R;  // R_Delta K and R_Delta per step
   // Work space (the operator is applied by one solver at a time).
   mutable std::vector<double> U, Old, Y, Ynext;
 
@@ -62,7 +62,8 @@ IterationOperator::IterationOperator(const IterationModel& m) : impl_(std::make_
   const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
   // gamma^n = e^{-T_iter / b}: the running sums scale by powers of gamma up to n.
   if (!(static_cast<double>(m.n) * std::log(w.gamma) > -575.0)) {
-    throw InputError("t-iter", "the matrix-free route needs T_iter / b < 575 (its geometric weights underflow)");
+    throw InputError("t-iter",
+                     "the matrix-free route needs T_iter / b < 575 (its geometric weights underflow)");
   }
   op.alpha = w.alpha;
   op.c = w.beta + w.gamma * w.alpha;
@@ -129,7 +130,8 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
   // step, and so does the rounding already in the sum: its relative error stays bounded.
   double New[2] = {0.0, 0.0};
   double r[2], r_next[2], e[2], u_new[2], G_next[2];
-  for (int i = 0; i < A; ++i) r[i] = alpha * u(0, i) + (n >= 2 ? c * Old[static_cast<size_t>(i)] + corr * u(n - 1, i) : 0.0);
+  for (int i = 0; i < A; ++i)
+    r[i] = alpha * u(0, i) + (n >= 2 ? c * Old[static_cast<size_t>(i)] + corr * u(n - 1, i) : 0.0);
   for (int k = 0; k < n; ++k) {
     const size_t ks = static_cast<size_t>(k);
     // The error the learner reads at waypoint k.
@@ -171,12 +173,13 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
     if (nominal) {
       for (int i = 0; i < A; ++i) {
         const double r_after = r[i] - (n >= 2 ? corr * u(k + n - 1, i) : 0.0) + after_n * u_new[i];  // (3.29)
-        Y[static_cast<size_t>(i)] = r_next[i] + E * (Y[static_cast<size_t>(i)] - r_after);    // (3.32)
+        Y[static_cast<size_t>(i)] = r_next[i] + E * (Y[static_cast<size_t>(i)] - r_after);           // (3.32)
       }
     } else {
       for (int j = 0; j < P; ++j) {
         for (int i = 0; i < A; ++i) {
-          double s = block.Gamma(j, 0) * u(k, i) + block.Gamma(j, 1) * u(k + 1, i) + block.Gamma(j, 2) * r_next[i];
+          double s =
+              block.Gamma(j, 0) * u(k, i) + block.Gamma(j, 1) * u(k + 1, i) + block.Gamma(j, 2) * r_next[i];
           for (int l = 0; l < P; ++l) {
             if (block.Phi(j, l) != 0.0) s += block.Phi(j, l) * Y[static_cast<size_t>(l * A + i)];
           }
@@ -220,9 +223,10 @@ ArnoldiSpectrum arnoldi_run(IterationOperator& op, int nev, int ncv, const Arnol
   out.restarts = eigs.num_iterations();
   if (eigs.info() != Spectra::CompInfo::Successful) {
     std::ostringstream os;
-    os << "the Arnoldi iteration (Spectra) did not converge: " << out.requested << " eigenvalues of largest modulus of a "
-       << dim << " x " << dim << " iteration matrix, subspace " << out.subspace << ", " << out.restarts
-       << " restarts, tolerance " << o.tolerance << " (clustered moduli)";
+    os << "the Arnoldi iteration (Spectra) did not converge: " << out.requested
+       << " eigenvalues of largest modulus of a " << dim << " x " << dim << " iteration matrix, subspace "
+       << out.subspace << ", " << out.restarts << " restarts, tolerance " << o.tolerance
+       << " (clustered moduli)";
     throw NumericalError(os.str());
   }
   const Eigen::VectorXcd values = eigs.eigenvalues();
@@ -259,7 +263,9 @@ ArnoldiSpectrum arnoldi_spectrum(const IterationModel& m, const ArnoldiOptions& 
   require_in_range("arnoldi tolerance", o.tolerance, 1e-15, 1e-4);
   IterationOperator op(m);
   const long dim = op.rows();
-  if (dim < 8) throw InputError("waypoints", "the matrix-free route needs a dimension of at least 8 (use the dense route)");
+  if (dim < 8)
+    throw InputError("waypoints",
+                     "the matrix-free route needs a dimension of at least 8 (use the dense route)");
   // Arnoldi finds eigenvalues of largest modulus, but nothing certifies that none larger was
   // missed: with moduli clustered to 1e-5 (a lag, a filter) a run can converge to a Ritz value
   // of small residual below the true rho. Two runs from different start vectors with different
@@ -272,12 +278,13 @@ ArnoldiSpectrum arnoldi_spectrum(const IterationModel& m, const ArnoldiOptions& 
   ArnoldiSpectrum a = arnoldi_run(op, o.eigenvalues, o.subspace, o, v1);
   const ArnoldiSpectrum b = arnoldi_run(op, o.eigenvalues + 2, o.subspace + o.subspace / 2, o, v2);
   const double gap = std::abs(a.spectral_radius - b.spectral_radius);
-  if (!(gap <= a.rho_uncertainty + b.rho_uncertainty + 4.0 * std::numeric_limits<double>::epsilon() * a.spectral_radius)) {
+  if (!(gap <= a.rho_uncertainty + b.rho_uncertainty +
+                   4.0 * std::numeric_limits<double>::epsilon() * a.spectral_radius)) {
     std::ostringstream os;
     os.precision(17);
     os << "two Arnoldi runs (Spectra) disagree on the spectral radius of a " << dim << " x " << dim
-       << " iteration matrix: " << a.spectral_radius << " +- " << a.rho_uncertainty << " and " << b.spectral_radius
-       << " +- " << b.rho_uncertainty << " (clustered moduli)";
+       << " iteration matrix: " << a.spectral_radius << " +- " << a.rho_uncertainty << " and "
+       << b.spectral_radius << " +- " << b.rho_uncertainty << " (clustered moduli)";
     throw NumericalError(os.str());
   }
   const bool second = b.spectral_radius > a.spectral_radius;

@@ -41,7 +41,7 @@ class IterationOperator {
 };
 
 struct ArnoldiSpectrum {
-  std::vector<Complex> eigenvalues;  /**< the converged ones of largest modulus, sorted */
+  std::vector<Complex> eigenvalues; /**< the converged ones of largest modulus, sorted */
   double spectral_radius = 0.0;
   /// Backward error of the dominant Ritz pair, ||A v - lambda v|| / ||v|| (lambda is an exact
   /// eigenvalue of A + E with ||E||_2 that size), plus dim eps ||A v|| / ||v|| for the rounding
@@ -50,17 +50,17 @@ struct ArnoldiSpectrum {
   /// With two runs: the larger of their bounds and their difference in rho.
   double rho_uncertainty = 0.0;
   int dimension = 0;
-  int requested = 0;        /**< nev */
-  int subspace = 0;         /**< ncv */
-  long products = 0;        /**< operator applications, the residual check included */
+  int requested = 0; /**< nev */
+  int subspace = 0;  /**< ncv */
+  long products = 0; /**< operator applications, the residual check included */
   long restarts = 0;
 };
 
 struct ArnoldiOptions {
-  int eigenvalues = 6;       /**< nev: eigenvalues of largest modulus wanted (the check run: nev + 2) */
-  int subspace = 20;         /**< ncv: Krylov subspace size (the check run: 1.5 ncv; clamped to the dimension) */
-  int max_restarts = 1000;   /**< per run */
-  double tolerance = 1e-10;  /**< Spectra's relative convergence tolerance of the Ritz values */
+  int eigenvalues = 6; /**< nev: eigenvalues of largest modulus wanted (the check run: nev + 2) */
+  int subspace = 20;   /**< ncv: Krylov subspace size (the check run: 1.5 ncv; clamped to the dimension) */
+  int max_restarts = 1000;  /**< per run */
+  double tolerance = 1e-10; /**< Spectra's relative convergence tolerance of the Ritz values */
 };
 
 /// The eigenvalues of largest modulus of `m`'s iteration matrix, from two Arnoldi runs (different

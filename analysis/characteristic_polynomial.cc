@@ -24,8 +24,7 @@ inline Complex fast_log(Complex z) {
 }
 inline Complex fast_div(Complex a, Complex b) {
   const double d = b.real() * b.real() + b.imag() * b.imag();
-  return {(a.real() * b.real() + a.imag() * b.imag()) / d,
-          (a.imag() * b.real() - a.real() * b.imag()) / d};
+  return {(a.real() * b.real() + a.imag() * b.imag()) / d, (a.imag() * b.real() - a.real() * b.imag()) / d};
 }
 
 // z^n by binary powering: about 2 log2(n) products, relative error ~ log2(n) eps.
@@ -109,8 +108,7 @@ bool finite(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag(
 // after that step is about (n / |lambda|) 1e-20, below rounding. Clustered or multiple roots,
 // where convergence is only linear, are caught by the validation of the whole root set.
 template <typename Step>
-Complex polish(const FourTermPolynomial& p, Complex lambda, int max_iter, Step step_of,
-               bool* converged) {
+Complex polish(const FourTermPolynomial& p, Complex lambda, int max_iter, Step step_of, bool* converged) {
   for (int it = 0; it < max_iter; ++it) {
     const Complex step = step_of(p, lambda);
     if (!finite(step)) break;
@@ -296,8 +294,8 @@ Complex FourTermPolynomial::operator()(Complex lambda) const {
   return (lambda - E) * (power(lambda, n) - c) - K * power(lambda, n);
 }
 
-FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, double kf,
-                                             double kl, double turn_angle) {
+FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, double kf, double kl,
+                                             double turn_angle) {
   require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
   require_finite("k_f", kf);
   require_finite("k_l", kl);
@@ -310,9 +308,7 @@ FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, d
   return p;
 }
 
-PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p) {
-  return polynomial_spectrum(p, true);
-}
+PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p) { return polynomial_spectrum(p, true); }
 
 namespace {
 // The roots of p into out.roots (and out.method, out.max_backward_error).
@@ -327,7 +323,8 @@ void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpe
     out.roots = companion_roots(p);
     out.method = "companion";
     for (auto& r : out.roots) r = polish_plain(p, r, 3);
-    for (const auto& r : out.roots) out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
+    for (const auto& r : out.roots)
+      out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
   } else {
     bool converged = false, home = false;
     out.roots = newton_roots(p, false, &converged, &home);
@@ -341,9 +338,8 @@ void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpe
       out.method = "homotopy";
       if (!validate(p, out.roots, out.max_backward_error)) {
         if (n > kAberthLimit) {
-          throw NumericalError("polynomial route: roots failed validation for n = " +
-                               std::to_string(n) + " (backward error " +
-                               std::to_string(out.max_backward_error) + ")");
+          throw NumericalError("polynomial route: roots failed validation for n = " + std::to_string(n) +
+                               " (backward error " + std::to_string(out.max_backward_error) + ")");
         }
         out.roots = aberth_roots(p);
         out.method = "aberth";
@@ -355,7 +351,8 @@ void find_roots(const FourTermPolynomial& p, bool backward_errors, PolynomialSpe
     }
   }
   if (backward_errors && (out.method == "newton" || out.method == "newton-log")) {
-    for (const auto& r : out.roots) out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
+    for (const auto& r : out.roots)
+      out.max_backward_error = std::max(out.max_backward_error, backward_error(p, r));
   }
 }
 
@@ -397,7 +394,8 @@ double spectral_radius_uncertainty(const FourTermPolynomial& p, const std::vecto
       dp = modulus((n + 1.0) * ln - n * a * ln / l - p.c);
     }
     const double first_order = dp > 0.0 ? eta * S / dp : std::numeric_limits<double>::infinity();
-    const double dlambda = std::min(first_order, std::sqrt(eta) * std::max(1.0, ml));  // an absolute change of lambda
+    const double dlambda =
+        std::min(first_order, std::sqrt(eta) * std::max(1.0, ml));  // an absolute change of lambda
     const double rel = n * dlambda / ml + rounding;  // relative uncertainty of |mu| = |lambda|^n
     const double mu = std::pow(ml, n);
     if (std::isfinite(mu)) worst = std::max(worst, 2.0 * rel * mu);  // an overflowing mu is far from 1

@@ -23,10 +23,10 @@ namespace oilc {
 
 struct FourTermPolynomial {
   int n = 1;
-  double E = 0.0;  /**< e^{-k_xi T} */
-  Complex c;       /**< (k_f - k_l) e^{i theta} */
-  Complex K;       /**< k_l zeta E w_n e^{i theta} */
-  Complex rotation{1.0, 0.0};  /**< e^{i theta}; the eigenvalues are lambda^n / rotation */
+  double E = 0.0;             /**< e^{-k_xi T} */
+  Complex c;                  /**< (k_f - k_l) e^{i theta} */
+  Complex K;                  /**< k_l zeta E w_n e^{i theta} */
+  Complex rotation{1.0, 0.0}; /**< e^{i theta}; the eigenvalues are lambda^n / rotation */
 
   /// p(lambda).
   Complex operator()(Complex lambda) const;
@@ -34,14 +34,14 @@ struct FourTermPolynomial {
 
 /// The polynomial for constant gains (k_f, k_l) with the analysis terminal; `turn_angle`
 /// theta = Delta alpha for the isotropic planar model (0 for one axis).
-FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, double kf,
-                                             double kl, double turn_angle = 0.0);
+FourTermPolynomial characteristic_polynomial(const WaypointInterval& w, int n, double kf, double kl,
+                                             double turn_angle = 0.0);
 
 struct PolynomialSpectrum {
-  std::vector<Complex> roots;        /**< the n+1 roots lambda of p */
-  std::vector<Complex> eigenvalues;  /**< mu = lambda^n / rotation, eigenvalues of A */
-  std::string method;  /**< closed-form | companion | newton | newton-log | homotopy | aberth */
-  double max_backward_error = 0.0;   /**< max |p(lambda)| / (sum of |terms|) over the roots */
+  std::vector<Complex> roots;       /**< the n+1 roots lambda of p */
+  std::vector<Complex> eigenvalues; /**< mu = lambda^n / rotation, eigenvalues of A */
+  std::string method;               /**< closed-form | companion | newton | newton-log | homotopy | aberth */
+  double max_backward_error = 0.0;  /**< max |p(lambda)| / (sum of |terms|) over the roots */
 };
 
 /// All n+1 roots, by Newton's method from the roots of the K = 0 polynomial (O(n)), checked a

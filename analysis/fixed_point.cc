@@ -15,8 +15,8 @@ double disturbance_of_force(double force, double b, double mass) {
   return -b * b * force / mass;
 }
 
-VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, double kl,
-                                   ErrorSignal mode, double d) {
+VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, double kl, ErrorSignal mode,
+                                   double d) {
   const WaypointInterval w = waypoint_interval(T, b, kxi);
   require_finite("d", d);
   if (kl == 0.0) throw InputError("k_l", "(3.72) divides by k_l: must be non-zero");

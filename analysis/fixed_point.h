@@ -21,11 +21,11 @@ struct VrpOffsets {
 };
 
 /// (3.65)-(3.73) with v_d = xi_d = 0 (deviations): the thesis's phi, kappa, psi, varpi, eta,
-/// e (the "rho with a tail" of (3.72), read as in docs/thesis-claims.md) and F, then (3.72) for v_m and (3.73) for
-/// v_c. In the measured mode v_c follows from v_m - d; in the commanded mode v_m = v_c + d.
+/// e (the "rho with a tail" of (3.72), read as in docs/thesis-claims.md) and F, then (3.72) for v_m and
+/// (3.73) for v_c. In the measured mode v_c follows from v_m - d; in the commanded mode v_m = v_c + d.
 /// InputError when eta = 1 (no fixed point).
-VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, double kl,
-                                   ErrorSignal mode, double d);
+VrpOffsets closed_form_fixed_point(double T, double b, double kxi, double kf, double kl, ErrorSignal mode,
+                                   double d);
 
 struct FixedPoint {
   Eigen::VectorXd state;                /**< s* = (x, u_0, ..., u_{n-1}) at the iteration start */

@@ -21,8 +21,15 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
   auto from_simulation = [](const std::string& key) { return simulation_parameter(key); };
   auto interval = [](std::string key, const std::string& of, bool whole) {
     const ParameterSpec& s = simulation_parameter(of);
-    return ParameterSpec{std::move(key), T::kInterval, "", s.min, s.max, {}, s.unit,
-                         "uncertainty box: range of " + of + " (not given: the nominal value)", whole};
+    return ParameterSpec{std::move(key),
+                         T::kInterval,
+                         "",
+                         s.min,
+                         s.max,
+                         {},
+                         s.unit,
+                         "uncertainty box: range of " + of + " (not given: the nominal value)",
+                         whole};
   };
   static const std::vector<ParameterSpec> specs = {
       real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS"),
@@ -30,11 +37,21 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
       real("walking.dt_ilc", d::kIlcInterval, 1e-5, 10.0, "s", "ILC update interval dt_ILC"),
       real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b"),
       real("model.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi"),
-      real("learning.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "", "forgetting factor in SS"),
-      real("learning.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "", "forgetting factor in DS"),
-      real("learning.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain, sagittal"),
-      real("learning.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain, lateral"),
-      ParameterSpec{"learning.mode", T::kChoice, "measured", 0, 0, {"measured", "commanded"}, "",
+      real("learning.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+           limits::kConfiguredForgettingFactor, "", "forgetting factor in SS"),
+      real("learning.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+           limits::kConfiguredForgettingFactor, "", "forgetting factor in DS"),
+      real("learning.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain,
+           limits::kConfiguredLearningGain, "", "learning gain, sagittal"),
+      real("learning.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
+           limits::kConfiguredLearningGain, "", "learning gain, lateral"),
+      ParameterSpec{"learning.mode",
+                    T::kChoice,
+                    "measured",
+                    0,
+                    0,
+                    {"measured", "commanded"},
+                    "",
                     "error signal (the homogeneous matrix is the same for both)"},
       real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
       // The robot where it is not the model (the simulator's keys, docs/robustness.md).
@@ -57,9 +74,9 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
 IterationModel gain_file_model(const ParameterSet& p) {
   const double tss = p.real("walking.t_ss"), tds = p.real("walking.t_ds"), dt = p.real("walking.dt_ilc");
   const double t_iter = 2.0 * (tss + tds);
-  const long n = require_whole_multiple("walking.dt_ilc", t_iter, dt,
-                                        "2 (T_SS + T_DS) = " + std::to_string(t_iter) +
-                                            " s must be a whole multiple of it");
+  const long n = require_whole_multiple(
+      "walking.dt_ilc", t_iter, dt,
+      "2 (T_SS + T_DS) = " + std::to_string(t_iter) + " s must be a whole multiple of it");
   IterationModel m;
   m.n = static_cast<int>(n);
   m.t_iter = t_iter;
@@ -115,8 +132,8 @@ std::optional<UncertaintyBox> gain_file_uncertainty(const ParameterSet& p, const
   return box;
 }
 
-GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
-                        const RobustOptions& robust, SpectrumMethod method) {
+GainVerdict check_gains(const ParameterSet& p, double margin, int max_power, const RobustOptions& robust,
+                        SpectrumMethod method) {
   require_in_range("--margin", margin, 0.0, 1.0);
   GainVerdict v;
   v.model = gain_file_model(p);
@@ -130,8 +147,9 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power,
   } catch (const InputError& e) {
     // The library names the model's waypoint count; a gains file sets it with walking.dt_ilc.
     if (e.parameter() != "waypoints") throw;
-    throw InputError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
-                                           " waypoints: " + std::string(e.what()).substr(e.parameter().size() + 2));
+    throw InputError("walking.dt_ilc",
+                     "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
+                         " waypoints: " + std::string(e.what()).substr(e.parameter().size() + 2));
   } catch (const ResourceLimitError& e) {
     throw ResourceLimitError("walking.dt_ilc", "n = 2 (T_SS + T_DS) / dt_ILC = " + std::to_string(v.model.n) +
                                                    " waypoints: " + e.reason());

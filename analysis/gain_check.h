@@ -21,23 +21,22 @@ IterationModel gain_file_model(const ParameterSet& p);
 
 struct GainVerdict {
   IterationModel model;
-  SpectrumReport spectrum;    /**< at the nominal plant */
+  SpectrumReport spectrum; /**< at the nominal plant */
   double margin = 0.0;
   UncertaintyBox box;
-  std::optional<WorstCase> robust;  /**< over the box, when the file has one */
-  bool pass = false;          /**< rho <= 1 - margin and not marginal (the worst case with a box) */
+  std::optional<WorstCase> robust; /**< over the box, when the file has one */
+  bool pass = false;               /**< rho <= 1 - margin and not marginal (the worst case with a box) */
   /// The nominal rho lies within its numerical uncertainty of 1 (docs/lifted-model.md): the
   /// arithmetic cannot tell stable from unstable, and the check fails whatever the margin.
   bool marginal = false;
-  bool rule_says_stable = false;  /**< |k_f - k_l| < 1 for every k_f and k_l in the file */
+  bool rule_says_stable = false; /**< |k_f - k_l| < 1 for every k_f and k_l in the file */
 };
 
 /// Without an uncertainty block the verdict is the nominal rho's; with one, the worst case
 /// over the box must also be <= 1 - margin. `method` is the spectral route (auto in `oilc
 /// check`; the verdict must not depend on it).
 GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400,
-                        const RobustOptions& robust = {},
-                        SpectrumMethod method = SpectrumMethod::kAuto);
+                        const RobustOptions& robust = {}, SpectrumMethod method = SpectrumMethod::kAuto);
 
 /// The `uncertainty:` block of a gains file, empty when the file has none; a range the block
 /// does not give holds that error at `nominal`'s value. `with_file_model`: the box goes with

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <exception>
+#include <nlopt.hpp>
 #include <sstream>
 #include <stdexcept>
-#include <nlopt.hpp>
 
 #include "analysis/gain_check.h"
 #include "model/errors.h"
@@ -44,7 +44,8 @@ void require_range_within_key(const std::string& option, double lo, double hi, c
   got << lo << ":" << hi;
   if (!(lo < hi)) throw InputError(option, "needs FROM < TO, got " + got.str());
   if (lo < spec->min || hi > spec->max) {
-    throw InputError(option, "must lie within " + spec->allowed() + " (the range of " + key + "), got " + got.str());
+    throw InputError(option,
+                     "must lie within " + spec->allowed() + " (the range of " + key + "), got " + got.str());
   }
 }
 
@@ -82,7 +83,8 @@ TuningResult tune_gains(const TuningSpec& s) {
     auto not_evaluable = [&](double t) {
       std::ostringstream os;
       os.precision(12);
-      os << "T_iter = " << t << " s (n = " << std::lround(t / s.dt_ilc) << " waypoints) cannot be evaluated: ";
+      os << "T_iter = " << t << " s (n = " << std::lround(t / s.dt_ilc)
+         << " waypoints) cannot be evaluated: ";
       return os.str();
     };
     for (double t : s.t_iters) {
@@ -91,7 +93,8 @@ TuningResult tune_gains(const TuningSpec& s) {
       try {
         worst_case_radius(one, kl0, kf0);
       } catch (const InputError& e) {
-        throw InputError("--t-iter", not_evaluable(t) + std::string(e.what()).substr(e.parameter().size() + 2));
+        throw InputError("--t-iter",
+                         not_evaluable(t) + std::string(e.what()).substr(e.parameter().size() + 2));
       } catch (const ResourceLimitError& e) {
         throw ResourceLimitError("--t-iter", not_evaluable(t) + e.reason());
       }

@@ -32,8 +32,8 @@ struct TuningSpec {
 
 struct TuningResult {
   double kl = 0.0, kf_ds = 0.0;
-  double worst_rho = 0.0;                 /**< the objective at the optimum */
-  std::vector<double> rho_per_t_iter;     /**< rho at each T_iter */
+  double worst_rho = 0.0;             /**< the objective at the optimum */
+  std::vector<double> rho_per_t_iter; /**< rho at each T_iter */
   int evaluations = 0;
   std::string algorithm;
 };

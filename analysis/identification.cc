@@ -21,7 +21,7 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
   c.walk.single_support = e.t_iter / 2.0 - c.walk.double_support;
   c.walk.step_length = 0.0;
   c.walk.step_lateral = 0.0;
-  c.walk.foot_separation = 0.0;  // every VRP waypoint at the same point: standing still
+  c.walk.foot_separation = 0.0;        // every VRP waypoint at the same point: standing still
   c.walk.iterations = iterations + 2;  // learning stops four phases before the end
   c.walk.start_transfer = c.walk.double_support;
   c.walk.stand_hold = 0.0;
@@ -46,7 +46,8 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
 std::vector<WaypointGains> standing_gains(const StandingExperiment& e) {
   const std::vector<bool> ss = single_support_pattern(e.n, e.t_iter, e.ds_share);
   std::vector<WaypointGains> g(static_cast<size_t>(e.n));
-  for (int j = 0; j < e.n; ++j) g[static_cast<size_t>(j)] = {ss[static_cast<size_t>(j)] ? e.kf_ss : e.kf_ds, e.kl};
+  for (int j = 0; j < e.n; ++j)
+    g[static_cast<size_t>(j)] = {ss[static_cast<size_t>(j)] ? e.kf_ss : e.kf_ds, e.kl};
   return g;
 }
 
@@ -115,7 +116,8 @@ Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, in
     const SimulationResult r = simulate(c, o);
     Eigen::VectorXd s(dim);
     s.head<2>() = to_frame * r.final_dcm_offset;
-    for (int m = 0; m < n; ++m) s.segment<2>(2 + 2 * m) = to_frame * r.final_deviations[static_cast<size_t>(m)];
+    for (int m = 0; m < n; ++m)
+      s.segment<2>(2 + 2 * m) = to_frame * r.final_deviations[static_cast<size_t>(m)];
     return s;
   };
   const Eigen::VectorXd unperturbed = run(-1);
@@ -124,8 +126,8 @@ Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, in
   return A;
 }
 
-SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double force_lateral,
-                                          double tolerance, int max_iterations) {
+SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double force_lateral, double tolerance,
+                                          int max_iterations) {
   require_finite("force_lateral", force_lateral);
   require_int_in_range("max_iterations", max_iterations, 2, 1000000);
   SimulatedFixedPoint out;
@@ -163,8 +165,8 @@ SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double fo
 
 namespace oilc {
 
-FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral,
-                                          double mass, bool run_simulation, double max_sim_dt) {
+FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
+                                          bool run_simulation, double max_sim_dt) {
   validate(m);
   require_finite("--force-lateral", force_lateral);
   // The robot's mass within the simulator's key robot.mass (the one home of that range), named
@@ -179,8 +181,9 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
     if (!(T >= dt_key.min && T <= dt_key.max)) {
       std::ostringstream os;
       os.precision(12);
-      os << "the closed-loop simulation needs T_iter / waypoints in " << dt_key.allowed() << " (the range of ilc.dt), got "
-         << m.t_iter << " s / " << m.n << " = " << T << " s; or pass --no-simulation";
+      os << "the closed-loop simulation needs T_iter / waypoints in " << dt_key.allowed()
+         << " (the range of ilc.dt), got " << m.t_iter << " s / " << m.n << " = " << T
+         << " s; or pass --no-simulation";
       throw InputError("--t-iter", os.str());
     }
   }
@@ -225,7 +228,8 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
       // A sampled model is simulated at its own period (the same loop); otherwise finely.
       e.dt_s = m.plant.sample_time > 0.0 ? m.plant.sample_time : T / std::ceil(T / max_sim_dt - 1e-9);
       // Enough iterations for rho^k to fall below 1e-12, within reason.
-      const int needed = static_cast<int>(std::ceil(std::log(1e-12) / std::log(std::max(out.spectral_radius, 1e-3)))) + 8;
+      const int needed =
+          static_cast<int>(std::ceil(std::log(1e-12) / std::log(std::max(out.spectral_radius, 1e-3)))) + 8;
       out.simulated = simulated_fixed_point(e, force_lateral, 1e-11, std::min(std::max(needed, 16), 4000));
       out.simulation_dt = e.dt_s;
       if (!out.simulated->converged) out.simulation_note = "simulation stopped before convergence";

@@ -19,16 +19,16 @@
 namespace oilc {
 
 struct StandingExperiment {
-  int n = 1;                /**< waypoints per iteration */
-  double t_iter = 2.4;      /**< iteration duration [s] */
-  double b = defaults::kTimeConstant;  /**< [s] */
-  double kxi = defaults::kDcmGain;     /**< [1/s] */
-  double mass = defaults::kMass;       /**< [kg] */
-  double kf_ss = 1.0, kf_ds = 1.0;  /**< forgetting factor in the SS / DS part of the iteration */
-  double kl = 1.0;          /**< learning gain (lateral) */
+  int n = 1;                          /**< waypoints per iteration */
+  double t_iter = 2.4;                /**< iteration duration [s] */
+  double b = defaults::kTimeConstant; /**< [s] */
+  double kxi = defaults::kDcmGain;    /**< [1/s] */
+  double mass = defaults::kMass;      /**< [kg] */
+  double kf_ss = 1.0, kf_ds = 1.0;    /**< forgetting factor in the SS / DS part of the iteration */
+  double kl = 1.0;                    /**< learning gain (lateral) */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  double dt_s = 1e-3;       /**< simulation step; T_iter / n must be a multiple of it [s] */
+  double dt_s = 1e-3; /**< simulation step; T_iter / n must be a multiple of it [s] */
   /// Share of DS in the iteration: T_DS = ds_share T_iter / 2 (thesis: 0.3 of 1.2 s = 0.25).
   double ds_share = 0.25;
   ModelErrors errors;              /**< the plant's errors (none: the learner's model) */
@@ -52,12 +52,12 @@ Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int ite
 /// turning by Delta alpha per iteration. Standing still (every VRP waypoint at one point) or,
 /// with a step length or a foot separation, a walk on the step plan.
 struct PlanarExperiment {
-  StandingExperiment base;     /**< timing, plant, k_f, mode, terminal, dt_s (its kl is unused) */
-  double kl_sagittal = 1.0;    /**< learning gain along the iteration frame's x axis */
-  double kl_lateral = 1.0;     /**< learning gain along its y axis */
-  double turn_angle = 0.0;     /**< Delta alpha per iteration [rad] */
-  double step_length = 0.0;    /**< sagittal advance per step [m]; 0 with no separation: standing */
-  double foot_separation = 0.0;  /**< [m] */
+  StandingExperiment base;      /**< timing, plant, k_f, mode, terminal, dt_s (its kl is unused) */
+  double kl_sagittal = 1.0;     /**< learning gain along the iteration frame's x axis */
+  double kl_lateral = 1.0;      /**< learning gain along its y axis */
+  double turn_angle = 0.0;      /**< Delta alpha per iteration [rad] */
+  double step_length = 0.0;     /**< sagittal advance per step [m]; 0 with no separation: standing */
+  double foot_separation = 0.0; /**< [m] */
 };
 
 /// The simulation configuration of the planar experiment for `iterations` iterations.
@@ -73,10 +73,10 @@ SimulationConfig planar_configuration(const PlanarExperiment& e, int iterations)
 Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, int iterations = 1);
 
 struct SimulatedFixedPoint {
-  VrpOffsets first_waypoint;     /**< at the first waypoint of the last iteration */
+  VrpOffsets first_waypoint; /**< at the first waypoint of the last iteration */
   std::vector<VrpOffsets> per_waypoint;
-  int iterations = 0;            /**< simulated until the change fell below the tolerance */
-  double last_change = 0.0;      /**< max |change| of the waypoint offsets in the last iteration [m] */
+  int iterations = 0;       /**< simulated until the change fell below the tolerance */
+  double last_change = 0.0; /**< max |change| of the waypoint offsets in the last iteration [m] */
   bool converged = false;
 };
 
@@ -89,20 +89,19 @@ struct IterationModel;
 
 /// The converged lateral VRP offsets at the first waypoint instant by every route that applies.
 struct FixedPointComparison {
-  double d = 0.0;                          /**< VRP disturbance -b^2 F / m [m] */
+  double d = 0.0; /**< VRP disturbance -b^2 F / m [m] */
   double spectral_radius = 0.0;
-  std::optional<VrpOffsets> closed_form;   /**< (3.72)/(3.73): n = 1, constant gains */
-  VrpOffsets lifted;                       /**< (I - A)^{-1} c */
-  std::optional<VrpOffsets> sparse;        /**< periodic steady state (analysis terminal) */
+  std::optional<VrpOffsets> closed_form; /**< (3.72)/(3.73): n = 1, constant gains */
+  VrpOffsets lifted;                     /**< (I - A)^{-1} c */
+  std::optional<VrpOffsets> sparse;      /**< periodic steady state (analysis terminal) */
   std::optional<SimulatedFixedPoint> simulated;
-  double simulation_dt = 0.0;              /**< [s] */
+  double simulation_dt = 0.0; /**< [s] */
   std::string simulation_note;
 };
 
 /// Standing still under a constant lateral force [N] on a robot of `mass` [kg]; the simulation
 /// uses the largest step <= max_sim_dt that divides T_iter / n.
-FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral,
-                                          double mass, bool run_simulation = true,
-                                          double max_sim_dt = 1e-4);
+FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
+                                          bool run_simulation = true, double max_sim_dt = 1e-4);
 
 }  // namespace oilc

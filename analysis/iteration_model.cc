@@ -203,7 +203,8 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
   if (reason == nullptr) reason = &ignored;
   std::string why_not;
   const bool mismatch = !m.plant.is_nominal();
-  const bool applies = mismatch ? mismatch_polynomial_applies(m, &why_not) : polynomial_route_applies(m, &why_not);
+  const bool applies =
+      mismatch ? mismatch_polynomial_applies(m, &why_not) : polynomial_route_applies(m, &why_not);
   const Route poly = mismatch ? Route::kMismatch : Route::kFourTerm;
   switch (method) {
     case SpectrumMethod::kDense:
@@ -224,8 +225,8 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
       }
       const long dim = iteration_matrix_dimension(m);
       if (dim >= kArnoldiMinDimension) {
-        *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) + " >= " +
-                  std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";
+        *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) +
+                  " >= " + std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";
         return Route::kArnoldi;
       }
       *reason = "auto: " + why_not;
@@ -279,8 +280,8 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       const ArnoldiSpectrum a = arnoldi_spectrum(m);
       r.eigenvalues = a.eigenvalues;
       r.rho_uncertainty = a.rho_uncertainty;
-      r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " + std::to_string(a.dimension) +
-                 " eigenvalues)";
+      r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " +
+                 std::to_string(a.dimension) + " eigenvalues)";
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
       // auto: the dense route, which fits.

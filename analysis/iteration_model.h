@@ -15,20 +15,20 @@
 namespace oilc {
 
 struct IterationModel {
-  int n = defaults::kWaypointsPerIteration;  /**< waypoints per iteration, T_iter / dt_ILC */
-  double t_iter = defaults::kIterationDuration;  /**< iteration duration 2 (T_SS + T_DS) [s] */
-  double ds_share = defaults::kDsShare;  /**< T_DS / (T_SS + T_DS) (thesis: 0.3 / 1.2) */
-  double b = defaults::kTimeConstant;  /**< [s] */
-  double kxi = defaults::kDcmGain;  /**< [1/s] */
-  double kf_ss = 1.0;        /**< forgetting factor in SS */
-  double kf_ds = 1.0;        /**< forgetting factor in DS */
-  double kl_sagittal = 1.0;  /**< learning gain, sagittal */
-  double kl_lateral = 1.0;   /**< learning gain, lateral */
-  double turn_angle = 0.0;   /**< Delta alpha per iteration [rad] */
+  int n = defaults::kWaypointsPerIteration;     /**< waypoints per iteration, T_iter / dt_ILC */
+  double t_iter = defaults::kIterationDuration; /**< iteration duration 2 (T_SS + T_DS) [s] */
+  double ds_share = defaults::kDsShare;         /**< T_DS / (T_SS + T_DS) (thesis: 0.3 / 1.2) */
+  double b = defaults::kTimeConstant;           /**< [s] */
+  double kxi = defaults::kDcmGain;              /**< [1/s] */
+  double kf_ss = 1.0;                           /**< forgetting factor in SS */
+  double kf_ds = 1.0;                           /**< forgetting factor in DS */
+  double kl_sagittal = 1.0;                     /**< learning gain, sagittal */
+  double kl_lateral = 1.0;                      /**< learning gain, lateral */
+  double turn_angle = 0.0;                      /**< Delta alpha per iteration [rad] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  bool planar = false;       /**< both axes (also implied by per-axis gains or turning) */
-  PlantMismatch plant;       /**< the robot where it is not the learner's model */
+  bool planar = false; /**< both axes (also implied by per-axis gains or turning) */
+  PlantMismatch plant; /**< the robot where it is not the learner's model */
 
   double waypoint_duration() const { return t_iter / n; }
   bool constant_gains() const { return kf_ss == kf_ds; }
@@ -74,12 +74,12 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not = nullptr);
 
 struct SpectrumReport {
-  std::vector<Complex> eigenvalues;  /**< sorted by decreasing modulus (arnoldi: the few largest only) */
+  std::vector<Complex> eigenvalues; /**< sorted by decreasing modulus (arnoldi: the few largest only) */
   double spectral_radius = 0.0;
-  std::string method;                /**< "dense" or "poly (<root finder>)" */
-  std::string reason;                /**< why that route */
-  std::optional<double> norm2;       /**< ||A||_2, when the matrix was built */
-  std::optional<TransientPeak> transient;  /**< absent when rho >= 1 (unbounded) */
+  std::string method;                     /**< "dense" or "poly (<root finder>)" */
+  std::string reason;                     /**< why that route */
+  std::optional<double> norm2;            /**< ||A||_2, when the matrix was built */
+  std::optional<TransientPeak> transient; /**< absent when rho >= 1 (unbounded) */
   /// Numerical uncertainty of spectral_radius from the route's error: the polynomial route's
   /// backward errors (spectral_radius_uncertainty), dim eps ||A||_F for the dense route, a
   /// heuristic dim eps max(1, rho) for the mismatch polynomial, the dominant Ritz pair's
@@ -91,8 +91,8 @@ struct SpectrumReport {
 
 struct SpectrumOptions {
   SpectrumMethod method = SpectrumMethod::kAuto;
-  bool norms = true;      /**< also ||A||_2 and the transient peak (build the matrix) */
-  int max_power = 400;    /**< powers searched for the transient peak */
+  bool norms = true;   /**< also ||A||_2 and the transient peak (build the matrix) */
+  int max_power = 400; /**< powers searched for the transient peak */
 };
 
 SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& options = {});
@@ -128,6 +128,7 @@ constexpr double kMarginalScreen = 1e-6;
 
 /// The spectral radius with the marginal flag, by the route of spectral_radius_of: the sweeps'
 /// verdicts (region's marginal cells, boundary's stable stretches) go through here.
-RadiusEstimate spectral_radius_estimate(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
+RadiusEstimate spectral_radius_estimate(const IterationModel& m,
+                                        SpectrumMethod method = SpectrumMethod::kAuto);
 
 }  // namespace oilc

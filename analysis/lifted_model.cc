@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "model/errors.h"
-#include "model/limits.h"
 #include "model/geometry.h"
+#include "model/limits.h"
 #include "model/trajectory.h"
 
 namespace oilc {
@@ -20,8 +20,8 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 /// states. With `affine`, the last column carries the response to the disturbance.
 class StepPropagator {
  public:
-  StepPropagator(int n, int axes, const WaypointInterval& w, const ReferenceWeights& rw,
-                 ErrorSignal mode, bool affine, const Eigen::VectorXd& disturbance)
+  StepPropagator(int n, int axes, const WaypointInterval& w, const ReferenceWeights& rw, ErrorSignal mode,
+                 bool affine, const Eigen::VectorXd& disturbance)
       : n_(n), a_(axes), w_(w), rw_(rw), mode_(mode), affine_(affine), d_(disturbance) {
     const int dim = a_ * (n_ + 1);
     S_ = RowMatrix::Identity(dim, dim + (affine_ ? 1 : 0));
@@ -54,7 +54,7 @@ class StepPropagator {
     if (affine_ && mode_ == ErrorSignal::kMeasured) {
       u_new.col(cols - 1) -= g.R * g.K * d_;  // m = c + d (3.25)
     }
-    r_after.noalias() += rw_.after[n_] * u_new;    // (3.29)
+    r_after.noalias() += rw_.after[n_] * u_new;  // (3.29)
     r_next.noalias() += rw_.before[n_ - 1] * u_new;
     RowMatrix x_next = r_next + w_.E * (x - r_after);  // (3.32)
     if (affine_) {
@@ -76,9 +76,7 @@ class StepPropagator {
   }
 
  private:
-  RowMatrix::RowsBlockXpr block(int m) {
-    return S_.middleRows(a_ * (1 + (offset_ + m) % n_), a_);
-  }
+  RowMatrix::RowsBlockXpr block(int m) { return S_.middleRows(a_ * (1 + (offset_ + m) % n_), a_); }
 
   int n_, a_;
   WaypointInterval w_;
@@ -101,8 +99,8 @@ template <typename V>
 const typename V::value_type& per_waypoint(const V& v, int j, const char* name, int n) {
   if (v.size() == 1) return v.front();
   if (static_cast<int>(v.size()) != n) {
-    throw InputError(name, "needs 1 or n = " + std::to_string(n) + " entries, got " +
-                               std::to_string(v.size()));
+    throw InputError(name,
+                     "needs 1 or n = " + std::to_string(n) + " entries, got " + std::to_string(v.size()));
   }
   return v[static_cast<size_t>(j)];
 }
@@ -150,8 +148,7 @@ ReferenceWeights reference_weights(const WaypointInterval& w, int n, TerminalAnc
   return rw;
 }
 
-Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf,
-                                                double kl) {
+Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf, double kl) {
   validate(1, T, b, kxi);
   const double r = b / T, g = std::exp(-T / b);
   const double alpha = 1 - r + r * g, beta = r - (1 + r) * g, gamma = g;  // (3.21)
@@ -167,8 +164,7 @@ Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, 
 }
 
 namespace {
-AffineIterationMap propagate(const LiftedSpec& s, bool affine, double d, int steps_from,
-                             int steps) {
+AffineIterationMap propagate(const LiftedSpec& s, bool affine, double d, int steps_from, int steps) {
   validate(s.n, s.T, s.b, s.kxi);
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
@@ -205,7 +201,8 @@ std::vector<double> commanded_offsets_along(const LiftedSpec& s, const Eigen::Ve
   validate(s.n, s.T, s.b, s.kxi);
   require_finite("disturbance", d);
   if (state.size() != s.n + 1) {
-    throw InputError("state", "needs n + 1 = " + std::to_string(s.n + 1) + " entries, got " + std::to_string(state.size()));
+    throw InputError("state", "needs n + 1 = " + std::to_string(s.n + 1) + " entries, got " +
+                                  std::to_string(state.size()));
   }
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);

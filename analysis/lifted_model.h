@@ -13,21 +13,21 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "model/learner.h"
 #include "model/defaults.h"
+#include "model/learner.h"
 
 namespace oilc {
 
 /// Everything about one waypoint interval of duration T that the step map needs.
 struct WaypointInterval {
-  double T;      /**< waypoint duration [s] */
-  double b;      /**< DCM time constant [s] */
-  double kxi;    /**< DCM gain [1/s] */
-  double alpha;  /**< (3.21) */
-  double beta;   /**< (3.21) */
-  double gamma;  /**< (3.21), e^{-T/b} */
-  double E;      /**< e^{-k_xi T}, DCM error decay over one interval (3.32) */
-  double zeta;   /**< 1 + k_xi b (3.27) */
+  double T;     /**< waypoint duration [s] */
+  double b;     /**< DCM time constant [s] */
+  double kxi;   /**< DCM gain [1/s] */
+  double alpha; /**< (3.21) */
+  double beta;  /**< (3.21) */
+  double gamma; /**< (3.21), e^{-T/b} */
+  double E;     /**< e^{-k_xi T}, DCM error decay over one interval (3.32) */
+  double zeta;  /**< 1 + k_xi b (3.27) */
 
   /// Weight of waypoint k+m in the learned DCM at waypoint k: w_0 = alpha,
   /// w_m = (beta + gamma alpha) gamma^{m-1}: unrolled (2.8) recursion.
@@ -40,16 +40,16 @@ struct WaypointInterval {
 WaypointInterval waypoint_interval(double T, double b, double kxi);
 
 struct WaypointGains {
-  double kf = 1.0;  /**< forgetting factor at this waypoint [-] */
-  double kl = 1.0;  /**< learning gain at this waypoint [-] */
+  double kf = 1.0; /**< forgetting factor at this waypoint [-] */
+  double kl = 1.0; /**< learning gain at this waypoint [-] */
 };
 
 /// One axis (the straight-walking model of Section 3.2).
 struct LiftedSpec {
-  int n = 1;          /**< waypoints per iteration */
-  double T = 2.4;     /**< waypoint duration T = T_iter / n [s] */
-  double b = defaults::kTimeConstant;  /**< [s] */
-  double kxi = defaults::kDcmGain;     /**< [1/s] */
+  int n = 1;                          /**< waypoints per iteration */
+  double T = 2.4;                     /**< waypoint duration T = T_iter / n [s] */
+  double b = defaults::kTimeConstant; /**< [s] */
+  double kxi = defaults::kDcmGain;    /**< [1/s] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
   /// One entry (constant gains) or n entries (waypoint j of the iteration uses gains[j]).
@@ -63,12 +63,12 @@ struct PlanarLiftedSpec {
   double T = 2.4;
   double b = defaults::kTimeConstant;
   double kxi = defaults::kDcmGain;
-  double turn_angle = 0.0;  /**< Delta alpha per iteration [rad] */
+  double turn_angle = 0.0; /**< Delta alpha per iteration [rad] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  std::vector<double> kf{1.0};           /**< 1 or n entries */
-  std::vector<double> kl_sagittal{1.0};  /**< 1 or n entries */
-  std::vector<double> kl_lateral{1.0};   /**< 1 or n entries */
+  std::vector<double> kf{1.0};          /**< 1 or n entries */
+  std::vector<double> kl_sagittal{1.0}; /**< 1 or n entries */
+  std::vector<double> kl_lateral{1.0};  /**< 1 or n entries */
 };
 
 /// Gains of one step in the plane of the model: u_new = R (k_f u_0 - K e) (3.23), (3.41), with
@@ -90,13 +90,12 @@ StepGains step_gains(const PlanarLiftedSpec& spec, int k);
 Eigen::MatrixXd in_next_iteration_frame(Eigen::MatrixXd A, double turn_angle);
 
 struct AffineIterationMap {
-  Eigen::MatrixXd A;  /**< homogeneous part */
-  Eigen::VectorXd c;  /**< response to the constant disturbance */
+  Eigen::MatrixXd A; /**< homogeneous part */
+  Eigen::VectorXd c; /**< response to the constant disturbance */
 };
 
 /// The 2 x 2 matrix of (3.34) from a1..a4 of (3.27) and (3.33), as the thesis writes them.
-Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf,
-                                                double kl);
+Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf, double kl);
 
 /// The step map M of one waypoint (docs/lifted-model.md), (n+1) x (n+1).
 Eigen::MatrixXd step_map(const LiftedSpec& spec, int waypoint);

@@ -43,9 +43,9 @@ DcmLog read_dcm_log(const std::string& path) {
     }
   }
   out.has_com = column.count("x_x") > 0 && column.count("x_y") > 0;
-  const std::vector<std::string> names = out.has_com
-      ? std::vector<std::string>{"t", "v_c_x", "v_c_y", "xi_x", "xi_y", "x_x", "x_y"}
-      : std::vector<std::string>{"t", "v_c_x", "v_c_y", "xi_x", "xi_y"};
+  const std::vector<std::string> names =
+      out.has_com ? std::vector<std::string>{"t", "v_c_x", "v_c_y", "xi_x", "xi_y", "x_x", "x_y"}
+                  : std::vector<std::string>{"t", "v_c_x", "v_c_y", "xi_x", "xi_y"};
   std::vector<int> idx;
   for (const std::string& name : names) {
     auto it = column.find(name);
@@ -125,7 +125,8 @@ void check_finite_start(ceres::Problem& problem, const DcmLog& log,
                       ": the one-step prediction overflows (values out of any physical range?)");
     }
   }
-  if (!std::isfinite(cost)) refuse(log, "the sum of squared residuals overflows (values out of any physical range?)");
+  if (!std::isfinite(cost))
+    refuse(log, "the sum of squared residuals overflows (values out of any physical range?)");
 }
 
 ceres::Solver::Summary solve(ceres::Problem& problem) {
@@ -148,7 +149,8 @@ void check_converged(const ceres::Solver::Summary& summary, const double* parame
                      const std::string& what) {
   if (summary.termination_type != ceres::CONVERGENCE) {
     throw NumericalError(what + ": Ceres did not converge (" +
-                         ceres::TerminationTypeToString(summary.termination_type) + ": " + summary.message + ")");
+                         ceres::TerminationTypeToString(summary.termination_type) + ": " + summary.message +
+                         ")");
   }
   for (int i = 0; i < size; ++i) {
     if (!std::isfinite(parameters[i])) throw NumericalError(what + ": Ceres returned a non-finite parameter");
@@ -175,7 +177,8 @@ Eigen::MatrixXd checked_covariance(ceres::Problem& problem, double* parameters, 
     for (int c = 0; c < j.cols(); ++c) {
       const double norm = j.col(c).norm();
       if (!(norm > 0.0) || !std::isfinite(norm)) {
-        refuse(log, "does not excite the model enough to identify " + what + " (" + names[static_cast<size_t>(c)] +
+        refuse(log, "does not excite the model enough to identify " + what + " (" +
+                        names[static_cast<size_t>(c)] +
                         " has no effect on the prediction: its regressor is zero)");
       }
       j.col(c) /= norm;
@@ -194,7 +197,8 @@ Eigen::MatrixXd checked_covariance(ceres::Problem& problem, double* parameters, 
   ceres::Covariance covariance(co);
   std::vector<std::pair<const double*, const double*>> blocks = {{parameters, parameters}};
   if (!covariance.Compute(blocks, &problem)) {
-    refuse(log, "does not excite the model enough to identify " + what + " (Ceres' covariance is rank-deficient)");
+    refuse(log,
+           "does not excite the model enough to identify " + what + " (Ceres' covariance is rank-deficient)");
   }
   Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(size, size);
   covariance.GetCovarianceBlock(parameters, parameters, c.data());
@@ -235,19 +239,21 @@ DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to
   double p[3] = {b_initial, 0.0, 0.0};  // b, d_x, d_y
   ceres::Problem problem;
   for (size_t i = first; i < last; ++i) {
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DcmStep, 2, 3>(new DcmStep(s[i], s[i + 1])), nullptr, p);
+    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<DcmStep, 2, 3>(new DcmStep(s[i], s[i + 1])),
+                             nullptr, p);
   }
   problem.SetParameterLowerBound(p, 0, range.min);
   problem.SetParameterUpperBound(p, 0, range.max);
-  check_finite_start(problem, log, [&](int i) -> const LogSample& { return s[first + 1 + static_cast<size_t>(i)]; }, 2);
+  check_finite_start(
+      problem, log, [&](int i) -> const LogSample& { return s[first + 1 + static_cast<size_t>(i)]; }, 2);
   const ceres::Solver::Summary summary = solve(problem);
   check_converged(summary, p, 3, "b and d");
   if (p[0] <= range.min * (1.0 + 1e-9) || p[0] >= range.max * (1.0 - 1e-9)) {
     refuse(log, "the fitted b ran into the bound " + std::to_string(p[0]) +
                     " s of model.b: the log does not follow the DCM model");
   }
-  const Eigen::MatrixXd cov = checked_covariance(problem, p, 3, summary.final_cost, summary.num_residuals, log,
-                                                 "b and d", {"b", "d_x", "d_y"});
+  const Eigen::MatrixXd cov = checked_covariance(problem, p, 3, summary.final_cost, summary.num_residuals,
+                                                 log, "b and d", {"b", "d_x", "d_y"});
   DcmFit out;
   out.b = p[0];
   out.d = {p[1], p[2]};
@@ -336,7 +342,9 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
   require_int_in_range("--max-delay", o.max_delay, static_cast<long>(delay_range.min),
                        static_cast<long>(delay_range.max));
   if (!log.has_com) {
-    refuse(log, "has no columns x_x, x_y: the plant stage needs the CoM (--stage dcm fits b and d from t, v_c, xi)");
+    refuse(
+        log,
+        "has no columns x_x, x_y: the plant stage needs the CoM (--stage dcm fits b and d from t, v_c, xi)");
   }
   const double dt = check_sampling(log);
   const auto [first, last] = window(log, o.from, o.to);
@@ -344,8 +352,9 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
   {
     PlantProblem probe;
     build_plant_problem(probe, log, first, last, dt, o.b, 0, start);
-    check_finite_start(probe.problem, log,
-                       [&](int i) -> const LogSample& { return log.samples[first + 1 + static_cast<size_t>(i)]; }, 4);
+    check_finite_start(
+        probe.problem, log,
+        [&](int i) -> const LogSample& { return log.samples[first + 1 + static_cast<size_t>(i)]; }, 4);
   }
   PlantFit out;
   out.model_b = o.b;
@@ -373,13 +382,14 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
     build_plant_problem(fit, log, first, last, dt, o.b, 0, start);
     const ceres::Solver::Summary summary = solve(fit.problem);
     check_converged(summary, fit.p, 4, "the plant (kappa, lag, d)");
-    throw NumericalError("the plant (kappa, lag, d): Ceres converged at no delay 0.." + std::to_string(o.max_delay));
+    throw NumericalError("the plant (kappa, lag, d): Ceres converged at no delay 0.." +
+                         std::to_string(o.max_delay));
   }
   PlantProblem fit;
   build_plant_problem(fit, log, first, last, dt, o.b, out.delay_samples, best);
-  const Eigen::MatrixXd cov = checked_covariance(fit.problem, fit.p, 4, best_summary.final_cost,
-                                                 best_summary.num_residuals, log, "the plant (kappa, lag, d)",
-                                                 {"kappa", "the lag", "d_x", "d_y"});
+  const Eigen::MatrixXd cov =
+      checked_covariance(fit.problem, fit.p, 4, best_summary.final_cost, best_summary.num_residuals, log,
+                         "the plant (kappa, lag, d)", {"kappa", "the lag", "d_x", "d_y"});
   const double a = best[1], a_std = std::sqrt(cov(1, 1));
   out.kappa = best[0];
   out.kappa_std = std::sqrt(cov(0, 0));
@@ -401,8 +411,8 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
   if (!(out.kappa_std <= kMaxRelativeStd * out.kappa) || !(out.actuation_lag_std <= kMaxLagStd) ||
       !(out.d_std.maxCoeff() <= kMaxDisturbanceStd)) {
     refuse(log, "does not excite the model enough to identify the plant (standard deviations kappa " +
-                    std::to_string(out.kappa_std) + ", lag " + std::to_string(out.actuation_lag_std) + " s, d " +
-                    std::to_string(out.d_std.maxCoeff()) + " m)");
+                    std::to_string(out.kappa_std) + ", lag " + std::to_string(out.actuation_lag_std) +
+                    " s, d " + std::to_string(out.d_std.maxCoeff()) + " m)");
   }
   return out;
 }

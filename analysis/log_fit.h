@@ -22,17 +22,17 @@
 namespace oilc {
 
 struct LogSample {
-  double t;             /**< [s] */
-  Eigen::Vector2d v_c;  /**< commanded VRP, x and y [m] */
-  Eigen::Vector2d xi;   /**< measured DCM, x and y [m] */
-  Eigen::Vector2d x = Eigen::Vector2d::Zero();  /**< CoM, x and y [m] (if the log has it) */
-  long row = 0;         /**< line of the file (the header is line 1); 0 if not from a file */
+  double t;                                    /**< [s] */
+  Eigen::Vector2d v_c;                         /**< commanded VRP, x and y [m] */
+  Eigen::Vector2d xi;                          /**< measured DCM, x and y [m] */
+  Eigen::Vector2d x = Eigen::Vector2d::Zero(); /**< CoM, x and y [m] (if the log has it) */
+  long row = 0; /**< line of the file (the header is line 1); 0 if not from a file */
 };
 
 struct DcmLog {
-  std::string source;              /**< the file, for messages */
+  std::string source; /**< the file, for messages */
   std::vector<LogSample> samples;
-  bool has_com = false;            /**< columns x_x and x_y present */
+  bool has_com = false; /**< columns x_x and x_y present */
 };
 
 /// Reads the columns t, v_c_x, v_c_y, xi_x, xi_y and, if present, x_x, x_y of a CSV with a header
@@ -41,23 +41,23 @@ struct DcmLog {
 DcmLog read_dcm_log(const std::string& path);
 
 /// A parameter whose standard deviation exceeds these is not identified by the log.
-inline constexpr double kMaxRelativeStd = 0.1;       /**< of b and of kappa [-] */
-inline constexpr double kMaxDisturbanceStd = 0.05;   /**< of d [m] */
-inline constexpr double kMaxLagStd = 0.05;           /**< of the actuation lag [s] */
+inline constexpr double kMaxRelativeStd = 0.1;     /**< of b and of kappa [-] */
+inline constexpr double kMaxDisturbanceStd = 0.05; /**< of d [m] */
+inline constexpr double kMaxLagStd = 0.05;         /**< of the actuation lag [s] */
 /// Bounds of the fitted force scale kappa (a fit on a bound is refused) [-].
 inline constexpr double kKappaRange[2] = {0.2, 5.0};
 /// Smallest reciprocal condition number of the Jacobian with unit-length columns.
 inline constexpr double kMinJacobianConditioning = 1e-8;
 
 struct DcmFit {
-  double b = 0.0;                               /**< fitted time constant [s] */
-  double b_std = 0.0;                           /**< its standard deviation [s] */
-  Eigen::Vector2d d = Eigen::Vector2d::Zero();  /**< fitted VRP disturbance, x and y [m] */
-  Eigen::Vector2d d_std = Eigen::Vector2d::Zero();  /**< standard deviations [m] */
-  double rms = 0.0;                             /**< residual RMS of the one-step prediction [m] */
+  double b = 0.0;                                  /**< fitted time constant [s] */
+  double b_std = 0.0;                              /**< its standard deviation [s] */
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();     /**< fitted VRP disturbance, x and y [m] */
+  Eigen::Vector2d d_std = Eigen::Vector2d::Zero(); /**< standard deviations [m] */
+  double rms = 0.0;                                /**< residual RMS of the one-step prediction [m] */
   int samples = 0;
   int iterations = 0;
-  std::string summary;                          /**< Ceres' brief report */
+  std::string summary; /**< Ceres' brief report */
 };
 
 /// Fits b and d on the samples with from <= t <= to, starting at b_initial (which, like the
@@ -78,31 +78,31 @@ DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to
 // disturbance: a constant external force F on the true mass gives d = -b^2 F / m_true.
 
 struct PlantFitOptions {
-  double b = defaults::kTimeConstant;  /**< the model's b [s] (`--b`, range of model.b) */
-  double from = -std::numeric_limits<double>::infinity();  /**< window [s] */
+  double b = defaults::kTimeConstant;                     /**< the model's b [s] (`--b`, range of model.b) */
+  double from = -std::numeric_limits<double>::infinity(); /**< window [s] */
   double to = std::numeric_limits<double>::infinity();
-  int max_delay = 10;                  /**< delays tried 0..max_delay (`--max-delay`) [samples] */
+  int max_delay = 10; /**< delays tried 0..max_delay (`--max-delay`) [samples] */
 };
 
 struct PlantFit {
-  double model_b = 0.0;                 /**< b used for the velocity and the model [s] */
-  double dt = 0.0;                      /**< sample time of the log [s] */
-  double kappa = 1.0, kappa_std = 0.0;  /**< force scale x_dd = kappa f / b^2 [-] */
-  double actuation_lag = 0.0;           /**< tau [s] */
+  double model_b = 0.0;                /**< b used for the velocity and the model [s] */
+  double dt = 0.0;                     /**< sample time of the log [s] */
+  double kappa = 1.0, kappa_std = 0.0; /**< force scale x_dd = kappa f / b^2 [-] */
+  double actuation_lag = 0.0;          /**< tau [s] */
   /// Half the width of the image of a +- sigma_a under tau(a) = -dt / ln a (the delta method
   /// where that is linear; finite at tau = 0, where a lag far below dt is invisible) [s].
   double actuation_lag_std = 0.0;
   /// The lag as fitted: a = e^{-dt/tau} in [0, 1) and its standard deviation [-]. Intervals of
   /// tau are the images of intervals of a (tau(a) is steep near a = 0).
   double lag_coefficient = 0.0, lag_coefficient_std = 0.0;
-  int delay_samples = 0;                /**< the best K [control samples] */
-  std::vector<double> rms_per_delay;    /**< one-step RMS for K = 0..max_delay; inf if that fit failed [m] */
-  Eigen::Vector2d d = Eigen::Vector2d::Zero();      /**< constant VRP disturbance [m] */
-  Eigen::Vector2d d_std = Eigen::Vector2d::Zero();  /**< [m] */
-  double rms = 0.0;                     /**< one-step residual RMS of x and xi at the best K [m] */
-  int samples = 0;                      /**< samples in the window */
-  int iterations = 0;                   /**< Ceres iterations at the best K */
-  std::string summary;                  /**< Ceres' brief report at the best K */
+  int delay_samples = 0;             /**< the best K [control samples] */
+  std::vector<double> rms_per_delay; /**< one-step RMS for K = 0..max_delay; inf if that fit failed [m] */
+  Eigen::Vector2d d = Eigen::Vector2d::Zero();     /**< constant VRP disturbance [m] */
+  Eigen::Vector2d d_std = Eigen::Vector2d::Zero(); /**< [m] */
+  double rms = 0.0;                                /**< one-step residual RMS of x and xi at the best K [m] */
+  int samples = 0;                                 /**< samples in the window */
+  int iterations = 0;                              /**< Ceres iterations at the best K */
+  std::string summary;                             /**< Ceres' brief report at the best K */
 
   /// The mass error that gives kappa with height_error 0: 1 / kappa - 1, and its std.
   double mass_error_equivalent() const { return 1.0 / kappa - 1.0; }
@@ -115,9 +115,9 @@ struct PlantFit {
 PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
 
 /// The uncertainty box of a gains file from a plant fit: each estimate +- `sigmas` standard
-/// deviations (the lag: the image of a +- sigmas std), clipped to the range of its simulator key. kappa becomes a mass_error range
-/// (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are one force scale
-/// to the learning. The delay is the fitted integer, [K, K].
+/// deviations (the lag: the image of a +- sigmas std), clipped to the range of its simulator key. kappa
+/// becomes a mass_error range (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are
+/// one force scale to the learning. The delay is the fitted integer, [K, K].
 UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = 3.0);
 
 }  // namespace oilc

@@ -1,9 +1,9 @@
 #include "analysis/mismatch_model.h"
 
 #include <Eigen/LU>
-#include <unsupported/Eigen/MatrixFunctions>
 #include <cmath>
 #include <sstream>
+#include <unsupported/Eigen/MatrixFunctions>
 
 #include "model/defaults.h"
 #include "model/errors.h"
@@ -62,15 +62,19 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
 
 const char* measurement_name(MeasurementKind kind) {
   switch (kind) {
-    case MeasurementKind::kIdeal: return "ideal";
-    case MeasurementKind::kForceSensor: return "force-sensor";
-    case MeasurementKind::kDcmModel: return "dcm-model";
+    case MeasurementKind::kIdeal:
+      return "ideal";
+    case MeasurementKind::kForceSensor:
+      return "force-sensor";
+    case MeasurementKind::kDcmModel:
+      return "dcm-model";
   }
   return "ideal";
 }
 
 MeasurementKind parse_measurement(const std::string& name, const std::string& text) {
-  for (MeasurementKind k : {MeasurementKind::kIdeal, MeasurementKind::kForceSensor, MeasurementKind::kDcmModel}) {
+  for (MeasurementKind k :
+       {MeasurementKind::kIdeal, MeasurementKind::kForceSensor, MeasurementKind::kDcmModel}) {
     if (text == measurement_name(k)) return k;
   }
   throw InputError(name, "must be one of ideal | force-sensor | dcm-model, got '" + text + "'");
@@ -170,7 +174,7 @@ PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, 
   PlantOutput& m = out.measured;
   m.C = Eigen::RowVectorXd::Zero(P);
   switch (pl.measurement) {
-    case MeasurementKind::kIdeal:        // x - b^2 x_dd: the VRP of the total force
+    case MeasurementKind::kIdeal:          // x - b^2 x_dd: the VRP of the total force
     case MeasurementKind::kForceSensor: {  // (2.16): x - b^2 F_contact / m_model, blind to pushes
       const double scale = pl.measurement == MeasurementKind::kForceSensor ? 1.0 : 1.0 / mass;
       if (L.z >= 0) {
@@ -201,14 +205,14 @@ PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, 
 }
 
 // Sampled: the simulator's control loop, one sample at a time, on the columns of Y.
-void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInterval& w,
-                    Eigen::MatrixXd& Y, const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
+void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInterval& w, Eigen::MatrixXd& Y,
+                    const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
                     const Eigen::RowVectorXd& d) {
   const double b = w.b, zeta = w.zeta, dt = pl.sample_time;
   const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
   const Eigen::RowVectorXd x = Y.row(L.p), v = Y.row(L.q);
   const Eigen::RowVectorXd v_c = v_r + zeta * (x + b * v - xi_r);  // (3.3)
-  const Eigen::RowVectorXd target = h * (x - v_c);                  // (2.5), height error
+  const Eigen::RowVectorXd target = h * (x - v_c);                 // (2.5), height error
   Eigen::RowVectorXd realised = target;
   if (L.z >= 0) {
     Y.row(L.z) += (target - Y.row(L.z)) * (1.0 - std::exp(-dt / pl.actuation_lag));
@@ -225,8 +229,12 @@ void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInte
   const Eigen::RowVectorXd a = (realised - d) / (b * b * mass);
   Eigen::RowVectorXd v_m;
   switch (pl.measurement) {
-    case MeasurementKind::kIdeal: v_m = x - (realised - d) / mass; break;
-    case MeasurementKind::kForceSensor: v_m = x - realised; break;
+    case MeasurementKind::kIdeal:
+      v_m = x - (realised - d) / mass;
+      break;
+    case MeasurementKind::kForceSensor:
+      v_m = x - realised;
+      break;
     case MeasurementKind::kDcmModel: {
       const double g = 1.0 - std::exp(-2.0 * M_PI * pl.lowpass_cutoff * dt);
       Y.row(L.vf) += g * (v - Y.row(L.vf));
@@ -302,8 +310,8 @@ long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, i
   return static_cast<long>(axes) * (layout(plant, plant.sample_time > 0.0).size + n);
 }
 
-MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant,
-                                       const ReferenceWeights& rw, const Eigen::VectorXd& disturbance)
+MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw,
+                                       const Eigen::VectorXd& disturbance)
     : n_(n), a_(axes), P_(plant.size()), plant_(plant), rw_(rw), d_(disturbance) {
   if (d_.size() != 0 && d_.size() != a_) throw InputError("disturbance", "needs one entry per axis");
   const int dim = a_ * (P_ + n_);
@@ -323,9 +331,9 @@ void MismatchPropagator::step(const StepGains& g) {
   for (int j = 0; j < P_; ++j) {
     if (plant_.C(j) != 0.0) e.noalias() += plant_.C(j) * S_.middleRows(a_ * j, a_);
   }
-  if (d_.size()) e.col(cols - 1) += plant_.d_d * d_;  // the affine column
+  if (d_.size()) e.col(cols - 1) += plant_.d_d * d_;    // the affine column
   const RowMatrix u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
-  r_next.noalias() += rw_.before[n_ - 1] * u_new;        // r_{k+1}, the newest waypoint included
+  r_next.noalias() += rw_.before[n_ - 1] * u_new;       // r_{k+1}, the newest waypoint included
   const RowMatrix u1 = n_ >= 2 ? RowMatrix(S_.middleRows(u_row(1), a_)) : u_new;
   RowMatrix Y_next = RowMatrix::Zero(a_ * P_, cols);
   for (int j = 0; j < P_; ++j) {

@@ -33,16 +33,16 @@ struct PlantOutput {
 
 /// One waypoint interval of the plant, per axis (the plant is the same on both axes).
 struct PlantBlock {
-  std::vector<std::string> states;  /**< names of the entries of Y, in order */
-  Eigen::MatrixXd Phi;              /**< P x P */
-  Eigen::MatrixXd Gamma;            /**< P x 3: responses to u_k, u_{k+1}, r_{k+1} */
-  Eigen::VectorXd Gamma_d;          /**< P: response to a constant VRP disturbance d */
-  Eigen::RowVectorXd C;             /**< the learner's error signal read from Y */
-  double d_u = 0.0;                 /**< its feed-through of u_k */
-  double d_r = 0.0;                 /**< its feed-through of r_k */
-  double d_d = 0.0;                 /**< its feed-through of d */
-  PlantOutput measured;             /**< v_m - v_d as the learner's measurement reads it */
-  PlantOutput commanded;            /**< v_c - v_d */
+  std::vector<std::string> states; /**< names of the entries of Y, in order */
+  Eigen::MatrixXd Phi;             /**< P x P */
+  Eigen::MatrixXd Gamma;           /**< P x 3: responses to u_k, u_{k+1}, r_{k+1} */
+  Eigen::VectorXd Gamma_d;         /**< P: response to a constant VRP disturbance d */
+  Eigen::RowVectorXd C;            /**< the learner's error signal read from Y */
+  double d_u = 0.0;                /**< its feed-through of u_k */
+  double d_r = 0.0;                /**< its feed-through of r_k */
+  double d_d = 0.0;                /**< its feed-through of d */
+  PlantOutput measured;            /**< v_m - v_d as the learner's measurement reads it */
+  PlantOutput commanded;           /**< v_c - v_d */
   int size() const { return static_cast<int>(states.size()); }
 };
 
@@ -86,8 +86,7 @@ long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, i
 /// The mismatched iteration matrix (one axis, or the plane in the frame of the iteration), the
 /// product of the n step maps; state (Y, u_0..u_{n-1}).
 Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& spec, const PlantMismatch& plant);
-Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& spec,
-                                                 const PlantMismatch& plant);
+Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& spec, const PlantMismatch& plant);
 
 /// The affine iteration map of the mismatched loop under a constant lateral VRP disturbance d
 /// [m] (one axis): s_{i+1} = A s_i + c.
@@ -99,8 +98,8 @@ AffineIterationMap mismatch_affine_iteration_map(const LiftedSpec& spec, const P
 /// before it for a sampled loop). NumericalError when I - A is singular.
 struct MismatchFixedPoint {
   Eigen::VectorXd state;
-  double measured = 0.0;   /**< v_m - v_d [m] */
-  double commanded = 0.0;  /**< v_c - v_d [m] */
+  double measured = 0.0;  /**< v_m - v_d [m] */
+  double commanded = 0.0; /**< v_c - v_d [m] */
 };
 MismatchFixedPoint mismatch_fixed_point(const LiftedSpec& spec, const PlantMismatch& plant, double d);
 

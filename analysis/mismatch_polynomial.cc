@@ -40,7 +40,8 @@ Poly characteristic(const Eigen::MatrixXd& X) {
   using LMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
   using LComplex = std::complex<long double>;
   const Eigen::EigenSolver<LMatrix> es(X.cast<long double>(), false);
-  if (es.info() != Eigen::Success) throw NumericalError("mismatch polynomial: eigenvalues of the plant block failed");
+  if (es.info() != Eigen::Success)
+    throw NumericalError("mismatch polynomial: eigenvalues of the plant block failed");
   std::vector<LComplex> c{LComplex(1.0L)};
   for (Eigen::Index i = 0; i < X.rows(); ++i) {
     const LComplex r = es.eigenvalues()(i);
@@ -123,8 +124,12 @@ std::vector<Complex> initial_guesses(const SplitPolynomial& p) {
     while (hull.size() >= 2) {
       const auto& a = hull[hull.size() - 2];
       const auto& b = hull.back();
-      const double cross = (b.first - a.first) * (q.second - a.second) - (b.second - a.second) * (q.first - a.first);
-      if (cross >= 0.0) hull.pop_back(); else break;
+      const double cross =
+          (b.first - a.first) * (q.second - a.second) - (b.second - a.second) * (q.first - a.first);
+      if (cross >= 0.0)
+        hull.pop_back();
+      else
+        break;
     }
     hull.push_back(q);
   }
@@ -133,7 +138,8 @@ std::vector<Complex> initial_guesses(const SplitPolynomial& p) {
   for (size_t i = 0; i + 1 < hull.size(); ++i) {
     const int m = hull[i + 1].first - hull[i].first;
     const double r = std::exp((hull[i].second - hull[i + 1].second) / m);
-    for (int j = 0; j < m; ++j) z.push_back(std::polar(r, 2.0 * M_PI * (j + offset) / m + 0.1 * static_cast<double>(i)));
+    for (int j = 0; j < m; ++j)
+      z.push_back(std::polar(r, 2.0 * M_PI * (j + offset) / m + 0.1 * static_cast<double>(i)));
   }
   // Zero roots (leading zero coefficients of Q) are exact.
   for (int k = 0; k < (pts.empty() ? 0 : pts.front().first); ++k) z.push_back(0.0);
@@ -157,7 +163,8 @@ int SplitPolynomial::degree() const {
   return d;
 }
 
-SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval& w, int n, double kf, double kl) {
+SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval& w, int n, double kf,
+                                    double kl) {
   require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
   const Poly D = characteristic(b.Phi);
   Poly N[3];
@@ -167,7 +174,8 @@ SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval&
     N[i].pop_back();  // the monic terms cancel exactly
   }
   const long double g = w.gamma, c = w.beta + w.gamma * w.alpha;
-  const long double s0 = w.alpha, s1 = c - w.alpha * g, sn = -c * std::pow(g, static_cast<long double>(n - 1));
+  const long double s0 = w.alpha, s1 = c - w.alpha * g,
+                    sn = -c * std::pow(g, static_cast<long double>(n - 1));
   const long double kfl = kf, kll = kl;
   const Poly lam{0.0L, 1.0L}, one_minus{1.0L, -g};
   const Poly tail = add(mul(lam, N[2]), scale(b.d_r, D));  // lambda N_2 + d_r D
@@ -175,7 +183,8 @@ SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval&
   p.n = n;
   p.P_extended = add(mul(one_minus, D), scale(kll * sn, tail));
   const Poly learn = add(add(N[0], mul(lam, N[1])), scale(b.d_u, D));  // N_0 + lambda N_1 + d_u D
-  p.Q_extended = add(mul(one_minus, add(scale(-kfl, D), scale(kll, learn))), scale(kll, mul(tail, Poly{s0, s1})));
+  p.Q_extended =
+      add(mul(one_minus, add(scale(-kfl, D), scale(kll, learn))), scale(kll, mul(tail, Poly{s0, s1})));
   p.P.assign(p.P_extended.begin(), p.P_extended.end());
   p.Q.assign(p.Q_extended.begin(), p.Q_extended.end());
   p.spurious = 1.0 / g;
@@ -190,9 +199,12 @@ namespace {
 std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm);
 }  // namespace
 
-std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) { return find_roots(input, nullptr); }
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input) {
+  return find_roots(input, nullptr);
+}
 
-std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input, const std::vector<Complex>& warm) {
+std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input,
+                                               const std::vector<Complex>& warm) {
   return find_roots(input, &warm);
 }
 
@@ -210,9 +222,12 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
   for (double& c : p.Q) c = std::abs(c) <= 1e-14 * big ? 0.0 : c;
   const int N = p.degree();
   std::vector<Complex> z = initial_guesses(p);
-  if (static_cast<int>(z.size()) != N) throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
+  if (static_cast<int>(z.size()) != N)
+    throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
   if (warm != nullptr && warm->size() + 1 == z.size()) {
-    const auto zeros = [](const std::vector<Complex>& v) { return std::count(v.begin(), v.end(), Complex(0.0)); };
+    const auto zeros = [](const std::vector<Complex>& v) {
+      return std::count(v.begin(), v.end(), Complex(0.0));
+    };
     bool finite = true;
     for (const Complex& r : *warm) finite = finite && std::isfinite(r.real()) && std::isfinite(r.imag());
     if (finite && zeros(*warm) == zeros(z)) {
@@ -329,9 +344,11 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
   size_t spurious = z.size();
   double nearest = 1e300;
   for (size_t k = 0; k < z.size(); ++k) {
-    if (!std::isfinite(z[k].real()) || !std::isfinite(z[k].imag())) throw NumericalError("mismatch polynomial: a root is not finite");
+    if (!std::isfinite(z[k].real()) || !std::isfinite(z[k].imag()))
+      throw NumericalError("mismatch polynomial: a root is not finite");
     // The extended-precision backward error (powl) only where the double one does not pass.
-    if (z[k] != Complex(0.0) && !(backward_error(p, z[k]) <= 1e-10) && !(extended_backward_error(input, z[k]) <= 1e-10)) {
+    if (z[k] != Complex(0.0) && !(backward_error(p, z[k]) <= 1e-10) &&
+        !(extended_backward_error(input, z[k]) <= 1e-10)) {
       throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, z[k])));
     }
     const double d = std::abs(z[k] - p.spurious);
@@ -340,7 +357,8 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
       spurious = k;
     }
   }
-  if (!(nearest < 1e-7 * p.spurious)) throw NumericalError("mismatch polynomial: the root 1/gamma was not found");
+  if (!(nearest < 1e-7 * p.spurious))
+    throw NumericalError("mismatch polynomial: the root 1/gamma was not found");
   // Two guesses that converged to one simple root would leave another root out: the sum of
   // the roots (Vieta) tells. Multiple roots (repeated plant modes) pass.
   auto coefficient = [&p](int k) {

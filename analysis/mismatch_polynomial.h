@@ -21,24 +21,23 @@ namespace oilc {
 
 struct SplitPolynomial {
   int n = 1;
-  std::vector<double> P;  /**< coefficients, ascending powers */
-  std::vector<double> Q;  /**< coefficients, ascending powers */
+  std::vector<double> P; /**< coefficients, ascending powers */
+  std::vector<double> Q; /**< coefficients, ascending powers */
   /// The same in extended precision: the plant's poles cluster near 1, where the monomial
   /// coefficients cancel, so the roots are polished against these.
   std::vector<long double> P_extended, Q_extended;
-  double spurious = 1.0;  /**< 1/gamma, the root the factor (1 - gamma lambda) adds */
+  double spurious = 1.0; /**< 1/gamma, the root the factor (1 - gamma lambda) adds */
 
-  Complex operator()(Complex lambda) const;  /**< lambda^n P(lambda) + Q(lambda) */
+  Complex operator()(Complex lambda) const; /**< lambda^n P(lambda) + Q(lambda) */
   int degree() const;
 };
 
 /// The polynomial of the step map of `block` for constant gains (analysis terminal).
-SplitPolynomial mismatch_polynomial(const PlantBlock& block, const WaypointInterval& w, int n,
-                                    double kf, double kl);
+SplitPolynomial mismatch_polynomial(const PlantBlock& block, const WaypointInterval& w, int n, double kf,
+                                    double kl);
 
 /// det(lambda I - M) of the same step map, evaluated from the polynomial (for tests).
-Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointInterval& w,
-                                      Complex lambda);
+Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointInterval& w, Complex lambda);
 
 /// The n + P_plant roots that are eigenvalues of the step map, by Aberth-Ehrlich iteration
 /// from guesses on the circle |lambda|^n |P| = |Q| and at the roots of P and Q, validated a

@@ -28,8 +28,9 @@ class LateralLoop {
  public:
   LateralLoop(const IterationModel& m, double d, double impulse_vrp_std) : impulse_std_(impulse_vrp_std) {
     if (m.turn_angle != 0.0) {
-      throw InputError("turn-angle", "the noise analysis is per axis; turning couples the axes "
-                                     "(use --turn-angle 0)");
+      throw InputError("turn-angle",
+                       "the noise analysis is per axis; turning couples the axes "
+                       "(use --turn-angle 0)");
     }
     spec_ = lifted_spec(m);
     n_ = spec_.n;

@@ -25,39 +25,39 @@ namespace oilc {
 enum class NoiseMethod { kAuto, kDense, kIterative };
 
 struct NoiseOptions {
-  double sigma = 1e-3;           /**< std of the white noise on the learner's error signal [m] */
-  double disturbance = 0.0;      /**< constant lateral VRP disturbance d (-b^2 F / m) [m] */
+  double sigma = 1e-3;      /**< std of the white noise on the learner's error signal [m] */
+  double disturbance = 0.0; /**< constant lateral VRP disturbance d (-b^2 F / m) [m] */
   /// Random lateral touchdown impulses: std [N s] of the impulse at the first waypoint of every
   /// DS phase, modelled as a force pulse held over that waypoint interval (J / T) on the mass
   /// `mass`: a VRP disturbance of std b^2 J / (m T) for one interval. Exact for the simulator's
   /// `disturbance.impulse_duration` = dt_ILC; the repetitive mean impulse is not included.
   double touchdown_impulse_std = 0.0;
-  double mass = 77.5;            /**< [kg], for the impulses */
+  double mass = 77.5; /**< [kg], for the impulses */
   NoiseMethod method = NoiseMethod::kAuto;
-  double tolerance = 1e-12;      /**< relative change at which the routes stop */
-  int max_iterations = 100000;   /**< iterative route: learning iterations at most */
+  double tolerance = 1e-12;    /**< relative change at which the routes stop */
+  int max_iterations = 100000; /**< iterative route: learning iterations at most */
 };
 
 struct NoiseStatistics {
   int n = 0;
-  double sigma = 0.0;        /**< [m] */
-  double disturbance = 0.0;  /**< [m] */
-  double touchdown_impulse_std = 0.0;  /**< [N s] */
-  std::string method;        /**< "dense (Smith doubling)" or "iterative (step recursion)" */
-  int route_iterations = 0;  /**< doublings, or learning iterations of the recursion */
-  std::optional<double> spectral_radius;  /**< of the lateral iteration map (dense route) */
+  double sigma = 0.0;                    /**< [m] */
+  double disturbance = 0.0;              /**< [m] */
+  double touchdown_impulse_std = 0.0;    /**< [N s] */
+  std::string method;                    /**< "dense (Smith doubling)" or "iterative (step recursion)" */
+  int route_iterations = 0;              /**< doublings, or learning iterations of the recursion */
+  std::optional<double> spectral_radius; /**< of the lateral iteration map (dense route) */
   /// Per waypoint j of the iteration, at its instant before the update there [m]:
-  std::vector<double> rms_offset_per_waypoint;       /**< std of u_j = v_l - v_d */
-  std::vector<double> rms_commanded_per_waypoint;    /**< std of v_c - v_d */
-  std::vector<double> rms_measured_per_waypoint;     /**< std of v_m - v_d (the physical VRP) */
-  std::vector<double> mean_offset_per_waypoint;      /**< the fixed point's u_j under d */
-  std::vector<double> mean_commanded_per_waypoint;   /**< the fixed point's v_c - v_d */
-  std::vector<double> mean_measured_per_waypoint;    /**< the fixed point's v_m - v_d */
-  double rms_offset = 0.0;             /**< sqrt(mean_j Var u_j) [m] */
-  double rms_commanded_error = 0.0;    /**< sqrt(mean_j Var(v_c - v_d)) [m] */
-  double rms_measured_error = 0.0;     /**< sqrt(mean_j Var(v_m - v_d)) [m] */
-  double repetitive_residual = 0.0;    /**< mean_j |E(v_m - v_d)|: the fixed point's part of e_m [m] */
-  double stochastic_rms = 0.0;         /**< = rms_measured_error: the noise's part [m] */
+  std::vector<double> rms_offset_per_waypoint;     /**< std of u_j = v_l - v_d */
+  std::vector<double> rms_commanded_per_waypoint;  /**< std of v_c - v_d */
+  std::vector<double> rms_measured_per_waypoint;   /**< std of v_m - v_d (the physical VRP) */
+  std::vector<double> mean_offset_per_waypoint;    /**< the fixed point's u_j under d */
+  std::vector<double> mean_commanded_per_waypoint; /**< the fixed point's v_c - v_d */
+  std::vector<double> mean_measured_per_waypoint;  /**< the fixed point's v_m - v_d */
+  double rms_offset = 0.0;                         /**< sqrt(mean_j Var u_j) [m] */
+  double rms_commanded_error = 0.0;                /**< sqrt(mean_j Var(v_c - v_d)) [m] */
+  double rms_measured_error = 0.0;                 /**< sqrt(mean_j Var(v_m - v_d)) [m] */
+  double repetitive_residual = 0.0; /**< mean_j |E(v_m - v_d)|: the fixed point's part of e_m [m] */
+  double stochastic_rms = 0.0;      /**< = rms_measured_error: the noise's part [m] */
   /// mean_j E|v_m - v_d| with v_m - v_d Gaussian: the lateral e_m (3.14) at the waypoint
   /// instants, repetitive and stochastic parts together [m].
   double expected_e_m_lateral = 0.0;

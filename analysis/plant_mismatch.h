@@ -21,13 +21,13 @@ namespace oilc {
 inline constexpr double kShortestContinuousLag = 1e-6;
 
 struct PlantMismatch {
-  double mass_error = 0.0;     /**< true mass / model mass - 1 [-] */
-  double height_error = 0.0;   /**< CoM height estimate minus true height [m] */
-  double actuation_lag = 0.0;  /**< first-order lag of the contact force [s]; 0 = none */
-  int delay_samples = 0;       /**< pure delay of the contact force [samples of sample_time] */
-  MeasurementKind measurement = MeasurementKind::kIdeal;  /**< the learner's VRP measurement */
-  double lowpass_cutoff = 5.0; /**< cutoff of the dcm-model low-pass filters [Hz] */
-  double sample_time = 0.0;    /**< control period dt_s [s]; 0 = continuous time */
+  double mass_error = 0.0;    /**< true mass / model mass - 1 [-] */
+  double height_error = 0.0;  /**< CoM height estimate minus true height [m] */
+  double actuation_lag = 0.0; /**< first-order lag of the contact force [s]; 0 = none */
+  int delay_samples = 0;      /**< pure delay of the contact force [samples of sample_time] */
+  MeasurementKind measurement = MeasurementKind::kIdeal; /**< the learner's VRP measurement */
+  double lowpass_cutoff = 5.0;                           /**< cutoff of the dcm-model low-pass filters [Hz] */
+  double sample_time = 0.0;                              /**< control period dt_s [s]; 0 = continuous time */
 
   /// Whether the plant is the learner's model in continuous time: the nominal lifted model
   /// of Section 3.2 applies unchanged.
@@ -37,10 +37,10 @@ struct PlantMismatch {
 /// Where the robot may lie: a box of plant errors about a nominal plant (docs/robustness.md).
 /// Each range is [lo, hi]; a range with lo = hi is not uncertain.
 struct UncertaintyBox {
-  std::pair<double, double> mass_error{0.0, 0.0};     /**< [-] */
-  std::pair<double, double> height_error{0.0, 0.0};   /**< [m] */
-  std::pair<double, double> actuation_lag{0.0, 0.0};  /**< [s] */
-  std::pair<int, int> delay_samples{0, 0};            /**< [control samples] */
+  std::pair<double, double> mass_error{0.0, 0.0};    /**< [-] */
+  std::pair<double, double> height_error{0.0, 0.0};  /**< [m] */
+  std::pair<double, double> actuation_lag{0.0, 0.0}; /**< [s] */
+  std::pair<int, int> delay_samples{0, 0};           /**< [control samples] */
 
   /// No range has width: the box is one point.
   bool is_point() const;

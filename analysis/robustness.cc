@@ -98,8 +98,7 @@ void validate(const RobustOptions& o) {
   require_int_in_range("--quick-grid", o.quick_grid, 2, 20);
 }
 
-WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
-                     bool quick) {
+WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o, bool quick) {
   const bool refine = !quick;
   validate(o);
   std::vector<std::vector<double>> values;
@@ -107,7 +106,8 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
     const auto [lo, hi] = box.*e.range;
     values.push_back(grid_values(lo, hi, refine ? o.grid : o.quick_grid));
   }
-  const std::vector<int> delays = delay_values(box.delay_samples.first, box.delay_samples.second, o.delay_points);
+  const std::vector<int> delays =
+      delay_values(box.delay_samples.first, box.delay_samples.second, o.delay_points);
   long total = static_cast<long>(delays.size());
   for (const auto& v : values) total *= static_cast<long>(v.size());
   auto point = [&](long index) {
@@ -135,7 +135,8 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
     const long b1 = std::min(lines, b0 + block);
     tbb::parallel_for(b0, b1, [&](long l) {
       RootCache cache;
-      for (long i = l * line; i < (l + 1) * line; ++i) rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
+      for (long i = l * line; i < (l + 1) * line; ++i)
+        rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
     });
     if (show) std::cerr << "oilc robust: grid " << b1 * line << " / " << total << "\n";
   }
@@ -221,8 +222,10 @@ UncertaintyBox scaled_box(const PlantMismatch& nominal, const UncertaintyBox& bo
   }
   const ParameterSpec& delay = simulation_parameter("model.delay_samples");
   const double nom = nominal.delay_samples;
-  out.delay_samples = {static_cast<int>(std::clamp(std::floor(nom + s * (box.delay_samples.first - nom)), delay.min, delay.max)),
-                       static_cast<int>(std::clamp(std::ceil(nom + s * (box.delay_samples.second - nom)), delay.min, delay.max))};
+  out.delay_samples = {static_cast<int>(std::clamp(std::floor(nom + s * (box.delay_samples.first - nom)),
+                                                   delay.min, delay.max)),
+                       static_cast<int>(std::clamp(std::ceil(nom + s * (box.delay_samples.second - nom)),
+                                                   delay.min, delay.max))};
   return out;
 }
 
@@ -231,7 +234,8 @@ bool contains(const UncertaintyBox& box, const PlantMismatch& nominal) {
     const double v = nominal.*e.field;
     if (v < (box.*e.range).first || v > (box.*e.range).second) return false;
   }
-  return nominal.delay_samples >= box.delay_samples.first && nominal.delay_samples <= box.delay_samples.second;
+  return nominal.delay_samples >= box.delay_samples.first &&
+         nominal.delay_samples <= box.delay_samples.second;
 }
 
 RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o) {
@@ -264,7 +268,8 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
     if (nom + h <= spec.max) s.up = slope(nom + h);
     if (nom - h >= spec.min) s.down = slope(nom - h);
     s.value = s.up && s.down ? 0.5 * (*s.up + *s.down) : s.up ? *s.up : *s.down;
-    s.smooth = !(s.up && s.down) || std::abs(*s.up - *s.down) <= 0.1 * std::max(std::abs(*s.up), std::abs(*s.down)) + 1e-9;
+    s.smooth = !(s.up && s.down) ||
+               std::abs(*s.up - *s.down) <= 0.1 * std::max(std::abs(*s.up), std::abs(*s.down)) + 1e-9;
     r.sensitivities.push_back(s);
   }
   Sensitivity delay;
@@ -301,7 +306,10 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
       while (hi - lo > o.scale_tolerance * std::max(1.0, lo)) {
         const double mid = 0.5 * (lo + hi);
         if (o.progress) std::cerr << "oilc robust: margin scale in [" << lo << ", " << hi << "]\n";
-        if (stable(mid)) lo = mid; else hi = mid;
+        if (stable(mid))
+          lo = mid;
+        else
+          hi = mid;
       }
     }
     r.margin_scale = lo;

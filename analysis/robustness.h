@@ -17,14 +17,15 @@
 namespace oilc {
 
 struct RobustOptions {
-  int grid = 5;                /**< points per continuous error range, ends included */
-  int delay_points = 4;        /**< delay values tried, ends included (all when fewer) */
-  int refine_starts = 3;       /**< best grid points refined by BOBYQA */
-  int refine_evaluations = 40; /**< BOBYQA evaluations per start */
-  double scale_cap = 10.0;     /**< largest margin scale searched */
-  double scale_tolerance = 1e-3;  /**< bisection stops when the bracket is this narrow */
-  int quick_grid = 3;          /**< grid points per range of the quick search (no refinement): each bisection step of the margin scale and each objective of a robust tune */
-  bool progress = false;       /**< progress lines on stderr for long runs */
+  int grid = 5;                  /**< points per continuous error range, ends included */
+  int delay_points = 4;          /**< delay values tried, ends included (all when fewer) */
+  int refine_starts = 3;         /**< best grid points refined by BOBYQA */
+  int refine_evaluations = 40;   /**< BOBYQA evaluations per start */
+  double scale_cap = 10.0;       /**< largest margin scale searched */
+  double scale_tolerance = 1e-3; /**< bisection stops when the bracket is this narrow */
+  int quick_grid = 3; /**< grid points per range of the quick search (no refinement): each bisection step of
+                         the margin scale and each objective of a robust tune */
+  bool progress = false; /**< progress lines on stderr for long runs */
 };
 
 /// InputError naming the option for values out of range.
@@ -32,9 +33,9 @@ void validate(const RobustOptions& o);
 
 struct WorstCase {
   double spectral_radius = 0.0;
-  PlantMismatch point;      /**< the plant where it is attained */
-  long evaluations = 0;     /**< spectral radii computed */
-  int grid_points = 0;      /**< of them on the grid */
+  PlantMismatch point;  /**< the plant where it is attained */
+  long evaluations = 0; /**< spectral radii computed */
+  int grid_points = 0;  /**< of them on the grid */
 };
 
 /// The worst spectral radius of `m` (its plant is the nominal point) over `box`: the full
@@ -51,12 +52,12 @@ UncertaintyBox scaled_box(const PlantMismatch& nominal, const UncertaintyBox& bo
 bool contains(const UncertaintyBox& box, const PlantMismatch& nominal);
 
 struct Sensitivity {
-  std::string error;     /**< mass_error, height_error, actuation_lag, delay_samples */
-  double value = 0.0;    /**< d rho / d error at the nominal plant [1 / unit of the error] */
-  std::string unit;      /**< of the error */
-  bool available = true; /**< false: delay on a continuous-time model */
-  std::optional<double> up, down;  /**< the one-sided slopes (absent at an end of the range) */
-  bool smooth = true;    /**< the two agree to 10 %: no eigenvalue crossing at the nominal plant */
+  std::string error;              /**< mass_error, height_error, actuation_lag, delay_samples */
+  double value = 0.0;             /**< d rho / d error at the nominal plant [1 / unit of the error] */
+  std::string unit;               /**< of the error */
+  bool available = true;          /**< false: delay on a continuous-time model */
+  std::optional<double> up, down; /**< the one-sided slopes (absent at an end of the range) */
+  bool smooth = true;             /**< the two agree to 10 %: no eigenvalue crossing at the nominal plant */
 };
 
 struct RobustReport {
@@ -64,15 +65,14 @@ struct RobustReport {
   RobustOptions options;
   double nominal_spectral_radius = 0.0;
   WorstCase worst;
-  bool margin_scale_defined = false;  /**< the nominal errors lie in the box */
-  double margin_scale = 0.0;          /**< largest stable scale s of the box, <= cap */
-  bool margin_scale_capped = false;   /**< stable up to the cap */
+  bool margin_scale_defined = false; /**< the nominal errors lie in the box */
+  double margin_scale = 0.0;         /**< largest stable scale s of the box, <= cap */
+  bool margin_scale_capped = false;  /**< stable up to the cap */
   std::vector<Sensitivity> sensitivities;
-  long evaluations = 0;               /**< all spectral radii computed */
+  long evaluations = 0; /**< all spectral radii computed */
 };
 
-RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
-                             const RobustOptions& o = {});
+RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o = {});
 
 /// The plant errors by name: "mass_error", "height_error", "actuation_lag", "delay_samples".
 const std::vector<std::string>& plant_error_names();
@@ -83,15 +83,15 @@ double error_value(const PlantMismatch& p, const std::string& error);
 
 struct Tolerance {
   std::string error;
-  double direction = 1.0;   /**< +1: growing error, -1: shrinking (mass and height only) */
-  double limit = 0.0;       /**< the error where rho first reaches 1 (bracket mid-point) */
-  bool within_range = false;  /**< false: stable up to the end of the key's range (limit = that end) */
+  double direction = 1.0;    /**< +1: growing error, -1: shrinking (mass and height only) */
+  double limit = 0.0;        /**< the error where rho first reaches 1 (bracket mid-point) */
+  bool within_range = false; /**< false: stable up to the end of the key's range (limit = that end) */
 };
 
 /// How much of one error, alone, the loop tolerates: walking from the nominal value in
 /// `direction` over the key's range (a scan of `scan` points, then bisection to `tolerance`
 /// of the range; whole samples for the delay, which needs a sampled model).
-Tolerance tolerance(const IterationModel& m, const std::string& error, double direction,
-                    int scan = 40, double tolerance = 1e-4);
+Tolerance tolerance(const IterationModel& m, const std::string& error, double direction, int scan = 40,
+                    double tolerance = 1e-4);
 
 }  // namespace oilc

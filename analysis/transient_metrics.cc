@@ -90,7 +90,8 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
     coupling.diagonal() -= qi.matrix();
     const double a = (qi.abs() + coupling.cwiseAbs().rowwise().sum().array()).maxCoeff();
     qi *= q;
-    if (!std::isfinite(a) || !std::isfinite(dcm)) throw NumericalError("the transient metrics are not finite");
+    if (!std::isfinite(a) || !std::isfinite(dcm))
+      throw NumericalError("the transient metrics are not finite");
     if (i >= 1 && a > out.offset_amplification) {
       out.offset_amplification = a;
       out.offset_peak_iteration = i;

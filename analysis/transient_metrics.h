@@ -20,7 +20,7 @@
 namespace oilc {
 
 struct TransientMetricOptions {
-  int max_iterations = 200;  /**< learning iterations looked at, at most */
+  int max_iterations = 200; /**< learning iterations looked at, at most */
   /// Stop once |u^i|_inf and the DCM response have both fallen below this fraction of 1.
   double settle = 1e-3;
   /// Start with the DCM on the learned reference (xi - xi_d = r_0, the learned DCM of the
@@ -29,10 +29,10 @@ struct TransientMetricOptions {
 };
 
 struct TransientMetrics {
-  double offset_amplification = 0.0;  /**< max_i ||A^i_uu||_inf [m/m] */
-  int offset_peak_iteration = 0;      /**< the i where it occurs */
-  double dcm_response = 0.0;          /**< [m/m] */
-  std::optional<int> iterations_to_10x;  /**< absent when 0.1 is not reached within the horizon */
+  double offset_amplification = 0.0;    /**< max_i ||A^i_uu||_inf [m/m] */
+  int offset_peak_iteration = 0;        /**< the i where it occurs */
+  double dcm_response = 0.0;            /**< [m/m] */
+  std::optional<int> iterations_to_10x; /**< absent when 0.1 is not reached within the horizon */
   int iterations_examined = 0;
 };
 
@@ -49,8 +49,8 @@ double first_order_spectral_radius(int n, double t_iter, double b, double kxi, d
 /// theta_j = arg q + 2 pi j, and the largest |mu_j|.
 double continuum_spectral_radius(double t_iter, double b, double kxi, double kf, double kl);
 
-/// The small parameter of the shift: max_j |k_l zeta e^{-T_iter/b} / (b k_xi + (b / T_iter)(ln|q| + i theta_j))|,
-/// the relative distance |rho / |q| - 1| to first order.
+/// The small parameter of the shift: max_j |k_l zeta e^{-T_iter/b} / (b k_xi + (b / T_iter)(ln|q| + i
+/// theta_j))|, the relative distance |rho / |q| - 1| to first order.
 double rho_shift_parameter(double t_iter, double b, double kxi, double kf, double kl);
 
 }  // namespace oilc

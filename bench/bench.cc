@@ -1,15 +1,15 @@
 #include "bench/bench.h"
 
-#include <tbb/global_control.h>
-#include <tbb/parallel_for.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cerrno>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -35,7 +35,6 @@ double seconds_since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-
 nlohmann::json bench_simulation(std::ostream& out) {
   SimulationConfig c;
   c.walk.iterations = 100;
@@ -55,7 +54,8 @@ nlohmann::json bench_simulation(std::ostream& out) {
       << "  " << std::fixed << std::setprecision(0) << rates[1] << " x real time (median of 3; best "
       << rates[2] << ")\n";
   out.unsetf(std::ios::fixed);
-  return {{"simulated_seconds", simulated}, {"real_time_factor_median", rates[1]},
+  return {{"simulated_seconds", simulated},
+          {"real_time_factor_median", rates[1]},
           {"real_time_factor_best", rates[2]}};
 }
 
@@ -74,7 +74,8 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
   const int reps = 200;
   t0 = Clock::now();
   for (int r = 0; r < reps; ++r) {
-    for (size_t i = 0; i < ms.size(); ++i) rho_poly[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
+    for (size_t i = 0; i < ms.size(); ++i)
+      rho_poly[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
   }
   const double poly = seconds_since(t0) / (configs * reps);
   // The whole spectrum by the polynomial route, for the sweep with --eigenvalues.
@@ -91,12 +92,16 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
   out << "spectrum at n = 240 (" << configs << " random k_f, k_l; T_iter = 2.4 s), one core\n"
       << std::setprecision(4) << "  dense (build A + Eigen eigensolver): " << dense * 1e3 << " ms/config, "
       << 1.0 / dense << " configs/s\n"
-      << "  polynomial, spectral radius:        " << poly * 1e6 << " us/config, " << 1.0 / poly << " configs/s\n"
+      << "  polynomial, spectral radius:        " << poly * 1e6 << " us/config, " << 1.0 / poly
+      << " configs/s\n"
       << "  polynomial, all 241 eigenvalues:    " << poly_full * 1e6 << " us/config\n"
       << "  speed-up " << dense / poly << " x;  max |rho_dense - rho_poly| = " << worst << "\n";
-  return {{"dense_seconds_per_config", dense}, {"poly_seconds_per_config", poly},
-          {"poly_full_spectrum_seconds_per_config", poly_full}, {"speedup", dense / poly},
-          {"max_abs_rho_difference", worst}, {"configs", configs}};
+  return {{"dense_seconds_per_config", dense},
+          {"poly_seconds_per_config", poly},
+          {"poly_full_spectrum_seconds_per_config", poly_full},
+          {"speedup", dense / poly},
+          {"max_abs_rho_difference", worst},
+          {"configs", configs}};
 }
 
 nlohmann::json bench_figure37(std::ostream& out) {
@@ -121,7 +126,8 @@ nlohmann::json bench_map(std::ostream& out, int side) {
   tbb::parallel_for(0, side * side, [&](int c) {
     const double kf = 0.0 + 1.5 * (c / side) / (side - 1);
     const double kl = -1.0 + 3.5 * (c % side) / (side - 1);
-    rho[static_cast<size_t>(c)] = spectral_radius_of(constant_gain_model(240, 2.4, kf, kl), SpectrumMethod::kPolynomial);
+    rho[static_cast<size_t>(c)] =
+        spectral_radius_of(constant_gain_model(240, 2.4, kf, kl), SpectrumMethod::kPolynomial);
   });
   const double t = seconds_since(t0);
   long stable = 0;
@@ -129,7 +135,9 @@ nlohmann::json bench_map(std::ostream& out, int side) {
   out << side << " x " << side << " (k_f, k_l) spectral-radius map at n = 240, "
       << tbb::this_task_arena::max_concurrency() << " threads: " << std::setprecision(3) << t << " s ("
       << stable << " stable cells)\n";
-  return {{"side", side}, {"seconds", t}, {"threads", tbb::this_task_arena::max_concurrency()},
+  return {{"side", side},
+          {"seconds", t},
+          {"threads", tbb::this_task_arena::max_concurrency()},
           {"stable_cells", stable}};
 }
 
@@ -144,8 +152,8 @@ nlohmann::json bench_large_n(std::ostream& out) {
   } catch (const ResourceLimitError& e) {
     refusal = e.what();
   }
-  out << "n = 100000 by the polynomial route: " << std::setprecision(3) << t * 1e3 << " ms (rho = "
-      << std::setprecision(10) << r << ")\n  dense route: " << refusal << "\n";
+  out << "n = 100000 by the polynomial route: " << std::setprecision(3) << t * 1e3
+      << " ms (rho = " << std::setprecision(10) << r << ")\n  dense route: " << refusal << "\n";
   return {{"n", n}, {"seconds", t}, {"spectral_radius", r}, {"dense_refusal", refusal}};
 }
 
@@ -231,7 +239,8 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
     f.write(reinterpret_cast<const char*>(header), sizeof header);
     for (const auto& A : As) {
       const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> R = A;
-      f.write(reinterpret_cast<const char*>(R.data()), static_cast<std::streamsize>(R.size() * sizeof(double)));
+      f.write(reinterpret_cast<const char*>(R.data()),
+              static_cast<std::streamsize>(R.size() * sizeof(double)));
     }
   }
   // --python is one program, not a shell command line: it is run with an argument vector.
@@ -242,7 +251,8 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
   if (!run.error.empty()) {
     failure = run.error;
   } else if (run.status != 0) {
-    failure = "'" + o.python + "' exited with status " + std::to_string(run.status) + ": " + text.substr(0, 200);
+    failure =
+        "'" + o.python + "' exited with status " + std::to_string(run.status) + ": " + text.substr(0, 200);
   }
   nlohmann::json j;
   if (failure.empty()) {
@@ -257,7 +267,8 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
     return {{"error", failure.substr(0, 500)}};
   }
   double worst = 0.0;
-  for (int i = 0; i < count; ++i) worst = std::max(worst, std::abs(j["spectral_radii"][i].get<double>() - ours[i]));
+  for (int i = 0; i < count; ++i)
+    worst = std::max(worst, std::abs(j["spectral_radii"][i].get<double>() - ours[i]));
   const double np_time = j["seconds_per_matrix"];
   const double poly = [&] {
     const auto t1 = Clock::now();
@@ -272,10 +283,12 @@ nlohmann::json bench_numpy(std::ostream& out, const BenchOptions& o) {
   }();
   out << "numpy.linalg.eigvals (numpy " << j["numpy"].get<std::string>() << ") on the same " << count
       << " matrices (241 x 241): " << std::setprecision(4) << np_time * 1e3 << " ms/matrix; Eigen "
-      << eigen_time * 1e3 << " ms/matrix; polynomial route " << poly * 1e6 << " us/config; max |rho_numpy - rho_eigen| = "
-      << worst << "\n";
-  return {{"numpy_version", j["numpy"]}, {"numpy_seconds_per_matrix", np_time},
-          {"eigen_seconds_per_matrix", eigen_time}, {"poly_seconds_per_config", poly},
+      << eigen_time * 1e3 << " ms/matrix; polynomial route " << poly * 1e6
+      << " us/config; max |rho_numpy - rho_eigen| = " << worst << "\n";
+  return {{"numpy_version", j["numpy"]},
+          {"numpy_seconds_per_matrix", np_time},
+          {"eigen_seconds_per_matrix", eigen_time},
+          {"poly_seconds_per_config", poly},
           {"max_abs_rho_difference", worst}};
 }
 
@@ -316,15 +329,20 @@ nlohmann::json bench_mismatch(std::ostream& out, int configs) {
   t0 = Clock::now();
   const WorstCase w = worst_case(m, box, RobustOptions{});
   const double robust = seconds_since(t0);
-  out << std::setprecision(3) << "mismatch model, n = 240, sampled at 1 ms, random lag/delay/mass/height errors ("
-      << configs << " configs), one core\n"
+  out << std::setprecision(3)
+      << "mismatch model, n = 240, sampled at 1 ms, random lag/delay/mass/height errors (" << configs
+      << " configs), one core\n"
       << "  dense " << dense * 1e3 << " ms, split polynomial " << poly * 1e3 << " ms per spectral radius ("
       << dense / poly << "x); max |rho_dense - rho_poly| = " << worst << "\n"
-      << "  robust worst case, k_f = k_l = 1, 5 x 5 x 5 x 4 grid + BOBYQA (" << w.evaluations << " spectra): "
-      << robust << " s, worst rho " << w.spectral_radius << "\n";
+      << "  robust worst case, k_f = k_l = 1, 5 x 5 x 5 x 4 grid + BOBYQA (" << w.evaluations
+      << " spectra): " << robust << " s, worst rho " << w.spectral_radius << "\n";
   out << std::setprecision(6);
-  return {{"dense_ms", dense * 1e3}, {"poly_ms", poly * 1e3}, {"max_rho_difference", worst},
-          {"robust_seconds", robust}, {"robust_evaluations", w.evaluations}, {"robust_worst_rho", w.spectral_radius}};
+  return {{"dense_ms", dense * 1e3},
+          {"poly_ms", poly * 1e3},
+          {"max_rho_difference", worst},
+          {"robust_seconds", robust},
+          {"robust_evaluations", w.evaluations},
+          {"robust_worst_rho", w.spectral_radius}};
 }
 
 // Per-phase gains (k_f = 1 in SS, 0.5 in DS: no polynomial route) at growing n: the dense route
@@ -332,7 +350,8 @@ nlohmann::json bench_mismatch(std::ostream& out, int configs) {
 nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
   nlohmann::json rows = nlohmann::json::array();
   out << "per-phase gains (k_f 1 / 0.5, T_iter = 2.4 s): dense vs matrix-free Arnoldi (Spectra), one core\n";
-  const std::vector<int> sizes = quick ? std::vector<int>{240, 480, 4800} : std::vector<int>{240, 480, 960, 1920, 4800, 24000};
+  const std::vector<int> sizes =
+      quick ? std::vector<int>{240, 480, 4800} : std::vector<int>{240, 480, 960, 1920, 4800, 24000};
   for (bool planar : {false, true}) {
     for (int n : sizes) {
       if (planar && n > (quick ? 480 : 1920)) continue;
@@ -346,20 +365,25 @@ nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
       auto t0 = Clock::now();
       const ArnoldiSpectrum a = arnoldi_spectrum(m);
       const double t_arnoldi = seconds_since(t0);
-      nlohmann::json row = {{"n", n}, {"planar", planar}, {"dimension", dim}, {"arnoldi_seconds", t_arnoldi},
-                            {"arnoldi_products", a.products}, {"rho", a.spectral_radius},
+      nlohmann::json row = {{"n", n},
+                            {"planar", planar},
+                            {"dimension", dim},
+                            {"arnoldi_seconds", t_arnoldi},
+                            {"arnoldi_products", a.products},
+                            {"rho", a.spectral_radius},
                             {"rho_uncertainty", a.rho_uncertainty}};
-      out << "  " << (planar ? "plane, 10 deg, k_l 1 / 0.5" : "one axis, k_l 1") << ", n = " << n << " (dimension " << dim
-          << "): arnoldi " << std::setprecision(3) << t_arnoldi * 1e3 << " ms (" << a.products << " products), rho = "
-          << std::setprecision(12) << a.spectral_radius << " +- " << std::setprecision(2) << a.rho_uncertainty;
+      out << "  " << (planar ? "plane, 10 deg, k_l 1 / 0.5" : "one axis, k_l 1") << ", n = " << n
+          << " (dimension " << dim << "): arnoldi " << std::setprecision(3) << t_arnoldi * 1e3 << " ms ("
+          << a.products << " products), rho = " << std::setprecision(12) << a.spectral_radius << " +- "
+          << std::setprecision(2) << a.rho_uncertainty;
       if (dim <= 2000) {
         t0 = Clock::now();
         const double dense = spectral_radius_of(m, SpectrumMethod::kDense);
         const double t_dense = seconds_since(t0);
         row["dense_seconds"] = t_dense;
         row["abs_rho_difference"] = std::abs(dense - a.spectral_radius);
-        out << "; dense " << std::setprecision(3) << t_dense * 1e3 << " ms, |delta rho| = " << std::setprecision(2)
-            << std::abs(dense - a.spectral_radius);
+        out << "; dense " << std::setprecision(3) << t_dense * 1e3
+            << " ms, |delta rho| = " << std::setprecision(2) << std::abs(dense - a.spectral_radius);
       }
       out << "\n";
       rows.push_back(row);

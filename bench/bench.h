@@ -8,9 +8,9 @@
 namespace oilc {
 
 struct BenchOptions {
-  bool quick = false;           /**< smaller sizes (a 200 x 200 map instead of 1000 x 1000) */
+  bool quick = false; /**< smaller sizes (a 200 x 200 map instead of 1000 x 1000) */
   std::string python = "/usr/bin/python3";
-  std::string numpy_script;     /**< bench/numpy_eigvals.py; empty: skip numpy */
+  std::string numpy_script; /**< bench/numpy_eigvals.py; empty: skip numpy */
   int threads = 0;
 };
 
@@ -19,7 +19,7 @@ struct BenchOptions {
 struct ProgramOutput {
   int status = -1;
   std::string output;
-  std::string error;  /**< why it could not be started or waited for; empty otherwise */
+  std::string error; /**< why it could not be started or waited for; empty otherwise */
 };
 
 /// Runs argv[0] (looked up in PATH when it has no '/') with the arguments argv[1..] directly,

@@ -16,7 +16,8 @@ oilc::IterationModel model(int n, double kf, double kl) {
 
 void BM_PolynomialSpectralRadius(benchmark::State& state) {
   const auto m = model(static_cast<int>(state.range(0)), 0.8, 1.0);
-  for (auto _ : state) benchmark::DoNotOptimize(oilc::spectral_radius_of(m, oilc::SpectrumMethod::kPolynomial));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(oilc::spectral_radius_of(m, oilc::SpectrumMethod::kPolynomial));
 }
 BENCHMARK(BM_PolynomialSpectralRadius)->Arg(240)->Arg(2400)->Arg(100000);
 

@@ -14,7 +14,8 @@ Action add_bench(CLI::App& app) {
   o->bench.numpy_script = std::string(OILC_SOURCE_DIR) + "/bench/numpy_eigvals.py";
   app.add_flag("--quick", o->bench.quick, "smaller sizes (200 x 200 map, fewer configurations)");
   app.add_flag("--json", o->json, "print the figures as JSON after the table");
-  app.add_option("--python", o->bench.python, "Python with numpy for the numpy comparison")->capture_default_str();
+  app.add_option("--python", o->bench.python, "Python with numpy for the numpy comparison")
+      ->capture_default_str();
   app.add_option("--numpy-script", o->bench.numpy_script, "bench/numpy_eigvals.py")->capture_default_str();
   app.add_flag("--no-numpy", o->no_numpy, "skip the numpy comparison");
   app.add_option("--threads", o->bench.threads, "threads for the map (0 = all cores)")->capture_default_str();

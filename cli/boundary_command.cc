@@ -45,8 +45,10 @@ Action add_boundary(CLI::App& app) {
       const auto [lo, hi] = parse_range("--t-range", o->t_range);
       if (!(hi > lo)) throw InputError("--t-range", "needs FROM < TO, got '" + o->t_range + "'");
       const CriticalDuration c = critical_iteration_duration(m, lo, hi, 600, o->tolerance);
-      if (o->json) std::cout << critical_json(m, c).dump(2) << "\n";
-      else print_critical(std::cout, m, c);
+      if (o->json)
+        std::cout << critical_json(m, c).dump(2) << "\n";
+      else
+        print_critical(std::cout, m, c);
       return 0;
     }
     if (has_kf == has_kl) throw InputError("--kf/--kl", "give exactly one of them (the other is free)");
@@ -54,8 +56,10 @@ Action add_boundary(CLI::App& app) {
     const auto [lo, hi] = parse_range("--range", o->range);
     if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
-    if (o->json) std::cout << intervals_json(m, free, s).dump(2) << "\n";
-    else print_intervals(std::cout, m, free, s);
+    if (o->json)
+      std::cout << intervals_json(m, free, s).dump(2) << "\n";
+    else
+      print_intervals(std::cout, m, free, s);
     return 0;
   };
 }

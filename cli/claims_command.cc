@@ -9,13 +9,18 @@ Action add_claims(CLI::App& app) {
   auto format = std::make_shared<std::string>("text");
   auto json = std::make_shared<bool>(false);
   app.add_option("--format", *format, "text, markdown or json")
-      ->check(CLI::IsMember({"text", "markdown", "json"}))->capture_default_str();
-  app.add_flag("--json", *json, "the same as --format json: per claim its measured values, criterion and verdict");
+      ->check(CLI::IsMember({"text", "markdown", "json"}))
+      ->capture_default_str();
+  app.add_flag("--json", *json,
+               "the same as --format json: per claim its measured values, criterion and verdict");
   return [format, json]() {
     const auto claims = evaluate_claims();
-    if (*json || *format == "json") std::cout << claims_json(claims).dump(2) << "\n";
-    else if (*format == "markdown") print_claims_markdown(std::cout, claims);
-    else print_claims_text(std::cout, claims);
+    if (*json || *format == "json")
+      std::cout << claims_json(claims).dump(2) << "\n";
+    else if (*format == "markdown")
+      print_claims_markdown(std::cout, claims);
+    else
+      print_claims_text(std::cout, claims);
     return 0;
   };
 }

@@ -23,9 +23,11 @@ Action add_eig(CLI::App& app) {
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--no-norms", o->no_norms, "skip ||A||_2 and the transient peak (no dense matrix)");
   app.add_option("--max-power", o->max_power, "powers A^k searched for the transient peak")
-      ->check(CLI::Range(1, 100000))->capture_default_str();
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
   app.add_option("--list", o->list, "eigenvalues listed in the text output")
-      ->check(CLI::Range(0, 100000000))->capture_default_str();
+      ->check(CLI::Range(0, 100000000))
+      ->capture_default_str();
   add_force_option(app, o->force);
   return [o]() {
     const IterationModel m = o->model.model();
@@ -44,15 +46,21 @@ Action add_eig(CLI::App& app) {
       const bool metrics = r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000;
       TransientMetricOptions learned;
       learned.start_on_learned_reference = true;
-      j["transient_metrics"] = metrics ? transient_metrics_json(transient_metrics(m)) : nlohmann::json(nullptr);
+      j["transient_metrics"] =
+          metrics ? transient_metrics_json(transient_metrics(m)) : nlohmann::json(nullptr);
       j["transient_metrics_on_learned_reference"] =
           metrics ? transient_metrics_json(transient_metrics(m, learned)) : nlohmann::json(nullptr);
       // How far rho sits from |k_f - k_l| to first order in e^{-T_iter/b} (docs/lifted-model.md).
       const bool shift = polynomial_route_applies(m) && !m.needs_plane() && m.kf_ss != m.kl_lateral;
-      j["rho_shift"] = shift ? nlohmann::json{
-          {"first_order_spectral_radius", first_order_spectral_radius(m.n, m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)},
-          {"continuum_spectral_radius", continuum_spectral_radius(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)},
-          {"shift_parameter", rho_shift_parameter(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)}} : nlohmann::json(nullptr);
+      j["rho_shift"] =
+          shift ? nlohmann::json{{"first_order_spectral_radius",
+                                  first_order_spectral_radius(m.n, m.t_iter, m.b, m.kxi, m.kf_ss,
+                                                              m.kl_lateral)},
+                                 {"continuum_spectral_radius",
+                                  continuum_spectral_radius(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)},
+                                 {"shift_parameter",
+                                  rho_shift_parameter(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)}}
+                : nlohmann::json(nullptr);
       std::cout << j.dump(2) << "\n";
     } else {
       print_spectrum(std::cout, m, r, o->list);

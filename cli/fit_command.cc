@@ -21,13 +21,18 @@ Action add_fit(CLI::App& app) {
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
-  app.add_option("--log", o->log, "CSV with t, v_c_x, v_c_y, xi_x, xi_y (and x_x, x_y for the plant stage), "
-                                  "as written by oilc simulate --trajectory-csv")->required();
-  app.add_option("--stage", o->stage, "dcm (b and d), plant (kappa, lag, delay, d with the model's b) or both")
-      ->check(CLI::IsMember({"dcm", "plant", "both"}))->capture_default_str();
+  app.add_option("--log", o->log,
+                 "CSV with t, v_c_x, v_c_y, xi_x, xi_y (and x_x, x_y for the plant stage), "
+                 "as written by oilc simulate --trajectory-csv")
+      ->required();
+  app.add_option("--stage", o->stage,
+                 "dcm (b and d), plant (kappa, lag, delay, d with the model's b) or both")
+      ->check(CLI::IsMember({"dcm", "plant", "both"}))
+      ->capture_default_str();
   app.add_option("--b-initial", o->b_initial, "DCM stage: initial guess of b [s]")->capture_default_str();
   app.add_option("--b", o->b, "plant stage: the model's (controller's) b [s]")->capture_default_str();
-  app.add_option("--max-delay", o->max_delay, "plant stage: delays tried, 0..K [control samples]")->capture_default_str();
+  app.add_option("--max-delay", o->max_delay, "plant stage: delays tried, 0..K [control samples]")
+      ->capture_default_str();
   app.add_option("--from", o->from, "first time used [s]");
   app.add_option("--to", o->to, "last time used [s]");
   app.add_option("--uncertainty-out", o->uncertainty_out,
@@ -37,7 +42,8 @@ Action add_fit(CLI::App& app) {
   return [o]() {
     const bool dcm_stage = o->stage != "plant", plant_stage = o->stage != "dcm";
     if (!o->uncertainty_out.empty()) {
-      if (!plant_stage) throw InputError("--uncertainty-out", "needs the plant stage (--stage plant or both)");
+      if (!plant_stage)
+        throw InputError("--uncertainty-out", "needs the plant stage (--stage plant or both)");
       resolve_output_path(o->uncertainty_out, "--uncertainty-out");  // refuse before the work
     }
     const DcmLog log = read_dcm_log(o->log);
@@ -55,14 +61,16 @@ Action add_fit(CLI::App& app) {
     if (!o->uncertainty_out.empty()) {
       const UncertaintyBox box = uncertainty_from_fit(*plant, o->sigmas);
       write_file_atomically(
-          o->uncertainty_out, [&](std::ostream& os) { write_uncertainty_yaml(os, box, *plant, o->log, o->sigmas); },
+          o->uncertainty_out,
+          [&](std::ostream& os) { write_uncertainty_yaml(os, box, *plant, o->log, o->sigmas); },
           "--uncertainty-out");
     }
     if (o->json) {
       std::cout << fit_json(dcm, plant).dump(2) << "\n";
     } else {
       print_fit(std::cout, dcm, plant);
-      if (!o->uncertainty_out.empty()) std::cout << "  uncertainty block written to " << o->uncertainty_out << "\n";
+      if (!o->uncertainty_out.empty())
+        std::cout << "  uncertainty block written to " << o->uncertainty_out << "\n";
     }
     return 0;
   };

@@ -44,7 +44,8 @@ Action add_locus(CLI::App& app) {
   o->model.kf = 1.0;
   add_model_options(app, o->model);
   app.add_option("--over", o->over, "parameter: kl, kf or t_iter")
-      ->check(CLI::IsMember({"kl", "kf", "t_iter"}))->capture_default_str();
+      ->check(CLI::IsMember({"kl", "kf", "t_iter"}))
+      ->capture_default_str();
   app.add_option("--from", o->from, "first value")->capture_default_str();
   app.add_option("--to", o->to, "last value")->capture_default_str();
   app.add_option("--steps", o->steps, "values, both ends included")->capture_default_str();
@@ -55,7 +56,7 @@ Action add_locus(CLI::App& app) {
   return [o]() {
     LocusSpec s;
     s.base = o->model.model();
-    s.over = o->over == "kl" ? LocusParameter::kLearningGain
+    s.over = o->over == "kl"   ? LocusParameter::kLearningGain
              : o->over == "kf" ? LocusParameter::kForgettingFactor
                                : LocusParameter::kIterationDuration;
     s.from = o->from;

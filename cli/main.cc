@@ -20,15 +20,13 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string(OILC_VERSION));
   std::map<CLI::App*, oilc::cli::Action> actions;
-  auto reg = [&](const char* name, const char* help,
-                 oilc::cli::Action (*add)(CLI::App&)) {
+  auto reg = [&](const char* name, const char* help, oilc::cli::Action (*add)(CLI::App&)) {
     CLI::App* sub = app.add_subcommand(name, help);
     actions[sub] = add(*sub);
   };
   reg("simulate", "closed-loop point-mass simulation of DCM walking with the online learner",
       oilc::cli::add_simulate);
-  reg("keys", "list the configuration keys of `simulate` with defaults and ranges",
-      oilc::cli::add_keys);
+  reg("keys", "list the configuration keys of `simulate` with defaults and ranges", oilc::cli::add_keys);
   reg("eig", "eigenvalues, spectral radius, ||A||_2 and transient peak of the iteration matrix",
       oilc::cli::add_eig);
   reg("fixed-point", "converged VRP under a constant lateral force, by every route",
@@ -38,10 +36,8 @@ int main(int argc, char** argv) {
   reg("merge", "rebuild a sharded sweep from its shards", oilc::cli::add_merge);
   reg("locus", "eigenvalue branches and the maximum-eigenvalue locus over k_l, k_f or T_iter",
       oilc::cli::add_locus);
-  reg("boundary", "stable gain intervals (ends to 1e-9) or the critical T_iter",
-      oilc::cli::add_boundary);
-  reg("region", "(k_f, k_l) stability map against the rule |k_f - k_l| < 1",
-      oilc::cli::add_region);
+  reg("boundary", "stable gain intervals (ends to 1e-9) or the critical T_iter", oilc::cli::add_boundary);
+  reg("region", "(k_f, k_l) stability map against the rule |k_f - k_l| < 1", oilc::cli::add_region);
   reg("check", "gain check for a robot's CI: exit 0 if rho <= 1 - margin, 1 if not, 2 on a bad file",
       oilc::cli::add_check);
   reg("robust", "worst-case rho over a gains file's uncertainty box, margin scale, sensitivities",
@@ -54,8 +50,10 @@ int main(int argc, char** argv) {
       oilc::cli::add_claims);
   reg("report", "write the data behind the report's figures (see reports/make_report.py)",
       oilc::cli::add_report);
-  reg("noise", "stationary RMS of the learned offsets and VRP errors under error-signal noise", oilc::cli::add_noise);
-  reg("prelearn", "pre-learned knowledge database (3.4)-(3.12): build, predict, validate", oilc::cli::add_prelearn);
+  reg("noise", "stationary RMS of the learned offsets and VRP errors under error-signal noise",
+      oilc::cli::add_noise);
+  reg("prelearn", "pre-learned knowledge database (3.4)-(3.12): build, predict, validate",
+      oilc::cli::add_prelearn);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
   oilc::cli::require_finite_numbers(app);  // no empty, NaN or infinite number reaches a command
   try {

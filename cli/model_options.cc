@@ -39,12 +39,16 @@ IterationModel ModelOptions::model() const {
 
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool with_scalars) {
   if (with_scalars) {
-    app.add_option("--waypoints", o.waypoints, "waypoints per iteration n = T_iter / dt_ILC")->capture_default_str();
-    app.add_option("--t-iter", o.t_iter, "iteration duration T_iter = 2 (T_SS + T_DS) [s]")->capture_default_str();
+    app.add_option("--waypoints", o.waypoints, "waypoints per iteration n = T_iter / dt_ILC")
+        ->capture_default_str();
+    app.add_option("--t-iter", o.t_iter, "iteration duration T_iter = 2 (T_SS + T_DS) [s]")
+        ->capture_default_str();
   }
   if (with_gains) {
-    app.add_option("--kf", o.kf, "forgetting factor k_f (in SS when --kf-ds is given)")->capture_default_str();
-    app.add_option("--kl", o.kl, "learning gain k_l (lateral when --kl-sagittal is given)")->capture_default_str();
+    app.add_option("--kf", o.kf, "forgetting factor k_f (in SS when --kf-ds is given)")
+        ->capture_default_str();
+    app.add_option("--kl", o.kl, "learning gain k_l (lateral when --kl-sagittal is given)")
+        ->capture_default_str();
   }
   if (with_scalars) {
     app.add_option("--b", o.b, "DCM time constant b [s]")->capture_default_str();
@@ -60,7 +64,8 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
   add_optional_real(app, "--kl-sagittal", o.kl_sagittal, "sagittal learning gain (planar model)");
   app.add_option("--turn-angle", o.turn_angle_deg, "Delta alpha per iteration [deg] (planar model)")
       ->capture_default_str();
-  app.add_option("--ds-share", o.ds_share, "T_DS / (T_SS + T_DS) for the SS/DS pattern")->capture_default_str();
+  app.add_option("--ds-share", o.ds_share, "T_DS / (T_SS + T_DS) for the SS/DS pattern")
+      ->capture_default_str();
   app.add_flag("--planar", o.planar, "model both axes even with equal gains and no turning");
   add_plant_options(app, o);
 }
@@ -71,9 +76,11 @@ void add_plant_options(CLI::App& app, ModelOptions& o) {
     return " (" + s.allowed() + ")";
   };
   app.add_option("--mass-error", o.mass_error,
-                 "plant: true mass / model mass - 1" + range("model.mass_error"))->capture_default_str();
+                 "plant: true mass / model mass - 1" + range("model.mass_error"))
+      ->capture_default_str();
   app.add_option("--height-error", o.height_error,
-                 "plant: CoM height estimate error [m]" + range("model.height_error"))->capture_default_str();
+                 "plant: CoM height estimate error [m]" + range("model.height_error"))
+      ->capture_default_str();
   app.add_option("--actuation-lag", o.actuation_lag,
                  "plant: first-order lag of the contact force [s]" + range("model.actuation_lag"))
       ->capture_default_str();
@@ -85,9 +92,11 @@ void add_plant_options(CLI::App& app, ModelOptions& o) {
       ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"}))
       ->capture_default_str();
   app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
-                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))->capture_default_str();
+                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))
+      ->capture_default_str();
   app.add_option("--sample-time", o.sample_time,
-                 "control period dt_s of the sampled loop [s]; 0 = continuous time")->capture_default_str();
+                 "control period dt_s of the sampled loop [s]; 0 = continuous time")
+      ->capture_default_str();
 }
 
 void add_method_option(CLI::App& app, std::string& method) {
@@ -131,7 +140,10 @@ CLI::Validator finite_number(bool integer) {
 
 CLI::Validator non_empty_text() {
   return CLI::Validator(
-      [](std::string& text) -> std::string { return text.empty() ? "expected a value, got an empty one" : ""; }, "");
+      [](std::string& text) -> std::string {
+        return text.empty() ? "expected a value, got an empty one" : "";
+      },
+      "");
 }
 
 void require_finite_numbers(CLI::App& app) {
@@ -146,19 +158,17 @@ void require_finite_numbers(CLI::App& app) {
 
 CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
                                const std::string& description) {
-  return app.add_option_function<double>(name, [&target](const double& v) { target = v; }, description);
+  return app.add_option_function<double>(
+      name, [&target](const double& v) { target = v; }, description);
 }
 
 namespace {
 // The plant flags and the gains-file keys they override.
 const std::vector<std::pair<std::string, std::string>>& plant_flag_keys() {
   static const std::vector<std::pair<std::string, std::string>> k = {
-      {"--mass-error", "model.mass_error"},
-      {"--height-error", "model.height_error"},
-      {"--actuation-lag", "model.actuation_lag"},
-      {"--delay-samples", "model.delay_samples"},
-      {"--measurement", "measurement"},
-      {"--lowpass-cutoff", "measurement.lowpass_cutoff"},
+      {"--mass-error", "model.mass_error"},       {"--height-error", "model.height_error"},
+      {"--actuation-lag", "model.actuation_lag"}, {"--delay-samples", "model.delay_samples"},
+      {"--measurement", "measurement"},           {"--lowpass-cutoff", "measurement.lowpass_cutoff"},
       {"--sample-time", "control.sample_time"}};
   return k;
 }
@@ -179,16 +189,21 @@ std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, Parame
   return renamed;
 }
 
-InputError as_typed(const InputError& e, const CLI::App* command, const std::map<std::string, std::string>& renamed) {
+InputError as_typed(const InputError& e, const CLI::App* command,
+                    const std::map<std::string, std::string>& renamed) {
   const std::string& name = e.parameter();
   const std::string message = std::string(e.what()).substr(name.size() + 2);
   if (const auto it = renamed.find(name); it != renamed.end()) return InputError(it->second, message);
   if (command == nullptr || name.empty() || name[0] == '-' || name.find('.') != std::string::npos) return e;
   // The library's spellings of a quantity a flag sets.
-  static const std::map<std::string, std::string> aliases = {
-      {"k_f", "--kf"}, {"k_l", "--kl"}, {"k_l,la", "--kl"}, {"k_l,sa", "--kl-sagittal"},
-      {"force", "--force-lateral"}, {"force_lateral", "--force-lateral"}, {"mass", "--mass"},
-      {"T", "--t"}};
+  static const std::map<std::string, std::string> aliases = {{"k_f", "--kf"},
+                                                             {"k_l", "--kl"},
+                                                             {"k_l,la", "--kl"},
+                                                             {"k_l,sa", "--kl-sagittal"},
+                                                             {"force", "--force-lateral"},
+                                                             {"force_lateral", "--force-lateral"},
+                                                             {"mass", "--mass"},
+                                                             {"T", "--t"}};
   std::string flag = "--" + name;
   std::replace(flag.begin(), flag.end(), '_', '-');
   if (const auto a = aliases.find(name); a != aliases.end()) flag = a->second;
@@ -213,7 +228,8 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
       require_feasible(e, parameter, force, log, label, limits);
     } catch (const WorkLimitError& err) {
       if (hint.empty()) throw;
-      throw WorkLimitError(parameter, std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
+      throw WorkLimitError(parameter,
+                           std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
     }
   };
   if (!norms) return refuse_with_hint(values);

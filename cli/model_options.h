@@ -29,12 +29,12 @@ struct ModelOptions {
   bool planar = false;
   // The robot where it is not the learner's model (docs/robustness.md).
   double mass_error = 0.0;
-  double height_error = 0.0;     // [m]
-  double actuation_lag = 0.0;    // [s]
+  double height_error = 0.0;   // [m]
+  double actuation_lag = 0.0;  // [s]
   int delay_samples = 0;
   std::string measurement = "ideal";
-  double lowpass_cutoff = 5.0;   // [Hz]
-  double sample_time = 0.0;      // [s]
+  double lowpass_cutoff = 5.0;  // [Hz]
+  double sample_time = 0.0;     // [s]
 
   IterationModel model() const;
 };

@@ -23,15 +23,21 @@ Action add_noise(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model);
   app.add_option("--sigma", o->sigma, "std of the white noise on the learner's error signal, per update [m]")
-      ->check(CLI::Range(0.0, 1.0))->capture_default_str();
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--force-lateral", o->force, "constant lateral force on the CoM: the repetitive part [N]")
-      ->check(CLI::Range(-2000.0, 2000.0))->capture_default_str();
+      ->check(CLI::Range(-2000.0, 2000.0))
+      ->capture_default_str();
   app.add_option("--mass", o->mass, "robot mass [kg]")->check(CLI::Range(1e-3, 1e5))->capture_default_str();
-  app.add_option("--touchdown-impulse-std", o->impulse_std,
-                 "std of a random lateral impulse at every touchdown, a pulse over one waypoint interval [N s]")
-      ->check(CLI::Range(0.0, 100.0))->capture_default_str();
-  app.add_option("--route", o->route, "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
-      ->check(CLI::IsMember({"auto", "dense", "iterative"}))->capture_default_str();
+  app.add_option(
+         "--touchdown-impulse-std", o->impulse_std,
+         "std of a random lateral impulse at every touchdown, a pulse over one waypoint interval [N s]")
+      ->check(CLI::Range(0.0, 100.0))
+      ->capture_default_str();
+  app.add_option("--route", o->route,
+                 "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
+      ->check(CLI::IsMember({"auto", "dense", "iterative"}))
+      ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   return [o]() {
     const IterationModel m = o->model.model();
@@ -40,8 +46,9 @@ Action add_noise(CLI::App& app) {
     no.disturbance = disturbance_of_force(o->force, m.b, o->mass);
     no.touchdown_impulse_std = o->impulse_std;
     no.mass = o->mass;
-    no.method = o->route == "dense" ? NoiseMethod::kDense
-                : o->route == "iterative" ? NoiseMethod::kIterative : NoiseMethod::kAuto;
+    no.method = o->route == "dense"       ? NoiseMethod::kDense
+                : o->route == "iterative" ? NoiseMethod::kIterative
+                                          : NoiseMethod::kAuto;
     const NoiseStatistics s = noise_statistics(m, no);
     if (o->json) {
       std::cout << noise_json(m, o->force, o->mass, s).dump(2) << "\n";

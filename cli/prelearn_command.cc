@@ -38,16 +38,21 @@ Action add_prelearn(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   app.require_subcommand(1);
-  CLI::App* build = app.add_subcommand("build", "walk Table A.2's samples with the learner and store Delta V (3.4)");
+  CLI::App* build =
+      app.add_subcommand("build", "walk Table A.2's samples with the learner and store Delta V (3.4)");
   add_walk_options(*build, o->walk);
   build->add_option("--output", o->output, "the database (JSON, docs/prelearning.md)")->required();
-  build->add_option("--axes", o->axes, "parameter vector theta as comma-separated configuration keys "
-                                       "(default walk.t_ss,walk.t_ds,walk.step_length,walk.step_lateral,walk.turn_angle)");
-  build->add_option("--extract-iteration", o->extract, "take Delta V at the start of this iteration (thesis: 1)")
+  build->add_option("--axes", o->axes,
+                    "parameter vector theta as comma-separated configuration keys "
+                    "(default walk.t_ss,walk.t_ds,walk.step_length,walk.step_lateral,walk.turn_angle)");
+  build
+      ->add_option("--extract-iteration", o->extract,
+                   "take Delta V at the start of this iteration (thesis: 1)")
       ->capture_default_str();
   build->add_option("--threads", o->threads, "worker threads (0 = all cores)")->capture_default_str();
   build->add_flag("--quiet", o->quiet, "no progress lines on stderr");
-  CLI::App* predict = app.add_subcommand("predict", "Delta V(theta*) for a walk by k-NN (3.7)-(3.10), with the neighbours");
+  CLI::App* predict =
+      app.add_subcommand("predict", "Delta V(theta*) for a walk by k-NN (3.7)-(3.10), with the neighbours");
   add_walk_options(*predict, o->walk);
   predict->add_option("--database", o->database, "a database from `oilc prelearn build`")->required();
   predict->add_flag("--json", o->json, "print JSON (with every waypoint of Delta V)");
@@ -70,7 +75,8 @@ Action add_prelearn(CLI::App& app) {
       resolve_output_path(o->output);
       const PrelearnDatabase db = build_prelearn_database(spec);
       const std::string text = prelearn_database_text(db);
-      write_file_atomically(o->output, [&](std::ostream& os) { os << text; }, "--output");
+      write_file_atomically(
+          o->output, [&](std::ostream& os) { os << text; }, "--output");
       std::cout << "wrote " << db.samples.size() << " samples to " << o->output << "\n";
       return 0;
     }
@@ -79,8 +85,10 @@ Action add_prelearn(CLI::App& app) {
     const PrelearnQuery q = prelearn_query(p, db, o->database, "--database");
     if (predict->parsed()) {
       const PrelearnPrediction r = predict_from_file(db, q, o->database, "--database");
-      if (o->json) std::cout << prelearn_prediction_json(db, q, r).dump(2) << "\n";
-      else print_prelearn_prediction(std::cout, db, q, r);
+      if (o->json)
+        std::cout << prelearn_prediction_json(db, q, r).dump(2) << "\n";
+      else
+        print_prelearn_prediction(std::cout, db, q, r);
       return 0;
     }
     std::vector<PrelearnValidationRow> rows;
@@ -89,8 +97,10 @@ Action add_prelearn(CLI::App& app) {
     } catch (const InputError& e) {
       throw InputError("--database", "'" + o->database + "': field " + e.what());
     }
-    if (o->json) std::cout << prelearn_validation_json(db, q, rows).dump(2) << "\n";
-    else print_prelearn_validation(std::cout, db, q, rows);
+    if (o->json)
+      std::cout << prelearn_validation_json(db, q, rows).dump(2) << "\n";
+    else
+      print_prelearn_validation(std::cout, db, q, rows);
     return 0;
   };
 }

@@ -57,15 +57,19 @@ Action add_region(CLI::App& app) {
       s.box = gain_file_uncertainty(p, s.base.plant, false);
       if (!s.box) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: block");
       if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {
-        throw InputError("--robust", "'" + o->robust + "' has a delay range (uncertainty.delay_samples): it needs --sample-time > 0");
+        throw InputError(
+            "--robust",
+            "'" + o->robust + "' has a delay range (uncertainty.delay_samples): it needs --sample-time > 0");
       }
     }
     if (!o->output.empty()) check_output_pair(o->output);
     require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, std::cerr, "oilc region");
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);
-    if (o->json) std::cout << region_json(s, map).dump(2) << "\n";
-    else print_region(std::cout, s, map);
+    if (o->json)
+      std::cout << region_json(s, map).dump(2) << "\n";
+    else
+      print_region(std::cout, s, map);
     return 0;
   };
 }

@@ -18,16 +18,21 @@ Action add_robust(CLI::App& app) {
   };
   auto o = std::make_shared<Opts>();
   app.add_option("--gains", o->gains, "gains YAML with an uncertainty: block (as for check)")->required();
-  app.add_option("--grid", o->robust.grid, "grid points per error range, ends included [2, 50]")->capture_default_str();
-  app.add_option("--delay-points", o->robust.delay_points, "delay values tried at most [2, 101]")->capture_default_str();
+  app.add_option("--grid", o->robust.grid, "grid points per error range, ends included [2, 50]")
+      ->capture_default_str();
+  app.add_option("--delay-points", o->robust.delay_points, "delay values tried at most [2, 101]")
+      ->capture_default_str();
   app.add_option("--refine-starts", o->robust.refine_starts, "best grid points refined by BOBYQA [0, 20]")
       ->capture_default_str();
-  app.add_option("--refine-evaluations", o->robust.refine_evaluations, "BOBYQA evaluations per start [5, 10000]")
+  app.add_option("--refine-evaluations", o->robust.refine_evaluations,
+                 "BOBYQA evaluations per start [5, 10000]")
       ->capture_default_str();
-  app.add_option("--scale-cap", o->robust.scale_cap, "largest margin scale searched [0.001, 100]")->capture_default_str();
+  app.add_option("--scale-cap", o->robust.scale_cap, "largest margin scale searched [0.001, 100]")
+      ->capture_default_str();
   app.add_option("--scale-tolerance", o->robust.scale_tolerance, "relative width of the final scale bracket")
       ->capture_default_str();
-  app.add_option("--quick-grid", o->robust.quick_grid, "grid points per range of the quick search (margin-scale steps) [2, 20]")
+  app.add_option("--quick-grid", o->robust.quick_grid,
+                 "grid points per range of the quick search (margin-scale steps) [2, 20]")
       ->capture_default_str();
   app.add_option("--threads", o->threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");

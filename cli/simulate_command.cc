@@ -63,7 +63,8 @@ Action add_simulate(CLI::App& app) {
     require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, std::cerr, "oilc simulate");
     const SimulationResult r = simulate(config, opt);
     if (!o->trajectory_csv.empty()) {
-      write_file_atomically(o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");
+      write_file_atomically(
+          o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");
     }
     if (o->json) {
       std::cout << simulation_json(p, r).dump(2) << "\n";
@@ -87,8 +88,8 @@ Action add_keys(CLI::App& app) {
       }
     } else {
       for (const auto& s : specs) {
-        std::cout << s.key << " = " << s.default_value << (s.unit.empty() ? "" : " " + s.unit)
-                  << "   (" << s.allowed() << ")  " << s.description << "\n";
+        std::cout << s.key << " = " << s.default_value << (s.unit.empty() ? "" : " " + s.unit) << "   ("
+                  << s.allowed() << ")  " << s.description << "\n";
       }
     }
     return 0;

@@ -39,18 +39,21 @@ Action add_sweep(CLI::App& app) {
   add_model_options(app, o->model, false, false);  // the swept ones take lists below
   app.add_option("--waypoints", o->spec.waypoints, "n: value, FROM:TO:STEP or list")->capture_default_str();
   CLI::Option* t_iter =
-      app.add_option("--t-iter", o->spec.duration, "T_iter [s]: value, FROM:TO:STEP or list")->capture_default_str();
+      app.add_option("--t-iter", o->spec.duration, "T_iter [s]: value, FROM:TO:STEP or list")
+          ->capture_default_str();
   app.add_option("--t", o->t, "sweep the waypoint duration T [s] instead of T_iter")->excludes(t_iter);
   app.add_option("--kf", o->spec.kf, "k_f: value, FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kl", o->spec.kl, "k_l: value, FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--b", o->spec.b, "b [s]: value, FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kxi", o->spec.kxi, "k_xi [1/s]: value, FROM:TO:STEP or list")->capture_default_str();
   add_method_option(app, o->method);
-  app.add_option("--output", o->output, "CSV file (a JSON sidecar FILE.json is written beside it)")->required();
+  app.add_option("--output", o->output, "CSV file (a JSON sidecar FILE.json is written beside it)")
+      ->required();
   app.add_flag("--eigenvalues", o->spec.eigenvalues, "one row per eigenvalue instead of per configuration");
   app.add_flag("--norms", o->spec.norms, "add ||A||_2 and the transient peak (dense matrices)");
   add_optional_real(app, "--noise-sigma", o->spec.noise_sigma,
-                    "add the stationary noise columns for this error-signal noise std [m]")->check(CLI::Range(0.0, 1.0));
+                    "add the stationary noise columns for this error-signal noise std [m]")
+      ->check(CLI::Range(0.0, 1.0));
   app.add_option("--shard", o->shard, "I/N: compute the I-th of N parts (0-based)");
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");

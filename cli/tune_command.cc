@@ -41,9 +41,9 @@ WorkEstimate tuning_cost(const TuningSpec& s) {
   total.memory_bytes = memory;
   std::ostringstream route;
   const double longest = *std::max_element(s.t_iters.begin(), s.t_iters.end());
-  route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size() << " T_iter values, the longest "
-        << longest << " s with n = " << std::lround(longest / s.dt_ilc) << " waypoints"
-        << (s.box ? ", over the box's quick grid" : "");
+  route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size()
+        << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
+        << " waypoints" << (s.box ? ", over the box's quick grid" : "");
   total.route = route.str();
   return total;
 }
@@ -60,10 +60,14 @@ Action add_tune(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   app.add_option("--gains", o->gains, "gains YAML (as for check): timing, model, fixed gains")->required();
   app.add_option("--t-iter", o->t_iters, "iteration durations to cover, a list [s] (default: the file's)");
-  app.add_option("--tune", o->tune, "kl, kf-ds or both")->check(CLI::IsMember({"kl", "kf-ds", "both"}))
+  app.add_option("--tune", o->tune, "kl, kf-ds or both")
+      ->check(CLI::IsMember({"kl", "kf-ds", "both"}))
       ->capture_default_str();
-  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l, inside learning.kl_lateral's range")->capture_default_str();
-  app.add_option("--kf-ds-range", o->kf_ds_range, "search range FROM:TO of k_f in DS, inside learning.kf_ds's range")->capture_default_str();
+  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l, inside learning.kl_lateral's range")
+      ->capture_default_str();
+  app.add_option("--kf-ds-range", o->kf_ds_range,
+                 "search range FROM:TO of k_f in DS, inside learning.kf_ds's range")
+      ->capture_default_str();
   app.add_option("--max-evaluations", o->max_evaluations, "objective evaluations")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   add_plant_options(app, o->plant);
@@ -75,7 +79,8 @@ Action add_tune(CLI::App& app) {
     TuningSpec s;
     s.base = with_flag_names(renamed, [&] { return gain_file_model(p); });
     s.dt_ilc = p.real("walking.dt_ilc");
-    s.t_iters = o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
+    s.t_iters =
+        o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
     s.tune_kl = o->tune != "kf-ds";
     s.tune_kf_ds = o->tune != "kl";
     std::tie(s.kl_lo, s.kl_hi) = parse_range("--kl-range", o->kl_range);

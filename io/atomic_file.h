@@ -39,7 +39,7 @@ class AtomicFileSet {
   struct Entry {
     std::string target;  // resolved
     std::string tmp;
-    int slot;            // in the table the signal handler cleans
+    int slot;  // in the table the signal handler cleans
   };
   void discard();
   std::string option_;

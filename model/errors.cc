@@ -27,19 +27,18 @@ void require_positive(const std::string& name, double value, const std::string& 
   }
 }
 
-void require_in_range(const std::string& name, double value, double lo, double hi,
-                      const std::string& unit) {
+void require_in_range(const std::string& name, double value, double lo, double hi, const std::string& unit) {
   require_finite(name, value);
   if (value < lo || value > hi) {
-    throw InputError(name, "must lie in [" + fmt(lo) + ", " + fmt(hi) + "]" + with_unit(unit) +
-                               ", got " + fmt(value));
+    throw InputError(
+        name, "must lie in [" + fmt(lo) + ", " + fmt(hi) + "]" + with_unit(unit) + ", got " + fmt(value));
   }
 }
 
 void require_int_in_range(const std::string& name, long value, long lo, long hi) {
   if (value < lo || value > hi) {
-    throw InputError(name, "must be an integer in [" + std::to_string(lo) + ", " +
-                               std::to_string(hi) + "], got " + std::to_string(value));
+    throw InputError(name, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                               "], got " + std::to_string(value));
   }
 }
 

@@ -15,8 +15,6 @@ inline Eigen::Matrix2d rotation(double angle) {
 }
 
 /// R(angle) v.
-inline Eigen::Vector2d rotate_planar(double angle, const Eigen::Vector2d& v) {
-  return rotation(angle) * v;
-}
+inline Eigen::Vector2d rotate_planar(double angle, const Eigen::Vector2d& v) { return rotation(angle) * v; }
 
 }  // namespace oilc

@@ -16,8 +16,7 @@ Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading) 
 // ---------------------------------------------------------------------------------------------
 // VRP-OILC, Algorithm 1.
 
-VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings,
-                               std::vector<WaypointSample> samples)
+VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings, std::vector<WaypointSample> samples)
     : s_(settings), samples_(std::move(samples)), n_(settings.waypoints) {
   require_int_in_range("waypoints", n_, 1, limits::kMaxLearnerWaypoints);
   require_int_in_range("ticks per waypoint", s_.ticks_per_waypoint, 1, limits::kMaxTicksPerWaypoint);
@@ -139,10 +138,8 @@ void VrpOilcLearner::process_waypoint(long k, const ErrorSample& last) {
     // (3.2) / (3.13): v_l,i+1 = v_d,i+1 + R_Delta [k_f (v_l,i - v_d,i) + K_l (v_d,i - v_x,i)].
     const double kf = now.single_support ? s_.gains.kf_single_support : s_.gains.kf_double_support;
     const Eigen::Vector2d offset = (slot(k) - now.vrp).head<2>();
-    const Eigen::Vector2d& error =
-        s_.signal == ErrorSignal::kMeasured ? last.measured : last.commanded;
-    const Eigen::Vector2d step =
-        kf * offset + learning_gain_matrix(s_.gains, now.heading) * error;
+    const Eigen::Vector2d& error = s_.signal == ErrorSignal::kMeasured ? last.measured : last.commanded;
+    const Eigen::Vector2d step = kf * offset + learning_gain_matrix(s_.gains, now.heading) * error;
     Eigen::Vector3d v = samples_[static_cast<size_t>(next)].vrp;
     v.head<2>() += rotate_planar(s_.turn_angle, step);
     store(next, v);
@@ -161,8 +158,7 @@ LearnedReference VrpOilcLearner::interpolate(long k, int q, const Eigen::Vector3
   return {(1.0 - f_[q]) * v0 + f_[q] * v1, a_[q] * v0 + b_[q] * v1 + g_[q] * xi_next};
 }
 
-LearnedReference VrpOilcLearner::update(long tick, const PlanSample& /*desired*/,
-                                        const ErrorSample& last) {
+LearnedReference VrpOilcLearner::update(long tick, const PlanSample& /*desired*/, const ErrorSample& last) {
   const long k = tick / s_.ticks_per_waypoint;
   const int q = static_cast<int>(tick % s_.ticks_per_waypoint);
   while (processed_ < k) {  // normally exactly one waypoint per dt_ILC
@@ -184,11 +180,10 @@ LearnedReference VrpOilcLearner::preview(long tick) const {
 // ---------------------------------------------------------------------------------------------
 // Learning from the previous iteration, (3.16)-(3.19).
 
-PreviousIterationLearner::PreviousIterationLearner(const LearnerSettings& settings,
-                                                   const StepPlan& plan)
+PreviousIterationLearner::PreviousIterationLearner(const LearnerSettings& settings, const StepPlan& plan)
     : s_(settings), plan_(plan) {
-  ticks_per_iteration_ = require_whole_multiple(
-      "sim.dt", plan.iteration_duration(), s_.dt_s, "T_iter must be an integer multiple of the sampling time");
+  ticks_per_iteration_ = require_whole_multiple("sim.dt", plan.iteration_duration(), s_.dt_s,
+                                                "T_iter must be an integer multiple of the sampling time");
   previous_offset_.assign(static_cast<size_t>(ticks_per_iteration_), Eigen::Vector2d::Zero());
   previous_error_.assign(static_cast<size_t>(ticks_per_iteration_), Eigen::Vector2d::Zero());
 }
@@ -209,11 +204,11 @@ LearnedReference PreviousIterationLearner::update(long tick, const PlanSample& d
   const bool walking = ph.kind == PhaseKind::kSingleSupport || ph.kind == PhaseKind::kDoubleSupport;
   if (iteration >= 1 && walking) {
     // (3.17): dv = k_f R (v_l,i-1 - v_d,i-1) + k_l R (v_d,i-1 - v_m,i-1).
-    const double kf = ph.kind == PhaseKind::kSingleSupport ? s_.gains.kf_single_support
-                                                           : s_.gains.kf_double_support;
-    const Eigen::Vector2d step = kf * previous_offset_[static_cast<size_t>(local)] +
-                                 learning_gain_matrix(s_.gains, ph.heading) *
-                                     previous_error_[static_cast<size_t>(local)];
+    const double kf =
+        ph.kind == PhaseKind::kSingleSupport ? s_.gains.kf_single_support : s_.gains.kf_double_support;
+    const Eigen::Vector2d step =
+        kf * previous_offset_[static_cast<size_t>(local)] +
+        learning_gain_matrix(s_.gains, ph.heading) * previous_error_[static_cast<size_t>(local)];
     dv = rotate_planar(s_.turn_angle, step);
   }
   previous_offset_[static_cast<size_t>(local)] = dv;

@@ -22,23 +22,24 @@
 
 namespace oilc {
 
-enum class ErrorSignal { kMeasured, kCommanded };    /**< (3.2) or (3.13) */
-enum class TerminalAnchor { kAnalysis, kPrinted };   /**< docs/model.md */
+enum class ErrorSignal { kMeasured, kCommanded };  /**< (3.2) or (3.13) */
+enum class TerminalAnchor { kAnalysis, kPrinted }; /**< docs/model.md */
 
 struct LearnerGains {
-  double kf_single_support = defaults::kForgettingFactor;  /**< forgetting factor k_f in SS [-] */
-  double kf_double_support = defaults::kForgettingFactor;  /**< forgetting factor k_f in DS [-] (Section 4.1.1) */
-  double kl_sagittal = defaults::kLearningGain;  /**< learning gain k_l,sa [-] */
+  double kf_single_support = defaults::kForgettingFactor; /**< forgetting factor k_f in SS [-] */
+  double kf_double_support =
+      defaults::kForgettingFactor;              /**< forgetting factor k_f in DS [-] (Section 4.1.1) */
+  double kl_sagittal = defaults::kLearningGain; /**< learning gain k_l,sa [-] */
   double kl_lateral = defaults::kLearningGain;  /**< learning gain k_l,la [-] */
 };
 
 struct LearnerSettings {
-  int waypoints = defaults::kWaypointsPerIteration;  /**< n = T_iter / dt_ILC */
-  int ticks_per_waypoint = 10;   /**< dt_ILC / dt_s */
-  double dt_ilc = defaults::kIlcInterval;  /**< [s] */
-  double dt_s = defaults::kSampleTime;  /**< [s] */
-  double b = defaults::kTimeConstant;  /**< [s] */
-  double turn_angle = 0.0;       /**< Delta alpha of R_Delta (3.1) [rad] */
+  int waypoints = defaults::kWaypointsPerIteration; /**< n = T_iter / dt_ILC */
+  int ticks_per_waypoint = 10;                      /**< dt_ILC / dt_s */
+  double dt_ilc = defaults::kIlcInterval;           /**< [s] */
+  double dt_s = defaults::kSampleTime;              /**< [s] */
+  double b = defaults::kTimeConstant;               /**< [s] */
+  double turn_angle = 0.0;                          /**< Delta alpha of R_Delta (3.1) [rad] */
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
@@ -62,8 +63,7 @@ class Learner {
   virtual ~Learner() = default;
   /// Reference for control tick `tick` (counted from the start of iteration 0), given the
   /// plan's desired values at that tick and the errors of the previous tick.
-  virtual LearnedReference update(long tick, const PlanSample& desired,
-                                  const ErrorSample& last) = 0;
+  virtual LearnedReference update(long tick, const PlanSample& desired, const ErrorSample& last) = 0;
 };
 
 class VrpOilcLearner final : public Learner {
@@ -89,9 +89,7 @@ class VrpOilcLearner final : public Learner {
  private:
   void process_waypoint(long k, const ErrorSample& last);
   Eigen::Vector3d& slot(long index) { return list_[static_cast<size_t>(index % capacity_)]; }
-  const Eigen::Vector3d& slot(long index) const {
-    return list_[static_cast<size_t>(index % capacity_)];
-  }
+  const Eigen::Vector3d& slot(long index) const { return list_[static_cast<size_t>(index % capacity_)]; }
   void store(long index, const Eigen::Vector3d& v);
   LearnedReference interpolate(long k, int in_waypoint, const Eigen::Vector3d& xi_next) const;
   Eigen::Vector3d learned_dcm(long first, long last) const;

@@ -31,8 +31,14 @@ ParameterSpec real(std::string key, double def, double lo, double hi, std::strin
   return {std::move(key), Type::kReal, num(def), lo, hi, {}, std::move(unit), std::move(description)};
 }
 ParameterSpec integer(std::string key, long def, long lo, long hi, std::string description) {
-  return {std::move(key), Type::kInteger, std::to_string(def), static_cast<double>(lo),
-          static_cast<double>(hi), {}, "", std::move(description)};
+  return {std::move(key),
+          Type::kInteger,
+          std::to_string(def),
+          static_cast<double>(lo),
+          static_cast<double>(hi),
+          {},
+          "",
+          std::move(description)};
 }
 ParameterSpec boolean(std::string key, bool def, std::string description) {
   return {std::move(key), Type::kBoolean, def ? "true" : "false", 0, 0, {}, "", std::move(description)};
@@ -50,8 +56,8 @@ std::string ParameterSpec::allowed() const {
     case Type::kInteger:
       return "[" + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
     case Type::kInterval:
-      return std::string(whole ? "whole numbers " : "") + "[lo, hi] with " + num(min) + " <= lo <= hi <= " +
-             num(max) + (unit.empty() ? "" : " " + unit);
+      return std::string(whole ? "whole numbers " : "") + "[lo, hi] with " + num(min) +
+             " <= lo <= hi <= " + num(max) + (unit.empty() ? "" : " " + unit);
     case Type::kBoolean:
       return "true | false";
     case Type::kPath:
@@ -68,10 +74,8 @@ std::string ParameterSpec::allowed() const {
 const std::vector<ParameterSpec>& simulation_parameters() {
   namespace d = defaults;
   static const std::vector<ParameterSpec> specs = {
-      real("walk.t_ss", d::kSingleSupport, 0.01, 10.0, "s",
-           "single support duration T_SS (Section 4.1.1)"),
-      real("walk.t_ds", d::kDoubleSupport, 0.01, 10.0, "s",
-           "double support duration T_DS (Section 4.1.1)"),
+      real("walk.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS (Section 4.1.1)"),
+      real("walk.t_ds", d::kDoubleSupport, 0.01, 10.0, "s", "double support duration T_DS (Section 4.1.1)"),
       real("walk.step_length", d::kStepLength, -1.0, 1.0, "m",
            "sagittal advance per step (Section 4.1.1: 0.15 m)"),
       real("walk.step_lateral", 0.0, -0.5, 0.5, "m",
@@ -80,7 +84,8 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "lateral distance between the feet centres (not in the thesis; toolkit choice)"),
       real("walk.turn_angle", 0.0, -90.0, 90.0, "deg",
            "heading change per iteration, Delta alpha of R_Delta (3.1) (Table A.2: +-10 deg)"),
-      integer("walk.iterations", 10, 1, limits::kMaxWalkIterations, "walking iterations K (2 steps each, Section 3.1.1)"),
+      integer("walk.iterations", 10, 1, limits::kMaxWalkIterations,
+              "walking iterations K (2 steps each, Section 3.1.1)"),
       choice("walk.polynomial_order", {"1", "3", "5"},
              "order of the VRP interpolation polynomial f of (2.7)"),
       real("walk.start_transfer", d::kStartTransfer, 0.05, 10.0, "s",
@@ -89,18 +94,26 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       boolean("ilc.enabled", true, "run the online learner (false: plain DCM control (2.14))"),
       choice("ilc.learner", {"vrp-oilc", "previous-iteration"},
              "Algorithm 1, or the failed design (3.16)-(3.19) of Section 3.1.5"),
-      choice("ilc.mode", {"measured", "commanded"},
-             "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
-      real("ilc.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "",
+      choice("ilc.mode", {"measured", "commanded"}, "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
+      real("ilc.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+           limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in single support (thesis: 0 < k_f <= 1)"),
-      real("ilc.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor, limits::kConfiguredForgettingFactor, "",
+      real("ilc.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+           limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in double support (Section 4.1.1 uses 0.5)"),
-      real("ilc.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "", "learning gain k_l,sa (sagittal)"),
-      real("ilc.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain, limits::kConfiguredLearningGain, "",
-           "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
+      real("ilc.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain,
+           limits::kConfiguredLearningGain, "", "learning gain k_l,sa (sagittal)"),
+      real("ilc.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
+           limits::kConfiguredLearningGain, "", "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
       real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
            "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
-      {"ilc.prelearn", Type::kPath, "", 0, 0, {}, "",
+      {"ilc.prelearn",
+       Type::kPath,
+       "",
+       0,
+       0,
+       {},
+       "",
        "pre-learned knowledge database (oilc prelearn build): V_l of iteration 0 by (3.11)"},
       integer("ilc.prelearn_k", 3, 1, 100000, "k nearest samples of the pre-learning prediction (3.7)"),
       choice("ilc.prelearn_distance", {"standardised", "mahalanobis", "thesis"},
@@ -125,8 +138,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: TORO's total mass)"),
       real("disturbance.force_lateral", 0.0, -2000.0, 2000.0, "N",
            "constant external force along world y (Figure 3.2: 30 N)"),
-      real("disturbance.force_sagittal", 0.0, -2000.0, 2000.0, "N",
-           "constant external force along world x"),
+      real("disturbance.force_sagittal", 0.0, -2000.0, 2000.0, "N", "constant external force along world x"),
       real("disturbance.force_start", 0.0, 0.0, 1e5, "s", "time the constant force starts"),
       real("disturbance.cop_offset_lateral", 0.0, -0.1, 0.1, "m",
            "repetitive outward CoP shift under the stance foot in SS"),
@@ -212,8 +224,10 @@ void ParameterSet::set(const std::string& key, const std::string& value) {
       if (comma == std::string::npos) {
         throw InputError(key, "expected two numbers [lo, hi] (lo,hi with --set), got '" + value + "'");
       }
-      const double lo = parse_real(key, value.substr(0, comma)), hi = parse_real(key, value.substr(comma + 1));
-      if (!(lo <= hi) || lo < s.min || hi > s.max || (s.whole && (lo != std::round(lo) || hi != std::round(hi)))) {
+      const double lo = parse_real(key, value.substr(0, comma)),
+                   hi = parse_real(key, value.substr(comma + 1));
+      if (!(lo <= hi) || lo < s.min || hi > s.max ||
+          (s.whole && (lo != std::round(lo) || hi != std::round(hi)))) {
         throw InputError(key, "must be " + s.allowed() + ", got [" + value + "]");
       }
       break;
@@ -323,12 +337,8 @@ void ParameterSet::load_yaml(const std::string& path, const std::string& option,
   }
 }
 
-double ParameterSet::real(const std::string& key) const {
-  return parse_real(key, text(key));
-}
-long ParameterSet::integer(const std::string& key) const {
-  return parse_integer(key, text(key));
-}
+double ParameterSet::real(const std::string& key) const { return parse_real(key, text(key)); }
+long ParameterSet::integer(const std::string& key) const { return parse_integer(key, text(key)); }
 bool ParameterSet::boolean(const std::string& key) const { return text(key) == "true"; }
 std::optional<std::pair<double, double>> ParameterSet::interval(const std::string& key) const {
   const std::string& v = text(key);
@@ -353,7 +363,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   w.turn_angle = p.real("walk.turn_angle") * M_PI / 180.0;
   w.iterations = static_cast<int>(p.integer("walk.iterations"));
   const std::string& order = p.text("walk.polynomial_order");
-  w.order = order == "1" ? PolynomialOrder::kLinear
+  w.order = order == "1"   ? PolynomialOrder::kLinear
             : order == "3" ? PolynomialOrder::kCubic
                            : PolynomialOrder::kQuintic;
   w.start_transfer = p.real("walk.start_transfer");
@@ -361,11 +371,9 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   w.b = p.real("model.b");
   w.gravity = p.real("model.gravity");
   c.ilc_enabled = p.boolean("ilc.enabled");
-  c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc
-                                                  : LearnerKind::kPreviousIteration;
+  c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
   c.signal = p.text("ilc.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
-  c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis
-                                                    : TerminalAnchor::kPrinted;
+  c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
   c.gains.kf_single_support = p.real("ilc.kf_ss");
   c.gains.kf_double_support = p.real("ilc.kf_ds");
   c.gains.kl_sagittal = p.real("ilc.kl_sagittal");

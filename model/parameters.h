@@ -2,8 +2,8 @@
 // The simulation's configuration keys: one table with the thesis default, range, unit and
 // meaning of each (docs/configuration.md is generated from it by `oilc keys --markdown`).
 #include <map>
-#include <string>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -18,12 +18,12 @@ struct ParameterSpec {
   std::string key;
   Type type;
   std::string default_value;
-  double min = 0.0;  /**< inclusive range of kReal / kInteger */
+  double min = 0.0; /**< inclusive range of kReal / kInteger */
   double max = 0.0;
-  std::vector<std::string> choices;  /**< kChoice */
+  std::vector<std::string> choices; /**< kChoice */
   std::string unit;
   std::string description;
-  bool whole = false;  /**< kInterval: both ends whole numbers */
+  bool whole = false; /**< kInterval: both ends whole numbers */
 
   /// "[lo, hi] unit", "true | false" or "a | b | c".
   std::string allowed() const;

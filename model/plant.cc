@@ -7,8 +7,7 @@
 
 namespace oilc {
 PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, double vrp_height,
-                               const ModelErrors& errors, const Disturbances& disturbances,
-                               unsigned seed)
+                               const ModelErrors& errors, const Disturbances& disturbances, unsigned seed)
     : model_mass_(model_mass),
       true_mass_(model_mass * (1.0 + errors.mass_error)),
       b_(b),
@@ -80,8 +79,8 @@ void PointMassPlant::integrate(const Eigen::Vector3d& total_force, double dt) {
   state_.velocity += a * dt;
 }
 
-VrpSensor::VrpSensor(const MeasurementSettings& settings, double model_mass, double b,
-                     double gravity, double dt, unsigned seed)
+VrpSensor::VrpSensor(const MeasurementSettings& settings, double model_mass, double b, double gravity,
+                     double dt, unsigned seed)
     : s_(settings), model_mass_(model_mass), b_(b), gravity_(gravity), dt_(dt), rng_(seed) {
   require_in_range("measurement.noise_position", s_.noise_position, 0.0, 1.0, "m");
   require_in_range("measurement.noise_velocity", s_.noise_velocity, 0.0, 10.0, "m/s");

@@ -11,36 +11,37 @@
 namespace oilc {
 
 struct ModelErrors {
-  double mass_error = 0.0;     /**< (m_true - m_model) / m_model [-] */
-  double height_error = 0.0;   /**< CoM height estimate minus true height [m]; scales the
-                                    realised horizontal force by (dz + err) / dz */
-  double actuation_lag = 0.0;  /**< first-order lag of the contact force [s]; 0 = none */
-  int delay_samples = 0;       /**< pure delay of the realised contact force [control samples] */
+  double mass_error = 0.0;    /**< (m_true - m_model) / m_model [-] */
+  double height_error = 0.0;  /**< CoM height estimate minus true height [m]; scales the
+                                   realised horizontal force by (dz + err) / dz */
+  double actuation_lag = 0.0; /**< first-order lag of the contact force [s]; 0 = none */
+  int delay_samples = 0;      /**< pure delay of the realised contact force [control samples] */
 };
 
 struct Disturbances {
-  Eigen::Vector2d force = Eigen::Vector2d::Zero();  /**< constant external force, world x/y [N] */
-  double force_start = 0.0;        /**< time the constant force starts [s] */
-  double cop_offset_sagittal = 0.0; /**< repetitive CoP shift in SS, stance-foot frame [m] */
-  double cop_offset_lateral = 0.0;  /**< outward (+) CoP shift in SS, stance-foot frame [m] */
-  double touchdown_impulse = 0.0;     /**< mean lateral impulse at each touchdown [N s] */
-  double touchdown_impulse_std = 0.0; /**< its standard deviation (non-repetitive part) [N s] */
-  double impulse_duration = 0.01;     /**< the impulse is a force pulse this long [s] */
-  double error_noise = 0.0;  /**< std of a white noise on the learner's error signal, per axis and waypoint update [m] */
+  Eigen::Vector2d force = Eigen::Vector2d::Zero(); /**< constant external force, world x/y [N] */
+  double force_start = 0.0;                        /**< time the constant force starts [s] */
+  double cop_offset_sagittal = 0.0;                /**< repetitive CoP shift in SS, stance-foot frame [m] */
+  double cop_offset_lateral = 0.0;                 /**< outward (+) CoP shift in SS, stance-foot frame [m] */
+  double touchdown_impulse = 0.0;                  /**< mean lateral impulse at each touchdown [N s] */
+  double touchdown_impulse_std = 0.0;              /**< its standard deviation (non-repetitive part) [N s] */
+  double impulse_duration = 0.01;                  /**< the impulse is a force pulse this long [s] */
+  double error_noise =
+      0.0; /**< std of a white noise on the learner's error signal, per axis and waypoint update [m] */
 };
 
 enum class MeasurementKind { kIdeal, kForceSensor, kDcmModel };
 
 struct MeasurementSettings {
   MeasurementKind kind = MeasurementKind::kIdeal;
-  double noise_position = 1e-4;  /**< std of the CoM position noise [m] (dcm-model) */
-  double noise_velocity = 1e-2;  /**< std of the CoM velocity noise [m/s] (dcm-model) */
-  double lowpass_cutoff = 5.0;   /**< cutoff of each first-order low-pass filter [Hz] */
+  double noise_position = 1e-4; /**< std of the CoM position noise [m] (dcm-model) */
+  double noise_velocity = 1e-2; /**< std of the CoM velocity noise [m/s] (dcm-model) */
+  double lowpass_cutoff = 5.0;  /**< cutoff of each first-order low-pass filter [Hz] */
 };
 
 struct PointMassState {
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();       /**< x [m] */
-  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  /**< x_dot [m/s] */
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();      /**< x [m] */
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero(); /**< x_dot [m/s] */
 };
 
 /// Forces acting on the CoM during one control sample.
@@ -52,8 +53,8 @@ struct ForceBreakdown {
 
 class PointMassPlant {
  public:
-  PointMassPlant(double model_mass, double b, double gravity, double vrp_height,
-                 const ModelErrors& errors, const Disturbances& disturbances, unsigned seed);
+  PointMassPlant(double model_mass, double b, double gravity, double vrp_height, const ModelErrors& errors,
+                 const Disturbances& disturbances, unsigned seed);
 
   /// Forces for a commanded total force F_c held over the coming sample at time t, given the
   /// plan phase at t (for the per-step CoP offset and touchdown impulses).
@@ -91,14 +92,13 @@ class PointMassPlant {
 /// VRP measurement of Section 2.1.4.
 class VrpSensor {
  public:
-  VrpSensor(const MeasurementSettings& settings, double model_mass, double b, double gravity,
-            double dt, unsigned seed);
+  VrpSensor(const MeasurementSettings& settings, double model_mass, double b, double gravity, double dt,
+            unsigned seed);
   /// Measured VRP after the sample's forces are applied.
   ///  ideal:        x - b^2 x_dd, the VRP of the total force (what the analysis assumes);
   ///  force-sensor: (2.16), contact forces only: blind to external pushes;
   ///  dcm-model:    (2.17), xi - b xi_dot from noisy, low-pass filtered CoM measurements.
-  Eigen::Vector3d measure(const PointMassState& state, const ForceBreakdown& forces,
-                          double true_mass);
+  Eigen::Vector3d measure(const PointMassState& state, const ForceBreakdown& forces, double true_mass);
   /// Re-initialises the filters at a state at rest.
   void reset(const PointMassState& state);
 

@@ -31,8 +31,9 @@ std::array<double, 5> phase_bounds(const PrelearnTiming& t) {
 
 int prelearn_waypoints(const PrelearnTiming& t, const std::string& name) {
   require_positive(name, t.dt_ilc, "s");
-  return static_cast<int>(require_whole_multiple(
-      name, iteration_duration(t), t.dt_ilc, "T_iter = 2 (T_SS + T_DS) must be an integer multiple of dt_ILC"));
+  return static_cast<int>(
+      require_whole_multiple(name, iteration_duration(t), t.dt_ilc,
+                             "T_iter = 2 (T_SS + T_DS) must be an integer multiple of dt_ILC"));
 }
 
 std::vector<Eigen::Vector2d> resample_delta_v(const PrelearnSample& s, const PrelearnTiming& target,
@@ -102,16 +103,19 @@ Eigen::MatrixXd prelearn_metric(const PrelearnDatabase& db, PrelearnDistance mod
   for (int a = 0; a < n; ++a) {
     const double scale = std::max(1.0, mean(a) * mean(a));
     if (!(sigma(a, a) > 1e-18 * scale)) {
-      throw InputError("axes[" + std::to_string(a) + "]",
-                       "'" + db.axes[a].key + "' has the same value in every sample; a Mahalanobis distance "
-                       "cannot scale it (build the database without this axis, or with samples that vary it)");
+      throw InputError(
+          "axes[" + std::to_string(a) + "]",
+          "'" + db.axes[a].key +
+              "' has the same value in every sample; a Mahalanobis distance "
+              "cannot scale it (build the database without this axis, or with samples that vary it)");
     }
   }
   const Eigen::MatrixXd diag = sigma.diagonal().asDiagonal();
   if (mode == PrelearnDistance::kStandardised) return sigma.diagonal().cwiseInverse().asDiagonal();
   const Eigen::MatrixXd shrunk = (1.0 - kPrelearnShrinkage) * sigma + kPrelearnShrinkage * diag;
   const Eigen::LLT<Eigen::MatrixXd> llt(shrunk);
-  if (llt.info() != Eigen::Success) throw NumericalError("shrunk covariance of the database is not positive definite");
+  if (llt.info() != Eigen::Success)
+    throw NumericalError("shrunk covariance of the database is not positive definite");
   return llt.solve(Eigen::MatrixXd::Identity(n, n));
 }
 
@@ -134,8 +138,9 @@ PrelearnPrediction predict_delta_v(const PrelearnDatabase& db, const PrelearnQue
     dmax = std::max(dmax, dist);
   }
   // Nearest first; equal distances in database order (deterministic).
-  std::stable_sort(all.begin(), all.end(),
-                   [](const PrelearnNeighbour& a, const PrelearnNeighbour& b) { return a.distance < b.distance; });
+  std::stable_sort(all.begin(), all.end(), [](const PrelearnNeighbour& a, const PrelearnNeighbour& b) {
+    return a.distance < b.distance;
+  });
   all.resize(std::min(all.size(), static_cast<size_t>(q.k)));
   // (3.8); d = 0 (theta* in the database, to rounding) takes the whole weight, shared equally.
   const double tol = 1e-9 * dmax;
@@ -171,10 +176,17 @@ std::string prelearn_database_text(const PrelearnDatabase& db) {
      << ",\n  \"conditions\": " << json(db.conditions).dump() << ",\n  \"samples\": [";
   for (size_t i = 0; i < db.samples.size(); ++i) {
     const PrelearnSample& s = db.samples[i];
-    json head = {{"label", s.label},   {"theta", s.theta},   {"t_ss", s.t_ss},
-                 {"t_ds", s.t_ds},     {"dt_ilc", s.dt_ilc}, {"settings", s.settings},
-                 {"gains", {{"kf_ss", s.kf_ss}, {"kf_ds", s.kf_ds}, {"kl_sagittal", s.kl_sagittal},
-                            {"kl_lateral", s.kl_lateral}}}};
+    json head = {{"label", s.label},
+                 {"theta", s.theta},
+                 {"t_ss", s.t_ss},
+                 {"t_ds", s.t_ds},
+                 {"dt_ilc", s.dt_ilc},
+                 {"settings", s.settings},
+                 {"gains",
+                  {{"kf_ss", s.kf_ss},
+                   {"kf_ds", s.kf_ds},
+                   {"kl_sagittal", s.kl_sagittal},
+                   {"kl_lateral", s.kl_lateral}}}};
     std::string h = head.dump();
     h.pop_back();  // reopen the object for delta_v
     os << (i ? ",\n" : "\n") << "    " << h << ",\n     \"delta_v\": [";
@@ -220,8 +232,9 @@ class Reader {
   }
   void only(const json& obj, const std::set<std::string>& names, const std::string& field) const {
     for (const auto& [k, x] : obj.items()) {
-      if (!names.count(k)) fail(field.empty() ? k : field + "." + k, "unknown field (not in version " +
-                                                                         std::to_string(kPrelearnVersion) + ")");
+      if (!names.count(k))
+        fail(field.empty() ? k : field + "." + k,
+             "unknown field (not in version " + std::to_string(kPrelearnVersion) + ")");
     }
   }
 
@@ -295,7 +308,8 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     r.only(g, {"kf_ss", "kf_ds", "kl_sagittal", "kl_lateral"}, f + ".gains");
     out.kf_ss = r.number(r.member(g, "kf_ss", f + ".gains.kf_ss"), f + ".gains.kf_ss");
     out.kf_ds = r.number(r.member(g, "kf_ds", f + ".gains.kf_ds"), f + ".gains.kf_ds");
-    out.kl_sagittal = r.number(r.member(g, "kl_sagittal", f + ".gains.kl_sagittal"), f + ".gains.kl_sagittal");
+    out.kl_sagittal =
+        r.number(r.member(g, "kl_sagittal", f + ".gains.kl_sagittal"), f + ".gains.kl_sagittal");
     out.kl_lateral = r.number(r.member(g, "kl_lateral", f + ".gains.kl_lateral"), f + ".gains.kl_lateral");
     long n = 0;
     try {
@@ -305,7 +319,8 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     }
     const json& dv = r.member(s, "delta_v", f + ".delta_v");
     if (!dv.is_array() || static_cast<long>(dv.size()) != n) {
-      r.fail(f + ".delta_v", "expected n = 2 (t_ss + t_ds) / dt_ilc = " + std::to_string(n) + " [x, y] pairs");
+      r.fail(f + ".delta_v",
+             "expected n = 2 (t_ss + t_ds) / dt_ilc = " + std::to_string(n) + " [x, y] pairs");
     }
     for (size_t w = 0; w < dv.size(); ++w) {
       const std::string fw = f + ".delta_v[" + std::to_string(w) + "]";
@@ -319,7 +334,8 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
 
 PrelearnDatabase read_prelearn_database(const std::string& path, const std::string& option) {
   std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(option, "'" + path + "' is a directory, not a database");
+  if (std::filesystem::is_directory(path, ec))
+    throw InputError(option, "'" + path + "' is a directory, not a database");
   std::ifstream file(path, std::ios::binary);
   std::stringstream text;
   if (file) text << file.rdbuf();

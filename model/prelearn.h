@@ -28,19 +28,19 @@ struct PrelearnAxis {
 
 struct PrelearnSample {
   std::string label;
-  std::vector<double> theta;  /**< values on the database's axes, in the axes' units */
-  double t_ss = 0.0;          /**< T_SS of the walk [s] */
-  double t_ds = 0.0;          /**< T_DS of the walk [s] */
-  double dt_ilc = 0.0;        /**< dt_ILC of the walk [s]; n = 2 (T_SS + T_DS) / dt_ILC */
-  double kf_ss = 0.0, kf_ds = 0.0, kl_sagittal = 0.0, kl_lateral = 0.0;  /**< gains learned with [-] */
-  std::map<std::string, std::string> settings;  /**< the keys this sample set on top of the conditions */
-  std::vector<Eigen::Vector2d> delta_v;  /**< (3.4): n waypoints in the frame G_1, x sagittal [m] */
+  std::vector<double> theta; /**< values on the database's axes, in the axes' units */
+  double t_ss = 0.0;         /**< T_SS of the walk [s] */
+  double t_ds = 0.0;         /**< T_DS of the walk [s] */
+  double dt_ilc = 0.0;       /**< dt_ILC of the walk [s]; n = 2 (T_SS + T_DS) / dt_ILC */
+  double kf_ss = 0.0, kf_ds = 0.0, kl_sagittal = 0.0, kl_lateral = 0.0; /**< gains learned with [-] */
+  std::map<std::string, std::string> settings; /**< the keys this sample set on top of the conditions */
+  std::vector<Eigen::Vector2d> delta_v;        /**< (3.4): n waypoints in the frame G_1, x sagittal [m] */
 };
 
 struct PrelearnDatabase {
   std::vector<PrelearnAxis> axes;
   std::vector<PrelearnSample> samples;
-  int extract_iteration = 1;  /**< Delta V taken at the start of this iteration (thesis: 1) */
+  int extract_iteration = 1; /**< Delta V taken at the start of this iteration (thesis: 1) */
   /// Every configuration key of the walks (plant, disturbances, measurement, ...) as text,
   /// before each sample's own settings.
   std::map<std::string, std::string> conditions;
@@ -64,27 +64,27 @@ inline constexpr double kPrelearnShrinkage = 0.1;
 
 /// Timing of a walk the prediction is for.
 struct PrelearnTiming {
-  double t_ss = 0.0, t_ds = 0.0, dt_ilc = 0.0;  /**< [s] */
+  double t_ss = 0.0, t_ds = 0.0, dt_ilc = 0.0; /**< [s] */
 };
 
 struct PrelearnQuery {
-  std::vector<double> theta;  /**< theta* on the database's axes */
+  std::vector<double> theta; /**< theta* on the database's axes */
   PrelearnTiming timing;
-  int k = 3;                  /**< neighbours; more than the samples means all of them */
+  int k = 3; /**< neighbours; more than the samples means all of them */
   PrelearnDistance distance = PrelearnDistance::kStandardised;
   PrelearnResampling resampling = PrelearnResampling::kPhase;
-  int exclude = -1;           /**< a sample left out (leave-one-out validation); -1: none */
+  int exclude = -1; /**< a sample left out (leave-one-out validation); -1: none */
 };
 
 struct PrelearnNeighbour {
   int sample = 0;
-  double distance = 0.0;  /**< (3.7) [-] for the Mahalanobis forms */
-  double weight = 0.0;    /**< (3.8) */
+  double distance = 0.0; /**< (3.7) [-] for the Mahalanobis forms */
+  double weight = 0.0;   /**< (3.8) */
 };
 
 struct PrelearnPrediction {
-  std::vector<PrelearnNeighbour> neighbours;  /**< nearest first */
-  std::vector<Eigen::Vector2d> delta_v;       /**< (3.10): n* waypoints in G_0 coordinates [m] */
+  std::vector<PrelearnNeighbour> neighbours; /**< nearest first */
+  std::vector<Eigen::Vector2d> delta_v;      /**< (3.10): n* waypoints in G_0 coordinates [m] */
 };
 
 /// The number of waypoints n = 2 (T_SS + T_DS) / dt_ILC (InputError naming `name` if not whole).

@@ -14,7 +14,8 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
     for (const ParameterSpec& s : p.specs()) {
       if (s.key == ax.key) spec = &s;
     }
-    if (spec == nullptr || (spec->type != ParameterSpec::Type::kReal && spec->type != ParameterSpec::Type::kInteger)) {
+    if (spec == nullptr ||
+        (spec->type != ParameterSpec::Type::kReal && spec->type != ParameterSpec::Type::kInteger)) {
       throw InputError(option, field + "'" + ax.key + "' is not a numeric configuration key of the walk");
     }
     if (spec->unit != ax.unit) {
@@ -30,8 +31,8 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
   return q;
 }
 
-PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q, const std::string& path,
-                                     const std::string& option) {
+PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q,
+                                     const std::string& path, const std::string& option) {
   try {
     return predict_delta_v(db, q);
   } catch (const InputError& e) {  // a database that cannot predict: name the key and the file

@@ -16,8 +16,8 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
                              const std::string& option);
 
 /// predict_delta_v with its InputErrors naming `option` and the file.
-PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q, const std::string& path,
-                                     const std::string& option);
+PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q,
+                                     const std::string& path, const std::string& option);
 
 /// Delta V(theta*) in the frame G_0 from the database named by ilc.prelearn; empty when the key
 /// is empty.

@@ -56,14 +56,14 @@ constexpr unsigned kErrorNoiseSeedOffset = 104729u;
 
 // The run's clock: sampling time, waypoints and the tick ranges of the whole run and of OILC.
 struct Timing {
-  double dt = 0.0;      /**< dt_s [s] */
-  double t_iter = 0.0;  /**< [s] */
-  int n = 0;            /**< waypoints per iteration */
-  long tpw = 0;         /**< control ticks per waypoint */
+  double dt = 0.0;     /**< dt_s [s] */
+  double t_iter = 0.0; /**< [s] */
+  int n = 0;           /**< waypoints per iteration */
+  long tpw = 0;        /**< control ticks per waypoint */
   long ticks_per_iteration = 0;
-  long j_oilc = 0;      /**< first tick of OILC iteration 0 */
-  long j_begin = 0, j_end = 0;  /**< the simulated ticks [j_begin, j_end) */
-  int iterations = 0;   /**< iterations whose errors are recorded */
+  long j_oilc = 0;             /**< first tick of OILC iteration 0 */
+  long j_begin = 0, j_end = 0; /**< the simulated ticks [j_begin, j_end) */
+  int iterations = 0;          /**< iterations whose errors are recorded */
 };
 
 Timing simulation_timing(const SimulationConfig& cfg, const SimulationOptions& opt, const StepPlan& plan) {
@@ -153,7 +153,8 @@ SimulationResult empty_result(const SimulationOptions& opt, const Timing& tm) {
   out.iterations.resize(static_cast<size_t>(std::max(tm.iterations, 0)));
   for (int i = 0; i < tm.iterations; ++i) out.iterations[static_cast<size_t>(i)].index = i;
   if (opt.record_trajectory) {
-    out.trajectory.reserve(static_cast<size_t>((tm.j_end - tm.j_begin) / std::max(1, opt.trajectory_decimation) + 1));
+    out.trajectory.reserve(
+        static_cast<size_t>((tm.j_end - tm.j_begin) / std::max(1, opt.trajectory_decimation) + 1));
   }
   return out;
 }
@@ -192,8 +193,8 @@ void accumulate_errors(IterationErrors& e, const Eigen::Vector2d& em, const Eige
 
 // After the run: its length, the final DCM offset and (stopped runs) the learned deviations of
 // the next iteration.
-void finish_result(SimulationResult& out, const SimulationOptions& opt, const StepPlan& plan, const Timing& tm,
-                   const PointMassPlant& plant, const VrpOilcLearner* oilc, double b) {
+void finish_result(SimulationResult& out, const SimulationOptions& opt, const StepPlan& plan,
+                   const Timing& tm, const PointMassPlant& plant, const VrpOilcLearner* oilc, double b) {
   out.ticks = tm.j_end - tm.j_begin;
   out.simulated_time = static_cast<double>(out.ticks) * tm.dt;
   const PointMassState& st = plant.state();
@@ -211,8 +212,8 @@ void finish_result(SimulationResult& out, const SimulationOptions& opt, const St
 int waypoints_per_iteration(const SimulationConfig& c) {
   StepPlan plan(c.walk);
   return static_cast<int>(require_whole_multiple("ilc.dt", plan.iteration_duration(), c.dt_ilc,
-                                        "T_iter = 2 (T_SS + T_DS) must be an integer multiple of "
-                                        "ilc.dt"));
+                                                 "T_iter = 2 (T_SS + T_DS) must be an integer multiple of "
+                                                 "ilc.dt"));
 }
 
 SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& opt) {
@@ -222,8 +223,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   const double dt = tm.dt;
 
   const DcmController controller{cfg.walk.b, cfg.kxi};
-  PointMassPlant plant(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(),
-                       cfg.model_errors, cfg.disturbances, cfg.seed);
+  PointMassPlant plant(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(), cfg.model_errors,
+                       cfg.disturbances, cfg.seed);
   if (opt.actuation_at_rest) plant.start_actuation_at_rest();
   VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + kSensorSeedOffset);
   std::mt19937_64 error_rng(cfg.seed + kErrorNoiseSeedOffset);
@@ -248,9 +249,8 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     const Phase& phase = plan.phase_at(t, phase_index);
     const bool learning = learners.active != nullptr && j >= tm.j_oilc;
     // With VRP-OILC running, the plan's DCM is needed only for the records.
-    const PlanSample desired =
-        plan.evaluate(t, phase, opt.record_trajectory,
-                      !learning || !oilc || opt.record_trajectory || opt.record_waypoints);
+    const PlanSample desired = plan.evaluate(
+        t, phase, opt.record_trajectory, !learning || !oilc || opt.record_trajectory || opt.record_waypoints);
     LearnedReference ref{desired.vrp, desired.dcm};
     const long lt = j - tm.j_oilc;  // ticks since the start of OILC iteration 0
     if (learning) {
@@ -278,9 +278,9 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       const long i = lt / tm.ticks_per_iteration;
       if (i < tm.iterations) {
         const Eigen::Vector3d v_true = st.com - b * b * forces.total / plant.true_mass();
-        accumulate_errors(out.iterations[static_cast<size_t>(i)], frame.to_local(phase.heading, last.measured),
-                          frame.to_local(phase.heading, last.commanded), (desired.vrp - v_true).head<2>(),
-                          dt / tm.t_iter);
+        accumulate_errors(
+            out.iterations[static_cast<size_t>(i)], frame.to_local(phase.heading, last.measured),
+            frame.to_local(phase.heading, last.commanded), (desired.vrp - v_true).head<2>(), dt / tm.t_iter);
       }
       if (opt.record_waypoints && lt % tm.tpw == 0) {
         out.waypoints.push_back({lt / tm.tpw, t, -last.measured, -last.commanded,
@@ -294,8 +294,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     plant.integrate(forces.total, dt);
     if (!std::isfinite(plant.state().com.squaredNorm()) ||
         !std::isfinite(plant.state().velocity.squaredNorm())) {
-      throw NumericalError("simulation diverged to a non-finite state at t = " + std::to_string(t) +
-                           " s");
+      throw NumericalError("simulation diverged to a non-finite state at t = " + std::to_string(t) + " s");
     }
   }
   finish_result(out, opt, plan, tm, plant, oilc, b);

@@ -21,14 +21,14 @@ struct SimulationConfig {
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  double dt_ilc = defaults::kIlcInterval;  /**< ILC update interval [s] */
-  double dt_s = defaults::kSampleTime;  /**< control and simulation sampling time [s] */
-  double kxi = defaults::kDcmGain;  /**< DCM gain [1/s] */
-  double mass = defaults::kMass;  /**< model mass [kg] */
+  double dt_ilc = defaults::kIlcInterval; /**< ILC update interval [s] */
+  double dt_s = defaults::kSampleTime;    /**< control and simulation sampling time [s] */
+  double kxi = defaults::kDcmGain;        /**< DCM gain [1/s] */
+  double mass = defaults::kMass;          /**< model mass [kg] */
   ModelErrors model_errors;
   Disturbances disturbances;
   MeasurementSettings measurement;
-  unsigned seed = 1;     /**< seed of every random source (noise, impulses) */
+  unsigned seed = 1; /**< seed of every random source (noise, impulses) */
   /// Pre-learned Delta V(theta*) in the frame G_0, one per waypoint of iteration 0 (3.11);
   /// empty: V_l starts as V_d (docs/prelearning.md).
   std::vector<Eigen::Vector2d> prelearned;
@@ -36,12 +36,12 @@ struct SimulationConfig {
 
 struct SimulationOptions {
   bool record_trajectory = false;
-  int trajectory_decimation = 1;  /**< keep every k-th sample */
+  int trajectory_decimation = 1; /**< keep every k-th sample */
   bool record_waypoints = false;
   /// Start at the beginning of iteration 0 in a prescribed state instead of standing at t = 0.
   bool start_at_oilc = false;
-  Eigen::Vector2d initial_dcm_offset = Eigen::Vector2d::Zero();  /**< xi - xi_d [m] */
-  std::vector<Eigen::Vector2d> initial_deviations;  /**< v_l - v_d of waypoints 0..n-1 [m] */
+  Eigen::Vector2d initial_dcm_offset = Eigen::Vector2d::Zero(); /**< xi - xi_d [m] */
+  std::vector<Eigen::Vector2d> initial_deviations;              /**< v_l - v_d of waypoints 0..n-1 [m] */
   bool learn_at_first_waypoint = false;
   /// Start the actuation lag and delay line at rest rather than at the first commanded force.
   bool actuation_at_rest = false;
@@ -50,18 +50,18 @@ struct SimulationOptions {
 };
 
 struct TrajectoryRow {
-  double t;  /**< [s] */
-  Eigen::Vector3d v_d, v_l, v_c, v_m, xi_d, xi_l, xi, x;  /**< [m] */
+  double t;                                              /**< [s] */
+  Eigen::Vector3d v_d, v_l, v_c, v_m, xi_d, xi_l, xi, x; /**< [m] */
 };
 
 /// Deviations from the original reference at one waypoint instant [m].
 struct WaypointRow {
-  long index;  /**< waypoint counted from the start of iteration 0 */
-  double t;    /**< [s] */
-  Eigen::Vector2d measured;   /**< v_m - v_d */
-  Eigen::Vector2d commanded;  /**< v_c - v_d */
-  Eigen::Vector2d learned;    /**< v_l - v_d */
-  Eigen::Vector2d dcm;        /**< xi - xi_d */
+  long index;                /**< waypoint counted from the start of iteration 0 */
+  double t;                  /**< [s] */
+  Eigen::Vector2d measured;  /**< v_m - v_d */
+  Eigen::Vector2d commanded; /**< v_c - v_d */
+  Eigen::Vector2d learned;   /**< v_l - v_d */
+  Eigen::Vector2d dcm;       /**< xi - xi_d */
   /// v_m - v_d and v_c - v_d of the sample the learner learned from at this instant (the last
   /// one before it, t - dt_s): the left limits the lifted model's m_k and c_k stand for.
   Eigen::Vector2d measured_before;
@@ -84,10 +84,10 @@ struct SimulationResult {
   std::vector<WaypointRow> waypoints;
   int waypoints_per_iteration = 0;
   long ticks = 0;
-  double simulated_time = 0.0;  /**< [s] */
-  Eigen::Vector2d final_dcm_offset = Eigen::Vector2d::Zero();  /**< xi - xi_d at the end [m] */
-  std::vector<Eigen::Vector2d> final_deviations;  /**< v_l - v_d of the next iteration [m] */
-  double max_dcm_error = 0.0;  /**< max |xi - xi_ref| over the run [m] */
+  double simulated_time = 0.0;                                /**< [s] */
+  Eigen::Vector2d final_dcm_offset = Eigen::Vector2d::Zero(); /**< xi - xi_d at the end [m] */
+  std::vector<Eigen::Vector2d> final_deviations;              /**< v_l - v_d of the next iteration [m] */
+  double max_dcm_error = 0.0;                                 /**< max |xi - xi_ref| over the run [m] */
 };
 
 /// Validates the configuration (InputError naming the key) and runs it.

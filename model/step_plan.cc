@@ -39,8 +39,9 @@ StepPlan::StepPlan(const WalkParameters& p) : params_(p) {
   place_com();
 }
 
-void StepPlan::add_phase(PhaseKind kind, double duration, const Eigen::Vector3d& v0, const Eigen::Vector3d& v1,
-                         int iteration, double heading, bool transition, int side) {
+void StepPlan::add_phase(PhaseKind kind, double duration, const Eigen::Vector3d& v0,
+                         const Eigen::Vector3d& v1, int iteration, double heading, bool transition,
+                         int side) {
   Phase ph{};
   ph.side = side;
   ph.kind = kind;
@@ -73,11 +74,11 @@ void StepPlan::lay_out_phases() {
     const double side = (j % 2 == 0) ? half : -half;
     return planar(origin[j] + rotate_planar(heading[j], {0.0, side}), vrp_height_);
   };
-  const Eigen::Vector3d start =
-      planar(origin[0], vrp_height_);  // standing: VRP = DCM = CoM at the midpoint
+  const Eigen::Vector3d start = planar(origin[0], vrp_height_);  // standing: VRP = DCM = CoM at the midpoint
 
   const Eigen::Vector3d left0 = foot(0);
-  add_phase(PhaseKind::kStartTransfer, p.start_transfer, start, start, -1, 0.0, true, 0);  // v_end: continuity
+  add_phase(PhaseKind::kStartTransfer, p.start_transfer, start, start, -1, 0.0, true,
+            0);  // v_end: continuity
   add_phase(PhaseKind::kDoubleSupport, p.double_support, start, left0, -1, 0.0, true, +1);
   for (int i = 0; i < p.iterations; ++i) {
     const Eigen::Vector3d left = foot(2 * i), right = foot(2 * i + 1), next = foot(2 * i + 2);
@@ -90,10 +91,10 @@ void StepPlan::lay_out_phases() {
   // Closing step: the right foot is set beside the left one, then the VRP moves to their middle.
   const Eigen::Vector3d last_left = foot(steps);
   const Eigen::Vector3d middle = planar(origin[steps], vrp_height_);
-  add_phase(PhaseKind::kSingleSupport, p.single_support, last_left, last_left, p.iterations,
-            heading[steps], true, +1);
-  add_phase(PhaseKind::kDoubleSupport, p.double_support, last_left, middle, p.iterations,
-            heading[steps], true, 0);
+  add_phase(PhaseKind::kSingleSupport, p.single_support, last_left, last_left, p.iterations, heading[steps],
+            true, +1);
+  add_phase(PhaseKind::kDoubleSupport, p.double_support, last_left, middle, p.iterations, heading[steps],
+            true, 0);
   walk_end_ = phases_.back().t_start + phases_.back().duration;
   // The stand phase needs a positive duration even without a hold.
   constexpr double kShortestStand = 1e-9;  // [s]
@@ -162,9 +163,7 @@ const Phase& StepPlan::phase_at(double t, size_t index) const {
   return phases_[index];
 }
 
-PlanSample StepPlan::evaluate(double t, bool with_com) const {
-  return evaluate(t, phase_at(t), with_com);
-}
+PlanSample StepPlan::evaluate(double t, bool with_com) const { return evaluate(t, phase_at(t), with_com); }
 
 PlanSample StepPlan::evaluate(double t, const Phase& ph, bool with_com, bool with_dcm) const {
   if (t <= 0.0) {

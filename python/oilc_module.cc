@@ -41,12 +41,18 @@ namespace {
 
 py::object to_python(const nlohmann::json& j) {
   switch (j.type()) {
-    case nlohmann::json::value_t::null: return py::none();
-    case nlohmann::json::value_t::boolean: return py::bool_(j.get<bool>());
-    case nlohmann::json::value_t::number_integer: return py::int_(j.get<long long>());
-    case nlohmann::json::value_t::number_unsigned: return py::int_(j.get<unsigned long long>());
-    case nlohmann::json::value_t::number_float: return py::float_(j.get<double>());
-    case nlohmann::json::value_t::string: return py::str(j.get<std::string>());
+    case nlohmann::json::value_t::null:
+      return py::none();
+    case nlohmann::json::value_t::boolean:
+      return py::bool_(j.get<bool>());
+    case nlohmann::json::value_t::number_integer:
+      return py::int_(j.get<long long>());
+    case nlohmann::json::value_t::number_unsigned:
+      return py::int_(j.get<unsigned long long>());
+    case nlohmann::json::value_t::number_float:
+      return py::float_(j.get<double>());
+    case nlohmann::json::value_t::string:
+      return py::str(j.get<std::string>());
     case nlohmann::json::value_t::array: {
       py::list l;
       for (const auto& e : j) l.append(to_python(e));
@@ -57,7 +63,8 @@ py::object to_python(const nlohmann::json& j) {
       for (auto it = j.begin(); it != j.end(); ++it) d[py::str(it.key())] = to_python(it.value());
       return std::move(d);
     }
-    default: return py::none();
+    default:
+      return py::none();
   }
 }
 
@@ -92,14 +99,16 @@ std::string python_name(std::string name) {
 std::string python_flags(const std::string& message) {
   std::string out;
   for (size_t i = 0; i < message.size(); ++i) {
-    const bool flag = message.compare(i, 2, "--") == 0 && i + 2 < message.size() && std::islower(static_cast<unsigned char>(message[i + 2])) &&
+    const bool flag = message.compare(i, 2, "--") == 0 && i + 2 < message.size() &&
+                      std::islower(static_cast<unsigned char>(message[i + 2])) &&
                       (i == 0 || !std::isalnum(static_cast<unsigned char>(message[i - 1])));
     if (!flag) {
       out += message[i];
       continue;
     }
     size_t j = i + 2;
-    for (; j < message.size() && (std::isalnum(static_cast<unsigned char>(message[j])) || message[j] == '-'); ++j) {
+    for (; j < message.size() && (std::isalnum(static_cast<unsigned char>(message[j])) || message[j] == '-');
+         ++j) {
       out += message[j] == '-' ? '_' : message[j];
     }
     i = j - 1;
@@ -113,7 +122,8 @@ double real_arg(const std::string& name, const py::handle& v) {
     throw InputError(name, "expected a number, got " + py::repr(v).cast<std::string>());
   }
   const double x = py::float_(py::reinterpret_borrow<py::object>(v));
-  if (!std::isfinite(x)) throw InputError(name, "must be a finite number, got " + py::repr(v).cast<std::string>());
+  if (!std::isfinite(x))
+    throw InputError(name, "must be a finite number, got " + py::repr(v).cast<std::string>());
   return x;
 }
 
@@ -126,14 +136,17 @@ long integer_arg(const std::string& name, const py::handle& v) {
 }
 
 bool bool_arg(const std::string& name, const py::handle& v) {
-  if (!py::isinstance<py::bool_>(v)) throw InputError(name, "expected True or False, got " + py::repr(v).cast<std::string>());
+  if (!py::isinstance<py::bool_>(v))
+    throw InputError(name, "expected True or False, got " + py::repr(v).cast<std::string>());
   return v.cast<bool>();
 }
 
-std::string choice_arg(const std::string& name, const py::handle& v, const std::vector<std::string>& choices) {
+std::string choice_arg(const std::string& name, const py::handle& v,
+                       const std::vector<std::string>& choices) {
   std::string allowed;
   for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + c;
-  if (!py::isinstance<py::str>(v)) throw InputError(name, "expected one of " + allowed + ", got " + py::repr(v).cast<std::string>());
+  if (!py::isinstance<py::str>(v))
+    throw InputError(name, "expected one of " + allowed + ", got " + py::repr(v).cast<std::string>());
   const std::string s = v.cast<std::string>();
   for (const auto& c : choices) {
     if (s == c) return s;
@@ -194,7 +207,8 @@ class Kwargs {
   std::string text(const char* key, const std::string& def) {
     py::object v = take(key);
     if (v.is_none()) return def;
-    if (!py::isinstance<py::str>(v)) throw InputError(key, "expected a string, got " + py::repr(v).cast<std::string>());
+    if (!py::isinstance<py::str>(v))
+      throw InputError(key, "expected a string, got " + py::repr(v).cast<std::string>());
     return v.cast<std::string>();
   }
   std::string grid(const char* key, const std::string& def) {
@@ -227,8 +241,8 @@ class Kwargs {
 };
 
 // The model options of `oilc eig` and the other model commands (cli/model_options.cc), with the
-// defaults of IterationModel and PlantMismatch (the CLI's). `with_gains` false leaves kf and kl to the caller.
-// `with_axes` false leaves waypoints, t_iter, b and kxi to a sweep.
+// defaults of IterationModel and PlantMismatch (the CLI's). `with_gains` false leaves kf and kl to the
+// caller. `with_axes` false leaves waypoints, t_iter, b and kxi to a sweep.
 IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 240, bool with_axes = true) {
   IterationModel m;
   if (with_axes) {
@@ -251,14 +265,16 @@ IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 24
   m.ds_share = a.real("ds_share", m.ds_share);
   m.planar = a.flag("planar", false);
   m.mode = a.choice("mode", "measured", {"measured", "commanded"}) == "commanded" ? ErrorSignal::kCommanded
-                                                                               : ErrorSignal::kMeasured;
-  m.terminal = a.choice("terminal", "analysis", {"analysis", "printed"}) == "printed" ? TerminalAnchor::kPrinted
-                                                                                     : TerminalAnchor::kAnalysis;
+                                                                                  : ErrorSignal::kMeasured;
+  m.terminal = a.choice("terminal", "analysis", {"analysis", "printed"}) == "printed"
+                   ? TerminalAnchor::kPrinted
+                   : TerminalAnchor::kAnalysis;
   m.plant.mass_error = a.real("mass_error", m.plant.mass_error);
   m.plant.height_error = a.real("height_error", m.plant.height_error);
   m.plant.actuation_lag = a.real("actuation_lag", m.plant.actuation_lag);
   m.plant.delay_samples = static_cast<int>(a.integer("delay_samples", m.plant.delay_samples));
-  m.plant.measurement = parse_measurement("measurement", a.choice("measurement", "ideal", {"ideal", "force-sensor", "dcm-model"}));
+  m.plant.measurement = parse_measurement(
+      "measurement", a.choice("measurement", "ideal", {"ideal", "force-sensor", "dcm-model"}));
   m.plant.lowpass_cutoff = a.real("lowpass_cutoff", m.plant.lowpass_cutoff);
   m.plant.sample_time = a.real("sample_time", m.plant.sample_time);
   return m;
@@ -266,7 +282,9 @@ IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 24
 
 SpectrumMethod method_from(Kwargs& a) {
   const std::string s = a.choice("method", "auto", {"auto", "dense", "poly"});
-  return s == "dense" ? SpectrumMethod::kDense : s == "poly" ? SpectrumMethod::kPolynomial : SpectrumMethod::kAuto;
+  return s == "dense"  ? SpectrumMethod::kDense
+         : s == "poly" ? SpectrumMethod::kPolynomial
+                       : SpectrumMethod::kAuto;
 }
 
 // A configuration as nested dicts ({"walk": {"t_ss": 0.7}}) or dotted keys ({"walk.t_ss": 0.7})
@@ -285,7 +303,8 @@ std::string value_text(const std::string& key, const py::handle& v) {
 
 void set_from_dict(ParameterSet& p, const py::dict& d, const std::string& prefix) {
   for (auto item : d) {
-    if (!py::isinstance<py::str>(item.first)) throw InputError(prefix.empty() ? "config" : prefix, "keys must be strings");
+    if (!py::isinstance<py::str>(item.first))
+      throw InputError(prefix.empty() ? "config" : prefix, "keys must be strings");
     const std::string key = prefix + item.first.cast<std::string>();
     if (py::isinstance<py::dict>(item.second)) {
       set_from_dict(p, item.second.cast<py::dict>(), key + ".");
@@ -295,9 +314,7 @@ void set_from_dict(ParameterSet& p, const py::dict& d, const std::string& prefix
   }
 }
 
-bool is_path(const py::handle& v) {
-  return py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__");
-}
+bool is_path(const py::handle& v) { return py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__"); }
 
 std::string path_text(const py::handle& v) {
   return py::str(py::module_::import("os").attr("fspath")(v)).cast<std::string>();
@@ -362,7 +379,8 @@ py::dict py_boundary(py::kwargs kw) {
     d["crossings"] = real_array(c.crossings);
     return d;
   }
-  if (kf.has_value() == kl.has_value()) throw InputError("kf/kl", "give exactly one of them (the other is free)");
+  if (kf.has_value() == kl.has_value())
+    throw InputError("kf/kl", "give exactly one of them (the other is free)");
   const FreeGain free = kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
   StabilityIntervals s;
   {
@@ -385,8 +403,10 @@ void py_sweep_to(const std::string& csv_path, py::kwargs kw) {
   const bool has_t = a.has("t");
   if (has_t && a.has("t_iter")) throw InputError("t", "excludes t_iter (sweep T or T_iter, not both)");
   s.duration = has_t ? a.grid("t", "") : a.grid("t_iter", s.duration);
-  if (has_t) a.take("t_iter");
-  else a.take("t");
+  if (has_t)
+    a.take("t_iter");
+  else
+    a.take("t");
   s.sweep_waypoint_duration = has_t;
   s.kf = a.grid("kf", s.kf);
   s.kl = a.grid("kl", s.kl);
@@ -436,7 +456,8 @@ py::dict py_region(py::kwargs kw) {
     map = compute_region(s);
   }
   py::dict d = to_python(region_json(s, map));
-  const auto nk = static_cast<py::ssize_t>(map.kf.values.size()), nl = static_cast<py::ssize_t>(map.kl.values.size());
+  const auto nk = static_cast<py::ssize_t>(map.kf.values.size()),
+             nl = static_cast<py::ssize_t>(map.kl.values.size());
   py::array_t<double> rho({nk, nl});
   py::array_t<bool> marginal({nk, nl});
   auto r = rho.mutable_unchecked<2>();
@@ -459,7 +480,7 @@ py::dict py_locus(py::kwargs kw) {
   Kwargs a("locus", kw);
   LocusSpec s;
   const std::string over = a.choice("over", "kl", {"kl", "kf", "t_iter"});
-  s.over = over == "kl" ? LocusParameter::kLearningGain
+  s.over = over == "kl"   ? LocusParameter::kLearningGain
            : over == "kf" ? LocusParameter::kForgettingFactor
                           : LocusParameter::kIterationDuration;
   s.from = a.real("from_", s.from);
@@ -473,7 +494,8 @@ py::dict py_locus(py::kwargs kw) {
     py::gil_scoped_release unlocked;
     r = compute_locus(s);
   }
-  const auto nb = static_cast<py::ssize_t>(r.branches.size()), ns = static_cast<py::ssize_t>(r.parameters.size());
+  const auto nb = static_cast<py::ssize_t>(r.branches.size()),
+             ns = static_cast<py::ssize_t>(r.parameters.size());
   py::array_t<std::complex<double>> branches({nb, ns});
   auto w = branches.mutable_unchecked<2>();
   for (py::ssize_t b = 0; b < nb; ++b) {
@@ -514,7 +536,8 @@ py::dict py_fixed_point(py::kwargs kw) {
   nlohmann::json j = fixed_point_json(m, force, mass, c);
   const bool converges = c.spectral_radius < 1.0;
   j["converges"] = converges;
-  if (!converges) j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
+  if (!converges)
+    j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
   return to_python(j);
 }
 

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
-#include "oilc_version.h"
 #include "io/model_json.h"
+#include "oilc_version.h"
 
 namespace oilc {
 
@@ -40,21 +40,25 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
 }
 
 void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed) {
-  out << "oilc eig: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s (T = "
-      << m.waypoint_duration() << " s), k_f = " << m.kf_ss;
+  out << "oilc eig: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s (T = " << m.waypoint_duration()
+      << " s), k_f = " << m.kf_ss;
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
   out << ", k_l = " << m.kl_lateral;
-  if (m.needs_plane()) out << " (lateral) / " << m.kl_sagittal << " (sagittal), turn " << m.turn_angle * 180 / M_PI << " deg";
+  if (m.needs_plane())
+    out << " (lateral) / " << m.kl_sagittal << " (sagittal), turn " << m.turn_angle * 180 / M_PI << " deg";
   if (!m.plant.is_nominal()) {
     const PlantMismatch& p = m.plant;
-    out << "\n  plant: mass_error " << p.mass_error << ", height_error " << p.height_error << " m, actuation_lag "
-        << p.actuation_lag << " s, delay " << p.delay_samples << " samples, measurement " << measurement_name(p.measurement);
+    out << "\n  plant: mass_error " << p.mass_error << ", height_error " << p.height_error
+        << " m, actuation_lag " << p.actuation_lag << " s, delay " << p.delay_samples
+        << " samples, measurement " << measurement_name(p.measurement);
     if (p.measurement == MeasurementKind::kDcmModel) out << " (" << p.lowpass_cutoff << " Hz)";
-    out << (p.sample_time > 0.0 ? ", sampled at " + std::to_string(p.sample_time) + " s" : std::string(", continuous time"));
+    out << (p.sample_time > 0.0 ? ", sampled at " + std::to_string(p.sample_time) + " s"
+                                : std::string(", continuous time"));
   }
   out << "\n  method: " << r.method << " (" << r.reason << ")\n";
   out << std::setprecision(10);
-  out << "  spectral radius rho = " << r.spectral_radius << (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)") << "\n";
+  out << "  spectral radius rho = " << r.spectral_radius
+      << (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)") << "\n";
   out << "  rule |k_f - k_l| < 1: " << (std::abs(m.kf_ss - m.kl_lateral) < 1 ? "holds" : "violated") << "\n";
   if (r.norm2) {
     out << "  ||A||_2 = " << *r.norm2 << (*r.norm2 < 1 ? "  (monotonic in the 2-norm)" : "") << "\n";
@@ -63,7 +67,9 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
   }
   if (r.transient) {
     out << "  transient peak max_k ||A^k||_2 = " << r.transient->peak << " at k = " << r.transient->at
-        << (r.transient->complete ? "" : " (search stopped at k = " + std::to_string(r.transient->searched) + ")") << "\n";
+        << (r.transient->complete ? ""
+                                  : " (search stopped at k = " + std::to_string(r.transient->searched) + ")")
+        << "\n";
   } else if (r.spectral_radius >= 1.0) {
     out << "  transient peak: unbounded (rho >= 1)\n";
   }
@@ -102,9 +108,15 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
   }
   if (!c.simulation_note.empty()) j["simulation_note"] = c.simulation_note;
   nlohmann::json diff;
-  if (c.closed_form) diff["closed_form_minus_lifted"] = offsets({c.closed_form->measured - c.lifted.measured, c.closed_form->commanded - c.lifted.commanded});
-  if (c.sparse) diff["sparse_minus_lifted"] = offsets({c.sparse->measured - c.lifted.measured, c.sparse->commanded - c.lifted.commanded});
-  if (c.simulated) diff["simulated_minus_lifted"] = offsets({c.simulated->first_waypoint.measured - c.lifted.measured, c.simulated->first_waypoint.commanded - c.lifted.commanded});
+  if (c.closed_form)
+    diff["closed_form_minus_lifted"] =
+        offsets({c.closed_form->measured - c.lifted.measured, c.closed_form->commanded - c.lifted.commanded});
+  if (c.sparse)
+    diff["sparse_minus_lifted"] =
+        offsets({c.sparse->measured - c.lifted.measured, c.sparse->commanded - c.lifted.commanded});
+  if (c.simulated)
+    diff["simulated_minus_lifted"] = offsets({c.simulated->first_waypoint.measured - c.lifted.measured,
+                                              c.simulated->first_waypoint.commanded - c.lifted.commanded});
   j["differences"] = diff;
   // With rho >= 1 the learning diverges: (I - A)^-1 c is an equilibrium it never reaches.
   j["converges"] = c.spectral_radius < 1.0;
@@ -123,10 +135,13 @@ void print_fixed_points(std::ostream& out, const IterationModel& m, double force
   }
   out << "oilc fixed-point: standing, n = " << m.n << ", T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss
       << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
-      << " mode, lateral force " << force << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius << "\n";
-  out << "  converged VRP offsets at the first waypoint [mm]:    v_m - v_d      v_c - v_d\n" << std::fixed << std::setprecision(6);
+      << " mode, lateral force " << force << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius
+      << "\n";
+  out << "  converged VRP offsets at the first waypoint [mm]:    v_m - v_d      v_c - v_d\n"
+      << std::fixed << std::setprecision(6);
   auto row = [&](const char* name, const VrpOffsets& o) {
-    out << "  " << std::left << std::setw(44) << name << std::right << std::setw(14) << 1e3 * o.measured << std::setw(15) << 1e3 * o.commanded << "\n";
+    out << "  " << std::left << std::setw(44) << name << std::right << std::setw(14) << 1e3 * o.measured
+        << std::setw(15) << 1e3 * o.commanded << "\n";
   };
   if (c.closed_form) row("closed form (3.72)/(3.73)", *c.closed_form);
   row("lifted (I - A)^-1 c", c.lifted);

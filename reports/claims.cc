@@ -52,7 +52,9 @@ constexpr double kCrossingTolerance = 1e-4;
 constexpr double kExactEnds = 1e-6;
 constexpr double kExactSpectrum = 1e-9;
 
-double rho(int n, double t_iter, double kf, double kl) { return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl)); }
+double rho(int n, double t_iter, double kf, double kl) {
+  return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl));
+}
 
 GainInterval stable_kl(const IterationModel& m, double lo = -3.0, double hi = 4.0, int scan = 0) {
   const StabilityIntervals s = stability_intervals(m, FreeGain::kLearningGain, lo, hi, 1e-9, scan);
@@ -98,16 +100,19 @@ Claim eigen_limit() {  // (3.37), (3.38)
     zero = std::max(zero, std::abs(r.eigenvalues[n]));
   }
   const double at24 = rho(240, 2.4, 0.9, 0.4) - 0.5;
-  return judged_claim(
-      "eigen-limit", "(3.37), (3.38)", "when e^{-k_xi T_iter} -> 0, n eigenvalues go to k_f - k_l and one to 0",
-      "T_iter = 12 s, k_f - k_l = 0.5, n = 1, 2, 240: max |lambda_i - 0.5| = " + fmt("%.1e", worst) +
-          ", smallest |lambda| = " + fmt("%.1e", zero) + "; at T_iter = 2.4 s (n = 240) rho - 0.5 = " + fmt("%.1e", at24),
-      {{"max_deviation", "max |lambda_i - (k_f - k_l)| at T_iter = 12 s", worst},
-       {"smallest_modulus", "the smallest |lambda| at T_iter = 12 s", zero},
-       {"rho_minus_limit_2.4", "rho - (k_f - k_l) at T_iter = 2.4 s, n = 240", at24}},
-      {{{"holds", {{"max_deviation", Test::kBelow, kExactSpectrum}, {"smallest_modulus", Test::kBelow, kExactSpectrum}}}},
-       "fails"},
-      "oilc eig --waypoints 240 --t-iter 12 --kf 0.9 --kl 0.4");
+  return judged_claim("eigen-limit", "(3.37), (3.38)",
+                      "when e^{-k_xi T_iter} -> 0, n eigenvalues go to k_f - k_l and one to 0",
+                      "T_iter = 12 s, k_f - k_l = 0.5, n = 1, 2, 240: max |lambda_i - 0.5| = " +
+                          fmt("%.1e", worst) + ", smallest |lambda| = " + fmt("%.1e", zero) +
+                          "; at T_iter = 2.4 s (n = 240) rho - 0.5 = " + fmt("%.1e", at24),
+                      {{"max_deviation", "max |lambda_i - (k_f - k_l)| at T_iter = 12 s", worst},
+                       {"smallest_modulus", "the smallest |lambda| at T_iter = 12 s", zero},
+                       {"rho_minus_limit_2.4", "rho - (k_f - k_l) at T_iter = 2.4 s, n = 240", at24}},
+                      {{{"holds",
+                         {{"max_deviation", Test::kBelow, kExactSpectrum},
+                          {"smallest_modulus", Test::kBelow, kExactSpectrum}}}},
+                       "fails"},
+                      "oilc eig --waypoints 240 --t-iter 12 --kf 0.9 --kl 0.4");
 }
 
 Claim fig34_i() {  // Figure 3.4 (i)
@@ -126,16 +131,20 @@ Claim fig34_i() {  // Figure 3.4 (i)
   }
   const std::string measured =
       "k_f = 1 is unstable up to T = " + fmt("%.2f", kf1) + " s" +
-      (other > 0.0 ? ", but k_f = " + fmt("%g", other_kf) + ", k_l = " + fmt("%g", other_kl) + " is unstable too, up to T = " +
-                         fmt("%.2f", other) + " s (rho(T = 0.02 s) = " + fmt("%.4f", rho(1, 0.02, other_kf, other_kl)) + ")"
+      (other > 0.0 ? ", but k_f = " + fmt("%g", other_kf) + ", k_l = " + fmt("%g", other_kl) +
+                         " is unstable too, up to T = " + fmt("%.2f", other) +
+                         " s (rho(T = 0.02 s) = " + fmt("%.4f", rho(1, 0.02, other_kf, other_kl)) + ")"
                    : std::string(", every other (k_f, k_l) of the grid is stable for T = 0.01 ... 2.4 s"));
   return judged_claim(
       "fig3.4-i", "Section 3.2.1, Figure 3.4 (i)",
-      "one |lambda| > 1 for k_f = 1 and T < 0.2 s; otherwise (k_f, k_l in {0.1, 0.5, 1}) all |lambda| < 1", measured,
+      "one |lambda| > 1 for k_f = 1 and T < 0.2 s; otherwise (k_f, k_l in {0.1, 0.5, 1}) all |lambda| < 1",
+      measured,
       {{"last_unstable_t_kf1", "the largest unstable T for k_f = 1 [s]", kf1},
        {"last_unstable_t_other", "the largest unstable T of any other (k_f, k_l) [s] (0: none)", other}},
-      {{{"holds", {{"last_unstable_t_kf1", Test::kAbove, 0.0}, {"last_unstable_t_kf1", Test::kBelow, 0.2},
-                   {"last_unstable_t_other", Test::kAtMost, 0.0}}}},
+      {{{"holds",
+         {{"last_unstable_t_kf1", Test::kAbove, 0.0},
+          {"last_unstable_t_kf1", Test::kBelow, 0.2},
+          {"last_unstable_t_other", Test::kAtMost, 0.0}}}},
        "fails"},
       "oilc eig --waypoints 1 --t-iter 0.02 --kf " + fmt("%g", other > 0.0 ? other_kf : 1.0) + " --kl " +
           fmt("%g", other > 0.0 ? other_kl : 1.0));
@@ -149,14 +158,15 @@ Claim fig34_ii() {  // Figure 3.4 (ii)
       worst24 = std::max(worst24, std::abs(rho(1, 2.4, kf, kl) - std::abs(kf - kl)));
     }
   }
-  return judged_claim("fig3.4-ii", "Section 3.2.1, Figure 3.4 (ii)",
-                      "both |lambda| have converged (to |k_f - k_l| and 0) for T >= 1.2 s",
-                      "max |rho - |k_f - k_l|| over the 3 x 3 grid: " + fmt("%.1e", worst12) + " at T = 1.2 s, " +
-                          fmt("%.1e", worst24) + " at T = 2.4 s",
-                      {{"deviation_1.2", "max |rho - |k_f - k_l|| at T = 1.2 s", worst12},
-                       {"deviation_2.4", "max |rho - |k_f - k_l|| at T = 2.4 s", worst24}},
-                      converged_by("deviation_1.2"),
-                      "oilc sweep --waypoints 1 --t-iter 1.2 --kf 0.1,0.5,1 --kl 0.1,0.5,1 --output fig34.csv");
+  return judged_claim(
+      "fig3.4-ii", "Section 3.2.1, Figure 3.4 (ii)",
+      "both |lambda| have converged (to |k_f - k_l| and 0) for T >= 1.2 s",
+      "max |rho - |k_f - k_l|| over the 3 x 3 grid: " + fmt("%.1e", worst12) + " at T = 1.2 s, " +
+          fmt("%.1e", worst24) + " at T = 2.4 s",
+      {{"deviation_1.2", "max |rho - |k_f - k_l|| at T = 1.2 s", worst12},
+       {"deviation_2.4", "max |rho - |k_f - k_l|| at T = 2.4 s", worst24}},
+      converged_by("deviation_1.2"),
+      "oilc sweep --waypoints 1 --t-iter 1.2 --kf 0.1,0.5,1 --kl 0.1,0.5,1 --output fig34.csv");
 }
 
 Claim fig34_iii() {  // Figure 3.4 (iii) and the conclusion of 3.2.1
@@ -175,7 +185,8 @@ Claim fig34_iii() {  // Figure 3.4 (iii) and the conclusion of 3.2.1
   }
   return judged_claim(
       "fig3.4-iii", "Section 3.2.1, Figure 3.4 (iii) and conclusion",
-      "for 0.2 s <= T < 1.2 s all |lambda| < 1 when |k_f - k_l| < 1; one waypoint is stable for T > 0.2 s and |k_f - k_l| < 1",
+      "for 0.2 s <= T < 1.2 s all |lambda| < 1 when |k_f - k_l| < 1; one waypoint is stable for T > 0.2 s "
+      "and |k_f - k_l| < 1",
       "max rho on the 3 x 3 grid for 0.2 <= T < 1.2 s: " + fmt("%.4f", worst) +
           std::string("; for T = 0.25 ... 2.4 s and k_f = 0.1, 0.5, 1 the true k_l interval ") +
           (contains ? "contains" : "does not contain") + " the rule's (k_f - 1, k_f + 1)",
@@ -195,13 +206,16 @@ Claim fig35() {  // Figure 3.5
   }
   return judged_claim(
       "fig3.5", "Section 3.2.2, Figure 3.5",
-      "two waypoints: for T_iter > 0.2 s all three |lambda| < 1 when |k_f - k_l| < 1; converged for T_iter >= 1.2 s",
-      "max rho for T_iter in (0.2, 2.4] s on the 3 x 3 grid: " + fmt("%.4f", worst) + "; k_f = 1 is unstable up to T_iter = " +
-          fmt("%.2f", last_unstable_t(2, 1.0, 0.5)) + " s; max |rho - |k_f - k_l|| at T_iter = 1.2 s: " + fmt("%.1e", dev12),
+      "two waypoints: for T_iter > 0.2 s all three |lambda| < 1 when |k_f - k_l| < 1; converged for T_iter "
+      ">= 1.2 s",
+      "max rho for T_iter in (0.2, 2.4] s on the 3 x 3 grid: " + fmt("%.4f", worst) +
+          "; k_f = 1 is unstable up to T_iter = " + fmt("%.2f", last_unstable_t(2, 1.0, 0.5)) +
+          " s; max |rho - |k_f - k_l|| at T_iter = 1.2 s: " + fmt("%.1e", dev12),
       {{"max_rho", "max rho for T_iter in (0.2, 2.4] s", worst},
        {"deviation_1.2", "max |rho - |k_f - k_l|| at T_iter = 1.2 s", dev12}},
       converged_by("deviation_1.2", {{"max_rho", Test::kBelow, 1.0}}),
-      "oilc sweep --waypoints 2 --t 0.01:1.2:0.01 --kf 0.1,0.5,1 --kl 0.1,0.5,1 --eigenvalues --output fig35.csv");
+      "oilc sweep --waypoints 2 --t 0.01:1.2:0.01 --kf 0.1,0.5,1 --kl 0.1,0.5,1 --eigenvalues --output "
+      "fig35.csv");
 }
 
 Claim fig36() {  // Figure 3.6
@@ -210,9 +224,11 @@ Claim fig36() {  // Figure 3.6
       "fig3.6", "Section 3.2.2, Figure 3.6",
       "k_f = 1, T_iter = 2.4 s: the maximum-eigenvalue locus crosses the unit circle at k_l = 0 and k_l = 2",
       "two waypoints: crossings at k_l = " + fmt("%.2g", two.lo) + " and " + fmt("%.7f", two.hi),
-      {{"lower_crossing", "the lower crossing k_l", two.lo}, {"upper_crossing", "the upper crossing k_l", two.hi}},
-      {{{"holds", {{"lower_crossing", Test::kMagnitudeBelow, kCrossingTolerance, 0.0},
-                   {"upper_crossing", Test::kMagnitudeBelow, kCrossingTolerance, 2.0}}}},
+      {{"lower_crossing", "the lower crossing k_l", two.lo},
+       {"upper_crossing", "the upper crossing k_l", two.hi}},
+      {{{"holds",
+         {{"lower_crossing", Test::kMagnitudeBelow, kCrossingTolerance, 0.0},
+          {"upper_crossing", Test::kMagnitudeBelow, kCrossingTolerance, 2.0}}}},
        "fails"},
       "oilc locus --waypoints 2 --t-iter 2.4 --kf 1 --from -1.2 --to 2.2");
 }
@@ -223,9 +239,10 @@ Claim fig37() {  // Figure 3.7
   const double at12 = rho(240, 1.2, 0.8, 1.0), at24 = rho(240, 2.4, 0.8, 1.0);
   return judged_claim(
       "fig3.7", "Section 3.2.3, Figure 3.7",
-      "240 waypoints, k_f = 0.8, k_l = 1: all |lambda| < 1 for T_iter > 0.2 s; they converge to |k_f - k_l| = 0.2 for T_iter >= 1.2 s",
-      "max rho for T_iter > 0.2 s: " + fmt("%.4f", worst) + "; rho = " + fmt("%.4f", at12) + " at T_iter = 1.2 s, " +
-          fmt("%.5f", at24) + " at 2.4 s",
+      "240 waypoints, k_f = 0.8, k_l = 1: all |lambda| < 1 for T_iter > 0.2 s; they converge to |k_f - k_l| "
+      "= 0.2 for T_iter >= 1.2 s",
+      "max rho for T_iter > 0.2 s: " + fmt("%.4f", worst) + "; rho = " + fmt("%.4f", at12) +
+          " at T_iter = 1.2 s, " + fmt("%.5f", at24) + " at 2.4 s",
       {{"max_rho", "max rho for T_iter in (0.2, 2.4] s", worst},
        {"deviation_1.2", "|rho - |k_f - k_l|| at T_iter = 1.2 s", std::abs(at12 - 0.2)},
        {"deviation_2.4", "|rho - |k_f - k_l|| at T_iter = 2.4 s", std::abs(at24 - 0.2)}},
@@ -234,16 +251,19 @@ Claim fig37() {  // Figure 3.7
 }
 
 Claim fig38() {  // Figure 3.8
-  const GainInterval many = stable_kl(constant_gain_model(240, 2.4, 1.0, 0.0)), two = stable_kl(constant_gain_model(2, 2.4, 1.0, 0.0));
-  return judged_claim(
-      "fig3.8", "Section 3.2.3, Figure 3.8", "the 240-waypoint locus is exactly that of two waypoints (Figure 3.6)",
-      "the 240-waypoint locus leaves the unit circle at k_l = " + fmt("%.5f", many.hi) + ", two waypoints at " +
-          fmt("%.7f", two.hi) + ": k_l in (" + fmt("%.5f", many.hi) + ", 2) is stable for n = 2 only",
-      {{"upper_crossing_240", "the upper crossing k_l of 240 waypoints", many.hi},
-       {"upper_crossing_2", "the upper crossing k_l of two waypoints", two.hi},
-       {"crossing_difference", "the difference of the upper crossings (2 minus 240 waypoints)", two.hi - many.hi}},
-      {{{"holds", {{"crossing_difference", Test::kMagnitudeBelow, kExactEnds}}}}, "fails"},
-      "oilc locus --waypoints 240 --t-iter 2.4 --kf 1 --from -1.2 --to 2.2");
+  const GainInterval many = stable_kl(constant_gain_model(240, 2.4, 1.0, 0.0)),
+                     two = stable_kl(constant_gain_model(2, 2.4, 1.0, 0.0));
+  return judged_claim("fig3.8", "Section 3.2.3, Figure 3.8",
+                      "the 240-waypoint locus is exactly that of two waypoints (Figure 3.6)",
+                      "the 240-waypoint locus leaves the unit circle at k_l = " + fmt("%.5f", many.hi) +
+                          ", two waypoints at " + fmt("%.7f", two.hi) + ": k_l in (" + fmt("%.5f", many.hi) +
+                          ", 2) is stable for n = 2 only",
+                      {{"upper_crossing_240", "the upper crossing k_l of 240 waypoints", many.hi},
+                       {"upper_crossing_2", "the upper crossing k_l of two waypoints", two.hi},
+                       {"crossing_difference",
+                        "the difference of the upper crossings (2 minus 240 waypoints)", two.hi - many.hi}},
+                      {{{"holds", {{"crossing_difference", Test::kMagnitudeBelow, kExactEnds}}}}, "fails"},
+                      "oilc locus --waypoints 240 --t-iter 2.4 --kf 1 --from -1.2 --to 2.2");
 }
 
 Claim rule_any_n() {  // Section 3.2.3: the rule for any n
@@ -251,13 +271,14 @@ Claim rule_any_n() {  // Section 3.2.3: the rule for any n
   double worst_accept = 0.0;
   for (int n : {1, 2, 240}) {
     for (double t : {1.2, 1.8, 2.4}) {
-      double accept = 0.0;  // widest k_l stretch the rule accepts that is unstable
+      double accept = 0.0;             // widest k_l stretch the rule accepts that is unstable
       for (int i = 1; i <= 20; ++i) {  // the thesis's 0 < k_f <= 1
         const double kf = 0.05 * i;
         const GainInterval iv = stable_kl(constant_gain_model(n, t, kf, 0.0));
         accept = std::max({accept, std::max(0.0, iv.lo - (kf - 1.0)), std::max(0.0, (kf + 1.0) - iv.hi)});
       }
-      if (n == 240 || t == 1.2) m << "n = " << n << ", T_iter = " << t << " s: " << fmt("%.4f", accept) << "; ";
+      if (n == 240 || t == 1.2)
+        m << "n = " << n << ", T_iter = " << t << " s: " << fmt("%.4f", accept) << "; ";
       worst_accept = std::max(worst_accept, accept);
     }
   }
@@ -267,7 +288,8 @@ Claim rule_any_n() {  // Section 3.2.3: the rule for any n
       "|k_f - k_l| < 1 is the only stability condition for T_iter >= 1.2 s, whatever the number of waypoints",
       "widest unstable k_l stretch inside the rule (0 < k_f <= 1): " + m.str() +
           "e.g. n = 240, T_iter = 1.2 s, k_f = 1 is unstable from k_l = " + fmt("%.4f", kl_end),
-      {{"widest_unstable_stretch", "the widest unstable k_l stretch the rule accepts (n = 1, 2, 240; T_iter = 1.2, 1.8, 2.4 s)",
+      {{"widest_unstable_stretch",
+        "the widest unstable k_l stretch the rule accepts (n = 1, 2, 240; T_iter = 1.2, 1.8, 2.4 s)",
         worst_accept},
        {"upper_end_240_1.2", "the upper stable end of k_l for n = 240, T_iter = 1.2 s, k_f = 1", kl_end}},
       {{{"holds", {{"widest_unstable_stretch", Test::kAtMost, kExactEnds}}}}, "fails"},
@@ -290,7 +312,9 @@ Claim rotation() {  // R_Delta
           " at T_iter = 0.1 s and by " + fmt("%+.1e", d_long) + " at 2.4 s",
       {{"change_0.1", "the change of rho by the turn at T_iter = 0.1 s", d_short},
        {"change_2.4", "the change of rho by the turn at T_iter = 2.4 s", d_long}},
-      {{{"holds", {{"change_0.1", Test::kMagnitudeBelow, kExactSpectrum}, {"change_2.4", Test::kMagnitudeBelow, kExactSpectrum}}},
+      {{{"holds",
+         {{"change_0.1", Test::kMagnitudeBelow, kExactSpectrum},
+          {"change_2.4", Test::kMagnitudeBelow, kExactSpectrum}}},
         {"approximately", {{"change_2.4", Test::kMagnitudeBelow, kExactSpectrum}}}},
        "fails"},
       "oilc eig --waypoints 1 --t-iter 0.1 --kf 1 --kl 0.5 --turn-angle 10");
@@ -302,10 +326,11 @@ Claim modes() {  // (3.44), (3.62)
   const Eigen::MatrixXd a = iteration_matrix(s);
   s.mode = ErrorSignal::kCommanded;
   const double diff = (a - iteration_matrix(s)).cwiseAbs().maxCoeff();
-  return judged_claim("modes", "(3.44), (3.62)", "measurement- and commanded-error learning have the same homogeneous matrix",
-                      "n = 240: max |A_measured - A_commanded| = " + fmt("%.1e", diff),
-                      {{"max_difference", "max |A_measured - A_commanded|", diff}},
-                      {{{"holds", {{"max_difference", Test::kAtMost, 0.0}}}}, "fails"}, "oilc eig --mode commanded");
+  return judged_claim(
+      "modes", "(3.44), (3.62)", "measurement- and commanded-error learning have the same homogeneous matrix",
+      "n = 240: max |A_measured - A_commanded| = " + fmt("%.1e", diff),
+      {{"max_difference", "max |A_measured - A_commanded|", diff}},
+      {{{"holds", {{"max_difference", Test::kAtMost, 0.0}}}}, "fails"}, "oilc eig --mode commanded");
 }
 
 Claim fixed_point_forms() {  // (3.72)/(3.73) closed forms
@@ -323,12 +348,14 @@ Claim fixed_point_forms() {  // (3.72)/(3.73) closed forms
       }
     }
   }
-  return judged_claim("fixed-point-forms", "(3.65)-(3.73)", "the converged v_m (3.72) and v_c (3.73) of one waypoint walking in place",
-                      "with the undefined rho-with-tail read as e of (3.71): max |closed form - (I - A)^{-1} c| = " +
-                          fmt("%.1e", worst) + " m over 18 cases",
-                      {{"max_difference", "max |closed form - (I - A)^{-1} c| [m]", worst}},
-                      {{{"holds", {{"max_difference", Test::kBelow, 1e-10}}}}, "fails"},
-                      "oilc fixed-point --waypoints 1 --kf 0.8 --kl 1");
+  return judged_claim(
+      "fixed-point-forms", "(3.65)-(3.73)",
+      "the converged v_m (3.72) and v_c (3.73) of one waypoint walking in place",
+      "with the undefined rho-with-tail read as e of (3.71): max |closed form - (I - A)^{-1} c| = " +
+          fmt("%.1e", worst) + " m over 18 cases",
+      {{"max_difference", "max |closed form - (I - A)^{-1} c| [m]", worst}},
+      {{{"holds", {{"max_difference", Test::kBelow, 1e-10}}}}, "fails"},
+      "oilc fixed-point --waypoints 1 --kf 0.8 --kl 1");
 }
 
 Claim kf_one() {  // k_f = 1 drives v_m or v_c to v_d
@@ -351,8 +378,8 @@ Claim kf_one() {  // k_f = 1 drives v_m or v_c to v_d
   return judged_claim("kf-one", "Section 3.3, after (3.72) and (3.73)",
                       "with k_f = 1, v_m -> v_d (measured mode) and v_c -> v_d (commanded mode)",
                       "n = 240, 30 N push: largest converged offset " + fmt("%.1e", worst) +
-                          " m at any waypoint; walking simulation: e_m " + fmt("%.2f", 1e3 * none) + " mm without learning, " +
-                          fmt("%.3f", 1e3 * sim) + " mm with it",
+                          " m at any waypoint; walking simulation: e_m " + fmt("%.2f", 1e3 * none) +
+                          " mm without learning, " + fmt("%.3f", 1e3 * sim) + " mm with it",
                       {{"max_offset", "the largest converged offset at any waypoint [m]", worst},
                        {"e_m_without_learning", "the simulated e_m without learning [m]", none},
                        {"e_m_with_learning", "the simulated e_m with learning [m]", sim}},
@@ -368,11 +395,13 @@ Claim kl_below_15() {  // Section 4.1.1: 0 < k_l < 1.5 with 0.5 <= k_f <= 1
   std::vector<Condition> exact = lower, near = lower;
   exact.push_back({"upper_end", Test::kMagnitudeBelow, kCrossingTolerance, 1.5});
   near.push_back({"upper_end", Test::kMagnitudeBelow, 1e-2, 1.5});
-  return judged_claim("kl-below-1.5", "Section 4.1.1",
-                      "with k_f = 1 in SS and 0.5 in DS the framework converges for 0 < k_l < 1.5",
-                      "n = 240, T_iter = 2.4 s: rho < 1 for k_l in (" + fmt("%.1g", iv.lo) + ", " + fmt("%.5f", iv.hi) + ")",
-                      {{"lower_end", "the lower stable end of k_l", iv.lo}, {"upper_end", "the upper stable end of k_l", iv.hi}},
-                      {{{"holds", exact}, {"approximately", near}}, "fails"}, "oilc boundary --kf 1 --kf-ds 0.5");
+  return judged_claim(
+      "kl-below-1.5", "Section 4.1.1",
+      "with k_f = 1 in SS and 0.5 in DS the framework converges for 0 < k_l < 1.5",
+      "n = 240, T_iter = 2.4 s: rho < 1 for k_l in (" + fmt("%.1g", iv.lo) + ", " + fmt("%.5f", iv.hi) + ")",
+      {{"lower_end", "the lower stable end of k_l", iv.lo},
+       {"upper_end", "the upper stable end of k_l", iv.hi}},
+      {{{"holds", exact}, {"approximately", near}}, "fails"}, "oilc boundary --kf 1 --kf-ds 0.5");
 }
 
 Claim fig45() {  // Figure 4.5: learning speed vs k_l
@@ -395,10 +424,13 @@ Claim fig45() {  // Figure 4.5: learning speed vs k_l
       "a higher k_l converges faster but ends with a larger average VRP error; k_l = 1.4 diverges",
       "point mass, 30 N push, k_f = 1/0.5: iterations to 30 % of the first error and final e_m: " + m.str() +
           "rho(k_l = 1.4) = " + fmt("%.4f", rho_last),
-      {{"final_error_increase", "the final e_m of k_l = 1.4 minus that of k_l = 0.4 [m]", finals.back() - finals.front()},
+      {{"final_error_increase", "the final e_m of k_l = 1.4 minus that of k_l = 0.4 [m]",
+        finals.back() - finals.front()},
        {"rho_kl_1.4", "rho of the lifted model at k_l = 1.4", rho_last}},
-      {{{"holds", {{"final_error_increase", Test::kAbove, 0.0}, {"rho_kl_1.4", Test::kAtLeast, 1.0}}}}, "not reproduced"},
-      "oilc simulate --set walk.iterations=14 --set disturbance.force_lateral=30 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=1.4 "
+      {{{"holds", {{"final_error_increase", Test::kAbove, 0.0}, {"rho_kl_1.4", Test::kAtLeast, 1.0}}}},
+       "not reproduced"},
+      "oilc simulate --set walk.iterations=14 --set disturbance.force_lateral=30 --set ilc.kf_ds=0.5 --set "
+      "ilc.kl_lateral=1.4 "
       "--set ilc.kl_sagittal=1.4");
 }
 
@@ -409,14 +441,17 @@ Claim fig44() {  // Figure 4.4: constant vs varying k_f under non-repetitive tou
   const double varying = mean_tail(simulate(c), 8);
   return judged_claim(
       "fig4.4", "Section 4.1.1, Figures 4.3, 4.4",
-      "with a constant k_f = 1 the non-repetitive DS discontinuities make the error grow again; k_f = 0.5 in DS suppresses it",
-      "point mass, 30 N push, random touchdown impulses (2 N s): mean e_m of iterations 12-19 " + fmt("%.2f", 1e3 * constant) +
-          " mm (constant) vs " + fmt("%.2f", 1e3 * varying) + " mm (varying)",
+      "with a constant k_f = 1 the non-repetitive DS discontinuities make the error grow again; k_f = 0.5 in "
+      "DS suppresses it",
+      "point mass, 30 N push, random touchdown impulses (2 N s): mean e_m of iterations 12-19 " +
+          fmt("%.2f", 1e3 * constant) + " mm (constant) vs " + fmt("%.2f", 1e3 * varying) + " mm (varying)",
       {{"e_m_constant", "the mean e_m of iterations 12-19 with constant k_f [m]", constant},
        {"e_m_varying", "the mean e_m of iterations 12-19 with k_f = 0.5 in DS [m]", varying},
-       {"varying_minus_constant", "the mean e_m with varying minus that with constant k_f [m]", varying - constant}},
+       {"varying_minus_constant", "the mean e_m with varying minus that with constant k_f [m]",
+        varying - constant}},
       {{{"holds", {{"varying_minus_constant", Test::kBelow, 0.0}}}}, "not reproduced"},
-      "oilc simulate --set walk.iterations=20 --set disturbance.force_lateral=30 --set disturbance.touchdown_impulse_std=2 "
+      "oilc simulate --set walk.iterations=20 --set disturbance.force_lateral=30 --set "
+      "disturbance.touchdown_impulse_std=2 "
       "--set ilc.kf_ds=0.5");
 }
 
@@ -425,13 +460,15 @@ Claim fig32() {  // Figure 3.2
   c.learner = LearnerKind::kPreviousIteration;
   const SimulationResult r = simulate(c);
   const double growth = r.iterations[7].e_m / r.iterations[6].e_m;
-  return judged_claim(
-      "fig3.2", "Section 3.1.5, Figure 3.2", "learning from the previous iteration lets the VRP and DCM deviation grow",
-      "30 N push: e_m " + fmt("%.1f", 1e3 * r.iterations[1].e_m) + " mm in iteration 1, " +
-          fmt("%.0f", 1e3 * r.iterations[7].e_m) + " mm in iteration 7 (x" + fmt("%.2f", growth) + " per iteration)",
-      {{"growth", "e_m of iteration 7 over that of iteration 6", growth}},
-      {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "fails"},
-      "oilc simulate --set walk.iterations=8 --set ilc.learner=previous-iteration --set disturbance.force_lateral=30");
+  return judged_claim("fig3.2", "Section 3.1.5, Figure 3.2",
+                      "learning from the previous iteration lets the VRP and DCM deviation grow",
+                      "30 N push: e_m " + fmt("%.1f", 1e3 * r.iterations[1].e_m) + " mm in iteration 1, " +
+                          fmt("%.0f", 1e3 * r.iterations[7].e_m) + " mm in iteration 7 (x" +
+                          fmt("%.2f", growth) + " per iteration)",
+                      {{"growth", "e_m of iteration 7 over that of iteration 6", growth}},
+                      {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "fails"},
+                      "oilc simulate --set walk.iterations=8 --set ilc.learner=previous-iteration --set "
+                      "disturbance.force_lateral=30");
 }
 
 Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
@@ -446,8 +483,8 @@ Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
   return judged_claim(
       "dcm-model", "Sections 4.2.1 and 5",
       "learning from a VRP computed with the DCM model from strongly filtered signals diverges",
-      "point mass, 2 Hz filters, k_l,la = 0.5, dt_ILC = 0.1 s: true e_m " + fmt("%.1f", 1e3 * early) + " mm in iteration 2, " +
-          fmt("%.1f", 1e3 * late) + " mm in iteration 11",
+      "point mass, 2 Hz filters, k_l,la = 0.5, dt_ILC = 0.1 s: true e_m " + fmt("%.1f", 1e3 * early) +
+          " mm in iteration 2, " + fmt("%.1f", 1e3 * late) + " mm in iteration 11",
       {{"growth", "the true e_m of iteration 11 over that of iteration 2", late / early}},
       {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "not reproduced"},
       "oilc simulate --set walk.iterations=12 --set disturbance.force_lateral=30 --set measurement=dcm-model "
@@ -456,14 +493,19 @@ Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
 
 std::string test_text(const Condition& c, const std::string& what) {
   switch (c.test) {
-    case Test::kBelow: return what + " < " + bound_text(c.bound);
-    case Test::kAtMost: return what + " <= " + bound_text(c.bound);
-    case Test::kAbove: return what + " > " + bound_text(c.bound);
-    case Test::kAtLeast: return what + " >= " + bound_text(c.bound);
+    case Test::kBelow:
+      return what + " < " + bound_text(c.bound);
+    case Test::kAtMost:
+      return what + " <= " + bound_text(c.bound);
+    case Test::kAbove:
+      return what + " > " + bound_text(c.bound);
+    case Test::kAtLeast:
+      return what + " >= " + bound_text(c.bound);
     case Test::kMagnitudeBelow:
       return (c.target == 0.0 ? "|" + what + "|" : "|" + what + " - " + bound_text(c.target) + "|") + " < " +
              bound_text(c.bound);
-    case Test::kYes: return what;
+    case Test::kYes:
+      return what;
   }
   return what;
 }
@@ -473,19 +515,26 @@ std::string test_text(const Condition& c, const std::string& what) {
 bool condition_holds(const Condition& c, const std::vector<Measurement>& values) {
   const double v = find_value(values, c.key).value;
   switch (c.test) {
-    case Test::kBelow: return v < c.bound;
-    case Test::kAtMost: return v <= c.bound;
-    case Test::kAbove: return v > c.bound;
-    case Test::kAtLeast: return v >= c.bound;
-    case Test::kMagnitudeBelow: return std::abs(v - c.target) < c.bound;
-    case Test::kYes: return v == 1.0;
+    case Test::kBelow:
+      return v < c.bound;
+    case Test::kAtMost:
+      return v <= c.bound;
+    case Test::kAbove:
+      return v > c.bound;
+    case Test::kAtLeast:
+      return v >= c.bound;
+    case Test::kMagnitudeBelow:
+      return std::abs(v - c.target) < c.bound;
+    case Test::kYes:
+      return v == 1.0;
   }
   return false;
 }
 
 std::string judge(const Criterion& criterion, const std::vector<Measurement>& values) {
   for (const Rule& r : criterion.rules) {
-    if (std::all_of(r.all.begin(), r.all.end(), [&](const Condition& c) { return condition_holds(c, values); })) {
+    if (std::all_of(r.all.begin(), r.all.end(),
+                    [&](const Condition& c) { return condition_holds(c, values); })) {
       return r.verdict;
     }
   }
@@ -556,9 +605,16 @@ nlohmann::json claims_json(const std::vector<Claim>& claims) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& c : claims) {
     nlohmann::json values = nlohmann::json::array();
-    for (const Measurement& m : c.values) values.push_back({{"key", m.key}, {"what", m.what}, {"value", m.value}});
-    j.push_back({{"id", c.id}, {"source", c.source}, {"statement", c.statement}, {"measured", c.measured},
-                 {"values", values}, {"criterion", c.criterion}, {"verdict", c.verdict}, {"command", c.command}});
+    for (const Measurement& m : c.values)
+      values.push_back({{"key", m.key}, {"what", m.what}, {"value", m.value}});
+    j.push_back({{"id", c.id},
+                 {"source", c.source},
+                 {"statement", c.statement},
+                 {"measured", c.measured},
+                 {"values", values},
+                 {"criterion", c.criterion},
+                 {"verdict", c.verdict},
+                 {"command", c.command}});
   }
   return j;
 }
@@ -566,8 +622,8 @@ nlohmann::json claims_json(const std::vector<Claim>& claims) {
 void print_claims_markdown(std::ostream& out, const std::vector<Claim>& claims) {
   out << "| claim | thesis | toolkit measured | criterion | verdict |\n|---|---|---|---|---|\n";
   for (const auto& c : claims) {
-    out << "| " << c.statement << " | " << c.source << " | " << c.measured << " (`" << c.command << "`) | " << c.criterion
-        << " | **" << c.verdict << "** |\n";
+    out << "| " << c.statement << " | " << c.source << " | " << c.measured << " (`" << c.command << "`) | "
+        << c.criterion << " | **" << c.verdict << "** |\n";
   }
 }
 

@@ -22,17 +22,17 @@ struct Measurement {
 /// One condition of a criterion: the measured value `key` tested against `bound`.
 struct Condition {
   enum class Test {
-    kBelow,           /**< value < bound */
-    kAtMost,          /**< value <= bound */
-    kAbove,           /**< value > bound */
-    kAtLeast,         /**< value >= bound */
-    kMagnitudeBelow,  /**< |value - target| < bound */
-    kYes,             /**< value == 1 (a yes/no measurement is 1 for yes, 0 for no); bound unused */
+    kBelow,          /**< value < bound */
+    kAtMost,         /**< value <= bound */
+    kAbove,          /**< value > bound */
+    kAtLeast,        /**< value >= bound */
+    kMagnitudeBelow, /**< |value - target| < bound */
+    kYes,            /**< value == 1 (a yes/no measurement is 1 for yes, 0 for no); bound unused */
   };
   std::string key;
   Test test = Test::kBelow;
   double bound = 0.0;
-  double target = 0.0;  /**< kMagnitudeBelow only */
+  double target = 0.0; /**< kMagnitudeBelow only */
 };
 
 /// The verdict `verdict` applies when every condition of `all` holds.
@@ -57,14 +57,14 @@ std::string describe(const Criterion& criterion, const std::vector<Measurement>&
 
 struct Claim {
   std::string id;
-  std::string source;     /**< thesis section / figure / equation */
-  std::string statement;  /**< what the thesis says */
-  std::string measured;   /**< what the toolkit measured, in words with the numbers */
-  std::vector<Measurement> values;  /**< the measured numbers the verdict is computed from */
-  Criterion rule;         /**< how the verdict follows from `values` */
-  std::string criterion;  /**< describe(rule, values) */
-  std::string verdict;    /**< judge(rule, values) */
-  std::string command;    /**< an oilc command that shows it */
+  std::string source;              /**< thesis section / figure / equation */
+  std::string statement;           /**< what the thesis says */
+  std::string measured;            /**< what the toolkit measured, in words with the numbers */
+  std::vector<Measurement> values; /**< the measured numbers the verdict is computed from */
+  Criterion rule;                  /**< how the verdict follows from `values` */
+  std::string criterion;           /**< describe(rule, values) */
+  std::string verdict;             /**< judge(rule, values) */
+  std::string command;             /**< an oilc command that shows it */
 };
 
 /// A claim from its measurement: fills `criterion` and `verdict` from `rule` and `values`.

@@ -40,11 +40,24 @@ nlohmann::json fit_json(const std::optional<DcmFit>& dcm, const std::optional<Pl
   } else {
     j["rms_per_delay"] = nullptr;
   }
-  j["units"] = {{"b", "s"}, {"b_std", "s"}, {"d", "m"}, {"d_std", "m"}, {"rms", "m"}, {"model_b", "s"},
-                {"dt", "s"}, {"kappa", "-"}, {"kappa_std", "-"}, {"actuation_lag", "s"},
-                {"actuation_lag_std", "s"}, {"delay_samples", "control samples"},
-                {"mass_error_equivalent", "-"}, {"mass_error_equivalent_std", "-"}, {"plant_d", "m"},
-                {"plant_d_std", "m"}, {"plant_rms", "m"}, {"rms_per_delay", "m"}};
+  j["units"] = {{"b", "s"},
+                {"b_std", "s"},
+                {"d", "m"},
+                {"d_std", "m"},
+                {"rms", "m"},
+                {"model_b", "s"},
+                {"dt", "s"},
+                {"kappa", "-"},
+                {"kappa_std", "-"},
+                {"actuation_lag", "s"},
+                {"actuation_lag_std", "s"},
+                {"delay_samples", "control samples"},
+                {"mass_error_equivalent", "-"},
+                {"mass_error_equivalent_std", "-"},
+                {"plant_d", "m"},
+                {"plant_d_std", "m"},
+                {"plant_rms", "m"},
+                {"rms_per_delay", "m"}};
   return j;
 }
 
@@ -56,17 +69,20 @@ void print_fit(std::ostream& out, const std::optional<DcmFit>& dcm, const std::o
         << dcm->rms << " m\n    " << dcm->summary << "\n";
   }
   if (plant) {
-    out << "  plant stage (model b = " << plant->model_b << " s, dt = " << plant->dt << " s): kappa = "
-        << plant->kappa << " +- " << plant->kappa_std << " (mass_error equivalent " << plant->mass_error_equivalent()
-        << " +- " << plant->mass_error_equivalent_std() << "), actuation lag = " << plant->actuation_lag << " +- "
-        << plant->actuation_lag_std << " s, delay = " << plant->delay_samples << " samples, d = (" << plant->d.x()
-        << ", " << plant->d.y() << ") +- (" << plant->d_std.x() << ", " << plant->d_std.y()
-        << ") m, one-step residual RMS " << plant->rms << " m\n";
+    out << "  plant stage (model b = " << plant->model_b << " s, dt = " << plant->dt
+        << " s): kappa = " << plant->kappa << " +- " << plant->kappa_std << " (mass_error equivalent "
+        << plant->mass_error_equivalent() << " +- " << plant->mass_error_equivalent_std()
+        << "), actuation lag = " << plant->actuation_lag << " +- " << plant->actuation_lag_std
+        << " s, delay = " << plant->delay_samples << " samples, d = (" << plant->d.x() << ", " << plant->d.y()
+        << ") +- (" << plant->d_std.x() << ", " << plant->d_std.y() << ") m, one-step residual RMS "
+        << plant->rms << " m\n";
     out << "    RMS per delay [m]:";
     for (size_t k = 0; k < plant->rms_per_delay.size(); ++k) {
       out << " " << k << ": ";
-      if (std::isfinite(plant->rms_per_delay[k])) out << plant->rms_per_delay[k];
-      else out << "no convergence";
+      if (std::isfinite(plant->rms_per_delay[k]))
+        out << plant->rms_per_delay[k];
+      else
+        out << "no convergence";
     }
     out << "\n    " << plant->summary << "\n";
   }

@@ -53,7 +53,8 @@ nlohmann::json check_json(const GainVerdict& v) {
 void print_check(std::ostream& out, const GainVerdict& v) {
   const SpectrumReport& s = v.spectrum;
   const double bound = 1.0 - v.margin;
-  const double decisive = v.robust ? std::max(v.robust->spectral_radius, s.spectral_radius) : s.spectral_radius;
+  const double decisive =
+      v.robust ? std::max(v.robust->spectral_radius, s.spectral_radius) : s.spectral_radius;
   if (v.marginal) {
     out << "FAIL (marginal)  rho = " << exact(s.spectral_radius) << " lies within its numerical uncertainty "
         << s.rho_uncertainty << " of 1: the spectrum cannot tell stable from unstable (no learning "
@@ -78,7 +79,8 @@ void print_check(std::ostream& out, const GainVerdict& v) {
   }
   if (v.rule_says_stable && decisive >= 1.0) {
     out << "note: the thesis's rule |k_f - k_l| < 1 accepts these gains, but rho >= 1"
-        << (s.spectral_radius < 1.0 ? " for a plant in the uncertainty box" : "") << ": the learning diverges\n";
+        << (s.spectral_radius < 1.0 ? " for a plant in the uncertainty box" : "")
+        << ": the learning diverges\n";
   }
 }
 
@@ -116,14 +118,16 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
 
 void print_robust(std::ostream& out, const IterationModel& m, const RobustReport& r) {
   out << "oilc robust: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s, "
-      << (m.plant.sample_time > 0.0 ? "sampled at " + std::to_string(m.plant.sample_time) + " s" : std::string("continuous time"))
+      << (m.plant.sample_time > 0.0 ? "sampled at " + std::to_string(m.plant.sample_time) + " s"
+                                    : std::string("continuous time"))
       << ", measurement " << measurement_name(m.plant.measurement) << "\n";
   out << "  nominal plant: rho = " << r.nominal_spectral_radius << "\n";
-  out << "  worst case over the box: rho = " << r.worst.spectral_radius << " at " << errors_text(r.worst.point)
+  out << "  worst case over the box: rho = " << r.worst.spectral_radius << " at "
+      << errors_text(r.worst.point)
       << (r.worst.spectral_radius < 1.0 ? "  (stable throughout)" : "  (UNSTABLE)") << "\n";
   out << "    searched: " << r.worst.grid_points << " grid points (" << r.options.grid << " per range, "
-      << r.options.delay_points << " delay values at most), then BOBYQA from the best " << r.options.refine_starts
-      << "\n";
+      << r.options.delay_points << " delay values at most), then BOBYQA from the best "
+      << r.options.refine_starts << "\n";
   if (!r.margin_scale_defined) {
     out << "  margin scale: not defined (the nominal errors do not lie in the box, or the box is a point)\n";
   } else if (r.margin_scale_capped) {
@@ -135,7 +139,10 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
   out << "  sensitivities d rho / d error at the nominal plant:";
   for (const Sensitivity& s : r.sensitivities) {
     out << "  " << s.error << " ";
-    if (s.available) out << s.value << (s.unit.empty() ? "" : " /" + s.unit); else out << "n/a (continuous time)";
+    if (s.available)
+      out << s.value << (s.unit.empty() ? "" : " /" + s.unit);
+    else
+      out << "n/a (continuous time)";
     if (!s.smooth) out << " (kink: up " << *s.up << ", down " << *s.down << ")";
   }
   out << "\n  " << r.evaluations << " spectra computed\n";

@@ -37,9 +37,17 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
                    {"mean_measured_error", s.mean_measured_per_waypoint[k]}});
   }
   j["per_waypoint"] = per;
-  j["units"] = {{"sigma", "m"}, {"force_lateral", "N"}, {"mass", "kg"}, {"disturbance", "m"}, {"touchdown_impulse_std", "N s"},
-                {"rms_offset", "m"}, {"rms_commanded_error", "m"}, {"rms_measured_error", "m"},
-                {"repetitive_residual", "m"}, {"stochastic_rms", "m"}, {"expected_e_m_lateral", "m"}};
+  j["units"] = {{"sigma", "m"},
+                {"force_lateral", "N"},
+                {"mass", "kg"},
+                {"disturbance", "m"},
+                {"touchdown_impulse_std", "N s"},
+                {"rms_offset", "m"},
+                {"rms_commanded_error", "m"},
+                {"rms_measured_error", "m"},
+                {"repetitive_residual", "m"},
+                {"stochastic_rms", "m"},
+                {"expected_e_m_lateral", "m"}};
   return j;
 }
 
@@ -48,7 +56,8 @@ void print_noise(std::ostream& out, const IterationModel& m, double force, const
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
   out << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
       << " error, sigma = " << s.sigma * 1e3 << " mm, lateral force " << force << " N";
-  if (s.touchdown_impulse_std > 0.0) out << ", touchdown impulses " << s.touchdown_impulse_std << " N s (std)";
+  if (s.touchdown_impulse_std > 0.0)
+    out << ", touchdown impulses " << s.touchdown_impulse_std << " N s (std)";
   out << "\n";
   out << "  route: " << s.method << " (" << s.route_iterations << ")";
   if (s.spectral_radius) out << ", rho = " << std::setprecision(6) << *s.spectral_radius;
@@ -65,9 +74,11 @@ nlohmann::json transient_metrics_json(const TransientMetrics& t) {
   j["offset_amplification"] = t.offset_amplification;
   j["offset_peak_iteration"] = t.offset_peak_iteration;
   j["dcm_response"] = t.dcm_response;
-  j["iterations_to_10x"] = t.iterations_to_10x ? nlohmann::json(*t.iterations_to_10x) : nlohmann::json(nullptr);
+  j["iterations_to_10x"] =
+      t.iterations_to_10x ? nlohmann::json(*t.iterations_to_10x) : nlohmann::json(nullptr);
   j["iterations_examined"] = t.iterations_examined;
-  j["units"] = {{"offset_amplification", "m/m"}, {"dcm_response", "m/m"}, {"iterations_to_10x", "iterations"}};
+  j["units"] = {
+      {"offset_amplification", "m/m"}, {"dcm_response", "m/m"}, {"iterations_to_10x", "iterations"}};
   return j;
 }
 

@@ -50,8 +50,9 @@ Interval monte_carlo(const std::vector<std::vector<double>>& x) {
 std::vector<std::string> write_noise_data(const std::string& folder) {
   const std::vector<double> kls = {0.25, 0.5, 0.75, 1.0, 1.25, 1.5};
   const ErrorSignal modes[] = {ErrorSignal::kMeasured, ErrorSignal::kCommanded};
-  std::string csv = "mode,kl,predicted_rms_offset,predicted_rms_commanded,mc_rms_offset,mc_lo,mc_hi,"
-                    "mc_rms_commanded,mc_commanded_lo,mc_commanded_hi,asymptote_rms_offset\n";
+  std::string csv =
+      "mode,kl,predicted_rms_offset,predicted_rms_commanded,mc_rms_offset,mc_lo,mc_hi,"
+      "mc_rms_commanded,mc_commanded_lo,mc_commanded_hi,asymptote_rms_offset\n";
   for (ErrorSignal mode : modes) {
     for (double kl : kls) {
       SimulationConfig cfg;
@@ -85,7 +86,8 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
       const NoiseStatistics p = noise_statistics(m, o);
       const Interval iu = monte_carlo(u), ic = monte_carlo(c);
       if (p.spectral_radius && std::pow(*p.spectral_radius, 2 * kIterations) > 0.01) {
-        throw NumericalError("noise report: k_l = " + std::to_string(kl) + " is not stationary after the simulated iterations");
+        throw NumericalError("noise report: k_l = " + std::to_string(kl) +
+                             " is not stationary after the simulated iterations");
       }
       char line[512];
       std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
@@ -97,12 +99,15 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
   }
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["what"] = "stationary RMS of u = v_l - v_d and of v_c - v_d (lateral, waypoint instants) under a white "
-              "error-signal noise: the Lyapunov prediction of the sampled lifted model against a Monte "
-              "Carlo of the closed-loop simulator (last of the iterations, 95 % normal intervals)";
-  j["parameters"] = {{"sigma", kSigma}, {"kf", kKf}, {"t_iter", 2.4}, {"waypoints", kN}, {"dt_ilc", kDtIlc},
-                     {"dt_s", kDtS}, {"mass_error", kMassError}, {"seeds", kSeeds}, {"iterations", kIterations}};
-  j["units"] = {{"sigma", "m"}, {"rms", "m"}, {"t_iter", "s"}, {"dt_ilc", "s"}, {"dt_s", "s"}, {"mass_error", "-"}};
+  j["what"] =
+      "stationary RMS of u = v_l - v_d and of v_c - v_d (lateral, waypoint instants) under a white "
+      "error-signal noise: the Lyapunov prediction of the sampled lifted model against a Monte "
+      "Carlo of the closed-loop simulator (last of the iterations, 95 % normal intervals)";
+  j["parameters"] = {{"sigma", kSigma},          {"kf", kKf},        {"t_iter", 2.4},
+                     {"waypoints", kN},          {"dt_ilc", kDtIlc}, {"dt_s", kDtS},
+                     {"mass_error", kMassError}, {"seeds", kSeeds},  {"iterations", kIterations}};
+  j["units"] = {{"sigma", "m"},  {"rms", "m"},  {"t_iter", "s"},
+                {"dt_ilc", "s"}, {"dt_s", "s"}, {"mass_error", "-"}};
   write_file_atomically(folder + "/noise_vs_kl.csv", [&](std::ostream& os) { os << csv; });
   write_file_atomically(folder + "/noise_vs_kl.csv.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });
   return {"noise_vs_kl.csv"};

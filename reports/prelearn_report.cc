@@ -16,10 +16,14 @@ std::string fmt(const char* f, double a) {
   std::snprintf(b, sizeof b, f, a);
   return b;
 }
-std::string pad(const std::string& s, size_t width) { return s.size() >= width ? s : s + std::string(width - s.size(), ' '); }
+std::string pad(const std::string& s, size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
 
 const char* distance_name(PrelearnDistance d) {
-  return d == PrelearnDistance::kMahalanobis ? "mahalanobis" : d == PrelearnDistance::kStandardised ? "standardised" : "thesis";
+  return d == PrelearnDistance::kMahalanobis    ? "mahalanobis"
+         : d == PrelearnDistance::kStandardised ? "standardised"
+                                                : "thesis";
 }
 const char* resampling_name(PrelearnResampling r) {
   return r == PrelearnResampling::kPhase ? "phase" : r == PrelearnResampling::kIndex ? "index" : "thesis";
@@ -28,8 +32,10 @@ const char* resampling_name(PrelearnResampling r) {
 nlohmann::json neighbours_json(const PrelearnDatabase& db, const std::vector<PrelearnNeighbour>& ns) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& n : ns) {
-    j.push_back({{"sample", n.sample}, {"label", db.samples[static_cast<size_t>(n.sample)].label},
-                 {"distance", n.distance}, {"weight", n.weight}});
+    j.push_back({{"sample", n.sample},
+                 {"label", db.samples[static_cast<size_t>(n.sample)].label},
+                 {"distance", n.distance},
+                 {"weight", n.weight}});
   }
   return j;
 }
@@ -62,12 +68,13 @@ nlohmann::json prelearn_prediction_json(const PrelearnDatabase& db, const Prelea
 void print_prelearn_prediction(std::ostream& out, const PrelearnDatabase& db, const PrelearnQuery& q,
                                const PrelearnPrediction& r) {
   out << "theta* =";
-  for (size_t a = 0; a < db.axes.size(); ++a) out << " " << db.axes[a].key << " " << q.theta[a] << " " << db.axes[a].unit << ";";
-  out << "\nk = " << q.k << ", distance " << distance_name(q.distance) << ", resampling " << resampling_name(q.resampling)
-      << ", n* = " << r.delta_v.size() << " waypoints\n";
+  for (size_t a = 0; a < db.axes.size(); ++a)
+    out << " " << db.axes[a].key << " " << q.theta[a] << " " << db.axes[a].unit << ";";
+  out << "\nk = " << q.k << ", distance " << distance_name(q.distance) << ", resampling "
+      << resampling_name(q.resampling) << ", n* = " << r.delta_v.size() << " waypoints\n";
   for (const auto& n : r.neighbours) {
-    out << "  " << pad(db.samples[static_cast<size_t>(n.sample)].label, 36) << " d = " << fmt("%.4f", n.distance)
-        << "  w = " << fmt("%.4f", n.weight) << "\n";
+    out << "  " << pad(db.samples[static_cast<size_t>(n.sample)].label, 36)
+        << " d = " << fmt("%.4f", n.distance) << "  w = " << fmt("%.4f", n.weight) << "\n";
   }
   out << "RMS Delta V: sagittal " << fmt("%.2f", 1e3 * rms(r.delta_v, 0)) << " mm, lateral "
       << fmt("%.2f", 1e3 * rms(r.delta_v, 1)) << " mm (--json for every waypoint)\n";
@@ -77,11 +84,17 @@ nlohmann::json prelearn_validation_json(const PrelearnDatabase& db, const Prelea
                                         const std::vector<PrelearnValidationRow>& rows) {
   nlohmann::json j = nlohmann::json::array();
   for (const auto& r : rows) {
-    j.push_back({{"sample", r.sample}, {"label", r.label}, {"rms_error", r.rms_error}, {"rms_delta_v", r.rms_delta_v},
+    j.push_back({{"sample", r.sample},
+                 {"label", r.label},
+                 {"rms_error", r.rms_error},
+                 {"rms_delta_v", r.rms_delta_v},
                  {"neighbours", neighbours_json(db, r.neighbours)}});
   }
-  return {{"k", q.k}, {"distance", distance_name(q.distance)}, {"resampling", resampling_name(q.resampling)},
-          {"units", {{"rms_error", "m"}, {"rms_delta_v", "m"}}}, {"samples", j}};
+  return {{"k", q.k},
+          {"distance", distance_name(q.distance)},
+          {"resampling", resampling_name(q.resampling)},
+          {"units", {{"rms_error", "m"}, {"rms_delta_v", "m"}}},
+          {"samples", j}};
 }
 
 void print_prelearn_validation(std::ostream& out, const PrelearnDatabase& /*db*/, const PrelearnQuery& q,
@@ -90,8 +103,8 @@ void print_prelearn_validation(std::ostream& out, const PrelearnDatabase& /*db*/
       << resampling_name(q.resampling) << "\n";
   out << pad("sample", 36) << "  RMS error [mm]  RMS Delta V [mm]\n";
   for (const auto& r : rows) {
-    out << pad(r.label, 36) << "  " << fmt("%14.3f", 1e3 * r.rms_error) << "  " << fmt("%16.3f", 1e3 * r.rms_delta_v)
-        << "\n";
+    out << pad(r.label, 36) << "  " << fmt("%14.3f", 1e3 * r.rms_error) << "  "
+        << fmt("%16.3f", 1e3 * r.rms_delta_v) << "\n";
   }
 }
 
@@ -159,26 +172,30 @@ Claim prelearn_claim(const PrelearnFigure& f) {
   const double ratio0 = p[0].e_m / np[0].e_m;
   const int r_np = reach(np), r_p = reach(p);
   std::ostringstream m;
-  m << "fast walk (T_SS 0.7 s, T_DS 0.2 s, 0.15 m steps, k_l 0.4, k_f 1/0.5; 30 N push, 10 mm CoP offsets, 3 N s touchdowns, "
+  m << "fast walk (T_SS 0.7 s, T_DS 0.2 s, 0.15 m steps, k_l 0.4, k_f 1/0.5; 30 N push, 10 mm CoP offsets, 3 "
+       "N s touchdowns, "
        "5 % mass error), Table A.2 database (12 samples, k = "
-    << f.query.k << "): e_m iteration 0 " << fmt("%.2f", 1e3 * p[0].e_m) << " mm with vs " << fmt("%.2f", 1e3 * np[0].e_m)
-    << " mm without (x" << fmt("%.2f", ratio0) << "); iteration 1 " << fmt("%.2f", 1e3 * p[1].e_m) << " vs "
-    << fmt("%.2f", 1e3 * np[1].e_m) << " mm; largest later ratio x" << fmt("%.3f", worst_later)
-    << "; within 10 % of the final error from iteration " << r_p << " with vs " << r_np << " without";
+    << f.query.k << "): e_m iteration 0 " << fmt("%.2f", 1e3 * p[0].e_m) << " mm with vs "
+    << fmt("%.2f", 1e3 * np[0].e_m) << " mm without (x" << fmt("%.2f", ratio0) << "); iteration 1 "
+    << fmt("%.2f", 1e3 * p[1].e_m) << " vs " << fmt("%.2f", 1e3 * np[1].e_m) << " mm; largest later ratio x"
+    << fmt("%.3f", worst_later) << "; within 10 % of the final error from iteration " << r_p << " with vs "
+    << r_np << " without";
   using Test = Condition::Test;
-  return judged_claim(
-      "prelearn-fig4.6", "Section 4.1.2, Figure 4.6", "pre-learning lowers the iteration-0 error and converges faster",
-      m.str(),
-      {{"iteration0_ratio", "e_m(0) with pre-learning / without", ratio0},
-       {"worst_later_ratio", "the largest e_m(i) with / without for i >= 1", worst_later},
-       {"iterations_saved", "iterations to 1.1 x the final error: without minus with", static_cast<double>(r_np - r_p)}},
-      {{{"holds",
-         {{"iteration0_ratio", Test::kAtMost, 0.8},
-          {"worst_later_ratio", Test::kAtMost, 1.05},
-          {"iterations_saved", Test::kAtLeast, 1.0}}}},
-       "fails"},
-      "oilc prelearn build --set disturbance.force_lateral=30 --set disturbance.cop_offset_lateral=0.01 --set "
-      "disturbance.cop_offset_sagittal=0.01 --set disturbance.touchdown_impulse=3 --set model.mass_error=0.05 --output db.json");
+  return judged_claim("prelearn-fig4.6", "Section 4.1.2, Figure 4.6",
+                      "pre-learning lowers the iteration-0 error and converges faster", m.str(),
+                      {{"iteration0_ratio", "e_m(0) with pre-learning / without", ratio0},
+                       {"worst_later_ratio", "the largest e_m(i) with / without for i >= 1", worst_later},
+                       {"iterations_saved", "iterations to 1.1 x the final error: without minus with",
+                        static_cast<double>(r_np - r_p)}},
+                      {{{"holds",
+                         {{"iteration0_ratio", Test::kAtMost, 0.8},
+                          {"worst_later_ratio", Test::kAtMost, 1.05},
+                          {"iterations_saved", Test::kAtLeast, 1.0}}}},
+                       "fails"},
+                      "oilc prelearn build --set disturbance.force_lateral=30 --set "
+                      "disturbance.cop_offset_lateral=0.01 --set "
+                      "disturbance.cop_offset_sagittal=0.01 --set disturbance.touchdown_impulse=3 --set "
+                      "model.mass_error=0.05 --output db.json");
 }
 
 Claim prelearn_claim() { return prelearn_claim(compute_prelearn_figure()); }
@@ -242,8 +259,8 @@ std::vector<std::string> write_prelearn_data(const std::string& folder) {
     os << "run,iteration,e_m,e_m_sagittal,e_m_lateral,e_true\n";
     for (const auto& run : f.runs) {
       for (const auto& e : run.iterations) {
-        os << run.label << "," << e.index << "," << fmt("%.10g", e.e_m) << "," << fmt("%.10g", e.e_m_sagittal) << ","
-           << fmt("%.10g", e.e_m_lateral) << "," << fmt("%.10g", e.e_true) << "\n";
+        os << run.label << "," << e.index << "," << fmt("%.10g", e.e_m) << "," << fmt("%.10g", e.e_m_sagittal)
+           << "," << fmt("%.10g", e.e_m_lateral) << "," << fmt("%.10g", e.e_true) << "\n";
       }
     }
   });
@@ -251,14 +268,16 @@ std::vector<std::string> write_prelearn_data(const std::string& folder) {
     os << "series,waypoint,t,sagittal,lateral\n";
     const double dt = f.query.timing.dt_ilc;
     for (size_t j = 0; j < f.prediction.delta_v.size(); ++j) {
-      os << "prediction," << j << "," << fmt("%.6g", dt * j) << "," << fmt("%.10g", f.prediction.delta_v[j].x()) << ","
-         << fmt("%.10g", f.prediction.delta_v[j].y()) << "\n";
+      os << "prediction," << j << "," << fmt("%.6g", dt * j) << ","
+         << fmt("%.10g", f.prediction.delta_v[j].x()) << "," << fmt("%.10g", f.prediction.delta_v[j].y())
+         << "\n";
     }
     for (const auto& n : f.prediction.neighbours) {
       const PrelearnSample& s = f.database.samples[static_cast<size_t>(n.sample)];
       for (size_t j = 0; j < s.delta_v.size(); ++j) {
-        os << "\"" << s.label << " (w " << fmt("%.3f", n.weight) << ")\"," << j << "," << fmt("%.6g", s.dt_ilc * j) << ","
-           << fmt("%.10g", s.delta_v[j].x()) << "," << fmt("%.10g", s.delta_v[j].y()) << "\n";
+        os << "\"" << s.label << " (w " << fmt("%.3f", n.weight) << ")\"," << j << ","
+           << fmt("%.6g", s.dt_ilc * j) << "," << fmt("%.10g", s.delta_v[j].x()) << ","
+           << fmt("%.10g", s.delta_v[j].y()) << "\n";
       }
     }
   });
@@ -266,10 +285,12 @@ std::vector<std::string> write_prelearn_data(const std::string& folder) {
   write_file_atomically(folder + "/prelearn_lifted.csv", [&](std::ostream& os) {
     os << "run,iteration,simulated_e_m_lateral,lifted_e_m_lateral\n";
     for (int i = 0; i < 2; ++i) {
-      os << "without pre-learning," << i << "," << fmt("%.10g", l.simulated_without[i]) << "," << fmt("%.10g", l.lifted_without[i]) << "\n";
+      os << "without pre-learning," << i << "," << fmt("%.10g", l.simulated_without[i]) << ","
+         << fmt("%.10g", l.lifted_without[i]) << "\n";
     }
     for (int i = 0; i < 2; ++i) {
-      os << "with pre-learning," << i << "," << fmt("%.10g", l.simulated_with[i]) << "," << fmt("%.10g", l.lifted_with[i]) << "\n";
+      os << "with pre-learning," << i << "," << fmt("%.10g", l.simulated_with[i]) << ","
+         << fmt("%.10g", l.lifted_with[i]) << "\n";
     }
   });
   const std::string text = prelearn_database_text(f.database);

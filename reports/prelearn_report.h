@@ -40,9 +40,9 @@ struct PrelearnRun {
 
 struct PrelearnFigure {
   PrelearnDatabase database;
-  PrelearnQuery query;              /**< the fast walk's theta* and the default prediction */
+  PrelearnQuery query; /**< the fast walk's theta* and the default prediction */
   PrelearnPrediction prediction;
-  std::vector<PrelearnRun> runs;    /**< without, with (default), with (the thesis's literal forms) */
+  std::vector<PrelearnRun> runs; /**< without, with (default), with (the thesis's literal forms) */
 };
 
 /// Builds the Table A.2 database under prelearn_figure_conditions() and walks the fast walk
@@ -60,8 +60,8 @@ Claim prelearn_claim();
 /// iteration map gives s_1 = A s_0 + c, and each iteration's predicted error is the mean over its
 /// waypoints of |v_m - v_d| (lateral); the simulation's is e_m,lateral (3.14).
 struct PrelearnLiftedComparison {
-  double simulated_without[2] = {0, 0}, lifted_without[2] = {0, 0};  /**< iterations 0, 1 [m] */
-  double simulated_with[2] = {0, 0}, lifted_with[2] = {0, 0};        /**< iterations 0, 1 [m] */
+  double simulated_without[2] = {0, 0}, lifted_without[2] = {0, 0}; /**< iterations 0, 1 [m] */
+  double simulated_with[2] = {0, 0}, lifted_with[2] = {0, 0};       /**< iterations 0, 1 [m] */
 };
 PrelearnLiftedComparison compare_prelearn_with_lifted_model();
 

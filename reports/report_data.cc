@@ -8,6 +8,7 @@
 #include <cstring>
 #include <nlohmann/json.hpp>
 
+#include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "oilc_version.h"
@@ -17,7 +18,6 @@
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "reports/simulation_output.h"
-#include "io/atomic_file.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
@@ -45,7 +45,8 @@ void write_iteration_errors(const std::string& path,
     char buf[256];
     for (const auto& [label, r] : runs) {
       for (const auto& e : r.iterations) {
-        std::snprintf(buf, sizeof buf, "%s,%d,%.10g,%.10g,%.10g\n", label.c_str(), e.index, e.e_m, e.e_c, e.e_true);
+        std::snprintf(buf, sizeof buf, "%s,%d,%.10g,%.10g,%.10g\n", label.c_str(), e.index, e.e_m, e.e_c,
+                      e.e_true);
         os << buf;
       }
     }
@@ -111,12 +112,16 @@ void write_report_data(const std::string& folder, std::ostream& log) {
     const SimulationResult off = simulate(c, o);
     c.ilc_enabled = true;
     const SimulationResult on = simulate(c, o);
-    write_file_atomically(folder + "/sim_fig4_2_off.csv", [&](std::ostream& os) { write_trajectory_csv(os, off); });
-    write_file_atomically(folder + "/sim_fig4_2_on.csv", [&](std::ostream& os) { write_trajectory_csv(os, on); });
+    write_file_atomically(folder + "/sim_fig4_2_off.csv",
+                          [&](std::ostream& os) { write_trajectory_csv(os, off); });
+    write_file_atomically(folder + "/sim_fig4_2_on.csv",
+                          [&](std::ostream& os) { write_trajectory_csv(os, on); });
     c.learner = LearnerKind::kPreviousIteration;
     const SimulationResult prev = simulate(c, o);
-    write_file_atomically(folder + "/sim_fig3_2.csv", [&](std::ostream& os) { write_trajectory_csv(os, prev); });
-    for (const char* f : {"sim_fig4_2_off.csv", "sim_fig4_2_on.csv", "sim_fig3_2.csv"}) manifest["files"].push_back(f);
+    write_file_atomically(folder + "/sim_fig3_2.csv",
+                          [&](std::ostream& os) { write_trajectory_csv(os, prev); });
+    for (const char* f : {"sim_fig4_2_off.csv", "sim_fig4_2_on.csv", "sim_fig3_2.csv"})
+      manifest["files"].push_back(f);
   }
   {
     SimulationConfig c = fig4_4_walk();
@@ -148,7 +153,8 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");
   const std::vector<Claim> claims = evaluate_claims();
-  write_file_atomically(folder + "/claims.json", [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });
+  write_file_atomically(folder + "/claims.json",
+                        [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });
   manifest["files"].push_back("claims.json");
   write_file_atomically(folder + "/manifest.json", [&](std::ostream& os) { os << manifest.dump(2) << "\n"; });
   step("data written to " + folder);

@@ -7,9 +7,9 @@
 #include <sstream>
 
 #include "analysis/robustness.h"
+#include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "reports/scenarios.h"
-#include "io/atomic_file.h"
 #include "sweeps/region.h"
 
 namespace oilc {
@@ -23,7 +23,9 @@ std::string num(const char* f, double v) {
   return b;
 }
 
-std::string growth_text(double g) { return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.3g", g); }
+std::string growth_text(double g) {
+  return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.3g", g);
+}
 
 const char* mode_name(ErrorSignal m) { return m == ErrorSignal::kMeasured ? "measured" : "commanded"; }
 
@@ -132,7 +134,8 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
     for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
       for (const std::string& error : plant_error_names()) {
         const bool both = error == "mass_error" || error == "height_error";
-        for (double d : both ? std::vector<double>{-1.0, 1.0} : std::vector<double>{1.0}) limits.push_back({name, error, mode, d, {}});
+        for (double d : both ? std::vector<double>{-1.0, 1.0} : std::vector<double>{1.0})
+          limits.push_back({name, error, mode, d, {}});
       }
     }
   }
@@ -143,8 +146,8 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
   write_file_atomically(folder + "/robust_tolerance.csv", [&](std::ostream& os) {
     os << "gains,mode,error,direction,limit,within_range\n";
     for (const Limit& l : limits) {
-      os << l.gains << ',' << mode_name(l.mode) << ',' << l.error << ',' << (l.direction > 0 ? "+" : "-") << ','
-         << num("%.6g", l.t.limit) << ',' << (l.t.within_range ? 1 : 0) << '\n';
+      os << l.gains << ',' << mode_name(l.mode) << ',' << l.error << ',' << (l.direction > 0 ? "+" : "-")
+         << ',' << num("%.6g", l.t.limit) << ',' << (l.t.within_range ? 1 : 0) << '\n';
     }
   });
 
@@ -186,27 +189,34 @@ Claim fig45_mismatch_claim() {  // Figure 4.5: k_l = 1.4 diverges in the thesis'
   return judged_claim(
       "fig4.5-mismatch", "Section 4.1.1, Figure 4.5 (revisited with plant errors)",
       "the framework starts to diverge for k_l = 1.4 (while smaller k_l converge)",
-      "lifted model of the 1 kHz loop, k_f = 1/0.5, n = 240: k_l = 1.4 diverges once the realised force exceeds "
-      "the commanded one by " + num("%.1f", 100.0 * t.limit / dz) + " % (CoM height error " + num("%.4f", t.limit) +
+      "lifted model of the 1 kHz loop, k_f = 1/0.5, n = 240: k_l = 1.4 diverges once the realised force "
+      "exceeds "
+      "the commanded one by " +
+          num("%.1f", 100.0 * t.limit / dz) + " % (CoM height error " + num("%.4f", t.limit) +
           " m, or a robot " + num("%.1f", 100.0 * (1.0 - dz / (dz + t.limit))) +
           " % lighter than its model), where k_l = 1.2 still has rho = " + num("%.3f", rho_lower) +
           "; simulated at " + num("%.3f", h) + " m: the change of e_m between iterations " +
-          growth_text(growth[0]) + " (k_l = 1.4) and " + growth_text(growth[1]) + " (k_l = 1.2)" + kGrowthWindow,
-      {{"limit_within_range", "rho(k_l = 1.4) reaches 1 inside the height-error range", t.within_range ? 1.0 : 0.0},
+          growth_text(growth[0]) + " (k_l = 1.4) and " + growth_text(growth[1]) + " (k_l = 1.2)" +
+          kGrowthWindow,
+      {{"limit_within_range", "rho(k_l = 1.4) reaches 1 inside the height-error range",
+        t.within_range ? 1.0 : 0.0},
        {"height_error_limit", "the height error where rho(k_l = 1.4) reaches 1 [m]", t.limit},
        {"rho_kl_1.2_at_limit", "rho(k_l = 1.2) at that height error", rho_lower},
-       {"growth_kl_1.4", "the long-run growth of the simulated changes past the limit, k_l = 1.4 (0: converged)", growth[0]},
-       {"growth_kl_1.2", "the long-run growth of the simulated changes past the limit, k_l = 1.2 (0: converged)", growth[1]}},
+       {"growth_kl_1.4",
+        "the long-run growth of the simulated changes past the limit, k_l = 1.4 (0: converged)", growth[0]},
+       {"growth_kl_1.2",
+        "the long-run growth of the simulated changes past the limit, k_l = 1.2 (0: converged)", growth[1]}},
       {{{"reproduced by a force-scale error",
          {{"limit_within_range", Condition::Test::kYes, 0.0},
           {"rho_kl_1.2_at_limit", Condition::Test::kBelow, 1.0},
           {"growth_kl_1.4", Condition::Test::kAbove, 1.0},
           {"growth_kl_1.2", Condition::Test::kBelow, 1.0}}}},
        "not reproduced"},
-      "oilc eig --waypoints 240 --kf 1 --kf-ds 0.5 --kl 1.4 --sample-time 0.001 --height-error " + num("%.3f", h));
+      "oilc eig --waypoints 240 --kf 1 --kf-ds 0.5 --kl 1.4 --sample-time 0.001 --height-error " +
+          num("%.3f", h));
 }
 
-Claim fig44_mismatch_claim() {  // Figure 4.4: constant k_f drifts, varying k_f does not
+Claim fig44_mismatch_claim() {       // Figure 4.4: constant k_f drifts, varying k_f does not
   constexpr int kLargestDelay = 10;  // [control samples]
   int found = 0;
   double rho_constant = 0.0, rho_varying = 0.0;
@@ -233,25 +243,32 @@ Claim fig44_mismatch_claim() {  // Figure 4.4: constant k_f drifts, varying k_f 
     }
   }
   using T = Condition::Test;
-  const std::vector<Condition> asymptotic = {
-      {"delay_samples", T::kAtLeast, 1.0}, {"growth_constant", T::kAbove, 1.0}, {"growth_varying", T::kBelow, 1.0}};
+  const std::vector<Condition> asymptotic = {{"delay_samples", T::kAtLeast, 1.0},
+                                             {"growth_constant", T::kAbove, 1.0},
+                                             {"growth_varying", T::kBelow, 1.0}};
   std::vector<Condition> both = asymptotic;
   both.push_back({"early_constant", T::kAbove, 1.0});
   both.push_back({"early_varying", T::kAtMost, 1.0});
   return judged_claim(
       "fig4.4-mismatch", "Section 4.1.1, Figures 4.3, 4.4 (revisited with plant errors)",
-      "with a constant k_f = 1 the average error grows again from the second iteration; k_f = 0.5 in DS keeps it from drifting",
-      found ? "lifted model of the 1 kHz loop, k_l = 1: a contact-force delay of " + std::to_string(found) +
-                  " ms gives rho = " + num("%.4f", rho_constant) + " with constant k_f and " +
-                  num("%.4f", rho_varying) + " with k_f = 0.5 in DS; simulated: e_m from iteration 2 to 11 x" +
-                  num("%.3f", early[0]) + " (constant) and x" + num("%.3f", early[1]) +
-                  " (varying); in the long run the change of e_m between iterations " + growth_text(growth[0]) +
-                  " (constant) and " + growth_text(growth[1]) + " (varying)" + kGrowthWindow
-            : "no delay of 1-" + std::to_string(kLargestDelay) + " ms separates constant from varying k_f",
-      {{"delay_samples", "the smallest delay (1 kHz samples) that makes constant k_f unstable and varying k_f stable (0: none)",
+      "with a constant k_f = 1 the average error grows again from the second iteration; k_f = 0.5 in DS "
+      "keeps it from drifting",
+      found
+          ? "lifted model of the 1 kHz loop, k_l = 1: a contact-force delay of " + std::to_string(found) +
+                " ms gives rho = " + num("%.4f", rho_constant) + " with constant k_f and " +
+                num("%.4f", rho_varying) + " with k_f = 0.5 in DS; simulated: e_m from iteration 2 to 11 x" +
+                num("%.3f", early[0]) + " (constant) and x" + num("%.3f", early[1]) +
+                " (varying); in the long run the change of e_m between iterations " + growth_text(growth[0]) +
+                " (constant) and " + growth_text(growth[1]) + " (varying)" + kGrowthWindow
+          : "no delay of 1-" + std::to_string(kLargestDelay) + " ms separates constant from varying k_f",
+      {{"delay_samples",
+        "the smallest delay (1 kHz samples) that makes constant k_f unstable and varying k_f stable (0: "
+        "none)",
         static_cast<double>(found)},
-       {"growth_constant", "the long-run growth of the simulated changes with constant k_f (0: converged)", growth[0]},
-       {"growth_varying", "the long-run growth of the simulated changes with varying k_f (0: converged)", growth[1]},
+       {"growth_constant", "the long-run growth of the simulated changes with constant k_f (0: converged)",
+        growth[0]},
+       {"growth_varying", "the long-run growth of the simulated changes with varying k_f (0: converged)",
+        growth[1]},
        {"early_constant", "e_m of iteration 11 over iteration 2 with constant k_f", early[0]},
        {"early_varying", "e_m of iteration 11 over iteration 2 with varying k_f", early[1]}},
       {{{"reproduced by an actuation delay", both}, {"asymptotically only: both drift at first", asymptotic}},
@@ -301,15 +318,18 @@ Claim dcm_model_lifted_claim() {  // Section 4.2.1: the DCM-model measurement di
       "the VRP computed with the DCM model from strongly filtered signals makes the learning diverge",
       "lifted model of the 1 kHz loop with the filters: rho = " + num("%.4f", predicted) +
           " for the claim's 2 Hz filters (dt_ILC = 0.1 s, k_f = 1/0.5, k_l,la = 0.5); with k_f = k_l = 1 at "
-          "dt_ILC = 0.01 s it diverges for cutoffs up to " + num("%.1f", hi) +
-          " Hz; simulated without noise: the change of the true error between iterations " + growth_text(growth[0]) +
-          " at " + num("%.0f", 0.5 * hi) + " Hz and " + growth_text(growth[1]) + " at " + num("%.0f", 2.0 * hi) +
-          " Hz" + kGrowthWindow,
+          "dt_ILC = 0.01 s it diverges for cutoffs up to " +
+          num("%.1f", hi) + " Hz; simulated without noise: the change of the true error between iterations " +
+          growth_text(growth[0]) + " at " + num("%.0f", 0.5 * hi) + " Hz and " + growth_text(growth[1]) +
+          " at " + num("%.0f", 2.0 * hi) + " Hz" + kGrowthWindow,
       {{"rho_2hz", "rho of the lifted model with the claim's 2 Hz filters", predicted},
        {"critical_cutoff_found", "a critical cutoff below 1 kHz was found", found ? 1.0 : 0.0},
        {"critical_cutoff", "the highest cutoff at which k_f = k_l = 1 diverges [Hz]", hi},
-       {"growth_below", "the long-run growth of the simulated changes at half the critical cutoff (0: converged)", growth[0]},
-       {"growth_above", "the long-run growth of the simulated changes at twice the critical cutoff (0: converged)", growth[1]}},
+       {"growth_below",
+        "the long-run growth of the simulated changes at half the critical cutoff (0: converged)", growth[0]},
+       {"growth_above",
+        "the long-run growth of the simulated changes at twice the critical cutoff (0: converged)",
+        growth[1]}},
       {{{"holds",
          {{"rho_2hz", T::kAbove, 1.0},
           {"critical_cutoff_found", T::kYes, 0.0},

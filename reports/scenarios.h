@@ -20,7 +20,7 @@ inline SimulationConfig pushed_walk(int iterations) {
 /// Figures 4.3 / 4.4: the pushed walk with random, non-repetitive touchdown impulses. The
 /// learning gains are the thesis's constant k_f = 1; set kf_double_support for the varying one.
 inline constexpr int kFig44Iterations = 20;
-inline constexpr double kFig44TouchdownImpulseStd = 2.0;  /**< [N s] */
+inline constexpr double kFig44TouchdownImpulseStd = 2.0; /**< [N s] */
 inline SimulationConfig fig4_4_walk() {
   SimulationConfig c = pushed_walk(kFig44Iterations);
   c.disturbances.touchdown_impulse_std = kFig44TouchdownImpulseStd;

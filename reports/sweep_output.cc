@@ -3,8 +3,8 @@
 #include <cmath>
 #include <iomanip>
 
-#include "oilc_version.h"
 #include "io/model_json.h"
+#include "oilc_version.h"
 
 namespace oilc {
 
@@ -37,11 +37,12 @@ void print_intervals(std::ostream& out, const IterationModel& m, FreeGain free, 
   const bool kl = free == FreeGain::kLearningGain;
   out << "oilc boundary: n = " << m.n << ", T_iter = " << m.t_iter << " s, " << (kl ? "k_f = " : "k_l = ")
       << (kl ? m.kf_ss : m.kl_lateral) << "; " << (kl ? "k_l" : "k_f") << " in [" << s.search_lo << ", "
-      << s.search_hi << "] (" << s.route << " route)\n" << std::setprecision(12);
+      << s.search_hi << "] (" << s.route << " route)\n"
+      << std::setprecision(12);
   if (s.intervals.empty()) out << "  no stable interval in the range\n";
   for (const auto& i : s.intervals) {
-    out << "  rho < 1 for " << (kl ? "k_l" : "k_f") << " in (" << i.lo << (i.lo_open ? " (range end)" : "") << ", " << i.hi
-        << (i.hi_open ? " (range end)" : "") << ")\n";
+    out << "  rho < 1 for " << (kl ? "k_l" : "k_f") << " in (" << i.lo << (i.lo_open ? " (range end)" : "")
+        << ", " << i.hi << (i.hi_open ? " (range end)" : "") << ")\n";
   }
   const double c = kl ? m.kf_ss : m.kl_lateral;
   out << "  rule |k_f - k_l| < 1 says (" << c - 1 << ", " << c + 1 << ")\n";
@@ -60,8 +61,9 @@ nlohmann::json critical_json(const IterationModel& m, const CriticalDuration& c)
 }
 
 void print_critical(std::ostream& out, const IterationModel& m, const CriticalDuration& c) {
-  out << "oilc boundary: critical T_iter for n = " << m.n << ", k_f = " << m.kf_ss << ", k_l = " << m.kl_lateral
-      << " in [" << c.search_lo << ", " << c.search_hi << "] s\n" << std::setprecision(12);
+  out << "oilc boundary: critical T_iter for n = " << m.n << ", k_f = " << m.kf_ss
+      << ", k_l = " << m.kl_lateral << " in [" << c.search_lo << ", " << c.search_hi << "] s\n"
+      << std::setprecision(12);
   for (double t : c.crossings) out << "  rho = 1 at T_iter = " << t << " s\n";
   if (c.stable_at_upper_end) {
     out << "  stable for T_iter > " << c.critical << " s\n";
@@ -100,28 +102,35 @@ void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& ma
   out << "  rule says unstable, system is stable:          " << map.false_unstable << " cells ("
       << map.false_unstable * map.cell_area << ")\n";
   if (!map.rows.empty()) {
-    out << std::setprecision(6) << "  exact per k_f row: area accepted by the rule only " << map.area_rule_only
-        << ", by the system only " << map.area_true_only << "; widest wrong k_l stretch "
-        << map.max_rule_only << " (rule only), " << map.max_true_only << " (system only)\n";
+    out << std::setprecision(6) << "  exact per k_f row: area accepted by the rule only "
+        << map.area_rule_only << ", by the system only " << map.area_true_only
+        << "; widest wrong k_l stretch " << map.max_rule_only << " (rule only), " << map.max_true_only
+        << " (system only)\n";
   }
 }
 
 nlohmann::json locus_json(const LocusSpec& spec, const LocusResult& r) {
   nlohmann::json crossings = nlohmann::json::array();
   for (const auto& c : r.crossings) {
-    crossings.push_back(
-        {{"parameter", c.parameter}, {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}}, {"leaving", c.leaving}});
+    crossings.push_back({{"parameter", c.parameter},
+                         {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}},
+                         {"leaving", c.leaving}});
   }
-  return {{"crossings", crossings}, {"method", r.method},   {"over", locus_parameter_name(spec.over)},
-          {"from", spec.from},      {"to", spec.to},        {"steps", spec.steps},
+  return {{"crossings", crossings},
+          {"method", r.method},
+          {"over", locus_parameter_name(spec.over)},
+          {"from", spec.from},
+          {"to", spec.to},
+          {"steps", spec.steps},
           {"model", model_json(spec.base)}};
 }
 
 void print_locus(std::ostream& out, const LocusSpec& spec, const LocusResult& r) {
   out << "oilc locus: n = " << spec.base.n << ", T_iter = " << spec.base.t_iter << " s, over "
-      << locus_parameter_name(spec.over) << " from " << spec.from << " to " << spec.to << " in "
-      << spec.steps << " steps, " << r.branches.size() << " branches (" << r.method << ", "
-      << r.refinements << " refinements)\n" << std::setprecision(12);
+      << locus_parameter_name(spec.over) << " from " << spec.from << " to " << spec.to << " in " << spec.steps
+      << " steps, " << r.branches.size() << " branches (" << r.method << ", " << r.refinements
+      << " refinements)\n"
+      << std::setprecision(12);
   for (const auto& c : r.crossings) {
     out << "  max-eigenvalue locus " << (c.leaving ? "leaves" : "enters") << " the unit circle at "
         << locus_parameter_name(spec.over) << " = " << c.parameter << "  (lambda = " << c.eigenvalue.real()

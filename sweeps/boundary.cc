@@ -74,9 +74,10 @@ std::vector<double> theta_crossings(const IterationModel& m, FreeGain free) {
     f0 = f1;
   }
   std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end(),
-                        [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }),
-            out.end());
+  out.erase(
+      std::unique(out.begin(), out.end(),
+                  [](double a, double b) { return std::abs(a - b) <= 1e-12 * std::max(1.0, std::abs(a)); }),
+      out.end());
   return out;
 }
 
@@ -158,8 +159,8 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
       const double d = std::max(tolerance, 1e-12 * std::max(1.0, std::abs(end)));
       const bool below = f(end - d) < 0, above = f(end + d) < 0;
       if (below == above) {
-        throw NumericalError("boundary: rho - 1 does not change sign across the end " +
-                             std::to_string(end) + " +- " + std::to_string(d));
+        throw NumericalError("boundary: rho - 1 does not change sign across the end " + std::to_string(end) +
+                             " +- " + std::to_string(d));
       }
       return out.route == "theta" ? end : bisect_sign_change(f, end - d, end + d, 0.5 * tolerance);
     };
@@ -169,8 +170,8 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
   return out;
 }
 
-CriticalDuration critical_iteration_duration(const IterationModel& m, double t_lo, double t_hi,
-                                             int samples, double tolerance) {
+CriticalDuration critical_iteration_duration(const IterationModel& m, double t_lo, double t_hi, int samples,
+                                             double tolerance) {
   validate(m);
   require_positive("t-iter range start", t_lo, "s");
   if (!(t_hi > t_lo)) throw InputError("t-iter range", "needs FROM < TO");

@@ -27,14 +27,14 @@ double bisect_sign_change(const std::function<double(double)>& f, double a, doub
 struct GainInterval {
   double lo = 0.0;
   double hi = 0.0;
-  bool lo_open = false;  /**< extends below the search range */
-  bool hi_open = false;  /**< extends above the search range */
+  bool lo_open = false; /**< extends below the search range */
+  bool hi_open = false; /**< extends above the search range */
 };
 
 struct StabilityIntervals {
-  std::vector<GainInterval> intervals;  /**< where rho < 1, ends to `tolerance` */
-  std::vector<double> crossings;        /**< gains where an eigenvalue is on the unit circle */
-  std::string route;                    /**< "theta" or "scan" */
+  std::vector<GainInterval> intervals; /**< where rho < 1, ends to `tolerance` */
+  std::vector<double> crossings;       /**< gains where an eigenvalue is on the unit circle */
+  std::string route;                   /**< "theta" or "scan" */
   double search_lo = 0.0, search_hi = 0.0;
   double tolerance = 1e-9;
 };
@@ -49,16 +49,16 @@ IterationModel with_free_gain(const IterationModel& base, FreeGain free, double 
 /// Intervals of the free gain (the other one fixed in `m`) inside [lo, hi].
 /// For k_f free the model's k_f in SS and DS move together.
 /// `scan_points` 0 picks 4000 samples where rho is cheap (polynomial) and 200 where every
-/// sample is a dense eigen-decomposition. `force_scan` takes the scan route even where the theta route applies; `method` is the route
-/// of every rho evaluation (auto, or dense for a check that shares nothing with the polynomial).
+/// sample is a dense eigen-decomposition. `force_scan` takes the scan route even where the theta route
+/// applies; `method` is the route of every rho evaluation (auto, or dense for a check that shares nothing
+/// with the polynomial).
 StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, double lo, double hi,
-                                       double tolerance = 1e-9, int scan_points = 0,
-                                       bool force_scan = false,
+                                       double tolerance = 1e-9, int scan_points = 0, bool force_scan = false,
                                        SpectrumMethod method = SpectrumMethod::kAuto);
 
 struct CriticalDuration {
-  std::vector<double> crossings;  /**< T_iter values where rho = 1, ascending [s] */
-  double critical = 0.0;          /**< the largest crossing: stable above it (if stable at hi) [s] */
+  std::vector<double> crossings; /**< T_iter values where rho = 1, ascending [s] */
+  double critical = 0.0;         /**< the largest crossing: stable above it (if stable at hi) [s] */
   bool stable_at_upper_end = false;
   double search_lo = 0.0, search_hi = 0.0;
 };

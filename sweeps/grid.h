@@ -8,15 +8,14 @@
 namespace oilc {
 
 struct ParameterValues {
-  std::string name;           /**< e.g. "kl" */
-  std::string text;           /**< as given */
+  std::string name; /**< e.g. "kl" */
+  std::string text; /**< as given */
   std::vector<double> values;
 };
 
 /// InputError naming `name` for malformed text, a zero or wrongly signed step, non-finite
 /// numbers, or more than `max_values` values.
-ParameterValues parse_values(const std::string& name, const std::string& text,
-                             long max_values = 100000000);
+ParameterValues parse_values(const std::string& name, const std::string& text, long max_values = 100000000);
 
 /// The product grid of several parameters, first parameter slowest.
 class Grid {

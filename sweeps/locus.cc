@@ -37,7 +37,8 @@ Snapshot snapshot(const LocusSpec& s, double p) {
     // Track the roots lambda of the step-map polynomial: they stay about 2 pi / n apart even
     // where the eigenvalues mu = lambda^n of A cluster.
     const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
-    const PolynomialSpectrum ps = polynomial_spectrum(characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral), false);
+    const PolynomialSpectrum ps =
+        polynomial_spectrum(characteristic_polynomial(w, m.n, m.kf_ss, m.kl_lateral), false);
     out.track = ps.roots;
     out.mu = ps.eigenvalues;
   } else {
@@ -49,7 +50,8 @@ Snapshot snapshot(const LocusSpec& s, double p) {
 
 // Nearest-neighbour matching that is provably the unique optimum: every point moved less than
 // a third of its distance to its nearest other point, and the map is a bijection.
-bool nearest_assignment(const std::vector<Complex>& a, const std::vector<Complex>& b, std::vector<int>& perm) {
+bool nearest_assignment(const std::vector<Complex>& a, const std::vector<Complex>& b,
+                        std::vector<int>& perm) {
   const size_t m = a.size();
   perm.assign(m, -1);
   std::vector<char> used(m, 0);
@@ -110,8 +112,10 @@ Snapshot advance(const LocusSpec& s, double pa, const Snapshot& a, double pb, in
 IterationModel locus_model(const LocusSpec& s, double v) {
   IterationModel m = s.base;
   switch (s.over) {
-    case LocusParameter::kLearningGain: return with_free_gain(s.base, FreeGain::kLearningGain, v);
-    case LocusParameter::kForgettingFactor: return with_free_gain(s.base, FreeGain::kForgettingFactor, v);
+    case LocusParameter::kLearningGain:
+      return with_free_gain(s.base, FreeGain::kLearningGain, v);
+    case LocusParameter::kForgettingFactor:
+      return with_free_gain(s.base, FreeGain::kForgettingFactor, v);
     case LocusParameter::kIterationDuration:
       m.t_iter = v;
       break;
@@ -223,12 +227,14 @@ LocusResult compute_locus(const LocusSpec& s) {
   return r;
 }
 
-
 const char* locus_parameter_name(LocusParameter p) {
   switch (p) {
-    case LocusParameter::kLearningGain: return "kl";
-    case LocusParameter::kForgettingFactor: return "kf";
-    case LocusParameter::kIterationDuration: return "t_iter";
+    case LocusParameter::kLearningGain:
+      return "kl";
+    case LocusParameter::kForgettingFactor:
+      return "kf";
+    case LocusParameter::kIterationDuration:
+      return "t_iter";
   }
   return "";
 }
@@ -241,7 +247,8 @@ void write_locus_csv(const LocusSpec& spec, const LocusResult& r, const std::str
     for (size_t k = 0; k < r.parameters.size(); ++k) {
       for (size_t b = 0; b < r.branches.size(); ++b) {
         const Complex z = r.branches[b][k];
-        if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) throw NumericalError("locus: non-finite eigenvalue");
+        if (!std::isfinite(z.real()) || !std::isfinite(z.imag()))
+          throw NumericalError("locus: non-finite eigenvalue");
         std::snprintf(buf, sizeof buf, "%.17g,%zu,%.17g,%.17g,%.17g,%d\n", r.parameters[k], b, z.real(),
                       z.imag(), std::abs(z), static_cast<int>(b) == r.max_branch[k] ? 1 : 0);
         os << buf;
@@ -261,7 +268,8 @@ void write_locus_csv(const LocusSpec& spec, const LocusResult& r, const std::str
   j["hungarian_assignments"] = r.hungarian_assignments;
   nlohmann::json cs = nlohmann::json::array();
   for (const auto& c : r.crossings) {
-    cs.push_back({{"parameter", c.parameter}, {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}},
+    cs.push_back({{"parameter", c.parameter},
+                  {"eigenvalue", {c.eigenvalue.real(), c.eigenvalue.imag()}},
                   {"leaving", c.leaving}});
   }
   j["crossings"] = cs;

@@ -17,29 +17,29 @@ struct LocusSpec {
   LocusParameter over = LocusParameter::kLearningGain;
   double from = -1.2;
   double to = 2.2;
-  int steps = 341;      /**< parameter values, both ends included */
+  int steps = 341; /**< parameter values, both ends included */
   SpectrumMethod method = SpectrumMethod::kAuto;
-  double crossing_tolerance = 1e-9;  /**< bisection bracket of a crossing's parameter */
+  double crossing_tolerance = 1e-9; /**< bisection bracket of a crossing's parameter */
   /// A crossing is reported only where | |lambda_max| - 1 | <= this; a bracket whose bisection
   /// ends farther from the unit circle is a NumericalError, not a number.
   double crossing_residual = 1e-6;
-  int max_refinement = 10;  /**< step halvings allowed where an assignment is ambiguous */
+  int max_refinement = 10; /**< step halvings allowed where an assignment is ambiguous */
 };
 
 struct LocusCrossing {
   double parameter;
-  Complex eigenvalue;  /**< the eigenvalue of largest modulus there */
-  bool leaving;        /**< rho goes from < 1 to > 1 with the parameter increasing */
+  Complex eigenvalue; /**< the eigenvalue of largest modulus there */
+  bool leaving;       /**< rho goes from < 1 to > 1 with the parameter increasing */
 };
 
 struct LocusResult {
-  std::vector<double> parameters;                 /**< the grid */
-  std::vector<std::vector<Complex>> branches;     /**< branches[b][k]: branch b at step k */
-  std::vector<int> max_branch;                    /**< branch of largest modulus at each step */
+  std::vector<double> parameters;             /**< the grid */
+  std::vector<std::vector<Complex>> branches; /**< branches[b][k]: branch b at step k */
+  std::vector<int> max_branch;                /**< branch of largest modulus at each step */
   std::vector<LocusCrossing> crossings;
-  std::string method;                             /**< route and tracking space */
-  int refinements = 0;                            /**< intermediate steps inserted */
-  int hungarian_assignments = 0;                  /**< steps that needed the optimal assignment */
+  std::string method;            /**< route and tracking space */
+  int refinements = 0;           /**< intermediate steps inserted */
+  int hungarian_assignments = 0; /**< steps that needed the optimal assignment */
 };
 
 /// NumericalError where a sign change of rho - 1 does not bisect to a point on the unit circle

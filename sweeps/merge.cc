@@ -9,9 +9,9 @@
 #include <map>
 #include <nlohmann/json.hpp>
 
-#include "model/errors.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
+#include "model/errors.h"
 #include "sweeps/grid.h"
 #include "sweeps/sweep.h"
 
@@ -38,10 +38,12 @@ class Sidecar {
                long hi) const {
     const nlohmann::json& v = member(parent, key, field);
     const std::string range = " in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
-    if (!v.is_number_integer()) refuse(file_, "field '" + field + "' must be an integer" + range + ", got " + shown(v));
+    if (!v.is_number_integer())
+      refuse(file_, "field '" + field + "' must be an integer" + range + ", got " + shown(v));
     // The parser stores every non-negative integer as unsigned: compare it as such first.
-    const bool above = v.is_number_unsigned() ? v.get<unsigned long long>() > static_cast<unsigned long long>(hi)
-                                              : v.get<long long>() > hi;
+    const bool above = v.is_number_unsigned()
+                           ? v.get<unsigned long long>() > static_cast<unsigned long long>(hi)
+                           : v.get<long long>() > hi;
     if (above || v.get<long long>() < lo) {
       refuse(file_, "field '" + field + "' must be an integer" + range + ", got " + v.dump());
     }
@@ -95,7 +97,7 @@ struct Shard {
   std::string fnv1a64;
 };
 
-constexpr long kMaxShards = 1000000;  // as --shard allows
+constexpr long kMaxShards = 1000000;                 // as --shard allows
 constexpr long kMaxConfigurations = 4000000000000L;  // as a grid allows
 
 Shard read_sidecar(const std::string& csv) {
@@ -110,7 +112,8 @@ Shard read_sidecar(const std::string& csv) {
     refuse(s.sidecar_file, std::string("malformed JSON: ") + e.what());
   }
   if (!s.meta.is_object()) refuse(s.sidecar_file, "must hold a JSON object");
-  if (!s.meta.contains("shard")) refuse(s.sidecar_file, "is not a shard (no field 'shard'; written without --shard)");
+  if (!s.meta.contains("shard"))
+    refuse(s.sidecar_file, "is not a shard (no field 'shard'; written without --shard)");
   const Sidecar r(s.sidecar_file);
   s.columns = r.strings(s.meta, "columns", "columns");
   if (s.columns.front() != "config") refuse(s.sidecar_file, "field 'columns' must start with \"config\"");
@@ -120,11 +123,12 @@ Shard read_sidecar(const std::string& csv) {
   s.index = r.integer(shard, "index", "shard.index", 0, s.count - 1);
   s.begin = r.integer(shard, "begin", "shard.begin", 0, s.configurations);
   s.end = r.integer(shard, "end", "shard.end", 0, s.configurations);
-  const ShardRange expected = shard_range(s.configurations, static_cast<int>(s.index), static_cast<int>(s.count));
+  const ShardRange expected =
+      shard_range(s.configurations, static_cast<int>(s.index), static_cast<int>(s.count));
   if (s.begin != expected.begin || s.end != expected.end) {
-    refuse(s.sidecar_file, "fields 'shard.begin', 'shard.end' must be " + std::to_string(expected.begin) + ", " +
-                               std::to_string(expected.end) + " for shard " + std::to_string(s.index) + "/" +
-                               std::to_string(s.count) + " of " + std::to_string(s.configurations) +
+    refuse(s.sidecar_file, "fields 'shard.begin', 'shard.end' must be " + std::to_string(expected.begin) +
+                               ", " + std::to_string(expected.end) + " for shard " + std::to_string(s.index) +
+                               "/" + std::to_string(s.count) + " of " + std::to_string(s.configurations) +
                                " configurations");
   }
   const nlohmann::json& content = r.object(s.meta, "csv", "csv");
@@ -230,8 +234,8 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
   }
   if (static_cast<long>(checksum.bytes()) != s.bytes || checksum.hex() != s.fnv1a64) {
     refuse(s.csv, "its bytes (" + std::to_string(checksum.bytes()) + ", FNV-1a 64 " + checksum.hex() +
-                      ") are not the ones its sidecar records (" + std::to_string(s.bytes) + ", " + s.fnv1a64 +
-                      ")");
+                      ") are not the ones its sidecar records (" + std::to_string(s.bytes) + ", " +
+                      s.fnv1a64 + ")");
   }
 }
 

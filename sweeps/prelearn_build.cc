@@ -23,8 +23,11 @@ std::vector<PrelearnSampleSpec> thesis_prelearn_samples() {
     const std::string t = std::string(" T_SS ") + ss + " T_DS " + ds;
     auto walk = [&](std::string label, const char* d_sa, const char* d_la, const char* turn) {
       out.push_back({std::move(label) + t,
-                     {{"walk.t_ss", ss}, {"walk.t_ds", ds}, {"walk.step_length", d_sa},
-                      {"walk.step_lateral", d_la}, {"walk.turn_angle", turn}}});
+                     {{"walk.t_ss", ss},
+                      {"walk.t_ds", ds},
+                      {"walk.step_length", d_sa},
+                      {"walk.step_lateral", d_la},
+                      {"walk.turn_angle", turn}}});
     };
     walk("SSW d_sa -0.10 m", "-0.10", "0", "0");
     walk("SSW d_sa 0.15 m", "0.15", "0", "0");
@@ -46,10 +49,12 @@ std::vector<std::string> split_prelearn_axes(const std::string& text) {
   while (true) {
     const size_t comma = text.find(',', start);
     out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
-    if (out.back().empty()) throw InputError("--axes", "expected comma-separated configuration keys, got '" + text + "'");
+    if (out.back().empty())
+      throw InputError("--axes", "expected comma-separated configuration keys, got '" + text + "'");
     bool known = false;
     for (const ParameterSpec& s : simulation_parameters()) known = known || s.key == out.back();
-    if (!known) throw InputError("--axes", "unknown configuration key '" + out.back() + "' (see `oilc keys`)");
+    if (!known)
+      throw InputError("--axes", "unknown configuration key '" + out.back() + "' (see `oilc keys`)");
     if (comma == std::string::npos) return out;
     start = comma + 1;
   }
@@ -71,12 +76,13 @@ SimulationConfig sample_config(const PrelearnBuildSpec& spec, const PrelearnSamp
   for (const auto& [key, value] : sample.settings) p.set(key, value);
   SimulationConfig c = to_simulation_config(p);
   if (c.walk.iterations < spec.extract_iteration + 2) {
-    throw InputError("walk.iterations", "must be >= the extract iteration + 2 = " +
-                                            std::to_string(spec.extract_iteration + 2) + " (sample '" +
-                                            sample.label + "')");
+    throw InputError("walk.iterations",
+                     "must be >= the extract iteration + 2 = " + std::to_string(spec.extract_iteration + 2) +
+                         " (sample '" + sample.label + "')");
   }
   if (!c.ilc_enabled || c.learner != LearnerKind::kVrpOilc) {
-    throw InputError("ilc.learner", "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
+    throw InputError("ilc.learner",
+                     "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
   }
   waypoints_per_iteration(c);  // T_iter a multiple of dt_ILC
   return c;
@@ -124,7 +130,8 @@ PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec) {
     }
     db.axes.push_back({axis, ps.unit});
   }
-  for (const ParameterSpec& ps : spec.conditions.specs()) db.conditions[ps.key] = spec.conditions.text(ps.key);
+  for (const ParameterSpec& ps : spec.conditions.specs())
+    db.conditions[ps.key] = spec.conditions.text(ps.key);
   // Validate every sample before any simulation, in order (the first bad one is reported).
   for (const PrelearnSampleSpec& sample : spec.samples) sample_config(spec, sample);
   db.samples.resize(spec.samples.size());

@@ -31,12 +31,12 @@ void apply_thesis_prelearn_defaults(ParameterSet& p);
 std::vector<std::string> split_prelearn_axes(const std::string& text);
 
 struct PrelearnBuildSpec {
-  ParameterSet conditions;  /**< every key of the walks before a sample's settings */
+  ParameterSet conditions; /**< every key of the walks before a sample's settings */
   std::vector<std::string> axes = thesis_prelearn_axes();
   std::vector<PrelearnSampleSpec> samples = thesis_prelearn_samples();
-  int extract_iteration = 1;  /**< (3.4) at the start of this iteration (thesis: 1) */
-  int threads = 0;            /**< 0: all cores */
-  bool progress = false;      /**< progress lines on stderr */
+  int extract_iteration = 1; /**< (3.4) at the start of this iteration (thesis: 1) */
+  int threads = 0;           /**< 0: all cores */
+  bool progress = false;     /**< progress lines on stderr */
 };
 
 /// Walks each sample with the learner on and stores Delta V = R_1^T (V_l,1 - V_d,1) (3.4).
@@ -46,8 +46,8 @@ PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec);
 struct PrelearnValidationRow {
   int sample = 0;
   std::string label;
-  double rms_error = 0.0;    /**< RMS over the waypoints of |predicted - learned Delta V| [m] */
-  double rms_delta_v = 0.0;  /**< RMS of |learned Delta V| [m] */
+  double rms_error = 0.0;   /**< RMS over the waypoints of |predicted - learned Delta V| [m] */
+  double rms_delta_v = 0.0; /**< RMS of |learned Delta V| [m] */
   std::vector<PrelearnNeighbour> neighbours;
 };
 

@@ -8,11 +8,10 @@
 #include <cstdlib>
 #include <sstream>
 
-
 namespace oilc {
 
-Progress::Progress(std::ostream& out, std::string label, long total, bool enabled,
-                   double quiet_seconds, double interval_seconds)
+Progress::Progress(std::ostream& out, std::string label, long total, bool enabled, double quiet_seconds,
+                   double interval_seconds)
     : out_(out),
       label_(std::move(label)),
       total_(total),
@@ -40,8 +39,7 @@ void Progress::set_done(long done) {
 
 void Progress::finish() {
   if (!enabled_ || !printed_) return;
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   char line[256];
   std::snprintf(line, sizeof line, "%s: done, %ld in %.1f s\n", label_.c_str(), total_, elapsed);
   out_ << line << std::flush;
@@ -56,19 +54,26 @@ namespace {
 std::string human_seconds(double s) {
   std::ostringstream os;
   os.precision(2);
-  if (s < 120) os << s << " s";
-  else if (s < 7200) os << s / 60 << " min";
-  else if (s < 48 * 3600) os << s / 3600 << " h";
-  else os << s / 86400 << " days";
+  if (s < 120)
+    os << s << " s";
+  else if (s < 7200)
+    os << s / 60 << " min";
+  else if (s < 48 * 3600)
+    os << s / 3600 << " h";
+  else
+    os << s / 86400 << " days";
   return os.str();
 }
 
 std::string human_bytes(double b) {
   std::ostringstream os;
   os.precision(3);
-  if (b < 1024.0 * 1024) os << b / 1024 << " KiB";
-  else if (b < 1024.0 * 1024 * 1024) os << b / (1024.0 * 1024) << " MiB";
-  else os << b / (1024.0 * 1024 * 1024) << " GiB";
+  if (b < 1024.0 * 1024)
+    os << b / 1024 << " KiB";
+  else if (b < 1024.0 * 1024 * 1024)
+    os << b / (1024.0 * 1024) << " MiB";
+  else
+    os << b / (1024.0 * 1024 * 1024) << " GiB";
   return os.str();
 }
 
@@ -112,7 +117,8 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
     e.memory_bytes = 64.0 * n * blocks;
     route << "polynomial, n = " << m.n;
   }
-  if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to max_power products and SVDs
+  if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to
+                                                   // max_power products and SVDs
     e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0));
     e.memory_bytes = std::max(e.memory_bytes, 4.0 * 8.0 * d * d);
     route << " + ||A||_2 and up to " << max_power << " powers of the " << static_cast<long>(d) << " x "
@@ -137,7 +143,8 @@ WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds) 
 WorkLimits work_limits() {
   WorkLimits l;
   const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
-  if (pages > 0 && page > 0) l.memory_bytes = std::min(l.memory_bytes, 0.5 * static_cast<double>(pages) * page);
+  if (pages > 0 && page > 0)
+    l.memory_bytes = std::min(l.memory_bytes, 0.5 * static_cast<double>(pages) * page);
   l.seconds = env_limit("OILC_LIMIT_SECONDS", l.seconds);
   l.memory_bytes = env_limit("OILC_LIMIT_MEMORY_BYTES", l.memory_bytes);
   l.output_bytes = env_limit("OILC_LIMIT_OUTPUT_BYTES", l.output_bytes);
@@ -158,13 +165,14 @@ void require_feasible(const WorkEstimate& e, const std::string& parameter, bool 
            human_bytes(limits.output_bytes);
   }
   if (!over.empty() && !force) {
-    throw WorkLimitError(parameter, "this needs " + over + " (estimated from " + e.route +
-                                    "); --force runs it anyway");
+    throw WorkLimitError(parameter,
+                         "this needs " + over + " (estimated from " + e.route + "); --force runs it anyway");
   }
   if (!over.empty() || e.seconds() > kEstimateShownAbove) {
     log << label << ": estimated " << human_seconds(e.seconds()) << ", " << human_bytes(e.memory_bytes)
-        << " of memory" << (e.output_bytes > 0 ? ", " + human_bytes(e.output_bytes) + " of output" : std::string())
-        << " (" << e.route << ")" << (over.empty() ? "" : "; over the limit, run because of --force") << "\n"
+        << " of memory"
+        << (e.output_bytes > 0 ? ", " + human_bytes(e.output_bytes) + " of output" : std::string()) << " ("
+        << e.route << ")" << (over.empty() ? "" : "; over the limit, run because of --force") << "\n"
         << std::flush;
   }
 }

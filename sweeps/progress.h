@@ -13,8 +13,8 @@ namespace oilc {
 /// then one line every `interval_seconds` with the fraction done, elapsed time and ETA.
 class Progress {
  public:
-  Progress(std::ostream& out, std::string label, long total, bool enabled,
-           double quiet_seconds = 3.0, double interval_seconds = 2.0);
+  Progress(std::ostream& out, std::string label, long total, bool enabled, double quiet_seconds = 3.0,
+           double interval_seconds = 2.0);
   void set_done(long done);
   /// Prints a closing line if any progress line was printed.
   void finish();
@@ -29,7 +29,6 @@ class Progress {
   bool printed_ = false;
 };
 
-
 // ---- What long work will cost, before it starts.
 //
 // From a model of the arithmetic, not from timing: the floating-point operations of the route
@@ -39,9 +38,9 @@ class Progress {
 // assumed rate of kAssumedFlopRate, the memory held and the bytes written. docs/configuration.md
 // ("Long work") states the limits and how `--force` overrides them.
 
-inline constexpr double kArnoldiProducts = 600.0;  /**< operator products of the two Arnoldi runs */
-inline constexpr double kArnoldiSubspace = 40.0;   /**< Krylov vectors held */
-inline constexpr double kAssumedFlopRate = 1e9;              /**< flop/s, one core, conservative */
+inline constexpr double kArnoldiProducts = 600.0; /**< operator products of the two Arnoldi runs */
+inline constexpr double kArnoldiSubspace = 40.0;  /**< Krylov vectors held */
+inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conservative */
 /// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
@@ -58,9 +57,9 @@ inline constexpr double kEstimateShownAbove = 10.0;
 
 struct WorkEstimate {
   double flops = 0.0;
-  double memory_bytes = 0.0;  /**< held at once */
-  double output_bytes = 0.0;  /**< written */
-  std::string route;          /**< what was counted, e.g. "dense 241 x 241" */
+  double memory_bytes = 0.0; /**< held at once */
+  double output_bytes = 0.0; /**< written */
+  std::string route;         /**< what was counted, e.g. "dense 241 x 241" */
   double seconds() const { return flops / kAssumedFlopRate; }
 };
 
@@ -74,7 +73,7 @@ WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds =
 
 struct WorkLimits {
   double seconds = 120.0;
-  double memory_bytes = 4.0 * 1024 * 1024 * 1024;  /**< or half the machine's memory if less */
+  double memory_bytes = 4.0 * 1024 * 1024 * 1024; /**< or half the machine's memory if less */
   double output_bytes = 2.0 * 1024 * 1024 * 1024;
 };
 /// The default limits; the environment variables OILC_LIMIT_SECONDS, OILC_LIMIT_MEMORY_BYTES and

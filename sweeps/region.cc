@@ -5,16 +5,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <numeric>
 
-#include "model/errors.h"
-#include "oilc_version.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
+#include "model/errors.h"
+#include "oilc_version.h"
 #include "sweeps/progress.h"
 #include "sweeps/threads.h"
 
@@ -97,8 +97,10 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       row.kf = map.kf.values[static_cast<size_t>(i)];
       IterationModel m = spec.base;
       m.kf_ss = m.kf_ds = row.kf;
-      row.true_intervals = stability_intervals(m, FreeGain::kLearningGain, std::min(lo, hi), std::max(lo, hi));
-      const double a0 = std::max(std::min(lo, hi), row.kf - 1.0), a1 = std::min(std::max(lo, hi), row.kf + 1.0);
+      row.true_intervals =
+          stability_intervals(m, FreeGain::kLearningGain, std::min(lo, hi), std::max(lo, hi));
+      const double a0 = std::max(std::min(lo, hi), row.kf - 1.0),
+                   a1 = std::min(std::max(lo, hi), row.kf + 1.0);
       row.rule_only = a1 > a0 ? uncovered(a0, a1, row.true_intervals.intervals) : 0.0;
       double true_len = 0.0;
       for (const auto& iv : row.true_intervals.intervals) true_len += iv.hi - iv.lo;
@@ -108,7 +110,8 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     // k_f values were given in (the rows themselves stay in the given order).
     std::vector<size_t> order(map.rows.size());
     std::iota(order.begin(), order.end(), size_t{0});
-    std::stable_sort(order.begin(), order.end(), [&](size_t a, size_t b) { return map.rows[a].kf < map.rows[b].kf; });
+    std::stable_sort(order.begin(), order.end(),
+                     [&](size_t a, size_t b) { return map.rows[a].kf < map.rows[b].kf; });
     for (size_t k = 0; k < order.size(); ++k) {
       const RowBoundary& row = map.rows[order[k]];
       map.max_rule_only = std::max(map.max_rule_only, row.rule_only);
@@ -128,7 +131,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   const long nl = static_cast<long>(map.kl.values.size());
   AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
   files.add(path, [&](std::ostream& os) {
-    os << (spec.box ? "kf,kl,worst_spectral_radius,stable,rule_stable\n" : "kf,kl,spectral_radius,stable,rule_stable\n");
+    os << (spec.box ? "kf,kl,worst_spectral_radius,stable,rule_stable\n"
+                    : "kf,kl,spectral_radius,stable,rule_stable\n");
     char buf[128];
     for (long c = 0; c < map.cells; ++c) {
       const double kf = map.kf.values[static_cast<size_t>(c / nl)];
@@ -163,7 +167,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
     for (const auto& r : map.rows) {
       nlohmann::json iv = nlohmann::json::array();
       for (const auto& i : r.true_intervals.intervals) iv.push_back({i.lo, i.hi});
-      rows.push_back({{"kf", r.kf}, {"stable_kl", iv}, {"rule_only", r.rule_only}, {"true_only", r.true_only}});
+      rows.push_back(
+          {{"kf", r.kf}, {"stable_kl", iv}, {"rule_only", r.rule_only}, {"true_only", r.true_only}});
     }
     j["rows"] = rows;
   }

@@ -28,26 +28,26 @@ struct RegionSpec {
 
 struct RowBoundary {
   double kf;
-  StabilityIntervals true_intervals;  /**< k_l where rho < 1, inside the grid's k_l range */
-  double rule_only = 0.0;  /**< length of k_l the rule accepts and the system rejects */
-  double true_only = 0.0;  /**< length the system accepts and the rule rejects */
+  StabilityIntervals true_intervals; /**< k_l where rho < 1, inside the grid's k_l range */
+  double rule_only = 0.0;            /**< length of k_l the rule accepts and the system rejects */
+  double true_only = 0.0;            /**< length the system accepts and the rule rejects */
 };
 
 struct RegionMap {
   ParameterValues kf, kl;
-  std::vector<double> rho;  /**< row-major: rho[i * kl.size() + j] for (kf_i, kl_j) */
+  std::vector<double> rho; /**< row-major: rho[i * kl.size() + j] for (kf_i, kl_j) */
   long cells = 0;
-  long false_stable = 0;    /**< rule stable, rho >= 1 */
-  long false_unstable = 0;  /**< rule unstable, rho < 1 */
+  long false_stable = 0;   /**< rule stable, rho >= 1 */
+  long false_unstable = 0; /**< rule unstable, rho < 1 */
   /// Cells whose rho lies within its numerical uncertainty of 1 (docs/lifted-model.md): neither
   /// stable nor unstable, counted here and in neither false_* count; "stable" 0 in the CSV.
   long marginal = 0;
-  std::vector<char> marginal_cell;  /**< row-major like rho */
-  double cell_area = 0.0;   /**< dk_f dk_l of the grid (0 for lists) */
-  std::vector<RowBoundary> rows;  /**< exact per-k_f comparison (constant gains only) */
-  double max_rule_only = 0.0;     /**< largest per-row length the rule wrongly accepts */
+  std::vector<char> marginal_cell; /**< row-major like rho */
+  double cell_area = 0.0;          /**< dk_f dk_l of the grid (0 for lists) */
+  std::vector<RowBoundary> rows;   /**< exact per-k_f comparison (constant gains only) */
+  double max_rule_only = 0.0;      /**< largest per-row length the rule wrongly accepts */
   double max_true_only = 0.0;
-  double area_rule_only = 0.0;    /**< integrated over k_f (trapezoid) */
+  double area_rule_only = 0.0; /**< integrated over k_f (trapezoid) */
   double area_true_only = 0.0;
 };
 

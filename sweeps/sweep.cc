@@ -12,11 +12,11 @@
 #include <sstream>
 
 #include "analysis/noise.h"
+#include "io/atomic_file.h"
+#include "io/model_json.h"
 #include "model/errors.h"
 #include "model/limits.h"
 #include "oilc_version.h"
-#include "io/atomic_file.h"
-#include "io/model_json.h"
 #include "sweeps/progress.h"
 #include "sweeps/threads.h"
 
@@ -55,7 +55,9 @@ IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v
     std::ostringstream got;
     got.precision(12);
     got << n;
-    throw InputError("--waypoints", "must be whole numbers in [1, " + std::to_string(limits::kMaxAnalysisWaypoints) + "], got " + got.str());
+    throw InputError("--waypoints", "must be whole numbers in [1, " +
+                                        std::to_string(limits::kMaxAnalysisWaypoints) + "], got " +
+                                        got.str());
   }
   m.n = static_cast<int>(n);
   // The swept duration is named as typed: --t is the waypoint duration T, not T_iter = n T.
@@ -73,8 +75,8 @@ IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v
 std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m) {
   std::string prefix;
   append_number(prefix, static_cast<double>(index));
-  for (double x : {static_cast<double>(m.n), m.t_iter, m.waypoint_duration(), m.kf_ss,
-                   m.kl_lateral, m.b, m.kxi}) {
+  for (double x :
+       {static_cast<double>(m.n), m.t_iter, m.waypoint_duration(), m.kf_ss, m.kl_lateral, m.b, m.kxi}) {
     prefix += ',';
     append_number(prefix, x);
   }
@@ -135,10 +137,14 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
 
 std::string method_name(SpectrumMethod m) {
   switch (m) {
-    case SpectrumMethod::kDense: return "dense";
-    case SpectrumMethod::kPolynomial: return "poly";
-    case SpectrumMethod::kArnoldi: return "arnoldi";
-    case SpectrumMethod::kAuto: break;
+    case SpectrumMethod::kDense:
+      return "dense";
+    case SpectrumMethod::kPolynomial:
+      return "poly";
+    case SpectrumMethod::kArnoldi:
+      return "arnoldi";
+    case SpectrumMethod::kAuto:
+      break;
   }
   return "auto";
 }
@@ -230,8 +236,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   nlohmann::json meta = sidecar(spec, grid);
   meta["csv"] = csv_content_json(outcome.rows, checksum);
   if (spec.sharded || spec.shard_count > 1) {
-    meta["shard"] = {{"index", spec.shard_index}, {"count", spec.shard_count},
-                     {"begin", range.begin}, {"end", range.end}};
+    meta["shard"] = {
+        {"index", spec.shard_index}, {"count", spec.shard_count}, {"begin", range.begin}, {"end", range.end}};
   }
   files.add(csv_path + ".json", [&](std::ostream& os) { os << meta.dump(2) << '\n'; });
   files.commit();

@@ -25,16 +25,17 @@ inline std::string grid_default(double v) {
 }
 
 struct SweepSpec {
-  IterationModel base;  /**< everything not swept (k_f in DS, turning, mode, ...) */
+  IterationModel base;                /**< everything not swept (k_f in DS, turning, mode, ...) */
   bool kf_ds_follows_kf = true;       /**< constant k_f unless --kf-ds was given */
   bool kl_sagittal_follows_kl = true; /**< one axis unless --kl-sagittal was given */
-  std::string waypoints = grid_default(defaults::kWaypointsPerIteration), duration = grid_default(defaults::kIterationDuration),
+  std::string waypoints = grid_default(defaults::kWaypointsPerIteration),
+              duration = grid_default(defaults::kIterationDuration),
               kf = grid_default(defaults::kForgettingFactor), kl = grid_default(defaults::kLearningGain),
               b = grid_default(defaults::kTimeConstant), kxi = grid_default(defaults::kDcmGain);
-  bool sweep_waypoint_duration = false;  /**< `duration` is T (waypoint) instead of T_iter */
+  bool sweep_waypoint_duration = false; /**< `duration` is T (waypoint) instead of T_iter */
   SpectrumMethod method = SpectrumMethod::kAuto;
-  bool eigenvalues = false;  /**< one row per eigenvalue instead of one per configuration */
-  bool norms = false;        /**< add ||A||_2 and the transient peak (builds every matrix) */
+  bool eigenvalues = false; /**< one row per eigenvalue instead of one per configuration */
+  bool norms = false;       /**< add ||A||_2 and the transient peak (builds every matrix) */
   int max_power = 400;
   /// With a value: add the stationary noise columns (docs/noise.md) for white error-signal noise
   /// of this std [m]: rms_offset, stochastic_rms [m] and noise_stationary (0 where rho >= 1:
@@ -42,13 +43,13 @@ struct SweepSpec {
   std::optional<double> noise_sigma;
   int shard_index = 0;
   int shard_count = 1;
-  bool sharded = false;      /**< write the shard fields even for 0/1 (set by --shard) */
-  int threads = 0;           /**< 0: all cores */
+  bool sharded = false; /**< write the shard fields even for 0/1 (set by --shard) */
+  int threads = 0;      /**< 0: all cores */
   bool progress = true;
 };
 
 struct SweepOutcome {
-  long configurations = 0;  /**< in this shard */
+  long configurations = 0; /**< in this shard */
   long rows = 0;
   double seconds = 0.0;
 };

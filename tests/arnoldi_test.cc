@@ -135,7 +135,7 @@ TEST(Arnoldi, AutoTakesItForLargeDimensionsOnly) {
   SpectrumOptions o;
   o.norms = false;
   EXPECT_EQ(analyse_spectrum(m, o).method, "dense");  // 241 < kArnoldiMinDimension
-  m.n = 1200;  // dt_ILC = 2 ms
+  m.n = 1200;                                         // dt_ILC = 2 ms
   const SpectrumReport r = analyse_spectrum(m, o);
   EXPECT_EQ(r.method.rfind("arnoldi", 0), 0u) << r.method;
   EXPECT_NE(r.reason.find("matrix-free"), std::string::npos) << r.reason;

@@ -18,16 +18,13 @@ namespace {
 using testing_support::constant_spec;
 using testing_support::matched_distance;
 
-
-
 TEST(CharacteristicPolynomial, EqualsTheDeterminantOfTheNumericStepMap) {
   // p(lambda) = det(lambda I - M) at points away from the roots, for several sizes and gains.
   for (int n : {1, 2, 3, 8, 20}) {
     for (auto [kf, kl] : {std::pair{1.0, 0.5}, {0.8, 1.0}, {0.3, -0.4}}) {
       const LiftedSpec s = constant_spec(n, 0.6, kf, kl);
       const Eigen::MatrixXd M = step_map(s, 0);
-      const FourTermPolynomial p =
-          characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl);
+      const FourTermPolynomial p = characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl);
       for (Complex z : {Complex(0.3, 0.2), Complex(-0.7, 0.1), Complex(1.1, -0.4)}) {
         const Eigen::MatrixXcd L = z * Eigen::MatrixXcd::Identity(n + 1, n + 1) - M.cast<Complex>();
         const Complex det = L.partialPivLu().determinant();
@@ -43,10 +40,11 @@ TEST(CharacteristicPolynomial, RootsPowerToTheDenseEigenvaluesOfA) {
       for (auto [kf, kl] : {std::pair{1.0, 0.1}, {0.8, 1.0}, {1.0, 1.9}, {0.5, 0.5}, {1.0, -0.5}}) {
         const LiftedSpec s = constant_spec(n, t_iter, kf, kl);
         const std::vector<Complex> dense = dense_eigenvalues(iteration_matrix(s));
-        const PolynomialSpectrum poly = polynomial_spectrum(
-            characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
+        const PolynomialSpectrum poly =
+            polynomial_spectrum(characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
         const double rho_dense = spectral_radius(dense), rho_poly = spectral_radius(poly.eigenvalues);
-        EXPECT_NEAR(rho_poly, rho_dense, 1e-10) << "n " << n << " T_iter " << t_iter << " kf " << kf << " kl " << kl;
+        EXPECT_NEAR(rho_poly, rho_dense, 1e-10)
+            << "n " << n << " T_iter " << t_iter << " kf " << kf << " kl " << kl;
         // The whole spectrum, not only its radius (kf = kl gives a defective n-fold zero,
         // which a dense solver resolves only to eps^(1/n): compare radii there).
         if (kf != kl) {
@@ -66,8 +64,8 @@ TEST(CharacteristicPolynomial, RandomConfigurationsAgreeWithTheDenseRoute) {
     const double kf = gain(rng), kl = gain(rng), t_iter = duration(rng);
     const LiftedSpec s = constant_spec(n, t_iter, kf, kl);
     const double rho_dense = spectral_radius(dense_eigenvalues(iteration_matrix(s)));
-    const double rho_poly = polynomial_spectral_radius(
-        characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
+    const double rho_poly =
+        polynomial_spectral_radius(characteristic_polynomial(waypoint_interval(s.T, s.b, s.kxi), n, kf, kl));
     EXPECT_NEAR(rho_poly, rho_dense, 1e-9 * std::max(1.0, rho_dense))
         << "n " << n << " T_iter " << t_iter << " kf " << kf << " kl " << kl;
   }
@@ -98,8 +96,10 @@ TEST(CharacteristicPolynomial, IsotropicRotationGivesThePlanarSpectrum) {
   pl.kl_sagittal = pl.kl_lateral = {0.7};
   const std::vector<Complex> dense = dense_eigenvalues(planar_iteration_matrix(pl));
   const WaypointInterval w = waypoint_interval(pl.T, pl.b, pl.kxi);
-  std::vector<Complex> poly = polynomial_spectrum(characteristic_polynomial(w, n, 0.9, 0.7, turn)).eigenvalues;
-  const std::vector<Complex> other = polynomial_spectrum(characteristic_polynomial(w, n, 0.9, 0.7, -turn)).eigenvalues;
+  std::vector<Complex> poly =
+      polynomial_spectrum(characteristic_polynomial(w, n, 0.9, 0.7, turn)).eigenvalues;
+  const std::vector<Complex> other =
+      polynomial_spectrum(characteristic_polynomial(w, n, 0.9, 0.7, -turn)).eigenvalues;
   poly.insert(poly.end(), other.begin(), other.end());
   EXPECT_LT(matched_distance(dense, poly), 1e-9);
 }

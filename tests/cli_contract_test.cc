@@ -82,7 +82,9 @@ Snapshot snapshot(const std::string& dir) {
 // `name` appears in `text` as a whole name: "--kf" is not found inside "--kf-ds", "ilc.dt"
 // not inside "ilc.dt_x".
 bool names(const std::string& text, const std::string& name) {
-  auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.'; };
+  auto word = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.';
+  };
   for (size_t at = text.find(name); at != std::string::npos; at = text.find(name, at + 1)) {
     const bool before = at == 0 || !word(text[at - 1]) || (text[at - 1] == '-' && name[0] != '-');
     const size_t end = at + name.size();
@@ -106,7 +108,8 @@ std::vector<OptionInfo> options_of(const std::string& cwd, const std::string& co
   const Outcome help = run(cwd, args);
   EXPECT_EQ(help.status, 0) << command << ": " << help.out;
   std::vector<OptionInfo> out;
-  const std::regex line(R"(^\s+(?:-[a-zA-Z],)?(--[a-z0-9][a-z0-9-]*)(?:\s+(INT|UINT|FLOAT|TEXT|BOOLEAN)(?=[\s:=]|$))?)");
+  const std::regex line(
+      R"(^\s+(?:-[a-zA-Z],)?(--[a-z0-9][a-z0-9-]*)(?:\s+(INT|UINT|FLOAT|TEXT|BOOLEAN)(?=[\s:=]|$))?)");
   std::istringstream in(help.out);
   std::string l;
   while (std::getline(in, l)) {
@@ -142,16 +145,22 @@ class Contract : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new ScratchDir("contract");
     const std::string d = dir_->path();
-    std::ofstream(*dir_ / "gains.yaml") << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
-                                           "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n";
-    std::ofstream(*dir_ / "boxed.yaml") << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
-                                           "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
-                                           "uncertainty: {mass_error: [-0.1, 0.1]}\n";
+    std::ofstream(*dir_ / "gains.yaml")
+        << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+           "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n";
+    std::ofstream(*dir_ / "boxed.yaml")
+        << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+           "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
+           "uncertainty: {mass_error: [-0.1, 0.1]}\n";
     std::ofstream(*dir_ / "config.yaml") << "walk: {iterations: 1}\n";
     ASSERT_EQ(run(d, {"simulate", "--set", "walk.iterations=1", "--set", "disturbance.force_lateral=30",
-                      "--trajectory-csv", "walk.csv"}).status, 0);
-    ASSERT_EQ(run(d, {"sweep", "--quiet", "--waypoints", "2", "--kl", "0,1", "--shard", "0/1", "--output", "s0.csv"})
-                  .status, 0);
+                      "--trajectory-csv", "walk.csv"})
+                  .status,
+              0);
+    ASSERT_EQ(run(d, {"sweep", "--quiet", "--waypoints", "2", "--kl", "0,1", "--shard", "0/1", "--output",
+                      "s0.csv"})
+                  .status,
+              0);
     for (const char* f : {"out.csv", "out.csv.json", "traj.csv", "u.yaml", "merged.csv", "merged.csv.json"}) {
       std::ofstream(*dir_ / f) << "previous contents of " << f << "\n";
     }
@@ -181,7 +190,12 @@ class Contract : public ::testing::Test {
         {"merge", {{"--output", "merged.csv"}, {"", "s0.csv"}}},
         {"locus", {{"--waypoints", "4"}, {"--steps", "5"}, {"--output", "out.csv"}}},
         {"boundary", {{"--waypoints", "4"}, {"--kf", "1"}}},
-        {"region", {{"--quiet", ""}, {"--waypoints", "4"}, {"--kf", "0.5,1"}, {"--kl", "0,1"}, {"--output", "out.csv"}}},
+        {"region",
+         {{"--quiet", ""},
+          {"--waypoints", "4"},
+          {"--kf", "0.5,1"},
+          {"--kl", "0,1"},
+          {"--output", "out.csv"}}},
         {"check", {{"--gains", "gains.yaml"}}},
         {"robust", {{"--quiet", ""}, {"--gains", "boxed.yaml"}, {"--grid", "2"}}},
         {"tune", {{"--gains", "gains.yaml"}, {"--max-evaluations", "10"}}},
@@ -194,8 +208,8 @@ class Contract : public ::testing::Test {
   }
 
  protected:
-
-  static std::vector<std::string> with(const std::string& command, const std::string& flag, const std::string& value) {
+  static std::vector<std::string> with(const std::string& command, const std::string& flag,
+                                       const std::string& value) {
     std::vector<std::string> args = words(command);
     for (const auto& [f, v] : bases().at(command)) {
       if (f == flag) continue;
@@ -208,13 +222,15 @@ class Contract : public ::testing::Test {
   }
 
   // Runs the case and checks the three promises; `name` is what the message must name.
-  void expect_refused(const std::vector<std::string>& args, const std::string& name, const std::string& env = "") {
+  void expect_refused(const std::vector<std::string>& args, const std::string& name,
+                      const std::string& env = "") {
     const Snapshot before = snapshot(dir_->path());
     const Outcome r = run(dir_->path(), args, env);
     std::string shown;
     for (const auto& a : args) shown += " " + quote(a);
     EXPECT_EQ(r.status, 2) << "oilc" << shown << "\n" << r.out;
-    EXPECT_TRUE(names(r.out, name)) << "oilc" << shown << ": the message does not name " << name << "\n" << r.out;
+    EXPECT_TRUE(names(r.out, name)) << "oilc" << shown << ": the message does not name " << name << "\n"
+                                    << r.out;
     EXPECT_EQ(r.out.find("terminate called"), std::string::npos) << r.out;
     const Snapshot after = snapshot(dir_->path());
     EXPECT_TRUE(before == after) << "oilc" << shown << " created or changed a file";
@@ -252,7 +268,8 @@ std::vector<std::string> bad_numbers(const std::string& type) {
 }
 
 // A text option that is a list, range, choice, shard or similar: none of these is valid.
-const std::vector<std::string> kBadTexts = {"", "nan", "inf", "1e400", "abc", "1:abc:2", "nan:1", "1:2:0", ",", ":"};
+const std::vector<std::string> kBadTexts = {"",        "nan",   "inf",   "1e400", "abc",
+                                            "1:abc:2", "nan:1", "1:2:0", ",",     ":"};
 
 TEST_F(Contract, EveryCommandHasABaseInvocation) {
   const auto commands = commands_of(dir_->path());
@@ -336,10 +353,12 @@ std::vector<std::string> bad_values(const ParameterSpec& s) {
     case T::kReal:
       return {"", "nan", ".nan", "inf", ".inf", "-.inf", "1e400", "abc", "[1, 2]", "{a: 1}", "1.0.0"};
     case T::kInteger:
-      return {"", "nan", ".inf", "1e400", "99999999999999999999", "-99999999999999999999", "1.5", "abc", "[1, 2]"};
+      return {"",    "nan", ".inf",  "1e400", "99999999999999999999", "-99999999999999999999",
+              "1.5", "abc", "[1, 2]"};
     case T::kInterval:
-      return {"", "0.1", "[0.1]", "[0, nan]", "[nan, 0]", "[0, .inf]", "[1e400, 0]", "[abc, 1]", "[0, 1, 2]",
-              "[0, 99999999999999999999]", "{a: 1}"};
+      return {"",          "0.1",        "[0.1]",    "[0, nan]",  "[nan, 0]",
+              "[0, .inf]", "[1e400, 0]", "[abc, 1]", "[0, 1, 2]", "[0, 99999999999999999999]",
+              "{a: 1}"};
     case T::kBoolean:
       return {"", "nan", "1e400", "abc", "[1, 2]", "yes please"};
     case T::kChoice:
@@ -389,9 +408,12 @@ TEST_F(Contract, BadValuesOfEveryConfigurationKeyAreRefusedByTheKey) {
     for (const std::string& v : bad_values(s)) {
       nested = !nested;
       std::ofstream(file) << yaml_line(s.key, v, nested);
-      expect_refused({"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--config", file}, s.key);
+      expect_refused(
+          {"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--config", file},
+          s.key);
       // --set takes the text after '=' as it is (no YAML): "[1, 2]" is the text "[1, 2]".
-      expect_refused({"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--set", s.key + "=" + v},
+      expect_refused({"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--set",
+                      s.key + "=" + v},
                      s.key);
     }
   }
@@ -399,14 +421,16 @@ TEST_F(Contract, BadValuesOfEveryConfigurationKeyAreRefusedByTheKey) {
 }
 
 TEST_F(Contract, MalformedAssignmentsAndFilesAreRefusedByTheOption) {
-  for (const std::string& a : {std::string(""), std::string("="), std::string("=1"), std::string("walk.t_ss")}) {
+  for (const std::string& a :
+       {std::string(""), std::string("="), std::string("=1"), std::string("walk.t_ss")}) {
     expect_refused({"simulate", "--set", a, "--trajectory-csv", "traj.csv"}, "--set");
   }
   expect_refused({"simulate", "--set", "no.such_key=1", "--trajectory-csv", "traj.csv"}, "no.such_key");
   const std::string file = *dir_ / "bad_file.yaml";
-  for (const std::string& text : {std::string(""), std::string("# only a comment\n"), std::string("[1, 2]\n"),
-                                  std::string("a: 1\n---\nb: 2\n"), std::string("{[a]: 1}\n"), std::string("key: [\n"),
-                                  std::string("\t- x\n"), std::string("just text\n")}) {
+  for (const std::string& text :
+       {std::string(""), std::string("# only a comment\n"), std::string("[1, 2]\n"),
+        std::string("a: 1\n---\nb: 2\n"), std::string("{[a]: 1}\n"), std::string("key: [\n"),
+        std::string("\t- x\n"), std::string("just text\n")}) {
     std::ofstream(file) << text;
     for (const auto& args : std::vector<std::vector<std::string>>{
              {"check", "--gains", file},

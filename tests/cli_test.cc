@@ -2,12 +2,12 @@
 // no output file left behind, JSON that parses with the promised fields; outputs that are not
 // regular files refused, merges that check their shards, 130 / 143 on SIGINT / SIGTERM.
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <signal.h>
 #include <spawn.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
 
 #include <array>
 #include <cmath>
@@ -139,7 +139,8 @@ TEST(Cli, NanInfinityAndEmptyValuesAreRefusedByTheirFlag) {
   const Outcome absent = run("eig --kf 0.8 --kl 1 --json --no-norms");
   ASSERT_EQ(given.status, 0) << given.out;
   ASSERT_EQ(absent.status, 0) << absent.out;
-  EXPECT_EQ(nlohmann::json::parse(given.out)["spectral_radius"], nlohmann::json::parse(absent.out)["spectral_radius"]);
+  EXPECT_EQ(nlohmann::json::parse(given.out)["spectral_radius"],
+            nlohmann::json::parse(absent.out)["spectral_radius"]);
 }
 
 TEST(Cli, EigJsonHasTheSpectrumFields) {
@@ -152,7 +153,8 @@ TEST(Cli, EigJsonHasTheSpectrumFields) {
   EXPECT_EQ(j["eigenvalues"].size(), 241u);
   EXPECT_EQ(j["eigenvalues"][0].size(), 2u);
   EXPECT_NE(j["method"].get<std::string>().find("poly"), std::string::npos);
-  const Outcome dense = run("eig --waypoints 240 --t-iter 2.4 --kf 0.8 --kl 1 --json --method dense --no-norms");
+  const Outcome dense =
+      run("eig --waypoints 240 --t-iter 2.4 --kf 0.8 --kl 1 --json --method dense --no-norms");
   const auto jd = nlohmann::json::parse(dense.out);
   EXPECT_NEAR(jd["spectral_radius"].get<double>(), j["spectral_radius"].get<double>(), 1e-10);
 }
@@ -190,8 +192,10 @@ TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
   const Outcome toro = run("check --json --gains " + dir + "toro_gains.yaml");
   EXPECT_EQ(toro.status, 0) << toro.out;
   const auto jt = nlohmann::json::parse(toro.out.substr(toro.out.find('{')));  // after the estimate on stderr
-  const Outcome eig = run("eig --json --no-norms --waypoints 240 --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5 --kl-sagittal 1");
-  EXPECT_NEAR(jt["spectral_radius"].get<double>(), nlohmann::json::parse(eig.out)["spectral_radius"].get<double>(), 1e-12);
+  const Outcome eig =
+      run("eig --json --no-norms --waypoints 240 --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5 --kl-sagittal 1");
+  EXPECT_NEAR(jt["spectral_radius"].get<double>(),
+              nlohmann::json::parse(eig.out)["spectral_radius"].get<double>(), 1e-12);
   // Gains the rule |k_f - k_l| < 1 accepts but the true region rejects: exit 1, and boundary
   // places k_l = 1.999 outside the stable interval.
   const Outcome bad = run("check --json --gains " + dir + "rule_accepts_but_unstable.yaml");
@@ -212,7 +216,6 @@ TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
   EXPECT_EQ(run("check --gains " + bad_file).status, 2);  // unknown key
 }
 
-
 // ---- Output files, merge, signals and --threads, end to end.
 
 using oilc::testing_support::ScratchDir;
@@ -224,9 +227,12 @@ std::string slurp(const std::string& path) {
   return ss.str();
 }
 
-void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void put(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
-const char* const kSmallSweep = "sweep --quiet --waypoints 1,2,60 --t-iter 0.2:2.4:0.4 --kf 0.5,1 --kl -0.5:2:0.5";
+const char* const kSmallSweep =
+    "sweep --quiet --waypoints 1,2,60 --t-iter 0.2:2.4:0.4 --kf 0.5,1 --kl -0.5:2:0.5";
 
 bool has_temporary(const ScratchDir& dir) {
   for (const auto& name : dir.entries()) {
@@ -239,7 +245,8 @@ TEST(Cli, MergeRefusesAShardWhoseCsvDoesNotMatchItsSidecar) {
   ScratchDir dir("cli_merge");
   const std::string s[3] = {dir / "s0.csv", dir / "s1.csv", dir / "s2.csv"};
   for (int i = 0; i < 3; ++i) {
-    ASSERT_EQ(run(std::string(kSmallSweep) + " --shard " + std::to_string(i) + "/3 --output " + s[i]).status, 0);
+    ASSERT_EQ(run(std::string(kSmallSweep) + " --shard " + std::to_string(i) + "/3 --output " + s[i]).status,
+              0);
   }
   const std::string merge = "merge --output " + (dir / "m.csv") + " " + s[0] + " " + s[1] + " " + s[2];
   const std::string good = slurp(s[1]);
@@ -294,9 +301,9 @@ TEST(Cli, AnOutputThatIsNotARegularFileIsRefused) {
   const auto before = dir.entries();
   for (const char* name : {"fifo", "folder", "to_fifo"}) {
     const std::string out = " --output " + (dir / name);
-    for (const std::string& cmd : {std::string(kSmallSweep) + out,
-                                   "region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2" + out,
-                                   "locus --waypoints 2 --steps 5" + out}) {
+    for (const std::string& cmd :
+         {std::string(kSmallSweep) + out, "region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2" + out,
+          "locus --waypoints 2 --steps 5" + out}) {
       const Outcome r = run(cmd);
       EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
       EXPECT_NE(r.out.find("--output"), std::string::npos) << cmd << ": " << r.out;
@@ -329,8 +336,9 @@ TEST(Cli, TheOldCsvStaysWhenItsSidecarCannotBeWritten) {
   ScratchDir dir("cli_pair");
   put(dir / "out.csv", "previous csv\n");
   ASSERT_EQ(::mkdir((dir / "out.csv.json").c_str(), 0700), 0);
-  for (const std::string& cmd : {std::string(kSmallSweep), std::string("region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2"),
-                                 std::string("locus --waypoints 2 --steps 5")}) {
+  for (const std::string& cmd :
+       {std::string(kSmallSweep), std::string("region --quiet --kf 0.5,1 --kl 0:2:0.5 --waypoints 2"),
+        std::string("locus --waypoints 2 --steps 5")}) {
     const Outcome r = run(cmd + " --output " + (dir / "out.csv"));
     EXPECT_EQ(r.status, 2) << cmd << ": " << r.out;
     EXPECT_NE(r.out.find("out.csv.json"), std::string::npos) << r.out;
@@ -382,8 +390,9 @@ TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
     put(dir / "out.csv", "previous csv\n");
     put(dir / "out.csv.json", "{}\n");
     // About 24 million configurations: minutes of work, stopped as soon as the temporary exists.
-    const pid_t pid = spawn({"sweep", "--quiet", "--force", "--threads", "1", "--waypoints", "240", "--t-iter", "0.01:2.4:0.00001",
-                             "--kf", "0:1:0.01", "--kl", "1", "--output", dir / "out.csv"});
+    const pid_t pid =
+        spawn({"sweep", "--quiet", "--force", "--threads", "1", "--waypoints", "240", "--t-iter",
+               "0.01:2.4:0.00001", "--kf", "0:1:0.01", "--kl", "1", "--output", dir / "out.csv"});
     ASSERT_GT(pid, 0);
     bool started = false;
     for (int k = 0; k < 6000 && !started; ++k) {
@@ -409,9 +418,10 @@ namespace {
 // A small gains file (n = 12) for the robustness commands, with an optional extra block.
 std::string write_gains(const std::string& name, const std::string& extra) {
   const std::string path = ::testing::TempDir() + "/" + name;
-  std::ofstream(path) << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
-                         "learning: {kf_ss: 1.0, kf_ds: 1.0, kl_sagittal: 1.6, kl_lateral: 1.6, mode: measured}\n"
-                      << extra;
+  std::ofstream(path)
+      << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+         "learning: {kf_ss: 1.0, kf_ds: 1.0, kl_sagittal: 1.6, kl_lateral: 1.6, mode: measured}\n"
+      << extra;
   return path;
 }
 
@@ -450,7 +460,7 @@ TEST(Cli, RobustReportsTheWorstCaseTheMarginScaleAndTheSensitivities) {
   }
   EXPECT_GE(j["worst_spectral_radius"].get<double>(), j["nominal_spectral_radius"].get<double>());
   EXPECT_LT(j["worst_spectral_radius"].get<double>(), 1.0);
-  EXPECT_GT(j["margin_scale"].get<double>(), 1.0);  // the box itself is stable
+  EXPECT_GT(j["margin_scale"].get<double>(), 1.0);             // the box itself is stable
   EXPECT_TRUE(j["sensitivities"]["delay_samples"].is_null());  // continuous time
   EXPECT_GT(j["sensitivities"]["actuation_lag"].get<double>(), 0.0);
 }
@@ -464,7 +474,8 @@ TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
       {"uncertainty: {mass_error: [0.3, 0.1]}\n", "uncertainty.mass_error"},
       {"uncertainty: {mass_error: [-0.1, 5]}\n", "uncertainty.mass_error"},
       {"uncertainty: {delay_samples: [0, 2]}\n", "uncertainty.delay_samples"},
-      {"uncertainty: {delay_samples: [0, 1.5]}\ncontrol: {sample_time: 0.001}\n", "uncertainty.delay_samples"},
+      {"uncertainty: {delay_samples: [0, 1.5]}\ncontrol: {sample_time: 0.001}\n",
+       "uncertainty.delay_samples"},
       {"model: {delay_samples: 2}\n", "model.delay_samples"},
       {"control: {sample_time: 0.003}\n", "control.sample_time"},
       {"uncertainty: {actuation_lag: [0, nan]}\n", "uncertainty.actuation_lag"},
@@ -476,7 +487,8 @@ TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
     EXPECT_EQ(r.status, 2) << c.extra << r.out;
     EXPECT_NE(r.out.find(c.named), std::string::npos) << c.extra << r.out;
   }
-  const Outcome grid = run("robust --grid 1 --gains " + write_gains("oilc_cli_grid.yaml", "uncertainty: {mass_error: [0, 0.1]}\n"));
+  const Outcome grid = run("robust --grid 1 --gains " +
+                           write_gains("oilc_cli_grid.yaml", "uncertainty: {mass_error: [0, 0.1]}\n"));
   EXPECT_EQ(grid.status, 2);
   EXPECT_NE(grid.out.find("--grid"), std::string::npos) << grid.out;
 }
@@ -490,7 +502,9 @@ using oilc::testing_support::ScratchDir;
 TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
   ScratchDir dir("cli_fit");
   const std::string log = dir / "walk.csv";
-  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " + log).status, 0);
+  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " + log)
+                .status,
+            0);
   const Outcome ok = run("fit --log " + log + " --json");
   ASSERT_EQ(ok.status, 0) << ok.out;
   const auto j = nlohmann::json::parse(ok.out);
@@ -517,13 +531,17 @@ namespace {
 TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
   ScratchDir dir("cli_fit_plant");
   const std::string log = dir / "walk.csv", block = dir / "uncertainty.yaml", gains = dir / "gains.yaml";
-  ASSERT_EQ(run("simulate --set walk.iterations=2 --set disturbance.force_lateral=30 --set model.mass_error=0.1 "
-                "--set model.actuation_lag=0.02 --set model.delay_samples=2 --trajectory-csv " + log).status, 0);
+  ASSERT_EQ(
+      run("simulate --set walk.iterations=2 --set disturbance.force_lateral=30 --set model.mass_error=0.1 "
+          "--set model.actuation_lag=0.02 --set model.delay_samples=2 --trajectory-csv " +
+          log)
+          .status,
+      0);
   const Outcome r = run("fit --log " + log + " --json --uncertainty-out " + block);
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"b", "d", "rms", "samples", "kappa", "kappa_std", "actuation_lag", "actuation_lag_std",
-                          "delay_samples", "mass_error_equivalent", "units"}) {
+  for (const char* key : {"b", "d", "rms", "samples", "kappa", "kappa_std", "actuation_lag",
+                          "actuation_lag_std", "delay_samples", "mass_error_equivalent", "units"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["delay_samples"], 2);
@@ -545,7 +563,8 @@ TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
     std::string line;
     std::getline(in, line);
     f << "t,v_c_x,v_c_y,xi_x,xi_y\n";
-    // columns of the simulator's CSV: t, v_d (3), v_l (3), v_c (3), v_m (3), xi_d (3), xi_l (3), xi (3), x (3)
+    // columns of the simulator's CSV: t, v_d (3), v_l (3), v_c (3), v_m (3), xi_d (3), xi_l (3), xi (3), x
+    // (3)
     while (std::getline(in, line)) {
       std::vector<std::string> cells;
       std::stringstream ss(line);
@@ -613,12 +632,15 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 1 in SS, 0.5 in DS
   for (const auto& [args, prefix] : std::vector<std::pair<std::string, std::string>>{
            {"tune --gains " + gains + " --kl-range -1e7:1e7", "oilc: --kl-range: must lie within [-5, 5]"},
-           {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3", "oilc: --kf-ds-range: must lie within [-2, 2]"},
-           {"tune --gains " + gains + " --t-iter 200", "oilc: --t-iter: T_iter = 200 s"}}) {  // T_iter / b > 575
+           {"tune --gains " + gains + " --tune kf-ds --kf-ds-range 0:3",
+            "oilc: --kf-ds-range: must lie within [-2, 2]"},
+           {"tune --gains " + gains + " --t-iter 200",
+            "oilc: --t-iter: T_iter = 200 s"}}) {  // T_iter / b > 575
     const Outcome r = run(args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
     // The first line may be the work estimate (stderr, before the work).
-    EXPECT_TRUE(r.out.rfind(prefix, 0) == 0 || r.out.find("\n" + prefix) != std::string::npos) << args << ": " << r.out;
+    EXPECT_TRUE(r.out.rfind(prefix, 0) == 0 || r.out.find("\n" + prefix) != std::string::npos)
+        << args << ": " << r.out;
     EXPECT_EQ(r.out.find("NLopt"), std::string::npos) << r.out;
   }
   ScratchDir dir("cli_check_big");
@@ -637,8 +659,10 @@ TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"sweep --quiet --t -1" + out, "oilc: --t: must be > 0 s, got -1"},
       {"sweep --quiet --t 0.01 --t-iter 2.4" + out, "oilc: --t-iter excludes --t"},
-      {"sweep --quiet --waypoints 100000001" + out, "oilc: --waypoints: must be an integer in [1, 100000000]"},
-      {"fixed-point --t-iter 1e300", "oilc: --t-iter: the closed-loop simulation needs T_iter / waypoints in [0.0001, 10] s"},
+      {"sweep --quiet --waypoints 100000001" + out,
+       "oilc: --waypoints: must be an integer in [1, 100000000]"},
+      {"fixed-point --t-iter 1e300",
+       "oilc: --t-iter: the closed-loop simulation needs T_iter / waypoints in [0.0001, 10] s"},
       {"fixed-point --mass 1e-300", "oilc: --mass: must lie in [1, 1000] kg"},
       {"eig --turn-angle 181", "oilc: --turn-angle: must lie in [-180, 180] deg, got 181"},
   };
@@ -664,16 +688,19 @@ using oilc::testing_support::ScratchDir;
 // parameter that makes it large, with the limit and the way out named; no file is written.
 TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   ScratchDir dir("cli_limits");
-  std::ofstream(dir / "fine.yaml") << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
+  std::ofstream(dir / "fine.yaml")
+      << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
   const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 0.5 in DS: the dense route
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"eig --waypoints 3000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
       {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
-      {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"), "oilc: --output: this needs about"},
+      {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"),
+       "oilc: --output: this needs about"},
       {"simulate --set walk.iterations=100000 --set sim.dt=1e-5", "oilc: walk.iterations: this needs about"},
-      {"simulate --set walk.iterations=3000 --trajectory-csv " + (dir / "t.csv"), "oilc: walk.iterations: this needs about"},
+      {"simulate --set walk.iterations=3000 --trajectory-csv " + (dir / "t.csv"),
+       "oilc: walk.iterations: this needs about"},
   };
   for (const auto& [args, prefix] : cases) {
     const Outcome r = run(args);
@@ -762,15 +789,18 @@ TEST(Cli, CheckAndTuneTakeThePlantFlags) {
   EXPECT_EQ(jc["model"]["actuation_lag"], 0.02);  // the flag, not the file's 0.05
   EXPECT_EQ(jc["model"]["mass_error"], 0.1);
   // Second route: eig with the same model.
-  const Outcome e = run("eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 0.8 --actuation-lag 0.02 "
-                        "--mass-error 0.1");
+  const Outcome e =
+      run("eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 0.8 --actuation-lag 0.02 "
+          "--mass-error 0.1");
   ASSERT_EQ(e.status, 0) << e.out;
-  EXPECT_NEAR(jc["spectral_radius"].get<double>(), nlohmann::json::parse(e.out)["spectral_radius"].get<double>(), 1e-12);
+  EXPECT_NEAR(jc["spectral_radius"].get<double>(),
+              nlohmann::json::parse(e.out)["spectral_radius"].get<double>(), 1e-12);
   // Without the flag the file's key holds.
   const auto jf = nlohmann::json::parse(run("check --json --gains " + gains).out);
   EXPECT_EQ(jf["model"]["actuation_lag"], 0.05);
   // tune: the tuned gains' rho is the rho of the flagged plant.
-  const Outcome t = run("tune --json --max-evaluations 20 --gains " + gains + " --sample-time 0.001 --delay-samples 3");
+  const Outcome t =
+      run("tune --json --max-evaluations 20 --gains " + gains + " --sample-time 0.001 --delay-samples 3");
   ASSERT_EQ(t.status, 0) << t.out;
   const auto jt = nlohmann::json::parse(t.out);
   EXPECT_EQ(jt["model"]["delay_samples"], 3);
@@ -781,8 +811,8 @@ TEST(Cli, CheckAndTuneTakeThePlantFlags) {
        << " --actuation-lag 0.05 --sample-time 0.001 --delay-samples 3";
   const Outcome te = run(args.str());
   ASSERT_EQ(te.status, 0) << te.out;
-  EXPECT_NEAR(jt["worst_spectral_radius"].get<double>(), nlohmann::json::parse(te.out)["spectral_radius"].get<double>(),
-              1e-12);
+  EXPECT_NEAR(jt["worst_spectral_radius"].get<double>(),
+              nlohmann::json::parse(te.out)["spectral_radius"].get<double>(), 1e-12);
   // Refusals name the flag, also for a conflict with another key.
   for (const auto& [args2, prefix] : std::vector<std::pair<std::string, std::string>>{
            {"check --gains " + gains + " --mass-error 5", "oilc: --mass-error: must lie in [-0.5, 1]"},

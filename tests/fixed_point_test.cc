@@ -160,7 +160,7 @@ TEST(Identification, PrintedTerminalLearnerMatchesThePrintedTerminalBuilder) {
   const double err = (identified - printed).norm();
   e.dt_s /= 2;
   const double fine = (identified_iteration_matrix(e) - printed).norm();
-  EXPECT_NEAR(err / fine, 2.0, 0.2);  // first-order convergence to the printed builder
+  EXPECT_NEAR(err / fine, 2.0, 0.2);                    // first-order convergence to the printed builder
   EXPECT_GT((identified - analysis).norm(), 10 * err);  // the two semantics are distinguishable
 }
 

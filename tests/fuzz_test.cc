@@ -48,9 +48,10 @@ std::string random_text(std::mt19937_64& rng, const std::string& alphabet, size_
 }
 
 // Tokens that parsers get wrong: specials, overflow, signs, separators.
-const std::vector<std::string> kTokens = {"nan", "NaN", "inf", "-inf", "1e400", "-1e400", "1e-400", "0x1p3", "",
-                                          "99999999999999999999", "1.5", "-0", "+1", ".5", "5.", "1e", "e1",
-                                          ":", ",", "::", ",,", " ", "\t", "0", "-1", "2.4", "1e300"};
+const std::vector<std::string> kTokens = {
+    "nan", "NaN", "inf", "-inf", "1e400", "-1e400", "1e-400", "0x1p3", "",  "99999999999999999999",
+    "1.5", "-0",  "+1",  ".5",   "5.",    "1e",     "e1",     ":",     ",", "::",
+    ",,",  " ",   "\t",  "0",    "-1",    "2.4",    "1e300"};
 
 std::string random_tokens(std::mt19937_64& rng) {
   std::uniform_int_distribution<size_t> count(0, 6), pick(0, kTokens.size() - 1), sep(0, 3);
@@ -126,13 +127,48 @@ TEST(Fuzz, ARangeIsFromPlusIStepAndEndsWithinOneStepOfTo) {
 }
 
 // A valid gains file, as lines, to mutate.
-const std::vector<std::string> kGainsLines = {
-    "walking:", "  t_ss: 0.25", "  t_ds: 0.05", "  dt_ilc: 0.05", "learning:", "  kf_ss: 1.0", "  kf_ds: 0.5",
-    "  kl_sagittal: 1.0", "  kl_lateral: 0.5", "  mode: commanded", "model.b: 0.3112", "measurement: ideal",
-    "uncertainty:", "  mass_error: [-0.1, 0.1]", "  delay_samples: [0, 0]"};
-const std::vector<std::string> kYamlTokens = {"nan", ".nan", ".inf", "-.inf", "1e400", "~", "null", "[", "]", "{",
-                                              "}", ":", "- ", "---", "&a", "*a", "!!str", "\"", "'", "#", "\t", "",
-                                              "99999999999999999999", "[1, 2, 3]", "{a: 1}", "? x", "walking.t_ss: 1"};
+const std::vector<std::string> kGainsLines = {"walking:",
+                                              "  t_ss: 0.25",
+                                              "  t_ds: 0.05",
+                                              "  dt_ilc: 0.05",
+                                              "learning:",
+                                              "  kf_ss: 1.0",
+                                              "  kf_ds: 0.5",
+                                              "  kl_sagittal: 1.0",
+                                              "  kl_lateral: 0.5",
+                                              "  mode: commanded",
+                                              "model.b: 0.3112",
+                                              "measurement: ideal",
+                                              "uncertainty:",
+                                              "  mass_error: [-0.1, 0.1]",
+                                              "  delay_samples: [0, 0]"};
+const std::vector<std::string> kYamlTokens = {"nan",
+                                              ".nan",
+                                              ".inf",
+                                              "-.inf",
+                                              "1e400",
+                                              "~",
+                                              "null",
+                                              "[",
+                                              "]",
+                                              "{",
+                                              "}",
+                                              ":",
+                                              "- ",
+                                              "---",
+                                              "&a",
+                                              "*a",
+                                              "!!str",
+                                              "\"",
+                                              "'",
+                                              "#",
+                                              "\t",
+                                              "",
+                                              "99999999999999999999",
+                                              "[1, 2, 3]",
+                                              "{a: 1}",
+                                              "? x",
+                                              "walking.t_ss: 1"};
 
 std::string mutate_yaml(std::mt19937_64& rng, const std::vector<std::string>& lines) {
   std::vector<std::string> l = lines;
@@ -143,15 +179,23 @@ std::string mutate_yaml(std::mt19937_64& rng, const std::vector<std::string>& li
     std::string& s = l[line(rng)];
     std::uniform_int_distribution<size_t> at(0, s.size());
     switch (op(rng)) {
-      case 0: s.insert(at(rng), kYamlTokens[tok(rng)]); break;
+      case 0:
+        s.insert(at(rng), kYamlTokens[tok(rng)]);
+        break;
       case 1: {  // replace the value after ':'
         const auto c = s.find(':');
         if (c != std::string::npos) s = s.substr(0, c + 1) + " " + kYamlTokens[tok(rng)];
         break;
       }
-      case 2: l.erase(l.begin() + static_cast<long>(line(rng))); break;
-      case 3: l.push_back(l[line(rng)]); break;  // a repeated key, maybe
-      case 4: if (!s.empty()) s.erase(at(rng) % s.size(), 1); break;
+      case 2:
+        l.erase(l.begin() + static_cast<long>(line(rng)));
+        break;
+      case 3:
+        l.push_back(l[line(rng)]);
+        break;  // a repeated key, maybe
+      case 4:
+        if (!s.empty()) s.erase(at(rng) % s.size(), 1);
+        break;
     }
   }
   std::string out;
@@ -173,7 +217,8 @@ void expect_in_range(const oilc::ParameterSet& p, const std::string& text) {
       if (const auto r = p.interval(s.key)) {
         ASSERT_TRUE(std::isfinite(r->first) && std::isfinite(r->second) && r->first <= r->second &&
                     r->first >= s.min && r->second <= s.max)
-            << s.key << " from\n" << text;
+            << s.key << " from\n"
+            << text;
       }
     }
   }
@@ -219,17 +264,26 @@ std::string read(const std::string& path) {
 }
 
 std::string mutate_bytes(std::mt19937_64& rng, std::string s) {
-  const std::vector<std::string> tokens = {"nan", "inf", "1e400", ",", "\n", "-", "e", "", "0", "\r", "\"", " "};
+  const std::vector<std::string> tokens = {"nan", "inf", "1e400", ",",  "\n", "-",
+                                           "e",   "",    "0",     "\r", "\"", " "};
   std::uniform_int_distribution<int> op(0, 3), edits(1, 3);
   std::uniform_int_distribution<size_t> tok(0, tokens.size() - 1);
   for (int e = edits(rng); e > 0; --e) {
     std::uniform_int_distribution<size_t> at(0, s.empty() ? 0 : s.size() - 1);
     const size_t i = at(rng);
     switch (op(rng)) {
-      case 0: s.insert(i, tokens[tok(rng)]); break;
-      case 1: if (!s.empty()) s.erase(i, 1 + i % 7); break;
-      case 2: if (!s.empty()) s[i] = static_cast<char>(rng() % 128); break;
-      case 3: s = s.substr(0, i); break;  // truncated
+      case 0:
+        s.insert(i, tokens[tok(rng)]);
+        break;
+      case 1:
+        if (!s.empty()) s.erase(i, 1 + i % 7);
+        break;
+      case 2:
+        if (!s.empty()) s[i] = static_cast<char>(rng() % 128);
+        break;
+      case 3:
+        s = s.substr(0, i);
+        break;  // truncated
     }
   }
   return s;

@@ -54,7 +54,8 @@ TEST(VrpOilcLearner, LearnsTheNextIterationsWaypointByEquation32) {
   const long k = 5;  // waypoint 5 lies in SS
   ASSERT_TRUE(samples[k].single_support);
   long kds = 1;  // the first learning waypoint in DS
-  while (samples[static_cast<size_t>(kds)].single_support || !samples[static_cast<size_t>(kds)].can_learn) ++kds;
+  while (samples[static_cast<size_t>(kds)].single_support || !samples[static_cast<size_t>(kds)].can_learn)
+    ++kds;
   // Offsets of iteration 0 that are not zero, so that k_f (0.8 in SS, 0.5 in DS) matters.
   const Eigen::Vector2d u0(0.004, -0.003), u0ds(-0.002, 0.005);
   learner.set_initial_deviation(static_cast<int>(k), u0);
@@ -89,8 +90,7 @@ TEST(VrpOilcLearner, RotatesTheLearnedStepByRDeltaAndUsesLocalAxes) {
   // forgetting term of the waypoint's own (already learned) deviation.
   const Eigen::Vector2d local = rotate_planar(-h, err.measured);
   const Eigen::Vector2d scaled(1.0 * local.x(), 0.5 * local.y());
-  const Eigen::Vector2d expected =
-      rotate_planar(dalpha, learner.deviation(k) + rotate_planar(h, scaled));
+  const Eigen::Vector2d expected = rotate_planar(dalpha, learner.deviation(k) + rotate_planar(h, scaled));
   EXPECT_LT((learner.deviation(k + 240) - expected).norm(), 1e-14);
 }
 

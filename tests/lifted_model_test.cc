@@ -10,8 +10,8 @@
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
-#include "tests/test_support.h"
 #include "model/errors.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {
@@ -36,13 +36,13 @@ Eigen::VectorXd by_hand(const LiftedSpec& s, const Eigen::VectorXd& s0, int step
     const WaypointGains g = s.gains.size() == 1 ? s.gains[0] : s.gains[static_cast<size_t>((first + k) % n)];
     double r = 0.0, rstar = 0.0, rnext = 0.0;
     for (int m = 0; m < n; ++m) r += before(m) * U[static_cast<size_t>(k + m)];
-    const double c = U[static_cast<size_t>(k)] + w.zeta * (x - r);        // (3.22)
-    const double u_new = g.kf * U[static_cast<size_t>(k)] - g.kl * c;       // (3.23)
+    const double c = U[static_cast<size_t>(k)] + w.zeta * (x - r);     // (3.22)
+    const double u_new = g.kf * U[static_cast<size_t>(k)] - g.kl * c;  // (3.23)
     U[static_cast<size_t>(k + n)] = u_new;
     for (int m = 0; m < n; ++m) rstar += after(m) * U[static_cast<size_t>(k + m)];
-    rstar += after(n) * u_new;                                              // (3.29)
+    rstar += after(n) * u_new;  // (3.29)
     for (int m = 0; m < n; ++m) rnext += before(m) * U[static_cast<size_t>(k + 1 + m)];
-    x = rnext + w.E * (x - rstar);                                          // (3.32)
+    x = rnext + w.E * (x - rstar);  // (3.32)
   }
   Eigen::VectorXd out(n + 1);
   out(0) = x;
@@ -54,7 +54,8 @@ Eigen::VectorXd by_hand(const LiftedSpec& s, const Eigen::VectorXd& s0, int step
 Eigen::MatrixXd matrix_by_hand(const LiftedSpec& s, int steps, int first = 0,
                                const ReferenceWeights* printed = nullptr) {
   Eigen::MatrixXd A(s.n + 1, s.n + 1);
-  for (int j = 0; j <= s.n; ++j) A.col(j) = by_hand(s, Eigen::VectorXd::Unit(s.n + 1, j), steps, first, printed);
+  for (int j = 0; j <= s.n; ++j)
+    A.col(j) = by_hand(s, Eigen::VectorXd::Unit(s.n + 1, j), steps, first, printed);
   return A;
 }
 

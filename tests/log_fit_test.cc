@@ -109,7 +109,8 @@ TEST(DcmFit, TimesThatDoNotIncreaseOrCannotIdentifyBAreRefused) {
   const std::string constant = write_log(dir, "constant.csv", header, 200, [](int i) {
     return "2.5" + dcm_row(i * 1e-3, 1.0).substr(dcm_row(i * 1e-3, 1.0).find(','));
   });
-  const std::string tiny = write_log(dir, "tiny.csv", header, 2000, [](int i) { return dcm_row(i * 1e-3, 1e-12); });
+  const std::string tiny =
+      write_log(dir, "tiny.csv", header, 2000, [](int i) { return dcm_row(i * 1e-3, 1e-12); });
   const std::string uneven = write_log(dir, "uneven.csv", header, 200, [](int i) {
     const double t = i * 1e-3 + (i > 100 ? 0.01 : 0.0);
     return dcm_row(t, 1.0);
@@ -119,8 +120,9 @@ TEST(DcmFit, TimesThatDoNotIncreaseOrCannotIdentifyBAreRefused) {
     EXPECT_NE(m.find("--log: '" + path + "'"), std::string::npos) << m;
     EXPECT_THROW(fit_dcm_model(read_dcm_log(path), 0.3, -1e300, 1e300), InputError) << path;
   }
-  EXPECT_NE(message_of([&] { fit_dcm_model(read_dcm_log(zero), 0.3, -1e300, 1e300); }).find("increase strictly"),
-            std::string::npos);
+  EXPECT_NE(
+      message_of([&] { fit_dcm_model(read_dcm_log(zero), 0.3, -1e300, 1e300); }).find("increase strictly"),
+      std::string::npos);
   EXPECT_NE(message_of([&] { fit_dcm_model(read_dcm_log(uneven), 0.3, -1e300, 1e300); }).find("uniformly"),
             std::string::npos);
   EXPECT_NE(message_of([&] { fit_dcm_model(read_dcm_log(tiny), 0.3, -1e300, 1e300); }).find("excite"),
@@ -130,8 +132,9 @@ TEST(DcmFit, TimesThatDoNotIncreaseOrCannotIdentifyBAreRefused) {
 TEST(DcmFit, ALogWithoutExcitationIsRefused) {
   // Standing still: xi = v_c, nothing to tell b from d.
   ScratchDir dir("fit_still");
-  const std::string path = write_log(dir, "still.csv", "t,v_c_x,v_c_y,xi_x,xi_y", 500,
-                                     [](int i) { return csv({i * 1e-3, 0.1, 0.2, 0.1, 0.2}); });
+  const std::string path = write_log(dir, "still.csv", "t,v_c_x,v_c_y,xi_x,xi_y", 500, [](int i) {
+    return csv({i * 1e-3, 0.1, 0.2, 0.1, 0.2});
+  });
   const std::string m = message_of([&] { fit_dcm_model(read_dcm_log(path), 0.3, -1e300, 1e300); });
   EXPECT_NE(m.find("excite"), std::string::npos) << m;
   EXPECT_THROW(fit_dcm_model(read_dcm_log(path), 0.3, -1e300, 1e300), InputError);
@@ -162,7 +165,8 @@ TEST(DcmFit, RefusesLogsItCannotRead) {
   const std::string path = write_log(dir, "bad.csv", "t,v_c_x", 1, [](int) { return "0,1"; });
   EXPECT_NE(message_of([&] { read_dcm_log(path); }).find("has no column v_c_y"), std::string::npos);
   EXPECT_NE(message_of([&] { read_dcm_log(dir / "missing.csv"); }).find("cannot read"), std::string::npos);
-  const std::string word = write_log(dir, "word.csv", "t,v_c_x,v_c_y,xi_x,xi_y", 1, [](int) { return "0,1,x,0,0"; });
+  const std::string word =
+      write_log(dir, "word.csv", "t,v_c_x,v_c_y,xi_x,xi_y", 1, [](int) { return "0,1,x,0,0"; });
   EXPECT_NE(message_of([&] { read_dcm_log(word); }).find("row 2 column v_c_y"), std::string::npos);
   DcmLog few;
   few.source = "few";
@@ -195,10 +199,11 @@ TEST_P(PlantRoundTrip, RecoversThePlantErrorsWithinTheReportedUncertainty) {
   const double dz = c.walk.b * c.walk.b * c.walk.gravity;
   const double kappa = (1.0 + pc.errors.height_error / dz) / (1.0 + pc.errors.mass_error);
   const double d = -c.walk.b * c.walk.b * 30.0 / (c.mass * (1.0 + pc.errors.mass_error));
-  std::printf("%s: kappa %.12f vs %.12f +- %.2e, lag %.12f vs %.12f +- %.2e s, delay %d vs %d, "
-              "d_y %.12f vs %.12f +- %.2e m, d_x %.2e +- %.2e m, rms %.2e m\n",
-              pc.name, kappa, f.kappa, f.kappa_std, pc.errors.actuation_lag, f.actuation_lag, f.actuation_lag_std,
-              pc.errors.delay_samples, f.delay_samples, d, f.d.y(), f.d_std.y(), f.d.x(), f.d_std.x(), f.rms);
+  std::printf(
+      "%s: kappa %.12f vs %.12f +- %.2e, lag %.12f vs %.12f +- %.2e s, delay %d vs %d, "
+      "d_y %.12f vs %.12f +- %.2e m, d_x %.2e +- %.2e m, rms %.2e m\n",
+      pc.name, kappa, f.kappa, f.kappa_std, pc.errors.actuation_lag, f.actuation_lag, f.actuation_lag_std,
+      pc.errors.delay_samples, f.delay_samples, d, f.d.y(), f.d_std.y(), f.d.x(), f.d_std.x(), f.rms);
   EXPECT_EQ(f.delay_samples, pc.errors.delay_samples);
   EXPECT_NEAR(f.kappa, kappa, 3.0 * f.kappa_std);
   EXPECT_NEAR(f.kappa, kappa, 1e-4);
@@ -237,13 +242,14 @@ ModelErrors errors(double mass, double height, double lag, int delay) {
   return e;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    KnownErrors, PlantRoundTrip,
-    ::testing::Values(PlantCase{"nominal", errors(0.0, 0.0, 0.0, 0)},
-                      PlantCase{"lag_and_mass", errors(0.1, 0.0, 0.02, 0)},
-                      PlantCase{"delay_and_height", errors(0.0, 0.05, 0.0, 2)},
-                      PlantCase{"all", errors(0.1, 0.05, 0.02, 2)}),
-    [](const ::testing::TestParamInfo<PlantCase>& i) { return std::string(i.param.name); });
+INSTANTIATE_TEST_SUITE_P(KnownErrors, PlantRoundTrip,
+                         ::testing::Values(PlantCase{"nominal", errors(0.0, 0.0, 0.0, 0)},
+                                           PlantCase{"lag_and_mass", errors(0.1, 0.0, 0.02, 0)},
+                                           PlantCase{"delay_and_height", errors(0.0, 0.05, 0.0, 2)},
+                                           PlantCase{"all", errors(0.1, 0.05, 0.02, 2)}),
+                         [](const ::testing::TestParamInfo<PlantCase>& i) {
+                           return std::string(i.param.name);
+                         });
 
 TEST(PlantFit, NeedsTheCoMAndBoundedOptions) {
   ScratchDir dir("fit_plant_opts");
@@ -257,13 +263,16 @@ TEST(PlantFit, NeedsTheCoMAndBoundedOptions) {
   EXPECT_EQ(message_of([&] { fit_plant_model(log, o); }).rfind("--b: must lie in [0.05, 2] s", 0), 0u);
   o = {};
   o.max_delay = 101;
-  EXPECT_EQ(message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [0, 100]", 0), 0u);
+  EXPECT_EQ(
+      message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [0, 100]", 0),
+      0u);
 }
 
 TEST(PlantFit, ALogWithoutExcitationIsRefused) {
   ScratchDir dir("fit_plant_still");
-  const std::string path = write_log(dir, "still.csv", "t,v_c_x,v_c_y,xi_x,xi_y,x_x,x_y", 500,
-                                     [](int i) { return csv({i * 1e-3, 0.1, 0.2, 0.1, 0.2, 0.1, 0.2}); });
+  const std::string path = write_log(dir, "still.csv", "t,v_c_x,v_c_y,xi_x,xi_y,x_x,x_y", 500, [](int i) {
+    return csv({i * 1e-3, 0.1, 0.2, 0.1, 0.2, 0.1, 0.2});
+  });
   const std::string m = message_of([&] { fit_plant_model(read_dcm_log(path), {}); });
   EXPECT_NE(m.find("excite"), std::string::npos) << m;
   EXPECT_THROW(fit_plant_model(read_dcm_log(path), {}), InputError);

@@ -70,7 +70,8 @@ TEST(MismatchModel, APlantEqualToTheModelReproducesTheNominalBuilder) {
         LiftedSpec s = constant_spec(n, n == 1 ? 0.6 : 2.4, 0.8, 1.1);
         s.mode = mode;
         s.terminal = terminal;
-        if (n == 7) s.gains = {{1.0, 1.0}, {0.5, 1.0}, {0.5, 0.7}, {1.0, 0.4}, {1.0, 1.3}, {0.9, 1.0}, {1.0, 0.2}};
+        if (n == 7)
+          s.gains = {{1.0, 1.0}, {0.5, 1.0}, {0.5, 0.7}, {1.0, 0.4}, {1.0, 1.3}, {0.9, 1.0}, {1.0, 0.2}};
         const Eigen::MatrixXd A = to_dcm_coordinates(mismatch_iteration_matrix(s, nominal), 1);
         const Eigen::MatrixXd A0 = iteration_matrix(s);
         // The CoM decouples: (xi, u) do not depend on it ...
@@ -101,8 +102,7 @@ TEST(MismatchModel, ANominalPlaneWithTurningAndPerAxisGainsReproducesThePlanarBu
 // The simulator's identified (x, u) map against the sampled lifted model started in the same
 // state: CoM on its reference with the DCM offset in its velocity, actuation at rest, filters
 // reset, and the first error taken with the reference before the first update.
-Eigen::MatrixXd lifted_projection_power(const StandingExperiment& e, const PlantMismatch& plant,
-                                        int power) {
+Eigen::MatrixXd lifted_projection_power(const StandingExperiment& e, const PlantMismatch& plant, int power) {
   LiftedSpec s = constant_spec(e.n, e.t_iter, e.kf_ss, e.kl);
   s.mode = e.mode;
   s.gains = standing_gains(e);
@@ -193,12 +193,11 @@ TEST(MismatchModel, TheSampledLoopConvergesToTheContinuousOneAtFirstOrder) {
     double mass, height, lag;
     MeasurementKind kind;
   };
-  for (const Case& c : {Case{0.0, 0.0, 0.02, MeasurementKind::kIdeal},
-                        Case{0.15, 0.05, 0.0, MeasurementKind::kIdeal},
-                        Case{0.1, 0.0, 0.02, MeasurementKind::kIdeal},
-                        Case{0.1, -0.05, 0.0, MeasurementKind::kForceSensor},
-                        Case{-0.1, 0.0, 0.01, MeasurementKind::kForceSensor},
-                        Case{0.0, 0.0, 0.0, MeasurementKind::kDcmModel}}) {
+  for (const Case& c :
+       {Case{0.0, 0.0, 0.02, MeasurementKind::kIdeal}, Case{0.15, 0.05, 0.0, MeasurementKind::kIdeal},
+        Case{0.1, 0.0, 0.02, MeasurementKind::kIdeal}, Case{0.1, -0.05, 0.0, MeasurementKind::kForceSensor},
+        Case{-0.1, 0.0, 0.01, MeasurementKind::kForceSensor},
+        Case{0.0, 0.0, 0.0, MeasurementKind::kDcmModel}}) {
     const LiftedSpec s = constant_spec(12, 1.2, 0.9, 0.6);
     PlantMismatch p;
     p.mass_error = c.mass;
@@ -297,7 +296,8 @@ TEST(MismatchModel, AnEqualPlantHasTheNominalFixedPointAndAMismatchedOneTheSimul
     // and the errors move it: the nominal plant converges elsewhere (the force sensor is blind
     // to the push, the dcm-model sees it through its filters)
     EXPECT_GT(std::abs(f.lifted.measured - reference.per_waypoint.front().measured) +
-                  std::abs(f.lifted.commanded - reference.per_waypoint.front().commanded), 1e-5);
+                  std::abs(f.lifted.commanded - reference.per_waypoint.front().commanded),
+              1e-5);
   }
 }
 

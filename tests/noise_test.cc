@@ -175,19 +175,21 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
   struct Case {
     double kf, kl;
     ErrorSignal mode;
-    double mass_error, lag;  // with plant errors v_m and v_c differ, and so do the two modes
+    double mass_error, lag;    // with plant errors v_m and v_c differ, and so do the two modes
     double impulse_std = 0.0;  // random touchdown impulses [N s]
   };
-  const Case cases[] = {{1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01}, {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
-                        {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0}, {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
-                        {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02}, {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0},
-                        {1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.1}, {0.8, 1.0, ErrorSignal::kCommanded, 0.1, 0.0, 0.1}};
+  const Case cases[] = {
+      {1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01},     {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
+      {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0},      {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
+      {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02},    {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0},
+      {1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.1}, {0.8, 1.0, ErrorSignal::kCommanded, 0.1, 0.0, 0.1}};
   const double sigma = 2e-3;
   for (const Case& c : cases) {
     SimulationConfig cfg;
     cfg.walk.single_support = 0.2;
     cfg.walk.double_support = 0.1;
-    cfg.walk.iterations = kIterations + 2;  // the plan goes on: Algorithm 1 learns to the last observed iteration
+    cfg.walk.iterations =
+        kIterations + 2;  // the plan goes on: Algorithm 1 learns to the last observed iteration
     cfg.dt_ilc = 0.05;
     cfg.dt_s = 0.005;
     cfg.signal = c.mode;
@@ -245,9 +247,12 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
       for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
       const double half = 1.96 * std::sqrt(var / kSeeds);
       const double p2 = predicted[q] * predicted[q];
-      std::printf("MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f impulse %.1f %s: predicted %.4e m^2, Monte Carlo %.4e +- %.2e (z = %+.2f)\n",
-                  names[q], c.kf, c.kl, c.mass_error, c.lag, c.impulse_std, c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg,
-                  half, (p2 - avg) / (half / 1.96));
+      std::printf(
+          "MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f impulse %.1f %s: predicted %.4e m^2, Monte Carlo %.4e "
+          "+- %.2e (z = %+.2f)\n",
+          names[q], c.kf, c.kl, c.mass_error, c.lag, c.impulse_std,
+          c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg, half,
+          (p2 - avg) / (half / 1.96));
       EXPECT_GT(half, 0.0);
       EXPECT_LT(half, 0.25 * p2);  // the interval says something
       EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;

@@ -37,10 +37,8 @@ TEST(Parameters, MalformedAndNonFiniteValuesAreRefused) {
     EXPECT_NE(m.find("walk.t_ss"), std::string::npos) << bad;
   }
   EXPECT_NE(message_of([&] { p.set("walk.iterations", "2.5"); }).find("integer"), std::string::npos);
-  EXPECT_NE(message_of([&] { p.set("ilc.enabled", "maybe"); }).find("true or false"),
-            std::string::npos);
-  EXPECT_NE(message_of([&] { p.set("ilc.mode", "both"); }).find("measured | commanded"),
-            std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("ilc.enabled", "maybe"); }).find("true or false"), std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("ilc.mode", "both"); }).find("measured | commanded"), std::string::npos);
 }
 
 TEST(Parameters, OutOfRangeNamesTheRange) {
@@ -94,8 +92,7 @@ TEST(Parameters, BadYamlNamesTheFile) {
   }
   ParameterSet p;
   EXPECT_NE(message_of([&] { p.load_yaml(path); }).find(path), std::string::npos);
-  EXPECT_NE(message_of([&] { p.load_yaml(path + ".missing"); }).find("cannot read"),
-            std::string::npos);
+  EXPECT_NE(message_of([&] { p.load_yaml(path + ".missing"); }).find("cannot read"), std::string::npos);
   std::remove(path.c_str());
 }
 
@@ -124,9 +121,13 @@ TEST(Parameters, FileErrorsNameTheOptionAndKeyErrorsTheKey) {
   EXPECT_EQ(parameter_of([&] { p.load_yaml(file("nested_complex.yaml", "walk: {[a]: 1}\n")); }), "walk");
   EXPECT_EQ(parameter_of([&] { p.load_yaml(file("two.yaml", "walk.t_ss: 0.8\n---\nwalk.t_ss: 0.9\n")); }),
             "--config");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("dup.yaml", "walk.t_ss: 0.8\nwalk.t_ss: 0.9\n")); }), "walk.t_ss");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("both.yaml", "walk: {t_ss: 1}\nwalk.t_ss: 2\n")); }), "walk.t_ss");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("type.yaml", "measurement: ideal\nmeasurement: {type: dcm-model}\n")); }),
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("dup.yaml", "walk.t_ss: 0.8\nwalk.t_ss: 0.9\n")); }),
+            "walk.t_ss");
+  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("both.yaml", "walk: {t_ss: 1}\nwalk.t_ss: 2\n")); }),
+            "walk.t_ss");
+  EXPECT_EQ(parameter_of([&] {
+              p.load_yaml(file("type.yaml", "measurement: ideal\nmeasurement: {type: dcm-model}\n"));
+            }),
             "measurement");
   // An empty file: every default where that is allowed (simulate), refused where not (gains).
   const std::string empty = file("empty.yaml", "# nothing\n");

@@ -152,10 +152,14 @@ TEST(PlanarIdentification, TheSampledRouteRunsTheSimulatorsPlanarLoop) {
   };
   const Case cases[] = {
       {12, 0.6, 10.0, 1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.0, 0, MeasurementKind::kIdeal, 0.0, 0.0},
-      {12, 0.6, -17.0, 0.4, 1.3, ErrorSignal::kCommanded, 0.0, 0.0, 0.0, 0, MeasurementKind::kIdeal, 0.0, 0.0},
-      {12, 0.9, 25.0, 1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.03, 0.015, 2, MeasurementKind::kForceSensor, 0.15, 0.2},
-      {12, 0.9, -10.0, 0.7, 1.2, ErrorSignal::kCommanded, -0.1, 0.0, 0.02, 1, MeasurementKind::kIdeal, 0.15, 0.2},
-      {12, 0.6, 40.0, 1.1, 0.3, ErrorSignal::kMeasured, 0.0, 0.0, 0.01, 0, MeasurementKind::kDcmModel, 0.1, 0.2},
+      {12, 0.6, -17.0, 0.4, 1.3, ErrorSignal::kCommanded, 0.0, 0.0, 0.0, 0, MeasurementKind::kIdeal, 0.0,
+       0.0},
+      {12, 0.9, 25.0, 1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.03, 0.015, 2, MeasurementKind::kForceSensor,
+       0.15, 0.2},
+      {12, 0.9, -10.0, 0.7, 1.2, ErrorSignal::kCommanded, -0.1, 0.0, 0.02, 1, MeasurementKind::kIdeal, 0.15,
+       0.2},
+      {12, 0.6, 40.0, 1.1, 0.3, ErrorSignal::kMeasured, 0.0, 0.0, 0.01, 0, MeasurementKind::kDcmModel, 0.1,
+       0.2},
   };
   for (const Case& c : cases) {
     PlanarExperiment e = experiment(c.n, c.t_iter, c.turn_deg, c.ks, c.kl, c.mode);
@@ -168,8 +172,8 @@ TEST(PlanarIdentification, TheSampledRouteRunsTheSimulatorsPlanarLoop) {
       const Eigen::MatrixXd identified = identified_planar_iteration_matrix(e, k);
       const Eigen::MatrixXd lifted = sampled_prediction(e, k);
       EXPECT_LT(max_abs(identified - lifted), 1e-9 * std::max(1.0, max_abs(lifted)))
-          << "turn " << c.turn_deg << " ks " << c.ks << " kl " << c.kl << " iterations " << k
-          << " step " << c.step;
+          << "turn " << c.turn_deg << " ks " << c.ks << " kl " << c.kl << " iterations " << k << " step "
+          << c.step;
       // The axes are coupled: turning with per-axis gains moves y through x.
       double coupling = 0.0;
       for (int r = 0; r < identified.rows(); ++r) {
@@ -189,7 +193,8 @@ TEST(PlanarIdentification, TheContinuousPlanarBuildersAreTheLimitAtFirstOrderInT
   // (T = T_iter / n, the waypoint interval: the learner reads the sample before the waypoint,
   // one sample of T late) and halves with dt_s.
   for (bool mismatched : {false, true}) {
-    PlanarExperiment e = experiment(12, 0.9, 15.0, 1.0, 0.5, mismatched ? ErrorSignal::kCommanded : ErrorSignal::kMeasured);
+    PlanarExperiment e =
+        experiment(12, 0.9, 15.0, 1.0, 0.5, mismatched ? ErrorSignal::kCommanded : ErrorSignal::kMeasured);
     PlantMismatch plant;
     if (mismatched) {
       e.base.errors.mass_error = plant.mass_error = 0.1;
@@ -197,8 +202,9 @@ TEST(PlanarIdentification, TheContinuousPlanarBuildersAreTheLimitAtFirstOrderInT
     }
     const PlanarLiftedSpec s = planar_spec_of(e);
     const Projection pr = planar_projection(e, plant);
-    const Eigen::MatrixXd A = mismatched ? Eigen::MatrixXd(pr.R * mismatch_planar_iteration_matrix(s, plant) * pr.E)
-                                         : planar_iteration_matrix(s);
+    const Eigen::MatrixXd A = mismatched
+                                  ? Eigen::MatrixXd(pr.R * mismatch_planar_iteration_matrix(s, plant) * pr.E)
+                                  : planar_iteration_matrix(s);
     double previous = 0.0;
     for (double dt : {1.5e-3, 7.5e-4, 3.75e-4}) {
       e.base.dt_s = dt;

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <fstream>
 #include <functional>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "model/errors.h"
 #include "model/prelearn.h"
@@ -49,7 +49,8 @@ Eigen::Vector2d ramp(int q, double phi) {
 }
 
 TEST(PrelearnResampling, PhaseAlignedMapsASampleOntoItselfExactly) {
-  for (auto [ss, ds, dt] : {std::tuple{0.8, 0.2, 0.01}, {0.9, 0.3, 0.01}, {0.7, 0.2, 0.005}, {0.75, 0.25, 0.05}}) {
+  for (auto [ss, ds, dt] :
+       {std::tuple{0.8, 0.2, 0.01}, {0.9, 0.3, 0.01}, {0.7, 0.2, 0.005}, {0.75, 0.25, 0.05}}) {
     PrelearnSample s = phase_signal(ss, ds, dt, [](int q, double phi) {
       return Eigen::Vector2d(std::sin(7.0 * q + 3.0 * phi), std::cos(1.0 + q * phi));
     });
@@ -78,8 +79,10 @@ TEST(PrelearnResampling, PhaseAlignedCarriesSSOntoSSAndDSOntoDS) {
 TEST(PrelearnResampling, IndexRatioMisalignsThePhasesAndTheLiteralFormLeavesTheList) {
   // Indicator of DS (1) versus SS (0): the index ratio of (3.9) maps SS waypoints of the new walk
   // onto DS waypoints of the sample when T_SS / T_DS differ (0.8/0.2 onto 0.7/0.2).
-  const PrelearnSample s = phase_signal(0.8, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
-  const PrelearnSample truth = phase_signal(0.7, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
+  const PrelearnSample s =
+      phase_signal(0.8, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
+  const PrelearnSample truth =
+      phase_signal(0.7, 0.2, 0.01, [](int q, double) { return Eigen::Vector2d(q % 2, 0.0); });
   for (auto mode : {PrelearnResampling::kIndex, PrelearnResampling::kThesis}) {
     const auto r = resample_delta_v(s, {0.7, 0.2, 0.01}, mode);
     int wrong = 0;
@@ -97,8 +100,8 @@ TEST(PrelearnResampling, IndexRatioMisalignsThePhasesAndTheLiteralFormLeavesTheL
   EXPECT_EQ(lit.front().x(), 0.0);  // entry floor(2.0 / 1.8) = 1
   EXPECT_EQ(lit.back().x(), static_cast<double>(counting.delta_v.size() - 1));
   const auto longer = resample_delta_v(counting, {0.9, 0.3, 0.01}, PrelearnResampling::kThesis);
-  EXPECT_EQ(longer[0].x(), 0.0);   // entry 0 clamped to 1
-  EXPECT_EQ(longer[5].x(), 4.0);   // j = 6: floor(6 * 2.0 / 2.4) = 5, the 5th entry
+  EXPECT_EQ(longer[0].x(), 0.0);  // entry 0 clamped to 1
+  EXPECT_EQ(longer[5].x(), 4.0);  // j = 6: floor(6 * 2.0 / 2.4) = 5, the 5th entry
   EXPECT_EQ(longer.back().x(), 199.0);
   const auto idx = resample_delta_v(counting, {0.7, 0.2, 0.01}, PrelearnResampling::kIndex);
   EXPECT_EQ(idx.front().x(), 0.0);
@@ -123,7 +126,8 @@ PrelearnDatabase toy_database() {
 
 TEST(PrelearnPrediction, AtADatabasePointReturnsThatSample) {
   const PrelearnDatabase db = toy_database();
-  for (auto distance : {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
+  for (auto distance :
+       {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
     for (int i = 0; i < 4; ++i) {
       PrelearnQuery q;
       q.theta = db.samples[i].theta;
@@ -152,7 +156,8 @@ TEST(PrelearnPrediction, WeightsAreInverseDistancesAndTheSumIsWeighted) {
   EXPECT_NEAR(sum, 1.0, 1e-15);
   for (size_t a = 1; a < 3; ++a) {
     EXPECT_LE(p.neighbours[a - 1].distance, p.neighbours[a].distance);
-    EXPECT_NEAR(p.neighbours[0].weight / p.neighbours[a].weight, p.neighbours[a].distance / p.neighbours[0].distance, 1e-12);
+    EXPECT_NEAR(p.neighbours[0].weight / p.neighbours[a].weight,
+                p.neighbours[a].distance / p.neighbours[0].distance, 1e-12);
   }
   // (3.10) by hand from the neighbours (same timing: resampling is the identity).
   for (size_t j = 0; j < p.delta_v.size(); j += 7) {
@@ -171,11 +176,13 @@ TEST(PrelearnPrediction, MahalanobisDistanceDoesNotDependOnTheAxisUnitsButThePri
   q.k = 4;
   PrelearnQuery qs = q;
   qs.theta[1] *= M_PI / 180.0;
-  for (auto distance : {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
+  for (auto distance :
+       {PrelearnDistance::kMahalanobis, PrelearnDistance::kStandardised, PrelearnDistance::kThesis}) {
     q.distance = qs.distance = distance;
     const auto a = predict_delta_v(db, q), b = predict_delta_v(scaled, qs);
     double diff = 0.0;
-    for (size_t i = 0; i < 4; ++i) diff = std::max(diff, std::abs(a.neighbours[i].distance - b.neighbours[i].distance));
+    for (size_t i = 0; i < 4; ++i)
+      diff = std::max(diff, std::abs(a.neighbours[i].distance - b.neighbours[i].distance));
     if (distance == PrelearnDistance::kThesis) {
       EXPECT_GT(diff, 1e-2);
     } else {
@@ -186,11 +193,15 @@ TEST(PrelearnPrediction, MahalanobisDistanceDoesNotDependOnTheAxisUnitsButThePri
   q.distance = PrelearnDistance::kStandardised;
   const auto p = predict_delta_v(db, q);
   double mean[2] = {0, 0}, var[2] = {0, 0};
-  for (const auto& s : db.samples) for (int a = 0; a < 2; ++a) mean[a] += s.theta[a] / 4.0;
-  for (const auto& s : db.samples) for (int a = 0; a < 2; ++a) var[a] += std::pow(s.theta[a] - mean[a], 2) / 4.0;
+  for (const auto& s : db.samples)
+    for (int a = 0; a < 2; ++a) mean[a] += s.theta[a] / 4.0;
+  for (const auto& s : db.samples)
+    for (int a = 0; a < 2; ++a) var[a] += std::pow(s.theta[a] - mean[a], 2) / 4.0;
   for (const auto& n : p.neighbours) {
     const auto& t = db.samples[n.sample].theta;
-    EXPECT_NEAR(n.distance, std::hypot((t[0] - q.theta[0]) / std::sqrt(var[0]), (t[1] - q.theta[1]) / std::sqrt(var[1])), 1e-12);
+    EXPECT_NEAR(n.distance,
+                std::hypot((t[0] - q.theta[0]) / std::sqrt(var[0]), (t[1] - q.theta[1]) / std::sqrt(var[1])),
+                1e-12);
   }
 }
 
@@ -250,7 +261,8 @@ TEST(PrelearnFile, BadForeignOrIncompatibleFilesAreRefusedNamingTheField) {
   expect_refused([](auto& j) { j["samples"][0]["theta"] = {1.0}; }, "samples[0].theta");
   expect_refused([](auto& j) { j["samples"][3]["delta_v"][5] = {1.0, "x"}; }, "samples[3].delta_v[5]");
   expect_refused([](auto& j) { j["samples"][0]["t_ss"] = -0.8; }, "samples[0].t_ss");
-  expect_refused([](auto& j) { j["samples"][0]["gains"].erase("kl_lateral"); }, "samples[0].gains.kl_lateral");
+  expect_refused([](auto& j) { j["samples"][0]["gains"].erase("kl_lateral"); },
+                 "samples[0].gains.kl_lateral");
   expect_refused([](auto& j) { j["extra"] = 1; }, "extra");
   EXPECT_THROW(parse_prelearn_database("{not json", "x.json", "--database"), InputError);
   EXPECT_THROW(read_prelearn_database("/nonexistent/db.json", "--database"), InputError);
@@ -318,7 +330,11 @@ TEST(PrelearnBuild, DeltaVIsTheLearnedMinusTheOriginalListOfIterationOne) {
   const SimulationResult r = simulate(to_simulation_config(p), o);
   const int n = r.waypoints_per_iteration;
   for (int m = 0; m < n; ++m) {
-    EXPECT_LT((r.waypoints[static_cast<size_t>(n + m)].learned - db.samples[0].delta_v[static_cast<size_t>(m)]).norm(), 1e-12) << m;
+    EXPECT_LT(
+        (r.waypoints[static_cast<size_t>(n + m)].learned - db.samples[0].delta_v[static_cast<size_t>(m)])
+            .norm(),
+        1e-12)
+        << m;
   }
 }
 
@@ -341,7 +357,9 @@ TEST(PrelearnSimulation, KeyInitialisesTheListBy311) {
   o.record_waypoints = true;
   const SimulationResult r = simulate(c, o);
   for (int m = 1; m < 180; ++m) {
-    EXPECT_LT((r.waypoints[static_cast<size_t>(m)].learned - pred.delta_v[static_cast<size_t>(m)]).norm(), 1e-12) << m;
+    EXPECT_LT((r.waypoints[static_cast<size_t>(m)].learned - pred.delta_v[static_cast<size_t>(m)]).norm(),
+              1e-12)
+        << m;
   }
 }
 
@@ -413,7 +431,8 @@ struct Outcome {
 };
 
 Outcome oilc_cli(const std::string& args, const std::string& err_file) {
-  const std::string binary = std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "oilc";
+  const std::string binary =
+      std::filesystem::read_symlink("/proc/self/exe").parent_path().parent_path() / "oilc";
   EXPECT_TRUE(std::filesystem::exists(binary)) << binary;
   FILE* p = popen((binary + " " + args + " 2>" + err_file).c_str(), "r");
   std::string out;
@@ -437,8 +456,10 @@ TEST(PrelearnCli, BuildTwiceIsByteIdenticalAndPredictAtASampleReturnsIt) {
   ScratchDir dir("prelearn_cli");
   const std::string err = dir / "err.txt";
   const std::string d = " --set disturbance.force_lateral=30 --set disturbance.cop_offset_sagittal=0.01 ";
-  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 1" + d + "--output " + (dir / "a.json"), err).status, 0);
-  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 2" + d + "--output " + (dir / "b.json"), err).status, 0);
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 1" + d + "--output " + (dir / "a.json"), err).status,
+            0);
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --threads 2" + d + "--output " + (dir / "b.json"), err).status,
+            0);
   const std::string a = slurp(dir / "a.json");
   EXPECT_EQ(a, slurp(dir / "b.json"));
   const PrelearnDatabase db = parse_prelearn_database(a, "a.json", "--database");
@@ -471,9 +492,10 @@ TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
   j["version"] = 99;
   std::ofstream(dir / "version.json") << j.dump();
   std::ofstream(dir / "foreign.json") << "{\"format\": \"oilc-sweep\"}";
-  const std::pair<std::string, std::string> cases[] = {
-      {"missing.json", "field 'samples[2].gains'"}, {"version.json", "field 'version'"},
-      {"foreign.json", "field 'format'"}, {"absent.json", "cannot read"}};
+  const std::pair<std::string, std::string> cases[] = {{"missing.json", "field 'samples[2].gains'"},
+                                                       {"version.json", "field 'version'"},
+                                                       {"foreign.json", "field 'format'"},
+                                                       {"absent.json", "cannot read"}};
   for (const auto& [file, field] : cases) {
     for (const std::string& cmd : {"prelearn predict --database " + (dir / file),
                                    "simulate --set walk.iterations=2 --set ilc.prelearn=" + (dir / file)}) {
@@ -485,7 +507,8 @@ TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
   }
   // A bad build leaves the previous database as it was.
   std::ofstream(dir / "db.json") << "previous";
-  const Outcome b = oilc_cli("prelearn build --quiet --set walk.iterations=1 --output " + (dir / "db.json"), err);
+  const Outcome b =
+      oilc_cli("prelearn build --quiet --set walk.iterations=1 --output " + (dir / "db.json"), err);
   EXPECT_EQ(b.status, 2);
   EXPECT_NE(b.err.find("walk.iterations"), std::string::npos) << b.err;
   EXPECT_EQ(slurp(dir / "db.json"), "previous");

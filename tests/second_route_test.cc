@@ -16,7 +16,9 @@
 namespace oilc {
 namespace {
 
-double dense_rho(const IterationModel& m) { return spectral_radius(dense_eigenvalues(build_iteration_matrix(m))); }
+double dense_rho(const IterationModel& m) {
+  return spectral_radius(dense_eigenvalues(build_iteration_matrix(m)));
+}
 
 TEST(SecondRoute, ForgettingFactorBoundaryOfTheThetaRouteMatchesADenseScan) {
   for (double kl : {0.3, 0.8, 1.4}) {

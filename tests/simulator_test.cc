@@ -107,8 +107,7 @@ TEST(Simulator, ForceSensorsAreBlindToExternalPushes) {
   const double reference = no_learning_measured_error(c);
   for (size_t i = 1; i < plain.iterations.size(); ++i) {
     EXPECT_NEAR(plain.iterations[i].e_m, plain.iterations[i].e_c, 1e-9);
-    EXPECT_NEAR(plain.iterations[i].e_c, zeta * std::abs(d_of(c)) / (c.kxi * c.walk.b),
-                0.01 * reference);
+    EXPECT_NEAR(plain.iterations[i].e_c, zeta * std::abs(d_of(c)) / (c.kxi * c.walk.b), 0.01 * reference);
     EXPECT_NEAR(plain.iterations[i].e_true, reference, 0.01 * reference);
   }
   // Measurement-error learning on FT sensors is therefore commanded-error learning: v_c goes

@@ -27,8 +27,7 @@ TEST(StepPlan, CountsPhasesAsTheIterationDefinitionSays) {
 }
 
 TEST(StepPlan, StartsAtRestThanksToTheContinuityWaypoint) {
-  for (PolynomialOrder o : {PolynomialOrder::kLinear, PolynomialOrder::kCubic,
-                            PolynomialOrder::kQuintic}) {
+  for (PolynomialOrder o : {PolynomialOrder::kLinear, PolynomialOrder::kCubic, PolynomialOrder::kQuintic}) {
     WalkParameters p = straight();
     p.order = o;
     const StepPlan plan(p);
@@ -45,8 +44,7 @@ TEST(StepPlan, StartsAtRestThanksToTheContinuityWaypoint) {
 }
 
 TEST(StepPlan, DcmAndComAreContinuousAcrossEveryPhaseBoundary) {
-  for (PolynomialOrder o : {PolynomialOrder::kLinear, PolynomialOrder::kCubic,
-                            PolynomialOrder::kQuintic}) {
+  for (PolynomialOrder o : {PolynomialOrder::kLinear, PolynomialOrder::kCubic, PolynomialOrder::kQuintic}) {
     WalkParameters p = straight();
     p.order = o;
     p.turn_angle = 0.2;
@@ -71,8 +69,8 @@ TEST(StepPlan, DcmAndComObeyTheirDynamicsAlongThePlan) {
     const PlanSample sp = plan.evaluate(t + h), sm = plan.evaluate(t - h);
     const Eigen::Vector3d xi_dot = (sp.dcm - sm.dcm) / (2 * h);
     const Eigen::Vector3d x_dot = (sp.com - sm.com) / (2 * h);
-    EXPECT_LT((xi_dot - (s.dcm - s.vrp) / b).norm(), 1e-5) << "t " << t;   // (2.6)
-    EXPECT_LT((x_dot + (s.com - s.dcm) / b).norm(), 1e-5) << "t " << t;    // (2.2)
+    EXPECT_LT((xi_dot - (s.dcm - s.vrp) / b).norm(), 1e-5) << "t " << t;  // (2.6)
+    EXPECT_LT((x_dot + (s.com - s.dcm) / b).norm(), 1e-5) << "t " << t;   // (2.2)
   }
 }
 
@@ -141,7 +139,8 @@ TEST(StepPlan, TheSupportPatternOfTheWaypointsRepeatsExactlyOverALongWalk) {
   const auto samples = plan.waypoint_samples(0.01, 3000L * n);
   long mismatched = 0;
   for (long j = n; j < 3000L * n; ++j) {
-    mismatched += samples[static_cast<size_t>(j)].single_support != samples[static_cast<size_t>(j % n)].single_support;
+    mismatched +=
+        samples[static_cast<size_t>(j)].single_support != samples[static_cast<size_t>(j % n)].single_support;
   }
   EXPECT_EQ(mismatched, 0);
   const Phase& boundary = plan.phase_at(plan.phases()[5000].t_start - 1e-9);  // within the tolerance

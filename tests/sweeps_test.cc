@@ -14,10 +14,10 @@
 #include <sstream>
 
 #include "analysis/iteration_model.h"
-#include "model/errors.h"
 #include "io/atomic_file.h"
-#include "sweeps/boundary.h"
 #include "io/checksum.h"
+#include "model/errors.h"
+#include "sweeps/boundary.h"
 #include "sweeps/grid.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"
@@ -36,7 +36,6 @@ std::string slurp(const std::string& path) {
 }
 
 std::string tmp(const std::string& name) { return ::testing::TempDir() + "/oilc_sweeps_" + name; }
-
 
 TEST(Grid, RangesIncludeBothEndsWhenTheStepLandsOnThem) {
   const ParameterValues a = parse_values("kl", "-1.2:2.2:0.01");
@@ -136,7 +135,8 @@ TEST(Sweep, RowsHoldTheSpectralRadiusOfTheirConfiguration) {
     std::string item;
     while (std::getline(ss, item, ',')) v.push_back(std::stod(item));
     ASSERT_EQ(v.size(), 9u);
-    const double rho = spectral_radius_of(constant_gain_model(static_cast<int>(v[1]), v[2], v[4], v[5]), SpectrumMethod::kPolynomial);
+    const double rho = spectral_radius_of(constant_gain_model(static_cast<int>(v[1]), v[2], v[4], v[5]),
+                                          SpectrumMethod::kPolynomial);
     EXPECT_NEAR(v[8], rho, 1e-9);  // dense rows against the polynomial route
     ++checked;
   }
@@ -167,9 +167,8 @@ TEST(Boundary, ThetaRouteAndScanRouteAgree) {
         const IterationModel m = constant_gain_model(n, t_iter, kf, 0.0);
         const StabilityIntervals theta = stability_intervals(m, FreeGain::kLearningGain, -3, 4);
         // The scan route with dense eigenvalues shares nothing with the theta equation.
-        const StabilityIntervals scan = stability_intervals(m, FreeGain::kLearningGain, -3, 4, 1e-9,
-                                                            n == 60 ? 700 : 3000, true,
-                                                            SpectrumMethod::kDense);
+        const StabilityIntervals scan = stability_intervals(
+            m, FreeGain::kLearningGain, -3, 4, 1e-9, n == 60 ? 700 : 3000, true, SpectrumMethod::kDense);
         EXPECT_EQ(theta.route, "theta");
         EXPECT_EQ(scan.route, "scan");
         ASSERT_EQ(theta.intervals.size(), scan.intervals.size()) << n << " " << t_iter << " " << kf;
@@ -306,12 +305,13 @@ TEST(Region, TheAreasDoNotDependOnTheOrderOfTheGrid) {
   EXPECT_DOUBLE_EQ(up.cell_area, 0.25);
 }
 
-
 // ---- Output files: refused targets, symlinks, sets committed together, thread counts.
 
 using testing_support::ScratchDir;
 
-void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void put(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
 std::function<void(std::ostream&)> text(const std::string& s) {
   return [s](std::ostream& os) { os << s; };
@@ -340,7 +340,8 @@ TEST(AtomicFile, RefusesAnOutputThatIsNotARegularFile) {
     EXPECT_NE(msg.find("--output"), std::string::npos) << name << ": " << msg;
     EXPECT_NE(msg.find(dir / name), std::string::npos) << name << ": " << msg;
   }
-  EXPECT_NE(input_error_of([&] { write_file_atomically(dir / "fifo", text("x")); }).find("FIFO"), std::string::npos);
+  EXPECT_NE(input_error_of([&] { write_file_atomically(dir / "fifo", text("x")); }).find("FIFO"),
+            std::string::npos);
   EXPECT_NE(input_error_of([&] { write_file_atomically(dir / "folder", text("x")); }).find("directory"),
             std::string::npos);
   EXPECT_EQ(dir.entries(), before);  // nothing replaced, created or left behind
@@ -473,7 +474,8 @@ struct Shards {
     nlohmann::json j = nlohmann::json::parse(slurp(parts[i] + ".json"));
     Fnv1a64 h;
     h.update(csv);
-    j["csv"] = {{"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
+    j["csv"] = {
+        {"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
     put(parts[i] + ".json", j.dump(2) + "\n");
   }
   ScratchDir dir;
@@ -554,9 +556,9 @@ TEST(Merge, RefusesEmptyGarbageAndNonFiniteShards) {
       l[5] = row;
       return joined(l);
     };
-    for (const std::string& bad : {std::string(), std::string("garbage\n"), std::string("\x01\x02\xff"),
-                                   with(with_nan), with(with_inf), with(with_text), with(short_row),
-                                   good.substr(0, good.size() - 1)}) {
+    for (const std::string& bad :
+         {std::string(), std::string("garbage\n"), std::string("\x01\x02\xff"), with(with_nan),
+          with(with_inf), with(with_text), with(short_row), good.substr(0, good.size() - 1)}) {
       if (resign) {
         sh.replace_and_resign(1, bad);
       } else {
@@ -607,7 +609,7 @@ TEST(Merge, RefusesMalformedSidecarFieldsNamingFileAndField) {
       {"shard", [](nlohmann::json& j) { j["shard"] = "1/3"; }},
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = "3"; }},
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = -3; }},
-      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 0; }},  // parsed as unsigned
+      {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 0; }},             // parsed as unsigned
       {"shard.count", [](nlohmann::json& j) { j["shard"]["count"] = 4294967299LL; }},  // 3 as a 32-bit int
       {"shard.count", [](nlohmann::json& j) { j["shard"].erase("count"); }},
       {"shard.index", [](nlohmann::json& j) { j["shard"]["index"] = 3; }},

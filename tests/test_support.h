@@ -29,9 +29,8 @@ inline double matched_distance(std::vector<std::complex<double>> a, std::vector<
   EXPECT_EQ(a.size(), b.size());
   double worst = 0.0;
   for (const auto& z : a) {
-    auto it = std::min_element(b.begin(), b.end(), [&](const auto& p, const auto& q) {
-      return std::abs(p - z) < std::abs(q - z);
-    });
+    auto it = std::min_element(
+        b.begin(), b.end(), [&](const auto& p, const auto& q) { return std::abs(p - z) < std::abs(q - z); });
     if (it == b.end()) break;
     worst = std::max(worst, std::abs(*it - z));
     b.erase(it);
@@ -58,7 +57,8 @@ class ScratchDir {
   /// The names in the directory, sorted (to see that no temporary is left).
   std::vector<std::string> entries() const {
     std::vector<std::string> out;
-    for (const auto& e : std::filesystem::directory_iterator(path_)) out.push_back(e.path().filename().string());
+    for (const auto& e : std::filesystem::directory_iterator(path_))
+      out.push_back(e.path().filename().string());
     std::sort(out.begin(), out.end());
     return out;
   }

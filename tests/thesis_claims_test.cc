@@ -23,24 +23,36 @@ using Cond = Condition::Test;
 double satisfying(const Condition& c) {
   const double step = std::max(1e-3 * std::abs(c.bound), 1e-15);
   switch (c.test) {
-    case Cond::kBelow: return c.bound - step;
-    case Cond::kAtMost: return c.bound;
-    case Cond::kAbove: return c.bound + step;
-    case Cond::kAtLeast: return c.bound;
-    case Cond::kMagnitudeBelow: return c.target + 0.5 * c.bound;
-    case Cond::kYes: return 1.0;
+    case Cond::kBelow:
+      return c.bound - step;
+    case Cond::kAtMost:
+      return c.bound;
+    case Cond::kAbove:
+      return c.bound + step;
+    case Cond::kAtLeast:
+      return c.bound;
+    case Cond::kMagnitudeBelow:
+      return c.target + 0.5 * c.bound;
+    case Cond::kYes:
+      return 1.0;
   }
   return 0.0;
 }
 double violating(const Condition& c) {
   const double step = std::max(1e-3 * std::abs(c.bound), 1e-15);
   switch (c.test) {
-    case Cond::kBelow: return c.bound;
-    case Cond::kAtMost: return c.bound + step;
-    case Cond::kAbove: return c.bound;
-    case Cond::kAtLeast: return c.bound - step;
-    case Cond::kMagnitudeBelow: return c.target - c.bound - step;
-    case Cond::kYes: return 0.0;
+    case Cond::kBelow:
+      return c.bound;
+    case Cond::kAtMost:
+      return c.bound + step;
+    case Cond::kAbove:
+      return c.bound;
+    case Cond::kAtLeast:
+      return c.bound - step;
+    case Cond::kMagnitudeBelow:
+      return c.target - c.bound - step;
+    case Cond::kYes:
+      return 0.0;
   }
   return 0.0;
 }
@@ -79,7 +91,8 @@ TEST(ClaimsTable, EveryVerdictFollowsFromItsValuesAndMovesWithThem) {
     SCOPED_TRACE(c.id);
     EXPECT_EQ(c.id, claims_table()[i].id);
     EXPECT_TRUE(ids.insert(c.id).second) << "duplicate id";
-    for (const std::string* text : {&c.source, &c.statement, &c.measured, &c.command}) EXPECT_FALSE(text->empty());
+    for (const std::string* text : {&c.source, &c.statement, &c.measured, &c.command})
+      EXPECT_FALSE(text->empty());
     ASSERT_FALSE(c.values.empty());
     for (const Measurement& m : c.values) EXPECT_TRUE(std::isfinite(m.value)) << m.key;
     ASSERT_FALSE(c.rule.rules.empty());
@@ -239,7 +252,8 @@ TEST(ThesisClaims, Figures36And38_CrossingAtKl2HoldsForTwoWaypointsNotFor240) {
   const LocusResult b = compute_locus(s);
   double worst = 0.0;
   for (int k = 0; k < s.steps; ++k) {
-    worst = std::max(worst, std::abs(std::abs(a.branches[a.max_branch[k]][k]) - std::abs(b.branches[b.max_branch[k]][k])));
+    worst = std::max(
+        worst, std::abs(std::abs(a.branches[a.max_branch[k]][k]) - std::abs(b.branches[b.max_branch[k]][k])));
   }
   EXPECT_GT(worst, 1e-3);
 }

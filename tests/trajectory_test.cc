@@ -33,8 +33,8 @@ TEST(Trajectory, DerivativesMatchFiniteDifferences) {
     for (int p = 0; p < static_cast<int>(o); ++p) {
       for (double t : {0.1, 0.35, 0.6}) {
         const double h = 1e-6;
-        const double fd = (interpolation_derivative(o, p, t + h, T) -
-                           interpolation_derivative(o, p, t - h, T)) / (2 * h);
+        const double fd =
+            (interpolation_derivative(o, p, t + h, T) - interpolation_derivative(o, p, t - h, T)) / (2 * h);
         const double exact = interpolation_derivative(o, p + 1, t, T);
         EXPECT_NEAR(fd, exact, 1e-5 * std::max(1.0, std::abs(exact))) << "order " << int(o) << " p " << p;
       }
@@ -67,8 +67,8 @@ TEST(Trajectory, ComCoefficientsSumToOne) {
       for (int i = 0; i <= 40; ++i) {
         const double t = T * i / 40.0;
         const ComCoefficients c = com_coefficients(o, t, T, kB);
-        const double scale = 1 + std::abs(rho(o, t, T, kB)) + std::abs(rho(o, 0, T, kB)) +
-                             std::abs(sigma(o, T, T, kB));
+        const double scale =
+            1 + std::abs(rho(o, t, T, kB)) + std::abs(rho(o, 0, T, kB)) + std::abs(sigma(o, T, T, kB));
         EXPECT_NEAR(c.alpha + c.beta + c.gamma + c.delta, 1.0, 1e-14 * scale);
       }
     }

@@ -36,18 +36,18 @@ IterationModel model(int n, const Gains& g) {
 
 TEST(TransientMetrics, InvariantUnderDtIlcRefinement) {
   for (const Gains& g : kCases) {
-   for (bool learned : {false, true}) {
-    if (learned && g.mode == ErrorSignal::kCommanded) continue;  // test time: the measured cases suffice
-    TransientMetricOptions o;
-    o.start_on_learned_reference = learned;
-    const TransientMetrics a = transient_metrics(model(240, g), o);  // dt_ILC = 0.01 s
-    const TransientMetrics b = transient_metrics(model(480, g), o);  // dt_ILC = 0.005 s
-    EXPECT_LT(rel(b.offset_amplification, a.offset_amplification), 0.01) << g.kf << " " << g.kl;
-    EXPECT_LT(rel(b.dcm_response, a.dcm_response), 0.01) << g.kf << " " << g.kl;
-    ASSERT_TRUE(a.iterations_to_10x.has_value());
-    ASSERT_TRUE(b.iterations_to_10x.has_value());
-    EXPECT_EQ(*a.iterations_to_10x, *b.iterations_to_10x) << g.kf << " " << g.kl;
-   }
+    for (bool learned : {false, true}) {
+      if (learned && g.mode == ErrorSignal::kCommanded) continue;  // test time: the measured cases suffice
+      TransientMetricOptions o;
+      o.start_on_learned_reference = learned;
+      const TransientMetrics a = transient_metrics(model(240, g), o);  // dt_ILC = 0.01 s
+      const TransientMetrics b = transient_metrics(model(480, g), o);  // dt_ILC = 0.005 s
+      EXPECT_LT(rel(b.offset_amplification, a.offset_amplification), 0.01) << g.kf << " " << g.kl;
+      EXPECT_LT(rel(b.dcm_response, a.dcm_response), 0.01) << g.kf << " " << g.kl;
+      ASSERT_TRUE(a.iterations_to_10x.has_value());
+      ASSERT_TRUE(b.iterations_to_10x.has_value());
+      EXPECT_EQ(*a.iterations_to_10x, *b.iterations_to_10x) << g.kf << " " << g.kl;
+    }
   }
 }
 
@@ -60,7 +60,8 @@ TEST(TransientMetrics, ClosedFormsForConstantGains) {
     if (g.kf != g.kf_ds) continue;
     const double q = std::abs(g.kf - g.kl), zeta = 1.0 + 4.0 * 0.3112;
     const TransientMetrics sudden = transient_metrics(model(240, g));
-    EXPECT_NEAR(sudden.offset_amplification, q + g.kl * zeta, 5e-3 * (q + g.kl * zeta)) << g.kf << " " << g.kl;
+    EXPECT_NEAR(sudden.offset_amplification, q + g.kl * zeta, 5e-3 * (q + g.kl * zeta))
+        << g.kf << " " << g.kl;
     EXPECT_EQ(sudden.offset_peak_iteration, 1);
     TransientMetricOptions o;
     o.start_on_learned_reference = true;
@@ -107,8 +108,10 @@ TEST(TransientMetrics, OffsetAmplificationIsTheInfinityNormOfPowers) {
       Auu.diagonal() -= qi;
       const double a = (qi.cwiseAbs() + Auu.cwiseAbs().rowwise().sum()).maxCoeff();
       peak = std::max(peak, a);
-      if (a > 0.1) first_below = -1;
-      else if (first_below < 0) first_below = i;
+      if (a > 0.1)
+        first_below = -1;
+      else if (first_below < 0)
+        first_below = i;
       Ai = A * Ai;
     }
     EXPECT_NEAR(t.offset_amplification, peak, 1e-9 * peak);

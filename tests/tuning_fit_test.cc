@@ -72,7 +72,8 @@ TEST(GainTuning, RefusesBadRangesAndTimingsByTheirFlagsBeforeNLopt) {
   EXPECT_EQ(refusal(s).rfind("--kl-range: needs FROM < TO", 0), 0u) << refusal(s);
   s = varying_forgetting();
   s.dt_ilc = 0.01;
-  s.t_iters = {200.0};  // 20000 waypoints with k_f varying: too large for dense, T_iter / b too large matrix-free
+  s.t_iters = {
+      200.0};  // 20000 waypoints with k_f varying: too large for dense, T_iter / b too large matrix-free
   EXPECT_EQ(refusal(s).rfind("--t-iter: T_iter = 200 s (n = 20000 waypoints)", 0), 0u) << refusal(s);
 }
 

@@ -29,8 +29,10 @@ ParameterSet gains_file(const std::map<std::string, std::string>& values) {
 // k_f = 1, k_l = 0: u_{k+n} = u_k, the learning does nothing; A = [[E^n, *], [0, I]] has the
 // eigenvalue 1 n times (theory: rho = 1 exactly, powers bounded).
 ParameterSet no_learning() {
-  return gains_file({{"learning.kf_ss", "1"}, {"learning.kf_ds", "1"},
-                     {"learning.kl_sagittal", "0"}, {"learning.kl_lateral", "0"}});
+  return gains_file({{"learning.kf_ss", "1"},
+                     {"learning.kf_ds", "1"},
+                     {"learning.kl_sagittal", "0"},
+                     {"learning.kl_lateral", "0"}});
 }
 
 TEST(Marginal, NoLearningIsMarginalAndFailsByBothRoutes) {
@@ -174,10 +176,14 @@ TEST(GainFile, WaypointCountIsRoundedNotTruncated) {
 }
 
 TEST(GainFile, PerAxisGainsWithTurningMatchAPlanarModelBuiltByHand) {
-  const ParameterSet p = gains_file({{"walking.t_ss", "0.9"}, {"walking.t_ds", "0.3"},
-                                     {"walking.dt_ilc", "0.2"}, {"learning.kf_ss", "0.9"},
-                                     {"learning.kf_ds", "0.9"}, {"learning.kl_sagittal", "0.3"},
-                                     {"learning.kl_lateral", "0.7"}, {"learning.turn_angle", "30"}});
+  const ParameterSet p = gains_file({{"walking.t_ss", "0.9"},
+                                     {"walking.t_ds", "0.3"},
+                                     {"walking.dt_ilc", "0.2"},
+                                     {"learning.kf_ss", "0.9"},
+                                     {"learning.kf_ds", "0.9"},
+                                     {"learning.kl_sagittal", "0.3"},
+                                     {"learning.kl_lateral", "0.7"},
+                                     {"learning.turn_angle", "30"}});
   const IterationModel m = gain_file_model(p);
   PlanarLiftedSpec hand;
   hand.n = 12;
@@ -196,7 +202,8 @@ TEST(GainFile, PerAxisGainsWithTurningMatchAPlanarModelBuiltByHand) {
   // And the spectra: by hand against the file's check.
   const GainVerdict v = check_gains(p, 0.0, 50);
   std::swap(hand.kl_sagittal, hand.kl_lateral);
-  EXPECT_NEAR(v.spectrum.spectral_radius, spectral_radius(dense_eigenvalues(planar_iteration_matrix(hand))), 1e-12);
+  EXPECT_NEAR(v.spectrum.spectral_radius, spectral_radius(dense_eigenvalues(planar_iteration_matrix(hand))),
+              1e-12);
 }
 
 TEST(GainFile, RuleFlagIsTheRuleForEveryPairOfGains) {
@@ -209,19 +216,27 @@ TEST(GainFile, RuleFlagIsTheRuleForEveryPairOfGains) {
                         Case{"0.2", "1", "1.1", "0.5", true}, Case{"0.2", "1", "1.3", "0.5", false},
                         Case{"1", "-0.1", "0.5", "0.5", true}, Case{"1", "-0.6", "0.5", "0.5", false},
                         Case{"1", "1", "0", "0.5", false}}) {
-    const GainVerdict v = check_gains(gains_file({{"learning.kf_ss", c.kf_ss}, {"learning.kf_ds", c.kf_ds},
-                                                  {"learning.kl_sagittal", c.kl_s}, {"learning.kl_lateral", c.kl_l}}),
+    const GainVerdict v = check_gains(gains_file({{"learning.kf_ss", c.kf_ss},
+                                                  {"learning.kf_ds", c.kf_ds},
+                                                  {"learning.kl_sagittal", c.kl_s},
+                                                  {"learning.kl_lateral", c.kl_l}}),
                                       0.0, 10);
     EXPECT_EQ(v.rule_says_stable, c.rule) << c.kf_ss << " " << c.kf_ds << " " << c.kl_s << " " << c.kl_l;
   }
 }
 
 TEST(GainFile, EveryKeyReachesTheModel) {
-  const IterationModel m = gain_file_model(gains_file(
-      {{"walking.t_ss", "1.0"}, {"walking.t_ds", "0.25"}, {"walking.dt_ilc", "0.05"}, {"model.b", "0.4"},
-       {"model.kxi", "3.5"}, {"learning.kf_ss", "0.95"}, {"learning.kf_ds", "0.85"},
-       {"learning.kl_sagittal", "0.6"}, {"learning.kl_lateral", "0.4"}, {"learning.mode", "commanded"},
-       {"learning.turn_angle", "-45"}}));
+  const IterationModel m = gain_file_model(gains_file({{"walking.t_ss", "1.0"},
+                                                       {"walking.t_ds", "0.25"},
+                                                       {"walking.dt_ilc", "0.05"},
+                                                       {"model.b", "0.4"},
+                                                       {"model.kxi", "3.5"},
+                                                       {"learning.kf_ss", "0.95"},
+                                                       {"learning.kf_ds", "0.85"},
+                                                       {"learning.kl_sagittal", "0.6"},
+                                                       {"learning.kl_lateral", "0.4"},
+                                                       {"learning.mode", "commanded"},
+                                                       {"learning.turn_angle", "-45"}}));
   EXPECT_EQ(m.n, 50);
   EXPECT_DOUBLE_EQ(m.t_iter, 2.5);
   EXPECT_DOUBLE_EQ(m.ds_share, 0.2);

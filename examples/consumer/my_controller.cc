@@ -73,7 +73,8 @@ int main(int argc, char** argv) {
     //    the learned one by a constant 5 mm lateral offset (a steady side push).
     const long ticks_per_iteration = static_cast<long>(settings.waypoints) * settings.ticks_per_waypoint;
     const long ticks = 3 * ticks_per_iteration;
-    oilc::VrpOilcLearner learner(settings, plan.waypoint_samples(settings.dt_ilc, 6L * settings.waypoints + 10));
+    oilc::VrpOilcLearner learner(settings,
+                                 plan.waypoint_samples(settings.dt_ilc, 6L * settings.waypoints + 10));
     const Eigen::Vector2d push(0.0, 0.005);
     oilc::ErrorSample last;
     double last_iteration_error = 0.0;  // largest |v_d - v_m| in the last iteration [m]
@@ -90,15 +91,17 @@ int main(int argc, char** argv) {
         std::printf("learner produced a non-finite reference at tick %ld\n", tick);
         return 1;
       }
-      if (tick >= ticks - ticks_per_iteration) last_iteration_error = std::max(last_iteration_error, last.measured.norm());
+      if (tick >= ticks - ticks_per_iteration)
+        last_iteration_error = std::max(last_iteration_error, last.measured.norm());
     }
     allocations = g_allocations.load() - allocations;
     // Where the learning settles for a constant offset d: u = k_f u + k_l (-u - d) at every
     // waypoint, so v_d - v_m = -d (1 - k_f) / (1 - k_f + k_l).
     const double settled = push.norm() * std::abs(1.0 - kf) / std::abs(1.0 - kf + kl);
-    std::printf("loop: %ld ticks at 1 kHz, %ld heap allocations after the first tick; |v_d - v_m| in the last "
-                "iteration up to %.4g m (settles at %.4g m; the push is %.3g m)\n",
-                ticks, allocations, last_iteration_error, settled, push.norm());
+    std::printf(
+        "loop: %ld ticks at 1 kHz, %ld heap allocations after the first tick; |v_d - v_m| in the last "
+        "iteration up to %.4g m (settles at %.4g m; the push is %.3g m)\n",
+        ticks, allocations, last_iteration_error, settled, push.norm());
     if (allocations != 0) {
       std::printf("loop FAILED: the learner allocated in the control loop\n");
       return 1;

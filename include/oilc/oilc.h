@@ -11,8 +11,8 @@
 //   oilc::analyse_spectrum      rho, eigenvalues, ||A||_2, transient peak (analysis/iteration_model.h)
 //   oilc::InputError            bad input, naming the parameter (model/errors.h)
 // Higher modules (io, sweeps, reports) are included by their own headers, e.g. "sweeps/sweep.h".
-#include "oilc_version.h"
+#include "analysis/iteration_model.h"
 #include "model/errors.h"
 #include "model/learner.h"
 #include "model/step_plan.h"
-#include "analysis/iteration_model.h"
+#include "oilc_version.h"
