@@ -191,7 +191,7 @@ bool dense_route_fits(long dimension) {
   try {
     require_dense_route_fits(dimension);
     return true;
-  } catch (const InputError&) {
+  } catch (const ResourceLimitError&) {
     return false;
   }
 }

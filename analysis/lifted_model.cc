@@ -274,8 +274,8 @@ void require_dense_route_fits(long dimension) {
     os.precision(3);
     os << "the dense route for a " << dimension << " x " << dimension << " iteration matrix needs about "
        << need / (1024.0 * 1024 * 1024) << " GiB, more than the " << limit / (1024.0 * 1024 * 1024)
-       << " GiB it may use (only constant gains, k_f in DS equal to k_f in SS on one axis, take the "
-          "polynomial route, which needs no matrix)";
+       << " GiB it may use (the polynomial route, for constant gains, and the matrix-free Arnoldi "
+          "route, --method arnoldi, need no matrix)";
     throw ResourceLimitError("waypoints", os.str());
   }
 }
