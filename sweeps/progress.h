@@ -45,11 +45,11 @@ inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conserv
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
 
-/// Work refused for its estimated cost: not a malformed value but a resource limit, told apart
-/// from other input errors by its type (exit status 2 all the same, `--force` overrides it).
-class WorkLimitError : public InputError {
+/// Work refused for its estimated cost: not a malformed value but a resource limit, of the same
+/// family as a matrix too large for the dense route (exit status 2, `--force` overrides it).
+class WorkLimitError : public ResourceLimitError {
  public:
-  using InputError::InputError;
+  using ResourceLimitError::ResourceLimitError;
 };
 
 /// Estimates above this many seconds are printed before the work starts.
