@@ -51,6 +51,22 @@ std::vector<WaypointGains> standing_gains(const StandingExperiment& e) {
   return g;
 }
 
+namespace {
+
+// One run of an identification: from the start of OILC with the actuation at rest, learning from
+// the first waypoint, for `iterations` iterations, every learned offset zero until perturbed.
+SimulationOptions perturbation_run(int n, int iterations) {
+  SimulationOptions o;
+  o.start_at_oilc = true;
+  o.learn_at_first_waypoint = true;
+  o.stop_after_iterations = iterations;
+  o.actuation_at_rest = true;
+  o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+  return o;
+}
+
+}  // namespace
+
 Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int iterations) {
   require_int_in_range("iterations", iterations, 1, 10000);
   const SimulationConfig c = standing_configuration(e, iterations);
@@ -58,12 +74,7 @@ Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int ite
   const double amplitude = 0.01;  // [m]; the closed loop is linear, any size gives the same A
   Eigen::MatrixXd A(n + 1, n + 1);
   for (int col = 0; col <= n; ++col) {
-    SimulationOptions o;
-    o.start_at_oilc = true;
-    o.learn_at_first_waypoint = true;
-    o.stop_after_iterations = iterations;
-    o.actuation_at_rest = true;
-    o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+    SimulationOptions o = perturbation_run(n, iterations);
     if (col == 0) {
       o.initial_dcm_offset = {0.0, amplitude};
     } else {
@@ -99,12 +110,7 @@ Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, in
   // per step and gives every phase of an iteration its frame's heading).
   const Eigen::Matrix2d to_frame = rotation(iterations * e.turn_angle).transpose();
   auto run = [&](int component) {  // component < 0: the unperturbed run
-    SimulationOptions o;
-    o.start_at_oilc = true;
-    o.learn_at_first_waypoint = true;
-    o.stop_after_iterations = iterations;
-    o.actuation_at_rest = true;
-    o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+    SimulationOptions o = perturbation_run(n, iterations);
     if (component >= 0) {
       const int axis = component % 2, slot = component / 2;
       if (slot == 0) {
@@ -160,10 +166,6 @@ SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double fo
     iterations = std::min(2 * iterations, max_iterations);
   }
 }
-
-}  // namespace oilc
-
-namespace oilc {
 
 FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
                                           bool run_simulation, double max_sim_dt) {
