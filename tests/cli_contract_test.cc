@@ -30,10 +30,7 @@ namespace fs = std::filesystem;
 using oilc::ParameterSpec;
 using oilc::testing_support::ScratchDir;
 
-struct Outcome {
-  int status;
-  std::string out;  // stdout and stderr together
-};
+using oilc::testing_support::Outcome;
 
 std::string quote(const std::string& s) {
   std::string q = "'";
@@ -41,7 +38,6 @@ std::string quote(const std::string& s) {
   return q + "'";
 }
 
-// Runs oilc with `args` in `cwd` (so that a stray relative output would land there and be seen).
 // The words of a command: "eig" or a command with its subcommand, "prelearn predict".
 std::vector<std::string> words(const std::string& command) {
   std::vector<std::string> w;
@@ -50,16 +46,12 @@ std::vector<std::string> words(const std::string& command) {
   return w;
 }
 
+// Runs oilc with `args` in `cwd` (so that a stray relative output would land there and be seen).
 Outcome run(const std::string& cwd, const std::vector<std::string>& args, const std::string& env = "") {
   std::string cmd = "cd " + quote(cwd) + " && " + env + " timeout 300 " + quote(OILC_BINARY);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int rc = pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+  return oilc::testing_support::run_shell(cmd);
 }
 
 // What a directory holds: name -> (bytes, modification time).

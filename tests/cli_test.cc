@@ -25,30 +25,14 @@
 
 namespace {
 
-struct Outcome {
-  int status;
-  std::string out;  // stdout and stderr together
-};
+using oilc::testing_support::Outcome;
 
-Outcome run(const std::string& args) {
-  const std::string cmd = std::string(OILC_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int rc = pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
-}
-
+// oilc with `args`, its stdout and stderr together; `env` prefixes assignments (e.g. "A=1 ").
 Outcome run_env(const std::string& env, const std::string& args) {
-  const std::string cmd = env + std::string(OILC_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf{};
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int rc = pclose(p);
-  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+  return oilc::testing_support::run_shell(env + std::string(OILC_BINARY) + " " + args + " 2>&1");
 }
+
+Outcome run(const std::string& args) { return run_env("", args); }
 
 bool exists(const std::string& path) { return std::ifstream(path).good(); }
 

@@ -1,9 +1,12 @@
 #pragma once
 // Helpers shared by the test suites.
 #include <stdlib.h>
+#include <sys/wait.h>
 
 #include <algorithm>
+#include <array>
 #include <complex>
+#include <cstdio>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -66,5 +69,22 @@ class ScratchDir {
  private:
   std::string path_;
 };
+
+/// What a shell command printed and its exit status (-1 when it did not exit normally).
+struct Outcome {
+  int status;
+  std::string out;  // what the command wrote to stdout (callers append 2>&1 for stderr too)
+};
+
+/// Runs `command` with /bin/sh and collects its stdout.
+inline Outcome run_shell(const std::string& command) {
+  FILE* p = popen(command.c_str(), "r");
+  if (p == nullptr) throw std::runtime_error("popen failed for " + command);
+  std::string out;
+  std::array<char, 4096> buf{};
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int rc = pclose(p);
+  return {WIFEXITED(rc) ? WEXITSTATUS(rc) : -1, out};
+}
 
 }  // namespace oilc::testing_support
