@@ -38,7 +38,7 @@ Action add_locus(CLI::App& app) {
     std::string over = "kl", method = "auto", output;
     double from = -1.2, to = 2.2;
     int steps = 341;
-    bool json = false, force = false;
+    bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   o->model.kf = 1.0;
@@ -52,6 +52,7 @@ Action add_locus(CLI::App& app) {
   add_method_option(app, o->method);
   app.add_option("--output", o->output, "CSV of every branch (and a JSON sidecar)");
   app.add_flag("--json", o->json, "print the crossings as JSON");
+  app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   add_force_option(app, o->force);
   return [o]() {
     LocusSpec s;
@@ -63,6 +64,7 @@ Action add_locus(CLI::App& app) {
     s.to = o->to;
     s.steps = o->steps;
     s.method = parse_method(o->method);
+    s.progress = !o->quiet;
     // The ends are typed as --from and --to, whatever parameter they set.
     if (!(s.to > s.from)) {
       throw InputError("--from", "must be below --to, got --from " + std::to_string(s.from) + " --to " +

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <iostream>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "sweeps/boundary.h"
+#include "sweeps/progress.h"
 
 namespace oilc {
 namespace {
@@ -197,10 +199,13 @@ LocusResult compute_locus(const LocusSpec& s) {
     r.max_branch.push_back(best);
   };
   record(cur);
+  Progress progress(std::cerr, "oilc locus", s.steps, s.progress);
   for (int k = 1; k < s.steps; ++k) {
     cur = advance(s, r.parameters[k - 1], cur, r.parameters[k], 0, r);
     record(cur);
+    progress.set_done(k + 1);
   }
+  progress.finish();
   // Crossings of the maximum-eigenvalue locus: bisection of rho(p) - 1.
   auto f = [&](double p) { return spectral_radius_of(locus_model(s, p), s.method) - 1.0; };
   for (int k = 0; k + 1 < s.steps; ++k) {

@@ -24,6 +24,7 @@ struct LocusSpec {
   /// ends farther from the unit circle is a NumericalError, not a number.
   double crossing_residual = 1e-6;
   int max_refinement = 10; /**< step halvings allowed where an assignment is ambiguous */
+  bool progress = false;   /**< progress lines on stderr (steps tracked, then crossings) */
 };
 
 struct LocusCrossing {

@@ -9,6 +9,21 @@
 #include <sstream>
 
 namespace oilc {
+namespace {
+
+double quiet_from_environment(double fallback) {
+  const char* text = std::getenv("OILC_PROGRESS_AFTER");
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || v < 0.0) {
+    throw InputError("OILC_PROGRESS_AFTER",
+                     std::string("must be a number of seconds >= 0, got '") + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
 
 Progress::Progress(std::ostream& out, std::string label, long total, bool enabled, double quiet_seconds,
                    double interval_seconds)
@@ -16,7 +31,7 @@ Progress::Progress(std::ostream& out, std::string label, long total, bool enable
       label_(std::move(label)),
       total_(total),
       enabled_(enabled),
-      quiet_(quiet_seconds),
+      quiet_(enabled ? quiet_from_environment(quiet_seconds) : quiet_seconds),
       interval_(interval_seconds),
       start_(std::chrono::steady_clock::now()),
       last_(start_) {}

@@ -10,7 +10,9 @@
 namespace oilc {
 
 /// Progress lines on a stream (stderr) for long runs: silent for the first `quiet_seconds`,
-/// then one line every `interval_seconds` with the fraction done, elapsed time and ETA.
+/// then one line every `interval_seconds` with the fraction done, elapsed time and ETA. The
+/// environment variable OILC_PROGRESS_AFTER (seconds, >= 0) replaces `quiet_seconds`: 0 shows
+/// progress from the start (batch logs, tests).
 class Progress {
  public:
   Progress(std::ostream& out, std::string label, long total, bool enabled, double quiet_seconds = 3.0,

@@ -759,6 +759,45 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   EXPECT_NE(log.str().find("run because of --force"), std::string::npos);
 }
 
+// Progress lines: none before the quiet time, then the fraction done and a closing line;
+// OILC_PROGRESS_AFTER replaces the quiet time and is input like the limit variables.
+TEST(Progress, ReportsTheFractionDoneAfterTheQuietTime) {
+  std::ostringstream quiet, shown;
+  oilc::Progress silent(quiet, "t", 4, true, 3600.0, 0.0);
+  for (long k = 1; k <= 4; ++k) silent.set_done(k);
+  silent.finish();
+  EXPECT_EQ(quiet.str(), "");
+  oilc::Progress p(shown, "job", 4, true, 0.0, 0.0);
+  p.set_done(1);
+  p.set_done(4);
+  p.finish();
+  EXPECT_NE(shown.str().find("job:  25.0% (1/4)"), std::string::npos) << shown.str();
+  EXPECT_NE(shown.str().find("job: 100.0% (4/4)"), std::string::npos) << shown.str();
+  EXPECT_NE(shown.str().find("job: done, 4 in "), std::string::npos) << shown.str();
+  std::ostringstream off;
+  oilc::Progress disabled(off, "x", 2, false, 0.0, 0.0);
+  disabled.set_done(2);
+  disabled.finish();
+  EXPECT_EQ(off.str(), "");
+}
+
+TEST(Cli, LocusPrintsProgressOnStderrUnlessQuiet) {
+  const std::string args = "locus --waypoints 24 --steps 60";
+  const Outcome quiet = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
+                                                         " " + args + " --quiet 2>&1");
+  const Outcome shown = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
+                                                         " " + args + " 2>&1 >/dev/null");  // stderr only
+  const Outcome out = run(args + " --quiet");
+  ASSERT_EQ(quiet.status, 0) << quiet.out;
+  ASSERT_EQ(shown.status, 0) << shown.out;
+  EXPECT_EQ(quiet.out, out.out);  // --quiet: nothing on stderr
+  EXPECT_NE(shown.out.find("oilc locus:   3.3% (2/60)"), std::string::npos) << shown.out;
+  EXPECT_NE(shown.out.find("oilc locus: done, 60 in"), std::string::npos) << shown.out;
+  const Outcome bad = run_env("OILC_PROGRESS_AFTER=-1 ", args);
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_EQ(bad.out.rfind("oilc: OILC_PROGRESS_AFTER:", 0), 0u) << bad.out;
+}
+
 // check and tune take the plant flags; a flag replaces the gains file's key and shows in the
 // JSON's model object.
 TEST(Cli, CheckAndTuneTakeThePlantFlags) {
