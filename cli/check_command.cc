@@ -4,6 +4,7 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "reports/gain_check_output.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 

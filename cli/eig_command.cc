@@ -4,6 +4,7 @@
 #include "cli/model_options.h"
 #include "reports/analysis_output.h"
 #include "reports/noise_output.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 

@@ -9,28 +9,9 @@
 #include "model/errors.h"
 #include "reports/sweep_output.h"
 #include "sweeps/locus.h"
-#include "sweeps/progress.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
-namespace {
-
-// Each step: a spectrum at the step's value and the assignment of its eigenvalues to the
-// branches (about 10 b^2 for b branches); the branches are held in memory (16 bytes per
-// eigenvalue and step) and, with --output, written as one CSV row of about 90 bytes each.
-WorkEstimate locus_cost(const LocusSpec& s, bool output) {
-  const WorkEstimate each = spectrum_cost(s.base, s.method);
-  const double branches = static_cast<double>(iteration_matrix_dimension(s.base));
-  const double steps = std::max(s.steps, 0);
-  WorkEstimate e;
-  e.flops = steps * (each.flops + 10.0 * branches * branches);
-  e.memory_bytes = each.memory_bytes + steps * branches * 16.0;
-  e.output_bytes = output ? steps * branches * 90.0 : 0.0;
-  e.route = std::to_string(s.steps) + " steps of " + each.route + ", " +
-            std::to_string(static_cast<long>(branches)) + " branches";
-  return e;
-}
-
-}  // namespace
 
 Action add_locus(CLI::App& app) {
   struct Opts {

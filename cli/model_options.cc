@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
-#include "sweeps/progress.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 
@@ -214,41 +214,6 @@ InputError as_typed(const InputError& e, const CLI::App* command,
 void add_force_option(CLI::App& app, bool& force) {
   app.add_flag("--force", force,
                "run work estimated beyond the time, memory or output limits (see docs/configuration.md)");
-}
-
-void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,
-                               const std::string& parameter, bool force, const std::string& label,
-                               const std::string& hint) {
-  validate(m);
-  const WorkLimits limits = work_limits();
-  const WorkEstimate values = spectrum_cost(m, method, false);
-  std::ostream quiet(nullptr);  // the intermediate check below prints nothing
-  const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
-    try {
-      require_feasible(e, parameter, force, log, label, limits);
-    } catch (const WorkLimitError& err) {
-      if (hint.empty()) throw;
-      throw WorkLimitError(parameter,
-                           std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
-    }
-  };
-  if (!norms) return refuse_with_hint(values);
-  const WorkEstimate worst = spectrum_cost(m, method, true, max_power);
-  if (worst.seconds() <= limits.seconds && worst.memory_bytes <= limits.memory_bytes) {
-    return refuse_with_hint(values);  // within the limits even at max_power: say what is certain
-  }
-  if (force) return refuse_with_hint(worst);
-  // rho for the estimate costs the eigenvalues once more: only when that is cheap.
-  if (values.seconds() > 0.1 * limits.seconds) return refuse_with_hint(worst);
-  refuse_with_hint(values, quiet);
-  const double rho = spectral_radius_of(m, method);
-  int powers = max_power;
-  if (rho < 1.0 && rho > 0.0) {
-    powers = static_cast<int>(std::min<double>(max_power, std::ceil(std::log(1e-6) / std::log(rho)) + 10.0));
-  } else if (rho == 0.0) {
-    powers = std::min(max_power, 10);
-  }
-  refuse_with_hint(spectrum_cost(m, method, true, powers));
 }
 
 std::pair<double, double> parse_range(const std::string& name, const std::string& text) {

@@ -78,18 +78,8 @@ auto with_flag_names(const std::map<std::string, std::string>& renamed, F&& work
     throw as_typed(e, nullptr, renamed);
   }
 }
-/// --force: run work estimated beyond the time, memory or output limits (sweeps/progress.h).
+/// --force: run work estimated beyond the time, memory or output limits (sweeps/work_cost.h).
 void add_force_option(CLI::App& app, bool& force);
-/// Before one spectrum of `m`: refuses it by `parameter` when its estimate is over the limits
-/// (unless `force`). With `norms` the transient-peak search counts the powers it will take
-/// from rho (the search stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most
-/// `max_power`): the worst case of max_power
-/// powers would refuse most large matrices whose powers decay in a few steps. rho is computed
-/// for this only when the worst case is over the limits and the eigenvalues take under a tenth
-/// of the time limit.
-void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,
-                               const std::string& parameter, bool force, const std::string& label,
-                               const std::string& hint = "");
 /// "FROM:TO" as two reals; InputError naming `name` otherwise.
 std::pair<double, double> parse_range(const std::string& name, const std::string& text);
 

@@ -9,25 +9,10 @@
 #include "model/parameters.h"
 #include "reports/sweep_output.h"
 #include "sweeps/grid.h"
-#include "sweeps/progress.h"
 #include "sweeps/region.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
-namespace {
-
-// A spectral radius per (k_f, k_l) cell (over the box's quick grid, up to quick_grid^4 plants,
-// with --robust), held as 8 bytes and written as a CSV row of about 80 bytes.
-WorkEstimate region_cost(const RegionSpec& s, bool output) {
-  const double cells = static_cast<double>(parse_values("--kf", s.kf).values.size()) *
-                       static_cast<double>(parse_values("--kl", s.kl).values.size());
-  const double plants = s.box ? std::pow(static_cast<double>(s.robust.quick_grid), 4.0) : 1.0;
-  WorkEstimate e = repeated(spectrum_cost(s.base), cells * plants);
-  e.memory_bytes += 8.0 * cells;
-  e.output_bytes = output ? 80.0 * cells : 0.0;
-  return e;
-}
-
-}  // namespace
 
 Action add_region(CLI::App& app) {
   struct Opts {

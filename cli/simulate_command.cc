@@ -6,34 +6,9 @@
 #include "io/atomic_file.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
-#include "sweeps/progress.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
-namespace {
-
-// Each control step of sim.dt costs about kFlopsPerStep (0.15 s for the 240 000 steps of
-// `oilc simulate --set walk.iterations=100` on the machine this was written on); a recorded
-// sample is held as about 250 bytes and written as a CSV row of about 310.
-constexpr double kFlopsPerStep = 1e3;
-
-WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt) {
-  const WalkParameters& w = c.walk;
-  const double seconds =
-      w.start_transfer + w.iterations * 2.0 * (w.single_support + w.double_support) + w.stand_hold;
-  const double steps = seconds / c.dt_s;
-  const double samples = opt.record_trajectory ? steps / opt.trajectory_decimation : 0.0;
-  WorkEstimate e;
-  e.flops = steps * kFlopsPerStep;
-  e.memory_bytes = 250.0 * samples;
-  e.output_bytes = 310.0 * samples;
-  std::ostringstream os;
-  os.precision(3);
-  os << steps << " control steps of " << c.dt_s << " s";
-  e.route = os.str();
-  return e;
-}
-
-}  // namespace
 
 Action add_simulate(CLI::App& app) {
   struct Opts {

@@ -4,28 +4,10 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "sweeps/grid.h"
-#include "sweeps/progress.h"
 #include "sweeps/sweep.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
-namespace {
-
-// Every configuration of the shard costs at most a spectrum at the grid's largest n (with the
-// norms when asked) and writes a row of about 200 bytes, or one of about 250 bytes per
-// eigenvalue with --eigenvalues. One core is assumed (the threads divide the time).
-WorkEstimate sweep_cost(const SweepSpec& s) {
-  const Grid grid = sweep_grid(s);
-  IterationModel m = s.base;
-  const auto& n = grid.axes().front().values;
-  m.n = static_cast<int>(*std::max_element(n.begin(), n.end()));
-  const ShardRange range = shard_range(grid.size(), s.shard_index, s.shard_count);
-  const double configurations = static_cast<double>(range.end - range.begin);
-  WorkEstimate e = repeated(spectrum_cost(m, s.method, s.norms, s.max_power), configurations);
-  e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
-  return e;
-}
-
-}  // namespace
 
 Action add_sweep(CLI::App& app) {
   struct Opts {

@@ -10,7 +10,7 @@
 #include "cli/model_options.h"
 #include "reports/gain_check_output.h"
 #include "sweeps/grid.h"
-#include "sweeps/progress.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 namespace {

@@ -2,6 +2,7 @@ add_library(oilc_sweeps
   threads.cc
   grid.cc
   progress.cc
+  work_cost.cc
   sweep.cc
   merge.cc
   boundary.cc

@@ -21,6 +21,7 @@
 #include "bench/bench.h"
 #include "model/errors.h"
 #include "sweeps/progress.h"
+#include "sweeps/work_cost.h"
 #include "tests/test_support.h"
 
 namespace {

@@ -1,0 +1,233 @@
+#include "sweeps/work_cost.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+
+#include "sweeps/grid.h"
+
+namespace oilc {
+namespace {
+
+std::string human_seconds(double s) {
+  std::ostringstream os;
+  os.precision(2);
+  if (s < 120)
+    os << s << " s";
+  else if (s < 7200)
+    os << s / 60 << " min";
+  else if (s < 48 * 3600)
+    os << s / 3600 << " h";
+  else
+    os << s / 86400 << " days";
+  return os.str();
+}
+
+std::string human_bytes(double b) {
+  std::ostringstream os;
+  os.precision(3);
+  if (b < 1024.0 * 1024)
+    os << b / 1024 << " KiB";
+  else if (b < 1024.0 * 1024 * 1024)
+    os << b / (1024.0 * 1024) << " MiB";
+  else
+    os << b / (1024.0 * 1024 * 1024) << " GiB";
+  return os.str();
+}
+
+double env_limit(const char* name, double fallback) {
+  const char* text = std::getenv(name);
+  if (text == nullptr || *text == '\0') return fallback;
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if (end == text || *end != '\0' || !std::isfinite(v) || !(v > 0.0)) {
+    throw InputError(name, std::string("must be a positive number, got '") + text + "'");
+  }
+  return v;
+}
+
+}  // namespace
+
+// The route is spectrum_route(), the choice of analyse_spectrum (analysis/iteration_model.cc): the dense route
+// for SS/DS-varying k_f, the printed terminal, and a turning plane with per-axis gains or a
+// plant that is not the model; a polynomial route otherwise. A wrong guess only makes the
+// estimate wrong, never a result.
+WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool norms, int max_power) {
+  WorkEstimate e;
+  const double n = static_cast<double>(std::max(m.n, 1));
+  const double d = static_cast<double>(iteration_matrix_dimension(m));
+  const SpectrumRoute path = spectrum_route(m, method);
+  // Two decoupled axes (a plane without turning) are two matrices of half the dimension.
+  const bool two_axes = m.needs_plane() && m.turn_angle == 0.0;
+  const double block = two_axes ? d / 2.0 : d;
+  const double blocks = two_axes ? 2.0 : 1.0;
+  std::ostringstream route;
+  if (path == SpectrumRoute::kDense) {
+    e.flops = blocks * 10.0 * block * block * block;
+    e.memory_bytes = dense_route_memory_bytes(static_cast<long>(block));
+    route << "dense " << static_cast<long>(block) << " x " << static_cast<long>(block)
+          << (two_axes ? ", two axes" : "");
+  } else if (path == SpectrumRoute::kArnoldi) {
+    // Two runs (analysis/arnoldi.h) of a few hundred operator products each; a product
+    // propagates every coordinate through n step maps of (states per waypoint)^2 work.
+    const double per_waypoint = d / n;
+    e.flops = kArnoldiProducts * 2.0 * d * per_waypoint * per_waypoint;
+    e.memory_bytes = 8.0 * d * kArnoldiSubspace;
+    route << "matrix-free Arnoldi, dimension " << static_cast<long>(d);
+  } else {
+    e.flops = blocks * kPolynomialFlopsPerWaypoint * n;
+    e.memory_bytes = 64.0 * n * blocks;
+    route << "polynomial, n = " << m.n;
+  }
+  if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to
+                                                   // max_power products and SVDs
+    e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0));
+    e.memory_bytes = std::max(e.memory_bytes, 4.0 * 8.0 * d * d);
+    route << " + ||A||_2 and up to " << max_power << " powers of the " << static_cast<long>(d) << " x "
+          << static_cast<long>(d) << " matrix";
+  }
+  e.route = route.str();
+  return e;
+}
+
+WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds) {
+  WorkEstimate e = each;
+  e.flops *= count;
+  e.output_bytes *= count;
+  if (memory_adds) e.memory_bytes *= count;
+  std::ostringstream os;
+  os.precision(6);
+  os << count << " x (" << each.route << ")";
+  e.route = os.str();
+  return e;
+}
+
+WorkLimits work_limits() {
+  WorkLimits l;
+  const long pages = ::sysconf(_SC_PHYS_PAGES), page = ::sysconf(_SC_PAGE_SIZE);
+  if (pages > 0 && page > 0)
+    l.memory_bytes = std::min(l.memory_bytes, 0.5 * static_cast<double>(pages) * page);
+  l.seconds = env_limit("OILC_LIMIT_SECONDS", l.seconds);
+  l.memory_bytes = env_limit("OILC_LIMIT_MEMORY_BYTES", l.memory_bytes);
+  l.output_bytes = env_limit("OILC_LIMIT_OUTPUT_BYTES", l.output_bytes);
+  return l;
+}
+
+void require_feasible(const WorkEstimate& e, const std::string& parameter, bool force, std::ostream& log,
+                      const std::string& label, const WorkLimits& limits) {
+  std::string over;
+  if (e.seconds() > limits.seconds) {
+    over = "about " + human_seconds(e.seconds()) + " of arithmetic, more than the limit of " +
+           human_seconds(limits.seconds);
+  } else if (e.memory_bytes > limits.memory_bytes) {
+    over = "about " + human_bytes(e.memory_bytes) + " of memory, more than the limit of " +
+           human_bytes(limits.memory_bytes);
+  } else if (e.output_bytes > limits.output_bytes) {
+    over = "about " + human_bytes(e.output_bytes) + " of output, more than the limit of " +
+           human_bytes(limits.output_bytes);
+  }
+  if (!over.empty() && !force) {
+    throw WorkLimitError(parameter,
+                         "this needs " + over + " (estimated from " + e.route + "); --force runs it anyway");
+  }
+  if (!over.empty() || e.seconds() > kEstimateShownAbove) {
+    log << label << ": estimated " << human_seconds(e.seconds()) << ", " << human_bytes(e.memory_bytes)
+        << " of memory"
+        << (e.output_bytes > 0 ? ", " + human_bytes(e.output_bytes) + " of output" : std::string()) << " ("
+        << e.route << ")" << (over.empty() ? "" : "; over the limit, run because of --force") << "\n"
+        << std::flush;
+  }
+}
+
+void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,
+                               const std::string& parameter, bool force, const std::string& label,
+                               const std::string& hint) {
+  validate(m);
+  const WorkLimits limits = work_limits();
+  const WorkEstimate values = spectrum_cost(m, method, false);
+  std::ostream quiet(nullptr);  // the intermediate check below prints nothing
+  const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
+    try {
+      require_feasible(e, parameter, force, log, label, limits);
+    } catch (const WorkLimitError& err) {
+      if (hint.empty()) throw;
+      throw WorkLimitError(parameter,
+                           std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
+    }
+  };
+  if (!norms) return refuse_with_hint(values);
+  const WorkEstimate worst = spectrum_cost(m, method, true, max_power);
+  if (worst.seconds() <= limits.seconds && worst.memory_bytes <= limits.memory_bytes) {
+    return refuse_with_hint(values);  // within the limits even at max_power: say what is certain
+  }
+  if (force) return refuse_with_hint(worst);
+  // rho for the estimate costs the eigenvalues once more: only when that is cheap.
+  if (values.seconds() > 0.1 * limits.seconds) return refuse_with_hint(worst);
+  refuse_with_hint(values, quiet);
+  const double rho = spectral_radius_of(m, method);
+  int powers = max_power;
+  if (rho < 1.0 && rho > 0.0) {
+    powers = static_cast<int>(std::min<double>(max_power, std::ceil(std::log(1e-6) / std::log(rho)) + 10.0));
+  } else if (rho == 0.0) {
+    powers = std::min(max_power, 10);
+  }
+  refuse_with_hint(spectrum_cost(m, method, true, powers));
+}
+
+WorkEstimate sweep_cost(const SweepSpec& s) {
+  const Grid grid = sweep_grid(s);
+  IterationModel m = s.base;
+  const auto& n = grid.axes().front().values;
+  m.n = static_cast<int>(*std::max_element(n.begin(), n.end()));
+  const ShardRange range = shard_range(grid.size(), s.shard_index, s.shard_count);
+  const double configurations = static_cast<double>(range.end - range.begin);
+  WorkEstimate e = repeated(spectrum_cost(m, s.method, s.norms, s.max_power), configurations);
+  e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
+  return e;
+}
+
+WorkEstimate region_cost(const RegionSpec& s, bool output) {
+  const double cells = static_cast<double>(parse_values("--kf", s.kf).values.size()) *
+                       static_cast<double>(parse_values("--kl", s.kl).values.size());
+  const double plants = s.box ? std::pow(static_cast<double>(s.robust.quick_grid), 4.0) : 1.0;
+  WorkEstimate e = repeated(spectrum_cost(s.base), cells * plants);
+  e.memory_bytes += 8.0 * cells;
+  e.output_bytes = output ? 80.0 * cells : 0.0;
+  return e;
+}
+
+WorkEstimate locus_cost(const LocusSpec& s, bool output) {
+  const WorkEstimate each = spectrum_cost(s.base, s.method);
+  const double branches = static_cast<double>(iteration_matrix_dimension(s.base));
+  const double steps = std::max(s.steps, 0);
+  WorkEstimate e;
+  e.flops = steps * (each.flops + 10.0 * branches * branches);
+  e.memory_bytes = each.memory_bytes + steps * branches * 16.0;
+  e.output_bytes = output ? steps * branches * 90.0 : 0.0;
+  e.route = std::to_string(s.steps) + " steps of " + each.route + ", " +
+            std::to_string(static_cast<long>(branches)) + " branches";
+  return e;
+}
+
+WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt) {
+  const WalkParameters& w = c.walk;
+  const double seconds =
+      w.start_transfer + w.iterations * 2.0 * (w.single_support + w.double_support) + w.stand_hold;
+  const double steps = seconds / c.dt_s;
+  const double samples = opt.record_trajectory ? steps / opt.trajectory_decimation : 0.0;
+  WorkEstimate e;
+  e.flops = steps * kFlopsPerSimulationStep;
+  e.memory_bytes = 250.0 * samples;
+  e.output_bytes = 310.0 * samples;
+  std::ostringstream os;
+  os.precision(3);
+  os << steps << " control steps of " << c.dt_s << " s";
+  e.route = os.str();
+  return e;
+}
+
+}  // namespace oilc

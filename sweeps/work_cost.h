@@ -1,0 +1,102 @@
+#pragma once
+// What long work will cost, before it starts, and the limits that refuse it.
+#include <ostream>
+#include <string>
+
+#include "analysis/iteration_model.h"
+#include "model/errors.h"
+#include "model/simulator.h"
+#include "sweeps/locus.h"
+#include "sweeps/region.h"
+#include "sweeps/sweep.h"
+
+namespace oilc {
+
+// From a model of the arithmetic, not from timing: the floating-point operations of the route
+// a command takes (dense: Hessenberg reduction and Francis QR, about 10 d^3 for the
+// eigenvalues of a d x d matrix, Golub & Van Loan; a singular value decomposition about 4 d^3;
+// a product 2 d^3; the polynomial routes about kPolynomialFlopsPerWaypoint per waypoint), at an
+// assumed rate of kAssumedFlopRate, the memory held and the bytes written. docs/configuration.md
+// ("Long work") states the limits and how `--force` overrides them.
+
+inline constexpr double kArnoldiProducts = 600.0; /**< operator products of the two Arnoldi runs */
+inline constexpr double kArnoldiSubspace = 40.0;  /**< Krylov vectors held */
+inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conservative */
+/// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
+/// on the 2-core machine this was written on (about 1e3 at the assumed rate).
+inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
+
+/// Work refused for its estimated cost: not a malformed value but a resource limit, of the same
+/// family as a matrix too large for the dense route (exit status 2, `--force` overrides it).
+class WorkLimitError : public ResourceLimitError {
+ public:
+  using ResourceLimitError::ResourceLimitError;
+};
+
+/// Estimates above this many seconds are printed before the work starts.
+inline constexpr double kEstimateShownAbove = 10.0;
+
+struct WorkEstimate {
+  double flops = 0.0;
+  double memory_bytes = 0.0; /**< held at once */
+  double output_bytes = 0.0; /**< written */
+  std::string route;         /**< what was counted, e.g. "dense 241 x 241" */
+  double seconds() const { return flops / kAssumedFlopRate; }
+};
+
+/// The cost of one spectrum of `m` by `method` (with ||A||_2 and up to `max_power` powers for
+/// the transient peak when `norms`).
+WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto,
+                           bool norms = false, int max_power = 400);
+
+/// `count` times `each` (memory: one at a time unless `memory_adds`).
+WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds = false);
+
+struct WorkLimits {
+  double seconds = 120.0;
+  double memory_bytes = 4.0 * 1024 * 1024 * 1024; /**< or half the machine's memory if less */
+  double output_bytes = 2.0 * 1024 * 1024 * 1024;
+};
+/// The default limits; the environment variables OILC_LIMIT_SECONDS, OILC_LIMIT_MEMORY_BYTES and
+/// OILC_LIMIT_OUTPUT_BYTES replace them (positive numbers; for tests and batch machines).
+WorkLimits work_limits();
+
+/// Before long work: refuses it (WorkLimitError naming `parameter`, the estimate and the limit it
+/// exceeds, and that --force overrides) unless `force`; prints the estimate on `log` when it
+/// is above kEstimateShownAbove, so that the user knows what to expect.
+void require_feasible(const WorkEstimate& e, const std::string& parameter, bool force, std::ostream& log,
+                      const std::string& label, const WorkLimits& limits = work_limits());
+
+/// With `norms` the transient-peak search counts the powers it will take from rho (the search
+/// stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most `max_power`): the worst
+/// case of max_power powers would refuse most large matrices whose powers decay in a few steps.
+/// rho is computed for this only when the worst case is over the limits and the eigenvalues take
+/// under a tenth of the time limit. `hint` (e.g. a faster route) is appended to a refusal.
+void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,
+                               const std::string& parameter, bool force, const std::string& label,
+                               const std::string& hint = "");
+
+// ---- The cost models of the commands' long work.
+
+/// A sweep shard: at most a spectrum at the grid's largest n (with the norms when asked) per
+/// configuration, and a row of about 200 bytes, or about 250 bytes per eigenvalue with
+/// eigenvalues. One core is assumed (the threads divide the time).
+WorkEstimate sweep_cost(const SweepSpec& s);
+
+/// A spectral radius per (k_f, k_l) cell (over the box's quick grid, up to quick_grid^4 plants,
+/// with a box), held as 8 bytes and written as a CSV row of about 80 bytes when `output`.
+WorkEstimate region_cost(const RegionSpec& s, bool output);
+
+/// Each step: a spectrum at the step's value and the assignment of its eigenvalues to the
+/// branches (about 10 b^2 for b branches); the branches are held in memory (16 bytes per
+/// eigenvalue and step) and, when `output`, written as CSV rows of about 90 bytes each.
+WorkEstimate locus_cost(const LocusSpec& s, bool output);
+
+/// Each control step of sim.dt costs about kFlopsPerSimulationStep; a recorded sample is held
+/// as about 250 bytes and written as a CSV row of about 310.
+WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt);
+/// 0.15 s for the 240 000 steps of `oilc simulate --set walk.iterations=100` on the machine
+/// this was written on.
+inline constexpr double kFlopsPerSimulationStep = 1e3;
+
+}  // namespace oilc
