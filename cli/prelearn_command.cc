@@ -32,19 +32,22 @@ void apply(const WalkOptions& o, ParameterSet& p) {
 Action add_prelearn(CLI::App& app) {
   struct Opts {
     WalkOptions walk;
-    std::string output, database, axes;
+    std::string output, database, axes, samples;
     int extract = 1, threads = 0;
     bool quiet = false, json = false;
   };
   auto o = std::make_shared<Opts>();
   app.require_subcommand(1);
-  CLI::App* build =
-      app.add_subcommand("build", "walk Table A.2's samples with the learner and store Delta V (3.4)");
+  CLI::App* build = app.add_subcommand(
+      "build", "walk the sample set (Table A.2 unless --samples) with the learner and store Delta V (3.4)");
   add_walk_options(*build, o->walk);
   build->add_option("--output", o->output, "the database (JSON, docs/prelearning.md)")->required();
   build->add_option("--axes", o->axes,
                     "parameter vector theta as comma-separated configuration keys "
                     "(default walk.t_ss,walk.t_ds,walk.step_length,walk.step_lateral,walk.turn_angle)");
+  build->add_option("--samples", o->samples,
+                    "YAML sample set: samples: [{label: NAME, KEY: VALUE, ...}, ...] (default: Table A.2; "
+                    "docs/prelearning.md)");
   build
       ->add_option("--extract-iteration", o->extract,
                    "take Delta V at the start of this iteration (thesis: 1)")
@@ -69,6 +72,7 @@ Action add_prelearn(CLI::App& app) {
       apply(o->walk, p);
       spec.conditions = p;
       if (!o->axes.empty()) spec.axes = split_prelearn_axes(o->axes);
+      if (!o->samples.empty()) spec.samples = read_prelearn_samples(o->samples, "--samples");
       spec.extract_iteration = o->extract;
       spec.threads = o->threads;
       spec.progress = !o->quiet;

@@ -22,7 +22,8 @@ foreach(module IN LISTS OILC_EXPORTED_MODULES)
   install(EXPORT oilc-${module} NAMESPACE oilc:: FILE oilc-${module}-targets.cmake
           DESTINATION ${OILC_INSTALL_CMAKEDIR} COMPONENT dev)
   install(DIRECTORY ${CMAKE_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc/${module}
-          COMPONENT dev FILES_MATCHING PATTERN "*.h")
+          COMPONENT dev FILES_MATCHING PATTERN "*.h"
+          PATTERN "yaml_document.h" EXCLUDE)  # internal: yaml-cpp is private to oilc::model
 endforeach()
 install(FILES ${CMAKE_BINARY_DIR}/generated/oilc_version.h ${CMAKE_SOURCE_DIR}/include/oilc/oilc.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc COMPONENT dev)

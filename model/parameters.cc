@@ -13,6 +13,7 @@
 #include "model/errors.h"
 #include "model/limits.h"
 #include "model/prelearn_config.h"
+#include "model/yaml_document.h"
 
 namespace oilc {
 namespace {
@@ -258,73 +259,15 @@ void ParameterSet::set_assignment(const std::string& assignment) {
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 
-namespace {
-// The file's assignments in file order, each key once.
-using Assignments = std::vector<std::pair<std::string, std::string>>;
-
-// Errors of the file's top level name `option`; inside a key, the key.
-void flatten(const YAML::Node& node, const std::string& prefix, Assignments& out, const std::string& path,
-             const std::string& option) {
-  if (node.IsMap()) {
-    for (const auto& kv : node) {
-      if (!kv.first.IsScalar()) {
-        throw InputError(prefix.empty() ? option : prefix,
-                         "a key in '" + path + "' is not a plain name (a sequence or map used as a key)");
-      }
-      const std::string name = kv.first.Scalar();
-      // `measurement: {type: dcm-model, noise_position: ...}` sets `measurement` itself.
-      const std::string key = name == "type" && !prefix.empty() ? prefix
-                              : prefix.empty()                  ? name
-                                                                : prefix + "." + name;
-      flatten(kv.second, key, out, path, option);
-    }
-    return;
-  }
-  std::string value;
-  if (node.IsScalar()) {
-    value = node.Scalar();
-  } else if (node.IsSequence() && node.size() == 2 && node[0].IsScalar() && node[1].IsScalar()) {
-    value = node[0].Scalar() + "," + node[1].Scalar();  // [lo, hi]
-  } else {
-    throw InputError(prefix.empty() ? option : prefix, "expected a value or a map in " + path);
-  }
-  for (const auto& [k, v] : out) {
-    if (k == prefix) {
-      throw InputError(prefix, "is given more than once in " + path +
-                                   " (a repeated key, or a nested and a dotted spelling of it)");
-    }
-  }
-  out.emplace_back(prefix, value);
-}
-}  // namespace
-
 void ParameterSet::load_yaml(const std::string& path, const std::string& option, bool empty_ok) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(option, "'" + path + "' is a directory, not a YAML file");
-  }
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  if (file) text << file.rdbuf();
-  if (!file || file.bad()) throw InputError(option, "cannot read '" + path + "'");
-  std::vector<YAML::Node> documents;
-  try {
-    documents = YAML::LoadAll(text.str());
-  } catch (const YAML::Exception& e) {
-    throw InputError(option, "malformed YAML in '" + path + "': " + e.what());
-  }
-  if (documents.size() > 1) {
-    throw InputError(option, "'" + path + "' holds " + std::to_string(documents.size()) +
-                                 " YAML documents; it must hold one");
-  }
-  const YAML::Node root = documents.empty() ? YAML::Node() : documents.front();
+  const YAML::Node root = read_yaml_document(path, option);
   if (root.IsNull()) {
     if (!empty_ok) throw InputError(option, "'" + path + "' is empty; it must hold a map of keys");
     return;  // no keys: every default
   }
   if (!root.IsMap()) throw InputError(option, "'" + path + "' must hold a map of keys");
-  Assignments assignments;
-  flatten(root, "", assignments, path, option);
+  YamlAssignments assignments;
+  flatten_yaml_keys(root, "", assignments, path, option);
   for (const auto& [key, value] : assignments) {
     // `walk: {t_ss: {a: 1}}` gives walk.t_ss.a: a map where walk.t_ss wants a value.
     for (auto dot = key.rfind('.'); dot != std::string::npos && dot > 0; dot = key.rfind('.', dot - 1)) {

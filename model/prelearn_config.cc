@@ -1,8 +1,62 @@
 #include "model/prelearn_config.h"
 
 #include "model/errors.h"
+#include "model/yaml_document.h"
 
 namespace oilc {
+
+std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option) {
+  const YAML::Node root = read_yaml_document(path, option);
+  const std::string file = "'" + path + "': ";
+  if (!root.IsMap() || root.size() != 1 || !root["samples"]) {
+    throw InputError(option, file + "must hold a map with the one key 'samples' (a list of walks)");
+  }
+  const YAML::Node list = root["samples"];
+  if (!list.IsSequence() || list.size() == 0) {
+    throw InputError(option, file + "'samples' must be a non-empty list of walks");
+  }
+  std::vector<PrelearnSampleSpec> out;
+  ParameterSet check;  // every value against its key's range
+  for (size_t i = 0; i < list.size(); ++i) {
+    const std::string where = file + "samples[" + std::to_string(i) + "]";
+    const YAML::Node entry = list[i];
+    if (!entry.IsMap()) throw InputError(option, where + " must be a map (label and configuration keys)");
+    PrelearnSampleSpec sample;
+    YamlAssignments keys;
+    for (const auto& kv : entry) {
+      if (kv.first.IsScalar() && kv.first.Scalar() == "label") {
+        if (!kv.second.IsScalar() || kv.second.Scalar().empty()) {
+          throw InputError(option, where + ".label must be a non-empty name");
+        }
+        sample.label = kv.second.Scalar();
+        continue;
+      }
+      YAML::Node one;
+      one[kv.first] = kv.second;
+      try {
+        flatten_yaml_keys(one, "", keys, path, option);
+      } catch (const InputError& e) {
+        throw InputError(option, where + ": " + e.what());
+      }
+    }
+    if (sample.label.empty()) throw InputError(option, where + " has no label");
+    for (const PrelearnSampleSpec& other : out) {
+      if (other.label == sample.label) {
+        throw InputError(option, where + ".label '" + sample.label + "' is given twice");
+      }
+    }
+    for (const auto& [key, value] : keys) {
+      try {
+        check.set(key, value);
+      } catch (const InputError& e) {
+        throw InputError(option, where + " ('" + sample.label + "'): " + e.what());
+      }
+      sample.settings.emplace_back(key, value);
+    }
+    out.push_back(std::move(sample));
+  }
+  return out;
+}
 
 PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, const std::string& path,
                              const std::string& option) {

@@ -2,12 +2,26 @@
 // The configuration keys ilc.prelearn* of `oilc simulate` on top of model/prelearn.h: theta* of
 // the walk a ParameterSet describes, and Delta V(theta*) for (3.11) (docs/prelearning.md).
 #include <Eigen/Core>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "model/parameters.h"
 #include "model/prelearn.h"
 
 namespace oilc {
+
+/// One walk of the sample set: configuration keys set on top of the build's conditions.
+struct PrelearnSampleSpec {
+  std::string label;
+  std::vector<std::pair<std::string, std::string>> settings;
+};
+
+/// A sample set from YAML (`oilc prelearn build --samples`, docs/prelearning.md): a map with the one
+/// key `samples`, a non-empty list of maps, each a unique non-empty `label` and configuration keys
+/// (nested or dotted, as in a configuration file), each checked against its range. InputError naming
+/// `option`, the file, the sample and the key otherwise.
+std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option);
 
 /// The query for the walk of `p` (theta* on the database's axes, the walk's timing, the keys
 /// ilc.prelearn_k / _distance / _resampling). InputError naming `option` and the file when an axis

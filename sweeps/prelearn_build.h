@@ -8,14 +8,9 @@
 
 #include "model/parameters.h"
 #include "model/prelearn.h"
+#include "model/prelearn_config.h"
 
 namespace oilc {
-
-/// One walk of the sample set: configuration keys set on top of the build's conditions.
-struct PrelearnSampleSpec {
-  std::string label;
-  std::vector<std::pair<std::string, std::string>> settings;
-};
 
 /// Table A.2: sagittal straight walking d_sa in {-10, 15} cm, lateral straight walking d_la in
 /// {-8, 8} cm, circle walking Delta alpha in {-10, 10} deg (with 15 cm steps: a toolkit choice,

@@ -53,4 +53,5 @@ oilc_test(arnoldi_test arnoldi_test.cc LIBS oilc_analysis)
 oilc_test(warm_start_test warm_start_test.cc LIBS oilc_analysis)
 oilc_test(prelearn_test prelearn_test.cc LIBS oilc_reports)
 add_dependencies(prelearn_test oilc)  # runs the binary beside the tests' folder
+target_compile_definitions(prelearn_test PRIVATE OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel

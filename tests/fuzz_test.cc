@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <random>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -22,6 +23,7 @@
 #include "analysis/log_fit.h"
 #include "model/errors.h"
 #include "model/parameters.h"
+#include "model/prelearn_config.h"
 #include "sweeps/grid.h"
 #include "sweeps/sweep.h"
 #include "tests/test_support.h"
@@ -251,6 +253,47 @@ TEST(Fuzz, TheYamlLoaderAcceptsInRangeValuesOrRefusesWithAnInputError) {
       }
       if (::testing::Test::HasFatalFailure()) return;
     }
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+}
+
+// A valid sample set (oilc prelearn build --samples), as lines, to mutate.
+const std::vector<std::string> kSampleLines = {"samples:",
+                                               "  - label: a",
+                                               "    walk: {t_ss: 0.8, step_length: 0.1}",
+                                               "  - label: b",
+                                               "    walk.t_ss: 0.9",
+                                               "    disturbance:",
+                                               "      force_lateral: 10"};
+
+TEST(Fuzz, TheSampleSetLoaderGivesLabelledInRangeWalksOrRefusesByTheOption) {
+  ScratchDir dir("fuzz_samples");
+  const std::string path = dir / "s.yaml";
+  std::mt19937_64 rng(seed() + 7);
+  long accepted = 0, refused = 0;
+  for (long k = 0; k < 600 * scale(); ++k) {
+    const std::string text = mutate_yaml(rng, kSampleLines);
+    std::ofstream(path, std::ios::binary) << text;
+    try {
+      const auto samples = oilc::read_prelearn_samples(path, "--samples");
+      ASSERT_FALSE(samples.empty()) << text;
+      std::set<std::string> labels;
+      for (const auto& sample : samples) {
+        EXPECT_FALSE(sample.label.empty()) << text;
+        EXPECT_TRUE(labels.insert(sample.label).second) << "label twice in\n" << text;
+        oilc::ParameterSet p;  // every accepted setting is a key in its range
+        for (const auto& [key, value] : sample.settings) p.set(key, value);
+        expect_in_range(p, text);
+      }
+      ++accepted;
+    } catch (const InputError& e) {
+      ++refused;
+      EXPECT_EQ(e.parameter(), "--samples") << text;
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "not an InputError: " << e.what() << "\nfrom\n" << text;
+    }
+    if (::testing::Test::HasFatalFailure()) return;
   }
   EXPECT_GT(accepted, 0);
   EXPECT_GT(refused, 0);

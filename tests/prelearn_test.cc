@@ -514,5 +514,100 @@ TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
   EXPECT_EQ(slurp(dir / "db.json"), "previous");
 }
 
+// A sample set from a file: Table A.2 written out builds the default database byte for byte, a
+// user's own walks build theirs, and a bad file is refused naming --samples, the file and the walk.
+TEST(PrelearnSamples, TableA2AsAFileIsTheDefaultSet) {
+  const std::string file = std::string(OILC_SOURCE_DIR) + "/examples/prelearn_samples_table_a2.yaml";
+  const std::vector<PrelearnSampleSpec> read = read_prelearn_samples(file, "--samples");
+  const std::vector<PrelearnSampleSpec> table = thesis_prelearn_samples();
+  ASSERT_EQ(read.size(), table.size());
+  for (size_t i = 0; i < read.size(); ++i) {
+    EXPECT_EQ(read[i].label, table[i].label) << i;
+    EXPECT_EQ(read[i].settings, table[i].settings) << i;
+  }
+  ScratchDir dir("prelearn_samples_a2");
+  const std::string err = dir / "err.txt";
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --output " + (dir / "default.json"), err).status, 0);
+  ASSERT_EQ(
+      oilc_cli("prelearn build --quiet --samples " + file + " --output " + (dir / "file.json"), err).status,
+      0);
+  EXPECT_EQ(slurp(dir / "default.json"), slurp(dir / "file.json"));
+}
+
+TEST(PrelearnSamples, AUsersOwnWalksBuildTheirDatabase) {
+  ScratchDir dir("prelearn_samples_own");
+  const std::string err = dir / "err.txt";
+  std::ofstream(dir / "own.yaml") << "samples:\n"
+                                     "  - label: short steps\n"
+                                     "    walk: {t_ss: 0.7, step_length: 0.05}\n"
+                                     "  - label: long steps\n"
+                                     "    walk.t_ss: 0.7\n"
+                                     "    walk.step_length: 0.2\n"
+                                     "    disturbance: {force_lateral: 10}\n";
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --axes walk.step_length --samples " + (dir / "own.yaml") +
+                         " --output " + (dir / "own.json"),
+                     err)
+                .status,
+            0)
+      << slurp(err);
+  const PrelearnDatabase db = read_prelearn_database(dir / "own.json", "--database");
+  ASSERT_EQ(db.samples.size(), 2u);
+  EXPECT_EQ(db.samples[0].label, "short steps");
+  EXPECT_EQ(db.samples[0].theta, std::vector<double>{0.05});
+  EXPECT_EQ(db.samples[1].theta, std::vector<double>{0.2});
+  EXPECT_EQ(db.samples[0].t_ss, 0.7);
+  EXPECT_EQ(db.samples[1].settings.at("disturbance.force_lateral"), "10");
+  EXPECT_EQ(db.samples[0].settings.count("disturbance.force_lateral"), 0u);
+  // The same walk from --set alone learns the same Delta V: the file only sets keys.
+  PrelearnBuildSpec spec;
+  apply_thesis_prelearn_defaults(spec.conditions);
+  spec.axes = {"walk.step_length"};
+  spec.samples = {{"long steps",
+                   {{"walk.t_ss", "0.7"}, {"walk.step_length", "0.2"}, {"disturbance.force_lateral", "10"}}}};
+  spec.threads = 1;
+  const PrelearnDatabase direct = build_prelearn_database(spec);
+  ASSERT_EQ(direct.samples[0].delta_v.size(), db.samples[1].delta_v.size());
+  for (size_t w = 0; w < direct.samples[0].delta_v.size(); ++w) {
+    EXPECT_EQ(direct.samples[0].delta_v[w], db.samples[1].delta_v[w]) << w;
+  }
+}
+
+TEST(PrelearnSamples, BadSampleFilesAreRefusedNamingTheWalkAndNoFileIsWritten) {
+  ScratchDir dir("prelearn_samples_bad");
+  const std::string err = dir / "err.txt";
+  const std::pair<std::string, std::string> cases[] = {
+      {"", "must hold a map with the one key 'samples'"},
+      {"walks: []\n", "must hold a map with the one key 'samples'"},
+      {"samples: []\nextra: 1\n", "must hold a map with the one key 'samples'"},
+      {"samples: []\n", "'samples' must be a non-empty list"},
+      {"samples: {a: 1}\n", "'samples' must be a non-empty list"},
+      {"samples: [3]\n", "samples[0] must be a map"},
+      {"samples:\n  - walk.t_ss: 0.8\n", "samples[0] has no label"},
+      {"samples:\n  - {label: a}\n  - {label: a}\n", "samples[1].label 'a' is given twice"},
+      {"samples:\n  - {label: [1, 2]}\n", "samples[0].label must be a non-empty name"},
+      {"samples:\n  - {label: a, walk.tss: 0.8}\n", "walk.tss"},
+      {"samples:\n  - {label: a, walk: {t_ss: 99}}\n", "samples[0] ('a'): walk.t_ss"},
+      {"samples:\n  - {label: a, walk: {t_ss: 0.8}, walk.t_ss: 0.9}\n", "given more than once"},
+      {"samples:\n  - {label: a}\n---\nsamples: []\n", "YAML documents"},
+      {"samples: [\n", "malformed YAML"},
+  };
+  int i = 0;
+  for (const auto& [text, expected] : cases) {
+    const std::string file = dir / ("s" + std::to_string(i++) + ".yaml");
+    std::ofstream(file) << text;
+    const Outcome r =
+        oilc_cli("prelearn build --quiet --samples " + file + " --output " + (dir / "db.json"), err);
+    EXPECT_EQ(r.status, 2) << text;
+    EXPECT_EQ(r.err.rfind("oilc: --samples: ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << text << " -> " << r.err;
+    EXPECT_FALSE(std::filesystem::exists(dir / "db.json")) << text;
+  }
+  const Outcome d =
+      oilc_cli("prelearn build --quiet --samples " + dir.path() + " --output " + (dir / "db.json"), err);
+  EXPECT_EQ(d.status, 2);
+  EXPECT_NE(d.err.find("is a directory"), std::string::npos) << d.err;
+}
+
 }  // namespace
 }  // namespace oilc
