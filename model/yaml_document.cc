@@ -65,5 +65,4 @@ void flatten_yaml_keys(const YAML::Node& node, const std::string& prefix, YamlAs
   out.emplace_back(prefix, value);
 }
 
-
 }  // namespace oilc

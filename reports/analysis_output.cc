@@ -11,7 +11,8 @@ namespace oilc {
 nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["parameters"] = model_json(m);
+  j["model"] = model_json(m);       // the key of every command's JSON (check, tune, locus, region)
+  j["parameters"] = model_json(m);  // the same, the key these commands had first
   j["units"] = {{"t_iter", "s"}, {"waypoint_duration", "s"}, {"b", "s"}, {"kxi", "1/s"}};
   j["method"] = r.method;
   j["method_reason"] = r.reason;
@@ -88,7 +89,8 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
                                 const FixedPointComparison& c) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["parameters"] = model_json(m);
+  j["model"] = model_json(m);       // the key of every command's JSON (check, tune, locus, region)
+  j["parameters"] = model_json(m);  // the same, the key these commands had first
   j["parameters"]["force_lateral"] = force;
   j["parameters"]["mass"] = mass;
   j["units"] = {{"v_m", "m"}, {"v_c", "m"}, {"force_lateral", "N"}, {"mass", "kg"}, {"d", "m"}};

@@ -10,7 +10,8 @@ namespace oilc {
 nlohmann::json noise_json(const IterationModel& m, double force, double mass, const NoiseStatistics& s) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["parameters"] = model_json(m);
+  j["model"] = model_json(m);       // the key of every command's JSON (check, tune, locus, region)
+  j["parameters"] = model_json(m);  // the same, the key these commands had first
   j["sigma"] = s.sigma;
   j["force_lateral"] = force;
   j["mass"] = mass;

@@ -11,7 +11,8 @@ namespace oilc {
 nlohmann::json intervals_json(const IterationModel& m, FreeGain free, const StabilityIntervals& s) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["parameters"] = model_json(m);
+  j["model"] = model_json(m);       // the key of every command's JSON (check, tune, locus, region)
+  j["parameters"] = model_json(m);  // the same, the key these commands had first
   j["free"] = free == FreeGain::kLearningGain ? "kl" : "kf";
   nlohmann::json iv = nlohmann::json::array();
   nlohmann::json open = nlohmann::json::array();
@@ -51,7 +52,8 @@ void print_intervals(std::ostream& out, const IterationModel& m, FreeGain free, 
 nlohmann::json critical_json(const IterationModel& m, const CriticalDuration& c) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
-  j["parameters"] = model_json(m);
+  j["model"] = model_json(m);       // the key of every command's JSON (check, tune, locus, region)
+  j["parameters"] = model_json(m);  // the same, the key these commands had first
   j["crossings"] = c.crossings;
   j["critical_t_iter"] = c.critical;
   j["stable_at_upper_end"] = c.stable_at_upper_end;

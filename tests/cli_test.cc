@@ -799,6 +799,23 @@ TEST(Cli, LocusPrintsProgressOnStderrUnlessQuiet) {
   EXPECT_EQ(bad.out.rfind("oilc: OILC_PROGRESS_AFTER:", 0), 0u) << bad.out;
 }
 
+// Every analysis command reports the model it analysed, plant errors included, as `model`.
+TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
+  const std::string model =
+      " --json --waypoints 12 --t-iter 0.6 --kf 1 --actuation-lag 0.02 --mass-error 0.1";
+  for (const char* command :
+       {"eig --no-norms --kl 0.8", "fixed-point --kl 0.8", "noise --sigma 0.001 --kl 0.8", "boundary",
+        "locus --steps 5 --from 0.5 --to 0.9", "region --kl 0.5:1:0.5 --quiet"}) {
+    const Outcome r = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + command + model);
+    ASSERT_EQ(r.status, 0) << command << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    ASSERT_TRUE(j.contains("model")) << command;
+    EXPECT_EQ(j["model"]["actuation_lag"], 0.02) << command;
+    EXPECT_EQ(j["model"]["mass_error"], 0.1) << command;
+    EXPECT_EQ(j["model"]["waypoints"], 12) << command;
+  }
+}
+
 // check and tune take the plant flags; a flag replaces the gains file's key and shows in the
 // JSON's model object.
 TEST(Cli, CheckAndTuneTakeThePlantFlags) {
