@@ -8,6 +8,7 @@ add_library(oilc_analysis
   fixed_point.cc
   identification.cc
   iteration_model.cc
+  model_settings.cc
   robustness.cc
   gain_check.cc
   gain_tuning.cc

@@ -10,33 +10,6 @@
 
 namespace oilc::cli {
 
-IterationModel ModelOptions::model() const {
-  // The flag is in degrees: its range is stated in degrees (validate() checks radians).
-  require_in_range("--turn-angle", turn_angle_deg, -180.0, 180.0, "deg");
-  IterationModel m;
-  m.n = waypoints;
-  m.t_iter = t_iter;
-  m.b = b;
-  m.kxi = kxi;
-  m.kf_ss = kf;
-  m.kf_ds = kf_ds.value_or(kf);
-  m.kl_lateral = kl;
-  m.kl_sagittal = kl_sagittal.value_or(kl);
-  m.turn_angle = turn_angle_deg * M_PI / 180.0;
-  m.ds_share = ds_share;
-  m.planar = planar;
-  m.mode = mode == "commanded" ? ErrorSignal::kCommanded : ErrorSignal::kMeasured;
-  m.terminal = terminal == "printed" ? TerminalAnchor::kPrinted : TerminalAnchor::kAnalysis;
-  m.plant.mass_error = mass_error;
-  m.plant.height_error = height_error;
-  m.plant.actuation_lag = actuation_lag;
-  m.plant.delay_samples = delay_samples;
-  m.plant.measurement = parse_measurement("measurement", measurement);
-  m.plant.lowpass_cutoff = lowpass_cutoff;
-  m.plant.sample_time = sample_time;
-  return m;
-}
-
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool with_scalars) {
   if (with_scalars) {
     app.add_option("--waypoints", o.waypoints, "waypoints per iteration n = T_iter / dt_ILC")

@@ -7,36 +7,16 @@
 #include <utility>
 
 #include "analysis/iteration_model.h"
+#include "analysis/model_settings.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 
 namespace oilc::cli {
 
-struct ModelOptions {
-  int waypoints = defaults::kWaypointsPerIteration;
-  double t_iter = defaults::kIterationDuration;
-  double kf = 1.0;
-  double kl = 1.0;
-  double b = defaults::kTimeConstant;
-  double kxi = defaults::kDcmGain;
-  std::string mode = "measured";
-  std::string terminal = "analysis";
-  std::optional<double> kf_ds;        // not given: = kf
-  std::optional<double> kl_sagittal;  // not given: = kl
-  double turn_angle_deg = 0.0;
-  double ds_share = 0.25;
-  bool planar = false;
-  // The robot where it is not the learner's model (docs/robustness.md).
-  double mass_error = 0.0;
-  double height_error = 0.0;   // [m]
-  double actuation_lag = 0.0;  // [s]
-  int delay_samples = 0;
-  std::string measurement = "ideal";
-  double lowpass_cutoff = 5.0;  // [Hz]
-  double sample_time = 0.0;     // [s]
-
-  IterationModel model() const;
+/// The model flags' values (the library's settings, with its defaults).
+struct ModelOptions : ModelSettings {
+  IterationModel model() const { return to_iteration_model(*this); }
 };
 
 /// Registers the model options; `with_gains` false leaves out --kf/--kl, `with_scalars` false

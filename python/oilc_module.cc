@@ -20,6 +20,7 @@
 #include "analysis/gain_check.h"
 #include "analysis/identification.h"
 #include "analysis/iteration_model.h"
+#include "analysis/model_settings.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
@@ -240,44 +241,36 @@ class Kwargs {
   std::vector<std::string> used_;
 };
 
-// The model options of `oilc eig` and the other model commands (cli/model_options.cc), with the
-// defaults of IterationModel and PlantMismatch (the CLI's). `with_gains` false leaves kf and kl to the
+// The model options of `oilc eig` and the other model commands as keywords, with the CLI's
+// defaults (ModelSettings). `with_gains` false leaves kf and kl to the
 // caller. `with_axes` false leaves waypoints, t_iter, b and kxi to a sweep.
 IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 240, bool with_axes = true) {
-  IterationModel m;
+  ModelSettings m;  // the CLI's defaults; one mapping to the model for both (analysis/model_settings.h)
   if (with_axes) {
-    m.n = static_cast<int>(a.integer("waypoints", default_waypoints));
+    m.waypoints = static_cast<int>(a.integer("waypoints", default_waypoints));
     m.t_iter = a.real("t_iter", m.t_iter);
     m.b = a.real("b", m.b);
     m.kxi = a.real("kxi", m.kxi);
   }
   if (with_gains) {
-    m.kf_ss = a.real("kf", m.kf_ss);
-    m.kl_lateral = a.real("kl", m.kl_lateral);
+    m.kf = a.real("kf", m.kf);
+    m.kl = a.real("kl", m.kl);
   }
-  const std::optional<double> kf_ds = a.optional_real("kf_ds");
-  const std::optional<double> kl_sagittal = a.optional_real("kl_sagittal");
-  m.kf_ds = kf_ds.value_or(m.kf_ss);
-  m.kl_sagittal = kl_sagittal.value_or(m.kl_lateral);
-  const double turn_deg = a.real("turn_angle", 0.0);
-  require_in_range("turn_angle", turn_deg, -180.0, 180.0, "deg");
-  m.turn_angle = turn_deg * M_PI / 180.0;
+  m.kf_ds = a.optional_real("kf_ds");
+  m.kl_sagittal = a.optional_real("kl_sagittal");
+  m.turn_angle_deg = a.real("turn_angle", m.turn_angle_deg);
   m.ds_share = a.real("ds_share", m.ds_share);
-  m.planar = a.flag("planar", false);
-  m.mode = a.choice("mode", "measured", {"measured", "commanded"}) == "commanded" ? ErrorSignal::kCommanded
-                                                                                  : ErrorSignal::kMeasured;
-  m.terminal = a.choice("terminal", "analysis", {"analysis", "printed"}) == "printed"
-                   ? TerminalAnchor::kPrinted
-                   : TerminalAnchor::kAnalysis;
-  m.plant.mass_error = a.real("mass_error", m.plant.mass_error);
-  m.plant.height_error = a.real("height_error", m.plant.height_error);
-  m.plant.actuation_lag = a.real("actuation_lag", m.plant.actuation_lag);
-  m.plant.delay_samples = static_cast<int>(a.integer("delay_samples", m.plant.delay_samples));
-  m.plant.measurement = parse_measurement(
-      "measurement", a.choice("measurement", "ideal", {"ideal", "force-sensor", "dcm-model"}));
-  m.plant.lowpass_cutoff = a.real("lowpass_cutoff", m.plant.lowpass_cutoff);
-  m.plant.sample_time = a.real("sample_time", m.plant.sample_time);
-  return m;
+  m.planar = a.flag("planar", m.planar);
+  m.mode = a.choice("mode", m.mode, {"measured", "commanded"});
+  m.terminal = a.choice("terminal", m.terminal, {"analysis", "printed"});
+  m.mass_error = a.real("mass_error", m.mass_error);
+  m.height_error = a.real("height_error", m.height_error);
+  m.actuation_lag = a.real("actuation_lag", m.actuation_lag);
+  m.delay_samples = static_cast<int>(a.integer("delay_samples", m.delay_samples));
+  m.measurement = a.choice("measurement", m.measurement, {"ideal", "force-sensor", "dcm-model"});
+  m.lowpass_cutoff = a.real("lowpass_cutoff", m.lowpass_cutoff);
+  m.sample_time = a.real("sample_time", m.sample_time);
+  return to_iteration_model(m);
 }
 
 SpectrumMethod method_from(Kwargs& a) {
