@@ -35,7 +35,7 @@ IterationModel to_iteration_model(const ModelSettings& s) {
   m.mode = choice("mode", s.mode, "measured", "commanded") == "commanded" ? ErrorSignal::kCommanded
                                                                           : ErrorSignal::kMeasured;
   m.terminal = choice("terminal", s.terminal, "analysis", "printed") == "printed" ? TerminalAnchor::kPrinted
-                                                                                 : TerminalAnchor::kAnalysis;
+                                                                                  : TerminalAnchor::kAnalysis;
   m.plant.mass_error = s.mass_error;
   m.plant.height_error = s.height_error;
   m.plant.actuation_lag = s.actuation_lag;

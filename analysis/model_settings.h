@@ -28,9 +28,9 @@ struct ModelSettings {
   double height_error = 0.0;  /**< [m] */
   double actuation_lag = 0.0; /**< [s] */
   int delay_samples = 0;
-  std::string measurement = "ideal"; /**< ideal, force-sensor or dcm-model */
+  std::string measurement = "ideal";                      /**< ideal, force-sensor or dcm-model */
   double lowpass_cutoff = PlantMismatch{}.lowpass_cutoff; /**< [Hz] */
-  double sample_time = 0.0;          /**< [s]; 0: continuous time */
+  double sample_time = 0.0;                               /**< [s]; 0: continuous time */
 };
 
 /// The model the settings state. InputError naming `turn_angle` (its range in degrees), `mode`,

@@ -2,9 +2,11 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
+#include <stdexcept>
 
 #include "analysis/robustness.h"
 #include "io/atomic_file.h"
@@ -24,7 +26,7 @@ std::string num(const char* f, double v) {
 }
 
 std::string growth_text(double g) {
-  return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.3g", g);
+  return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.4f", g) + " per iteration";
 }
 
 const char* mode_name(ErrorSignal m) { return m == ErrorSignal::kMeasured ? "measured" : "commanded"; }
@@ -57,26 +59,43 @@ double rho_with(const IterationModel& m, const std::string& error, double value)
 // Long enough that the non-normal transients of the learning have passed (with k_f = 0.5 in DS
 // they last about 200 iterations: a pulse travelling through the waypoint list) before the
 // windows compared below, and ending before the plan stops.
-constexpr int kLongRun = 400;
-constexpr const char* kGrowthWindow = " (sum of |e_{i+1} - e_i| over iterations 350-353 against 250-253)";
+constexpr int kRateWindow = 150;  // iterations per window of the long-run rate
+// The last iterations of a walk are not the learning's: the learner's look-ahead reaches the
+// end of the plan and the stop phase (a converged walk changes e_m by 1e-10 m three iterations
+// before its end and by 1e-6 m in the last one); the rate leaves them out.
+constexpr int kEndIterations = 5;
+constexpr int kLongRun = 2 * kRateWindow + 300 + kEndIterations;  // learning iterations of the long runs
+constexpr const char* kGrowthWindow =
+    " (from the largest |e_{i+1} - e_i| over iterations 449-599 against 299-449)";
 
-// How the iteration-to-iteration change of the average error evolves in the long run: > 1 when
-// a mode grows (the learning diverges), < 1 when every mode decays (the changes die out), 0
-// when the changes have reached rounding level.
-double change_growth(const SimulationResult& r, bool true_error, int early = 250, int late = 350) {
+// The long-run rate per iteration of the iteration-to-iteration change of the average error:
+// > 1 when a mode grows (the learning diverges), < 1 when every mode decays, 0 when the changes
+// have reached rounding level. It compares the envelopes (the largest change) of the last two
+// windows of kRateWindow iterations: a stable but non-normal iteration moves its changes in
+// humps that rise and fall over more than a hundred iterations (k_f = 1 / 0.5 with a 4 ms delay:
+// the lifted model's offset amplification peaks at iteration 161, and a second, smaller hump
+// follows near 335), so sums over a few iterations compare points on a hump, not its decay.
+// Over windows longer than a hump the envelope ratio is about rho^window: the rate estimates
+// the dominant |lambda| from the simulation alone.
+double change_growth(const SimulationResult& r, bool true_error) {
   auto e = [&](int i) {
     const IterationErrors& it = r.iterations[static_cast<size_t>(i)];
     return true_error ? it.e_true : it.e_m;
   };
-  auto changes = [&](int from) {
-    double s = 0.0;
-    for (int i = from; i < from + 4; ++i) s += std::abs(e(i + 1) - e(i));
-    return s;
+  // The last change used, e(last + 1) - e(last), before the walk's end.
+  const int last = static_cast<int>(r.iterations.size()) - 2 - kEndIterations;
+  if (last + 1 < 2 * kRateWindow) throw std::logic_error("change_growth: the run is too short");
+  auto envelope = [&](int from, int to) {
+    double m = 0.0;
+    for (int i = from; i < to; ++i) m = std::max(m, std::abs(e(i + 1) - e(i)));
+    return m;
   };
+  const double late = envelope(last + 1 - kRateWindow, last + 1);
+  const double early = envelope(last + 1 - 2 * kRateWindow, last + 1 - kRateWindow);
   // Changes at rounding level have converged: they neither grow nor shrink.
-  constexpr double kConverged = 1e-12;  // [m], summed over four iterations
-  if (changes(late) < kConverged) return 0.0;
-  return changes(late) / changes(early);
+  constexpr double kConverged = 1e-12;  // [m]
+  if (late < kConverged) return 0.0;
+  return std::pow(late / early, 1.0 / kRateWindow);
 }
 
 }  // namespace
@@ -203,9 +222,11 @@ Claim fig45_mismatch_claim() {  // Figure 4.5: k_l = 1.4 diverges in the thesis'
        {"height_error_limit", "the height error where rho(k_l = 1.4) reaches 1 [m]", t.limit},
        {"rho_kl_1.2_at_limit", "rho(k_l = 1.2) at that height error", rho_lower},
        {"growth_kl_1.4",
-        "the long-run growth of the simulated changes past the limit, k_l = 1.4 (0: converged)", growth[0]},
+        "the long-run rate per iteration of the simulated changes past the limit, k_l = 1.4 (0: converged)",
+        growth[0]},
        {"growth_kl_1.2",
-        "the long-run growth of the simulated changes past the limit, k_l = 1.2 (0: converged)", growth[1]}},
+        "the long-run rate per iteration of the simulated changes past the limit, k_l = 1.2 (0: converged)",
+        growth[1]}},
       {{{"reproduced by a force-scale error",
          {{"limit_within_range", Condition::Test::kYes, 0.0},
           {"rho_kl_1.2_at_limit", Condition::Test::kBelow, 1.0},
@@ -265,9 +286,11 @@ Claim fig44_mismatch_claim() {       // Figure 4.4: constant k_f drifts, varying
         "the smallest delay (1 kHz samples) that makes constant k_f unstable and varying k_f stable (0: "
         "none)",
         static_cast<double>(found)},
-       {"growth_constant", "the long-run growth of the simulated changes with constant k_f (0: converged)",
+       {"growth_constant",
+        "the long-run rate per iteration of the simulated changes with constant k_f (0: converged)",
         growth[0]},
-       {"growth_varying", "the long-run growth of the simulated changes with varying k_f (0: converged)",
+       {"growth_varying",
+        "the long-run rate per iteration of the simulated changes with varying k_f (0: converged)",
         growth[1]},
        {"early_constant", "e_m of iteration 11 over iteration 2 with constant k_f", early[0]},
        {"early_varying", "e_m of iteration 11 over iteration 2 with varying k_f", early[1]}},
@@ -326,9 +349,11 @@ Claim dcm_model_lifted_claim() {  // Section 4.2.1: the DCM-model measurement di
        {"critical_cutoff_found", "a critical cutoff below 1 kHz was found", found ? 1.0 : 0.0},
        {"critical_cutoff", "the highest cutoff at which k_f = k_l = 1 diverges [Hz]", hi},
        {"growth_below",
-        "the long-run growth of the simulated changes at half the critical cutoff (0: converged)", growth[0]},
+        "the long-run rate per iteration of the simulated changes at half the critical cutoff (0: converged)",
+        growth[0]},
        {"growth_above",
-        "the long-run growth of the simulated changes at twice the critical cutoff (0: converged)",
+        "the long-run rate per iteration of the simulated changes at twice the critical cutoff (0: "
+        "converged)",
         growth[1]}},
       {{{"holds",
          {{"rho_2hz", T::kAbove, 1.0},

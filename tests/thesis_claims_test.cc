@@ -11,6 +11,7 @@
 
 #include "analysis/iteration_model.h"
 #include "reports/claims.h"
+#include "reports/robustness_report.h"
 #include "sweeps/boundary.h"
 #include "sweeps/locus.h"
 
@@ -324,6 +325,33 @@ TEST(ThesisClaims, TheTablesSpectralNumbersAreThisFilesSpectra) {
   EXPECT_GT(rho(1, value_of(f34i, "last_unstable_t_other"), 0.5, 1.0), 1.0);
   // "Only k_f = 1 is unstable": a second unstable grid point makes it fail.
   EXPECT_EQ(f34i.verdict, rho(1, 0.02, 0.5, 1.0) > 1.0 ? "fails" : "holds");
+}
+
+// The long-run rate of the simulated changes is a second route to rho: for the delayed walk of
+// Figure 4.4 it lands on the lifted model's spectral radius of the 1 kHz loop, above 1 with
+// constant k_f and below 1 with k_f = 0.5 in DS, although the stable walk's e_m first rises for
+// about 160 iterations (the lifted model's offset amplification peaks there: a non-normal
+// transient, not a divergence).
+TEST(ThesisClaims, Figure44_TheSimulatedLongRunRateIsTheLiftedSpectralRadius) {
+  const Claim c = fig44_mismatch_claim();
+  auto value = [&](const std::string& key) {
+    for (const Measurement& m : c.values)
+      if (m.key == key) return m.value;
+    throw std::runtime_error("no value " + key);
+  };
+  const int delay = static_cast<int>(value("delay_samples"));
+  ASSERT_GE(delay, 1);
+  IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
+  m.plant.sample_time = 1e-3;
+  m.plant.delay_samples = delay;
+  IterationModel v = m;
+  v.kf_ds = 0.5;
+  const double rho_constant = spectral_radius_of(m), rho_varying = spectral_radius_of(v);
+  EXPECT_GT(rho_constant, 1.0);
+  EXPECT_LT(rho_varying, 1.0);
+  EXPECT_NEAR(value("growth_constant"), rho_constant, 2e-3);
+  EXPECT_NEAR(value("growth_varying"), rho_varying, 2e-2);
+  EXPECT_LT(value("growth_varying"), 1.0);
 }
 
 }  // namespace
