@@ -3,7 +3,6 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "reports/analysis_output.h"
-#include "reports/noise_output.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
@@ -40,31 +39,11 @@ Action add_eig(CLI::App& app) {
                               "--no-norms skips ||A||_2 and the transient peak, --method auto takes the "
                               "polynomial route where it applies");
     const SpectrumReport r = analyse_spectrum(m, so);
+    const EigenExtras extras = eigen_extras(m, r);
     if (o->json) {
-      nlohmann::json j = spectrum_json(m, r);
-      // The physical transient figures (m per m, dt_ILC-invariant; docs/lifted-model.md), lateral axis.
-      // (Skipped above 2000 waypoints: each iteration examined costs two n^3 products.)
-      const bool metrics = r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000;
-      TransientMetricOptions learned;
-      learned.start_on_learned_reference = true;
-      j["transient_metrics"] =
-          metrics ? transient_metrics_json(transient_metrics(m)) : nlohmann::json(nullptr);
-      j["transient_metrics_on_learned_reference"] =
-          metrics ? transient_metrics_json(transient_metrics(m, learned)) : nlohmann::json(nullptr);
-      // How far rho sits from |k_f - k_l| to first order in e^{-T_iter/b} (docs/lifted-model.md).
-      const bool shift = polynomial_route_applies(m) && !m.needs_plane() && m.kf_ss != m.kl_lateral;
-      j["rho_shift"] =
-          shift ? nlohmann::json{{"first_order_spectral_radius",
-                                  first_order_spectral_radius(m.n, m.t_iter, m.b, m.kxi, m.kf_ss,
-                                                              m.kl_lateral)},
-                                 {"continuum_spectral_radius",
-                                  continuum_spectral_radius(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)},
-                                 {"shift_parameter",
-                                  rho_shift_parameter(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral)}}
-                : nlohmann::json(nullptr);
-      std::cout << j.dump(2) << "\n";
+      std::cout << eig_json(m, r, extras).dump(2) << "\n";
     } else {
-      print_spectrum(std::cout, m, r, o->list);
+      print_spectrum(std::cout, m, r, o->list, extras);
     }
     return 0;
   };

@@ -325,11 +325,13 @@ py::dict py_eig(py::kwargs kw) {
   require_int_in_range("max_power", so.max_power, 1, 100000);
   a.finish();
   SpectrumReport r;
+  EigenExtras extras;
   {
     py::gil_scoped_release unlocked;
     r = analyse_spectrum(m, so);
+    extras = eigen_extras(m, r);  // what `oilc eig --json` adds: the transient figures, the rho shift
   }
-  py::dict d = to_python(spectrum_json(m, r));
+  py::dict d = to_python(eig_json(m, r, extras));
   d["eigenvalues"] = complex_array(r.eigenvalues);
   d["spectral_radius_uncertainty"] = r.rho_uncertainty;
   d["marginal"] = r.marginal;

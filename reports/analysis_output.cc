@@ -5,6 +5,7 @@
 
 #include "io/model_json.h"
 #include "oilc_version.h"
+#include "reports/noise_output.h"
 
 namespace oilc {
 
@@ -40,7 +41,36 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
   return j;
 }
 
-void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed) {
+EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r) {
+  EigenExtras x;
+  if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000) {
+    TransientMetricOptions learned;
+    learned.start_on_learned_reference = true;
+    x.transient = transient_metrics(m);
+    x.transient_on_learned = transient_metrics(m, learned);
+  }
+  if (polynomial_route_applies(m) && !m.needs_plane() && m.kf_ss != m.kl_lateral) {
+    x.first_order_rho = first_order_spectral_radius(m.n, m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral);
+    x.continuum_rho = continuum_spectral_radius(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral);
+    x.shift_parameter = rho_shift_parameter(m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral);
+  }
+  return x;
+}
+
+nlohmann::json eig_json(const IterationModel& m, const SpectrumReport& r, const EigenExtras& x) {
+  nlohmann::json j = spectrum_json(m, r);
+  j["transient_metrics"] = x.transient ? transient_metrics_json(*x.transient) : nlohmann::json(nullptr);
+  j["transient_metrics_on_learned_reference"] =
+      x.transient_on_learned ? transient_metrics_json(*x.transient_on_learned) : nlohmann::json(nullptr);
+  j["rho_shift"] = x.first_order_rho ? nlohmann::json{{"first_order_spectral_radius", *x.first_order_rho},
+                                                      {"continuum_spectral_radius", *x.continuum_rho},
+                                                      {"shift_parameter", *x.shift_parameter}}
+                                     : nlohmann::json(nullptr);
+  return j;
+}
+
+void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed,
+                    const EigenExtras& x) {
   out << "oilc eig: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s (T = " << m.waypoint_duration()
       << " s), k_f = " << m.kf_ss;
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
@@ -73,6 +103,15 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
         << "\n";
   } else if (r.spectral_radius >= 1.0) {
     out << "  transient peak: unbounded (rho >= 1)\n";
+  }
+  if (x.transient) {
+    const TransientMetrics& t = *x.transient;
+    out << "  transient (lateral, m per m, independent of dt_ILC): a VRP offset profile grows up to "
+        << t.offset_amplification << " x its largest deviation (iteration " << t.offset_peak_iteration
+        << "), DCM error up to " << t.dcm_response << " m per m of offset; 10-fold reduction "
+        << (t.iterations_to_10x ? "after " + std::to_string(*t.iterations_to_10x) + " iterations"
+                                : "not within " + std::to_string(t.iterations_examined) + " iterations")
+        << "\n";
   }
   out << "  largest eigenvalues (|lambda|, re, im):\n";
   for (int i = 0; i < std::min<int>(max_listed, static_cast<int>(r.eigenvalues.size())); ++i) {

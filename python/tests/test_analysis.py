@@ -106,6 +106,15 @@ def test_defaults_are_the_commands():
     assert r.model == cli_json("region", "--kf", "0.5,1", "--kl", "0.5,1", "--quiet")["model"]
 
 
+def test_eig_reports_what_the_command_adds_to_the_spectrum():
+    # The physical transient figures and the rho shift, from the same library function as the CLI.
+    d = oilc.eig(waypoints=24, kf=1, kl=0.5).to_dict()
+    j = cli_json("eig", "--waypoints", "24", "--kf", "1", "--kl", "0.5")
+    for key in ("transient_metrics", "transient_metrics_on_learned_reference", "rho_shift", "model"):
+        assert d[key] == j[key], key
+    assert d["transient_metrics"]["units"]["offset_amplification"] == "m/m"
+
+
 @pytest.mark.parametrize("name,value", [
     ("t_iter", 1.8), ("b", 0.35), ("kxi", 3.0), ("mode", "commanded"), ("terminal", "printed"), ("kf_ds", 0.5),
     ("kl_sagittal", 0.7), ("turn_angle", 15.0), ("ds_share", 0.3), ("planar", True), ("mass_error", 0.1),
