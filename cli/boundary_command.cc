@@ -4,6 +4,8 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "model/errors.h"
+#include "analysis/frequency.h"
+#include "reports/frequency_output.h"
 #include "reports/sweep_output.h"
 #include "sweeps/boundary.h"
 
@@ -14,7 +16,7 @@ Action add_boundary(CLI::App& app) {
     ModelOptions model;
     std::optional<double> kf, kl;
     std::string range = "-5:5";
-    bool critical = false, json = false;
+    bool critical = false, json = false, certificate = false;
     std::string t_range = "0.01:10";
     double tolerance = 1e-9;
   };
@@ -33,6 +35,10 @@ Action add_boundary(CLI::App& app) {
   range->excludes(critical);
   app.add_option("--tolerance", o->tolerance, "accuracy of the ends")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
+  CLI::Option* certificate = app.add_flag(
+      "--certificate", o->certificate,
+      "with --kf: also the k_l intervals the small-gain condition max |H| < 1 certifies (docs/frequency.md)");
+  certificate->excludes(critical);
   return [o]() {
     IterationModel m = o->model.model();
     const bool has_kf = o->kf.has_value(), has_kl = o->kl.has_value();
@@ -55,11 +61,21 @@ Action add_boundary(CLI::App& app) {
     const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
     const auto [lo, hi] = parse_range("--range", o->range);
     if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
+    if (o->certificate && !has_kf) throw InputError("--certificate", "needs --kf (the certificate's free gain is k_l)");
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
-    if (o->json)
-      std::cout << intervals_json(m, free, s).dump(2) << "\n";
-    else
+    std::vector<CertifiedInterval> certified;
+    if (o->certificate) {
+      certified = certified_learning_gain_intervals(m, lo, hi, o->tolerance);
+      require_certified_inside_exact(certified, s);
+    }
+    if (o->json) {
+      nlohmann::json j = intervals_json(m, free, s);
+      if (o->certificate) j["certified_intervals"] = certified_intervals_json(certified);
+      std::cout << j.dump(2) << "\n";
+    } else {
       print_intervals(std::cout, m, free, s);
+      if (o->certificate) print_certified_intervals(std::cout, certified);
+    }
     return 0;
   };
 }

@@ -26,5 +26,6 @@ Action add_report(CLI::App& app);
 Action add_tune(CLI::App& app);
 Action add_fit(CLI::App& app);
 Action add_noise(CLI::App& app);
+Action add_frequency(CLI::App& app);  // cli/frequency_command.cc
 
 }  // namespace oilc::cli

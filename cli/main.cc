@@ -52,6 +52,8 @@ int main(int argc, char** argv) {
       oilc::cli::add_report);
   reg("noise", "stationary RMS of the learned offsets and VRP errors under error-signal noise",
       oilc::cli::add_noise);
+  reg("frequency", "the repetitive-control view: Bode / Nyquist data of H, the small-gain certificate",
+      oilc::cli::add_frequency);
   reg("prelearn", "pre-learned knowledge database (3.4)-(3.12): build, predict, validate",
       oilc::cli::add_prelearn);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);

@@ -170,6 +170,34 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
   return out;
 }
 
+namespace {
+
+const CertifiedInterval* first_outside(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s) {
+  for (const CertifiedInterval& c : certified) {
+    bool inside = false;
+    for (const GainInterval& e : s.intervals) {
+      const double slack_lo = s.tolerance + 1e-12 * std::max(1.0, std::abs(e.lo));
+      const double slack_hi = s.tolerance + 1e-12 * std::max(1.0, std::abs(e.hi));
+      if (c.lo >= e.lo - slack_lo && c.hi <= e.hi + slack_hi) inside = true;
+    }
+    if (!inside) return &c;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+bool certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s) {
+  return first_outside(certified, s) == nullptr;
+}
+
+void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s) {
+  if (const CertifiedInterval* c = first_outside(certified, s)) {
+    throw NumericalError("boundary: the certified interval [" + std::to_string(c->lo) + ", " +
+                         std::to_string(c->hi) + "] is not inside an exact stable interval");
+  }
+}
+
 CriticalDuration critical_iteration_duration(const IterationModel& m, double t_lo, double t_hi, int samples,
                                              double tolerance) {
   validate(m);

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/frequency.h"
 #include "analysis/iteration_model.h"
 
 namespace oilc {
@@ -55,6 +56,14 @@ IterationModel with_free_gain(const IterationModel& base, FreeGain free, double 
 StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, double lo, double hi,
                                        double tolerance = 1e-9, int scan_points = 0, bool force_scan = false,
                                        SpectrumMethod method = SpectrumMethod::kAuto);
+
+/// Whether every certified interval (analysis/frequency.h) lies inside one exact stable interval
+/// of `s`, both ends allowed to differ by s.tolerance plus 1e-12 relative (the rounding of
+/// either end). The theorem behind the certificate says they must; false means a bug or a
+/// numerical failure, never a property of the model.
+bool certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s);
+/// NumericalError naming the first certified interval outside every exact one.
+void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s);
 
 struct CriticalDuration {
   std::vector<double> crossings; /**< T_iter values where rho = 1, ascending [s] */

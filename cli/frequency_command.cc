@@ -1,0 +1,40 @@
+#include <iostream>
+
+#include "analysis/frequency.h"
+#include "cli/commands.h"
+#include "cli/model_options.h"
+#include "io/atomic_file.h"
+#include "reports/frequency_output.h"
+
+namespace oilc::cli {
+
+Action add_frequency(CLI::App& app) {
+  struct Opts {
+    ModelOptions model;
+    int points = 512;
+    bool json = false;
+    std::string output;
+  };
+  auto o = std::make_shared<Opts>();
+  add_model_options(app, o->model);
+  app.add_option("--points", o->points, "angles theta on [0, pi] of the Bode / Nyquist data")
+      ->check(CLI::Range(2, 1000000))
+      ->capture_default_str();
+  app.add_flag("--json", o->json, "print one JSON object (the summary, no samples)");
+  app.add_option("--output", o->output, "CSV of the samples (+ JSON sidecar FILE.json)");
+  return [o]() {
+    if (!o->output.empty()) check_output_pair(o->output, "--output");
+    const IterationModel m = o->model.model();
+    const FrequencyResponse r = frequency_response(m, o->points);
+    const double rho = spectral_radius_of(m);
+    if (!o->output.empty()) write_frequency_csv(o->output, m, r, rho);
+    if (o->json) {
+      std::cout << frequency_json(m, r, rho).dump(2) << "\n";
+    } else {
+      print_frequency(std::cout, m, r, rho);
+    }
+    return 0;
+  };
+}
+
+}  // namespace oilc::cli
