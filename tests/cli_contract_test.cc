@@ -178,6 +178,7 @@ class Contract : public ::testing::Test {
         {"prelearn predict", {{"--database", "db.json"}}},
         {"prelearn validate", {{"--database", "db.json"}}},
         {"noise", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
+        {"frequency", {{"--waypoints", "12"}, {"--t-iter", "0.6"}, {"--output", "h.csv"}}},
         {"sweep", {{"--quiet", ""}, {"--waypoints", "2"}, {"--output", "out.csv"}}},
         {"merge", {{"--output", "merged.csv"}, {"", "s0.csv"}}},
         {"locus", {{"--waypoints", "4"}, {"--steps", "5"}, {"--output", "out.csv"}}},

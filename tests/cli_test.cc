@@ -810,3 +810,70 @@ TEST(Cli, CheckAndTuneTakeThePlantFlags) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Cli, FrequencyPrintsTheCertificateBesideTheExactRho) {
+  const Outcome r = run("frequency --waypoints 240 --t-iter 2.4 --kf 1 --kl 1.5 --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["source"], "four-term");
+  EXPECT_TRUE(j["h_stable"].get<bool>());
+  EXPECT_TRUE(j["certified"].get<bool>());
+  EXPECT_LT(j["max_gain"].get<double>(), 1.0);
+  EXPECT_LT(j["spectral_radius"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(j["nyquist_frequency"].get<double>(), 50.0);
+  // The same loop on a robot with a 20 ms lag: the mismatch polynomial, one allowed pole outside.
+  const Outcome lag = run("frequency --waypoints 240 --kf 1 --kl 1 --actuation-lag 0.02 --json");
+  ASSERT_EQ(lag.status, 0) << lag.out;
+  const auto l = nlohmann::json::parse(lag.out);
+  EXPECT_EQ(l["source"], "mismatch");
+  EXPECT_EQ(l["poles_allowed_outside"], 1);
+  const Outcome text = run("frequency --waypoints 240 --t-iter 2.4 --kf 1 --kl 1.9985");
+  ASSERT_EQ(text.status, 0) << text.out;
+  EXPECT_NE(text.out.find("does not hold"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("rho = 0.9999"), std::string::npos) << text.out;
+}
+
+TEST(Cli, FrequencyCsvHasItsSidecarAndBadInputNamesTheFlag) {
+  const ScratchDir dir("frequency");
+  const std::string csv = dir / "h.csv";
+  const Outcome r = run("frequency --waypoints 60 --t-iter 1.2 --kf 1 --kl 1.2 --points 33 --output " + csv);
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::ifstream f(csv);
+  std::string header, line;
+  std::getline(f, header);
+  EXPECT_EQ(header, "theta,frequency_hz,magnitude,magnitude_db,phase,re,im");
+  long rows = 0;
+  while (std::getline(f, line)) ++rows;
+  EXPECT_EQ(rows, 33);
+  std::ifstream side(csv + ".json");
+  const auto j = nlohmann::json::parse(side);
+  EXPECT_EQ(j["csv"]["rows"], 33);
+  const Outcome bad = run("frequency --points 1 --output " + dir / "x.csv");
+  EXPECT_EQ(bad.status, 2) << bad.out;
+  EXPECT_NE(bad.out.find("--points"), std::string::npos) << bad.out;
+  EXPECT_FALSE(exists(dir / "x.csv"));
+  const Outcome turn = run("frequency --turn-angle 10");
+  EXPECT_EQ(turn.status, 2) << turn.out;
+  EXPECT_NE(turn.out.find("--turn-angle"), std::string::npos) << turn.out;
+}
+
+TEST(Cli, BoundaryCertificateAddsCertifiedIntervalsInsideTheExactOnes) {
+  const Outcome r = run("boundary --waypoints 240 --t-iter 2.4 --kf 1 --range 0:3 --certificate --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_TRUE(j.contains("certified_intervals"));
+  ASSERT_EQ(j["certified_intervals"].size(), 1u);
+  const double lo = j["certified_intervals"][0][0], hi = j["certified_intervals"][0][1];
+  EXPECT_LT(lo, hi);
+  EXPECT_LT(hi, j["intervals"][0][1].get<double>());
+  EXPECT_GT(hi, 1.99);
+  const Outcome without = run("boundary --waypoints 240 --t-iter 2.4 --kf 1 --range 0:3 --json");
+  EXPECT_FALSE(nlohmann::json::parse(without.out).contains("certified_intervals"));
+  const Outcome kl = run("boundary --waypoints 24 --kl 1 --certificate");
+  EXPECT_EQ(kl.status, 2) << kl.out;
+  EXPECT_NE(kl.out.find("--certificate"), std::string::npos) << kl.out;
+}
+
+}  // namespace
