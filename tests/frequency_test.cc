@@ -252,8 +252,8 @@ TEST(Frequency, CertifiedUpperEdgeHasItsClosedForm) {
 }
 
 TEST(Frequency, ApproximateUpperEdgeMatchesTheExactBoundary) {
-  // Measured errors (docs/thesis-claims.md): ~3e-6 at T_iter = 2.4 s, ~2e-4 at 1.2 s, ~1.5e-3 at
-  // 0.6 s (n = 240); the tolerances below leave a factor of about two. The rule's edge k_f + 1
+  // Measured errors (docs/thesis-claims.md, k_f = 0 and 1): ~3e-6 at T_iter = 2.4 s, ~2e-4 at
+  // 1.2 s, ~8e-4 at 0.6 s (n = 240); the tolerances below leave a margin of two to four. The rule's edge k_f + 1
   // is off by 1.4e-3, 0.05 and 0.16: the approximation must do at least 20 times better.
   struct Case {
     double t_iter, tolerance;
