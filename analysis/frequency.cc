@@ -79,8 +79,12 @@ LoopTransfer loop_transfer(const IterationModel& m) {
     throw InputError("turn-angle", "the frequency view takes one axis: give 0 (turning couples the axes)");
   if (m.needs_plane() && m.kl_sagittal != m.kl_lateral)
     throw InputError("kl-sagittal", "the frequency view takes one axis: give the same k_l on both axes");
-  // The route the spectrum takes must be a polynomial one (it names why not otherwise).
-  const SpectrumRoute route = spectrum_route(m, SpectrumMethod::kPolynomial);
+  // The automatic route must be a polynomial one; what is left to refuse after the checks above
+  // is a plant block too large for the mismatch polynomial (a long delay).
+  std::string reason;
+  const SpectrumRoute route = spectrum_route(m, SpectrumMethod::kAuto, &reason);
+  if (route != SpectrumRoute::kFourTerm && route != SpectrumRoute::kMismatch)
+    throw InputError("delay-samples", "the frequency view needs the split polynomial (" + reason + ")");
   const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
   LoopTransfer h;
   h.n = m.n;

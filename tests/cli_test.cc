@@ -857,6 +857,9 @@ TEST(Cli, FrequencyCsvHasItsSidecarAndBadInputNamesTheFlag) {
   const Outcome turn = run("frequency --turn-angle 10");
   EXPECT_EQ(turn.status, 2) << turn.out;
   EXPECT_NE(turn.out.find("--turn-angle"), std::string::npos) << turn.out;
+  const Outcome delay = run("frequency --sample-time 0.001 --delay-samples 30");  // no split polynomial
+  EXPECT_EQ(delay.status, 2) << delay.out;
+  EXPECT_NE(delay.out.find("--delay-samples"), std::string::npos) << delay.out;
 }
 
 TEST(Cli, BoundaryCertificateAddsCertifiedIntervalsInsideTheExactOnes) {
