@@ -53,7 +53,6 @@ nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& 
                 {"frequency", "Hz, theta / (2 pi dt_ILC)"},
                 {"dt_ilc", "s"},
                 {"magnitude", "-"},
-                {"magnitude_db", "dB, 20 log10 |H|"},
                 {"phase", "rad, arg H in (-pi, pi]"},
                 {"coefficients", "ascending powers of lambda"}};
   return j;
@@ -88,15 +87,16 @@ void print_frequency(std::ostream& out, const IterationModel& m, const Frequency
 
 void write_frequency_csv(const std::string& path, const IterationModel& m, const FrequencyResponse& r,
                          double rho) {
-  std::string csv = "theta,frequency_hz,magnitude,magnitude_db,phase,re,im\n";
+  std::string csv = "theta,frequency_hz,magnitude,phase,re,im\n";
   char line[512];
   for (const FrequencyPoint& p : r.points) {
-    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p.theta, p.frequency,
-                  p.magnitude, 20.0 * std::log10(p.magnitude), p.phase, p.H.real(), p.H.imag());
+    // No dB column: H = 0 (k_f = k_l on the nominal plant) would print -inf.
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p.theta, p.frequency, p.magnitude,
+                  p.phase, p.H.real(), p.H.imag());
     csv += line;
   }
   nlohmann::json j = frequency_json(m, r, rho);
-  j["csv"] = {{"columns", {"theta", "frequency_hz", "magnitude", "magnitude_db", "phase", "re", "im"}},
+  j["csv"] = {{"columns", {"theta", "frequency_hz", "magnitude", "phase", "re", "im"}},
               {"rows", r.points.size()},
               {"nyquist_note", "theta in [0, pi]; H(e^{-i theta}) is the conjugate (real coefficients)"}};
   AtomicFileSet files("--output");

@@ -17,7 +17,7 @@ namespace oilc {
 nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& r, double rho);
 void print_frequency(std::ostream& out, const IterationModel& m, const FrequencyResponse& r, double rho);
 
-/// theta,frequency_hz,magnitude,magnitude_db,phase,re,im (one row per angle) to `path` and
+/// theta,frequency_hz,magnitude,phase,re,im (one row per angle) to `path` and
 /// frequency_json as its sidecar `path`.json, committed together (io/atomic_file.h).
 void write_frequency_csv(const std::string& path, const IterationModel& m, const FrequencyResponse& r,
                          double rho);

@@ -843,13 +843,20 @@ TEST(Cli, FrequencyCsvHasItsSidecarAndBadInputNamesTheFlag) {
   std::ifstream f(csv);
   std::string header, line;
   std::getline(f, header);
-  EXPECT_EQ(header, "theta,frequency_hz,magnitude,magnitude_db,phase,re,im");
+  EXPECT_EQ(header, "theta,frequency_hz,magnitude,phase,re,im");
   long rows = 0;
   while (std::getline(f, line)) ++rows;
   EXPECT_EQ(rows, 33);
   std::ifstream side(csv + ".json");
   const auto j = nlohmann::json::parse(side);
   EXPECT_EQ(j["csv"]["rows"], 33);
+  // Deadbeat gains (H = 0 everywhere) write finite numbers only.
+  const std::string zero = dir / "zero.csv";
+  ASSERT_EQ(run("frequency --waypoints 24 --kf 1 --kl 1 --points 5 --output " + zero).status, 0);
+  std::ifstream z(zero);
+  std::string all((std::istreambuf_iterator<char>(z)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(all.find("inf"), std::string::npos) << all;
+  EXPECT_EQ(all.find("nan"), std::string::npos) << all;
   const Outcome bad = run("frequency --points 1 --output " + dir / "x.csv");
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_NE(bad.out.find("--points"), std::string::npos) << bad.out;
