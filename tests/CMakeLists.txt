@@ -56,6 +56,7 @@ oilc_test(transient_metrics_test transient_metrics_test.cc LIBS oilc_analysis)
 oilc_test(planar_identification_test planar_identification_test.cc LIBS oilc_analysis)
 oilc_test(arnoldi_test arnoldi_test.cc LIBS oilc_analysis)
 oilc_test(warm_start_test warm_start_test.cc LIBS oilc_analysis)
+oilc_test(frequency_test frequency_test.cc LIBS oilc_sweeps)
 oilc_test(prelearn_test prelearn_test.cc LIBS oilc_reports)
 add_dependencies(prelearn_test oilc)  # runs the binary beside the tests' folder
 target_compile_definitions(prelearn_test PRIVATE OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
