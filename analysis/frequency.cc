@@ -201,7 +201,8 @@ FrequencyResponse frequency_response(const IterationModel& m, int points) {
     p.frequency = p.theta / (2.0 * kPi * r.h.dt);
     p.H = r.h(std::polar(1.0, p.theta));
     if (!std::isfinite(p.H.real()) || !std::isfinite(p.H.imag()))
-      throw NumericalError("frequency: H has a pole on the unit circle at theta = " + std::to_string(p.theta));
+      throw NumericalError("frequency: H has a pole on the unit circle at theta = " +
+                           std::to_string(p.theta));
     p.magnitude = std::abs(p.H);
     p.phase = std::arg(p.H);
     r.points.push_back(p);
@@ -221,8 +222,9 @@ bool certificate_holds(const IterationModel& m) {
   return max_loop_gain(h).gain < 1.0;
 }
 
-std::vector<CertifiedInterval> certified_learning_gain_intervals(const IterationModel& m, double lo, double hi,
-                                                                 double tolerance, int scan_points) {
+std::vector<CertifiedInterval> certified_learning_gain_intervals(const IterationModel& m, double lo,
+                                                                 double hi, double tolerance,
+                                                                 int scan_points) {
   require_finite("range start", lo);
   require_finite("range end", hi);
   if (!(hi > lo)) throw InputError("range", "needs FROM < TO");

@@ -25,11 +25,11 @@ namespace oilc {
 
 struct LoopTransfer {
   int n = 1;
-  double dt = 0.0;               /**< dt_ILC = T_iter / n [s] */
-  std::vector<long double> P;    /**< ascending powers */
-  std::vector<long double> Q;    /**< ascending powers */
-  int spurious = 0;              /**< roots of f that are not eigenvalues (all outside the unit circle) */
-  std::string source;            /**< "four-term" or "mismatch" */
+  double dt = 0.0;            /**< dt_ILC = T_iter / n [s] */
+  std::vector<long double> P; /**< ascending powers */
+  std::vector<long double> Q; /**< ascending powers */
+  int spurious = 0;           /**< roots of f that are not eigenvalues (all outside the unit circle) */
+  std::string source;         /**< "four-term" or "mismatch" */
 
   /// H(lambda) = Q(lambda) / P(lambda).
   Complex operator()(Complex lambda) const;
@@ -69,10 +69,10 @@ struct FrequencyResponse {
   LoopTransfer h;
   std::vector<FrequencyPoint> points; /**< theta = pi j / (points - 1), j = 0..points-1 */
   LoopGainMaximum maximum;
-  std::vector<Complex> poles;      /**< roots of P */
-  int poles_outside = 0;           /**< poles with |p| >= 1 */
-  bool h_stable = false;           /**< poles_outside == h.spurious (see the header comment) */
-  bool certified = false;          /**< h_stable and maximum.gain < 1: rho(A) < 1 guaranteed */
+  std::vector<Complex> poles; /**< roots of P */
+  int poles_outside = 0;      /**< poles with |p| >= 1 */
+  bool h_stable = false;      /**< poles_outside == h.spurious (see the header comment) */
+  bool certified = false;     /**< h_stable and maximum.gain < 1: rho(A) < 1 guaranteed */
 };
 
 /// Bode / Nyquist data on `points` (>= 2) angles and the certificate of `m`.
@@ -90,8 +90,9 @@ struct CertifiedInterval {
 /// `scan_points` samples, each change of the verdict bisected to `tolerance`, the ends then
 /// moved inward by tolerance so that each reported interval is certified throughout to the
 /// scan's resolution.
-std::vector<CertifiedInterval> certified_learning_gain_intervals(const IterationModel& m, double lo, double hi,
-                                                                 double tolerance = 1e-9, int scan_points = 2000);
+std::vector<CertifiedInterval> certified_learning_gain_intervals(const IterationModel& m, double lo,
+                                                                 double hi, double tolerance = 1e-9,
+                                                                 int scan_points = 2000);
 
 /// r = zeta E w_n / (1 - E): the weight with which an offset learned now enters the same
 /// waypoint's learned DCM one iteration ahead (zeta E w_n, (3.27)), relative to the DCM error

@@ -1,10 +1,10 @@
 #include <iostream>
 #include <optional>
 
+#include "analysis/frequency.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "model/errors.h"
-#include "analysis/frequency.h"
 #include "reports/frequency_output.h"
 #include "reports/sweep_output.h"
 #include "sweeps/boundary.h"
@@ -61,7 +61,8 @@ Action add_boundary(CLI::App& app) {
     const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
     const auto [lo, hi] = parse_range("--range", o->range);
     if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
-    if (o->certificate && !has_kf) throw InputError("--certificate", "needs --kf (the certificate's free gain is k_l)");
+    if (o->certificate && !has_kf)
+      throw InputError("--certificate", "needs --kf (the certificate's free gain is k_l)");
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
     std::vector<CertifiedInterval> certified;
     if (o->certificate) {

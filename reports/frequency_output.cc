@@ -43,7 +43,8 @@ nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& 
   j["spectral_radius"] = rho;
   // The closed-form upper k_l edge near lambda = 1 (nominal plant only; docs/thesis-claims.md).
   const bool nominal = r.h.source == "four-term";
-  j["same_waypoint_weight_ratio"] = nominal ? nlohmann::json(same_waypoint_weight_ratio(m)) : nlohmann::json(nullptr);
+  j["same_waypoint_weight_ratio"] =
+      nominal ? nlohmann::json(same_waypoint_weight_ratio(m)) : nlohmann::json(nullptr);
   j["approximate_upper_kl_edge"] =
       nominal ? nlohmann::json(approximate_upper_learning_gain_edge(m)) : nlohmann::json(nullptr);
   j["certified_upper_kl_edge"] =
@@ -67,18 +68,21 @@ void print_frequency(std::ostream& out, const IterationModel& m, const Frequency
                 "max |H(e^{i theta})| = %.12g at theta = %.9g rad per waypoint (%.9g Hz; Nyquist %.6g Hz)\n",
                 r.maximum.gain, r.maximum.theta, r.maximum.frequency, 1.0 / (2.0 * r.h.dt));
   out << line;
-  std::snprintf(line, sizeof line, "H stable: %s (%d of %zu poles on or outside the unit circle, %d allowed%s)\n",
+  std::snprintf(line, sizeof line,
+                "H stable: %s (%d of %zu poles on or outside the unit circle, %d allowed%s)\n",
                 r.h_stable ? "yes" : "no", r.poles_outside, r.poles.size(), r.h.spurious,
                 r.h.spurious ? ": the factor (1 - gamma lambda)" : "");
   out << line;
   out << "certificate (H stable and max |H| < 1 => rho < 1): "
       << (r.certified ? "holds: stable" : "does not hold (says nothing: the condition is only sufficient)")
       << "\n";
-  std::snprintf(line, sizeof line, "exact spectral radius rho = %.12g (%s)\n", rho, rho < 1.0 ? "stable" : "unstable");
+  std::snprintf(line, sizeof line, "exact spectral radius rho = %.12g (%s)\n", rho,
+                rho < 1.0 ? "stable" : "unstable");
   out << line;
   if (r.h.source == "four-term") {
     std::snprintf(line, sizeof line,
-                  "upper k_l edge: approximation %.10g, certified (1 + k_f) / (1 + r) = %.10g, r = zeta E w_n / (1 - E) = %.6g\n",
+                  "upper k_l edge: approximation %.10g, certified (1 + k_f) / (1 + r) = %.10g, r = zeta E "
+                  "w_n / (1 - E) = %.6g\n",
                   approximate_upper_learning_gain_edge(m), certified_upper_learning_gain_edge(m),
                   same_waypoint_weight_ratio(m));
     out << line;
@@ -91,8 +95,8 @@ void write_frequency_csv(const std::string& path, const IterationModel& m, const
   char line[512];
   for (const FrequencyPoint& p : r.points) {
     // No dB column: H = 0 (k_f = k_l on the nominal plant) would print -inf.
-    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p.theta, p.frequency, p.magnitude,
-                  p.phase, p.H.real(), p.H.imag());
+    std::snprintf(line, sizeof line, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p.theta, p.frequency,
+                  p.magnitude, p.phase, p.H.real(), p.H.imag());
     csv += line;
   }
   nlohmann::json j = frequency_json(m, r, rho);

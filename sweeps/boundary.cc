@@ -172,7 +172,8 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
 
 namespace {
 
-const CertifiedInterval* first_outside(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s) {
+const CertifiedInterval* first_outside(const std::vector<CertifiedInterval>& certified,
+                                       const StabilityIntervals& s) {
   for (const CertifiedInterval& c : certified) {
     bool inside = false;
     for (const GainInterval& e : s.intervals) {
@@ -191,7 +192,8 @@ bool certified_inside_exact(const std::vector<CertifiedInterval>& certified, con
   return first_outside(certified, s) == nullptr;
 }
 
-void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s) {
+void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified,
+                                    const StabilityIntervals& s) {
   if (const CertifiedInterval* c = first_outside(certified, s)) {
     throw NumericalError("boundary: the certified interval [" + std::to_string(c->lo) + ", " +
                          std::to_string(c->hi) + "] is not inside an exact stable interval");

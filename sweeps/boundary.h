@@ -63,7 +63,8 @@ StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, d
 /// numerical failure, never a property of the model.
 bool certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s);
 /// NumericalError naming the first certified interval outside every exact one.
-void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified, const StabilityIntervals& s);
+void require_certified_inside_exact(const std::vector<CertifiedInterval>& certified,
+                                    const StabilityIntervals& s);
 
 struct CriticalDuration {
   std::vector<double> crossings; /**< T_iter values where rho = 1, ascending [s] */

@@ -23,7 +23,9 @@ namespace {
 
 constexpr double kPi = 3.141592653589793238462643383279502884;
 
-IterationModel model(int n, double t_iter, double kf, double kl) { return constant_gain_model(n, t_iter, kf, kl); }
+IterationModel model(int n, double t_iter, double kf, double kl) {
+  return constant_gain_model(n, t_iter, kf, kl);
+}
 
 IterationModel lagged(int n, double t_iter, double kf, double kl, double lag) {
   IterationModel m = model(n, t_iter, kf, kl);
@@ -62,8 +64,8 @@ double worst_dense_mismatch(const IterationModel& m) {
 
 TEST(Frequency, HEqualsTheEigenvaluesOfTheDenseIterationMatrix) {
   for (const IterationModel& m :
-       {model(8, 0.6, 1.0, 1.5), model(12, 1.2, 0.8, 1.0), model(10, 2.4, 0.5, -0.3), lagged(8, 0.6, 1.0, 1.0, 0.02),
-        heavier(10, 1.2, 0.8, 1.3, 0.1), lagged(12, 2.4, 1.0, 0.6, 0.05)}) {
+       {model(8, 0.6, 1.0, 1.5), model(12, 1.2, 0.8, 1.0), model(10, 2.4, 0.5, -0.3),
+        lagged(8, 0.6, 1.0, 1.0, 0.02), heavier(10, 1.2, 0.8, 1.3, 0.1), lagged(12, 2.4, 1.0, 0.6, 0.05)}) {
     EXPECT_LT(worst_dense_mismatch(m), 1e-6) << "n = " << m.n << " kl = " << m.kl_lateral;
   }
 }
@@ -100,8 +102,10 @@ TEST(Frequency, HAtEveryPolynomialRootIsLambdaToTheN) {
   const Complex spurious(p.spurious, 0.0);
   EXPECT_GT(p.spurious, 1.0);
   double scale = 0.0;
-  for (size_t k = 0; k < h.P.size(); ++k) scale += std::abs(static_cast<double>(h.P[k])) * std::pow(p.spurious, m.n + k);
-  for (size_t k = 0; k < h.Q.size(); ++k) scale += std::abs(static_cast<double>(h.Q[k])) * std::pow(p.spurious, k);
+  for (size_t k = 0; k < h.P.size(); ++k)
+    scale += std::abs(static_cast<double>(h.P[k])) * std::pow(p.spurious, m.n + k);
+  for (size_t k = 0; k < h.Q.size(); ++k)
+    scale += std::abs(static_cast<double>(h.Q[k])) * std::pow(p.spurious, k);
   EXPECT_LT(std::abs(h.characteristic(spurious)), 1e-12 * scale);
   int outside = 0;
   for (Complex pole : transfer_poles(h)) {
@@ -121,7 +125,8 @@ TEST(Frequency, NominalMaximumIsAtThetaZeroOrPi) {
       const IterationModel m = model(n, 1.2, 1.0, kl);
       const LoopTransfer h = loop_transfer(m);
       const double closed = std::max(std::abs(h(Complex(1.0, 0.0))), std::abs(h(Complex(-1.0, 0.0))));
-      EXPECT_NEAR(max_loop_gain(h).gain, closed, 1e-12 * std::max(1.0, closed)) << "kl = " << kl << " n = " << n;
+      EXPECT_NEAR(max_loop_gain(h).gain, closed, 1e-12 * std::max(1.0, closed))
+          << "kl = " << kl << " n = " << n;
     }
   }
 }
@@ -206,7 +211,7 @@ TEST(Frequency, CertificateImpliesSpectralRadiusBelowOne) {
       }
     }
   }
-  EXPECT_GT(certified, 100);   // the check is not vacuous
+  EXPECT_GT(certified, 100);    // the check is not vacuous
   EXPECT_GT(uncertified, 100);  // nor is everything certified
 }
 
@@ -217,10 +222,10 @@ TEST(Frequency, CertifiedIntervalsLieInsideTheExactIntervals) {
     double lag;
   };
   int nonempty = 0;
-  for (const Case c : {Case{60, 2.4, 1.0, 0.3112, 0.0}, Case{240, 2.4, 1.0, 0.3112, 0.0},
-                       Case{240, 1.2, 0.5, 0.3112, 0.0}, Case{120, 1.2, 1.5, 0.25, 0.0},
-                       Case{240, 0.6, -0.5, 0.4, 0.0}, Case{120, 2.4, 1.0, 0.3112, 0.02},
-                       Case{60, 1.2, 0.8, 0.3112, 0.01}}) {
+  for (const Case c :
+       {Case{60, 2.4, 1.0, 0.3112, 0.0}, Case{240, 2.4, 1.0, 0.3112, 0.0}, Case{240, 1.2, 0.5, 0.3112, 0.0},
+        Case{120, 1.2, 1.5, 0.25, 0.0}, Case{240, 0.6, -0.5, 0.4, 0.0}, Case{120, 2.4, 1.0, 0.3112, 0.02},
+        Case{60, 1.2, 0.8, 0.3112, 0.01}}) {
     IterationModel m = model(c.n, c.t_iter, c.kf, 1.0);
     m.b = c.b;
     m.plant.actuation_lag = c.lag;
@@ -246,15 +251,16 @@ TEST(Frequency, CertifiedUpperEdgeHasItsClosedForm) {
       const IterationModel m = model(n, 1.2, kf, 1.0);
       const std::vector<CertifiedInterval> cert = certified_learning_gain_intervals(m, -3.0, 4.0, 1e-10, 300);
       ASSERT_EQ(cert.size(), 1u) << "kf = " << kf;
-      EXPECT_NEAR(cert.front().hi, certified_upper_learning_gain_edge(m), 1e-8) << "kf = " << kf << " n = " << n;
+      EXPECT_NEAR(cert.front().hi, certified_upper_learning_gain_edge(m), 1e-8)
+          << "kf = " << kf << " n = " << n;
     }
   }
 }
 
 TEST(Frequency, ApproximateUpperEdgeMatchesTheExactBoundary) {
   // Measured errors (docs/thesis-claims.md, k_f = 0 and 1): ~3e-6 at T_iter = 2.4 s, ~2e-4 at
-  // 1.2 s, ~8e-4 at 0.6 s (n = 240); the tolerances below leave a margin of two to four. The rule's edge k_f + 1
-  // is off by 1.4e-3, 0.05 and 0.16: the approximation must do at least 20 times better.
+  // 1.2 s, ~8e-4 at 0.6 s (n = 240); the tolerances below leave a margin of two to four. The rule's edge k_f
+  // + 1 is off by 1.4e-3, 0.05 and 0.16: the approximation must do at least 20 times better.
   struct Case {
     double t_iter, tolerance;
   };
@@ -266,7 +272,8 @@ TEST(Frequency, ApproximateUpperEdgeMatchesTheExactBoundary) {
       const double hi = exact.intervals.back().hi;
       const double approx = approximate_upper_learning_gain_edge(m);
       EXPECT_NEAR(approx, hi, c.tolerance) << "T_iter = " << c.t_iter << " kf = " << kf;
-      EXPECT_LT(std::abs(approx - hi), 0.05 * std::abs(kf + 1.0 - hi)) << "T_iter = " << c.t_iter << " kf = " << kf;
+      EXPECT_LT(std::abs(approx - hi), 0.05 * std::abs(kf + 1.0 - hi))
+          << "T_iter = " << c.t_iter << " kf = " << kf;
       EXPECT_LT(hi, kf + 1.0);  // the rule over-promises at the upper edge
     }
   }
@@ -279,7 +286,8 @@ TEST(Frequency, LowerEdgeAboveKfOneIsTheUnitRoot) {
       const IterationModel m = model(240, t, kf, 1.0);
       const StabilityIntervals exact = stability_intervals(m, FreeGain::kLearningGain, -3.0, 4.0, 1e-11);
       ASSERT_FALSE(exact.intervals.empty());
-      EXPECT_NEAR(exact.intervals.front().lo, unit_root_learning_gain_edge(m), 1e-8) << "kf = " << kf << " T = " << t;
+      EXPECT_NEAR(exact.intervals.front().lo, unit_root_learning_gain_edge(m), 1e-8)
+          << "kf = " << kf << " T = " << t;
     }
   }
 }
