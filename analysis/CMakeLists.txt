@@ -11,6 +11,7 @@ add_library(oilc_analysis
   robustness.cc
   gain_check.cc
   gain_tuning.cc
+  pareto.cc
   log_fit.cc
   noise.cc
   transient_metrics.cc)

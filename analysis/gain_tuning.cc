@@ -1,5 +1,6 @@
 #include "analysis/gain_tuning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <nlopt.hpp>
@@ -11,15 +12,20 @@
 
 namespace oilc {
 
+IterationModel tuning_model(const TuningSpec& s, double t_iter, double kl, double kf_ds) {
+  IterationModel m = s.base;
+  m.t_iter = t_iter;
+  m.n = static_cast<int>(std::lround(t_iter / s.dt_ilc));
+  m.kl_lateral = m.kl_sagittal = kl;
+  m.kf_ds = kf_ds;
+  return m;
+}
+
 double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vector<double>* per, bool full) {
   double worst = 0.0;
   if (per) per->clear();
   for (double t : s.t_iters) {
-    IterationModel m = s.base;
-    m.t_iter = t;
-    m.n = static_cast<int>(std::lround(t / s.dt_ilc));
-    m.kl_lateral = m.kl_sagittal = kl;
-    m.kf_ds = kf_ds;
+    const IterationModel m = tuning_model(s, t, kl, kf_ds);
     const double r = s.box ? worst_case(m, *s.box, s.robust, !full).spectral_radius : spectral_radius_of(m);
     worst = std::max(worst, r);
     if (per) per->push_back(r);
@@ -51,7 +57,7 @@ void require_range_within_key(const std::string& option, double lo, double hi, c
 
 }  // namespace
 
-TuningResult tune_gains(const TuningSpec& s) {
+void validate(const TuningSpec& s) {
   if (s.t_iters.empty()) throw InputError("--t-iter", "needs at least one iteration duration");
   require_positive("dt-ilc", s.dt_ilc, "s");
   for (double t : s.t_iters) {
@@ -62,24 +68,12 @@ TuningResult tune_gains(const TuningSpec& s) {
   require_range_within_key("--kl-range", s.kl_lo, s.kl_hi, "learning.kl_lateral");
   require_range_within_key("--kf-ds-range", s.kf_ds_lo, s.kf_ds_hi, "learning.kf_ds");
   require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
-
-  std::vector<double> lo, hi, x;
-  if (s.tune_kl) {
-    lo.push_back(s.kl_lo);
-    hi.push_back(s.kl_hi);
-    x.push_back(0.5 * (s.kl_lo + s.kl_hi));
-  }
-  if (s.tune_kf_ds) {
-    lo.push_back(s.kf_ds_lo);
-    hi.push_back(s.kf_ds_hi);
-    x.push_back(0.5 * (s.kf_ds_lo + s.kf_ds_hi));
-  }
   // Every timing must be computable at the start point before NLopt runs: an exception inside
   // the objective would reach the caller as NLopt's "invalid argument" (InputError is an
   // std::invalid_argument), naming nothing the user typed.
   {
-    const double kl0 = s.tune_kl ? x.front() : s.base.kl_lateral;
-    const double kf0 = s.tune_kf_ds ? x.back() : s.base.kf_ds;
+    const double kl0 = s.tune_kl ? 0.5 * (s.kl_lo + s.kl_hi) : s.base.kl_lateral;
+    const double kf0 = s.tune_kf_ds ? 0.5 * (s.kf_ds_lo + s.kf_ds_hi) : s.base.kf_ds;
     auto not_evaluable = [&](double t) {
       std::ostringstream os;
       os.precision(12);
@@ -100,6 +94,21 @@ TuningResult tune_gains(const TuningSpec& s) {
       }
     }
   }
+}
+
+TuningResult tune_gains(const TuningSpec& s) {
+  validate(s);
+  std::vector<double> lo, hi, x;
+  if (s.tune_kl) {
+    lo.push_back(s.kl_lo);
+    hi.push_back(s.kl_hi);
+    x.push_back(0.5 * (s.kl_lo + s.kl_hi));
+  }
+  if (s.tune_kf_ds) {
+    lo.push_back(s.kf_ds_lo);
+    hi.push_back(s.kf_ds_hi);
+    x.push_back(0.5 * (s.kf_ds_lo + s.kf_ds_hi));
+  }
   TuningResult out;
   struct Context {
     const TuningSpec* spec;
@@ -118,7 +127,11 @@ TuningResult tune_gains(const TuningSpec& s) {
     const double kl = c->spec->tune_kl ? v[i++] : c->spec->base.kl_lateral;
     const double kf_ds = c->spec->tune_kf_ds ? v[i] : c->spec->base.kf_ds;
     try {
-      return worst_case_radius(*c->spec, kl, kf_ds);
+      const double r = worst_case_radius(*c->spec, kl, kf_ds);
+      // The budget: DIRECT-L's and BOBYQA's shares of max_evaluations (either may stop early).
+      const int m = c->spec->max_evaluations;
+      if (c->spec->progress) c->spec->progress("evaluations", *c->evaluations, std::max(10, m * 3 / 4) + std::max(10, m / 4));
+      return r;
     } catch (...) {
       c->error = std::current_exception();
       throw nlopt::forced_stop();

@@ -6,6 +6,7 @@
 // not smooth (a maximum over eigenvalues and over timings), and with SS/DS-varying k_f every
 // evaluation is a dense eigen-decomposition: the setting for a global derivative-free search
 // (DIRECT-L) polished by a local one (BOBYQA).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -28,6 +29,10 @@ struct TuningSpec {
   /// (the quick grid of `robust` inside the search; the full search for the result).
   std::optional<UncertaintyBox> box;
   RobustOptions robust;
+  /// Called after every objective evaluation with what is done of how much in a named stage
+  /// ("evaluations"; the Pareto front: "grid", "refinement 1", ...), for progress lines; the
+  /// CLI wires it to sweeps/progress.h (analysis/ does not print). Empty: no calls.
+  std::function<void(const std::string& stage, long done, long total)> progress;
 };
 
 struct TuningResult {
@@ -40,6 +45,15 @@ struct TuningResult {
 
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
 TuningResult tune_gains(const TuningSpec& spec);
+
+/// The checks tune_gains makes before any search, naming the flags (--t-iter, --kl-range,
+/// --kf-ds-range, --max-evaluations): InputError or ResourceLimitError. Every timing is
+/// evaluated once at the middle of the ranges, so that a failure names the timing.
+void validate(const TuningSpec& spec);
+
+/// The model the objective evaluates at T_iter = `t_iter`: n = T_iter / dt_ILC, k_l on both
+/// axes, k_f in DS.
+IterationModel tuning_model(const TuningSpec& spec, double t_iter, double kl, double kf_ds);
 
 /// The objective: max over the spec's T_iter values (and the box, by the quick or with `full`
 /// the full robust search) of rho at (k_l, k_f in DS).

@@ -15,14 +15,14 @@ std::string exact(double v) {
   return os.str();
 }
 
+}  // namespace
+
 std::string errors_text(const PlantMismatch& p) {
   std::ostringstream os;
   os << "mass_error " << p.mass_error << ", height_error " << p.height_error << " m, actuation_lag "
      << p.actuation_lag << " s, delay " << p.delay_samples << " samples";
   return os.str();
 }
-
-}  // namespace
 
 nlohmann::json check_json(const GainVerdict& v) {
   const SpectrumReport& s = v.spectrum;

@@ -3,12 +3,16 @@
 // worst case over its uncertainty box and where it is attained, the tuned gains.
 #include <nlohmann/json.hpp>
 #include <ostream>
+#include <string>
 
 #include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
 #include "analysis/robustness.h"
 
 namespace oilc {
+
+/// "mass_error M, height_error H m, actuation_lag L s, delay K samples": a plant in the texts.
+std::string errors_text(const PlantMismatch& p);
 
 nlohmann::json check_json(const GainVerdict& v);
 void print_check(std::ostream& out, const GainVerdict& v);
