@@ -57,7 +57,7 @@ void require_range_within_key(const std::string& option, double lo, double hi, c
 
 }  // namespace
 
-void validate(const TuningSpec& s) {
+void validate(const TuningSpec& s, bool evaluate) {
   if (s.t_iters.empty()) throw InputError("--t-iter", "needs at least one iteration duration");
   require_positive("dt-ilc", s.dt_ilc, "s");
   for (double t : s.t_iters) {
@@ -68,6 +68,7 @@ void validate(const TuningSpec& s) {
   require_range_within_key("--kl-range", s.kl_lo, s.kl_hi, "learning.kl_lateral");
   require_range_within_key("--kf-ds-range", s.kf_ds_lo, s.kf_ds_hi, "learning.kf_ds");
   require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
+  if (!evaluate) return;
   // Every timing must be computable at the start point before NLopt runs: an exception inside
   // the objective would reach the caller as NLopt's "invalid argument" (InputError is an
   // std::invalid_argument), naming nothing the user typed.

@@ -48,8 +48,9 @@ TuningResult tune_gains(const TuningSpec& spec);
 
 /// The checks tune_gains makes before any search, naming the flags (--t-iter, --kl-range,
 /// --kf-ds-range, --max-evaluations): InputError or ResourceLimitError. Every timing is
-/// evaluated once at the middle of the ranges, so that a failure names the timing.
-void validate(const TuningSpec& spec);
+/// evaluated once at the middle of the ranges, so that a failure names the timing (not with
+/// `evaluate` false: the ranges and values alone, before a cost estimate).
+void validate(const TuningSpec& spec, bool evaluate = true);
 
 /// The model the objective evaluates at T_iter = `t_iter`: n = T_iter / dt_ILC, k_l on both
 /// axes, k_f in DS.

@@ -60,13 +60,25 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr
     per_objective += e.flops;
     memory = std::max(memory, e.memory_bytes);
   }
-  // With a box: each objective is the quick grid (up to quick_grid^4 points), the result the
-  // full search (grid^3 x delay_points points and the refinements).
+  // With a box: each objective is the quick grid (quick_grid values per range of the box and
+  // up to delay_points delays), the result the full search (grid values per range, the delays
+  // and the refinements); a range of zero width is one value.
   const RobustOptions& r = s.robust;
-  const double quick = s.box ? std::pow(static_cast<double>(r.quick_grid), 4.0) : 1.0;
-  const double full = s.box ? std::pow(static_cast<double>(r.grid), 3.0) * r.delay_points +
-                                  static_cast<double>(r.refine_starts) * r.refine_evaluations
-                            : 1.0;
+  auto box_points = [&s](int per_range, int delay_points) {
+    const UncertaintyBox& b = *s.box;
+    double count = std::min<double>(delay_points, b.delay_samples.second - b.delay_samples.first + 1.0);
+    for (const auto& range : {b.mass_error, b.height_error, b.actuation_lag})
+      count *= range.second > range.first ? per_range : 1;
+    return count;
+  };
+  const bool continuous = s.box && (s.box->mass_error.second > s.box->mass_error.first ||
+                                    s.box->height_error.second > s.box->height_error.first ||
+                                    s.box->actuation_lag.second > s.box->actuation_lag.first);
+  const double quick = s.box ? box_points(r.quick_grid, r.delay_points) : 1.0;
+  const double full =
+      s.box ? box_points(r.grid, r.delay_points) +
+                  (continuous ? static_cast<double>(r.refine_starts) * r.refine_evaluations : 0.0)
+            : 1.0;
   WorkEstimate total;
   total.memory_bytes = memory;
   std::ostringstream route;
@@ -209,6 +221,7 @@ Action add_tune(CLI::App& app) {
       f.convergence =
           o->convergence == "rho" ? ConvergenceObjective::kSpectralRadius : ConvergenceObjective::kIterationsTo10x;
       validate_front_options(f);
+      validate(s, false);  // the ranges before the estimate (which assumes them)
       if (!o->output.empty()) check_output_pair(o->output);
       require_feasible(tuning_cost(s, &f), "--points", o->force, std::cerr, "oilc tune");
       const ParetoResult r = pareto_front(f);

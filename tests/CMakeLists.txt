@@ -54,3 +54,6 @@ oilc_test(warm_start_test warm_start_test.cc LIBS oilc_analysis)
 oilc_test(prelearn_test prelearn_test.cc LIBS oilc_reports)
 add_dependencies(prelearn_test oilc)  # runs the binary beside the tests' folder
 include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, Debian package, GNU parallel
+oilc_test(pareto_test pareto_test.cc LIBS oilc_reports)
+target_compile_definitions(pareto_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(pareto_test oilc)
