@@ -352,6 +352,40 @@ def noise(folder):
     return save(fig, folder, "noise_vs_kl.png")
 
 
+def pareto(folder):
+    """The front of convergence against noise over k_l, the thesis's gains marked."""
+    rows = [r for r in read_csv(folder, "pareto_front.csv") if r["converges"] == "1"]
+    meta = read_json(folder, "pareto_front.csv.json")
+    sigma = meta["noise_sigma"]
+    kl = np.array([float(r["kl"]) for r in rows])
+    rms = np.array([float(r["stochastic_rms"]) for r in rows]) / sigma
+    rho = np.array([float(r["worst_spectral_radius"]) for r in rows])
+    its = np.array([float(r["iterations_to_10x"]) if r["iterations_to_10x"] else np.nan for r in rows])
+    front = np.array([r["on_front"] == "1" for r in rows])
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
+    for ax, y, label in [(axes[0], rho, "worst-case spectral radius rho [-]"),
+                         (axes[1], its, "iterations to reduce a repetitive error 10-fold")]:
+        ax.scatter(rms[~front], y[~front], c="0.6", s=14, label="dominated gains")
+        order = np.argsort(rms[front])
+        ax.plot(rms[front][order], y[front][order], "C0o-", ms=4, label="Pareto front (rho against noise)")
+        for k, v, yy in zip(kl, rms, y):
+            if abs(round(k / 0.25) * 0.25 - k) < 1e-9:
+                ax.annotate(f"{k:g}", (v, yy), textcoords="offset points", xytext=(4, 4), fontsize=7)
+        for t, marker in zip(meta["thesis_gains"], ["*", "P"]):
+            value = t["worst_spectral_radius"] if y is rho else t["iterations_to_10x"]
+            ax.plot(t["stochastic_rms"] / sigma, value, "C3" + marker, ms=13,
+                    label=f"{t['label']}: k_l = {t['kl']:g}")
+        ax.set_xlabel("stationary RMS of v_m - v_d per unit error-signal noise sigma [m/m]")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[1].set_yscale("log")
+    axes[0].legend(fontsize=7)
+    fig.suptitle(f"Choosing k_l by the trade-off: k_f = {meta['model']['kf_ss']:g} (SS) / {meta['model']['kf_ds']:g} "
+                 f"(DS), {meta['model']['mode']}-error learning, n = {meta['model']['waypoints']}, "
+                 f"T_iter = {meta['t_iter'][0]:g} s; labels: k_l")
+    return save(fig, folder, "pareto_front.png")
+
+
 def main(folder):
     claims = read_json(folder, "claims.json")
     figs = []
@@ -406,6 +440,12 @@ def main(folder):
                  "the sampled lifted model (lines) and measured in the closed-loop simulator (points, 95 % intervals). "
                  "A larger k_l learns faster and feeds more noise into the next iteration (docs/noise.md).",
                  "noise_vs_kl.csv"))
+    figs.append((pareto(folder), "Choosing k_l by the trade-off (docs/gain-selection.md): every k_l of the grid "
+                 "scored by its worst-case spectral radius (left) or its iterations to reduce a repetitive error "
+                 "10-fold (right) against the stationary RMS of v_m - v_d it lets through from a white noise on the "
+                 "learner's error signal (the numbers of oilc check, oilc eig and oilc noise). Blue: the gains no "
+                 "other beats in both; red: the thesis's TORO gains. Above k_l = (k_f,SS + k_f,DS) / 2 both get worse.",
+                 "pareto_front.csv"))
     robust_figs = [
         (robustness(folder), "The two gain sets of the thesis (TORO: k_l,sa = 1, k_l,la = 0.5, k_f = 1 / 0.5; "
          "Section 4.1: k_f = k_l = 1) against one plant error at a time, in continuous time (the delay in the "

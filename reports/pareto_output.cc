@@ -95,7 +95,8 @@ void print_pareto(std::ostream& out, const ParetoSpec& s, const ParetoResult& r)
   if (!t.base.plant.is_nominal()) out << "  plant: " << errors_text(t.base.plant) << "\n";
 }
 
-void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::string& path) {
+void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::string& path,
+                      const nlohmann::json& extra) {
   std::string csv = "kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round\n";
   for (const ParetoPoint& p : r.points) {
     append_number(csv, p.kl);
@@ -115,6 +116,7 @@ void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::str
   nlohmann::json j = pareto_json(s, r);
   j["command"] = "tune --objective pareto";
   j["csv"] = {{"rows", r.points.size()}, {"bytes", checksum.bytes()}, {"fnv1a64", checksum.hex()}};
+  for (const auto& [key, value] : extra.items()) j[key] = value;
   AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
   files.add(path, [&](std::ostream& os) { os << csv; });
   files.add(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });

@@ -24,7 +24,9 @@ void print_pareto(std::ostream& out, const ParetoSpec& s, const ParetoResult& r)
 
 /// CSV kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round
 /// (every point evaluated, by k_l then k_f in DS; an absent value is an empty field) and the
-/// sidecar PATH.json (pareto_json plus "csv": rows, bytes, fnv1a64), committed as one pair.
-void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::string& path);
+/// sidecar PATH.json (pareto_json plus "csv": rows, bytes, fnv1a64, and the keys of `extra`),
+/// committed as one pair.
+void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::string& path,
+                      const nlohmann::json& extra = nlohmann::json::object());
 
 }  // namespace oilc

@@ -14,6 +14,7 @@
 #include "oilc_version.h"
 #include "reports/claims.h"
 #include "reports/noise_report.h"
+#include "reports/pareto_report.h"
 #include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
@@ -149,6 +150,8 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const std::string& f : write_robustness_data(folder)) manifest["files"].push_back(f);
   step("noise: predicted RMS against a Monte Carlo of the simulator");
   for (const std::string& f : write_noise_data(folder)) manifest["files"].push_back(f);
+  step("trade-off: the Pareto front of convergence against noise over k_l");
+  for (const std::string& f : write_pareto_data(folder)) manifest["files"].push_back(f);
   step("pre-learning: Figure 4.6 analog");
   for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");

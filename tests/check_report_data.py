@@ -60,6 +60,21 @@ for r in rows("noise_vs_kl.csv", NOISE):
         if not float(r[lo]) <= float(r[mid]) <= float(r[hi]):
             failures.append(f"noise_vs_kl.csv: {mid} outside its interval at k_l = {r['kl']}")
 
+PARETO = ["kl", "kf_ds", "converges", "worst_spectral_radius", "iterations_to_10x", "stochastic_rms", "on_front", "round"]
+pareto_rows = rows("pareto_front.csv", PARETO)
+for r in pareto_rows:
+    rho = number("pareto_front.csv", r, "worst_spectral_radius", 0.0)
+    if (r["converges"] == "1") != (rho < 1.0 and r["stochastic_rms"] != ""):
+        failures.append(f"pareto_front.csv: converges flag wrong at k_l = {r['kl']}")
+    if r["on_front"] == "1" and r["converges"] != "1":
+        failures.append(f"pareto_front.csv: a diverging gain on the front at k_l = {r['kl']}")
+# The front, recomputed here by brute force from the CSV's own numbers.
+scored = [(float(r["worst_spectral_radius"]), float(r["stochastic_rms"]), r) for r in pareto_rows if r["converges"] == "1"]
+for a, b, r in scored:
+    dominated = any(c <= a and d <= b and (c < a or d < b) for c, d, _ in scored)
+    if dominated == (r["on_front"] == "1"):
+        failures.append(f"pareto_front.csv: on_front = {r['on_front']} at k_l = {r['kl']} is not what the numbers say")
+
 REGION = ["kf", "kl", "spectral_radius", "stable", "rule_stable"]
 for name in ["region_240_1.2.csv", "region_240_1.8.csv", "region_240_2.4.csv"]:
     for r in rows(name, REGION):
