@@ -113,8 +113,11 @@ namespace {
 
 using Key = std::pair<long, long>;  // lattice coordinates of (k_l, k_f in DS) at the finest spacing
 
+// A weighted mean of the ends rather than lo + i h: round values (1 = 0.1 + 9 (1.6 / 16)) come
+// out exactly.
 double lattice_value(double lo, double hi, long i, long last) {
-  return i == last ? hi : lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(last);
+  if (i == last) return hi;
+  return (lo * static_cast<double>(last - i) + hi * static_cast<double>(i)) / static_cast<double>(last);
 }
 
 }  // namespace

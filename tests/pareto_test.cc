@@ -198,6 +198,27 @@ TEST(ParetoFront, ObjectivesAreTheNoiseSpectrumAndTransientFunctionsNumbers) {
   EXPECT_GE(checked, 3);
 }
 
+// A second route for the noise objective: for long iterations (e^{-T_iter/b} = 4.5e-4 at
+// T_iter = 2.4 s) each waypoint's offset is the AR(1) process of its phase's k_f, Var = k_l^2
+// sigma^2 / (1 - (k_f - k_l)^2) (analysis/noise.h), and v_m - v_d of commanded-error learning is
+// the offset: the front's RMS is the square root of the mean of these over the waypoints.
+TEST(ParetoFront, LongIterationNoiseIsThePerPhaseLimit) {
+  ParetoSpec s = toro(2.4, 0.02);
+  s.points = 6;
+  s.tuning.kl_hi = 1.3;
+  const ParetoResult r = pareto_front(s);
+  const std::vector<bool> ss = single_support_pattern(120, 2.4, 0.25);
+  int checked = 0;
+  for (const ParetoPoint& p : r.points) {
+    ASSERT_TRUE(p.converges) << p.kl;
+    double mean = 0.0;
+    for (bool single : ss) mean += offset_variance_asymptote(single ? 1.0 : 0.5, p.kl, s.noise_sigma) / ss.size();
+    EXPECT_NEAR(*p.stochastic_rms / std::sqrt(mean), 1.0, 1e-3) << p.kl;
+    ++checked;
+  }
+  EXPECT_EQ(checked, 6);
+}
+
 // Over an uncertainty box the convergence objective is the worst case of the full search,
 // the number `oilc check` and `oilc robust` report; the noise stays at the nominal plant.
 TEST(ParetoFront, OverABoxRhoIsTheFullWorstCase) {
