@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <limits>
 #include <map>
 #include <mutex>
@@ -113,11 +115,16 @@ namespace {
 
 using Key = std::pair<long, long>;  // lattice coordinates of (k_l, k_f in DS) at the finest spacing
 
-// A weighted mean of the ends rather than lo + i h: round values (1 = 0.1 + 9 (1.6 / 16)) come
-// out exactly.
+// A weighted mean of the ends, rounded to 15 significant digits (a relative change below 1e-15)
+// so that the decimal values a user expects come out exactly: 0.1 + 9 (1.6 / 16) is 1, not
+// 0.99999999999999989, and the thesis's k_l = 1 is a grid point of 0.1:1.7.
 double lattice_value(double lo, double hi, long i, long last) {
+  if (i == 0) return lo;
   if (i == last) return hi;
-  return (lo * static_cast<double>(last - i) + hi * static_cast<double>(i)) / static_cast<double>(last);
+  const double v = (lo * static_cast<double>(last - i) + hi * static_cast<double>(i)) / static_cast<double>(last);
+  char text[32];
+  std::snprintf(text, sizeof text, "%.15g", v);
+  return std::strtod(text, nullptr);
 }
 
 }  // namespace
