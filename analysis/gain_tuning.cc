@@ -131,7 +131,8 @@ TuningResult tune_gains(const TuningSpec& s) {
       const double r = worst_case_radius(*c->spec, kl, kf_ds);
       // The budget: DIRECT-L's and BOBYQA's shares of max_evaluations (either may stop early).
       const int m = c->spec->max_evaluations;
-      if (c->spec->progress) c->spec->progress("evaluations", *c->evaluations, std::max(10, m * 3 / 4) + std::max(10, m / 4));
+      if (c->spec->progress)
+        c->spec->progress("evaluations", *c->evaluations, std::max(10, m * 3 / 4) + std::max(10, m / 4));
       return r;
     } catch (...) {
       c->error = std::current_exception();

@@ -121,7 +121,8 @@ using Key = std::pair<long, long>;  // lattice coordinates of (k_l, k_f in DS) a
 double lattice_value(double lo, double hi, long i, long last) {
   if (i == 0) return lo;
   if (i == last) return hi;
-  const double v = (lo * static_cast<double>(last - i) + hi * static_cast<double>(i)) / static_cast<double>(last);
+  const double v =
+      (lo * static_cast<double>(last - i) + hi * static_cast<double>(i)) / static_cast<double>(last);
   char text[32];
   std::snprintf(text, sizeof text, "%.15g", v);
   return std::strtod(text, nullptr);
@@ -135,8 +136,9 @@ ParetoResult pareto_front(const ParetoSpec& s) {
   const long scale = 1L << s.refine;
   const long last = static_cast<long>(s.points - 1) * scale;
   auto gains_of = [&](const Key& k) {
-    return std::make_pair(t.tune_kl ? lattice_value(t.kl_lo, t.kl_hi, k.first, last) : t.base.kl_lateral,
-                          t.tune_kf_ds ? lattice_value(t.kf_ds_lo, t.kf_ds_hi, k.second, last) : t.base.kf_ds);
+    return std::make_pair(
+        t.tune_kl ? lattice_value(t.kl_lo, t.kl_hi, k.first, last) : t.base.kl_lateral,
+        t.tune_kf_ds ? lattice_value(t.kf_ds_lo, t.kf_ds_hi, k.second, last) : t.base.kf_ds);
   };
   std::map<Key, ParetoPoint> evaluated;
   auto evaluate = [&](const std::vector<Key>& keys, int round, const std::string& stage) {
@@ -183,7 +185,8 @@ ParetoResult pareto_front(const ParetoSpec& s) {
       for (long di : t.tune_kl ? std::vector<long>{-step, 0, step} : std::vector<long>{0}) {
         for (long dj : t.tune_kf_ds ? std::vector<long>{-step, 0, step} : std::vector<long>{0}) {
           const Key n{k.first + di, k.second + dj};
-          if ((di == 0 && dj == 0) || n.first < 0 || n.first > last || n.second < 0 || n.second > last) continue;
+          if ((di == 0 && dj == 0) || n.first < 0 || n.first > last || n.second < 0 || n.second > last)
+            continue;
           if (evaluated.count(n) || std::find(next.begin(), next.end(), n) != next.end()) continue;
           next.push_back(n);
         }

@@ -24,7 +24,7 @@ namespace oilc {
 enum class ConvergenceObjective { kSpectralRadius, kIterationsTo10x };
 
 struct ParetoSpec {
-  TuningSpec tuning;        /**< timings, model, ranges, tuned gains, box, progress callback */
+  TuningSpec tuning;         /**< timings, model, ranges, tuned gains, box, progress callback */
   double noise_sigma = 1e-3; /**< std of the white noise on the learner's error signal, per update [m] */
   int points = 21;           /**< grid values per tuned gain, ends included */
   /// Refinement rounds: each halves the spacing and evaluates the neighbours of every front
@@ -37,13 +37,13 @@ struct ParetoPoint {
   double kl = 0.0, kf_ds = 0.0;
   /// Nominal rho < 1 and (with a box) the worst case < 1 at every timing.
   bool converges = false;
-  double worst_spectral_radius = 0.0;            /**< max over the timings (and the box) */
+  double worst_spectral_radius = 0.0;             /**< max over the timings (and the box) */
   std::vector<double> spectral_radius_per_t_iter; /**< (over the box) at each timing */
   /// max over the timings; absent when the learning does not converge or 0.1 is not reached
   /// within the transient metrics' horizon at some timing [iterations]
   std::optional<int> iterations_to_10x;
-  std::optional<double> stochastic_rms;           /**< max over the timings [m]; absent when not converging */
-  std::vector<double> stochastic_rms_per_t_iter;  /**< [m], empty when not converging */
+  std::optional<double> stochastic_rms;          /**< max over the timings [m]; absent when not converging */
+  std::vector<double> stochastic_rms_per_t_iter; /**< [m], empty when not converging */
   bool on_front = false;
   int round = 0; /**< 0: the grid; r: refinement round r */
 };

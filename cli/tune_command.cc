@@ -39,7 +39,8 @@ double noise_flops(const IterationModel& m) {
 // The transient metrics of one Pareto point at one timing (analysis/transient_metrics.cc): a
 // d x d times d x n product per learning iteration examined, until |u^i| < 1e-3 (at most 200).
 double transient_flops(const IterationModel& m) {
-  const double d = m.n + 3.0, iterations = std::min(200.0, std::log(1e-3) / std::log(recursion_factor(m)) + 2.0);
+  const double d = m.n + 3.0,
+               iterations = std::min(200.0, std::log(1e-3) / std::log(recursion_factor(m)) + 2.0);
   return 2.0 * d * d * m.n * iterations;
 }
 
@@ -95,8 +96,10 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr
       for (int i = 0; i < points; ++i) v.push_back(lo + (hi - lo) * i / (points - 1.0));
       return v;
     };
-    const std::vector<double> kls = s.tune_kl ? spaced(s.kl_lo, s.kl_hi) : std::vector<double>{s.base.kl_lateral};
-    const std::vector<double> kfs = s.tune_kf_ds ? spaced(s.kf_ds_lo, s.kf_ds_hi) : std::vector<double>{s.base.kf_ds};
+    const std::vector<double> kls =
+        s.tune_kl ? spaced(s.kl_lo, s.kl_hi) : std::vector<double>{s.base.kl_lateral};
+    const std::vector<double> kfs =
+        s.tune_kf_ds ? spaced(s.kf_ds_lo, s.kf_ds_hi) : std::vector<double>{s.base.kf_ds};
     double grid = 0.0;
     for (double kl : kls) {
       for (double kf : kfs) {
@@ -109,7 +112,8 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr
       }
     }
     total.flops = grid * (1.0 + rounds);
-    route << kls.size() * kfs.size() << " grid points" << (rounds ? " and " + std::to_string(rounds) + " refinement rounds" : "")
+    route << kls.size() * kfs.size() << " grid points"
+          << (rounds ? " and " + std::to_string(rounds) + " refinement rounds" : "")
           << ", each rho, the noise and the transient metrics at " << s.t_iters.size()
           << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
           << " waypoints" << (s.box ? ", rho by the full search of the box" : "");
@@ -218,8 +222,8 @@ Action add_tune(CLI::App& app) {
       f.noise_sigma = o->noise_sigma;
       f.points = o->points;
       f.refine = o->refine;
-      f.convergence =
-          o->convergence == "rho" ? ConvergenceObjective::kSpectralRadius : ConvergenceObjective::kIterationsTo10x;
+      f.convergence = o->convergence == "rho" ? ConvergenceObjective::kSpectralRadius
+                                              : ConvergenceObjective::kIterationsTo10x;
       validate_front_options(f);
       validate(s, false);  // the ranges before the estimate (which assumes them)
       if (!o->output.empty()) check_output_pair(o->output);

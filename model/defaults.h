@@ -36,8 +36,9 @@ inline constexpr double kSampleTime = 0.001;       /**< dt_s, control sampling t
 inline constexpr double kForgettingFactor = 1.0;   /**< k_f [-] */
 inline constexpr double kLearningGain = 1.0;       /**< k_l [-] */
 inline constexpr double kForgettingFactorDs = 0.5; /**< varying k_f in DS [-] (Section 4.1.1) */
-inline constexpr double kLearningGainSagittal = 1.0; /**< k_l,sa of the TORO experiments [-] (Section 4.1.2) */
-inline constexpr double kLearningGainLateral = 0.5;  /**< k_l,la of the TORO experiments [-] (Section 4.1.2) */
+
+inline constexpr double kLearningGainSagittal = 1.0; /**< k_l,sa, TORO experiments [-] (Section 4.1.2) */
+inline constexpr double kLearningGainLateral = 0.5;  /**< k_l,la, TORO experiments [-] (Section 4.1.2) */
 
 // The iteration of Section 3.1.1: two SS and two DS phases.
 inline constexpr int kPhasesPerIteration = 4;

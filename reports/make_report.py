@@ -375,7 +375,7 @@ def pareto(folder):
             value = t["worst_spectral_radius"] if y is rho else t["iterations_to_10x"]
             ax.plot(t["stochastic_rms"] / sigma, value, "C3" + marker, ms=13,
                     label=f"{t['label']}: k_l = {t['kl']:g}")
-        ax.set_xlabel("stationary RMS of v_m - v_d per unit error-signal noise sigma [m/m]")
+        ax.set_xlabel("stationary RMS of v_m - v_d per unit noise sigma [m/m]")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3)
     axes[1].set_yscale("log")

@@ -8,15 +8,17 @@
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "io/model_json.h"
-#include "reports/gain_check_output.h"
 #include "model/errors.h"
 #include "oilc_version.h"
+#include "reports/gain_check_output.h"
 
 namespace oilc {
 
 namespace {
 
-const char* tuned_name(const TuningSpec& t) { return t.tune_kl && t.tune_kf_ds ? "both" : t.tune_kl ? "kl" : "kf-ds"; }
+const char* tuned_name(const TuningSpec& t) {
+  return t.tune_kl && t.tune_kf_ds ? "both" : t.tune_kl ? "kl" : "kf-ds";
+}
 
 void append_number(std::string& s, double v) {
   if (!std::isfinite(v)) throw NumericalError("tune --objective pareto: a non-finite value in the CSV");
@@ -75,7 +77,8 @@ nlohmann::json pareto_json(const ParetoSpec& s, const ParetoResult& r) {
 void print_pareto(std::ostream& out, const ParetoSpec& s, const ParetoResult& r) {
   const TuningSpec& t = s.tuning;
   out << "oilc tune --objective pareto: " << r.front.size() << " of " << r.points.size()
-      << " gains on the front of " << convergence_name(s.convergence) << " against the stochastic RMS of v_m - v_d"
+      << " gains on the front of " << convergence_name(s.convergence)
+      << " against the stochastic RMS of v_m - v_d"
       << " (noise sigma " << s.noise_sigma << " m on the error signal; worst over T_iter";
   for (size_t i = 0; i < t.t_iters.size(); ++i) out << (i ? ", " : " ") << t.t_iters[i];
   out << " s" << (t.box ? ", rho also over the gains file's uncertainty box" : "") << ")\n";
@@ -91,13 +94,15 @@ void print_pareto(std::ostream& out, const ParetoSpec& s, const ParetoResult& r)
   }
   long diverging = 0;
   for (const ParetoPoint& p : r.points) diverging += p.converges ? 0 : 1;
-  if (diverging > 0) out << "  " << diverging << " gains evaluated do not converge (rho >= 1): never on the front\n";
+  if (diverging > 0)
+    out << "  " << diverging << " gains evaluated do not converge (rho >= 1): never on the front\n";
   if (!t.base.plant.is_nominal()) out << "  plant: " << errors_text(t.base.plant) << "\n";
 }
 
 void write_pareto_csv(const ParetoSpec& s, const ParetoResult& r, const std::string& path,
                       const nlohmann::json& extra) {
-  std::string csv = "kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round\n";
+  std::string csv =
+      "kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round\n";
   for (const ParetoPoint& p : r.points) {
     append_number(csv, p.kl);
     csv += ',';

@@ -30,8 +30,9 @@ std::vector<std::string> write_pareto_data(const std::string& folder) {
   s.noise_sigma = 1e-3;
   const ParetoResult r = pareto_front(s);
   nlohmann::json thesis = nlohmann::json::array();
-  for (const auto& [label, kl] : {std::pair<const char*, double>{"k_l,la (thesis, TORO)", defaults::kLearningGainLateral},
-                                  {"k_l,sa (thesis, TORO)", defaults::kLearningGainSagittal}}) {
+  for (const auto& [label, kl] :
+       {std::pair<const char*, double>{"k_l,la (thesis, TORO)", defaults::kLearningGainLateral},
+        {"k_l,sa (thesis, TORO)", defaults::kLearningGainSagittal}}) {
     nlohmann::json j = pareto_point_json(evaluate_pareto_point(s, kl, m.kf_ds));
     j["label"] = label;
     thesis.push_back(j);

@@ -212,7 +212,8 @@ TEST(ParetoFront, LongIterationNoiseIsThePerPhaseLimit) {
   for (const ParetoPoint& p : r.points) {
     ASSERT_TRUE(p.converges) << p.kl;
     double mean = 0.0;
-    for (bool single : ss) mean += offset_variance_asymptote(single ? 1.0 : 0.5, p.kl, s.noise_sigma) / ss.size();
+    for (bool single : ss)
+      mean += offset_variance_asymptote(single ? 1.0 : 0.5, p.kl, s.noise_sigma) / ss.size();
     EXPECT_NEAR(*p.stochastic_rms / std::sqrt(mean), 1.0, 1e-3) << p.kl;
     ++checked;
   }
@@ -327,7 +328,8 @@ TEST(ParetoCli, TheFrontsNumbersAreThoseOfCheckNoiseAndEig) {
     std::ostringstream gains;
     gains.precision(17);
     gains << " --kf 1 --kf-ds " << kf_ds << " --kl " << kl;
-    const std::string model = "--waypoints 240 --t-iter 2.4 --mode commanded --b 0.3112 --kxi 4" + gains.str();
+    const std::string model =
+        "--waypoints 240 --t-iter 2.4 --mode commanded --b 0.3112 --kxi 4" + gains.str();
     const Outcome noise = oilc("noise --json --sigma 0.002 " + model);
     ASSERT_EQ(noise.status, 0) << noise.out;
     EXPECT_EQ(json_of(noise)["stochastic_rms"].get<double>(), p["stochastic_rms"].get<double>());
@@ -340,7 +342,10 @@ TEST(ParetoCli, TheFrontsNumbersAreThoseOfCheckNoiseAndEig) {
   std::stringstream bytes;
   bytes << in.rdbuf();
   const std::string text = bytes.str();
-  EXPECT_EQ(text.rfind("kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round\n", 0), 0u);
+  EXPECT_EQ(
+      text.rfind("kl,kf_ds,converges,worst_spectral_radius,iterations_to_10x,stochastic_rms,on_front,round\n",
+                 0),
+      0u);
   EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 6);
   const nlohmann::json side = nlohmann::json::parse(std::ifstream(csv + ".json"));
   Fnv1a64 sum;
@@ -386,7 +391,8 @@ TEST(ParetoCli, BadInputIsRefusedByTheFlagWithItsRangeAndNoFile) {
       {pareto + " --output " + dir.path(), "oilc: --output"},
       {"tune --gains " + kGains + " --points 5", "oilc: --points: applies to --objective pareto only"},
       {"tune --gains " + kGains + out, "oilc: --output: applies to --objective pareto only"},
-      {"tune --gains " + kGains + " --noise-sigma 0.01", "oilc: --noise-sigma: applies to --objective pareto only"},
+      {"tune --gains " + kGains + " --noise-sigma 0.01",
+       "oilc: --noise-sigma: applies to --objective pareto only"},
       {"tune --objective front --gains " + kGains, "oilc: --objective"},
   };
   for (const auto& [args, prefix] : cases) {
