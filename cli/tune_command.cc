@@ -1,52 +1,42 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <memory>
 #include <sstream>
 #include <tuple>
 
 #include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
+#include "analysis/pareto.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
+#include "io/atomic_file.h"
 #include "reports/gain_check_output.h"
+#include "reports/pareto_output.h"
 #include "sweeps/grid.h"
+#include "sweeps/progress.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 namespace {
 
-// Every objective evaluation computes rho at each T_iter (over the quick grid of the box when
-// there is one); the search makes up to max_evaluations of them, plus one check of the start
-// point and the final full evaluation.
-WorkEstimate tuning_cost(const TuningSpec& s) {
-  double per_objective = 0.0, memory = 0.0;
-  for (double t : s.t_iters) {
-    IterationModel m = s.base;
-    m.t_iter = t;
-    m.n = static_cast<int>(std::clamp<double>(std::round(t / s.dt_ilc), 1.0, 1e8));
-    if (s.tune_kf_ds) m.kf_ds = 0.5 * (s.kf_ds_lo + s.kf_ds_hi);  // varying k_f: the dense route
-    const WorkEstimate e = spectrum_cost(m);
-    per_objective += e.flops;
-    memory = std::max(memory, e.memory_bytes);
+// Progress lines on stderr (sweeps/progress.h) for the stages the tuning reports.
+struct ProgressLines {
+  bool enabled = true;
+  std::string stage;
+  std::unique_ptr<Progress> lines;
+  void update(const std::string& now, long done, long total) {
+    if (!lines || now != stage) {
+      if (lines) lines->finish();
+      lines = std::make_unique<Progress>(std::cerr, "oilc tune (" + now + ")", total, enabled);
+      stage = now;
+    }
+    lines->set_done(done);
   }
-  // With a box: each objective is the quick grid (up to quick_grid^4 points), the result the
-  // full search (grid^3 x delay_points points and the refinements).
-  const RobustOptions& r = s.robust;
-  const double quick = s.box ? std::pow(static_cast<double>(r.quick_grid), 4.0) : 1.0;
-  const double full = s.box ? std::pow(static_cast<double>(r.grid), 3.0) * r.delay_points +
-                                  static_cast<double>(r.refine_starts) * r.refine_evaluations
-                            : 1.0;
-  WorkEstimate total;
-  total.flops = per_objective * (quick * (s.max_evaluations + 1.0) + full);
-  total.memory_bytes = memory;
-  std::ostringstream route;
-  const double longest = *std::max_element(s.t_iters.begin(), s.t_iters.end());
-  route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size()
-        << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
-        << " waypoints" << (s.box ? ", over the box's quick grid" : "");
-  total.route = route.str();
-  return total;
-}
+  void finish() {
+    if (lines) lines->finish();
+  }
+};
 
 }  // namespace
 
@@ -54,7 +44,10 @@ Action add_tune(CLI::App& app) {
   struct Opts {
     std::string gains, t_iters, tune = "kl", kl_range = "0.05:2.5", kf_ds_range = "0.3:1";
     int max_evaluations = 200;
-    bool json = false, force = false;
+    bool json = false, force = false, quiet = false;
+    std::string objective = "rho", convergence = "rho", output;
+    double noise_sigma = 1e-3;
+    int points = 21, refine = 0;
     ModelOptions plant;  // only the plant flags: they override the gains file's keys
   };
   auto o = std::make_shared<Opts>();
@@ -68,11 +61,40 @@ Action add_tune(CLI::App& app) {
   app.add_option("--kf-ds-range", o->kf_ds_range,
                  "search range FROM:TO of k_f in DS, inside learning.kf_ds's range")
       ->capture_default_str();
-  app.add_option("--max-evaluations", o->max_evaluations, "objective evaluations")->capture_default_str();
+  app.add_option("--max-evaluations", o->max_evaluations, "objective evaluations (--objective rho)")
+      ->capture_default_str();
+  app.add_option("--objective", o->objective,
+                 "rho: the gains of the smallest worst-case rho (NLopt); pareto: the front of convergence "
+                 "against noise over a grid")
+      ->check(CLI::IsMember({"rho", "pareto"}))
+      ->capture_default_str();
+  app.add_option("--convergence", o->convergence,
+                 "pareto: the convergence objective, rho (worst-case spectral radius) or iterations "
+                 "(to reduce a repetitive error 10-fold)")
+      ->check(CLI::IsMember({"rho", "iterations"}))
+      ->capture_default_str();
+  app.add_option("--noise-sigma", o->noise_sigma,
+                 "pareto: std of the white noise on the learner's error signal, per update, (0, 1] [m] "
+                 "(as oilc noise --sigma)")
+      ->capture_default_str();
+  app.add_option("--points", o->points, "pareto: grid values per tuned gain, ends included [2, 1001]")
+      ->capture_default_str();
+  app.add_option("--refine", o->refine,
+                 "pareto: refinement rounds at half the spacing around the front [0, 10]")
+      ->capture_default_str();
+  app.add_option("--output", o->output, "pareto: CSV of every gain evaluated (and a JSON sidecar)");
   app.add_flag("--json", o->json, "print one JSON object");
+  app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   add_plant_options(app, o->plant);
   add_force_option(app, o->force);
   return [o, &app]() {
+    const bool pareto = o->objective == "pareto";
+    // Each option of one objective is refused with the other, by name.
+    for (const char* flag : {"--convergence", "--noise-sigma", "--points", "--refine", "--output"}) {
+      if (!pareto && app.count(flag) > 0) throw InputError(flag, "applies to --objective pareto only");
+    }
+    if (pareto && app.count("--max-evaluations") > 0)
+      throw InputError("--max-evaluations", "applies to --objective rho only");
     ParameterSet p(gain_file_parameters());
     p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
     const auto renamed = apply_plant_flags(app, p);
@@ -87,8 +109,36 @@ Action add_tune(CLI::App& app) {
     std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;
     s.box = with_flag_names(renamed, [&] { return gain_file_uncertainty(p, s.base.plant); });
+    auto progress = std::make_shared<ProgressLines>();
+    progress->enabled = !o->quiet;
+    s.progress = [progress](const std::string& stage, long done, long total) {
+      progress->update(stage, done, total);
+    };
+    if (pareto) {
+      ParetoSpec f;
+      f.tuning = s;
+      f.noise_sigma = o->noise_sigma;
+      f.points = o->points;
+      f.refine = o->refine;
+      f.convergence = o->convergence == "rho" ? ConvergenceObjective::kSpectralRadius
+                                              : ConvergenceObjective::kIterationsTo10x;
+      validate_front_options(f);
+      validate(s, false);  // the ranges before the estimate (which assumes them)
+      if (!o->output.empty()) check_output_pair(o->output);
+      require_feasible(tuning_cost(s, &f), "--points", o->force, std::cerr, "oilc tune");
+      const ParetoResult r = pareto_front(f);
+      progress->finish();
+      if (!o->output.empty()) write_pareto_csv(f, r, o->output);
+      if (o->json) {
+        std::cout << pareto_json(f, r).dump(2) << "\n";
+      } else {
+        print_pareto(std::cout, f, r);
+      }
+      return 0;
+    }
     require_feasible(tuning_cost(s), "--t-iter", o->force, std::cerr, "oilc tune");
     const TuningResult r = tune_gains(s);
+    progress->finish();
     if (o->json) {
       std::cout << tune_json(s, r).dump(2) << "\n";
     } else {

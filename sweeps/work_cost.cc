@@ -230,4 +230,105 @@ WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions&
   return e;
 }
 
+namespace {
+
+// The gain the pure learning recursion multiplies an offset by per iteration, max |k_f - k_l|
+// over the phases: a proxy of rho for the estimate (a wrong guess makes only the estimate wrong).
+double recursion_factor(const IterationModel& m) {
+  const double q = std::max(std::abs(m.kf_ss - m.kl_lateral), std::abs(m.kf_ds - m.kl_lateral));
+  return std::clamp(q, 1e-3, 0.999);
+}
+
+// The noise of one Pareto point at one timing (analysis/noise.cc): Smith's doubling on the dense
+// d x d iteration map, d = n + 3 (two products and a congruence, 6 d^3, per doubling; doublings
+// until rho^(2^j) < 1e-12), or beyond d = 1200 the step recursion (about 2 P n^3 per learning
+// iteration, P = 3 plant states, until rho^k < 1e-12).
+double noise_flops(const IterationModel& m) {
+  const double d = m.n + 3.0, iterations = std::log(1e-12) / std::log(recursion_factor(m));
+  if (d <= 1200) return 6.0 * d * d * d * (std::log2(std::max(iterations, 1.0)) + 2.0);
+  return 2.0 * 3.0 * std::pow(static_cast<double>(m.n), 3.0) * iterations;
+}
+
+// The transient metrics of one Pareto point at one timing (analysis/transient_metrics.cc): a
+// d x d times d x n product per learning iteration examined, until |u^i| < 1e-3 (at most 200).
+double transient_flops(const IterationModel& m) {
+  const double d = m.n + 3.0,
+               iterations = std::min(200.0, std::log(1e-3) / std::log(recursion_factor(m)) + 2.0);
+  return 2.0 * d * d * m.n * iterations;
+}
+
+}  // namespace
+
+WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
+  double per_objective = 0.0, memory = 0.0;
+  for (double t : s.t_iters) {
+    IterationModel m = s.base;
+    m.t_iter = t;
+    m.n = static_cast<int>(std::clamp<double>(std::round(t / s.dt_ilc), 1.0, 1e8));
+    if (s.tune_kf_ds) m.kf_ds = 0.5 * (s.kf_ds_lo + s.kf_ds_hi);  // varying k_f: the dense route
+    const WorkEstimate e = spectrum_cost(m);
+    per_objective += e.flops;
+    memory = std::max(memory, e.memory_bytes);
+  }
+  // With a box: each objective is the quick grid (quick_grid values per range of the box and
+  // up to delay_points delays), the result the full search (grid values per range, the delays
+  // and the refinements); a range of zero width is one value.
+  const RobustOptions& r = s.robust;
+  auto box_points = [&s](int per_range, int delay_points) {
+    const UncertaintyBox& b = *s.box;
+    double count = std::min<double>(delay_points, b.delay_samples.second - b.delay_samples.first + 1.0);
+    for (const auto& range : {b.mass_error, b.height_error, b.actuation_lag})
+      count *= range.second > range.first ? per_range : 1;
+    return count;
+  };
+  const bool continuous = s.box && (s.box->mass_error.second > s.box->mass_error.first ||
+                                    s.box->height_error.second > s.box->height_error.first ||
+                                    s.box->actuation_lag.second > s.box->actuation_lag.first);
+  const double quick = s.box ? box_points(r.quick_grid, r.delay_points) : 1.0;
+  const double full =
+      s.box ? box_points(r.grid, r.delay_points) +
+                  (continuous ? static_cast<double>(r.refine_starts) * r.refine_evaluations : 0.0)
+            : 1.0;
+  WorkEstimate total;
+  total.memory_bytes = memory;
+  std::ostringstream route;
+  const double longest = *std::max_element(s.t_iters.begin(), s.t_iters.end());
+  if (pareto == nullptr) {
+    total.flops = per_objective * (quick * (s.max_evaluations + 1.0) + full);
+    route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size()
+          << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
+          << " waypoints" << (s.box ? ", over the box's quick grid" : "");
+  } else {
+    const int points = std::clamp(pareto->points, 2, 1001), rounds = std::clamp(pareto->refine, 0, 10);
+    auto spaced = [points](double lo, double hi) {
+      std::vector<double> v;
+      for (int i = 0; i < points; ++i) v.push_back(lo + (hi - lo) * i / (points - 1.0));
+      return v;
+    };
+    const std::vector<double> kls =
+        s.tune_kl ? spaced(s.kl_lo, s.kl_hi) : std::vector<double>{s.base.kl_lateral};
+    const std::vector<double> kfs =
+        s.tune_kf_ds ? spaced(s.kf_ds_lo, s.kf_ds_hi) : std::vector<double>{s.base.kf_ds};
+    double grid = 0.0;
+    for (double kl : kls) {
+      for (double kf : kfs) {
+        double f = per_objective * full;
+        for (double t : s.t_iters) {
+          const IterationModel m = tuning_model(s, t, kl, kf);
+          f += noise_flops(m) + transient_flops(m);
+        }
+        grid += f;
+      }
+    }
+    total.flops = grid * (1.0 + rounds);
+    route << kls.size() * kfs.size() << " grid points"
+          << (rounds ? " and " + std::to_string(rounds) + " refinement rounds" : "")
+          << ", each rho, the noise and the transient metrics at " << s.t_iters.size()
+          << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
+          << " waypoints" << (s.box ? ", rho by the full search of the box" : "");
+  }
+  total.route = route.str();
+  return total;
+}
+
 }  // namespace oilc

@@ -3,7 +3,9 @@
 #include <ostream>
 #include <string>
 
+#include "analysis/gain_tuning.h"
 #include "analysis/iteration_model.h"
+#include "analysis/pareto.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/locus.h"
@@ -91,6 +93,14 @@ WorkEstimate region_cost(const RegionSpec& s, bool output);
 /// branches (about 10 b^2 for b branches); the branches are held in memory (16 bytes per
 /// eigenvalue and step) and, when `output`, written as CSV rows of about 90 bytes each.
 WorkEstimate locus_cost(const LocusSpec& s, bool output);
+
+/// Every objective evaluation computes rho at each T_iter (over the quick grid of the box when
+/// there is one); the search makes up to max_evaluations of them, plus one check of the start
+/// point and the final full evaluation. The Pareto front (`pareto` given) evaluates every grid
+/// point fully: rho (the full search of the box), the noise and the transient metrics at each
+/// T_iter; each refinement round is counted as the grid once more (it evaluates the neighbours
+/// of the front, at most the grid's size in one gain).
+WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr);
 
 /// Each control step of sim.dt costs about kFlopsPerSimulationStep; a recorded sample is held
 /// as about 250 bytes and written as a CSV row of about 310.
