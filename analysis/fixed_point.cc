@@ -68,6 +68,9 @@ FixedPoint sparse_periodic_fixed_point(const LiftedSpec& spec, double d) {
   }
   require_finite("d", d);
   const int n = spec.n;
+  validate_q_filter(spec.q_filter, n);
+  const int q = spec.q_filter;
+  const std::vector<double> taps = q_filter_weights(q);
   const WaypointInterval w = waypoint_interval(spec.T, spec.b, spec.kxi);
   const double alpha = w.alpha, gamma = w.gamma, zeta = w.zeta, E = w.E;
   const double w1 = w.beta + w.gamma * w.alpha;
@@ -78,7 +81,7 @@ FixedPoint sparse_periodic_fixed_point(const LiftedSpec& spec, double d) {
   auto U = [&](int k) { return X(k) + 1; };
   auto G = [&](int k) { return X(k) + 2; };
   std::vector<Eigen::Triplet<double>> t;
-  t.reserve(static_cast<size_t>(20 * n));
+  t.reserve(static_cast<size_t>((20 + 2 * q) * n));
   Eigen::VectorXd rhs = Eigen::VectorXd::Zero(3 * n);
   // r_k = alpha u_k + w1 (G_{k+1} - gamma^{n-1} G_k), the learned DCM before the update at k.
   auto add_r = [&](int row, int k, double scale) {
@@ -95,8 +98,14 @@ FixedPoint sparse_periodic_fixed_point(const LiftedSpec& spec, double d) {
     t.emplace_back(rg, G(k + 1), -gamma);
     // Steady learning u_k = k_f u_k - k_l (c_k [+ d]), c_k = u_k + zeta (x_k - r_k):
     // (1 - k_f + k_l) u_k + k_l zeta x_k - k_l zeta r_k = -k_l d (measured) or 0.
+    // With the Q-filter k_f u_k becomes k_f sum_j q_j u_{k+j}, indices mod n in the steady state.
     const int ru = U(k);
-    t.emplace_back(ru, U(k), 1.0 - g.kf + g.kl);
+    if (q == 0) {
+      t.emplace_back(ru, U(k), 1.0 - g.kf + g.kl);
+    } else {
+      t.emplace_back(ru, U(k), 1.0 + g.kl);
+      for (int j = -q; j <= q; ++j) t.emplace_back(ru, U(k + j), -g.kf * taps[static_cast<size_t>(j + q)]);
+    }
     t.emplace_back(ru, X(k), g.kl * zeta);
     add_r(ru, k, -g.kl * zeta);
     rhs[ru] = spec.mode == ErrorSignal::kMeasured ? -g.kl * d : 0.0;
@@ -117,9 +126,10 @@ FixedPoint sparse_periodic_fixed_point(const LiftedSpec& spec, double d) {
   const Eigen::VectorXd z = lu.solve(rhs);
   if (lu.info() != Eigen::Success || !z.allFinite()) throw NumericalError("UMFPACK solve failed");
   FixedPoint out;
-  out.state.resize(n + 1);
+  out.state.resize(n + 1 + q);
   out.state[0] = z[X(0)];
   for (int m = 0; m < n; ++m) out.state[m + 1] = z[U(m)];
+  for (int j = 0; j < q; ++j) out.state[n + 1 + j] = z[U(j - q)];  // the history u_{-w}..u_{-1}
   out.per_waypoint.resize(static_cast<size_t>(n));
   for (int k = 0; k < n; ++k) {
     const double r = alpha * z[U(k)] + w1 * (z[G(k + 1)] - g_tail * z[G(k)]);

@@ -34,6 +34,7 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
   c.gains.kl_lateral = e.kl;
   c.signal = e.mode;
   c.terminal = e.terminal;
+  c.q_filter = e.q_filter;
   c.dt_ilc = e.t_iter / e.n;
   c.dt_s = e.dt_s;
   c.model_errors = e.errors;
@@ -55,14 +56,25 @@ namespace {
 
 // One run of an identification: from the start of OILC with the actuation at rest, learning from
 // the first waypoint, for `iterations` iterations, every learned offset zero until perturbed.
-SimulationOptions perturbation_run(int n, int iterations) {
+SimulationOptions perturbation_run(int n, int q_filter, int iterations) {
   SimulationOptions o;
   o.start_at_oilc = true;
   o.learn_at_first_waypoint = true;
   o.stop_after_iterations = iterations;
   o.actuation_at_rest = true;
   o.initial_deviations.assign(static_cast<size_t>(n), Eigen::Vector2d::Zero());
+  o.initial_history.assign(static_cast<size_t>(q_filter), Eigen::Vector2d::Zero());
   return o;
+}
+
+// The offset of logical state block `slot` >= 1 (u_0..u_{n-1}, then the Q-filter's history).
+Eigen::Vector2d& offset_entry(SimulationOptions& o, int n, int slot) {
+  return slot <= n ? o.initial_deviations[static_cast<size_t>(slot - 1)]
+                   : o.initial_history[static_cast<size_t>(slot - 1 - n)];
+}
+const Eigen::Vector2d& offset_entry(const SimulationResult& r, int n, int slot) {
+  return slot <= n ? r.final_deviations[static_cast<size_t>(slot - 1)]
+                   : r.final_history[static_cast<size_t>(slot - 1 - n)];
 }
 
 }  // namespace
@@ -70,19 +82,19 @@ SimulationOptions perturbation_run(int n, int iterations) {
 Eigen::MatrixXd identified_iteration_matrix(const StandingExperiment& e, int iterations) {
   require_int_in_range("iterations", iterations, 1, 10000);
   const SimulationConfig c = standing_configuration(e, iterations);
-  const int n = e.n;
+  const int n = e.n, dim = n + 1 + e.q_filter;
   const double amplitude = 0.01;  // [m]; the closed loop is linear, any size gives the same A
-  Eigen::MatrixXd A(n + 1, n + 1);
-  for (int col = 0; col <= n; ++col) {
-    SimulationOptions o = perturbation_run(n, iterations);
+  Eigen::MatrixXd A(dim, dim);
+  for (int col = 0; col < dim; ++col) {
+    SimulationOptions o = perturbation_run(n, e.q_filter, iterations);
     if (col == 0) {
       o.initial_dcm_offset = {0.0, amplitude};
     } else {
-      o.initial_deviations[static_cast<size_t>(col - 1)] = {0.0, amplitude};
+      offset_entry(o, n, col) = {0.0, amplitude};
     }
     const SimulationResult r = simulate(c, o);
     A(0, col) = r.final_dcm_offset.y() / amplitude;
-    for (int m = 0; m < n; ++m) A(m + 1, col) = r.final_deviations[static_cast<size_t>(m)].y() / amplitude;
+    for (int slot = 1; slot < dim; ++slot) A(slot, col) = offset_entry(r, n, slot).y() / amplitude;
   }
   return A;
 }
@@ -104,26 +116,25 @@ Eigen::MatrixXd identified_planar_iteration_matrix(const PlanarExperiment& e, in
   require_int_in_range("iterations", iterations, 1, 10000);
   const SimulationConfig c = planar_configuration(e, iterations);
   const int n = e.base.n;
-  const int dim = 2 * (n + 1);
+  const int dim = 2 * (n + 1 + e.base.q_filter);
   const double amplitude = 0.01;  // [m]; the closed loop is affine, any size gives the same A
   // The frame G_k of iteration k has heading k Delta alpha (the step plan turns by half of it
   // per step and gives every phase of an iteration its frame's heading).
   const Eigen::Matrix2d to_frame = rotation(iterations * e.turn_angle).transpose();
   auto run = [&](int component) {  // component < 0: the unperturbed run
-    SimulationOptions o = perturbation_run(n, iterations);
+    SimulationOptions o = perturbation_run(n, e.base.q_filter, iterations);
     if (component >= 0) {
       const int axis = component % 2, slot = component / 2;
       if (slot == 0) {
         o.initial_dcm_offset[axis] = amplitude;
       } else {
-        o.initial_deviations[static_cast<size_t>(slot - 1)][axis] = amplitude;
+        offset_entry(o, n, slot)[axis] = amplitude;
       }
     }
     const SimulationResult r = simulate(c, o);
     Eigen::VectorXd s(dim);
     s.head<2>() = to_frame * r.final_dcm_offset;
-    for (int m = 0; m < n; ++m)
-      s.segment<2>(2 + 2 * m) = to_frame * r.final_deviations[static_cast<size_t>(m)];
+    for (int slot = 1; 2 * slot < dim; ++slot) s.segment<2>(2 * slot) = to_frame * offset_entry(r, n, slot);
     return s;
   };
   const Eigen::VectorXd unperturbed = run(-1);
@@ -223,6 +234,7 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
       e.mode = m.mode;
       e.terminal = m.terminal;
       e.ds_share = m.ds_share;
+      e.q_filter = m.q_filter;
       e.errors = {m.plant.mass_error, m.plant.height_error, m.plant.actuation_lag, m.plant.delay_samples};
       e.measurement.kind = m.plant.measurement;
       e.measurement.lowpass_cutoff = m.plant.lowpass_cutoff;

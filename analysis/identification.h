@@ -31,6 +31,7 @@ struct StandingExperiment {
   double dt_s = 1e-3; /**< simulation step; T_iter / n must be a multiple of it [s] */
   /// Share of DS in the iteration: T_DS = ds_share T_iter / 2 (thesis: 0.3 of 1.2 s = 0.25).
   double ds_share = 0.25;
+  int q_filter = 0; /**< the learner's Q-filter half-width (ilc.q_filter) [waypoints] */
   ModelErrors errors;              /**< the plant's errors (none: the learner's model) */
   MeasurementSettings measurement; /**< the learner's VRP measurement (noise is switched off) */
 };
@@ -41,7 +42,8 @@ SimulationConfig standing_configuration(const StandingExperiment& e, int iterati
 /// The per-waypoint gains the numeric builder needs for the same SS/DS pattern.
 std::vector<WaypointGains> standing_gains(const StandingExperiment& e);
 
-/// A from n+1 simulations of one iteration each, (n+1) x (n+1), state (x, u_0..u_{n-1}).
+/// A from n+1 simulations of one iteration each, (n+1) x (n+1), state (x, u_0..u_{n-1}); with
+/// a Q-filter of half-width w, n+1+w simulations and the history u_{-w}..u_{-1} last.
 /// Each starts with the CoM at rest on its reference (only the DCM offset in its velocity)
 /// and the actuation at rest; with model errors, whose further states the simulation keeps
 /// internally, this is the projection of the full iteration map onto (x, u). With

@@ -36,6 +36,11 @@ void validate(const IterationModel& m) {
   if (m.terminal == TerminalAnchor::kPrinted && m.n < 2) {
     throw InputError("terminal", "the printed terminal needs waypoints >= 2");
   }
+  require_int_in_range("q-filter", m.q_filter, 0, limits::kMaxQFilter);
+  if (m.q_filter >= m.n) {
+    throw InputError("q-filter", "the Q-filter half-width must be below the waypoints per iteration (" +
+                                     std::to_string(m.n) + "), got " + std::to_string(m.q_filter));
+  }
   validate(m.plant, m.waypoint_duration());
 }
 
@@ -71,6 +76,7 @@ LiftedSpec lifted_spec(const IterationModel& m, bool sagittal) {
   s.kxi = m.kxi;
   s.mode = m.mode;
   s.terminal = m.terminal;
+  s.q_filter = m.q_filter;
   const double kl = sagittal ? m.kl_sagittal : m.kl_lateral;
   s.gains.clear();
   for (double kf : forgetting_factors(m)) s.gains.push_back({kf, kl});
@@ -87,6 +93,7 @@ PlanarLiftedSpec planar_spec(const IterationModel& m) {
   p.turn_angle = m.turn_angle;
   p.mode = m.mode;
   p.terminal = m.terminal;
+  p.q_filter = m.q_filter;
   p.kf = forgetting_factors(m);
   p.kl_sagittal = {m.kl_sagittal};
   p.kl_lateral = {m.kl_lateral};
@@ -104,9 +111,17 @@ Eigen::MatrixXd build_iteration_matrix(const IterationModel& m) {
 long iteration_matrix_dimension(const IterationModel& m) {
   validate(m);
   const int axes = m.needs_plane() ? 2 : 1;
-  if (m.plant.is_nominal()) return static_cast<long>(axes) * (m.n + 1);
-  return mismatch_dimension(m.plant, waypoint_interval(m.waypoint_duration(), m.b, m.kxi), m.n, axes);
+  if (m.plant.is_nominal()) return static_cast<long>(axes) * (m.n + 1 + m.q_filter);
+  return mismatch_dimension(m.plant, waypoint_interval(m.waypoint_duration(), m.b, m.kxi), m.n, axes,
+                            m.q_filter);
 }
+
+namespace {
+// The polynomial routes assume the unfiltered learning step u_{k+n} = k_f u_k - k_l e_k.
+constexpr const char* kQFilterNoPolynomial =
+    "the Q-filter (--q-filter > 0) changes the learning step the polynomials are derived for; "
+    "use --method dense (or auto)";
+}  // namespace
 
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
   auto no = [&](const char* why) {
@@ -114,6 +129,7 @@ bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
     return false;
   };
   if (!m.plant.is_nominal()) return no("the plant is not the learner's model (mismatch model)");
+  if (m.q_filter != 0) return no(kQFilterNoPolynomial);
   if (!m.constant_gains()) return no("k_f varies between SS and DS: A has no four-term polynomial");
   if (m.terminal != TerminalAnchor::kAnalysis) return no("the printed terminal changes the polynomial");
   if (m.needs_plane() && m.turn_angle != 0.0 && m.kl_sagittal != m.kl_lateral) {
@@ -177,6 +193,7 @@ bool mismatch_polynomial_applies(const IterationModel& m, std::string* why_not) 
     return false;
   };
   if (m.plant.is_nominal()) return no("nominal plant");
+  if (m.q_filter != 0) return no(kQFilterNoPolynomial);
   if (!m.constant_gains()) return no("k_f varies between SS and DS: no polynomial for the product");
   if (m.terminal != TerminalAnchor::kAnalysis) return no("the printed terminal changes the polynomial");
   if (m.needs_plane() && m.turn_angle != 0.0) return no("turning couples the axes of the mismatched plane");
@@ -224,6 +241,10 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
         return poly;
       }
       const long dim = iteration_matrix_dimension(m);
+      if (m.q_filter != 0) {  // the matrix-free operator knows the unfiltered step only
+        *reason = "auto: " + why_not + "; the Arnoldi operator has no Q-filter: dense";
+        return Route::kDense;
+      }
       if (dim >= kArnoldiMinDimension) {
         *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) +
                   " >= " + std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";

@@ -28,6 +28,9 @@ struct IterationModel {
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
   bool planar = false; /**< both axes (also implied by per-axis gains or turning) */
+  /// Q-filter half-width w [waypoints] (ilc.q_filter, --q-filter; docs/lifted-model.md): 0 off.
+  /// The state gains w history offsets per axis; no polynomial route applies.
+  int q_filter = 0;
   PlantMismatch plant; /**< the robot where it is not the learner's model */
 
   double waypoint_duration() const { return t_iter / n; }
@@ -49,8 +52,9 @@ std::vector<bool> single_support_pattern(int n, double t_iter, double ds_share);
 LiftedSpec lifted_spec(const IterationModel& m, bool sagittal = false);
 PlanarLiftedSpec planar_spec(const IterationModel& m);
 
-/// The iteration matrix: (n+1) x (n+1), or 2(n+1) x 2(n+1) for the plane; with a plant that
-/// is not nominal, the mismatched matrix of dimension axes (P + n), P the plant's states.
+/// The iteration matrix: (n+1+w) x (n+1+w), or 2(n+1+w) square for the plane (w: the
+/// Q-filter's half-width, 0 by default); with a plant that is not nominal, the mismatched
+/// matrix of dimension axes (P + n + w), P the plant's states.
 Eigen::MatrixXd build_iteration_matrix(const IterationModel& m);
 /// Its dimension, without building it.
 long iteration_matrix_dimension(const IterationModel& m);

@@ -21,19 +21,21 @@ using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 class StepPropagator {
  public:
   StepPropagator(int n, int axes, const WaypointInterval& w, const ReferenceWeights& rw, ErrorSignal mode,
-                 bool affine, const Eigen::VectorXd& disturbance)
-      : n_(n), a_(axes), w_(w), rw_(rw), mode_(mode), affine_(affine), d_(disturbance) {
-    const int dim = a_ * (n_ + 1);
-    S_ = RowMatrix::Identity(dim, dim + (affine_ ? 1 : 0));
-    if (affine_) S_.col(dim).setZero();
+                 bool affine, const Eigen::VectorXd& disturbance, int q_filter = 0)
+      : n_(n), a_(axes), q_(q_filter), ring_(n + q_filter), w_(w), rw_(rw), mode_(mode), affine_(affine),
+        d_(disturbance), taps_(q_filter_weights(q_filter)) {
+    const int dim = a_ * (n_ + 1 + q_);
+    S_ = RowMatrix::Zero(dim, dim + (affine_ ? 1 : 0));
+    for (int l = 0; l < dim; ++l) S_(physical_row(l), l) = 1.0;  // the identity, for q = 0
   }
 
-  /// Starts from one state (x, u_0, ..., u_{n-1}) instead of the identity: column 0 carries it,
-  /// the affine column (if any) the response to the disturbance from zero.
+  /// Starts from one state in logical order (x, u_0, ..., u_{n-1}, u_{-w}, ..., u_{-1}) instead
+  /// of the identity: column 0 carries it, the affine column (if any) the response to the
+  /// disturbance from zero.
   void start_from(const Eigen::VectorXd& state) {
-    S_ = RowMatrix::Zero(S_.rows(), affine_ ? 2 : 1);
-    S_.col(0) = state;
     offset_ = 0;
+    S_ = RowMatrix::Zero(S_.rows(), affine_ ? 2 : 1);
+    for (Eigen::Index l = 0; l < state.size(); ++l) S_(physical_row(static_cast<int>(l)), 0) = state[l];
   }
 
   /// One waypoint step; `commanded` (if given) receives c_k of every column (3.22).
@@ -50,7 +52,14 @@ class StepPropagator {
     const auto u0 = block(0);
     const RowMatrix c = u0 + w_.zeta * (x - r);  // (3.22)
     if (commanded) *commanded = c;
-    RowMatrix u_new = g.R * (g.kf * u0 - g.K * c);  // (3.23) / (3.41)
+    RowMatrix u_new;
+    if (q_ == 0) {
+      u_new = g.R * (g.kf * u0 - g.K * c);  // (3.23) / (3.41)
+    } else {
+      RowMatrix qu = RowMatrix::Zero(a_, cols);  // (Q u)_k, docs/lifted-model.md
+      for (int j = -q_; j <= q_; ++j) qu.noalias() += taps_[static_cast<size_t>(j + q_)] * block(j);
+      u_new = g.R * (g.kf * qu - g.K * c);
+    }
     if (affine_ && mode_ == ErrorSignal::kMeasured) {
       u_new.col(cols - 1) -= g.R * g.K * d_;  // m = c + d (3.25)
     }
@@ -60,30 +69,38 @@ class StepPropagator {
     if (affine_) {
       for (int i = 0; i < a_; ++i) x_next(i, cols - 1) -= w_.disturbance_drift(d_[i]);
     }
-    block(0) = u_new;  // the oldest waypoint's slot takes the newest
-    offset_ = (offset_ + 1) % n_;
+    block(-q_) = u_new;  // the oldest slot (u_{k-w}; u_k without the filter) takes the newest
+    offset_ = (offset_ + 1) % ring_;
     S_.topRows(a_) = x_next;
   }
 
-  /// The propagated states in logical order (x, u_0, ..., u_{n-1}).
+  /// The propagated states in logical order (x, u_0, ..., u_{n-1}, u_{-w}, ..., u_{-1}).
   RowMatrix states() const {
     RowMatrix out(S_.rows(), S_.cols());
-    out.topRows(a_) = S_.topRows(a_);
-    for (int m = 0; m < n_; ++m) {
-      out.middleRows(a_ * (1 + m), a_) = S_.middleRows(a_ * (1 + (offset_ + m) % n_), a_);
-    }
+    for (int l = 0; l < static_cast<int>(S_.rows()); ++l) out.row(l) = S_.row(physical_row(l));
     return out;
   }
 
  private:
-  RowMatrix::RowsBlockXpr block(int m) { return S_.middleRows(a_ * (1 + (offset_ + m) % n_), a_); }
+  // Offset u_{k+m}, -w <= m < n, lives in ring slot (offset + m + w) mod (n + w).
+  Eigen::Index slot_row(int m) const { return a_ * (1 + (offset_ + m + q_) % ring_); }
+  RowMatrix::RowsBlockXpr block(int m) { return S_.middleRows(slot_row(m), a_); }
+  RowMatrix::ConstRowsBlockXpr block(int m) const { return S_.middleRows(slot_row(m), a_); }
+  // The physical row of logical row l (order of states()).
+  int physical_row(int l) const {
+    if (l < a_) return l;
+    const int blk = l / a_ - 1, i = l % a_;
+    const int m = blk < n_ ? blk : blk - n_ - q_;  // u_0..u_{n-1}, then u_{-w}..u_{-1}
+    return static_cast<int>(slot_row(m)) + i;
+  }
 
-  int n_, a_;
+  int n_, a_, q_, ring_;
   WaypointInterval w_;
   ReferenceWeights rw_;
   ErrorSignal mode_;
   bool affine_;
   Eigen::VectorXd d_;
+  std::vector<double> taps_;
   RowMatrix S_;
   int offset_ = 0;
 };
@@ -166,14 +183,15 @@ Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, 
 namespace {
 AffineIterationMap propagate(const LiftedSpec& s, bool affine, double d, int steps_from, int steps) {
   validate(s.n, s.T, s.b, s.kxi);
+  validate_q_filter(s.q_filter, s.n);
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
   Eigen::VectorXd dv(1);
   dv << d;
-  StepPropagator prop(s.n, 1, w, rw, s.mode, affine, dv);
+  StepPropagator prop(s.n, 1, w, rw, s.mode, affine, dv, s.q_filter);
   for (int k = steps_from; k < steps_from + steps; ++k) prop.step(step_gains(s, k));
   const RowMatrix S = prop.states();
-  const Eigen::Index dim = s.n + 1;
+  const Eigen::Index dim = lifted_dimension(s);
   AffineIterationMap out;
   out.A = S.leftCols(dim);
   out.c = affine ? Eigen::VectorXd(S.col(dim)) : Eigen::VectorXd::Zero(dim);
@@ -186,29 +204,40 @@ Eigen::MatrixXd step_map(const LiftedSpec& spec, int waypoint) {
   return propagate(spec, false, 0.0, waypoint, 1).A;
 }
 
+long lifted_dimension(const LiftedSpec& spec) { return 1L + spec.n + spec.q_filter; }
+
+void validate_q_filter(int q_filter, int n) {
+  q_filter_weights(q_filter);  // the key's own range
+  if (q_filter >= n) {
+    throw InputError("ilc.q_filter", "the Q-filter half-width must be below the " + std::to_string(n) +
+                                         " waypoints per iteration, got " + std::to_string(q_filter));
+  }
+}
+
 Eigen::MatrixXd iteration_matrix(const LiftedSpec& spec) {
-  require_dense_route_fits(spec.n + 1);
+  require_dense_route_fits(lifted_dimension(spec));
   return propagate(spec, false, 0.0, 0, spec.n).A;
 }
 
 AffineIterationMap iteration_affine_map(const LiftedSpec& spec, double d) {
   require_finite("disturbance", d);
-  require_dense_route_fits(spec.n + 1);
+  require_dense_route_fits(lifted_dimension(spec));
   return propagate(spec, true, d, 0, spec.n);
 }
 
 std::vector<double> commanded_offsets_along(const LiftedSpec& s, const Eigen::VectorXd& state, double d) {
   validate(s.n, s.T, s.b, s.kxi);
+  validate_q_filter(s.q_filter, s.n);
   require_finite("disturbance", d);
-  if (state.size() != s.n + 1) {
-    throw InputError("state", "needs n + 1 = " + std::to_string(s.n + 1) + " entries, got " +
-                                  std::to_string(state.size()));
+  if (state.size() != lifted_dimension(s)) {
+    throw InputError("state", "needs 1 + n + q_filter = " + std::to_string(lifted_dimension(s)) +
+                                  " entries, got " + std::to_string(state.size()));
   }
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
   Eigen::VectorXd dv(1);
   dv << d;
-  StepPropagator prop(s.n, 1, w, rw, s.mode, true, dv);
+  StepPropagator prop(s.n, 1, w, rw, s.mode, true, dv, s.q_filter);
   prop.start_from(state);
   std::vector<double> out(static_cast<size_t>(s.n));
   RowMatrix c;
@@ -222,12 +251,14 @@ std::vector<double> commanded_offsets_along(const LiftedSpec& s, const Eigen::Ve
 Eigen::MatrixXd planar_iteration_matrix(const PlanarLiftedSpec& s) {
   validate(s.n, s.T, s.b, s.kxi);
   require_finite("turn angle", s.turn_angle);
-  require_dense_route_fits(2L * (s.n + 1));
+  validate_q_filter(s.q_filter, s.n);
+  const long dim = 2L * (s.n + 1 + s.q_filter);
+  require_dense_route_fits(dim);
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
   const ReferenceWeights rw = reference_weights(w, s.n, s.terminal);
-  StepPropagator prop(s.n, 2, w, rw, s.mode, false, Eigen::VectorXd::Zero(2));
+  StepPropagator prop(s.n, 2, w, rw, s.mode, false, Eigen::VectorXd::Zero(2), s.q_filter);
   for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
-  return in_next_iteration_frame(prop.states().leftCols(2 * (s.n + 1)), s.turn_angle);
+  return in_next_iteration_frame(prop.states().leftCols(dim), s.turn_angle);
 }
 
 StepGains step_gains(const LiftedSpec& s, int k) {

@@ -10,6 +10,9 @@
 //   r*_k    = r_k + w_n u_{k+n}                                   (3.29)
 //   x_{k+1} = r_{k+1} + E (x_k - r*_k) - D_k / b,  E = e^{-k_xi T} (3.32)
 // The iteration map (state (xi^1, v_l^1..v_l^n), (3.34), (3.61)) is the product of n step maps.
+// With a Q-filter of half-width w (ilc.q_filter) the learning step reads k_f (Q u)_k =
+// k_f sum_{j=-w..w} q_j u_{k+j} and the state ends with the history (u_{k-w}, ..., u_{k-1}):
+// s_k = (x_k, u_k, ..., u_{k+n-1}, u_{k-w}, ..., u_{k-1}), dimension 1 + n + w per axis.
 #include <Eigen/Core>
 #include <vector>
 
@@ -52,6 +55,9 @@ struct LiftedSpec {
   double kxi = defaults::kDcmGain;    /**< [1/s] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  /// Q-filter half-width w (docs/lifted-model.md), 0 <= w < n: k_f multiplies (Q u)_k =
+  /// sum_j q_j u_{k+j} (q_filter_weights), and the state gains the history u_{-w}..u_{-1}.
+  int q_filter = 0;
   /// One entry (constant gains) or n entries (waypoint j of the iteration uses gains[j]).
   std::vector<WaypointGains> gains{WaypointGains{}};
 };
@@ -66,6 +72,7 @@ struct PlanarLiftedSpec {
   double turn_angle = 0.0; /**< Delta alpha per iteration [rad] */
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  int q_filter = 0;                     /**< as in LiftedSpec; the history rows are planar too */
   std::vector<double> kf{1.0};          /**< 1 or n entries */
   std::vector<double> kl_sagittal{1.0}; /**< 1 or n entries */
   std::vector<double> kl_lateral{1.0};  /**< 1 or n entries */
@@ -96,6 +103,11 @@ struct AffineIterationMap {
 
 /// The 2 x 2 matrix of (3.34) from a1..a4 of (3.27) and (3.33), as the thesis writes them.
 Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, double kf, double kl);
+
+/// Dimension of the lifted state per axis: 1 + n + q_filter.
+long lifted_dimension(const LiftedSpec& spec);
+/// InputError naming ilc.q_filter unless 0 <= w < n.
+void validate_q_filter(int q_filter, int n);
 
 /// The step map M of one waypoint (docs/lifted-model.md), (n+1) x (n+1).
 Eigen::MatrixXd step_map(const LiftedSpec& spec, int waypoint);

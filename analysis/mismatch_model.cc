@@ -305,17 +305,36 @@ void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w,
   sample_columns(plant, L, w, Y, v_r, xi_r, d);
 }
 
-long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes) {
+long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes, int q_filter) {
   validate(plant, w.T);
-  return static_cast<long>(axes) * (layout(plant, plant.sample_time > 0.0).size + n);
+  validate_q_filter(q_filter, n);
+  return static_cast<long>(axes) * (layout(plant, plant.sample_time > 0.0).size + n + q_filter);
 }
 
 MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw,
-                                       const Eigen::VectorXd& disturbance)
-    : n_(n), a_(axes), P_(plant.size()), plant_(plant), rw_(rw), d_(disturbance) {
+                                       const Eigen::VectorXd& disturbance, int q_filter)
+    : n_(n),
+      a_(axes),
+      P_(plant.size()),
+      q_(q_filter),
+      ring_(n + q_filter),
+      taps_(q_filter_weights(q_filter)),
+      plant_(plant),
+      rw_(rw),
+      d_(disturbance) {
   if (d_.size() != 0 && d_.size() != a_) throw InputError("disturbance", "needs one entry per axis");
-  const int dim = a_ * (P_ + n_);
-  S_ = RowMatrix::Identity(dim, dim + (d_.size() ? 1 : 0));  // the last column starts at zero
+  validate_q_filter(q_, n_);
+  const int dim = a_ * (P_ + n_ + q_);
+  S_ = RowMatrix::Zero(dim, dim + (d_.size() ? 1 : 0));  // the last column starts at zero
+  for (int l = 0; l < dim; ++l) S_(physical_row(l), l) = 1.0;  // the identity, for q = 0
+}
+
+Eigen::Index MismatchPropagator::physical_row(Eigen::Index l) const {
+  const Eigen::Index plant_rows = static_cast<Eigen::Index>(a_) * P_;
+  if (l < plant_rows) return l;
+  const int blk = static_cast<int>((l - plant_rows) / a_), i = static_cast<int>((l - plant_rows) % a_);
+  const int m = blk < n_ ? blk : blk - n_ - q_;  // u_0..u_{n-1}, then u_{-w}..u_{-1}
+  return u_row(m) + i;
 }
 
 void MismatchPropagator::step(const StepGains& g) {
@@ -331,8 +350,15 @@ void MismatchPropagator::step(const StepGains& g) {
   for (int j = 0; j < P_; ++j) {
     if (plant_.C(j) != 0.0) e.noalias() += plant_.C(j) * S_.middleRows(a_ * j, a_);
   }
-  if (d_.size()) e.col(cols - 1) += plant_.d_d * d_;    // the affine column
-  const RowMatrix u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
+  if (d_.size()) e.col(cols - 1) += plant_.d_d * d_;  // the affine column
+  RowMatrix u_new;
+  if (q_ == 0) {
+    u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
+  } else {
+    RowMatrix qu = RowMatrix::Zero(a_, cols);  // (Q u)_k, docs/lifted-model.md
+    for (int j = -q_; j <= q_; ++j) qu.noalias() += taps_[static_cast<size_t>(j + q_)] * S_.middleRows(u_row(j), a_);
+    u_new = g.R * (g.kf * qu - g.K * e);
+  }
   r_next.noalias() += rw_.before[n_ - 1] * u_new;       // r_{k+1}, the newest waypoint included
   const RowMatrix u1 = n_ >= 2 ? RowMatrix(S_.middleRows(u_row(1), a_)) : u_new;
   RowMatrix Y_next = RowMatrix::Zero(a_ * P_, cols);
@@ -344,30 +370,31 @@ void MismatchPropagator::step(const StepGains& g) {
     out.noalias() += plant_.Gamma(j, 0) * u0 + plant_.Gamma(j, 1) * u1 + plant_.Gamma(j, 2) * r_next;
     if (d_.size()) out.col(cols - 1) += plant_.Gamma_d(j) * d_;
   }
-  S_.middleRows(u_row(0), a_) = u_new;  // the oldest waypoint's slot takes the newest
-  offset_ = (offset_ + 1) % n_;
+  S_.middleRows(u_row(-q_), a_) = u_new;  // the oldest slot (u_{k-w}; u_k unfiltered) takes the newest
+  offset_ = (offset_ + 1) % ring_;
   S_.topRows(a_ * P_) = Y_next;
 }
 
 Eigen::MatrixXd MismatchPropagator::states() const {
   Eigen::MatrixXd out(S_.rows(), S_.cols());
-  out.topRows(a_ * P_) = S_.topRows(a_ * P_);
-  for (int m = 0; m < n_; ++m) out.middleRows(a_ * (P_ + m), a_) = S_.middleRows(u_row(m), a_);
+  for (Eigen::Index l = 0; l < S_.rows(); ++l) out.row(l) = S_.row(physical_row(l));
   return out;
 }
 
 Eigen::MatrixXd mismatch_step_map(const LiftedSpec& s, const PlantMismatch& plant, int waypoint) {
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
-  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1));
-  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1, s.q_filter));
+  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal),
+                          Eigen::VectorXd(), s.q_filter);
   prop.step(step_gains(s, waypoint));
   return prop.states();
 }
 
 Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& s, const PlantMismatch& plant) {
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
-  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1));
-  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 1, s.q_filter));
+  MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal),
+                          Eigen::VectorXd(), s.q_filter);
   for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
   return prop.states();
 }
@@ -375,10 +402,10 @@ Eigen::MatrixXd mismatch_iteration_matrix(const LiftedSpec& s, const PlantMismat
 AffineIterationMap mismatch_affine_iteration_map(const LiftedSpec& s, const PlantMismatch& plant, double d) {
   require_finite("disturbance", d);
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
-  const long dim = mismatch_dimension(plant, w, s.n, 1);
+  const long dim = mismatch_dimension(plant, w, s.n, 1, s.q_filter);
   require_dense_route_fits(dim);
   MismatchPropagator prop(s.n, 1, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal),
-                          Eigen::VectorXd::Constant(1, d));
+                          Eigen::VectorXd::Constant(1, d), s.q_filter);
   for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
   const Eigen::MatrixXd S = prop.states();
   return {S.leftCols(dim), S.col(dim)};
@@ -408,8 +435,9 @@ MismatchFixedPoint mismatch_fixed_point(const LiftedSpec& s, const PlantMismatch
 
 Eigen::MatrixXd mismatch_planar_iteration_matrix(const PlanarLiftedSpec& s, const PlantMismatch& plant) {
   const WaypointInterval w = waypoint_interval(s.T, s.b, s.kxi);
-  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 2));
-  MismatchPropagator prop(s.n, 2, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal));
+  require_dense_route_fits(mismatch_dimension(plant, w, s.n, 2, s.q_filter));
+  MismatchPropagator prop(s.n, 2, plant_block(plant, w, s.mode), reference_weights(w, s.n, s.terminal),
+                          Eigen::VectorXd(), s.q_filter);
   for (int k = 0; k < s.n; ++k) prop.step(step_gains(s, k));
   return in_next_iteration_frame(prop.states(), s.turn_angle);
 }

@@ -58,18 +58,23 @@ class MismatchPropagator {
  public:
   /// With `disturbance` (one entry per axis, [m]) a last column carries the affine response to
   /// that constant VRP disturbance.
+  /// With `q_filter` w > 0 the learner's Q-filter (docs/lifted-model.md): the rows end with the
+  /// history u_{-w}..u_{-1}.
   MismatchPropagator(int n, int axes, const PlantBlock& plant, const ReferenceWeights& rw,
-                     const Eigen::VectorXd& disturbance = Eigen::VectorXd());
+                     const Eigen::VectorXd& disturbance = Eigen::VectorXd(), int q_filter = 0);
   /// One waypoint: learn (3.23)/(3.41) from e_k, then the plant over the interval.
   void step(const StepGains& g);
-  /// The propagated states in logical order (Y, u_0, ..., u_{n-1}).
+  /// The propagated states in logical order (Y, u_0, ..., u_{n-1}, u_{-w}, ..., u_{-1}).
   Eigen::MatrixXd states() const;
 
  private:
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  Eigen::Index u_row(int m) const { return a_ * (P_ + (offset_ + m) % n_); }
+  // Offset u_{k+m}, -w <= m < n, lives in ring slot (offset + m + w) mod (n + w).
+  Eigen::Index u_row(int m) const { return a_ * (P_ + (offset_ + m + q_) % ring_); }
+  Eigen::Index physical_row(Eigen::Index logical) const;
 
-  int n_, a_, P_;
+  int n_, a_, P_, q_, ring_;
+  std::vector<double> taps_;
   PlantBlock plant_;
   ReferenceWeights rw_;
   Eigen::VectorXd d_;  // empty: homogeneous only
@@ -80,8 +85,9 @@ class MismatchPropagator {
 /// The mismatched step map of waypoint `waypoint` (one axis), (P + n) x (P + n).
 Eigen::MatrixXd mismatch_step_map(const LiftedSpec& spec, const PlantMismatch& plant, int waypoint = 0);
 
-/// Dimension of the lifted state: axes * (plant states + n).
-long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes);
+/// Dimension of the lifted state: axes * (plant states + n + q_filter).
+long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes,
+                        int q_filter = 0);
 
 /// The mismatched iteration matrix (one axis, or the plane in the frame of the iteration), the
 /// product of the n step maps; state (Y, u_0..u_{n-1}).

@@ -39,7 +39,8 @@ class LateralLoop {
     block_ = plant_block(m.plant, w, spec_.mode);
     rw_ = reference_weights(w, n_, spec_.terminal);
     P_ = block_.size();
-    dim_ = P_ + n_;
+    q_ = spec_.q_filter;
+    dim_ = P_ + n_ + q_;  // the Q-filter's history rows last (docs/lifted-model.md)
     require_dense_route_fits(dim_);
     PlantBlock noise_block = block_;  // the affine column of a unit error-signal offset
     noise_block.Gamma_d.setZero();
@@ -54,15 +55,15 @@ class LateralLoop {
       auto it = seen.find(key);
       if (it == seen.end()) {
         Step s;
-        MismatchPropagator with_d(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, d));
+        MismatchPropagator with_d(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, d), q_);
         with_d.step(g);
         const Eigen::MatrixXd S = with_d.states();
         s.M = S.leftCols(dim_);
         s.f = S.col(dim_);
-        MismatchPropagator with_noise(n_, 1, noise_block, rw_, Eigen::VectorXd::Constant(1, 1.0));
+        MismatchPropagator with_noise(n_, 1, noise_block, rw_, Eigen::VectorXd::Constant(1, 1.0), q_);
         with_noise.step(g);
         s.b = with_noise.states().col(dim_);
-        MismatchPropagator with_unit(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, 1.0));
+        MismatchPropagator with_unit(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, 1.0), q_);
         with_unit.step(g);
         s.g = with_unit.states().col(dim_);
         s.shift = is_shift(s.M);
@@ -119,6 +120,7 @@ class LateralLoop {
 
  private:
   bool is_shift(const Eigen::MatrixXd& M) const {
+    if (q_ > 0) return false;  // the history rows break the pattern: the dense product
     for (int i = 0; i + 1 < n_; ++i) {
       for (int j = 0; j < dim_; ++j) {
         if (M(P_ + i, j) != (j == P_ + i + 1 ? 1.0 : 0.0)) return false;
@@ -137,7 +139,7 @@ class LateralLoop {
   LiftedSpec spec_;
   PlantBlock block_;
   ReferenceWeights rw_;
-  int n_ = 0, P_ = 0, dim_ = 0;
+  int n_ = 0, P_ = 0, q_ = 0, dim_ = 0;
   std::vector<Step> steps_;
   std::vector<int> step_of_;
   Eigen::RowVectorXd h_c_, h_m_;

@@ -38,6 +38,9 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
     throw InputError("turn-angle", "the transient metrics are per axis; turning couples the axes");
   }
   const LiftedSpec spec = lifted_spec(m);
+  if (spec.q_filter != 0) {
+    throw InputError("--q-filter", "the transient metrics do not support the Q-filter yet (use --q-filter 0)");
+  }
   const int n = spec.n;
   const WaypointInterval w = waypoint_interval(spec.T, spec.b, spec.kxi);
   validate(m.plant, w.T);

@@ -25,6 +25,7 @@ IterationModel ModelOptions::model() const {
   m.turn_angle = turn_angle_deg * M_PI / 180.0;
   m.ds_share = ds_share;
   m.planar = planar;
+  m.q_filter = q_filter;
   m.mode = mode == "commanded" ? ErrorSignal::kCommanded : ErrorSignal::kMeasured;
   m.terminal = terminal == "printed" ? TerminalAnchor::kPrinted : TerminalAnchor::kAnalysis;
   m.plant.mass_error = mass_error;
@@ -67,6 +68,10 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
   app.add_option("--ds-share", o.ds_share, "T_DS / (T_SS + T_DS) for the SS/DS pattern")
       ->capture_default_str();
   app.add_flag("--planar", o.planar, "model both axes even with equal gains and no turning");
+  app.add_option("--q-filter", o.q_filter,
+                 "Q-filter half-width w [waypoints]: k_f scales the binomial average of 2w+1 offsets; "
+                 "0 off (" + simulation_parameter("ilc.q_filter").allowed() + ", below --waypoints)")
+      ->capture_default_str();
   add_plant_options(app, o);
 }
 

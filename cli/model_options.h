@@ -27,6 +27,7 @@ struct ModelOptions {
   double turn_angle_deg = 0.0;
   double ds_share = 0.25;
   bool planar = false;
+  int q_filter = 0;  // Q-filter half-width [waypoints] (ilc.q_filter)
   // The robot where it is not the learner's model (docs/robustness.md).
   double mass_error = 0.0;
   double height_error = 0.0;   // [m]

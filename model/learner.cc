@@ -13,6 +13,20 @@ Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading) 
   return r * Eigen::Vector2d(gains.kl_sagittal, gains.kl_lateral).asDiagonal() * r.transpose();
 }
 
+std::vector<double> q_filter_weights(int w) {
+  require_int_in_range("ilc.q_filter", w, 0, limits::kMaxQFilter);
+  // Row 2w of Pascal's triangle over 4^w: the w-fold convolution of (1/4, 1/2, 1/4).
+  std::vector<double> q(static_cast<size_t>(2 * w + 1), 0.0);
+  q[0] = 1.0;
+  for (int r = 1; r <= 2 * w; ++r) {
+    for (int i = r; i >= 1; --i) {
+      q[static_cast<size_t>(i)] = 0.5 * (q[static_cast<size_t>(i)] + q[static_cast<size_t>(i - 1)]);
+    }
+    q[0] *= 0.5;
+  }
+  return q;
+}
+
 // ---------------------------------------------------------------------------------------------
 // VRP-OILC, Algorithm 1.
 
@@ -26,6 +40,13 @@ VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings, std::vector<Wayp
   if (static_cast<long>(samples_.size()) < n_ + 2) {
     throw InputError("waypoint samples", "need at least n + 2 samples");
   }
+  w_ = s_.q_filter;
+  q_ = q_filter_weights(w_);
+  if (w_ >= n_) {
+    throw InputError("ilc.q_filter", "the Q-filter half-width must be below n = " + std::to_string(n_) +
+                                         " waypoints per iteration, got " + std::to_string(w_));
+  }
+  hist_.assign(static_cast<size_t>(w_), Eigen::Vector2d::Zero());
   capacity_ = n_ + 1;
   list_.assign(static_cast<size_t>(2 * capacity_), Eigen::Vector3d::Zero());
   for (auto& seg : segment_) seg.assign(static_cast<size_t>(2 * capacity_), 0.0);
@@ -76,7 +97,11 @@ void VrpOilcLearner::store(long index, const Eigen::Vector3d& v) {
 
 void VrpOilcLearner::set_initial_deviation(int m, const Eigen::Vector2d& u) {
   if (processed_ >= 0) throw std::logic_error("set_initial_deviation after the first update");
-  require_int_in_range("waypoint", m, 0, n_ - 1);
+  require_int_in_range("waypoint", m, -w_, n_ - 1);
+  if (m < 0) {
+    hist_[static_cast<size_t>(m + w_)] = u;  // (m mod w) for -w <= m < 0
+    return;
+  }
   Eigen::Vector3d v = samples_[static_cast<size_t>(m)].vrp;
   v.head<2>() += u;
   store(m, v);
@@ -85,6 +110,13 @@ void VrpOilcLearner::set_initial_deviation(int m, const Eigen::Vector2d& u) {
 
 Eigen::Vector2d VrpOilcLearner::deviation(long index) const {
   return (slot(index) - samples_[static_cast<size_t>(index)].vrp).head<2>();
+}
+
+Eigen::Vector2d VrpOilcLearner::history_deviation(long index) const {
+  if (!(index <= processed_ && index > processed_ - w_)) {
+    throw std::out_of_range("VrpOilcLearner: waypoint not in the Q-filter's history");
+  }
+  return hist_[static_cast<size_t>((index % w_ + w_) % w_)];
 }
 
 Eigen::Vector3d VrpOilcLearner::learned_dcm(long first, long last) const {
@@ -134,12 +166,22 @@ void VrpOilcLearner::process_waypoint(long k, const ErrorSample& last) {
   }
   const WaypointSample& now = samples_[static_cast<size_t>(k)];
   const bool learn = now.can_learn && (k > 0 || learn_first_);
+  const Eigen::Vector2d offset = (slot(k) - now.vrp).head<2>();
   if (learn) {
-    // (3.2) / (3.13): v_l,i+1 = v_d,i+1 + R_Delta [k_f (v_l,i - v_d,i) + K_l (v_d,i - v_x,i)].
+    // (3.2) / (3.13): v_l,i+1 = v_d,i+1 + R_Delta [k_f (v_l,i - v_d,i) + K_l (v_d,i - v_x,i)],
+    // with the Q-filter k_f (Q u)[k] = k_f sum_j q_j u[k+j] in place of k_f u[k] (docs/model.md).
     const double kf = now.single_support ? s_.gains.kf_single_support : s_.gains.kf_double_support;
-    const Eigen::Vector2d offset = (slot(k) - now.vrp).head<2>();
+    Eigen::Vector2d filtered = offset;
+    if (w_ > 0) {
+      filtered.setZero();
+      for (int j = -w_; j < 0; ++j) filtered += q_[static_cast<size_t>(j + w_)] * hist_[static_cast<size_t>((k + j + w_) % w_)];
+      filtered += q_[static_cast<size_t>(w_)] * offset;
+      for (int j = 1; j <= w_; ++j) {
+        filtered += q_[static_cast<size_t>(j + w_)] * (slot(k + j) - samples_[static_cast<size_t>(k + j)].vrp).head<2>();
+      }
+    }
     const Eigen::Vector2d& error = s_.signal == ErrorSignal::kMeasured ? last.measured : last.commanded;
-    const Eigen::Vector2d step = kf * offset + learning_gain_matrix(s_.gains, now.heading) * error;
+    const Eigen::Vector2d step = kf * filtered + learning_gain_matrix(s_.gains, now.heading) * error;
     Eigen::Vector3d v = samples_[static_cast<size_t>(next)].vrp;
     v.head<2>() += rotate_planar(s_.turn_angle, step);
     store(next, v);
@@ -149,6 +191,7 @@ void VrpOilcLearner::process_waypoint(long k, const ErrorSample& last) {
     stopped_ = true;
   }
   // k == 0 without learning keeps the original waypoint n stored at construction.
+  if (w_ > 0) hist_[static_cast<size_t>(k % w_)] = offset;  // u[k] replaces u[k-w]
   xi_next_ = learned_dcm(k + 1, k + n_);
 }
 

@@ -43,7 +43,14 @@ struct LearnerSettings {
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  /// Half-width w of the Q-filter (docs/model.md): k_f multiplies the binomial average of the
+  /// 2w+1 offsets u[k-w..k+w] instead of u[k]; 0: off (Algorithm 1 as printed). 0 <= w < n.
+  int q_filter = 0;
 };
+
+/// The taps q_{-w..w} of the Q-filter of half-width w: the normalised binomial window
+/// q_j = C(2w, w+j) / 4^w (sum 1, symmetric, frequency response cos^{2w}(theta/2)); {1} for w = 0.
+std::vector<double> q_filter_weights(int half_width);
 
 /// The learner's output for one control tick: v_l and xi_l (3-D; z is never learned).
 struct LearnedReference {
@@ -81,9 +88,15 @@ class VrpOilcLearner final : public Learner {
   /// to identify the iteration matrix from the closed loop.
   void set_learn_at_first_waypoint(bool on) { learn_first_ = on; }
   /// Sets list entry m (waypoint m of iteration 0) to v_d(m) + u. Call before the first update.
+  /// With a Q-filter of half-width w, m = -w..-1 sets the offsets the filter reads before the
+  /// start (the previous pass's last w waypoints, zero otherwise).
   void set_initial_deviation(int m, const Eigen::Vector2d& u);
   /// Learned minus original VRP of waypoint `index`, which must still be in the list.
   Eigen::Vector2d deviation(long index) const;
+  /// The Q-filter's history: the offset of waypoint `index`, one of the last w waypoint instants
+  /// processed (processed - w < index <= processed, or index < 0 before the first update).
+  Eigen::Vector2d history_deviation(long index) const;
+  int q_filter() const { return w_; }
   int waypoints() const { return n_; }
 
  private:
@@ -111,6 +124,9 @@ class VrpOilcLearner final : public Learner {
   long processed_ = -1;
   bool learn_first_ = false;
   bool stopped_ = false;
+  int w_ = 0;                          // Q-filter half-width
+  std::vector<double> q_;              // its taps q_{-w..w}
+  std::vector<Eigen::Vector2d> hist_;  // offsets of the last w waypoint instants, index mod w
 };
 
 class PreviousIterationLearner final : public Learner {

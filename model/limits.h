@@ -15,6 +15,9 @@ inline constexpr long kMaxLearnerWaypoints = 10000000;
 inline constexpr long kMaxIdentifiedWaypoints = 100000;
 /// Control ticks per waypoint (dt_ILC / dt_s) in the learner.
 inline constexpr long kMaxTicksPerWaypoint = 100000000;
+/// Half-width w of the learner's Q-filter (ilc.q_filter, --q-filter): 2w + 1 taps; it must
+/// also stay below n (the filter reads the list ahead up to u[k+w]).
+inline constexpr long kMaxQFilter = 1000;
 /// Walking iterations of one step plan (walk.iterations).
 inline constexpr long kMaxWalkIterations = 100000;
 

@@ -105,6 +105,9 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            limits::kConfiguredLearningGain, "", "learning gain k_l,sa (sagittal)"),
       real("ilc.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
            limits::kConfiguredLearningGain, "", "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
+      integer("ilc.q_filter", 0, 0, limits::kMaxQFilter,
+              "Q-filter half-width w [waypoints]: k_f scales the binomial average of the 2w+1 "
+              "learned offsets around the waypoint (docs/model.md); 0: off; needs w < T_iter / dt_ILC"),
       real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
            "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
       {"ilc.prelearn",
@@ -378,6 +381,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.gains.kf_double_support = p.real("ilc.kf_ds");
   c.gains.kl_sagittal = p.real("ilc.kl_sagittal");
   c.gains.kl_lateral = p.real("ilc.kl_lateral");
+  c.q_filter = static_cast<int>(p.integer("ilc.q_filter"));
   c.dt_ilc = p.real("ilc.dt");
   c.dt_s = p.real("sim.dt");
   c.seed = static_cast<unsigned>(p.integer("sim.seed"));

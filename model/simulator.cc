@@ -22,6 +22,7 @@ void validate(const SimulationConfig& c) {
   require_in_range("ilc.kf_ds", c.gains.kf_double_support, -limits::kSimulatorGain, limits::kSimulatorGain);
   require_in_range("ilc.kl_sagittal", c.gains.kl_sagittal, -limits::kSimulatorGain, limits::kSimulatorGain);
   require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -limits::kSimulatorGain, limits::kSimulatorGain);
+  require_int_in_range("ilc.q_filter", c.q_filter, 0, limits::kMaxQFilter);
   require_finite("disturbance.force_sagittal", c.disturbances.force.x());
   require_finite("disturbance.force_lateral", c.disturbances.force.y());
   require_in_range("disturbance.error_noise", c.disturbances.error_noise, 0.0, 1.0, "m");
@@ -103,6 +104,7 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
   ls.gains = cfg.gains;
   ls.signal = cfg.signal;
   ls.terminal = cfg.terminal;
+  ls.q_filter = cfg.q_filter;
 
   Learners l;
   if (!cfg.ilc_enabled) return l;
@@ -116,6 +118,14 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
       }
       for (int m = 0; m < tm.n; ++m) l.oilc->set_initial_deviation(m, opt.initial_deviations[m]);
     }
+    if (!opt.initial_history.empty()) {
+      if (static_cast<int>(opt.initial_history.size()) != cfg.q_filter) {
+        throw InputError("initial history", "needs exactly ilc.q_filter = " + std::to_string(cfg.q_filter));
+      }
+      for (int j = 0; j < cfg.q_filter; ++j) {
+        l.oilc->set_initial_deviation(j - cfg.q_filter, opt.initial_history[static_cast<size_t>(j)]);
+      }
+    }
     if (!cfg.prelearned.empty() && opt.initial_deviations.empty()) {
       // (3.11): V_l = V_d,0 + R_0 Delta V(theta*), the pre-learned list (docs/prelearning.md).
       if (static_cast<int>(cfg.prelearned.size()) != tm.n) {
@@ -126,6 +136,9 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
     }
     l.active = l.oilc.get();
   } else {
+    if (cfg.q_filter != 0) {
+      throw InputError("ilc.q_filter", "the Q-filter is part of the vrp-oilc learner only (ilc.learner)");
+    }
     l.previous = std::make_unique<PreviousIterationLearner>(ls, plan);
     l.active = l.previous.get();
   }
@@ -204,6 +217,9 @@ void finish_result(SimulationResult& out, const SimulationOptions& opt, const St
     const long first = static_cast<long>(opt.stop_after_iterations) * tm.n;
     out.final_deviations.resize(static_cast<size_t>(tm.n));
     for (int m = 0; m < tm.n; ++m) out.final_deviations[static_cast<size_t>(m)] = oilc->deviation(first + m);
+    const int w = oilc->q_filter();
+    out.final_history.resize(static_cast<size_t>(w));
+    for (int j = 0; j < w; ++j) out.final_history[static_cast<size_t>(j)] = oilc->history_deviation(first - w + j);
   }
 }
 

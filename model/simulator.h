@@ -21,6 +21,7 @@ struct SimulationConfig {
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
+  int q_filter = 0; /**< Q-filter half-width w of the learner (ilc.q_filter) [waypoints] */
   double dt_ilc = defaults::kIlcInterval; /**< ILC update interval [s] */
   double dt_s = defaults::kSampleTime;    /**< control and simulation sampling time [s] */
   double kxi = defaults::kDcmGain;        /**< DCM gain [1/s] */
@@ -42,6 +43,8 @@ struct SimulationOptions {
   bool start_at_oilc = false;
   Eigen::Vector2d initial_dcm_offset = Eigen::Vector2d::Zero(); /**< xi - xi_d [m] */
   std::vector<Eigen::Vector2d> initial_deviations;              /**< v_l - v_d of waypoints 0..n-1 [m] */
+  /// With a Q-filter of half-width w: the offsets of waypoints -w..-1 it reads (empty: zero) [m].
+  std::vector<Eigen::Vector2d> initial_history;
   bool learn_at_first_waypoint = false;
   /// Start the actuation lag and delay line at rest rather than at the first commanded force.
   bool actuation_at_rest = false;
@@ -87,6 +90,9 @@ struct SimulationResult {
   double simulated_time = 0.0;                                /**< [s] */
   Eigen::Vector2d final_dcm_offset = Eigen::Vector2d::Zero(); /**< xi - xi_d at the end [m] */
   std::vector<Eigen::Vector2d> final_deviations;              /**< v_l - v_d of the next iteration [m] */
+  /// With a Q-filter of half-width w: the offsets of its last w waypoints, which the filter
+  /// reads in the next iteration (the lifted state's history, docs/lifted-model.md) [m].
+  std::vector<Eigen::Vector2d> final_history;
   double max_dcm_error = 0.0;                                 /**< max |xi - xi_ref| over the run [m] */
 };
 
