@@ -54,6 +54,11 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
                     "",
                     "error signal (the homogeneous matrix is the same for both)"},
       real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
+      [&] {  // the simulator's ilc.q_filter under the file's name
+        ParameterSpec s = from_simulation("ilc.q_filter");
+        s.key = "learning.q_filter";
+        return s;
+      }(),
       // The robot where it is not the model (the simulator's keys, docs/robustness.md).
       from_simulation("model.mass_error"),
       from_simulation("model.height_error"),
@@ -88,6 +93,11 @@ IterationModel gain_file_model(const ParameterSet& p) {
   m.kl_sagittal = p.real("learning.kl_sagittal");
   m.kl_lateral = p.real("learning.kl_lateral");
   m.turn_angle = p.real("learning.turn_angle") * M_PI / 180.0;
+  m.q_filter = static_cast<int>(p.integer("learning.q_filter"));
+  if (m.q_filter >= m.n) {
+    throw InputError("learning.q_filter", "the Q-filter half-width must be below the " + std::to_string(m.n) +
+                                              " waypoints per iteration 2 (T_SS + T_DS) / dt_ILC");
+  }
   m.mode = p.text("learning.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
   m.plant.mass_error = p.real("model.mass_error");
   m.plant.height_error = p.real("model.height_error");

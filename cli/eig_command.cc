@@ -42,8 +42,10 @@ Action add_eig(CLI::App& app) {
     if (o->json) {
       nlohmann::json j = spectrum_json(m, r);
       // The physical transient figures (m per m, dt_ILC-invariant; docs/lifted-model.md), lateral axis.
-      // (Skipped above 2000 waypoints: each iteration examined costs two n^3 products.)
-      const bool metrics = r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000;
+      // (Skipped above 2000 waypoints: each iteration examined costs two n^3 products; and with
+      // the Q-filter, which they do not model yet: null.)
+      const bool metrics =
+          r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000 && m.q_filter == 0;
       TransientMetricOptions learned;
       learned.start_on_learned_reference = true;
       j["transient_metrics"] =
