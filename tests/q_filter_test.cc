@@ -309,6 +309,24 @@ TEST(QFilter, TheNoiseAnalysisPicksUpTheFilterAndMatchesAMonteCarlo) {
   }
 }
 
+// The filter's physical figure is its smoothing time dt_ILC sqrt(w / 2) (the binomial window's
+// standard deviation), not its width in waypoints: halving dt_ILC with w scaled by 4 keeps the
+// worst plant's spectral radius, with w kept it does not.
+TEST(QFilter, TheSmoothingTimeNotTheWidthInWaypointsIsInvariantUnderRefiningDtIlc) {
+  auto rho = [](int n, int w) {
+    IterationModel m = constant_gain_model(n, 2.4, 1.0, 0.5);
+    m.kf_ds = 0.5;
+    m.plant.mass_error = 0.3;
+    m.plant.actuation_lag = 0.06;
+    m.q_filter = w;
+    return spectral_radius_of(m);
+  };
+  const double coarse = rho(120, 2), fine = rho(240, 8), kept = rho(240, 2);
+  std::printf("worst-plant rho: n 120 w 2 %.6f, n 240 w 8 %.6f, n 240 w 2 %.6f\n", coarse, fine, kept);
+  EXPECT_LT(std::abs(coarse - fine), 0.01 * (1.0 - coarse));
+  EXPECT_GT(std::abs(kept - coarse), 10 * std::abs(coarse - fine));
+}
+
 std::string message_of(const std::function<void()>& f) {
   try {
     f();
