@@ -56,8 +56,9 @@ void fill_gains(IterationOperator::Impl& op, const Spec& s, int axes) {
 IterationOperator::IterationOperator(const IterationModel& m) : impl_(std::make_unique<Impl>()) {
   validate(m);
   if (m.q_filter != 0) {
-    throw InputError("method", "the matrix-free Arnoldi route does not support the Q-filter (--q-filter) yet; "
-                               "use --method dense");
+    throw InputError("method",
+                     "the matrix-free Arnoldi route does not support the Q-filter (--q-filter) yet; "
+                     "use --method dense");
   }
   Impl& op = *impl_;
   op.a = m.needs_plane() ? 2 : 1;

@@ -22,8 +22,16 @@ class StepPropagator {
  public:
   StepPropagator(int n, int axes, const WaypointInterval& w, const ReferenceWeights& rw, ErrorSignal mode,
                  bool affine, const Eigen::VectorXd& disturbance, int q_filter = 0)
-      : n_(n), a_(axes), q_(q_filter), ring_(n + q_filter), w_(w), rw_(rw), mode_(mode), affine_(affine),
-        d_(disturbance), taps_(q_filter_weights(q_filter)) {
+      : n_(n),
+        a_(axes),
+        q_(q_filter),
+        ring_(n + q_filter),
+        w_(w),
+        rw_(rw),
+        mode_(mode),
+        affine_(affine),
+        d_(disturbance),
+        taps_(q_filter_weights(q_filter)) {
     const int dim = a_ * (n_ + 1 + q_);
     S_ = RowMatrix::Zero(dim, dim + (affine_ ? 1 : 0));
     for (int l = 0; l < dim; ++l) S_(physical_row(l), l) = 1.0;  // the identity, for q = 0

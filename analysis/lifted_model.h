@@ -59,7 +59,8 @@ struct LiftedSpec {
   /// sum_j q_j u_{k+j} (q_filter_weights), and the state gains the history u_{-w}..u_{-1}.
   int q_filter = 0;
   /// One entry (constant gains) or n entries (waypoint j of the iteration uses gains[j]).
-  std::vector<WaypointGains> gains = std::vector<WaypointGains>(1);  // (1): no initializer_list, which GCC 12 flags as maybe-uninitialized once inlined
+  std::vector<WaypointGains> gains = std::vector<WaypointGains>(
+      1);  // (1): no initializer_list, which GCC 12 flags as maybe-uninitialized once inlined
 };
 
 /// Planar model: per-axis learning gains in the iteration frame and R_Delta (3.1), (3.40).

@@ -305,7 +305,8 @@ void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w,
   sample_columns(plant, L, w, Y, v_r, xi_r, d);
 }
 
-long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes, int q_filter) {
+long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes,
+                        int q_filter) {
   validate(plant, w.T);
   validate_q_filter(q_filter, n);
   return static_cast<long>(axes) * (layout(plant, plant.sample_time > 0.0).size + n + q_filter);
@@ -325,7 +326,7 @@ MismatchPropagator::MismatchPropagator(int n, int axes, const PlantBlock& plant,
   if (d_.size() != 0 && d_.size() != a_) throw InputError("disturbance", "needs one entry per axis");
   validate_q_filter(q_, n_);
   const int dim = a_ * (P_ + n_ + q_);
-  S_ = RowMatrix::Zero(dim, dim + (d_.size() ? 1 : 0));  // the last column starts at zero
+  S_ = RowMatrix::Zero(dim, dim + (d_.size() ? 1 : 0));        // the last column starts at zero
   for (int l = 0; l < dim; ++l) S_(physical_row(l), l) = 1.0;  // the identity, for q = 0
 }
 
@@ -356,7 +357,8 @@ void MismatchPropagator::step(const StepGains& g) {
     u_new = g.R * (g.kf * u0 - g.K * e);  // (3.23) / (3.41)
   } else {
     RowMatrix qu = RowMatrix::Zero(a_, cols);  // (Q u)_k, docs/lifted-model.md
-    for (int j = -q_; j <= q_; ++j) qu.noalias() += taps_[static_cast<size_t>(j + q_)] * S_.middleRows(u_row(j), a_);
+    for (int j = -q_; j <= q_; ++j)
+      qu.noalias() += taps_[static_cast<size_t>(j + q_)] * S_.middleRows(u_row(j), a_);
     u_new = g.R * (g.kf * qu - g.K * e);
   }
   r_next.noalias() += rw_.before[n_ - 1] * u_new;       // r_{k+1}, the newest waypoint included

@@ -39,7 +39,8 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
   }
   const LiftedSpec spec = lifted_spec(m);
   if (spec.q_filter != 0) {
-    throw InputError("--q-filter", "the transient metrics do not support the Q-filter yet (use --q-filter 0)");
+    throw InputError("--q-filter",
+                     "the transient metrics do not support the Q-filter yet (use --q-filter 0)");
   }
   const int n = spec.n;
   const WaypointInterval w = waypoint_interval(spec.T, spec.b, spec.kxi);

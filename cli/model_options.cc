@@ -70,7 +70,8 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
   app.add_flag("--planar", o.planar, "model both axes even with equal gains and no turning");
   app.add_option("--q-filter", o.q_filter,
                  "Q-filter half-width w [waypoints]: k_f scales the binomial average of 2w+1 offsets; "
-                 "0 off (" + simulation_parameter("ilc.q_filter").allowed() + ", below --waypoints)")
+                 "0 off (" +
+                     simulation_parameter("ilc.q_filter").allowed() + ", below --waypoints)")
       ->capture_default_str();
   add_plant_options(app, o);
 }

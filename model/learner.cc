@@ -174,10 +174,12 @@ void VrpOilcLearner::process_waypoint(long k, const ErrorSample& last) {
     Eigen::Vector2d filtered = offset;
     if (w_ > 0) {
       filtered.setZero();
-      for (int j = -w_; j < 0; ++j) filtered += q_[static_cast<size_t>(j + w_)] * hist_[static_cast<size_t>((k + j + w_) % w_)];
+      for (int j = -w_; j < 0; ++j)
+        filtered += q_[static_cast<size_t>(j + w_)] * hist_[static_cast<size_t>((k + j + w_) % w_)];
       filtered += q_[static_cast<size_t>(w_)] * offset;
       for (int j = 1; j <= w_; ++j) {
-        filtered += q_[static_cast<size_t>(j + w_)] * (slot(k + j) - samples_[static_cast<size_t>(k + j)].vrp).head<2>();
+        filtered += q_[static_cast<size_t>(j + w_)] *
+                    (slot(k + j) - samples_[static_cast<size_t>(k + j)].vrp).head<2>();
       }
     }
     const Eigen::Vector2d& error = s_.signal == ErrorSignal::kMeasured ? last.measured : last.commanded;

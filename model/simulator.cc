@@ -219,7 +219,8 @@ void finish_result(SimulationResult& out, const SimulationOptions& opt, const St
     for (int m = 0; m < tm.n; ++m) out.final_deviations[static_cast<size_t>(m)] = oilc->deviation(first + m);
     const int w = oilc->q_filter();
     out.final_history.resize(static_cast<size_t>(w));
-    for (int j = 0; j < w; ++j) out.final_history[static_cast<size_t>(j)] = oilc->history_deviation(first - w + j);
+    for (int j = 0; j < w; ++j)
+      out.final_history[static_cast<size_t>(j)] = oilc->history_deviation(first - w + j);
   }
 }
 

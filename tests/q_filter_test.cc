@@ -200,7 +200,8 @@ TEST(QFilter, TheFixedPointMovesAsTheLiftedModelPredicts) {
   }());
   const FixedPoint lp = lifted_fixed_point(s, with.d);
   for (int k = 0; k < m.n; ++k) {
-    EXPECT_NEAR(with.simulated->per_waypoint[static_cast<size_t>(k)].measured, lp.per_waypoint[k].measured, 2e-6)
+    EXPECT_NEAR(with.simulated->per_waypoint[static_cast<size_t>(k)].measured, lp.per_waypoint[k].measured,
+                2e-6)
         << k;
   }
 }
@@ -301,8 +302,9 @@ TEST(QFilter, TheNoiseAnalysisPicksUpTheFilterAndMatchesAMonteCarlo) {
     for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
     const double half = 1.96 * std::sqrt(var / kSeeds);
     const double p2 = dense.rms_offset * dense.rms_offset;
-    std::printf("MC q %d kf %.1f kl %.1f mass %.1f: predicted %.4e m^2 (unfiltered %.4e), Monte Carlo %.4e +- %.2e\n",
-                c.q, c.kf, c.kl, c.mass_error, p2, unfiltered * unfiltered, avg, half);
+    std::printf(
+        "MC q %d kf %.1f kl %.1f mass %.1f: predicted %.4e m^2 (unfiltered %.4e), Monte Carlo %.4e +- %.2e\n",
+        c.q, c.kf, c.kl, c.mass_error, p2, unfiltered * unfiltered, avg, half);
     EXPECT_LT(half, 0.25 * p2);
     EXPECT_GT(p2, avg - half);
     EXPECT_LT(p2, avg + half);
