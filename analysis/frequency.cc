@@ -79,6 +79,10 @@ LoopTransfer loop_transfer(const IterationModel& m) {
     throw InputError("turn-angle", "the frequency view takes one axis: give 0 (turning couples the axes)");
   if (m.needs_plane() && m.kl_sagittal != m.kl_lateral)
     throw InputError("kl-sagittal", "the frequency view takes one axis: give the same k_l on both axes");
+  if (m.q_filter > 0)
+    throw InputError("q-filter",
+                     "the frequency view has no Q-filter: its polynomials are those of the "
+                     "unfiltered learning step (give 0)");
   // The automatic route must be a polynomial one; what is left to refuse after the checks above
   // is a plant block too large for the mismatch polynomial (a long delay).
   std::string reason;
@@ -230,6 +234,7 @@ std::vector<CertifiedInterval> certified_learning_gain_intervals(const Iteration
   if (!(hi > lo)) throw InputError("range", "needs FROM < TO");
   require_in_range("tolerance", tolerance, 1e-14, 1e-2);
   require_int_in_range("scan points", scan_points, 10, 100000000);
+  loop_transfer(m);  // refuses, by name, what the frequency view does not cover (per-axis gains, ...)
   auto at = [&](double kl) {
     IterationModel x = m;
     x.kl_lateral = x.kl_sagittal = kl;

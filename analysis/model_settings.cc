@@ -32,6 +32,7 @@ IterationModel to_iteration_model(const ModelSettings& s) {
   m.turn_angle = s.turn_angle_deg * M_PI / 180.0;
   m.ds_share = s.ds_share;
   m.planar = s.planar;
+  m.q_filter = s.q_filter;
   m.mode = choice("mode", s.mode, "measured", "commanded") == "commanded" ? ErrorSignal::kCommanded
                                                                           : ErrorSignal::kMeasured;
   m.terminal = choice("terminal", s.terminal, "analysis", "printed") == "printed" ? TerminalAnchor::kPrinted

@@ -63,12 +63,10 @@ Action add_boundary(CLI::App& app) {
     if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
     if (o->certificate && !has_kf)
       throw InputError("--certificate", "needs --kf (the certificate's free gain is k_l)");
+    std::vector<CertifiedInterval> certified;  // first: it refuses what it does not cover at once
+    if (o->certificate) certified = certified_learning_gain_intervals(m, lo, hi, o->tolerance);
     const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
-    std::vector<CertifiedInterval> certified;
-    if (o->certificate) {
-      certified = certified_learning_gain_intervals(m, lo, hi, o->tolerance);
-      require_certified_inside_exact(certified, s);
-    }
+    if (o->certificate) require_certified_inside_exact(certified, s);
     if (o->json) {
       nlohmann::json j = intervals_json(m, free, s);
       if (o->certificate) j["certified_intervals"] = certified_intervals_json(certified);

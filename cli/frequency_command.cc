@@ -5,6 +5,7 @@
 #include "cli/model_options.h"
 #include "io/atomic_file.h"
 #include "reports/frequency_output.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 
@@ -12,7 +13,7 @@ Action add_frequency(CLI::App& app) {
   struct Opts {
     ModelOptions model;
     int points = 512;
-    bool json = false;
+    bool json = false, force = false;
     std::string output;
   };
   auto o = std::make_shared<Opts>();
@@ -21,10 +22,13 @@ Action add_frequency(CLI::App& app) {
       ->check(CLI::Range(2, 1000000))
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object (the summary, no samples)");
-  app.add_option("--output", o->output, "CSV of the samples (+ JSON sidecar FILE.json)");
+  app.add_option("--output", o->output, "CSV of the samples (+ JSON sidecar FILE.json, e.g. h.csv.json)");
+  add_force_option(app, o->force);
   return [o]() {
     if (!o->output.empty()) check_output_pair(o->output, "--output");
     const IterationModel m = o->model.model();
+    // The exact rho beside H costs what `oilc eig --no-norms` costs: refused alike when it is long.
+    require_spectrum_feasible(m, SpectrumMethod::kAuto, false, 0, "--waypoints", o->force, "oilc frequency");
     const FrequencyResponse r = frequency_response(m, o->points);
     const double rho = spectral_radius_of(m);
     if (!o->output.empty()) write_frequency_csv(o->output, m, r, rho);

@@ -19,6 +19,7 @@ nlohmann::json model_json(const IterationModel& m) {
           {"mode", m.mode == ErrorSignal::kMeasured ? "measured" : "commanded"},
           {"terminal", m.terminal == TerminalAnchor::kAnalysis ? "analysis" : "printed"},
           {"planar", m.needs_plane()},
+          {"q_filter", m.q_filter},
           {"mass_error", m.plant.mass_error},
           {"height_error", m.plant.height_error},
           {"actuation_lag", m.plant.actuation_lag},

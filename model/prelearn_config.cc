@@ -25,8 +25,14 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
     YamlAssignments keys;
     for (const auto& kv : entry) {
       if (kv.first.IsScalar() && kv.first.Scalar() == "label") {
+        if (!sample.label.empty()) throw InputError(option, where + ".label is given more than once");
         if (!kv.second.IsScalar() || kv.second.Scalar().empty()) {
           throw InputError(option, where + ".label must be a non-empty name");
+        }
+        for (const unsigned char c : kv.second.Scalar()) {
+          if (c < 0x20 || c == 0x7f) {
+            throw InputError(option, where + ".label must be printable text (no control characters)");
+          }
         }
         sample.label = kv.second.Scalar();
         continue;
@@ -46,6 +52,11 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
       }
     }
     for (const auto& [key, value] : keys) {
+      if (key == "ilc.prelearn") {
+        throw InputError(option, where + " ('" + sample.label +
+                                     "'): ilc.prelearn: a sample is learned from an empty list, not "
+                                     "initialised from a database");
+      }
       try {
         check.set(key, value);
       } catch (const InputError& e) {
@@ -53,6 +64,7 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
       }
       sample.settings.emplace_back(key, value);
     }
+    sample.origin = where + " ('" + sample.label + "')";
     out.push_back(std::move(sample));
   }
   return out;

@@ -15,12 +15,17 @@ namespace oilc {
 struct PrelearnSampleSpec {
   std::string label;
   std::vector<std::pair<std::string, std::string>> settings;
+  /// Where the sample was given, e.g. "'set.yaml': samples[3] ('label')", for errors found when
+  /// its walk is checked (empty: the built-in set).
+  std::string origin;
 };
 
 /// A sample set from YAML (`oilc prelearn build --samples`, docs/prelearning.md): a map with the one
 /// key `samples`, a non-empty list of maps, each a unique non-empty `label` and configuration keys
-/// (nested or dotted, as in a configuration file), each checked against its range. InputError naming
-/// `option`, the file, the sample and the key otherwise.
+/// (nested or dotted, as in a configuration file), each checked against its range; a label is
+/// printable text (no control characters) given once per walk; ilc.prelearn is refused (a sample
+/// is learned from an empty list). InputError naming `option`, the file, the sample and the key
+/// otherwise.
 std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option);
 
 /// The query for the walk of `p` (theta* on the database's axes, the walk's timing, the keys

@@ -13,6 +13,11 @@ YAML::Node read_yaml_document(const std::string& path, const std::string& option
   if (std::filesystem::is_directory(path, ec)) {
     throw InputError(option, "'" + path + "' is a directory, not a YAML file");
   }
+  const auto status = std::filesystem::status(path, ec);
+  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+    // A FIFO or a device would block or never end.
+    throw InputError(option, "'" + path + "' is not a regular file");
+  }
   std::ifstream file(path, std::ios::binary);
   std::stringstream text;
   if (file) text << file.rdbuf();

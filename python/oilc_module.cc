@@ -261,6 +261,7 @@ IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 24
   m.turn_angle_deg = a.real("turn_angle", m.turn_angle_deg);
   m.ds_share = a.real("ds_share", m.ds_share);
   m.planar = a.flag("planar", m.planar);
+  m.q_filter = static_cast<int>(a.integer("q_filter", m.q_filter));
   m.mode = a.choice("mode", m.mode, {"measured", "commanded"});
   m.terminal = a.choice("terminal", m.terminal, {"analysis", "printed"});
   m.mass_error = a.real("mass_error", m.mass_error);

@@ -27,7 +27,8 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
     j["norm2"] = *r.norm2;
   } else {
     j["norm2"] = nullptr;
-    j["norm2_note"] = "the iteration matrix is too large to build densely";
+    j["norm2_note"] =
+        "not computed: not asked for (--no-norms), or the iteration matrix is too large to build";
   }
   if (r.transient) {
     j["transient_peak"] = r.transient->peak;
@@ -43,7 +44,7 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
 
 EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r) {
   EigenExtras x;
-  if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000) {
+  if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000 && m.q_filter == 0) {
     TransientMetricOptions learned;
     learned.start_on_learned_reference = true;
     x.transient = transient_metrics(m);
@@ -106,7 +107,7 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
   }
   if (x.transient) {
     const TransientMetrics& t = *x.transient;
-    out << "  transient (lateral, m per m, independent of dt_ILC): a VRP offset profile grows up to "
+    out << "  transient (lateral, m per m; converges as dt_ILC -> 0): a VRP offset profile grows up to "
         << t.offset_amplification << " x its largest deviation (iteration " << t.offset_peak_iteration
         << "), DCM error up to " << t.dcm_response << " m per m of offset; 10-fold reduction "
         << (t.iterations_to_10x ? "after " + std::to_string(*t.iterations_to_10x) + " iterations"

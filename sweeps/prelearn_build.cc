@@ -27,7 +27,8 @@ std::vector<PrelearnSampleSpec> thesis_prelearn_samples() {
                       {"walk.t_ds", ds},
                       {"walk.step_length", d_sa},
                       {"walk.step_lateral", d_la},
-                      {"walk.turn_angle", turn}}});
+                      {"walk.turn_angle", turn}},
+                     ""});
     };
     walk("SSW d_sa -0.10 m", "-0.10", "0", "0");
     walk("SSW d_sa 0.15 m", "0.15", "0", "0");
@@ -71,7 +72,7 @@ void apply_thesis_prelearn_defaults(ParameterSet& p) {
 namespace {
 
 // The sample's walk, checked: errors name the key (and the sample).
-SimulationConfig sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
+SimulationConfig checked_sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
   ParameterSet p = spec.conditions;
   for (const auto& [key, value] : sample.settings) p.set(key, value);
   SimulationConfig c = to_simulation_config(p);
@@ -85,7 +86,21 @@ SimulationConfig sample_config(const PrelearnBuildSpec& spec, const PrelearnSamp
                      "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
   }
   waypoints_per_iteration(c);  // T_iter a multiple of dt_ILC
+  if (!c.prelearned.empty()) {
+    throw InputError("ilc.prelearn",
+                     "a database is built from walks learned from an empty list; leave it empty");
+  }
   return c;
+}
+
+// ... with the errors of a sample from a file naming the file and the sample (--samples).
+SimulationConfig sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
+  try {
+    return checked_sample_config(spec, sample);
+  } catch (const InputError& e) {
+    if (sample.origin.empty()) throw;
+    throw InputError("--samples", sample.origin + ": " + e.what());
+  }
 }
 
 PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {

@@ -816,6 +816,22 @@ TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
   }
 }
 
+// The frequency view and its certificate cover one axis without a Q-filter: the rest is refused
+// by name (exit 2), not computed for another model or reported as a numerical failure.
+TEST(Cli, TheCertificateRefusesWhatTheFrequencyViewDoesNotCover) {
+  const std::pair<std::string, std::string> cases[] = {
+      {"boundary --kf 1 --kl-sagittal 0.5 --certificate --range 0:3", "--kl-sagittal"},
+      {"boundary --kf 1 --kl-sagittal 2.5 --certificate --range 0:3 --json", "--kl-sagittal"},
+      {"boundary --kf 1 --q-filter 2 --certificate --range 0:3", "--q-filter"},
+      {"frequency --q-filter 2", "--q-filter"},
+  };
+  for (const auto& [args, flag] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind("oilc: " + flag + ":", 0), 0u) << args << ": " << r.out;
+  }
+}
+
 // check and tune take the plant flags; a flag replaces the gains file's key and shows in the
 // JSON's model object.
 TEST(Cli, CheckAndTuneTakeThePlantFlags) {

@@ -296,9 +296,9 @@ PrelearnBuildSpec small_build(int threads) {
   spec.conditions.set("disturbance.force_lateral", "30");
   spec.conditions.set("disturbance.cop_offset_lateral", "0.01");
   spec.axes = {"walk.t_ss", "walk.step_length"};
-  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}}},
-                  {"b", {{"walk.t_ss", "0.9"}, {"walk.t_ds", "0.3"}, {"walk.step_length", "-0.1"}}},
-                  {"c", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.step_length", "0.05"}}}};
+  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}}, ""},
+                  {"b", {{"walk.t_ss", "0.9"}, {"walk.t_ds", "0.3"}, {"walk.step_length", "-0.1"}}, ""},
+                  {"c", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.step_length", "0.05"}}, ""}};
   spec.threads = threads;
   return spec;
 }
@@ -563,7 +563,8 @@ TEST(PrelearnSamples, AUsersOwnWalksBuildTheirDatabase) {
   apply_thesis_prelearn_defaults(spec.conditions);
   spec.axes = {"walk.step_length"};
   spec.samples = {{"long steps",
-                   {{"walk.t_ss", "0.7"}, {"walk.step_length", "0.2"}, {"disturbance.force_lateral", "10"}}}};
+                   {{"walk.t_ss", "0.7"}, {"walk.step_length", "0.2"}, {"disturbance.force_lateral", "10"}},
+                   ""}};
   spec.threads = 1;
   const PrelearnDatabase direct = build_prelearn_database(spec);
   ASSERT_EQ(direct.samples[0].delta_v.size(), db.samples[1].delta_v.size());
@@ -590,6 +591,11 @@ TEST(PrelearnSamples, BadSampleFilesAreRefusedNamingTheWalkAndNoFileIsWritten) {
       {"samples:\n  - {label: a, walk: {t_ss: 0.8}, walk.t_ss: 0.9}\n", "given more than once"},
       {"samples:\n  - {label: a}\n---\nsamples: []\n", "YAML documents"},
       {"samples: [\n", "malformed YAML"},
+      {"samples:\n  - {label: a, label: b}\n", "samples[0].label is given more than once"},
+      {"samples:\n  - {label: \"a\\0b\", walk: {t_ss: 99}}\n", "samples[0].label must be printable text"},
+      {"samples:\n  - {label: a, ilc: {prelearn: db.json}}\n", "samples[0] ('a'): ilc.prelearn"},
+      {"samples:\n  - {label: a, walk: {iterations: 1}}\n", "samples[0] ('a'): walk.iterations: must be >="},
+      {"samples:\n  - {label: a, walk: {t_ss: 0.8033}}\n", "samples[0] ('a'): ilc.dt"},
   };
   int i = 0;
   for (const auto& [text, expected] : cases) {

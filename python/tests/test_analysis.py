@@ -119,7 +119,7 @@ def test_eig_reports_what_the_command_adds_to_the_spectrum():
     ("t_iter", 1.8), ("b", 0.35), ("kxi", 3.0), ("mode", "commanded"), ("terminal", "printed"), ("kf_ds", 0.5),
     ("kl_sagittal", 0.7), ("turn_angle", 15.0), ("ds_share", 0.3), ("planar", True), ("mass_error", 0.1),
     ("height_error", 0.02), ("actuation_lag", 0.01), ("measurement", "force-sensor"),
-    ("lowpass_cutoff", 20.0), ("sample_time", 0.001),
+    ("lowpass_cutoff", 20.0), ("sample_time", 0.001), ("q_filter", 2),
 ])
 def test_every_model_keyword_is_the_commands_option(name, value):
     kw = {"waypoints": 12, "kf": 0.9, "kl": 0.8, name: value}
