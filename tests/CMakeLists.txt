@@ -32,11 +32,14 @@ add_test(NAME report_renders
          COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
                  $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
 set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500)  # about 8 min under ASan
-# The claims table of the docs is the command's, not a copy that drifts from it.
-add_test(NAME docs_claims_table
-         COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_claims_table.sh $<TARGET_FILE:oilc>
-                 ${CMAKE_SOURCE_DIR}/docs/thesis-claims.md)
-set_tests_properties(docs_claims_table PROPERTIES LABELS unit TIMEOUT 600)
+# The claims table of the docs is the command's, not a copy that drifts from it. A check of the
+# docs, not of memory: not repeated under the sanitizers (151 s there, 14 s in Release).
+if(NOT OILC_SANITIZE)
+  add_test(NAME docs_claims_table
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_claims_table.sh $<TARGET_FILE:oilc>
+                   ${CMAKE_SOURCE_DIR}/docs/thesis-claims.md)
+  set_tests_properties(docs_claims_table PROPERTIES LABELS unit TIMEOUT 600)
+endif()
 oilc_test(tuning_fit_test tuning_fit_test.cc LIBS oilc_analysis)
 oilc_test(mismatch_model_test mismatch_model_test.cc LIBS oilc_analysis)
 oilc_test(robustness_test robustness_test.cc LIBS oilc_sweeps)
