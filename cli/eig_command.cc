@@ -39,7 +39,7 @@ Action add_eig(CLI::App& app) {
                               "--no-norms skips ||A||_2 and the transient peak, --method auto takes the "
                               "polynomial route where it applies");
     const SpectrumReport r = analyse_spectrum(m, so);
-    const EigenExtras extras = eigen_extras(m, r);
+    const EigenExtras extras = eigen_extras(m, r, o->json);  // the text has no learned-reference line
     if (o->json) {
       std::cout << eig_json(m, r, extras).dump(2) << "\n";
     } else {

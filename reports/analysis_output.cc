@@ -42,13 +42,15 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
   return j;
 }
 
-EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r) {
+EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r, bool from_learned_reference) {
   EigenExtras x;
   if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000 && m.q_filter == 0) {
-    TransientMetricOptions learned;
-    learned.start_on_learned_reference = true;
     x.transient = transient_metrics(m);
-    x.transient_on_learned = transient_metrics(m, learned);
+    if (from_learned_reference) {
+      TransientMetricOptions learned;
+      learned.start_on_learned_reference = true;
+      x.transient_on_learned = transient_metrics(m, learned);
+    }
   }
   if (polynomial_route_applies(m) && !m.needs_plane() && m.kf_ss != m.kl_lateral) {
     x.first_order_rho = first_order_spectral_radius(m.n, m.t_iter, m.b, m.kxi, m.kf_ss, m.kl_lateral);

@@ -22,7 +22,10 @@ struct EigenExtras {
   std::optional<TransientMetrics> transient, transient_on_learned;
   std::optional<double> first_order_rho, continuum_rho, shift_parameter;
 };
-EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r);
+/// `from_learned_reference` false leaves transient_on_learned out (the text prints only the other):
+/// each costs up to 200 n^3 products.
+EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r,
+                         bool from_learned_reference = true);
 /// spectrum_json with the extras (keys transient_metrics, transient_metrics_on_learned_reference,
 /// rho_shift; null where they do not apply).
 nlohmann::json eig_json(const IterationModel& m, const SpectrumReport& r, const EigenExtras& x);
