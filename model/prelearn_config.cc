@@ -52,11 +52,6 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
       }
     }
     for (const auto& [key, value] : keys) {
-      if (key == "ilc.prelearn") {
-        throw InputError(option, where + " ('" + sample.label +
-                                     "'): ilc.prelearn: a sample is learned from an empty list, not "
-                                     "initialised from a database");
-      }
       try {
         check.set(key, value);
       } catch (const InputError& e) {

@@ -23,9 +23,8 @@ struct PrelearnSampleSpec {
 /// A sample set from YAML (`oilc prelearn build --samples`, docs/prelearning.md): a map with the one
 /// key `samples`, a non-empty list of maps, each a unique non-empty `label` and configuration keys
 /// (nested or dotted, as in a configuration file), each checked against its range; a label is
-/// printable text (no control characters) given once per walk; ilc.prelearn is refused (a sample
-/// is learned from an empty list). InputError naming `option`, the file, the sample and the key
-/// otherwise.
+/// printable text (no control characters) given once per walk. InputError naming `option`, the
+/// file, the sample and the key otherwise.
 std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option);
 
 /// The query for the walk of `p` (theta* on the database's axes, the walk's timing, the keys

@@ -75,6 +75,11 @@ namespace {
 SimulationConfig checked_sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
   ParameterSet p = spec.conditions;
   for (const auto& [key, value] : sample.settings) p.set(key, value);
+  // Before the walk's configuration, which would read the database.
+  if (!p.text("ilc.prelearn").empty()) {
+    throw InputError("ilc.prelearn",
+                     "a database is built from walks learned from an empty list; leave it empty");
+  }
   SimulationConfig c = to_simulation_config(p);
   if (c.walk.iterations < spec.extract_iteration + 2) {
     throw InputError("walk.iterations",
@@ -86,10 +91,6 @@ SimulationConfig checked_sample_config(const PrelearnBuildSpec& spec, const Prel
                      "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
   }
   waypoints_per_iteration(c);  // T_iter a multiple of dt_ILC
-  if (!c.prelearned.empty()) {
-    throw InputError("ilc.prelearn",
-                     "a database is built from walks learned from an empty list; leave it empty");
-  }
   return c;
 }
 
