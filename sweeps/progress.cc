@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "model/parameters.h"
 
 namespace oilc {
 namespace {
@@ -14,12 +15,9 @@ namespace {
 double quiet_from_environment(double fallback) {
   const char* text = std::getenv("OILC_PROGRESS_AFTER");
   if (text == nullptr || *text == '\0') return fallback;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v) || v < 0.0) {
-    throw InputError("OILC_PROGRESS_AFTER",
-                     std::string("must be a number of seconds >= 0, got '") + text + "'");
-  }
+  const double v = parse_real("OILC_PROGRESS_AFTER", text);  // finite, or refused by name
+  if (v < 0.0)
+    throw InputError("OILC_PROGRESS_AFTER", std::string("must be seconds >= 0, got '") + text + "'");
   return v;
 }
 

@@ -8,6 +8,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "model/parameters.h"
 #include "sweeps/grid.h"
 
 namespace oilc {
@@ -42,11 +43,8 @@ std::string human_bytes(double b) {
 double env_limit(const char* name, double fallback) {
   const char* text = std::getenv(name);
   if (text == nullptr || *text == '\0') return fallback;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || *end != '\0' || !std::isfinite(v) || !(v > 0.0)) {
-    throw InputError(name, std::string("must be a positive number, got '") + text + "'");
-  }
+  const double v = parse_real(name, text);  // finite, or refused by name
+  if (!(v > 0.0)) throw InputError(name, std::string("must be a positive number, got '") + text + "'");
   return v;
 }
 
