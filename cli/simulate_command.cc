@@ -1,4 +1,5 @@
 #include <iostream>
+#include <memory>
 #include <sstream>
 
 #include "cli/commands.h"
@@ -6,6 +7,7 @@
 #include "io/atomic_file.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
+#include "sweeps/progress.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
@@ -18,6 +20,7 @@ Action add_simulate(CLI::App& app) {
     std::string trajectory_csv;
     int decimation = 1;
     bool force = false;
+    bool quiet = false;
   };
   auto o = std::make_shared<Opts>();
   app.add_option("--config", o->config, "YAML file of configuration keys (see `oilc keys`)");
@@ -27,6 +30,7 @@ Action add_simulate(CLI::App& app) {
   app.add_option("--decimation", o->decimation, "keep every k-th sample in the CSV")
       ->check(CLI::Range(1, 1000000));
   add_force_option(app, o->force);
+  app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   return [o]() {
     ParameterSet p;
     if (!o->config.empty()) p.load_yaml(o->config, "--config", true);  // empty: every default
@@ -36,7 +40,16 @@ Action add_simulate(CLI::App& app) {
     opt.trajectory_decimation = o->decimation;
     const SimulationConfig config = to_simulation_config(p);
     require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, std::cerr, "oilc simulate");
+    std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known
+    if (!o->quiet) {
+      opt.progress = [&progress](long done, long total) {
+        if (!progress)
+          progress = std::make_unique<Progress>(std::cerr, "oilc simulate (control ticks)", total, true);
+        progress->set_done(done);
+      };
+    }
     const SimulationResult r = simulate(config, opt);
+    if (progress) progress->finish();
     if (!o->trajectory_csv.empty()) {
       write_file_atomically(
           o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");

@@ -255,7 +255,10 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   LocalFrame frame;
   size_t phase_index = 0;  // advanced monotonically with t inside the loop
   const double b = cfg.walk.b;
+  const long total_ticks = tm.j_end - tm.j_begin;
+  const long progress_ticks = std::max(1L, opt.progress_ticks);
   for (long j = tm.j_begin; j < tm.j_end; ++j) {
+    if (opt.progress && (j - tm.j_begin) % progress_ticks == 0) opt.progress(j - tm.j_begin, total_ticks);
     const double t = static_cast<double>(j) * dt;
     const PointMassState& st = plant.state();
     const Eigen::Vector3d xi = st.com + b * st.velocity;
@@ -314,6 +317,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
       throw NumericalError("simulation diverged to a non-finite state at t = " + std::to_string(t) + " s");
     }
   }
+  if (opt.progress) opt.progress(total_ticks, total_ticks);
   finish_result(out, opt, plan, tm, plant, oilc, b);
   return out;
 }

@@ -3,6 +3,7 @@
 // step plan -> learner (Algorithm 1) -> DCM controller (3.3) -> commanded force (2.5) ->
 // contacts with model errors -> point mass with disturbances -> VRP measurement -> learner.
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "model/defaults.h"
@@ -50,6 +51,10 @@ struct SimulationOptions {
   bool actuation_at_rest = false;
   /// Stop at the start of this OILC iteration (< 0: run the whole plan).
   int stop_after_iterations = -1;
+  /// Called with (ticks done, ticks in the run) every `progress_ticks` control ticks and once at
+  /// the end; empty: not called. For progress lines of long runs (the CLI's sweeps/progress.h).
+  std::function<void(long done, long total)> progress;
+  long progress_ticks = 10000;
 };
 
 struct TrajectoryRow {

@@ -43,8 +43,13 @@ void Progress::set_done(long done) {
   const double fraction = total_ > 0 ? static_cast<double>(done) / static_cast<double>(total_) : 1.0;
   const double eta = fraction > 0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
   char line[256];
-  std::snprintf(line, sizeof line, "%s: %5.1f%% (%ld/%ld), %.1f s elapsed, about %.0f s left\n",
-                label_.c_str(), 100.0 * fraction, done, total_, elapsed, eta);
+  if (fraction > 0) {
+    std::snprintf(line, sizeof line, "%s: %5.1f%% (%ld/%ld), %.1f s elapsed, about %.0f s left\n",
+                  label_.c_str(), 100.0 * fraction, done, total_, elapsed, eta);
+  } else {  // nothing done yet: no rate to estimate the rest from
+    std::snprintf(line, sizeof line, "%s: %5.1f%% (%ld/%ld), %.1f s elapsed\n", label_.c_str(), 0.0, done,
+                  total_, elapsed);
+  }
   out_ << line << std::flush;
   printed_ = true;
   last_ = now;

@@ -799,6 +799,22 @@ TEST(Cli, LocusPrintsProgressOnStderrUnlessQuiet) {
   EXPECT_EQ(bad.out.rfind("oilc: OILC_PROGRESS_AFTER:", 0), 0u) << bad.out;
 }
 
+// simulate: progress lines of the control ticks on stderr, none with --quiet; stdout unchanged.
+TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
+  const std::string args = "simulate --set walk.iterations=3";
+  const Outcome quiet = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
+                                                         " " + args + " --quiet 2>&1");
+  const Outcome shown = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
+                                                         " " + args + " 2>&1 >/dev/null");  // stderr only
+  const Outcome out = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
+                                                       " " + args + " 2>/dev/null");  // stdout only
+  ASSERT_EQ(quiet.status, 0) << quiet.out;
+  ASSERT_EQ(shown.status, 0) << shown.out;
+  EXPECT_EQ(quiet.out, out.out);  // --quiet: nothing on stderr, and the same summary
+  EXPECT_EQ(shown.out.rfind("oilc simulate (control ticks):   0.0% (0/", 0), 0u) << shown.out;
+  EXPECT_NE(shown.out.find("oilc simulate (control ticks): done, "), std::string::npos) << shown.out;
+}
+
 // Every analysis command reports the model it analysed, plant errors included, as `model`.
 TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
   const std::string model =

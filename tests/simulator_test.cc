@@ -7,6 +7,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "model/errors.h"
 #include "model/simulator.h"
@@ -155,6 +157,34 @@ TEST(Simulator, RefusesAnIlcIntervalThatIsNotAMultipleOfTheSampleTime) {
   c = SimulationConfig{};
   c.dt_s = 0.02;  // > dt_ILC (Definition 3.1.3)
   EXPECT_THROW(simulate(c), InputError);
+}
+
+// The progress callback sees the run's ticks in order, ends at the total, is called about every
+// progress_ticks ticks, and does not change what is simulated.
+TEST(Simulator, ProgressCallbackCountsTheTicksAndChangesNothing) {
+  const SimulationConfig c = pushed(3);
+  SimulationOptions quiet;
+  SimulationOptions counted;
+  std::vector<std::pair<long, long>> calls;
+  counted.progress = [&calls](long done, long total) { calls.emplace_back(done, total); };
+  counted.progress_ticks = 500;
+  const SimulationResult a = simulate(c, quiet);
+  const SimulationResult b = simulate(c, counted);
+  ASSERT_GE(calls.size(), 3u);
+  const long total = calls.front().second;
+  // The run covers the standing start and every iteration at the control rate dt_s.
+  const double duration = static_cast<double>(total) * c.dt_s;
+  EXPECT_GT(duration, c.walk.iterations * StepPlan(c.walk).iteration_duration());
+  EXPECT_EQ(calls.front().first, 0);
+  EXPECT_EQ(calls.back().first, total);
+  for (size_t k = 1; k < calls.size(); ++k) {
+    EXPECT_EQ(calls[k].second, total);
+    EXPECT_GT(calls[k].first, calls[k - 1].first);
+    EXPECT_LE(calls[k].first - calls[k - 1].first, 500);
+  }
+  EXPECT_EQ(static_cast<long>(calls.size()), (total + 499) / 500 + 1);
+  ASSERT_EQ(a.iterations.size(), b.iterations.size());
+  for (size_t i = 0; i < a.iterations.size(); ++i) EXPECT_EQ(a.iterations[i].e_m, b.iterations[i].e_m);
 }
 
 }  // namespace
