@@ -31,7 +31,9 @@ oilc_test(sweeps_test sweeps_test.cc LIBS oilc_sweeps)
 add_test(NAME report_renders
          COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
                  $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
-set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500)  # about 8 min under ASan
+# About 11 min under the sanitizers, the longest test: COST makes ctest -j start it first, where a
+# fresh clone (no CTestCostData.txt) would otherwise run it last and alone.
+set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
 # The claims table of the docs is the command's, not a copy that drifts from it. A check of the
 # docs, not of memory: not repeated under the sanitizers (151 s there, 14 s in Release).
 if(NOT OILC_SANITIZE)
