@@ -79,7 +79,9 @@ int main(int argc, char** argv) {
     std::cerr << "oilc: " << oilc::cli::as_typed(e, parsed).what() << "\n";
     return 2;
   } catch (const oilc::ResourceLimitError& e) {  // the message names the size and the limit
-    std::cerr << "oilc: " << e.what() << "\n";
+    // Its parameter spelled as the user typed it, like an InputError's ("waypoints" -> --waypoints).
+    std::cerr << "oilc: " << oilc::cli::as_typed(oilc::InputError(e.parameter(), e.reason()), parsed).what()
+              << "\n";
     return 2;
   } catch (const oilc::NumericalError& e) {
     std::cerr << "oilc: numerical failure: " << e.what() << "\n";

@@ -69,9 +69,11 @@ WorkLimits work_limits();
 void require_feasible(const WorkEstimate& e, const std::string& parameter, bool force, std::ostream& log,
                       const std::string& label, const WorkLimits& limits = work_limits());
 
-/// With `norms` the transient-peak search counts the powers it will take from rho (the search
-/// stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most `max_power`): the worst
-/// case of max_power powers would refuse most large matrices whose powers decay in a few steps.
+/// Before one spectrum of `m`: refuses it by `parameter` when its estimate is over the limits,
+/// unless `force`. With `norms` the transient-peak search counts the powers it will take from rho
+/// (the search stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most `max_power`):
+/// the worst case of max_power powers would refuse most large matrices whose powers decay in a
+/// few steps.
 /// rho is computed for this only when the worst case is over the limits and the eigenvalues take
 /// under a tenth of the time limit. `hint` (e.g. a faster route) is appended to a refusal.
 void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, bool norms, int max_power,

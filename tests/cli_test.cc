@@ -303,6 +303,27 @@ TEST(Cli, AnOutputThatIsNotARegularFileIsRefused) {
   EXPECT_TRUE(S_ISLNK(st.st_mode));
 }
 
+// A YAML input that is a FIFO (or a device) is refused by its option before it is opened: reading
+// one would block until some writer came. `timeout` bounds the test should that ever regress.
+TEST(Cli, AYamlInputThatIsNotARegularFileIsRefused) {
+  ScratchDir dir("cli_yaml_fifo");
+  ASSERT_EQ(::mkfifo((dir / "fifo").c_str(), 0600), 0);
+  const std::string fifo = dir / "fifo";
+  const std::pair<std::string, std::string> cases[] = {
+      {"simulate --config " + fifo, "--config"},
+      {"check --gains " + fifo, "--gains"},
+      {"tune --gains " + fifo, "--gains"},
+      {"prelearn build --samples " + fifo + " --output " + (dir / "db.json"), "--samples"},
+  };
+  for (const auto& [args, option] : cases) {
+    const Outcome r = run_env("timeout 60 ", args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("oilc: " + option + ": '" + fifo + "' is not a regular file"), std::string::npos)
+        << args << ": " << r.out;
+  }
+  EXPECT_EQ(dir.entries(), std::vector<std::string>{"fifo"});
+}
+
 TEST(Cli, AnOutputSymlinkIsWrittenThroughAndKept) {
   ScratchDir dir("cli_symlink");
   ASSERT_EQ(run(std::string(kSmallSweep) + " --output " + (dir / "direct.csv")).status, 0);
@@ -671,6 +692,16 @@ using oilc::testing_support::ScratchDir;
 
 // Long work is refused before it starts unless --force (the cases of issue 9), by the
 // parameter that makes it large, with the limit and the way out named; no file is written.
+// Even with --force, the dense route refuses a matrix that cannot fit in memory; the refusal
+// names the option as typed (the library says "waypoints"), exit 2.
+TEST(Cli, AMemoryRefusalNamesTheOptionAsTyped) {
+  const Outcome r = run("eig --waypoints 20000 --method dense --no-norms --force");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("oilc: --waypoints: the dense route for a 20001 x 20001 iteration matrix needs"),
+            std::string::npos)
+      << r.out;
+}
+
 TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   ScratchDir dir("cli_limits");
   std::ofstream(dir / "fine.yaml")
