@@ -34,13 +34,17 @@ add_test(NAME report_renders
 # About 11 min under the sanitizers, the longest test: COST makes ctest -j start it first, where a
 # fresh clone (no CTestCostData.txt) would otherwise run it last and alone.
 set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
-# The claims table of the docs is the command's, not a copy that drifts from it. A check of the
-# docs, not of memory: not repeated under the sanitizers (151 s there, 14 s in Release).
+# The tables of the docs that a command prints are the command's, not copies that drift: the
+# claims table and the configuration keys. Checks of the docs, not of memory: not repeated under
+# the sanitizers (docs_claims_table: 151 s there, 14 s in Release).
 if(NOT OILC_SANITIZE)
   add_test(NAME docs_claims_table
-           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_claims_table.sh $<TARGET_FILE:oilc>
-                   ${CMAKE_SOURCE_DIR}/docs/thesis-claims.md)
-  set_tests_properties(docs_claims_table PROPERTIES LABELS unit TIMEOUT 600)
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
+                   ${CMAKE_SOURCE_DIR}/docs/thesis-claims.md "| claim | thesis " claims --format markdown)
+  add_test(NAME docs_keys_table
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
+                   ${CMAKE_SOURCE_DIR}/docs/configuration.md "| key | default | allowed | meaning |" keys --markdown)
+  set_tests_properties(docs_claims_table docs_keys_table PROPERTIES LABELS unit TIMEOUT 600)
 endif()
 oilc_test(tuning_fit_test tuning_fit_test.cc LIBS oilc_analysis)
 oilc_test(mismatch_model_test mismatch_model_test.cc LIBS oilc_analysis)
