@@ -24,9 +24,9 @@ Action add_check(CLI::App& app) {
   add_plant_options(app, o->plant);
   add_force_option(app, o->force);
   return [o, &app]() {
-    ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
-    const auto renamed = apply_plant_flags(app, p);
+    const GainsFile gains = load_gains_file(app, o->gains);
+    const ParameterSet& p = gains.keys;
+    const auto& renamed = gains.renamed;
     const GainVerdict v = with_flag_names(renamed, [&] {
       // The iteration's size comes from walking.dt_ilc: the check's spectrum with its norms.
       require_spectrum_feasible(gain_file_model(p), SpectrumMethod::kAuto, true, 400, "walking.dt_ilc",

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <limits>
 
+#include "analysis/gain_check.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
@@ -165,6 +166,13 @@ std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, Parame
     }
   }
   return renamed;
+}
+
+GainsFile load_gains_file(const CLI::App& app, const std::string& path) {
+  GainsFile g{ParameterSet(gain_file_parameters()), {}};
+  g.keys.load_yaml(path, "--gains", false);  // an empty gains file names no gains
+  g.renamed = apply_plant_flags(app, g.keys);
+  return g;
 }
 
 InputError as_typed(const InputError& e, const CLI::App* command,

@@ -44,6 +44,15 @@ CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::opti
 /// file's keys in `p` (--mass-error over model.mass_error, --sample-time over
 /// control.sample_time, ...); returns the map key -> flag of the keys it set, for as_typed.
 std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, ParameterSet& p);
+/// A gains file read for a command: its keys (gain_file_parameters), with the plant flags of the
+/// command line written over them by apply_plant_flags, and the map key -> flag of those.
+struct GainsFile {
+  ParameterSet keys;
+  std::map<std::string, std::string> renamed; /**< for with_flag_names */
+};
+/// Reads the gains file at `path` (errors name `--gains`); an empty file names no gains and is
+/// refused.
+GainsFile load_gains_file(const CLI::App& app, const std::string& path);
 /// `e` with its parameter spelled as the user typed it: a key in `renamed` becomes its flag
 /// (a value that came from a flag), and a library's own name of a quantity ("t-iter", "t_iter",
 /// "waypoints") that is an option of `command` becomes that option ("--t-iter").

@@ -3,6 +3,7 @@
 #include "analysis/gain_check.h"
 #include "analysis/robustness.h"
 #include "cli/commands.h"
+#include "cli/model_options.h"
 #include "model/errors.h"
 #include "reports/gain_check_output.h"
 #include "sweeps/threads.h"
@@ -37,11 +38,10 @@ Action add_robust(CLI::App& app) {
   app.add_option("--threads", o->threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
-  return [o]() {
+  return [o, &app]() {
     const auto limit = limit_threads(o->threads);
     validate(o->robust);
-    ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
+    const ParameterSet p = load_gains_file(app, o->gains).keys;  // robust has no plant flags
     const IterationModel m = gain_file_model(p);
     const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, m.plant);
     if (!box) throw InputError("--gains", "'" + o->gains + "' has no uncertainty: block");

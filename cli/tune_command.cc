@@ -95,9 +95,9 @@ Action add_tune(CLI::App& app) {
     }
     if (pareto && app.count("--max-evaluations") > 0)
       throw InputError("--max-evaluations", "applies to --objective rho only");
-    ParameterSet p(gain_file_parameters());
-    p.load_yaml(o->gains, "--gains", false);  // an empty gains file names no gains
-    const auto renamed = apply_plant_flags(app, p);
+    const GainsFile gains = load_gains_file(app, o->gains);
+    const ParameterSet& p = gains.keys;
+    const auto& renamed = gains.renamed;
     TuningSpec s;
     s.base = with_flag_names(renamed, [&] { return gain_file_model(p); });
     s.dt_ilc = p.real("walking.dt_ilc");
