@@ -386,6 +386,87 @@ def pareto(folder):
     return save(fig, folder, "pareto_front.png")
 
 
+def q_filter(folder):
+    """What the Q-filter buys (worst-case rho over a plant box) and costs (nominal rho, residual, noise)."""
+    rows = sorted(read_csv(folder, "q_filter.csv"), key=lambda r: float(r["smoothing_ms"]))
+    meta = read_json(folder, "q_filter.csv.json")["parameters"]
+    tau = np.array([float(r["smoothing_ms"]) for r in rows])
+    col = lambda key: np.array([float(r[key]) for r in rows])  # noqa: E731
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.4))
+    ax = axes[0]
+    box = meta["box"]
+    ax.plot(tau, col("worst_spectral_radius"), "C3o-",
+            label=f"buys: worst rho over mass_error {box['mass_error']}, actuation_lag {box['actuation_lag']} s")
+    ax.plot(tau, col("nominal_spectral_radius"), "C0s-",
+            label=f"costs: nominal rho, k_f = {meta['kf_ss']:g} / {meta['kf_ds']:g}, k_l = {meta['kl']:g}")
+    ax.plot(tau, col("nominal_spectral_radius_section41"), "C7^--",
+            label=f"nominal rho, k_f = k_l = {meta['section41_kl']:g} (Section 4.1)")
+    ax.axhline(1.0, color="k", lw=0.6, ls=":")
+    ax.set_xlabel("Q-filter smoothing time dt_ILC sqrt(w/2) [ms]")
+    ax.set_ylabel("spectral radius rho [-]")
+    ax.set_title("convergence")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    ax = axes[1]
+    ax.plot(tau, col("repetitive_residual") * 1e3, "C1o-", label="repetitive residual mean |E(v_m - v_d)|")
+    ax.plot(tau, col("stochastic_rms") * 1e3, "C2s-", label="stochastic RMS of v_m - v_d")
+    ax.plot(tau, col("rms_offset") * 1e3, "C4^--", label="stochastic RMS of u = v_l - v_d")
+    ax.set_xlabel("Q-filter smoothing time dt_ILC sqrt(w/2) [ms]")
+    ax.set_ylabel("[mm]")
+    ax.set_title(f"{meta['push_force_lateral']:g} N push, sigma = {meta['noise_sigma'] * 1e3:g} mm, "
+                 f"{meta['noise_mass_error'] * 100:g} % mass error, {meta['noise_sample_time'] * 1e3:g} ms loop",
+                 fontsize=9)
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=7)
+    for a in axes:
+        a.set_xticks(tau, [f"{t:g}\n(w = {r['q_filter']})" for t, r in zip(tau, rows)])
+    fig.suptitle(f"The Q-filter: what it buys and what it costs (n = {meta['waypoints']}, dt_ILC = "
+                 f"{meta['dt_ilc'] * 1e3:g} ms, T_iter = {meta['t_iter']:g} s, {meta['mode']}-error learning)")
+    return save(fig, folder, "q_filter.png")
+
+
+FREQUENCY_CASES = [("frequency_kl0.5", "C0-"), ("frequency_kl1", "C7-"), ("frequency_kl1.4", "C1-"),
+                   ("frequency_kl1.8", "C3-"), ("frequency_kl0.5_mismatch", "C0--"), ("frequency_kl1_mismatch", "C7--")]
+
+
+def frequency(folder):
+    """|H(e^{i theta})| over frequency and the Nyquist curve of H, with the unit level / circle."""
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.8))
+    for stem, style in FREQUENCY_CASES:
+        rows = read_csv(folder, stem + ".csv")
+        meta = read_json(folder, stem + ".csv.json")
+        p = meta["parameters"]
+        f = np.array([float(r["frequency_hz"]) for r in rows])
+        mag = np.array([float(r["magnitude"]) for r in rows])
+        re = np.array([float(r["re"]) for r in rows])
+        im = np.array([float(r["im"]) for r in rows])
+        plant = " (mass +30 %, lag 60 ms)" if "mismatch" in stem else ""
+        label = (f"k_f = {p['kf_ss']:g}, k_l = {p['kl_lateral']:g}{plant}: max |H| {meta['max_gain']:.4f}, "
+                 f"rho {meta['spectral_radius']:.4f}")
+        axes[0].plot(f[f > 0], mag[f > 0], style, lw=1.2, label=label)  # log axis: theta = 0 left out
+        axes[1].plot(re, im, style, lw=1.2, marker="o" if np.ptp(re) < 0.01 else None, ms=4, markevery=[0])
+        axes[1].plot(re, -im, style, lw=0.6, alpha=0.5)  # theta < 0: the conjugate
+    axes[0].axhline(1.0, color="k", lw=0.8, ls=":", label="|H| = 1: the small-gain certificate's bound")
+    axes[0].set_xlabel("frequency along the walk f = theta / (2 pi dt_ILC) [Hz]")
+    axes[0].set_ylabel("|H(e^{i theta})| [-]")
+    axes[0].set_xscale("log")
+    axes[0].set_ylim(0, 1.1)
+    axes[0].grid(alpha=0.3)
+    axes[0].legend(fontsize=7, loc="lower right")
+    t = np.linspace(0, 2 * np.pi, 400)
+    axes[1].plot(np.cos(t), np.sin(t), "k:", lw=0.8, label="unit circle")
+    axes[1].plot([1], [0], "k+", ms=8)
+    axes[1].set_aspect("equal")
+    axes[1].set_xlabel("Re H [-]")
+    axes[1].set_ylabel("Im H [-]")
+    axes[1].set_title("Nyquist curve of H (faint: negative frequencies)", fontsize=9)
+    axes[1].grid(alpha=0.3)
+    axes[1].legend(fontsize=7)
+    fig.suptitle(f"The repetitive-control view: lambda^n = H(lambda), n = {p['waypoints']}, "
+                 f"T_iter = {p['t_iter']:g} s (docs/frequency.md)")
+    return save(fig, folder, "frequency.png")
+
+
 def main(folder):
     claims = read_json(folder, "claims.json")
     figs = []
@@ -446,6 +527,18 @@ def main(folder):
                  "learner's error signal (the numbers of oilc check, oilc eig and oilc noise). Blue: the gains no "
                  "other beats in both; red: the thesis's TORO gains. Above k_l = (k_f,SS + k_f,DS) / 2 both get worse.",
                  "pareto_front.csv"))
+    figs.append((q_filter(folder), "The Q-filter (docs/lifted-model.md) over its smoothing time dt_ILC sqrt(w/2), the "
+                 "figure that stays fixed when dt_ILC is refined. Left: what it buys, the worst spectral radius over a box "
+                 "of plant errors (as oilc robust searches it), against what it costs in convergence on the nominal plant "
+                 "(oilc eig); at k_f = k_l = 1 the filter stops the alternating offset profile from being learned away. "
+                 "Right: the repetitive residual and the stochastic RMS of oilc noise under a push and error-signal noise.",
+                 "q_filter.csv"))
+    figs.append((frequency(folder), "The repetitive-control view (docs/frequency.md): for constant gains the "
+                 "eigenvalues solve lambda^n = H(lambda); if |H| < 1 on the unit circle (and H is stable) every "
+                 "eigenvalue lies inside it. Left: |H| over frequency with the unit level; right: the Nyquist curve "
+                 "with the unit circle. Solid: the nominal plant (k_f = k_l = 1 gives H = 0); dashed: the heaviest, "
+                 "slowest plant of the docs' uncertainty box, where |H| peaks at the Nyquist frequency. The sidecars "
+                 "give the certificate and the exact rho beside it (oilc frequency).", "frequency_kl0.5.csv"))
     robust_figs = [
         (robustness(folder), "The two gain sets of the thesis (TORO: k_l,sa = 1, k_l,la = 0.5, k_f = 1 / 0.5; "
          "Section 4.1: k_f = k_l = 1) against one plant error at a time, in continuous time (the delay in the "

@@ -13,9 +13,11 @@
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "reports/claims.h"
+#include "reports/frequency_report.h"
 #include "reports/noise_report.h"
 #include "reports/pareto_report.h"
 #include "reports/prelearn_report.h"
+#include "reports/q_filter_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
 #include "reports/simulation_output.h"
@@ -152,6 +154,10 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const std::string& f : write_noise_data(folder)) manifest["files"].push_back(f);
   step("trade-off: the Pareto front of convergence against noise over k_l");
   for (const std::string& f : write_pareto_data(folder)) manifest["files"].push_back(f);
+  step("Q-filter: what it buys against plant errors and what it costs");
+  for (const std::string& f : write_q_filter_data(folder)) manifest["files"].push_back(f);
+  step("frequency view: |H| and the Nyquist curve of the thesis's constant gains");
+  for (const std::string& f : write_frequency_report_data(folder)) manifest["files"].push_back(f);
   step("pre-learning: Figure 4.6 analog");
   for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");

@@ -68,3 +68,4 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/package_tests.cmake)  # install, consumer, D
 oilc_test(pareto_test pareto_test.cc LIBS oilc_reports)
 target_compile_definitions(pareto_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pareto_test oilc)
+oilc_test(q_filter_report_test q_filter_report_test.cc LIBS oilc_reports)

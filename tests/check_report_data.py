@@ -112,6 +112,64 @@ for r in rows("prelearn_delta_v.csv", ["series", "waypoint", "t", "sagittal", "l
     for key in ["t", "sagittal", "lateral"]:
         number("prelearn_delta_v.csv", r, key, -1.0, 100.0)
 
+QF = ["smoothing_ms", "q_filter", "worst_spectral_radius", "worst_mass_error", "worst_actuation_lag",
+      "nominal_spectral_radius", "nominal_spectral_radius_section41", "repetitive_residual", "stochastic_rms",
+      "rms_offset"]
+with open(os.path.join(folder, "q_filter.csv.json")) as f:
+    qf_meta = json.load(f)["parameters"]
+qf_rows = rows("q_filter.csv", QF)
+qf_box = qf_meta["box"]
+for r in qf_rows:
+    for key in ["worst_spectral_radius", "nominal_spectral_radius", "nominal_spectral_radius_section41"]:
+        number("q_filter.csv", r, key, 0.0, 1e6)
+    for key in ["repetitive_residual", "stochastic_rms", "rms_offset"]:
+        number("q_filter.csv", r, key, 1e-9, 1.0)  # [m], nonzero under the push and the noise
+    number("q_filter.csv", r, "worst_mass_error", *qf_box["mass_error"])
+    number("q_filter.csv", r, "worst_actuation_lag", *qf_box["actuation_lag"])
+    # The smoothing time is the window's standard deviation dt_ILC sqrt(w / 2).
+    tau = number("q_filter.csv", r, "smoothing_ms", 0.0) * 1e-3
+    if abs(qf_meta["dt_ilc"] * math.sqrt(int(r["q_filter"]) / 2.0) - tau) > 1e-12:
+        failures.append(f"q_filter.csv: w = {r['q_filter']} is not the smoothing time {r['smoothing_ms']} ms")
+    # The box holds the nominal plant: its worst case is no better than the nominal rho.
+    if float(r["worst_spectral_radius"]) < float(r["nominal_spectral_radius"]) - 1e-12:
+        failures.append(f"q_filter.csv: worst rho below the nominal one at w = {r['q_filter']}")
+if qf_rows and float(qf_rows[0]["smoothing_ms"]) != 0.0:
+    failures.append("q_filter.csv: the first row is not the unfiltered learner")
+for a, b in zip(qf_rows, qf_rows[1:]):
+    if not float(a["smoothing_ms"]) < float(b["smoothing_ms"]):
+        failures.append("q_filter.csv: smoothing times not increasing")
+    # More smoothing: more robust (a smaller worst rho), more residual (less of the fast profile kept).
+    if not float(b["worst_spectral_radius"]) < float(a["worst_spectral_radius"]):
+        failures.append(f"q_filter.csv: worst rho does not fall from w = {a['q_filter']} to {b['q_filter']}")
+    if not float(b["repetitive_residual"]) > float(a["repetitive_residual"]):
+        failures.append(f"q_filter.csv: residual does not grow from w = {a['q_filter']} to {b['q_filter']}")
+
+FREQ = ["theta", "frequency_hz", "magnitude", "phase", "re", "im"]
+for stem in ["frequency_kl0.5", "frequency_kl1", "frequency_kl1.4", "frequency_kl1.8", "frequency_kl0.5_mismatch",
+             "frequency_kl1_mismatch"]:
+    name = stem + ".csv"
+    with open(os.path.join(folder, name + ".json")) as f:
+        meta = json.load(f)
+    dt = meta["parameters"]["t_iter"] / meta["parameters"]["waypoints"]
+    peak, thetas = 0.0, []
+    for r in rows(name, FREQ):
+        theta, mag = number(name, r, "theta", 0.0, math.pi + 1e-12), number(name, r, "magnitude", 0.0)
+        re, im = number(name, r, "re"), number(name, r, "im")
+        if abs(math.hypot(re, im) - mag) > 1e-9 * max(1.0, mag):
+            failures.append(f"{name}: |re + i im| != magnitude at theta = {theta}")
+        if abs(number(name, r, "frequency_hz", 0.0) - theta / (2 * math.pi * dt)) > 1e-9:
+            failures.append(f"{name}: frequency is not theta / (2 pi dt_ILC) at theta = {theta}")
+        peak = max(peak, mag)
+        thetas.append(theta)
+    if thetas and (thetas[0] != 0.0 or abs(thetas[-1] - math.pi) > 1e-12):
+        failures.append(f"{name}: the angles do not span [0, pi]")
+    # The sidecar's maximum is refined beyond the samples: never below them.
+    if peak > meta["max_gain"] + 1e-12:
+        failures.append(f"{name}: a sample {peak} above the reported max |H| {meta['max_gain']}")
+    # The certificate is sufficient: certified means max |H| < 1 and rho < 1.
+    if meta["certified"] and not (meta["max_gain"] < 1.0 and meta["spectral_radius"] < 1.0):
+        failures.append(f"{name}: certified with max |H| {meta['max_gain']}, rho {meta['spectral_radius']}")
+
 with open(os.path.join(folder, "claims.json")) as f:
     claims = json.load(f)
 if len(claims) < 15:
