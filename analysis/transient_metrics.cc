@@ -38,20 +38,17 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
     throw InputError("turn-angle", "the transient metrics are per axis; turning couples the axes");
   }
   const LiftedSpec spec = lifted_spec(m);
-  if (spec.q_filter != 0) {
-    throw InputError("--q-filter",
-                     "the transient metrics do not support the Q-filter yet (use --q-filter 0)");
-  }
-  const int n = spec.n;
+  const int n = spec.n, wq = spec.q_filter;
   const WaypointInterval w = waypoint_interval(spec.T, spec.b, spec.kxi);
   validate(m.plant, w.T);
   const PlantBlock block = plant_block(m.plant, w, spec.mode);
-  const int P = block.size(), dim = P + n;
+  // With the Q-filter the state ends with the history u_{-w}..u_{-1} (docs/lifted-model.md).
+  const int P = block.size(), dim = P + n + wq;
   require_dense_route_fits(dim);
   const int com = index_of(block, "com"), vel = index_of(block, "com_velocity");
 
   // One iteration, recording the DCM error row xi - xi_d = com + b com_velocity of Phi_k.
-  MismatchPropagator prop(n, 1, block, reference_weights(w, n, spec.terminal));
+  MismatchPropagator prop(n, 1, block, reference_weights(w, n, spec.terminal), Eigen::VectorXd(), wq);
   Eigen::MatrixXd R(n, dim);  // row k: DCM error at waypoint k as a function of s_0
   R.row(0).setZero();
   R(0, com) = 1.0;
@@ -65,20 +62,28 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
   }
   const Eigen::MatrixXd A = prop.states();
 
-  // Inputs: the offsets only (the plant starts on its reference).
+  // Inputs: the offsets only (the plant starts on its reference). The filter's history rows start
+  // at zero, as the learner's history does before its first update: the profile u^0 is the list
+  // the learner starts from, not the tail of an earlier pass.
   Eigen::MatrixXd B = Eigen::MatrixXd::Zero(dim, n);  // A^i restricted to the offset columns
-  B.bottomRows(n).setIdentity();
+  B.middleRows(P, n).setIdentity();
   if (o.start_on_learned_reference) {
     // The DCM on the learned reference: xi - xi_d = r_0 = sum_m w_m u_m, carried by the CoM
     // velocity (xi = x + b x_dot) with the CoM on its reference.
     const ReferenceWeights rw = reference_weights(w, n, spec.terminal);
     for (int m = 0; m < n; ++m) B(vel, m) = rw.before[static_cast<size_t>(m)] / spec.b;
   }
-  // The pure learning recursion u^{i+1}_j = (k_f,j - k_l) u^i_j, the identity part of A_uu.
+  // The identity part of A_uu: what multiplies u^i_j itself in u^{i+1}_j, as a function of time,
+  // not of the waypoint grid. Unfiltered, the pure learning recursion u^{i+1}_j = (k_f,j - k_l) u^i_j.
+  // With the filter the forgetting term k_f (Q u)_j is a smoothing kernel of fixed physical width
+  // (the smoothing time dt_ILC sqrt(w/2)): as dt_ILC is refined at that width its weight on u_j
+  // itself, q_0 ~ 1 / sqrt(pi w), vanishes, so it belongs to the coupling and only the error's
+  // direct term -k_l u^i_j is left. (Counting k_f q_0 on the diagonal instead would make the
+  // figure depend on dt_ILC: the discrete row sum |k_f q_0 - k_l| + k_f (1 - q_0) changes with w.)
   Eigen::ArrayXd q(n), qi = Eigen::ArrayXd::Ones(n);
   for (int j = 0; j < n; ++j) {
     const StepGains g = step_gains(spec, j);
-    q(j) = g.kf - g.K(0, 0);
+    q(j) = (wq == 0 ? g.kf : 0.0) - g.K(0, 0);
   }
   TransientMetrics out;
   double last_below = 0.0;  // iteration from which every a_j <= 0.1 so far
@@ -90,7 +95,7 @@ TransientMetrics transient_metrics(const IterationModel& m, const TransientMetri
     out.dcm_response = std::max(out.dcm_response, dcm);
     // ||A^i_uu||_inf with the identity part q_j^i apart from the coupling: |q_j^i| + sum |coupling|,
     // the norm of the operator a VRP profile (a function of time, not of the waypoint grid) sees.
-    Eigen::MatrixXd coupling = B.bottomRows(n);
+    Eigen::MatrixXd coupling = B.middleRows(P, n);
     coupling.diagonal() -= qi.matrix();
     const double a = (qi.abs() + coupling.cwiseAbs().rowwise().sum().array()).maxCoeff();
     qi *= q;

@@ -13,6 +13,12 @@
 //    |u^0|_inf  [m per m];
 //  - iterations to 10x: the first iteration i from which |u^j|_inf <= 0.1 |u^0|_inf for every
 //    j >= i (checked up to the horizon), for the worst initial profile.
+// The norms split A^i_uu into its identity part (a multiplication of the profile, |d_j^i|) and
+// the coupling (a kernel, summed in absolute value): d_j = k_f,j - k_l without the Q-filter;
+// with it (w > 0) d_j = -k_l, the filtered forgetting term being a kernel of the fixed physical
+// width dt_ILC sqrt(w/2). The filter's history rows u_{-w}..u_{-1} start at zero (the learner's
+// history before its first update) and are not part of the profile read: they repeat offsets of
+// the list.
 #include <optional>
 
 #include "analysis/iteration_model.h"

@@ -44,7 +44,7 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
 
 EigenExtras eigen_extras(const IterationModel& m, const SpectrumReport& r, bool from_learned_reference) {
   EigenExtras x;
-  if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000 && m.q_filter == 0) {
+  if (r.norm2 && r.spectral_radius < 1.0 && m.turn_angle == 0.0 && m.n <= 2000) {
     x.transient = transient_metrics(m);
     if (from_learned_reference) {
       TransientMetricOptions learned;

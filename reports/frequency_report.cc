@@ -10,10 +10,11 @@ std::vector<std::pair<std::string, IterationModel>> frequency_report_cases() {
   std::vector<std::pair<std::string, IterationModel>> cases;
   const int n = defaults::kWaypointsPerIteration;
   const double t = defaults::kIterationDuration, kf = defaults::kForgettingFactor;
-  for (const auto& [stem, kl] : {std::pair<const char*, double>{"frequency_kl0.5", defaults::kLearningGainLateral},
-                                 {"frequency_kl1", defaults::kLearningGain},
-                                 {"frequency_kl1.4", 1.4},
-                                 {"frequency_kl1.8", 1.8}}) {
+  for (const auto& [stem, kl] :
+       {std::pair<const char*, double>{"frequency_kl0.5", defaults::kLearningGainLateral},
+        {"frequency_kl1", defaults::kLearningGain},
+        {"frequency_kl1.4", 1.4},
+        {"frequency_kl1.8", 1.8}}) {
     cases.emplace_back(stem, constant_gain_model(n, t, kf, kl));
   }
   for (const auto& [stem, kl] :

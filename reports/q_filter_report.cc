@@ -68,8 +68,7 @@ std::vector<QFilterRow> q_filter_rows(const QFilterStudy& s) {
     IterationModel m = s.base;
     m.q_filter = r.q_filter;
     switch (job % 3) {
-      case 0:
-      {
+      case 0: {
         const WorstCase wc = worst_case(m, s.box, RobustOptions{});
         r.worst_spectral_radius = wc.spectral_radius;
         r.worst_plant = wc.point;
@@ -115,8 +114,8 @@ std::vector<std::string> write_q_filter_data(const std::string& folder) {
   for (const QFilterRow& r : rows) {
     std::snprintf(line, sizeof line, "%.17g,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
                   r.smoothing_ms, r.q_filter, r.worst_spectral_radius, r.worst_plant.mass_error,
-                  r.worst_plant.actuation_lag, r.nominal_spectral_radius,
-                  r.nominal_spectral_radius_section41, r.repetitive_residual, r.stochastic_rms, r.rms_offset);
+                  r.worst_plant.actuation_lag, r.nominal_spectral_radius, r.nominal_spectral_radius_section41,
+                  r.repetitive_residual, r.stochastic_rms, r.rms_offset);
     csv += line;
   }
   const IterationModel& m = s.base;
@@ -136,8 +135,9 @@ std::vector<std::string> write_q_filter_data(const std::string& folder) {
                      {"section41_kf", s.section41.kf_ss},
                      {"section41_kl", s.section41.kl_lateral},
                      {"mode", "measured"},
-                     {"box", {{"mass_error", {s.box.mass_error.first, s.box.mass_error.second}},
-                              {"actuation_lag", {s.box.actuation_lag.first, s.box.actuation_lag.second}}}},
+                     {"box",
+                      {{"mass_error", {s.box.mass_error.first, s.box.mass_error.second}},
+                       {"actuation_lag", {s.box.actuation_lag.first, s.box.actuation_lag.second}}}},
                      {"noise_sigma", s.noise_sigma},
                      {"push_force_lateral", s.push_force},
                      {"noise_mass_error", s.noise_mass_error},
@@ -156,9 +156,16 @@ std::vector<std::string> write_q_filter_data(const std::string& folder) {
                 {"actuation_lag", "s"},
                 {"worst_mass_error", "-"},
                 {"worst_actuation_lag", "s"}};
-  j["columns"] = {"smoothing_ms", "q_filter", "worst_spectral_radius", "worst_mass_error", "worst_actuation_lag",
+  j["columns"] = {"smoothing_ms",
+                  "q_filter",
+                  "worst_spectral_radius",
+                  "worst_mass_error",
+                  "worst_actuation_lag",
                   "nominal_spectral_radius",
-                  "nominal_spectral_radius_section41", "repetitive_residual", "stochastic_rms", "rms_offset"};
+                  "nominal_spectral_radius_section41",
+                  "repetitive_residual",
+                  "stochastic_rms",
+                  "rms_offset"};
   AtomicFileSet files("--output");
   files.add(folder + "/q_filter.csv", [&](std::ostream& os) { os << csv; });
   files.add(folder + "/q_filter.csv.json", [&](std::ostream& os) { os << j.dump(2) << "\n"; });

@@ -19,14 +19,14 @@ namespace oilc {
 ///  - noise: sigma = 2 mm of white error-signal noise, a 10 N lateral push (the repetitive part)
 ///    on a robot 10 % heavier than the model, sampled at 1 ms, measured-error learning.
 struct QFilterStudy {
-  IterationModel base;               /**< nominal plant, q_filter 0 */
-  IterationModel section41;          /**< k_f = k_l = 1 (Section 4.1), for the nominal cost */
+  IterationModel base;      /**< nominal plant, q_filter 0 */
+  IterationModel section41; /**< k_f = k_l = 1 (Section 4.1), for the nominal cost */
   UncertaintyBox box;
-  double noise_sigma = 0.0;          /**< [m] */
-  double push_force = 0.0;           /**< [N] */
-  double noise_mass_error = 0.0;     /**< [-] */
-  double noise_sample_time = 0.0;    /**< [s] */
-  std::vector<double> smoothing_ms;  /**< dt_ILC sqrt(w/2) [ms] */
+  double noise_sigma = 0.0;         /**< [m] */
+  double push_force = 0.0;          /**< [N] */
+  double noise_mass_error = 0.0;    /**< [-] */
+  double noise_sample_time = 0.0;   /**< [s] */
+  std::vector<double> smoothing_ms; /**< dt_ILC sqrt(w/2) [ms] */
 };
 QFilterStudy q_filter_study();
 
@@ -35,15 +35,15 @@ QFilterStudy q_filter_study();
 int q_filter_width_for(double smoothing, double dt_ilc);
 
 struct QFilterRow {
-  double smoothing_ms = 0.0;        /**< dt_ILC sqrt(w/2) [ms] */
-  int q_filter = 0;                 /**< w [waypoints] */
-  double worst_spectral_radius = 0.0;  /**< over the box (buys) */
-  PlantMismatch worst_plant;           /**< where it is attained */
-  double nominal_spectral_radius = 0.0;  /**< the TORO lateral gains, nominal plant (costs) */
-  double nominal_spectral_radius_section41 = 0.0;  /**< k_f = k_l = 1 */
-  double repetitive_residual = 0.0;  /**< [m], noise analysis */
-  double stochastic_rms = 0.0;       /**< [m] */
-  double rms_offset = 0.0;           /**< [m] */
+  double smoothing_ms = 0.0;                      /**< dt_ILC sqrt(w/2) [ms] */
+  int q_filter = 0;                               /**< w [waypoints] */
+  double worst_spectral_radius = 0.0;             /**< over the box (buys) */
+  PlantMismatch worst_plant;                      /**< where it is attained */
+  double nominal_spectral_radius = 0.0;           /**< the TORO lateral gains, nominal plant (costs) */
+  double nominal_spectral_radius_section41 = 0.0; /**< k_f = k_l = 1 */
+  double repetitive_residual = 0.0;               /**< [m], noise analysis */
+  double stochastic_rms = 0.0;                    /**< [m] */
+  double rms_offset = 0.0;                        /**< [m] */
 };
 
 /// One row per smoothing time of `study`.

@@ -15,8 +15,10 @@
 #include "analysis/frequency.h"
 #include "analysis/noise.h"
 #include "analysis/robustness.h"
+#include "analysis/transient_metrics.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "reports/analysis_output.h"
 #include "reports/frequency_report.h"
 #include "reports/q_filter_report.h"
 
@@ -103,7 +105,8 @@ TEST(QFilterReport, RowsAreWhatRobustEigAndNoiseGiveForTheSameSettings) {
     }
   }
   // What the filter buys: every smoothing makes the worst plant converge faster than none.
-  for (size_t i = 1; i < rows.size(); ++i) EXPECT_LT(rows[i].worst_spectral_radius, rows[0].worst_spectral_radius);
+  for (size_t i = 1; i < rows.size(); ++i)
+    EXPECT_LT(rows[i].worst_spectral_radius, rows[0].worst_spectral_radius);
   // What it costs at k_f = k_l = 1: the alternating profile is no longer learned away.
   EXPECT_LT(rows[0].nominal_spectral_radius_section41, 1e-3);
   for (size_t i = 1; i < rows.size(); ++i) EXPECT_GT(rows[i].nominal_spectral_radius_section41, 0.99);
@@ -129,7 +132,8 @@ TEST(QFilterReport, TheTwentyMillisecondRowHoldsAtTheThesisDtIlc) {
   IterationModel nominal = s.base;
   nominal.n = 240;
   nominal.q_filter = 8;
-  EXPECT_LT(std::abs(spectral_radius_of(nominal) - r.nominal_spectral_radius), 0.01 * (1.0 - r.nominal_spectral_radius));
+  EXPECT_LT(std::abs(spectral_radius_of(nominal) - r.nominal_spectral_radius),
+            0.01 * (1.0 - r.nominal_spectral_radius));
 }
 
 // The frequency section's files are what `oilc frequency --output` writes for the same model:
@@ -176,6 +180,23 @@ TEST(FrequencyReport, FilesHoldTheLibrarysTransferAndCertificate) {
     }
   }
   EXPECT_EQ(std::system(("rm -rf " + folder).c_str()), 0);
+}
+
+// oilc eig --json with --q-filter gives the transient metrics (numbers, not null), those of
+// analysis/transient_metrics.h for the filtered model, and they differ from the unfiltered ones.
+TEST(EigJson, GivesTheTransientMetricsWithTheQFilter) {
+  IterationModel m = constant_gain_model(120, 2.4, 1.0, 0.5);
+  m.kf_ds = 0.5;
+  m.q_filter = 2;
+  const SpectrumReport r = analyse_spectrum(m);
+  const nlohmann::json j = eig_json(m, r, eigen_extras(m, r, true));
+  ASSERT_TRUE(j["transient_metrics"].is_object()) << j["transient_metrics"].dump();
+  ASSERT_TRUE(j["transient_metrics_on_learned_reference"].is_object());
+  const TransientMetrics t = transient_metrics(m);
+  EXPECT_DOUBLE_EQ(j["transient_metrics"]["offset_amplification"].get<double>(), t.offset_amplification);
+  EXPECT_DOUBLE_EQ(j["transient_metrics"]["dcm_response"].get<double>(), t.dcm_response);
+  m.q_filter = 0;
+  EXPECT_NE(transient_metrics(m).offset_amplification, t.offset_amplification);
 }
 
 }  // namespace

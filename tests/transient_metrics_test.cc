@@ -141,6 +141,103 @@ TEST(TransientMetrics, RhoShiftIsGovernedByExpMinusTIterOverB) {
   }
 }
 
+// With the Q-filter the physical figure of the filter is its smoothing time dt_ILC sqrt(w/2):
+// halving dt_ILC with w scaled by 4 keeps the metrics, within the 1 % of the unfiltered
+// invariance test above (and the same iterations to 10x).
+TEST(TransientMetrics, WithTheQFilterInvariantUnderDtIlcRefinementAtFixedSmoothingTime) {
+  struct Case {
+    Gains g;
+    int w240;  // half-width at n = 240; 4 w240 at n = 480
+  };
+  const Case cases[] = {{{1.0, 0.5, 0.5, ErrorSignal::kMeasured}, 8},  // 20 ms
+                        {{1.0, 0.5, 0.5, ErrorSignal::kMeasured}, 2},  // 10 ms
+                        {{1.0, 1.0, 0.5, ErrorSignal::kCommanded}, 8},
+                        {{0.9, 0.9, 0.3, ErrorSignal::kCommanded}, 8}};
+  for (const Case& c : cases) {
+    IterationModel coarse = model(240, c.g), fine = model(480, c.g);
+    coarse.q_filter = c.w240;
+    fine.q_filter = 4 * c.w240;
+    const TransientMetrics a = transient_metrics(coarse), b = transient_metrics(fine);
+    std::printf("w %d/%d kf %.1f/%.1f kl %.1f: amplification %.5f / %.5f, dcm %.5f / %.5f, 10x %d / %d\n",
+                c.w240, 4 * c.w240, c.g.kf, c.g.kf_ds, c.g.kl, a.offset_amplification, b.offset_amplification,
+                a.dcm_response, b.dcm_response, a.iterations_to_10x.value_or(-1),
+                b.iterations_to_10x.value_or(-1));
+    EXPECT_LT(rel(b.offset_amplification, a.offset_amplification), 0.01) << c.w240;
+    EXPECT_LT(rel(b.dcm_response, a.dcm_response), 0.01) << c.w240;
+    ASSERT_TRUE(a.iterations_to_10x.has_value());
+    ASSERT_TRUE(b.iterations_to_10x.has_value());
+    EXPECT_EQ(*a.iterations_to_10x, *b.iterations_to_10x) << c.w240;
+    // Keeping w in waypoints instead changes the filter's smoothing time, and the figures with it.
+    IterationModel kept = fine;
+    kept.q_filter = c.w240;
+    const TransientMetrics k = transient_metrics(kept);
+    EXPECT_GT(std::abs(k.offset_amplification - a.offset_amplification),
+              3 * std::abs(b.offset_amplification - a.offset_amplification))
+        << c.w240;
+  }
+}
+
+// Second route for the filtered amplification: powers of the nominal builder's iteration matrix
+// (state (x, u_0..u_{n-1}, u_{-w}..u_{-1}), no CoM states), started from the offsets with x = 0 and
+// the history zero, the identity part (-k_l)^i taken off the diagonal.
+TEST(TransientMetrics, WithTheQFilterTheAmplificationIsTheNormOfPowersOfTheBuildersMatrix) {
+  for (const Gains& g : kCases) {
+    for (int w : {1, 4}) {
+      IterationModel m = model(60, g);
+      m.q_filter = w;
+      const TransientMetrics t = transient_metrics(m);
+      const Eigen::MatrixXd A = iteration_matrix(lifted_spec(m));
+      ASSERT_EQ(A.rows(), 1 + 60 + w);
+      Eigen::MatrixXd Ai = A;
+      double peak = 0.0;
+      int first_below = -1;
+      for (int i = 1; i <= t.iterations_examined; ++i) {
+        Eigen::MatrixXd Auu = Ai.block(1, 1, 60, 60);
+        const double d = std::pow(-g.kl, i);
+        Auu.diagonal().array() -= d;
+        const double a = (std::abs(d) + Auu.cwiseAbs().rowwise().sum().array()).maxCoeff();
+        peak = std::max(peak, a);
+        if (a > 0.1)
+          first_below = -1;
+        else if (first_below < 0)
+          first_below = i;
+        Ai = A * Ai;
+      }
+      EXPECT_NEAR(t.offset_amplification, peak, 1e-9 * peak) << w;
+      if (first_below > 0) {
+        ASSERT_TRUE(t.iterations_to_10x.has_value());
+        EXPECT_EQ(*t.iterations_to_10x, first_below) << w;
+      } else {
+        EXPECT_FALSE(t.iterations_to_10x.has_value()) << w;
+      }
+      // The identity part and the coupling bound what the worst sign profile realises: the
+      // discrete max-norm gain of the same power is never above the figure.
+      EXPECT_GE(t.offset_amplification + 1e-12, A.block(1, 1, 60, 60).cwiseAbs().rowwise().sum().maxCoeff());
+    }
+  }
+}
+
+// Without forgetting (k_f = 0) the filter has nothing to filter: the metrics are the unfiltered
+// ones. With k_f = k_l = 1 the unfiltered recursion (k_f - k_l = 0) reduces any profile 10-fold;
+// filtered, a sharp profile keeps the error's direct term -k_l = -1 and never is.
+TEST(TransientMetrics, WithTheQFilterNothingChangesWithoutForgettingAndSharpProfilesStayAtKl) {
+  IterationModel m = constant_gain_model(120, 2.4, 0.0, 0.6);
+  const TransientMetrics plain = transient_metrics(m);
+  m.q_filter = 4;
+  const TransientMetrics filtered = transient_metrics(m);
+  EXPECT_NEAR(filtered.offset_amplification, plain.offset_amplification, 1e-12);
+  EXPECT_NEAR(filtered.dcm_response, plain.dcm_response, 1e-12);
+  EXPECT_EQ(filtered.iterations_to_10x, plain.iterations_to_10x);
+  IterationModel one = constant_gain_model(120, 2.4, 1.0, 1.0);
+  ASSERT_TRUE(transient_metrics(one).iterations_to_10x.has_value());
+  one.q_filter = 4;
+  TransientMetricOptions o;
+  o.max_iterations = 40;
+  const TransientMetrics f = transient_metrics(one, o);
+  EXPECT_FALSE(f.iterations_to_10x.has_value());
+  EXPECT_GE(f.offset_amplification, 1.0);
+}
+
 TEST(TransientMetrics, RefusesTurning) {
   IterationModel m = model(24, kCases[0]);
   m.turn_angle = 0.1;
