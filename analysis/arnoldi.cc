@@ -11,11 +11,14 @@
 #include "analysis/mismatch_model.h"
 #include "model/errors.h"
 #include "model/geometry.h"
+#include "model/learner.h"
 
 namespace oilc {
 
 struct IterationOperator::Impl {
-  int n = 1, a = 1, P = 0;  // waypoints, axes, plant states (0: the nominal DCM error model)
+  int n = 1, a = 1, P = 0;   // waypoints, axes, plant states (0: the nominal DCM error model)
+  int W = 0;                 // Q-filter half-width: the state ends with the history u_{-W}..u_{-1}
+  std::vector<double> taps;  // q_{-W}..q_W (q_filter_weights)
   bool nominal = true;
   double alpha = 0, c = 0, gamma = 0, gamma_n2 = 0;  // w_0, w_m = c gamma^{m-1}, gamma^{n-2}
   double corr = 0;     // before[n-1] - w_{n-1}: the printed terminal's change of the last weight
@@ -29,7 +32,7 @@ struct IterationOperator::Impl {
   // Work space (the operator is applied by one solver at a time).
   mutable std::vector<double> U, Old, Y, Ynext;
 
-  long dimension() const { return static_cast<long>(a) * ((nominal ? 1 : P) + n); }
+  long dimension() const { return static_cast<long>(a) * ((nominal ? 1 : P) + n + W); }
   void apply(const double* in, double* out) const;
 };
 
@@ -55,12 +58,9 @@ void fill_gains(IterationOperator::Impl& op, const Spec& s, int axes) {
 
 IterationOperator::IterationOperator(const IterationModel& m) : impl_(std::make_unique<Impl>()) {
   validate(m);
-  if (m.q_filter != 0) {
-    throw InputError("method",
-                     "the matrix-free Arnoldi route does not support the Q-filter (--q-filter) yet; "
-                     "use --method dense");
-  }
   Impl& op = *impl_;
+  op.W = m.q_filter;
+  op.taps = q_filter_weights(m.q_filter);
   op.a = m.needs_plane() ? 2 : 1;
   op.n = m.n;
   op.nominal = m.plant.is_nominal();
@@ -91,7 +91,7 @@ IterationOperator::IterationOperator(const IterationModel& m) : impl_(std::make_
     op.block = plant_block(m.plant, w, m.mode);
     op.P = op.block.size();
   }
-  op.U.assign(static_cast<size_t>(2 * op.n * op.a), 0.0);
+  op.U.assign(static_cast<size_t>((2 * op.n + op.W) * op.a), 0.0);
   op.Old.assign(static_cast<size_t>(op.n * op.a), 0.0);
   op.Y.assign(static_cast<size_t>(std::max(op.P, 1) * op.a), 0.0);
   op.Ynext = op.Y;
@@ -115,10 +115,15 @@ Eigen::VectorXd IterationOperator::apply(const Eigen::VectorXd& x) const {
 void IterationOperator::Impl::apply(const double* in, double* out) const {
   const int A = a;
   const int head = nominal ? 1 : P;  // plant rows per axis before the offsets
-  auto u = [&](int j, int i) -> double& { return U[static_cast<size_t>(j * A + i)]; };
-  // The offsets the vector brings in: U_0..U_{n-1}; the plant state.
+  // One offset sequence u_{-W}..u_{2n-1}: the Q-filter's history (the offsets used at the last W
+  // instants before the iteration), the list the vector brings in, the offsets learned.
+  auto u = [&](int j, int i) -> double& { return U[static_cast<size_t>((j + W) * A + i)]; };
+  // The offsets the vector brings in: U_0..U_{n-1}, then the history U_{-W}..U_{-1}; the plant state.
   for (int m = 0; m < n; ++m) {
     for (int i = 0; i < A; ++i) u(m, i) = in[A * (head + m) + i];
+  }
+  for (int h = 0; h < W; ++h) {
+    for (int i = 0; i < A; ++i) u(h - W, i) = in[A * (head + n + h) + i];
   }
   for (int r = 0; r < head * A; ++r) Y[static_cast<size_t>(r)] = in[r];
   // Old_k = sum_{j=k+1}^{n-1} gamma^{j-k-1} U_j, backward (multiplying by gamma < 1: stable).
@@ -151,10 +156,21 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
         e[i] = s;
       }
     }
-    // (3.23) / (3.41): u_{k+n} = R (k_f u_k - K e).
+    // (3.23) / (3.41): u_{k+n} = R (k_f u_k - K e); with the Q-filter k_f (Q u)_k =
+    // k_f sum_j q_j u_{k+j} (docs/lifted-model.md): u_{k+j} for k+j >= n already learned.
+    double qu[2];
+    for (int l = 0; l < A; ++l) {
+      if (W == 0) {
+        qu[l] = u(k, l);
+      } else {
+        double s = 0.0;
+        for (int j = -W; j <= W; ++j) s += taps[static_cast<size_t>(j + W)] * u(k + j, l);
+        qu[l] = s;
+      }
+    }
     for (int i = 0; i < A; ++i) {
       double s = 0.0;
-      for (int l = 0; l < A; ++l) s += kf[ks] * R[ks](i, l) * u(k, l) - RK[ks](i, l) * e[l];
+      for (int l = 0; l < A; ++l) s += kf[ks] * R[ks](i, l) * qu[l] - RK[ks](i, l) * e[l];
       u_new[i] = s;
     }
     for (int i = 0; i < A; ++i) u(k + n, i) = u_new[i];
@@ -198,6 +214,10 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
   for (int row = 0; row < head * A; ++row) out[row] = Y[static_cast<size_t>(row)];
   for (int m = 0; m < n; ++m) {
     for (int i = 0; i < A; ++i) out[A * (head + m) + i] = u(n + m, i);
+  }
+  // The next iteration's history: the offsets used at its last W instants, u_{n-W}..u_{n-1}.
+  for (int h = 0; h < W; ++h) {
+    for (int i = 0; i < A; ++i) out[A * (head + n + h) + i] = u(n - W + h, i);
   }
   if (rotate_out) {  // into the frame of the next iteration: every (x, y) pair by R^T
     const Eigen::Matrix2d Rt = rotation(turn).transpose();

@@ -8,7 +8,8 @@
 // geometric weights w_m = (beta + gamma alpha) gamma^{m-1} as two running sums (one over the
 // offsets the vector brings in, built backward; one over the offsets learned during the
 // iteration, forward), never re-summed. Any gains per waypoint, per-axis gains with turning,
-// both terminals, both error signals, nominal or mismatched plant.
+// both terminals, both error signals, nominal or mismatched plant, with or without the Q-filter
+// (the history u_{-w}..u_{-1} after the offsets, as in the builders).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -18,8 +19,8 @@
 namespace oilc {
 
 /// The iteration matrix of `m` as an operator: y = A x without forming A. The state layout is
-/// that of build_iteration_matrix (nominal: (x, u_0..u_{n-1}); mismatched: (Y, u_0..u_{n-1}),
-/// per axis interleaved; planar maps into the frame of the next iteration).
+/// that of build_iteration_matrix (nominal: (x, u_0..u_{n-1}[, u_{-w}..u_{-1}]); mismatched: (Y,
+/// u_0..u_{n-1}[, history]), per axis interleaved; planar maps into the frame of the next iteration).
 class IterationOperator {
  public:
   using Scalar = double;  // what Spectra's operator concept asks for

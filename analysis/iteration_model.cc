@@ -241,10 +241,6 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
         return poly;
       }
       const long dim = iteration_matrix_dimension(m);
-      if (m.q_filter != 0) {  // the matrix-free operator knows the unfiltered step only
-        *reason = "auto: " + why_not + "; the Arnoldi operator has no Q-filter: dense";
-        return Route::kDense;
-      }
       if (dim >= kArnoldiMinDimension) {
         *reason = "auto: " + why_not + "; dimension " + std::to_string(dim) +
                   " >= " + std::to_string(kArnoldiMinDimension) + ": matrix-free Arnoldi";

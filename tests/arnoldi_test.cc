@@ -4,6 +4,8 @@
 // marginal case k_l = 0 gets the dense route's verdict; non-convergence is an error.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include "analysis/arnoldi.h"
 #include "analysis/iteration_model.h"
 #include "analysis/spectrum.h"
@@ -148,6 +150,82 @@ TEST(Arnoldi, AutoTakesItForLargeDimensionsOnly) {
   const double poly = spectral_radius_of(m, SpectrumMethod::kPolynomial);
   const ArnoldiSpectrum a = arnoldi_spectrum(m);
   EXPECT_LE(std::abs(a.spectral_radius - poly), 1e-10);
+}
+
+// The Q-filter (docs/lifted-model.md): the operator carries the history u_{-w}..u_{-1} after the
+// offsets, as every builder does, column by column the builders' matrix, for one axis, the plane
+// with turning and a mismatched sampled plant.
+TEST(Arnoldi, WithTheQFilterTheOperatorIsTheIterationMatrix) {
+  for (const Case& c : cases()) {
+    for (int w : {1, 3}) {
+      IterationModel m = c.m;
+      m.n = std::min(m.n, 30);
+      m.t_iter = 0.3;
+      m.q_filter = w;
+      const Eigen::MatrixXd A = build_iteration_matrix(m);
+      const IterationOperator op(m);
+      ASSERT_EQ(op.rows(), A.rows()) << c.name;
+      Eigen::MatrixXd B(A.rows(), A.cols());
+      for (Eigen::Index j = 0; j < A.cols(); ++j) B.col(j) = op.apply(Eigen::VectorXd::Unit(A.cols(), j));
+      EXPECT_LT((A - B).cwiseAbs().maxCoeff(), 1e-12 * std::max(1.0, A.cwiseAbs().maxCoeff()))
+          << c.name << " w " << w;
+    }
+  }
+}
+
+// The filter clusters the moduli (the multipliers k_f Q(theta) - k_l of the fast and the slow
+// profiles reach the same modulus): as with a lag the route may refuse (NumericalError, and auto
+// then takes the dense route), but it never answers wrongly.
+TEST(Arnoldi, WithTheQFilterSpectralRadiusAgreesWithTheDenseRoute) {
+  int answered = 0, tried = 0;
+  for (const Case& c : cases()) {
+    for (int w : {2, 8}) {
+      IterationModel m = c.m;
+      m.q_filter = w;
+      ++tried;
+      SpectrumOptions o;
+      o.norms = false;
+      o.method = SpectrumMethod::kDense;
+      const SpectrumReport dense = analyse_spectrum(m, o);
+      ArnoldiSpectrum a;
+      try {
+        a = arnoldi_spectrum(m);
+      } catch (const NumericalError& e) {
+        std::printf("%s, w %d: refused (%s)\n", c.name, w, e.what());
+        o.method = SpectrumMethod::kAuto;
+        EXPECT_EQ(spectral_radius_of(m), dense.spectral_radius) << c.name;
+        continue;
+      }
+      ++answered;
+      const double diff = std::abs(a.spectral_radius - dense.spectral_radius);
+      std::printf("%s, w %d: rho %.12f, dense %.12f\n", c.name, w, a.spectral_radius, dense.spectral_radius);
+      EXPECT_LE(diff, a.rho_uncertainty + dense.rho_uncertainty) << c.name << " w " << w;
+      EXPECT_LE(diff, 1e-10) << c.name << " w " << w;
+    }
+  }
+  std::printf("answered %d of %d\n", answered, tried);
+  EXPECT_GE(answered, tried / 2);
+}
+
+// Large n with a filter takes the matrix-free route: at dt_ILC = 2 ms (n = 1200, dimension 1251 at
+// w = 50) the dense route would need a 1251^2 eigensolve; the answer is the dense one at the
+// thesis's dt_ILC with the same smoothing time (10 ms: w = 2 at n = 240), within the tolerance of
+// the smoothing-time invariance test of tests/q_filter_test.cc.
+TEST(Arnoldi, WithTheQFilterAutoTakesItForLargeDimensions) {
+  IterationModel m = constant_gain_model(1200, 2.4, 1.0, 0.5);
+  m.kf_ds = 0.5;
+  m.plant.mass_error = 0.3;
+  m.plant.actuation_lag = 0.06;
+  m.q_filter = 50;
+  SpectrumOptions o;
+  o.norms = false;
+  const SpectrumReport r = analyse_spectrum(m, o);
+  EXPECT_EQ(r.method.rfind("arnoldi", 0), 0u) << r.method << " / " << r.reason;
+  IterationModel coarse = m;
+  coarse.n = 240;
+  coarse.q_filter = 2;
+  const double rho = spectral_radius_of(coarse);
+  EXPECT_LT(std::abs(r.spectral_radius - rho), 0.01 * (1.0 - rho)) << r.spectral_radius << " " << rho;
 }
 
 TEST(Arnoldi, NoLearningIsMarginalAsOnTheDenseRoute) {

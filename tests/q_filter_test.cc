@@ -346,8 +346,10 @@ TEST(QFilter, RefusesWhatItCannotDoByName) {
   EXPECT_EQ(spectrum_route(m, SpectrumMethod::kAuto, &reason), SpectrumRoute::kDense);
   const std::string poly = message_of([&] { spectrum_route(m, SpectrumMethod::kPolynomial); });
   EXPECT_NE(poly.find("--q-filter"), std::string::npos) << poly;
-  const std::string arnoldi = message_of([&] { spectral_radius_of(m, SpectrumMethod::kArnoldi); });
-  EXPECT_NE(arnoldi.find("--q-filter"), std::string::npos) << arnoldi;
+  // The matrix-free route takes the filter (tests/arnoldi_test.cc checks it at length): here its
+  // radius is the dense one.
+  EXPECT_NEAR(spectral_radius_of(m, SpectrumMethod::kArnoldi),
+              spectral_radius(dense_eigenvalues(build_iteration_matrix(m))), 1e-10);
   // The dense spectrum with the filter is that of the builder's matrix.
   const SpectrumReport r = analyse_spectrum(m);
   EXPECT_NEAR(r.spectral_radius, spectral_radius(dense_eigenvalues(build_iteration_matrix(m))), 1e-12);
