@@ -14,7 +14,7 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r);
 
 /// What `oilc eig` reports beside the spectrum, where it applies: the physical transient figures
 /// (m per m, dt_ILC-invariant, lateral axis; docs/lifted-model.md) when the norms were computed,
-/// rho < 1, no turning, no Q-filter (they do not model it yet) and n <= 2000 (each iteration
+/// rho < 1, no turning (with the Q-filter too) and n <= 2000 (each iteration
 /// examined costs two n^3 products), from the
 /// original and from the learned reference; and how far rho sits from |k_f - k_l| to first order
 /// (constant gains, one axis, k_f != k_l).
