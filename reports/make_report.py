@@ -412,7 +412,7 @@ def q_filter(folder):
     ax.plot(tau, col("stochastic_rms") * 1e3, "C2s-", label="stochastic RMS of v_m - v_d")
     ax.plot(tau, col("rms_offset") * 1e3, "C4^--", label="stochastic RMS of u = v_l - v_d")
     ax.set_xlabel("Q-filter smoothing time dt_ILC sqrt(w/2) [ms]")
-    ax.set_ylabel("[mm]")
+    ax.set_ylabel("lateral VRP error or offset [mm]")
     ax.set_title(f"{meta['push_force_lateral']:g} N push, sigma = {meta['noise_sigma'] * 1e3:g} mm, "
                  f"{meta['noise_mass_error'] * 100:g} % mass error, {meta['noise_sample_time'] * 1e3:g} ms loop",
                  fontsize=9)
@@ -527,11 +527,12 @@ def main(folder):
                  "learner's error signal (the numbers of oilc check, oilc eig and oilc noise). Blue: the gains no "
                  "other beats in both; red: the thesis's TORO gains. Above k_l = (k_f,SS + k_f,DS) / 2 both get worse.",
                  "pareto_front.csv"))
-    figs.append((q_filter(folder), "The Q-filter (docs/lifted-model.md) over its smoothing time dt_ILC sqrt(w/2), the "
-                 "figure that stays fixed when dt_ILC is refined. Left: what it buys, the worst spectral radius over a box "
-                 "of plant errors (as oilc robust searches it), against what it costs in convergence on the nominal plant "
-                 "(oilc eig); at k_f = k_l = 1 the filter stops the alternating offset profile from being learned away. "
-                 "Right: the repetitive residual and the stochastic RMS of oilc noise under a push and error-signal noise.",
+    figs.append((q_filter(folder), "The Q-filter (docs/lifted-model.md) over its smoothing time dt_ILC sqrt(w/2), "
+                 "the figure that stays fixed when dt_ILC is refined. Left: what it buys, the worst spectral radius "
+                 "over a box of plant errors (as oilc robust searches it), against what it costs in convergence on "
+                 "the nominal plant (oilc eig); at k_f = k_l = 1 the filter stops the alternating offset profile from "
+                 "being learned away. Right: the repetitive residual and the stochastic RMS of oilc noise under a "
+                 "push and error-signal noise.",
                  "q_filter.csv"))
     figs.append((frequency(folder), "The repetitive-control view (docs/frequency.md): for constant gains the "
                  "eigenvalues solve lambda^n = H(lambda); if |H| < 1 on the unit circle (and H is stable) every "
