@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/mismatch_model.h"
@@ -176,6 +177,103 @@ LoopGainMaximum max_loop_gain(const LoopTransfer& h) {
 
 namespace {
 
+// |R(e^{i theta})|^2 = sum_k a_k cos(k theta), a_0 = sum_j r_j^2, a_k = 2 sum_j r_j r_{j+k}.
+std::vector<long double> squared_magnitude_cosines(const std::vector<long double>& r) {
+  std::vector<long double> a(r.size(), 0.0L);
+  for (size_t k = 0; k < r.size(); ++k) {
+    for (size_t j = 0; j + k < r.size(); ++j) a[k] += r[j] * r[j + k];
+    if (k > 0) a[k] *= 2.0L;
+  }
+  return a;
+}
+
+}  // namespace
+
+GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations) {
+  require_finite("c", c);
+  if (!(c > 0.0)) throw InputError("c", "the level must be > 0");
+  const std::vector<long double> aq = squared_magnitude_cosines(h.Q), ap = squared_magnitude_cosines(h.P);
+  std::vector<long double> a(std::max(aq.size(), ap.size()), 0.0L);
+  const long double c2 = static_cast<long double>(c) * c;
+  for (size_t k = 0; k < aq.size(); ++k) a[k] += aq[k];
+  for (size_t k = 0; k < ap.size(); ++k) a[k] -= c2 * ap[k];
+  long double curvature = 0.0L, size = 0.0L;  // sum k^2 |a_k| bounds |T''|; sum |a_k| scales rounding
+  for (size_t k = 0; k < a.size(); ++k) {
+    curvature += static_cast<long double>(k * k) * std::abs(a[k]);
+    size +=
+        std::abs(a[k]) + std::abs(aq.size() > k ? aq[k] : 0.0L) + c2 * std::abs(ap.size() > k ? ap[k] : 0.0L);
+  }
+  const long double eps = 64.0L * std::numeric_limits<long double>::epsilon() * size;
+  struct Piece {
+    long double mid, half, bound;
+    bool operator<(const Piece& o) const { return bound < o.bound; }  // max-heap on the bound
+  };
+  long evaluations = 0;
+  bool above = false;
+  auto piece = [&](long double mid, long double half) {
+    // cos(k mid), sin(k mid) by the angle-addition recurrence: one cos and one sin per piece.
+    const long double c1 = std::cos(mid), s1 = std::sin(mid);
+    long double ck = 1.0L, sk = 0.0L, t = 0.0L, slope = 0.0L;
+    for (size_t k = 0; k < a.size(); ++k) {
+      t += a[k] * ck;
+      slope -= static_cast<long double>(k) * a[k] * sk;
+      const long double next = ck * c1 - sk * s1;
+      sk = sk * c1 + ck * s1;
+      ck = next;
+    }
+    ++evaluations;
+    if (t > eps) above = true;  // |H(e^{i mid})| > c
+    return Piece{mid, half, t + half * std::abs(slope) + 0.5L * half * half * curvature};
+  };
+  // The start: 128 intervals, finer towards theta = 0 where poles near lambda = 1 make narrow
+  // peaks; the splitting refines where the bounds need it (the start changes the cost, not the
+  // answer).
+  std::vector<long double> edges;
+  for (int j = 0; j <= 128; ++j) edges.push_back(static_cast<long double>(kPi) * j / 128);
+  for (int j = 0; j <= 40; ++j) edges.push_back(1e-7L * std::pow(10.0L, 5.0L * j / 40.0L));
+  edges.push_back(0.0L);
+  std::sort(edges.begin(), edges.end());
+  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  std::vector<Piece> heap;
+  for (size_t j = 0; j + 1 < edges.size(); ++j) {
+    heap.push_back(piece(0.5L * (edges[j] + edges[j + 1]), 0.5L * (edges[j + 1] - edges[j])));
+  }
+  std::make_heap(heap.begin(), heap.end());
+  for (;;) {
+    if (above) return GainTest::kAbove;
+    const Piece top = heap.front();
+    if (top.bound < -eps) return GainTest::kBelow;  // every interval's bound is below
+    if (evaluations + 2 > max_evaluations || top.half < 1e-18L) return GainTest::kUnresolved;
+    std::pop_heap(heap.begin(), heap.end());
+    heap.pop_back();
+    for (long double side : {-0.5L, 0.5L}) {
+      heap.push_back(piece(top.mid + side * top.half, 0.5L * top.half));
+      std::push_heap(heap.begin(), heap.end());
+    }
+  }
+}
+
+LoopGainBound loop_gain_bound(const LoopTransfer& h, double tolerance) {
+  require_in_range("tolerance", tolerance, 1e-15, 1.0);
+  LoopGainBound out;
+  out.lower = max_loop_gain(h).gain;
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const double c = std::max(out.lower * (1.0 + tolerance), std::numeric_limits<double>::min());
+    const GainTest t = loop_gain_below(h, c);
+    if (t == GainTest::kBelow) {
+      out.upper = c;
+      out.resolved = true;
+      return out;
+    }
+    if (t == GainTest::kUnresolved) break;
+    out.lower = c;  // a sample above c exists: max |H| > c
+  }
+  out.upper = std::numeric_limits<double>::infinity();
+  return out;
+}
+
+namespace {
+
 struct Verdict {
   std::vector<Complex> poles;
   int outside = 0;
@@ -216,14 +314,15 @@ FrequencyResponse frequency_response(const IterationModel& m, int points) {
   r.poles = v.poles;
   r.poles_outside = v.outside;
   r.h_stable = v.h_stable;
-  r.certified = r.h_stable && r.maximum.gain < 1.0;
+  r.bound = loop_gain_bound(r.h);
+  r.certified = r.h_stable && loop_gain_below(r.h, 1.0) == GainTest::kBelow;
   return r;
 }
 
 bool certificate_holds(const IterationModel& m) {
   const LoopTransfer h = loop_transfer(m);
   if (!pole_verdict(h).h_stable) return false;
-  return max_loop_gain(h).gain < 1.0;
+  return loop_gain_below(h, 1.0) == GainTest::kBelow;
 }
 
 std::vector<CertifiedInterval> certified_learning_gain_intervals(const IterationModel& m, double lo,

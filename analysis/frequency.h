@@ -57,6 +57,28 @@ struct LoopGainMaximum {
 /// local maximum of the samples refined by golden-section search to 1e-13 rad.
 LoopGainMaximum max_loop_gain(const LoopTransfer& h);
 
+/// Whether |H(e^{i theta})| < c on the whole unit circle, decided without sampling error:
+/// |H| < c  <=>  T(theta) = |Q(e^{i theta})|^2 - c^2 |P(e^{i theta})|^2 < 0, and T is a cosine
+/// polynomial sum_k a_k cos(k theta) whose coefficients are autocorrelations of those of Q and P.
+/// Branch and bound over theta intervals [m - d, m + d] of [0, pi]: there
+/// T <= T(m) + d |T'(m)| + d^2 / 2 sum_k k^2 |a_k|, and an interval whose bound is below
+/// -eps (eps a bound of the rounding of the long-double sums) is done; the interval of largest
+/// bound is split until every bound is below -eps (kBelow), a midpoint has T(m) > 0 (kAbove:
+/// |H| > c there), or `max_evaluations` is spent (kUnresolved).
+enum class GainTest { kBelow, kAbove, kUnresolved };
+GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations = 200000);
+
+/// A bracket of max_theta |H(e^{i theta})|: `lower` the largest sampled value (max_loop_gain);
+/// `upper` = lower (1 + tolerance), proved by loop_gain_below (a sample above it found on the way
+/// raises lower and the test is repeated). Unresolved (a |H| flat to within the tolerance over
+/// long stretches can leave it so): upper is infinite.
+struct LoopGainBound {
+  double lower = 0.0; /**< max |H| >= lower [-] */
+  double upper = 0.0; /**< max |H| < upper [-] */
+  bool resolved = false;
+};
+LoopGainBound loop_gain_bound(const LoopTransfer& h, double tolerance = 1e-6);
+
 struct FrequencyPoint {
   double theta = 0.0;     /**< [rad per waypoint] */
   double frequency = 0.0; /**< theta / (2 pi dt_ILC) [Hz] */
@@ -72,13 +94,15 @@ struct FrequencyResponse {
   std::vector<Complex> poles; /**< roots of P */
   int poles_outside = 0;      /**< poles with |p| >= 1 */
   bool h_stable = false;      /**< poles_outside == h.spurious (see the header comment) */
-  bool certified = false;     /**< h_stable and maximum.gain < 1: rho(A) < 1 guaranteed */
+  LoopGainBound bound;        /**< the bracket of maximum.gain, without sampling error */
+  bool certified = false;     /**< h_stable and loop_gain_below(h, 1): rho(A) < 1 guaranteed */
 };
 
 /// Bode / Nyquist data on `points` (>= 2) angles and the certificate of `m`.
 FrequencyResponse frequency_response(const IterationModel& m, int points);
 
-/// Whether the certificate holds for `m` (the same test as frequency_response, no samples kept).
+/// Whether the certificate holds for `m` (the same test as frequency_response, no samples kept):
+/// H stable and loop_gain_below(h, 1) == kBelow.
 bool certificate_holds(const IterationModel& m);
 
 struct CertifiedInterval {

@@ -32,6 +32,9 @@ nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& 
   j["max_gain"] = r.maximum.gain;
   j["theta_at_max"] = r.maximum.theta;
   j["frequency_at_max"] = r.maximum.frequency;
+  // max |H| < max_gain_upper_bound, proved without sampling error (analysis/frequency.h); null
+  // where the bound could not be resolved.
+  j["max_gain_upper_bound"] = r.bound.resolved ? nlohmann::json(r.bound.upper) : nlohmann::json(nullptr);
   j["nyquist_frequency"] = 1.0 / (2.0 * r.h.dt);
   nlohmann::json poles = nlohmann::json::array();
   for (Complex p : r.poles) poles.push_back({p.real(), p.imag()});
@@ -67,6 +70,13 @@ void print_frequency(std::ostream& out, const IterationModel& m, const Frequency
   std::snprintf(line, sizeof line,
                 "max |H(e^{i theta})| = %.12g at theta = %.9g rad per waypoint (%.9g Hz; Nyquist %.6g Hz)\n",
                 r.maximum.gain, r.maximum.theta, r.maximum.frequency, 1.0 / (2.0 * r.h.dt));
+  out << line;
+  if (r.bound.resolved) {
+    std::snprintf(line, sizeof line, "max |H| < %.9g on the whole circle (proved by branch and bound)\n",
+                  r.bound.upper);
+  } else {
+    std::snprintf(line, sizeof line, "max |H|: no upper bound resolved (branch and bound unfinished)\n");
+  }
   out << line;
   std::snprintf(line, sizeof line,
                 "H stable: %s (%d of %zu poles on or outside the unit circle, %d allowed%s)\n",

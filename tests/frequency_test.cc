@@ -146,6 +146,42 @@ TEST(Frequency, MaximumIsNotBelowABruteForceGrid) {
   }
 }
 
+// The proved bound brackets the true maximum: not below a 400 001-point grid or the nominal
+// closed form, and within its tolerance of the sampled maximum.
+TEST(Frequency, TheProvedBoundBracketsTheMaximum) {
+  std::vector<IterationModel> models = {lagged(240, 2.4, 1.0, 1.0, 0.02),  heavier(120, 1.2, 1.0, 1.4, -0.1),
+                                        lagged(480, 2.4, 0.9, 1.2, 0.005), model(240, 2.4, 1.0, 1.6),
+                                        model(240, 2.4, 1.0, 0.5),         model(240, 2.4, 1.0, 1.0)};
+  for (const IterationModel& m : models) {
+    const LoopTransfer h = loop_transfer(m);
+    const LoopGainBound b = loop_gain_bound(h, 1e-9);
+    ASSERT_TRUE(b.resolved);
+    double brute = std::max(std::abs(h(Complex(1.0, 0.0))), std::abs(h(Complex(-1.0, 0.0))));
+    const int M = 400000;
+    for (int j = 0; j <= M; ++j) brute = std::max(brute, std::abs(h(std::polar(1.0, kPi * j / M))));
+    EXPECT_GE(b.upper, brute);
+    EXPECT_LE(b.lower, b.upper);
+    EXPECT_GE(b.lower, brute * (1.0 - 1e-9));
+    EXPECT_LE(b.upper, std::max(brute, 1e-300) * (1.0 + 1e-8));
+  }
+}
+
+// loop_gain_below decides both ways, and says kAbove exactly where a sample exceeds the level.
+TEST(Frequency, TheLevelTestDecidesBothWays) {
+  for (const IterationModel& m :
+       {lagged(240, 2.4, 1.0, 1.0, 0.02), model(240, 2.4, 1.0, 1.6), heavier(120, 1.2, 1.0, 1.4, -0.1)}) {
+    const LoopTransfer h = loop_transfer(m);
+    const double top = max_loop_gain(h).gain;
+    EXPECT_EQ(loop_gain_below(h, top * (1.0 + 1e-6)), GainTest::kBelow);
+    EXPECT_EQ(loop_gain_below(h, top * (1.0 - 1e-6)), GainTest::kAbove);
+    EXPECT_EQ(loop_gain_below(h, top * 0.5), GainTest::kAbove);
+  }
+  // A budget too small to split near the maximum leaves the question open, never answered wrong.
+  const LoopTransfer h = loop_transfer(lagged(240, 2.4, 1.0, 1.0, 0.02));
+  const double top = max_loop_gain(h).gain;
+  EXPECT_EQ(loop_gain_below(h, top * (1.0 + 1e-12), 200), GainTest::kUnresolved);
+}
+
 TEST(Frequency, BodeSamplesHaveTheirUnits) {
   const IterationModel m = model(240, 2.4, 1.0, 1.5);
   const FrequencyResponse r = frequency_response(m, 101);
