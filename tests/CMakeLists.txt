@@ -28,12 +28,16 @@ add_dependencies(cli_test oilc)
 oilc_test(sweeps_test sweeps_test.cc LIBS oilc_sweeps)
 
 # The main job end to end: data from oilc report, figures and index.html from the Python script.
-add_test(NAME report_renders
-         COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
-                 $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
-# About 11 min under the sanitizers, the longest test: COST makes ctest -j start it first, where a
-# fresh clone (no CTestCostData.txt) would otherwise run it last and alone.
-set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
+# The Release suite only: under the sanitizers it took 11 of the CI's 48 minutes, and what it
+# computes goes through library functions whose own tests do run there (claims, noise, Pareto,
+# Q-filter, frequency and pre-learning sections). COST makes ctest -j start it first, where a fresh
+# clone (no CTestCostData.txt) would otherwise run it last and alone.
+if(NOT OILC_SANITIZE)
+  add_test(NAME report_renders
+           COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
+                   $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
+  set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
+endif()
 # The tables of the docs that a command prints are the command's, not copies that drift: the
 # claims table and the configuration keys. Checks of the docs, not of memory: not repeated under
 # the sanitizers (docs_claims_table: 151 s there, 14 s in Release).
