@@ -813,37 +813,38 @@ TEST(Progress, ReportsTheFractionDoneAfterTheQuietTime) {
   EXPECT_EQ(off.str(), "");
 }
 
+// `oilc args` with progress from the start (OILC_PROGRESS_AFTER=0): with --quiet (stdout and
+// stderr), its stderr alone, and its stdout alone; each must exit 0, and --quiet prints nothing
+// on stderr and the same stdout.
+struct ProgressRuns {
+  Outcome quiet, stderr_only;
+};
+ProgressRuns progress_runs(const std::string& args) {
+  const std::string cmd = "OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) + " " + args;
+  ProgressRuns r{oilc::testing_support::run_shell(cmd + " --quiet 2>&1"),
+                 oilc::testing_support::run_shell(cmd + " 2>&1 >/dev/null")};
+  const Outcome stdout_only = oilc::testing_support::run_shell(cmd + " 2>/dev/null");
+  EXPECT_EQ(r.quiet.status, 0) << r.quiet.out;
+  EXPECT_EQ(r.stderr_only.status, 0) << r.stderr_only.out;
+  EXPECT_EQ(r.quiet.out, stdout_only.out) << args;
+  return r;
+}
+
 TEST(Cli, LocusPrintsProgressOnStderrUnlessQuiet) {
   const std::string args = "locus --waypoints 24 --steps 60";
-  const Outcome quiet = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
-                                                         " " + args + " --quiet 2>&1");
-  const Outcome shown = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
-                                                         " " + args + " 2>&1 >/dev/null");  // stderr only
-  const Outcome out = run(args + " --quiet");
-  ASSERT_EQ(quiet.status, 0) << quiet.out;
-  ASSERT_EQ(shown.status, 0) << shown.out;
-  EXPECT_EQ(quiet.out, out.out);  // --quiet: nothing on stderr
-  EXPECT_NE(shown.out.find("oilc locus:   3.3% (2/60)"), std::string::npos) << shown.out;
-  EXPECT_NE(shown.out.find("oilc locus: done, 60 in"), std::string::npos) << shown.out;
+  const std::string shown = progress_runs(args).stderr_only.out;
+  EXPECT_NE(shown.find("oilc locus:   3.3% (2/60)"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("oilc locus: done, 60 in"), std::string::npos) << shown;
   const Outcome bad = run_env("OILC_PROGRESS_AFTER=-1 ", args);
   EXPECT_EQ(bad.status, 2) << bad.out;
   EXPECT_EQ(bad.out.rfind("oilc: OILC_PROGRESS_AFTER:", 0), 0u) << bad.out;
 }
 
-// simulate: progress lines of the control ticks on stderr, none with --quiet; stdout unchanged.
+// simulate: progress lines of the control ticks on stderr.
 TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
-  const std::string args = "simulate --set walk.iterations=3";
-  const Outcome quiet = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
-                                                         " " + args + " --quiet 2>&1");
-  const Outcome shown = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
-                                                         " " + args + " 2>&1 >/dev/null");  // stderr only
-  const Outcome out = oilc::testing_support::run_shell("OILC_PROGRESS_AFTER=0 " + std::string(OILC_BINARY) +
-                                                       " " + args + " 2>/dev/null");  // stdout only
-  ASSERT_EQ(quiet.status, 0) << quiet.out;
-  ASSERT_EQ(shown.status, 0) << shown.out;
-  EXPECT_EQ(quiet.out, out.out);  // --quiet: nothing on stderr, and the same summary
-  EXPECT_EQ(shown.out.rfind("oilc simulate (control ticks):   0.0% (0/", 0), 0u) << shown.out;
-  EXPECT_NE(shown.out.find("oilc simulate (control ticks): done, "), std::string::npos) << shown.out;
+  const std::string shown = progress_runs("simulate --set walk.iterations=3").stderr_only.out;
+  EXPECT_EQ(shown.rfind("oilc simulate (control ticks):   0.0% (0/", 0), 0u) << shown;
+  EXPECT_NE(shown.find("oilc simulate (control ticks): done, "), std::string::npos) << shown;
 }
 
 // Every analysis command reports the model it analysed, plant errors included, as `model`.
