@@ -207,7 +207,8 @@ PlantBlock continuous_block(const PlantMismatch& pl, const WaypointInterval& w, 
 // Sampled: the simulator's control loop, one sample at a time, on the columns of Y.
 void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInterval& w, Eigen::MatrixXd& Y,
                     const Eigen::RowVectorXd& v_r, const Eigen::RowVectorXd& xi_r,
-                    const Eigen::RowVectorXd& d) {
+                    const Eigen::RowVectorXd& d, const Eigen::RowVectorXd* noise_x = nullptr,
+                    const Eigen::RowVectorXd* noise_v = nullptr) {
   const double b = w.b, zeta = w.zeta, dt = pl.sample_time;
   const double h = height_scale(pl, b, defaults::kGravity), mass = 1.0 + pl.mass_error;
   const Eigen::RowVectorXd x = Y.row(L.p), v = Y.row(L.q);
@@ -237,8 +238,9 @@ void sample_columns(const PlantMismatch& pl, const Layout& L, const WaypointInte
       break;
     case MeasurementKind::kDcmModel: {
       const double g = 1.0 - std::exp(-2.0 * M_PI * pl.lowpass_cutoff * dt);
-      Y.row(L.vf) += g * (v - Y.row(L.vf));
-      const Eigen::RowVectorXd xi_m = x + b * Y.row(L.vf);
+      // The sensor's noise on the CoM position and velocity enters before the filters.
+      Y.row(L.vf) += g * ((noise_v ? Eigen::RowVectorXd(v + *noise_v) : v) - Y.row(L.vf));
+      const Eigen::RowVectorXd xi_m = (noise_x ? Eigen::RowVectorXd(x + *noise_x) : x) + b * Y.row(L.vf);
       Y.row(L.rf) += g * ((xi_m - Y.row(L.dprev)) / dt - Y.row(L.rf));
       Y.row(L.dprev) = xi_m;
       v_m = xi_m - b * Y.row(L.rf);
@@ -303,6 +305,28 @@ void sampled_plant_sample(const PlantMismatch& plant, const WaypointInterval& w,
     throw InputError("plant state", "needs " + std::to_string(L.size) + " rows and matching references");
   }
   sample_columns(plant, L, w, Y, v_r, xi_r, d);
+}
+
+Eigen::MatrixXd sensor_noise_response(const PlantMismatch& plant, const WaypointInterval& w) {
+  validate(plant, w.T);
+  if (!(plant.sample_time > 0.0) || plant.measurement != MeasurementKind::kDcmModel) {
+    throw InputError("noise-position",
+                     "the sensor noise before the filters needs the dcm-model measurement "
+                     "(--measurement dcm-model) and a sampled plant (--sample-time > 0)");
+  }
+  const Layout L = layout(plant, true);
+  const long ticks = require_whole_multiple("sample-time", w.T, plant.sample_time,
+                                            "the waypoint duration must be a whole multiple of it");
+  const Eigen::Index cols = 2 * ticks;
+  Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(L.size, cols);
+  const Eigen::RowVectorXd zero = Eigen::RowVectorXd::Zero(cols);
+  for (long q = 0; q < ticks; ++q) {
+    Eigen::RowVectorXd nx = zero, nv = zero;
+    nx(2 * q) = 1.0;
+    nv(2 * q + 1) = 1.0;
+    sample_columns(plant, L, w, Y, zero, zero, zero, &nx, &nv);
+  }
+  return Y;
 }
 
 long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes,

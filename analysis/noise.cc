@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "analysis/mismatch_model.h"
+#include "model/defaults.h"
 #include "model/errors.h"
 
 namespace oilc {
@@ -18,15 +19,21 @@ namespace {
 // dense product is the fallback).
 struct Step {
   Eigen::MatrixXd M;
-  Eigen::VectorXd b;  // response to a unit offset of the learner's error signal
-  Eigen::VectorXd f;  // response to the constant VRP disturbance d
-  Eigen::VectorXd g;  // response to a unit VRP disturbance over this interval only
+  Eigen::VectorXd b;   // response to a unit offset of the learner's error signal
+  Eigen::VectorXd f;   // response to the constant VRP disturbance d
+  Eigen::VectorXd g;   // response to a unit VRP disturbance over this interval only
+  Eigen::VectorXd g0;  // the same without the learner reading it at the waypoint instant
+  Eigen::VectorXd gr;  // g - g0: the reading alone (the feed-through d_d of the instant's error)
   bool shift = false;
 };
 
+// The lifted lateral loop, optionally with the random CoP offset's state c as the last row
+// (index dim()): s = (Y, u, [history], [c]).
 class LateralLoop {
  public:
-  LateralLoop(const IterationModel& m, double d, double impulse_vrp_std) : impulse_std_(impulse_vrp_std) {
+  LateralLoop(const IterationModel& m, double d, double impulse_vrp_std, double cop_std,
+              const Eigen::MatrixXd& sensor_factor)
+      : impulse_std_(impulse_vrp_std), cop_std_(cop_std) {
     if (m.turn_angle != 0.0) {
       throw InputError("turn-angle",
                        "the noise analysis is per axis; turning couples the axes "
@@ -36,20 +43,38 @@ class LateralLoop {
     n_ = spec_.n;
     const WaypointInterval w = waypoint_interval(spec_.T, spec_.b, spec_.kxi);
     validate(m.plant, w.T);
+    if (cop_std_ > 0.0 && (m.plant.actuation_lag > 0.0 || m.plant.delay_samples > 0 ||
+                           m.plant.measurement == MeasurementKind::kForceSensor)) {
+      throw InputError("cop-offset-std",
+                       "the random CoP offset is modelled as a VRP disturbance, which needs a plant "
+                       "without actuation lag and delay and a measurement other than force-sensor");
+    }
+    // A CoP shift o moves the realised force as a VRP disturbance h o would (the height error's
+    // force scale h; docs/noise.md).
+    cop_scale_ = height_scale(m.plant, m.b, defaults::kGravity);
     block_ = plant_block(m.plant, w, spec_.mode);
     rw_ = reference_weights(w, n_, spec_.terminal);
     P_ = block_.size();
     q_ = spec_.q_filter;
     dim_ = P_ + n_ + q_;  // the Q-filter's history rows last (docs/lifted-model.md)
-    require_dense_route_fits(dim_);
+    full_ = dim_ + (cop_std_ > 0.0 ? 1 : 0);
+    require_dense_route_fits(full_);
+    if (sensor_factor.size() > 0) {
+      if (sensor_factor.rows() != P_)
+        throw InputError("noise-position", "the sensor noise needs the plant states");
+      sensor_factor_ = sensor_factor;
+      sensor_cov_ = sensor_factor * sensor_factor.transpose();
+    }
     PlantBlock noise_block = block_;  // the affine column of a unit error-signal offset
     noise_block.Gamma_d.setZero();
     noise_block.d_d = 1.0;
+    PlantBlock unread_block = block_;  // a unit disturbance the learner does not read at the instant
+    unread_block.d_d = 0.0;
     std::map<std::pair<double, double>, int> seen;
-    const std::vector<bool> ss = single_support_pattern(m.n, m.t_iter, m.ds_share);
+    ss_ = single_support_pattern(m.n, m.t_iter, m.ds_share);
     for (int k = 0; k < n_; ++k) {
       // A touchdown: the first waypoint of a DS phase (the plant's impulse starts there).
-      touchdown_.push_back(!ss[static_cast<size_t>(k)] && ss[static_cast<size_t>((k + n_ - 1) % n_)]);
+      touchdown_.push_back(!ss(k) && ss(k + n_ - 1));
       const StepGains g = step_gains(spec_, k);
       const auto key = std::make_pair(g.kf, g.K(0, 0));
       auto it = seen.find(key);
@@ -66,6 +91,10 @@ class LateralLoop {
         MismatchPropagator with_unit(n_, 1, block_, rw_, Eigen::VectorXd::Constant(1, 1.0), q_);
         with_unit.step(g);
         s.g = with_unit.states().col(dim_);
+        MismatchPropagator unread(n_, 1, unread_block, rw_, Eigen::VectorXd::Constant(1, 1.0), q_);
+        unread.step(g);
+        s.g0 = unread.states().col(dim_);
+        s.gr = s.g - s.g0;
         s.shift = is_shift(s.M);
         it = seen.emplace(key, static_cast<int>(steps_.size())).first;
         steps_.push_back(std::move(s));
@@ -81,29 +110,55 @@ class LateralLoop {
   }
 
   int n() const { return n_; }
-  int dim() const { return dim_; }
+  /// Rows of the state: the lifted state and, with the random CoP offset, its state c last.
+  int dim() const { return full_; }
   int P() const { return P_; }
   const Step& step(int k) const { return steps_[static_cast<size_t>(step_of_[static_cast<size_t>(k % n_)])]; }
+  bool ss(int k) const { return ss_[static_cast<size_t>(((k % n_) + n_) % n_)]; }
 
   /// sigma_k^2 of the input columns of step k: the error-signal noise and, at touchdowns, the
   /// impulse's VRP disturbance.
   bool touchdown(int k) const { return impulse_std_ > 0.0 && touchdown_[static_cast<size_t>(k % n_)]; }
   double impulse_std() const { return impulse_std_; }
+  /// Whether step k starts a footstep's SS phase, where c is drawn anew.
+  bool stance_start(int k) const { return cop_std_ > 0.0 && ss(k) && !ss(k - 1); }
+  double cop_std() const { return cop_std_; }
+  /// The sensor noise's factor L (P x r, L L^T its covariance over one interval), or empty.
+  const Eigen::MatrixXd& sensor_factor() const { return sensor_factor_; }
+
   /// P += Q_k, the covariance step k adds.
   void add_input(int k, double s2, Eigen::MatrixXd& Pm) const {
     const Step& s = step(k);
-    Pm.noalias() += s2 * s.b * s.b.transpose();
-    if (touchdown(k)) Pm.noalias() += impulse_std_ * impulse_std_ * s.g * s.g.transpose();
+    auto base = Pm.topLeftCorner(dim_, dim_);
+    base.noalias() += s2 * s.b * s.b.transpose();
+    if (touchdown(k)) base.noalias() += impulse_std_ * impulse_std_ * s.g * s.g.transpose();
+    if (sensor_cov_.size() > 0) Pm.topLeftCorner(P_, P_) += sensor_cov_;
+  }
+  /// At a footstep's start c is a fresh sample: Cov(c) = std^2, uncorrelated with the rest.
+  void resample(int k, Eigen::MatrixXd& Pm) const {
+    if (!stance_start(k)) return;
+    Pm.row(dim_).setZero();
+    Pm.col(dim_).setZero();
+    Pm(dim_, dim_) = cop_std_ * cop_std_;
   }
 
   /// M_k Z, using the shift structure when it holds.
   Eigen::MatrixXd apply(int k, const Eigen::MatrixXd& Z) const {
     const Step& s = step(k);
-    if (!s.shift) return s.M * Z;
-    Eigen::MatrixXd out(dim_, Z.cols());
-    out.topRows(P_).noalias() = s.M.topRows(P_) * Z;
-    if (n_ >= 2) out.middleRows(P_, n_ - 1) = Z.middleRows(P_ + 1, n_ - 1);
-    out.row(dim_ - 1).noalias() = s.M.row(dim_ - 1) * Z;
+    Eigen::MatrixXd out(full_, Z.cols());
+    if (!s.shift) {
+      out.topRows(dim_).noalias() = s.M * Z.topRows(dim_);
+    } else {
+      out.topRows(P_).noalias() = s.M.topRows(P_) * Z.topRows(dim_);
+      if (n_ >= 2) out.middleRows(P_, n_ - 1) = Z.middleRows(P_ + 1, n_ - 1);
+      out.row(dim_ - 1).noalias() = s.M.row(dim_ - 1) * Z.topRows(dim_);
+    }
+    if (full_ > dim_) {
+      // The CoP offset acts over SS intervals; the learner reads it at the instant after one.
+      if (ss(k)) out.topRows(dim_).noalias() += (cop_scale_ * s.g0) * Z.row(dim_);
+      if (ss(k - 1)) out.topRows(dim_).noalias() += (cop_scale_ * s.gr) * Z.row(dim_);
+      out.row(dim_) = Z.row(dim_);  // c_{k+1} = c_k
+    }
     return out;
   }
   /// M_k P M_k^T for symmetric P.
@@ -113,8 +168,10 @@ class LateralLoop {
     return 0.5 * (out + out.transpose());
   }
 
-  const Eigen::RowVectorXd& h_c() const { return h_c_; }
-  const Eigen::RowVectorXd& h_m() const { return h_m_; }
+  /// v_c - v_d and v_m - v_d at the instant of waypoint k: the CoP offset of an SS interval
+  /// before it is part of its left limit through the feed-through d_d.
+  Eigen::RowVectorXd h_c(int k) const { return with_cop(h_c_, block_.commanded.d_d, k); }
+  Eigen::RowVectorXd h_m(int k) const { return with_cop(h_m_, block_.measured.d_d, k); }
   double c_c() const { return c_c_; }
   double c_m() const { return c_m_; }
 
@@ -129,24 +186,46 @@ class LateralLoop {
     return true;
   }
   Eigen::RowVectorXd functional(const PlantOutput& o) const {
-    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(dim_);
+    Eigen::RowVectorXd h = Eigen::RowVectorXd::Zero(full_);
     h.head(P_) = o.C;
     h(P_) += o.d_u;
     for (int m = 0; m < n_; ++m) h(P_ + m) += o.d_r * rw_.before[static_cast<size_t>(m)];
+    return h;
+  }
+  Eigen::RowVectorXd with_cop(Eigen::RowVectorXd h, double d_d, int k) const {
+    if (full_ > dim_ && ss(k - 1)) h(dim_) = d_d * cop_scale_;
     return h;
   }
 
   LiftedSpec spec_;
   PlantBlock block_;
   ReferenceWeights rw_;
-  int n_ = 0, P_ = 0, q_ = 0, dim_ = 0;
+  int n_ = 0, P_ = 0, q_ = 0, dim_ = 0, full_ = 0;
   std::vector<Step> steps_;
   std::vector<int> step_of_;
   Eigen::RowVectorXd h_c_, h_m_;
   double c_c_ = 0.0, c_m_ = 0.0;
   double impulse_std_ = 0.0;
+  double cop_std_ = 0.0, cop_scale_ = 1.0;
+  Eigen::MatrixXd sensor_factor_, sensor_cov_;
   std::vector<bool> touchdown_;
+  std::vector<bool> ss_;
 };
+
+// The sensor noise's covariance over one interval, S diag(std_x^2, std_v^2, ...) S^T on the plant
+// states, as a factor L L^T of at most P columns (empty without sensor noise).
+Eigen::MatrixXd sensor_noise_factor(const IterationModel& m, const NoiseOptions& o) {
+  if (o.sensor_position_std == 0.0 && o.sensor_velocity_std == 0.0) return {};
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  Eigen::MatrixXd S = sensor_noise_response(m.plant, w);
+  for (Eigen::Index q = 0; q < S.cols(); ++q)
+    S.col(q) *= q % 2 == 0 ? o.sensor_position_std : o.sensor_velocity_std;
+  const Eigen::MatrixXd Q = S * S.transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (Q + Q.transpose()));
+  Eigen::MatrixXd L = es.eigenvectors();
+  for (Eigen::Index i = 0; i < L.cols(); ++i) L.col(i) *= std::sqrt(std::max(es.eigenvalues()(i), 0.0));
+  return L;
+}
 
 double max_abs(const Eigen::MatrixXd& X) { return X.cwiseAbs().maxCoeff(); }
 
@@ -184,10 +263,13 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   require_finite("disturbance", o.disturbance);
   require_in_range("touchdown_impulse_std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
   require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
+  require_in_range("cop_offset_std", o.cop_offset_std, 0.0, 0.1, "m");
+  require_in_range("noise_position", o.sensor_position_std, 0.0, 0.1, "m");
+  require_in_range("noise_velocity", o.sensor_velocity_std, 0.0, 1.0, "m/s");
   validate(m);
   // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.
   const double impulse_vrp_std = m.b * m.b * o.touchdown_impulse_std / (o.mass * m.waypoint_duration());
-  const LateralLoop loop(m, o.disturbance, impulse_vrp_std);
+  const LateralLoop loop(m, o.disturbance, impulse_vrp_std, o.cop_offset_std, sensor_noise_factor(m, o));
   const int n = loop.n(), dim = loop.dim(), P = loop.P();
   const double s2 = o.sigma * o.sigma;
 
@@ -196,18 +278,31 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   out.sigma = o.sigma;
   out.disturbance = o.disturbance;
   out.touchdown_impulse_std = o.touchdown_impulse_std;
+  out.cop_offset_std = o.cop_offset_std;
+  out.sensor_position_std = o.sensor_position_std;
+  out.sensor_velocity_std = o.sensor_velocity_std;
 
   // One pass through the iteration: A, the noise inputs Z (scaled by their std), the affine
   // response c.
-  int inputs = n;
-  for (int k = 0; k < n; ++k) inputs += loop.touchdown(k) ? 1 : 0;
+  const Eigen::MatrixXd& L = loop.sensor_factor();
+  int inputs = n + n * static_cast<int>(L.cols());
+  for (int k = 0; k < n; ++k) inputs += (loop.touchdown(k) ? 1 : 0) + (loop.stance_start(k) ? 1 : 0);
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(dim, dim + inputs + 1);
   W.leftCols(dim).setIdentity();
+  const Eigen::Index base = loop.step(0).b.size();  // rows of the lifted state without c
   for (int k = 0, col = dim; k < n; ++k) {
+    if (loop.stance_start(k)) {  // c drawn anew: it forgets what came before
+      W.row(base).setZero();
+      W(base, col++) = loop.cop_std();
+    }
     W = loop.apply(k, W);
-    W.col(col++) = o.sigma * loop.step(k).b;
-    if (loop.touchdown(k)) W.col(col++) = loop.impulse_std() * loop.step(k).g;
-    W.col(dim + inputs) += loop.step(k).f;
+    W.col(col++).head(base) = o.sigma * loop.step(k).b;
+    if (loop.touchdown(k)) W.col(col++).head(base) = loop.impulse_std() * loop.step(k).g;
+    if (L.cols() > 0) {
+      W.block(0, col, L.rows(), L.cols()) = L;
+      col += static_cast<int>(L.cols());
+    }
+    W.col(dim + inputs).head(base) += loop.step(k).f;
   }
   const Eigen::MatrixXd A = W.leftCols(dim);
   const Eigen::VectorXd c = W.col(dim + inputs);
@@ -232,6 +327,7 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
     for (int it = 1; it <= o.max_iterations && !done; ++it) {
       const Eigen::MatrixXd before = Pk;
       for (int k = 0; k < n; ++k) {
+        loop.resample(k, Pk);
         Pk = loop.congruence(k, Pk);
         loop.add_input(k, s2, Pk);
       }
@@ -259,10 +355,11 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   Eigen::MatrixXd Pk = P0;
   double var_u = 0.0, var_c = 0.0, var_m = 0.0, residual = 0.0, e_m = 0.0;
   for (int k = 0; k < n; ++k) {
+    const Eigen::RowVectorXd hc = loop.h_c(k), hm = loop.h_m(k);
     const double vu = std::max(0.0, Pk(P, P));
-    const double vc = std::max(0.0, double(loop.h_c() * Pk * loop.h_c().transpose()));
-    const double vm = std::max(0.0, double(loop.h_m() * Pk * loop.h_m().transpose()));
-    const double mu = mean(P), mc = loop.h_c().dot(mean) + loop.c_c(), mm = loop.h_m().dot(mean) + loop.c_m();
+    const double vc = std::max(0.0, double(hc * Pk * hc.transpose()));
+    const double vm = std::max(0.0, double(hm * Pk * hm.transpose()));
+    const double mu = mean(P), mc = hc.dot(mean) + loop.c_c(), mm = hm.dot(mean) + loop.c_m();
     out.rms_offset_per_waypoint.push_back(std::sqrt(vu));
     out.rms_commanded_per_waypoint.push_back(std::sqrt(vc));
     out.rms_measured_per_waypoint.push_back(std::sqrt(vm));
@@ -274,9 +371,11 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
     var_m += vm / n;
     residual += std::abs(mm) / n;
     e_m += folded_normal_mean(mm, std::sqrt(vm)) / n;
+    loop.resample(k, Pk);
     Pk = loop.congruence(k, Pk);
     loop.add_input(k, s2, Pk);
-    mean = loop.apply(k, mean) + loop.step(k).f;
+    mean = loop.apply(k, mean);
+    mean.head(loop.step(k).f.size()) += loop.step(k).f;
   }
   const double scale = max_abs(P0);
   out.periodicity_residual = scale > 0.0 ? max_abs(Pk - P0) / scale : 0.0;

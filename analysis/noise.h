@@ -33,6 +33,19 @@ struct NoiseOptions {
   /// `disturbance.impulse_duration` = dt_ILC; the repetitive mean impulse is not included.
   double touchdown_impulse_std = 0.0;
   double mass = 77.5; /**< [kg], for the impulses */
+  /// A random lateral CoP offset per footstep [m] (the simulator's disturbance.cop_offset_std):
+  /// a fresh Gaussian sample at the first waypoint of every SS phase, held over that SS phase.
+  /// It is an extra state c of the step map (c_{k+1} = c_k within a step, resampled at a step
+  /// boundary) that drives the plant as a VRP disturbance h c during SS. Needs a plant whose
+  /// realised contact force passes a CoP shift as it passes an external push: no actuation lag,
+  /// no delay, not the force-sensor measurement (InputError otherwise).
+  double cop_offset_std = 0.0;
+  /// White noise on the dcm-model measurement's CoM position [m] and velocity [m/s], drawn at
+  /// every control sample before its low-pass filters (the simulator's measurement.noise_position
+  /// and measurement.noise_velocity). The learner reads it coloured by the filters. Needs the
+  /// dcm-model measurement and a sampled plant (InputError otherwise).
+  double sensor_position_std = 0.0;
+  double sensor_velocity_std = 0.0;
   NoiseMethod method = NoiseMethod::kAuto;
   double tolerance = 1e-12;    /**< relative change at which the routes stop */
   int max_iterations = 100000; /**< iterative route: learning iterations at most */
@@ -43,6 +56,9 @@ struct NoiseStatistics {
   double sigma = 0.0;                    /**< [m] */
   double disturbance = 0.0;              /**< [m] */
   double touchdown_impulse_std = 0.0;    /**< [N s] */
+  double cop_offset_std = 0.0;           /**< [m] */
+  double sensor_position_std = 0.0;      /**< [m] */
+  double sensor_velocity_std = 0.0;      /**< [m/s] */
   std::string method;                    /**< "dense (Smith doubling)" or "iterative (step recursion)" */
   int route_iterations = 0;              /**< doublings, or learning iterations of the recursion */
   std::optional<double> spectral_radius; /**< of the lateral iteration map (dense route) */

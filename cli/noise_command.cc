@@ -17,6 +17,9 @@ Action add_noise(CLI::App& app) {
     double force = 0.0;
     double mass = defaults::kMass;
     double impulse_std = 0.0;
+    double cop_std = 0.0;
+    double noise_position = 0.0;
+    double noise_velocity = 0.0;
     std::string route = "auto";
     bool json = false;
   };
@@ -34,6 +37,21 @@ Action add_noise(CLI::App& app) {
          "std of a random lateral impulse at every touchdown, a pulse over one waypoint interval [N s]")
       ->check(CLI::Range(0.0, 100.0))
       ->capture_default_str();
+  app.add_option(
+         "--cop-offset-std", o->cop_std,
+         "std of a random lateral CoP offset drawn anew at every footstep, held over its SS phase [m]")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
+  app.add_option("--noise-position", o->noise_position,
+                 "dcm-model: std of a white CoM position noise per control sample, before the low-pass "
+                 "filters [m] (needs --measurement dcm-model --sample-time S)")
+      ->check(CLI::Range(0.0, 0.1))
+      ->capture_default_str();
+  app.add_option("--noise-velocity", o->noise_velocity,
+                 "dcm-model: std of a white CoM velocity noise per control sample, before the low-pass "
+                 "filters [m/s]")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
   app.add_option("--route", o->route,
                  "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
       ->check(CLI::IsMember({"auto", "dense", "iterative"}))
@@ -46,6 +64,9 @@ Action add_noise(CLI::App& app) {
     no.disturbance = disturbance_of_force(o->force, m.b, o->mass);
     no.touchdown_impulse_std = o->impulse_std;
     no.mass = o->mass;
+    no.cop_offset_std = o->cop_std;
+    no.sensor_position_std = o->noise_position;
+    no.sensor_velocity_std = o->noise_velocity;
     no.method = o->route == "dense"       ? NoiseMethod::kDense
                 : o->route == "iterative" ? NoiseMethod::kIterative
                                           : NoiseMethod::kAuto;

@@ -148,6 +148,8 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "repetitive outward CoP shift under the stance foot in SS"),
       real("disturbance.cop_offset_sagittal", 0.0, -0.1, 0.1, "m",
            "repetitive forward CoP shift under the stance foot in SS"),
+      real("disturbance.cop_offset_std", 0.0, 0.0, 0.1, "m",
+           "std of a random lateral CoP shift drawn anew at every footstep, held over its SS phase"),
       real("disturbance.touchdown_impulse", 0.0, -100.0, 100.0, "N s",
            "mean lateral impulse at each touchdown (outward of the landing foot)"),
       real("disturbance.touchdown_impulse_std", 0.0, 0.0, 100.0, "N s",
@@ -338,6 +340,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.disturbances.force_start = p.real("disturbance.force_start");
   c.disturbances.cop_offset_lateral = p.real("disturbance.cop_offset_lateral");
   c.disturbances.cop_offset_sagittal = p.real("disturbance.cop_offset_sagittal");
+  c.disturbances.cop_offset_std = p.real("disturbance.cop_offset_std");
   c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
   c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
   c.disturbances.error_noise = p.real("disturbance.error_noise");

@@ -6,6 +6,12 @@
 #include "model/geometry.h"
 
 namespace oilc {
+namespace {
+// The random CoP offsets (disturbance.cop_offset_std) draw from their own stream, so that adding
+// them leaves the touchdown impulses' sequence unchanged.
+constexpr unsigned kCopOffsetSeedOffset = 15485863u;
+}  // namespace
+
 PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, double vrp_height,
                                const ModelErrors& errors, const Disturbances& disturbances, unsigned seed)
     : model_mass_(model_mass),
@@ -15,13 +21,15 @@ PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, doub
       vrp_height_(vrp_height),
       errors_(errors),
       dist_(disturbances),
-      rng_(seed) {
+      rng_(seed),
+      cop_rng_(seed + kCopOffsetSeedOffset) {
   require_positive("robot.mass", model_mass, "kg");
   require_in_range("model.mass_error", errors.mass_error, -0.5, 1.0);
   require_in_range("model.height_error", errors.height_error, -0.5 * vrp_height, vrp_height, "m");
   require_in_range("model.actuation_lag", errors.actuation_lag, 0.0, 1.0, "s");
   require_int_in_range("model.delay_samples", errors.delay_samples, 0, 1000);
   require_positive("disturbance.impulse_duration", dist_.impulse_duration, "s");
+  require_in_range("disturbance.cop_offset_std", dist_.cop_offset_std, 0.0, 0.1, "m");
 }
 
 ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d& commanded,
@@ -30,12 +38,19 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
   // The whole-body controller asks the contacts for the commanded total force minus gravity
   // on the model mass (F_c includes gravity through the VRP height, (2.5)).
   Eigen::Vector3d target = commanded - model_mass_ * g;
+  if (phase.kind == PhaseKind::kSingleSupport && phase.iteration >= 0 && dist_.cop_offset_std > 0.0 &&
+      phase.transition_index != last_stance_phase_) {
+    // A new footstep: a fresh random lateral CoP offset, held over this SS phase.
+    last_stance_phase_ = phase.transition_index;
+    cop_sample_ = dist_.cop_offset_std * normal_(cop_rng_);
+  }
   if (phase.kind == PhaseKind::kSingleSupport && phase.iteration >= 0 &&
-      (dist_.cop_offset_sagittal != 0.0 || dist_.cop_offset_lateral != 0.0)) {
-    // Repetitive CoP shift under the stance foot (swing-leg compensating torque): the realised
-    // VRP moves by the offset, so the force changes by -m/b^2 offset.
-    const Eigen::Vector2d offset =
-        rotate_planar(phase.heading, {dist_.cop_offset_sagittal, phase.side * dist_.cop_offset_lateral});
+      (dist_.cop_offset_sagittal != 0.0 || dist_.cop_offset_lateral != 0.0 || dist_.cop_offset_std > 0.0)) {
+    // CoP shift under the stance foot (swing-leg compensating torque; repetitive, plus the
+    // random part of this footstep): the realised VRP moves by the offset, so the force changes
+    // by -m/b^2 offset.
+    const Eigen::Vector2d offset = rotate_planar(
+        phase.heading, {dist_.cop_offset_sagittal, phase.side * (dist_.cop_offset_lateral + cop_sample_)});
     target.head<2>() -= model_mass_ / (b_ * b_) * offset;
   }
   // A CoM height estimate that is off by err makes the CoP placement realise (dz+err)/dz of the

@@ -23,9 +23,12 @@ struct Disturbances {
   double force_start = 0.0;                        /**< time the constant force starts [s] */
   double cop_offset_sagittal = 0.0;                /**< repetitive CoP shift in SS, stance-foot frame [m] */
   double cop_offset_lateral = 0.0;                 /**< outward (+) CoP shift in SS, stance-foot frame [m] */
-  double touchdown_impulse = 0.0;                  /**< mean lateral impulse at each touchdown [N s] */
-  double touchdown_impulse_std = 0.0;              /**< its standard deviation (non-repetitive part) [N s] */
-  double impulse_duration = 0.01;                  /**< the impulse is a force pulse this long [s] */
+  /// std of a random lateral CoP shift drawn anew for every footstep (each SS phase), held over
+  /// that SS phase and added to cop_offset_lateral (non-repetitive part) [m]
+  double cop_offset_std = 0.0;
+  double touchdown_impulse = 0.0;     /**< mean lateral impulse at each touchdown [N s] */
+  double touchdown_impulse_std = 0.0; /**< its standard deviation (non-repetitive part) [N s] */
+  double impulse_duration = 0.01;     /**< the impulse is a force pulse this long [s] */
   double error_noise =
       0.0; /**< std of a white noise on the learner's error signal, per axis and waypoint update [m] */
 };
@@ -84,6 +87,9 @@ class PointMassPlant {
   std::vector<Eigen::Vector3d> delay_line_;  // realised contact forces of the last K samples
   size_t delay_head_ = 0;                    // index of the oldest entry
   int last_touchdown_phase_ = -1;
+  std::mt19937_64 cop_rng_;      // the random CoP offsets' own stream
+  int last_stance_phase_ = -1;   // transition index of the SS phase cop_sample_ was drawn for
+  double cop_sample_ = 0.0;      // its random lateral CoP offset [m]
   double impulse_force_ = 0.0;   // lateral pulse force of the current touchdown [N]
   double impulse_until_ = -1.0;  // [s]
   Eigen::Vector2d impulse_direction_ = Eigen::Vector2d::Zero();

@@ -17,6 +17,9 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
   j["mass"] = mass;
   j["disturbance"] = s.disturbance;
   j["touchdown_impulse_std"] = s.touchdown_impulse_std;
+  j["cop_offset_std"] = s.cop_offset_std;
+  j["noise_position"] = s.sensor_position_std;
+  j["noise_velocity"] = s.sensor_velocity_std;
   j["method"] = s.method;
   j["route_iterations"] = s.route_iterations;
   j["spectral_radius"] = s.spectral_radius ? nlohmann::json(*s.spectral_radius) : nlohmann::json(nullptr);
@@ -43,6 +46,9 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
                 {"mass", "kg"},
                 {"disturbance", "m"},
                 {"touchdown_impulse_std", "N s"},
+                {"cop_offset_std", "m"},
+                {"noise_position", "m"},
+                {"noise_velocity", "m/s"},
                 {"rms_offset", "m"},
                 {"rms_commanded_error", "m"},
                 {"rms_measured_error", "m"},
@@ -59,6 +65,11 @@ void print_noise(std::ostream& out, const IterationModel& m, double force, const
       << " error, sigma = " << s.sigma * 1e3 << " mm, lateral force " << force << " N";
   if (s.touchdown_impulse_std > 0.0)
     out << ", touchdown impulses " << s.touchdown_impulse_std << " N s (std)";
+  if (s.cop_offset_std > 0.0) out << ", CoP offsets " << s.cop_offset_std * 1e3 << " mm (std, per footstep)";
+  if (s.sensor_position_std > 0.0 || s.sensor_velocity_std > 0.0) {
+    out << ", sensor noise " << s.sensor_position_std * 1e3 << " mm / " << s.sensor_velocity_std * 1e3
+        << " mm/s (std, per sample, before the filters)";
+  }
   out << "\n";
   out << "  route: " << s.method << " (" << s.route_iterations << ")";
   if (s.spectral_radius) out << ", rho = " << std::setprecision(6) << *s.spectral_radius;

@@ -3,6 +3,7 @@
 // sparse periodic fixed point, and a Monte Carlo of the closed-loop simulator (200 seeds).
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -258,6 +259,194 @@ TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
       EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;
       EXPECT_LT(p2, avg + half) << names[q] << " kf " << c.kf << " kl " << c.kl;
     }
+  }
+}
+
+}  // namespace
+}  // namespace oilc
+
+namespace oilc {
+namespace {
+
+// The Monte Carlo of the simulator as in MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction
+// (200 seeds; the walk of T_SS = 0.2 s, T_DS = 0.1 s, dt_ILC = 50 ms, dt_s = 5 ms, 14 observed
+// iterations of 16 planned), for any disturbance in `cfg`, against the prediction `pred`: the
+// per-seed mean squared deviation of u, v_c - v_d, v_m - v_d over the last iteration, its 95 %
+// interval, and whether the prediction lies inside. `skip` leaves out quantities the sources do
+// not reach (their variance is 0 and has no interval).
+void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistics& pred, const std::string& label,
+                               const std::vector<bool>& skip = {false, false, false}) {
+  // OILC_MC_SEEDS=8000 runs more seeds locally (docs/noise.md quotes such runs); the suite uses 200.
+  static const int kSeeds =
+      std::getenv("OILC_MC_SEEDS") ? std::max(2, std::atoi(std::getenv("OILC_MC_SEEDS"))) : 200;
+  constexpr int kIterations = 14, n = 12;
+  cfg.walk.single_support = 0.2;
+  cfg.walk.double_support = 0.1;
+  cfg.walk.iterations = kIterations + 2;  // Algorithm 1 stops learning before the plan ends
+  cfg.dt_ilc = 0.05;
+  cfg.dt_s = 0.005;
+  SimulationOptions so;
+  so.record_waypoints = true;
+  so.stop_after_iterations = kIterations;
+  std::vector<std::vector<std::vector<double>>> samples(3, std::vector<std::vector<double>>(kSeeds));
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    cfg.seed = 5000u + static_cast<unsigned>(seed);
+    const SimulationResult r = simulate(cfg, so);
+    ASSERT_EQ(r.waypoints_per_iteration, n);
+    for (const WaypointRow& w : r.waypoints) {
+      if (w.index / n != kIterations - 1) continue;
+      samples[0][seed].push_back(w.learned.y());
+      samples[1][seed].push_back(w.commanded_before.y());
+      samples[2][seed].push_back(w.measured_before.y());
+    }
+    ASSERT_EQ(samples[0][seed].size(), static_cast<size_t>(n));
+  }
+  const double predicted[3] = {pred.rms_offset, pred.rms_commanded_error, pred.rms_measured_error};
+  const char* names[3] = {"u", "v_c - v_d", "v_m - v_d"};
+  for (int q = 0; q < 3; ++q) {
+    if (skip[static_cast<size_t>(q)]) continue;
+    std::vector<double> mean(n, 0.0);
+    for (int s = 0; s < kSeeds; ++s) {
+      for (int j = 0; j < n; ++j) mean[j] += samples[q][s][j] / kSeeds;
+    }
+    std::vector<double> stat(kSeeds, 0.0);
+    for (int s = 0; s < kSeeds; ++s) {
+      for (int j = 0; j < n; ++j) {
+        const double dev = samples[q][s][j] - mean[j];
+        stat[s] += dev * dev / n * kSeeds / (kSeeds - 1.0);
+      }
+    }
+    double avg = 0.0, var = 0.0;
+    for (double v : stat) avg += v / kSeeds;
+    for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
+    const double half = 1.96 * std::sqrt(var / kSeeds);
+    const double p2 = predicted[q] * predicted[q];
+    std::printf("MC %-9s %s: predicted %.4e m^2, Monte Carlo %.4e +- %.2e (z = %+.2f)\n", names[q],
+                label.c_str(), p2, avg, half, (p2 - avg) / (half / 1.96));
+    EXPECT_GT(half, 0.0) << label;
+    EXPECT_LT(half, 0.25 * p2) << names[q] << " " << label;  // the interval says something
+    EXPECT_GT(p2, avg - half) << names[q] << " " << label;
+    EXPECT_LT(p2, avg + half) << names[q] << " " << label;
+  }
+}
+
+// The simulator's walk of the Monte Carlo tests as a lifted model.
+IterationModel monte_carlo_model(double kf, double kl, ErrorSignal mode) {
+  IterationModel m = model(12, 0.6, kf, kl, mode);
+  m.ds_share = 1.0 / 3.0;
+  m.plant.sample_time = 0.005;
+  return m;
+}
+
+// A random CoP offset per footstep: both routes agree with the offset's state c in the step
+// map, the variance is proportional to its std^2, and independent sources add.
+TEST(Noise, CopOffsetRoutesAgreeScaleAndAdd) {
+  struct Case {
+    double kf, kf_ds, kl, mass, height;
+    double sample_time;
+    ErrorSignal mode;
+  };
+  const Case cases[] = {{1.0, 1.0, 0.5, 0.0, 0.0, 0.0, ErrorSignal::kMeasured},
+                        {1.0, 0.5, 0.8, 0.1, 0.0, 0.0, ErrorSignal::kMeasured},
+                        {0.8, 0.8, 1.0, 0.0, 0.05, 0.01, ErrorSignal::kCommanded},
+                        {1.0, 0.5, 1.2, 0.1, 0.0, 0.01, ErrorSignal::kMeasured}};
+  for (const Case& c : cases) {
+    IterationModel m = model(24, 2.4, c.kf, c.kl, c.mode);
+    m.kf_ds = c.kf_ds;
+    m.plant.mass_error = c.mass;
+    m.plant.height_error = c.height;
+    m.plant.sample_time = c.sample_time;
+    NoiseOptions o;
+    o.sigma = 0.0;
+    o.cop_offset_std = 5e-3;
+    o.method = NoiseMethod::kDense;
+    const NoiseStatistics d = noise_statistics(m, o);
+    o.method = NoiseMethod::kIterative;
+    const NoiseStatistics it = noise_statistics(m, o);
+    EXPECT_GT(d.rms_offset, 1e-4);
+    EXPECT_LT(rel(it.rms_offset, d.rms_offset), 1e-9);
+    EXPECT_LT(rel(it.rms_commanded_error, d.rms_commanded_error), 1e-9);
+    EXPECT_LT(rel(it.rms_measured_error, d.rms_measured_error), 1e-9);
+    EXPECT_LT(d.periodicity_residual, 1e-9);
+    for (int j = 0; j < 24; ++j) {
+      EXPECT_LT(rel(it.rms_measured_per_waypoint[j], d.rms_measured_per_waypoint[j]), 1e-8);
+    }
+    // Variance proportional to cop_offset_std^2.
+    o.method = NoiseMethod::kDense;
+    o.cop_offset_std = 15e-3;
+    const NoiseStatistics triple = noise_statistics(m, o);
+    EXPECT_LT(rel(triple.rms_offset, 3.0 * d.rms_offset), 1e-9);
+    EXPECT_LT(rel(triple.rms_measured_error, 3.0 * d.rms_measured_error), 1e-9);
+    // Independent sources add in variance, per waypoint.
+    NoiseOptions white;
+    white.sigma = 2e-3;
+    white.touchdown_impulse_std = 0.2;
+    const NoiseStatistics w = noise_statistics(m, white);
+    NoiseOptions both = white;
+    both.cop_offset_std = 5e-3;
+    const NoiseStatistics sum = noise_statistics(m, both);
+    for (int j = 0; j < 24; ++j) {
+      const double add =
+          std::pow(w.rms_measured_per_waypoint[j], 2) + std::pow(d.rms_measured_per_waypoint[j], 2);
+      EXPECT_LT(rel(std::pow(sum.rms_measured_per_waypoint[j], 2), add), 1e-9);
+    }
+    EXPECT_LT(rel(sum.rms_offset * sum.rms_offset, w.rms_offset * w.rms_offset + d.rms_offset * d.rms_offset),
+              1e-9);
+  }
+  // Where a CoP shift is not a VRP disturbance the option is refused, naming the flag.
+  IterationModel lag = model(24, 2.4, 1.0, 0.5, ErrorSignal::kMeasured);
+  lag.plant.actuation_lag = 0.01;
+  NoiseOptions o;
+  o.cop_offset_std = 1e-3;
+  try {
+    noise_statistics(lag, o);
+    ADD_FAILURE() << "a CoP offset with an actuation lag was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("cop-offset-std"), std::string::npos) << e.what();
+  }
+  o.cop_offset_std = -1e-3;
+  EXPECT_THROW(noise_statistics(model(24, 2.4, 1.0, 0.5, ErrorSignal::kMeasured), o), InputError);
+  SimulationConfig cfg;
+  cfg.disturbances.cop_offset_std = -1e-3;
+  try {
+    simulate(cfg);
+    ADD_FAILURE() << "a negative disturbance.cop_offset_std was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("disturbance.cop_offset_std"), std::string::npos) << e.what();
+  }
+}
+
+// The simulator with disturbance.cop_offset_std (a fresh offset per SS phase) against the
+// Lyapunov prediction with the offset's state: four gains, both error signals, one with a mass
+// error and one with the error-signal noise beside it.
+TEST(Noise, MonteCarloOfRandomCopOffsetsAgreesWithTheLyapunovPrediction) {
+  struct Case {
+    double kf, kl;
+    ErrorSignal mode;
+    double mass_error, sigma;
+  };
+  const Case cases[] = {{1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.0},
+                        {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.0},
+                        {1.0, 1.4, ErrorSignal::kCommanded, 0.0, 0.0},
+                        {0.9, 0.3, ErrorSignal::kCommanded, 0.1, 1e-3}};
+  const double cop_std = 4e-3;
+  for (const Case& c : cases) {
+    SimulationConfig cfg;
+    cfg.signal = c.mode;
+    cfg.gains = {c.kf, c.kf, c.kl, c.kl};
+    cfg.model_errors.mass_error = c.mass_error;
+    cfg.disturbances.cop_offset_std = cop_std;
+    cfg.disturbances.cop_offset_lateral = 0.01;  // the repetitive part moves the mean only
+    cfg.disturbances.error_noise = c.sigma;
+    IterationModel m = monte_carlo_model(c.kf, c.kl, c.mode);
+    m.plant.mass_error = c.mass_error;
+    NoiseOptions o;
+    o.sigma = c.sigma;
+    o.cop_offset_std = cop_std;
+    char label[160];
+    std::snprintf(label, sizeof label, "CoP kf %.1f kl %.1f mass %.1f sigma %.0e %s", c.kf, c.kl,
+                  c.mass_error, c.sigma, c.mode == ErrorSignal::kMeasured ? "measured" : "commanded");
+    expect_monte_carlo_agrees(cfg, noise_statistics(m, o), label);
   }
 }
 
