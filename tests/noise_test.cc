@@ -450,5 +450,133 @@ TEST(Noise, MonteCarloOfRandomCopOffsetsAgreesWithTheLyapunovPrediction) {
   }
 }
 
+// The dcm-model measurement's white sensor noise before its low-pass filters: both routes, the
+// scaling, and the limit of a filter much faster than the control period, where the learner reads
+// a white noise of known std and the Lyapunov solution must be that of the error-signal noise.
+TEST(Noise, SensorNoiseBeforeTheFiltersRoutesScaleAndFastFilterLimit) {
+  struct Case {
+    double kf, kf_ds, kl, mass, lag, cutoff;
+    ErrorSignal mode;
+  };
+  const Case cases[] = {{0.9, 0.9, 0.5, 0.0, 0.0, 20.0, ErrorSignal::kMeasured},
+                        {1.0, 0.5, 0.4, 0.1, 0.01, 10.0, ErrorSignal::kMeasured},
+                        {1.0, 1.0, 0.8, 0.0, 0.0, 5.0, ErrorSignal::kCommanded}};
+  for (const Case& c : cases) {
+    IterationModel m = model(24, 2.4, c.kf, c.kl, c.mode);
+    m.kf_ds = c.kf_ds;
+    m.plant.mass_error = c.mass;
+    m.plant.actuation_lag = c.lag;
+    m.plant.measurement = MeasurementKind::kDcmModel;
+    m.plant.lowpass_cutoff = c.cutoff;
+    m.plant.sample_time = 0.005;
+    NoiseOptions o;
+    o.sigma = 0.0;
+    o.sensor_position_std = 1e-4;
+    o.sensor_velocity_std = 1e-2;
+    o.method = NoiseMethod::kDense;
+    const NoiseStatistics d = noise_statistics(m, o);
+    o.method = NoiseMethod::kIterative;
+    const NoiseStatistics it = noise_statistics(m, o);
+    EXPECT_GT(d.rms_measured_error, 1e-5);
+    if (c.mode == ErrorSignal::kMeasured) {
+      EXPECT_GT(d.rms_offset, 1e-6);
+      EXPECT_LT(rel(it.rms_offset, d.rms_offset), 1e-9);
+    } else {
+      EXPECT_EQ(d.rms_offset, 0.0);  // commanded learning never reads the sensor
+    }
+    EXPECT_LT(rel(it.rms_measured_error, d.rms_measured_error), 1e-9);
+    EXPECT_LT(d.periodicity_residual, 1e-9);
+    // Variances add over the two noises and scale with their std^2.
+    o.method = NoiseMethod::kDense;
+    o.sensor_velocity_std = 0.0;
+    const NoiseStatistics pos = noise_statistics(m, o);
+    o.sensor_position_std = 0.0;
+    o.sensor_velocity_std = 2e-2;
+    const NoiseStatistics vel2 = noise_statistics(m, o);
+    const double sum = pos.rms_measured_error * pos.rms_measured_error +
+                       0.25 * vel2.rms_measured_error * vel2.rms_measured_error;
+    EXPECT_LT(rel(d.rms_measured_error * d.rms_measured_error, sum), 1e-9);
+  }
+  // Fast filters (g = 1 - e^{-2 pi 1000 Hz 5 ms} = 1 - 2e-14): the measured VRP of sample q is
+  // N_q - (b / dt_s)(N_q - N_{q-1}) + the state's part, N = n_x + b n_v, so the learner reads a
+  // white noise of std sqrt(((1 - b/dt_s)^2 + (b/dt_s)^2) (sx^2 + b^2 sv^2)) once per update.
+  for (auto [kf, kl] : {std::pair{0.9, 0.5}, std::pair{1.0, 1.0}}) {
+    IterationModel m = model(24, 2.4, kf, kl, ErrorSignal::kMeasured);
+    m.plant.measurement = MeasurementKind::kDcmModel;
+    m.plant.lowpass_cutoff = 1000.0;
+    m.plant.sample_time = 0.005;
+    NoiseOptions sensor;
+    sensor.sigma = 0.0;
+    sensor.sensor_position_std = 1e-4;
+    sensor.sensor_velocity_std = 1e-3;
+    const double r = m.b / m.plant.sample_time;
+    NoiseOptions white;
+    white.sigma = std::sqrt(((1.0 - r) * (1.0 - r) + r * r) *
+                            (1e-8 + m.b * m.b * sensor.sensor_velocity_std * sensor.sensor_velocity_std));
+    const NoiseStatistics a = noise_statistics(m, sensor), w = noise_statistics(m, white);
+    EXPECT_LT(rel(a.rms_offset, w.rms_offset), 1e-9) << kl;
+    EXPECT_LT(rel(a.rms_commanded_error, w.rms_commanded_error), 1e-9) << kl;
+    // The recorded v_m carries the reading's noise itself, independent of the state then.
+    EXPECT_LT(rel(a.rms_measured_error * a.rms_measured_error,
+                  w.rms_measured_error * w.rms_measured_error + white.sigma * white.sigma),
+              1e-9)
+        << kl;
+  }
+  // Refused without the dcm-model measurement or without a sampled plant, naming the flag.
+  NoiseOptions o;
+  o.sensor_position_std = 1e-4;
+  for (bool sampled : {false, true}) {
+    IterationModel m = model(24, 2.4, 1.0, 0.5, ErrorSignal::kMeasured);
+    if (sampled)
+      m.plant.sample_time = 0.005;  // but the ideal measurement
+    else
+      m.plant.measurement = MeasurementKind::kDcmModel;
+    try {
+      noise_statistics(m, o);
+      ADD_FAILURE() << "sensor noise accepted";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("noise-position"), std::string::npos) << e.what();
+    }
+  }
+}
+
+// The simulator's measurement.noise_position / noise_velocity (dcm-model, per control sample,
+// before the filters) against the prediction: measured-error learning at two gains and filter
+// cutoffs, and commanded-error learning (where the sensor reaches v_m only) with the
+// error-signal noise beside it.
+TEST(Noise, MonteCarloOfSensorNoiseThroughTheFiltersAgreesWithTheLyapunovPrediction) {
+  struct Case {
+    double kf, kl, cutoff, mass_error, sigma;
+    ErrorSignal mode;
+  };
+  const Case cases[] = {{0.9, 0.5, 20.0, 0.0, 0.0, ErrorSignal::kMeasured},
+                        {1.0, 1.0, 20.0, 0.1, 0.0, ErrorSignal::kMeasured},
+                        {0.9, 0.5, 5.0, 0.0, 1e-3, ErrorSignal::kCommanded}};
+  for (const Case& c : cases) {
+    SimulationConfig cfg;
+    cfg.signal = c.mode;
+    cfg.gains = {c.kf, c.kf, c.kl, c.kl};
+    cfg.model_errors.mass_error = c.mass_error;
+    cfg.measurement.kind = MeasurementKind::kDcmModel;
+    cfg.measurement.lowpass_cutoff = c.cutoff;
+    cfg.measurement.noise_position = 1e-4;
+    cfg.measurement.noise_velocity = 1e-2;
+    cfg.disturbances.error_noise = c.sigma;
+    IterationModel m = monte_carlo_model(c.kf, c.kl, c.mode);
+    m.plant.mass_error = c.mass_error;
+    m.plant.measurement = MeasurementKind::kDcmModel;
+    m.plant.lowpass_cutoff = c.cutoff;
+    NoiseOptions o;
+    o.sigma = c.sigma;
+    o.sensor_position_std = 1e-4;
+    o.sensor_velocity_std = 1e-2;
+    char label[160];
+    std::snprintf(label, sizeof label, "sensor kf %.1f kl %.1f cutoff %.0f Hz mass %.1f sigma %.0e %s", c.kf,
+                  c.kl, c.cutoff, c.mass_error, c.sigma,
+                  c.mode == ErrorSignal::kMeasured ? "measured" : "commanded");
+    expect_monte_carlo_agrees(cfg, noise_statistics(m, o), label);
+  }
+}
+
 }  // namespace
 }  // namespace oilc
