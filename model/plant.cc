@@ -42,7 +42,7 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
       phase.transition_index != last_stance_phase_) {
     // A new footstep: a fresh random lateral CoP offset, held over this SS phase.
     last_stance_phase_ = phase.transition_index;
-    cop_sample_ = dist_.cop_offset_std * normal_(cop_rng_);
+    cop_sample_ = dist_.cop_offset_std * cop_normal_(cop_rng_);
   }
   if (phase.kind == PhaseKind::kSingleSupport && phase.iteration >= 0 &&
       (dist_.cop_offset_sagittal != 0.0 || dist_.cop_offset_lateral != 0.0 || dist_.cop_offset_std > 0.0)) {

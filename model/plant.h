@@ -87,7 +87,8 @@ class PointMassPlant {
   std::vector<Eigen::Vector3d> delay_line_;  // realised contact forces of the last K samples
   size_t delay_head_ = 0;                    // index of the oldest entry
   int last_touchdown_phase_ = -1;
-  std::mt19937_64 cop_rng_;      // the random CoP offsets' own stream
+  std::mt19937_64 cop_rng_;                                // the random CoP offsets' own stream
+  std::normal_distribution<double> cop_normal_{0.0, 1.0};  // its own: a distribution caches draws
   int last_stance_phase_ = -1;   // transition index of the SS phase cop_sample_ was drawn for
   double cop_sample_ = 0.0;      // its random lateral CoP offset [m]
   double impulse_force_ = 0.0;   // lateral pulse force of the current touchdown [N]

@@ -7,8 +7,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
+#include <vector>
 
 #include "model/errors.h"
+#include "model/plant.h"
 #include "model/simulator.h"
 
 namespace oilc {
@@ -155,6 +158,60 @@ TEST(Simulator, RefusesAnIlcIntervalThatIsNotAMultipleOfTheSampleTime) {
   c = SimulationConfig{};
   c.dt_s = 0.02;  // > dt_ILC (Definition 3.1.3)
   EXPECT_THROW(simulate(c), InputError);
+}
+
+// disturbance.cop_offset_std: the plant's realised force differs from that of a plant without it
+// by -m r / b^2 (lateral, outward of the stance foot) with r constant over each SS phase, a fresh
+// value for every footstep, nothing in DS or before OILC; the draws have the configured spread,
+// are the same for one seed, and leave the touchdown impulses' own stream unchanged.
+TEST(Simulator, RandomCopOffsetIsOneDrawPerFootstepHeldOverItsSingleSupport) {
+  WalkParameters w;
+  w.iterations = 400;
+  const StepPlan plan(w);
+  const double m = 77.5, b = w.b, dt = 0.01, std = 3e-3;
+  ModelErrors errors;
+  Disturbances base;
+  base.touchdown_impulse_std = 0.5;
+  Disturbances random = base;
+  random.cop_offset_std = std;
+  PointMassPlant a(m, b, w.gravity, plan.vrp_height(), errors, base, 7);
+  PointMassPlant c(m, b, w.gravity, plan.vrp_height(), errors, random, 7);
+  PointMassPlant c2(m, b, w.gravity, plan.vrp_height(), errors, random, 7);
+  std::map<int, std::vector<double>> per_phase;  // SS phase -> r at each of its samples
+  const Eigen::Vector3d commanded(0.0, 0.0, m * w.gravity);
+  for (double t = 0.0; t < plan.end_time() - 1e-9; t += dt) {
+    const Phase& ph = plan.phase_at(t);
+    const ForceBreakdown fa = a.forces(t, dt, commanded, ph), fc = c.forces(t, dt, commanded, ph);
+    EXPECT_EQ(fc.total, c2.forces(t, dt, commanded, ph).total);  // one seed, one sequence
+    EXPECT_EQ(fa.external, fc.external);                         // the impulses are untouched
+    const Eigen::Vector2d diff = (fc.contact - fa.contact).head<2>();
+    if (ph.kind != PhaseKind::kSingleSupport || ph.iteration < 0) {
+      EXPECT_EQ(diff.norm(), 0.0) << t;
+      continue;
+    }
+    EXPECT_NEAR(diff.x(), 0.0, 1e-12);  // lateral only (heading 0)
+    per_phase[ph.transition_index].push_back(-diff.y() * b * b / m * ph.side);
+  }
+  ASSERT_GT(per_phase.size(), 700u);
+  double sum = 0.0, sum2 = 0.0;
+  for (const auto& [phase, r] : per_phase) {
+    for (double x : r) EXPECT_NEAR(x, r.front(), 1e-12) << "phase " << phase;
+    sum += r.front();
+    sum2 += r.front() * r.front();
+  }
+  const double k = static_cast<double>(per_phase.size());
+  const double mean = sum / k, sd = std::sqrt(sum2 / k - mean * mean);
+  EXPECT_LT(std::abs(mean), 4.0 * std / std::sqrt(k));   // zero mean
+  EXPECT_NEAR(sd, std, 4.0 * std / std::sqrt(2.0 * k));  // the configured spread
+  // Consecutive footsteps are independent: their correlation is within noise of 0.
+  double cross = 0.0, prev = 0.0;
+  bool first = true;
+  for (const auto& [phase, r] : per_phase) {
+    if (!first) cross += prev * r.front();
+    prev = r.front();
+    first = false;
+  }
+  EXPECT_LT(std::abs(cross / (k - 1.0)) / (sd * sd), 4.0 / std::sqrt(k));
 }
 
 }  // namespace
