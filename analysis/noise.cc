@@ -27,13 +27,22 @@ struct Step {
   bool shift = false;
 };
 
-// The lifted lateral loop, optionally with the random CoP offset's state c as the last row
-// (index dim()): s = (Y, u, [history], [c]).
+// A disturbance held over some waypoint intervals, one state of the extended step map: a fresh
+// sample (std `std`) at the intervals flagged `start`, acting as a VRP disturbance `scale` times
+// its value over the intervals flagged `act`, and read by the learner through the feed-through
+// d_d at the instant after each of them (the left limit there includes it).
+struct Held {
+  double std = 0.0, scale = 1.0;
+  std::vector<bool> act, start;
+};
+
+// The lifted lateral loop, extended by the held disturbances' states (the touchdown pulse, the
+// random CoP offset c) as its last rows: s = (Y, u, [history], [pulse], [c]).
 class LateralLoop {
  public:
   LateralLoop(const IterationModel& m, double d, double impulse_vrp_std, double cop_std,
               const Eigen::MatrixXd& sensor_factor)
-      : impulse_std_(impulse_vrp_std), cop_std_(cop_std) {
+      : cop_std_(cop_std) {
     if (m.turn_angle != 0.0) {
       throw InputError("turn-angle",
                        "the noise analysis is per axis; turning couples the axes "
@@ -57,7 +66,23 @@ class LateralLoop {
     P_ = block_.size();
     q_ = spec_.q_filter;
     dim_ = P_ + n_ + q_;  // the Q-filter's history rows last (docs/lifted-model.md)
-    full_ = dim_ + (cop_std_ > 0.0 ? 1 : 0);
+    ss_ = single_support_pattern(m.n, m.t_iter, m.ds_share);
+    Held pulse, cop;
+    for (int k = 0; k < n_; ++k) {
+      // A touchdown: the first waypoint of a DS phase (the plant's impulse starts there, a pulse
+      // over that one interval).
+      const bool touchdown = !ss(k) && ss(k + n_ - 1);
+      pulse.act.push_back(touchdown);
+      pulse.start.push_back(touchdown);
+      cop.act.push_back(ss(k));
+      cop.start.push_back(ss(k) && !ss(k - 1));
+    }
+    pulse.std = impulse_vrp_std;
+    cop.std = cop_std_;
+    cop.scale = cop_scale_;
+    if (pulse.std > 0.0) held_.push_back(pulse);
+    if (cop.std > 0.0) held_.push_back(cop);
+    full_ = dim_ + static_cast<int>(held_.size());
     require_dense_route_fits(full_);
     if (sensor_factor.size() > 0) {
       if (sensor_factor.rows() != P_)
@@ -71,10 +96,7 @@ class LateralLoop {
     PlantBlock unread_block = block_;  // a unit disturbance the learner does not read at the instant
     unread_block.d_d = 0.0;
     std::map<std::pair<double, double>, int> seen;
-    ss_ = single_support_pattern(m.n, m.t_iter, m.ds_share);
     for (int k = 0; k < n_; ++k) {
-      // A touchdown: the first waypoint of a DS phase (the plant's impulse starts there).
-      touchdown_.push_back(!ss(k) && ss(k + n_ - 1));
       const StepGains g = step_gains(spec_, k);
       const auto key = std::make_pair(g.kf, g.K(0, 0));
       auto it = seen.find(key);
@@ -116,13 +138,11 @@ class LateralLoop {
   const Step& step(int k) const { return steps_[static_cast<size_t>(step_of_[static_cast<size_t>(k % n_)])]; }
   bool ss(int k) const { return ss_[static_cast<size_t>(((k % n_) + n_) % n_)]; }
 
-  /// sigma_k^2 of the input columns of step k: the error-signal noise and, at touchdowns, the
-  /// impulse's VRP disturbance.
-  bool touchdown(int k) const { return impulse_std_ > 0.0 && touchdown_[static_cast<size_t>(k % n_)]; }
-  double impulse_std() const { return impulse_std_; }
-  /// Whether step k starts a footstep's SS phase, where c is drawn anew.
-  bool stance_start(int k) const { return cop_std_ > 0.0 && ss(k) && !ss(k - 1); }
-  double cop_std() const { return cop_std_; }
+  /// The held disturbances; held i is state dim_ + i.
+  int held() const { return static_cast<int>(held_.size()); }
+  /// Whether held i is drawn anew at step k, and its std.
+  bool starts(int i, int k) const { return flag(held_[static_cast<size_t>(i)].start, k); }
+  double held_std(int i) const { return held_[static_cast<size_t>(i)].std; }
   /// The sensor noise's factor L (P x r, L L^T its covariance over one interval), or empty.
   const Eigen::MatrixXd& sensor_factor() const { return sensor_factor_; }
 
@@ -131,15 +151,17 @@ class LateralLoop {
     const Step& s = step(k);
     auto base = Pm.topLeftCorner(dim_, dim_);
     base.noalias() += s2 * s.b * s.b.transpose();
-    if (touchdown(k)) base.noalias() += impulse_std_ * impulse_std_ * s.g * s.g.transpose();
     if (sensor_cov_.size() > 0) Pm.topLeftCorner(P_, P_) += sensor_cov_;
   }
-  /// At a footstep's start c is a fresh sample: Cov(c) = std^2, uncorrelated with the rest.
+  /// Where a held disturbance is drawn anew its state is a fresh sample: variance std^2,
+  /// uncorrelated with the rest.
   void resample(int k, Eigen::MatrixXd& Pm) const {
-    if (!stance_start(k)) return;
-    Pm.row(dim_).setZero();
-    Pm.col(dim_).setZero();
-    Pm(dim_, dim_) = cop_std_ * cop_std_;
+    for (int i = 0; i < held(); ++i) {
+      if (!starts(i, k)) continue;
+      Pm.row(dim_ + i).setZero();
+      Pm.col(dim_ + i).setZero();
+      Pm(dim_ + i, dim_ + i) = held_std(i) * held_std(i);
+    }
   }
 
   /// M_k Z, using the shift structure when it holds.
@@ -153,11 +175,12 @@ class LateralLoop {
       if (n_ >= 2) out.middleRows(P_, n_ - 1) = Z.middleRows(P_ + 1, n_ - 1);
       out.row(dim_ - 1).noalias() = s.M.row(dim_ - 1) * Z.topRows(dim_);
     }
-    if (full_ > dim_) {
-      // The CoP offset acts over SS intervals; the learner reads it at the instant after one.
-      if (ss(k)) out.topRows(dim_).noalias() += (cop_scale_ * s.g0) * Z.row(dim_);
-      if (ss(k - 1)) out.topRows(dim_).noalias() += (cop_scale_ * s.gr) * Z.row(dim_);
-      out.row(dim_) = Z.row(dim_);  // c_{k+1} = c_k
+    for (int i = 0; i < held(); ++i) {
+      // It acts over its intervals; the learner reads it at the instant after one.
+      const Held& h = held_[static_cast<size_t>(i)];
+      if (flag(h.act, k)) out.topRows(dim_).noalias() += (h.scale * s.g0) * Z.row(dim_ + i);
+      if (flag(h.act, k - 1)) out.topRows(dim_).noalias() += (h.scale * s.gr) * Z.row(dim_ + i);
+      out.row(dim_ + i) = Z.row(dim_ + i);  // held: c_{k+1} = c_k
     }
     return out;
   }
@@ -168,8 +191,8 @@ class LateralLoop {
     return 0.5 * (out + out.transpose());
   }
 
-  /// v_c - v_d and v_m - v_d at the instant of waypoint k: the CoP offset of an SS interval
-  /// before it is part of its left limit through the feed-through d_d.
+  /// v_c - v_d and v_m - v_d at the instant of waypoint k: a held disturbance acting over the
+  /// interval before it is part of its left limit through the feed-through d_d.
   Eigen::RowVectorXd h_c(int k) const { return with_cop(h_c_, block_.commanded.d_d, k); }
   Eigen::RowVectorXd h_m(int k) const { return with_cop(h_m_, block_.measured.d_d, k); }
   double c_c() const { return c_c_; }
@@ -193,9 +216,13 @@ class LateralLoop {
     return h;
   }
   Eigen::RowVectorXd with_cop(Eigen::RowVectorXd h, double d_d, int k) const {
-    if (full_ > dim_ && ss(k - 1)) h(dim_) = d_d * cop_scale_;
+    for (int i = 0; i < held(); ++i) {
+      const Held& x = held_[static_cast<size_t>(i)];
+      if (flag(x.act, k - 1)) h(dim_ + i) = d_d * x.scale;
+    }
     return h;
   }
+  bool flag(const std::vector<bool>& f, int k) const { return f[static_cast<size_t>(((k % n_) + n_) % n_)]; }
 
   LiftedSpec spec_;
   PlantBlock block_;
@@ -205,10 +232,9 @@ class LateralLoop {
   std::vector<int> step_of_;
   Eigen::RowVectorXd h_c_, h_m_;
   double c_c_ = 0.0, c_m_ = 0.0;
-  double impulse_std_ = 0.0;
   double cop_std_ = 0.0, cop_scale_ = 1.0;
+  std::vector<Held> held_;
   Eigen::MatrixXd sensor_factor_, sensor_cov_;
-  std::vector<bool> touchdown_;
   std::vector<bool> ss_;
 };
 
@@ -286,18 +312,20 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   // response c.
   const Eigen::MatrixXd& L = loop.sensor_factor();
   int inputs = n + n * static_cast<int>(L.cols());
-  for (int k = 0; k < n; ++k) inputs += (loop.touchdown(k) ? 1 : 0) + (loop.stance_start(k) ? 1 : 0);
+  for (int k = 0; k < n; ++k) {
+    for (int i = 0; i < loop.held(); ++i) inputs += loop.starts(i, k) ? 1 : 0;
+  }
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(dim, dim + inputs + 1);
   W.leftCols(dim).setIdentity();
   const Eigen::Index base = loop.step(0).b.size();  // rows of the lifted state without c
   for (int k = 0, col = dim; k < n; ++k) {
-    if (loop.stance_start(k)) {  // c drawn anew: it forgets what came before
-      W.row(base).setZero();
-      W(base, col++) = loop.cop_std();
+    for (int i = 0; i < loop.held(); ++i) {
+      if (!loop.starts(i, k)) continue;  // drawn anew: it forgets what came before
+      W.row(base + i).setZero();
+      W(base + i, col++) = loop.held_std(i);
     }
     W = loop.apply(k, W);
     W.col(col++).head(base) = o.sigma * loop.step(k).b;
-    if (loop.touchdown(k)) W.col(col++).head(base) = loop.impulse_std() * loop.step(k).g;
     if (L.cols() > 0) {
       W.block(0, col, L.rows(), L.cols()) = L;
       col += static_cast<int>(L.cols());

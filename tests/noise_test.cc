@@ -580,3 +580,36 @@ TEST(Noise, MonteCarloOfSensorNoiseThroughTheFiltersAgreesWithTheLyapunovPredict
 
 }  // namespace
 }  // namespace oilc
+
+namespace oilc {
+namespace {
+
+// The held disturbances (a touchdown pulse over one interval, the CoP offset over an SS phase) in
+// continuous time against the sampled loop at a fine dt_s: the same statistics to O(dt_s). In
+// continuous time the learner reads such a disturbance through the feed-through d_d at the instant
+// after an interval it acted over, not at the instant it starts (the left limit there is free
+// of it); the sampled loop has no feed-through, its reading is the sample before the instant.
+TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
+  for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+    for (auto [kf, kl] : {std::pair{1.0, 0.7}, std::pair{0.8, 1.2}}) {
+      for (int source = 0; source < 2; ++source) {
+        NoiseOptions o;
+        o.sigma = 0.0;
+        (source == 0 ? o.touchdown_impulse_std : o.cop_offset_std) = source == 0 ? 1.0 : 5e-3;
+        IterationModel m = model(24, 2.4, kf, kl, mode);
+        m.plant.mass_error = 0.1;
+        const NoiseStatistics c = noise_statistics(m, o);
+        m.plant.sample_time = 0.0005;
+        const NoiseStatistics s = noise_statistics(m, o);
+        const std::string what = std::string(source == 0 ? "impulse" : "CoP") + " kl " + std::to_string(kl) +
+                                 (mode == ErrorSignal::kMeasured ? " measured" : " commanded");
+        EXPECT_LT(rel(c.rms_offset, s.rms_offset), 1e-2) << what;
+        EXPECT_LT(rel(c.rms_commanded_error, s.rms_commanded_error), 1e-2) << what;
+        EXPECT_LT(rel(c.rms_measured_error, s.rms_measured_error), 1e-2) << what;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace oilc
