@@ -14,6 +14,11 @@
 // by two routes: Smith's doubling on the dense A ("dense"), or the step recursion itself run
 // iteration after iteration until it repeats ("iterative": never forms A; every step applies the
 // shift-register structure of M_k, two dense rows blocks, in O(P n^2)).
+//
+// Disturbances held over several intervals (a touchdown pulse, a random CoP offset per footstep)
+// are extra states of the step map, drawn anew where they start (their row of the map zeroed plus
+// an input column); the dcm-model sensor noise before the low-pass filters adds a covariance on
+// the filter states every step. docs/noise.md gives each model.
 #include <optional>
 #include <string>
 #include <vector>

@@ -613,3 +613,33 @@ TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
 
 }  // namespace
 }  // namespace oilc
+
+namespace oilc {
+namespace {
+
+// The CoP offset is a physical disturbance per footstep: its stationary RMS in metres does not
+// depend on how finely the learner samples (dt_ILC 10 ms -> 5 ms) or the loop runs (dt_s 1 ms ->
+// 0.5 ms), to 1 %.
+TEST(Noise, CopOffsetStatisticsDoNotDependOnTheSampling) {
+  for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
+    NoiseOptions o;
+    o.sigma = 0.0;
+    o.cop_offset_std = 5e-3;
+    IterationModel a = model(240, 2.4, 1.0, 0.5, mode), b = model(480, 2.4, 1.0, 0.5, mode);
+    a.kf_ds = b.kf_ds = 0.5;
+    const NoiseStatistics sa = noise_statistics(a, o), sb = noise_statistics(b, o);
+    EXPECT_LT(rel(sa.rms_offset, sb.rms_offset), 1e-2);
+    EXPECT_LT(rel(sa.rms_commanded_error, sb.rms_commanded_error), 1e-2);
+    EXPECT_LT(rel(sa.rms_measured_error, sb.rms_measured_error), 1e-2);
+    IterationModel c = model(120, 2.4, 1.0, 0.5, mode), d = c;
+    c.plant.sample_time = 0.001;
+    d.plant.sample_time = 0.0005;
+    const NoiseStatistics sc = noise_statistics(c, o), sd = noise_statistics(d, o);
+    EXPECT_LT(rel(sc.rms_offset, sd.rms_offset), 1e-2);
+    EXPECT_LT(rel(sc.rms_commanded_error, sd.rms_commanded_error), 1e-2);
+    EXPECT_LT(rel(sc.rms_measured_error, sd.rms_measured_error), 1e-2);
+  }
+}
+
+}  // namespace
+}  // namespace oilc
