@@ -128,7 +128,8 @@ const std::vector<ParameterSpec>& simulation_parameters() {
              "learned-DCM anchor: analysis (3.28)-(3.29) or Algorithm 1 line 20 as printed"),
       real("sim.dt", d::kSampleTime, 1e-5, 0.01, "s",
            "control and simulation sampling time dt_s; ilc.dt must be a multiple of it"),
-      integer("sim.seed", 1, 0, 2147483647, "seed of the measurement noise and impulses"),
+      integer("sim.seed", 1, 0, 2147483647,
+              "seed of every random source: measurement and error-signal noise, impulses, CoP offsets"),
       real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b = sqrt(dz_vrp/g)"),
       real("model.gravity", d::kGravity, 1.0, 20.0, "m/s^2", "gravity g"),
       real("model.mass_error", 0.0, -0.5, 1.0, "",
@@ -148,6 +149,10 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "repetitive outward CoP shift under the stance foot in SS"),
       real("disturbance.cop_offset_sagittal", 0.0, -0.1, 0.1, "m",
            "repetitive forward CoP shift under the stance foot in SS"),
+      real("disturbance.cop_offset_std", 0.0, 0.0, 0.1, "m",
+           "std of a random lateral CoP shift drawn anew at every footstep (each SS phase), held over "
+           "that SS phase and added to disturbance.cop_offset_lateral; its own random stream of sim.seed "
+           "(docs/noise.md)"),
       real("disturbance.touchdown_impulse", 0.0, -100.0, 100.0, "N s",
            "mean lateral impulse at each touchdown (outward of the landing foot)"),
       real("disturbance.touchdown_impulse_std", 0.0, 0.0, 100.0, "N s",
@@ -157,9 +162,10 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       choice("measurement", {"ideal", "force-sensor", "dcm-model"},
              "VRP measurement: total-force VRP, FT sensors (2.16), DCM model (2.17)"),
       real("measurement.noise_position", 1e-4, 0.0, 0.1, "m",
-           "dcm-model: standard deviation of the CoM position noise"),
+           "dcm-model: standard deviation of the CoM position noise (white, drawn every control sample, "
+           "before the low-pass filters; docs/noise.md)"),
       real("measurement.noise_velocity", 0.01, 0.0, 1.0, "m/s",
-           "dcm-model: standard deviation of the CoM velocity noise"),
+           "dcm-model: standard deviation of the CoM velocity noise (as the position noise)"),
       real("measurement.lowpass_cutoff", 5.0, 0.1, 1000.0, "Hz",
            "dcm-model: cutoff of the first-order filters on velocity and DCM rate (Chapter 5)"),
   };
@@ -338,6 +344,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.disturbances.force_start = p.real("disturbance.force_start");
   c.disturbances.cop_offset_lateral = p.real("disturbance.cop_offset_lateral");
   c.disturbances.cop_offset_sagittal = p.real("disturbance.cop_offset_sagittal");
+  c.disturbances.cop_offset_std = p.real("disturbance.cop_offset_std");
   c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
   c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
   c.disturbances.error_noise = p.real("disturbance.error_noise");
