@@ -166,116 +166,23 @@ TEST(Noise, RefusesBadInputAndDivergentLearning) {
   }
 }
 
-// The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
-// sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
-// over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
-// plant errors in five of the eight cases so that v_m, v_c and the two modes differ, and random
-// touchdown impulses (0.1 N s, a pulse over the touchdown waypoint's interval) in two.
-TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
-  constexpr int kSeeds = 200, kIterations = 14;
-  struct Case {
-    double kf, kl;
-    ErrorSignal mode;
-    double mass_error, lag;    // with plant errors v_m and v_c differ, and so do the two modes
-    double impulse_std = 0.0;  // random touchdown impulses [N s]
-  };
-  const Case cases[] = {
-      {1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01},     {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
-      {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0},      {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
-      {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02},    {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0},
-      {1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.1}, {0.8, 1.0, ErrorSignal::kCommanded, 0.1, 0.0, 0.1}};
-  const double sigma = 2e-3;
-  for (const Case& c : cases) {
-    SimulationConfig cfg;
-    cfg.walk.single_support = 0.2;
-    cfg.walk.double_support = 0.1;
-    cfg.walk.iterations =
-        kIterations + 2;  // the plan goes on: Algorithm 1 learns to the last observed iteration
-    cfg.dt_ilc = 0.05;
-    cfg.dt_s = 0.005;
-    cfg.signal = c.mode;
-    cfg.gains = {c.kf, c.kf, c.kl, c.kl};
-    cfg.disturbances.error_noise = sigma;
-    cfg.model_errors.mass_error = c.mass_error;
-    cfg.model_errors.actuation_lag = c.lag;
-    cfg.disturbances.touchdown_impulse_std = c.impulse_std;
-    cfg.disturbances.impulse_duration = cfg.dt_ilc;  // the pulse fills the touchdown waypoint's interval
-    SimulationOptions so;
-    so.record_waypoints = true;
-    so.stop_after_iterations = kIterations;
-    const int n = 12;
-    // samples[q][seed][j]: u, v_c - v_d, v_m - v_d (lateral) at waypoint j of the last iteration
-    std::vector<std::vector<std::vector<double>>> samples(3, std::vector<std::vector<double>>(kSeeds));
-    for (int seed = 0; seed < kSeeds; ++seed) {
-      cfg.seed = 1000u + static_cast<unsigned>(seed);
-      const SimulationResult r = simulate(cfg, so);
-      ASSERT_EQ(r.waypoints_per_iteration, n);
-      for (const WaypointRow& w : r.waypoints) {
-        if (w.index / n != kIterations - 1) continue;
-        samples[0][seed].push_back(w.learned.y());
-        samples[1][seed].push_back(w.commanded_before.y());
-        samples[2][seed].push_back(w.measured_before.y());
-      }
-      ASSERT_EQ(samples[0][seed].size(), static_cast<size_t>(n));
-    }
-    IterationModel m = model(n, 0.6, c.kf, c.kl, c.mode);
-    m.ds_share = 1.0 / 3.0;
-    m.plant.sample_time = cfg.dt_s;
-    m.plant.mass_error = c.mass_error;
-    m.plant.actuation_lag = c.lag;
-    NoiseOptions o;
-    o.sigma = sigma;
-    o.touchdown_impulse_std = c.impulse_std;
-    o.mass = cfg.mass;
-    const NoiseStatistics pred = noise_statistics(m, o);
-    const double predicted[3] = {pred.rms_offset, pred.rms_commanded_error, pred.rms_measured_error};
-    const char* names[3] = {"u", "v_c - v_d", "v_m - v_d"};
-    for (int q = 0; q < 3; ++q) {
-      // Per-seed statistic: the iteration's mean squared deviation from the across-seed mean.
-      std::vector<double> mean(n, 0.0);
-      for (int s = 0; s < kSeeds; ++s) {
-        for (int j = 0; j < n; ++j) mean[j] += samples[q][s][j] / kSeeds;
-      }
-      std::vector<double> stat(kSeeds, 0.0);
-      for (int s = 0; s < kSeeds; ++s) {
-        for (int j = 0; j < n; ++j) {
-          const double dev = samples[q][s][j] - mean[j];
-          stat[s] += dev * dev / n * kSeeds / (kSeeds - 1.0);
-        }
-      }
-      double avg = 0.0, var = 0.0;
-      for (double v : stat) avg += v / kSeeds;
-      for (double v : stat) var += (v - avg) * (v - avg) / (kSeeds - 1.0);
-      const double half = 1.96 * std::sqrt(var / kSeeds);
-      const double p2 = predicted[q] * predicted[q];
-      std::printf(
-          "MC %-9s kf %.1f kl %.1f mass %.1f lag %.2f impulse %.1f %s: predicted %.4e m^2, Monte Carlo %.4e "
-          "+- %.2e (z = %+.2f)\n",
-          names[q], c.kf, c.kl, c.mass_error, c.lag, c.impulse_std,
-          c.mode == ErrorSignal::kMeasured ? "measured " : "commanded", p2, avg, half,
-          (p2 - avg) / (half / 1.96));
-      EXPECT_GT(half, 0.0);
-      EXPECT_LT(half, 0.25 * p2);  // the interval says something
-      EXPECT_GT(p2, avg - half) << names[q] << " kf " << c.kf << " kl " << c.kl;
-      EXPECT_LT(p2, avg + half) << names[q] << " kf " << c.kf << " kl " << c.kl;
-    }
-  }
+// The simulator's walk of the Monte Carlo tests as a lifted model.
+IterationModel monte_carlo_model(double kf, double kl, ErrorSignal mode) {
+  IterationModel m = model(12, 0.6, kf, kl, mode);
+  m.ds_share = 1.0 / 3.0;
+  m.plant.sample_time = 0.005;
+  return m;
 }
 
-}  // namespace
-}  // namespace oilc
-
-namespace oilc {
-namespace {
-
-// The Monte Carlo of the simulator as in MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction
-// (200 seeds; the walk of T_SS = 0.2 s, T_DS = 0.1 s, dt_ILC = 50 ms, dt_s = 5 ms, 14 observed
-// iterations of 16 planned), for any disturbance in `cfg`, against the prediction `pred`: the
+// The Monte Carlo of the simulator (200 seeds from `seed_base`; the walk of T_SS = 0.2 s,
+// T_DS = 0.1 s, dt_ILC = 50 ms, dt_s = 5 ms, 14 observed iterations of 16 planned), for any
+// disturbance in `cfg`, against the prediction `pred`: the
 // per-seed mean squared deviation of u, v_c - v_d, v_m - v_d over the last iteration, its 95 %
 // interval, and whether the prediction lies inside. `skip` leaves out quantities the sources do
 // not reach (their variance is 0 and has no interval).
 void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistics& pred, const std::string& label,
-                               const std::vector<bool>& skip = {false, false, false}) {
+                               const std::vector<bool>& skip = {false, false, false},
+                               unsigned seed_base = 5000u) {
   // OILC_MC_SEEDS=8000 runs more seeds locally (docs/noise.md quotes such runs); the suite uses 200.
   static const int kSeeds =
       std::getenv("OILC_MC_SEEDS") ? std::max(2, std::atoi(std::getenv("OILC_MC_SEEDS"))) : 200;
@@ -290,7 +197,7 @@ void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistics& pred
   so.stop_after_iterations = kIterations;
   std::vector<std::vector<std::vector<double>>> samples(3, std::vector<std::vector<double>>(kSeeds));
   for (int seed = 0; seed < kSeeds; ++seed) {
-    cfg.seed = 5000u + static_cast<unsigned>(seed);
+    cfg.seed = seed_base + static_cast<unsigned>(seed);
     const SimulationResult r = simulate(cfg, so);
     ASSERT_EQ(r.waypoints_per_iteration, n);
     for (const WaypointRow& w : r.waypoints) {
@@ -330,13 +237,53 @@ void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistics& pred
   }
 }
 
-// The simulator's walk of the Monte Carlo tests as a lifted model.
-IterationModel monte_carlo_model(double kf, double kl, ErrorSignal mode) {
-  IterationModel m = model(12, 0.6, kf, kl, mode);
-  m.ds_share = 1.0 / 3.0;
-  m.plant.sample_time = 0.005;
-  return m;
+// The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
+// sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
+// over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
+// plant errors in five of the eight cases so that v_m, v_c and the two modes differ, and random
+// touchdown impulses (0.1 N s, a pulse over the touchdown waypoint's interval) in two.
+TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
+  struct Case {
+    double kf, kl;
+    ErrorSignal mode;
+    double mass_error, lag;    // with plant errors v_m and v_c differ, and so do the two modes
+    double impulse_std = 0.0;  // random touchdown impulses [N s]
+  };
+  const Case cases[] = {
+      {1.0, 0.5, ErrorSignal::kMeasured, 0.1, 0.01},     {0.8, 1.0, ErrorSignal::kMeasured, 0.0, 0.02},
+      {1.0, 1.4, ErrorSignal::kMeasured, 0.0, 0.0},      {1.0, 0.5, ErrorSignal::kCommanded, 0.1, 0.01},
+      {0.8, 1.0, ErrorSignal::kCommanded, 0.0, 0.02},    {0.9, 0.3, ErrorSignal::kCommanded, 0.0, 0.0},
+      {1.0, 0.5, ErrorSignal::kMeasured, 0.0, 0.0, 0.1}, {0.8, 1.0, ErrorSignal::kCommanded, 0.1, 0.0, 0.1}};
+  const double sigma = 2e-3;
+  for (const Case& c : cases) {
+    SimulationConfig cfg;  // the walk is expect_monte_carlo_agrees's
+    cfg.signal = c.mode;
+    cfg.gains = {c.kf, c.kf, c.kl, c.kl};
+    cfg.disturbances.error_noise = sigma;
+    cfg.model_errors.mass_error = c.mass_error;
+    cfg.model_errors.actuation_lag = c.lag;
+    cfg.disturbances.touchdown_impulse_std = c.impulse_std;
+    cfg.disturbances.impulse_duration = 0.05;  // the pulse fills the touchdown waypoint's interval (dt_ILC)
+    IterationModel m = monte_carlo_model(c.kf, c.kl, c.mode);
+    m.plant.mass_error = c.mass_error;
+    m.plant.actuation_lag = c.lag;
+    NoiseOptions o;
+    o.sigma = sigma;
+    o.touchdown_impulse_std = c.impulse_std;
+    o.mass = cfg.mass;
+    char label[128];
+    std::snprintf(label, sizeof label, "kf %.1f kl %.1f mass %.1f lag %.2f impulse %.1f %s", c.kf, c.kl,
+                  c.mass_error, c.lag, c.impulse_std,
+                  c.mode == ErrorSignal::kMeasured ? "measured" : "commanded");
+    expect_monte_carlo_agrees(cfg, noise_statistics(m, o), label, {false, false, false}, 1000u);
+  }
 }
+
+}  // namespace
+}  // namespace oilc
+
+namespace oilc {
+namespace {
 
 // A random CoP offset per footstep: both routes agree with the offset's state c in the step
 // map, the variance is proportional to its std^2, and independent sources add.
