@@ -177,6 +177,13 @@ LoopGainMaximum max_loop_gain(const LoopTransfer& h) {
 
 namespace {
 
+// sum_j j^p |r_j|: a bound of the p-th theta-derivative of R(e^{i theta}) on the whole circle.
+long double derivative_bound(const std::vector<long double>& r, int p) {
+  long double s = 0.0L;
+  for (size_t j = 0; j < r.size(); ++j) s += std::pow(static_cast<long double>(j), p) * std::abs(r[j]);
+  return s;
+}
+
 // |R(e^{i theta})|^2 = sum_k a_k cos(k theta), a_0 = sum_j r_j^2, a_k = 2 sum_j r_j r_{j+k}.
 std::vector<long double> squared_magnitude_cosines(const std::vector<long double>& r) {
   std::vector<long double> a(r.size(), 0.0L);
@@ -187,33 +194,49 @@ std::vector<long double> squared_magnitude_cosines(const std::vector<long double
   return a;
 }
 
+// R(z) and z dR/dz (= -i dR(e^{i theta})/d theta on the circle) by Horner.
+std::pair<LComplex, LComplex> value_and_slope(const std::vector<long double>& r, LComplex z) {
+  LComplex v(0.0L, 0.0L), d(0.0L, 0.0L);
+  for (size_t k = r.size(); k-- > 0;) {
+    d = d * z + v;
+    v = v * z + r[k];
+  }
+  return {v, z * d};
+}
+
 }  // namespace
 
 GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations) {
   require_finite("c", c);
   if (!(c > 0.0)) throw InputError("c", "the level must be > 0");
+  const long double level = c, u = std::numeric_limits<long double>::epsilon();
+  // Bound 1, the cosine polynomial T = |Q|^2 - c^2 |P|^2 = sum_k a_k cos(k theta): on the
+  // interval T <= T(m) + d |T'(m)| + d^2 / 2 sum_k k^2 |a_k|; tight to second order where T' = 0.
   const std::vector<long double> aq = squared_magnitude_cosines(h.Q), ap = squared_magnitude_cosines(h.P);
   std::vector<long double> a(std::max(aq.size(), ap.size()), 0.0L);
-  const long double c2 = static_cast<long double>(c) * c;
   for (size_t k = 0; k < aq.size(); ++k) a[k] += aq[k];
-  for (size_t k = 0; k < ap.size(); ++k) a[k] -= c2 * ap[k];
-  long double curvature = 0.0L, size = 0.0L;  // sum k^2 |a_k| bounds |T''|; sum |a_k| scales rounding
+  for (size_t k = 0; k < ap.size(); ++k) a[k] -= level * level * ap[k];
+  long double curvature = 0.0L, size = 0.0L;  // sum k^2 |a_k| bounds |T''|; the sums' magnitude
   for (size_t k = 0; k < a.size(); ++k) {
     curvature += static_cast<long double>(k * k) * std::abs(a[k]);
     size +=
-        std::abs(a[k]) + std::abs(aq.size() > k ? aq[k] : 0.0L) + c2 * std::abs(ap.size() > k ? ap[k] : 0.0L);
+        (k < aq.size() ? std::abs(aq[k]) : 0.0L) + level * level * (k < ap.size() ? std::abs(ap[k]) : 0.0L);
   }
-  const long double eps = 64.0L * std::numeric_limits<long double>::epsilon() * size;
-  struct Piece {
-    long double mid, half, bound;
-    bool operator<(const Piece& o) const { return bound < o.bound; }  // max-heap on the bound
-  };
+  const long double t_round = 64.0L * a.size() * u * size;
+  // Bound 2, Q and P by Horner (accurate where both nearly vanish and T's coefficients cancel):
+  // |Q| <= |Q(m)| + d |Q_theta(m)| + d^2 / 2 sum_j j^2 |q_j|, |P| >= the same with minus signs.
+  const long double q2 = derivative_bound(h.Q, 2), p2 = derivative_bound(h.P, 2);
+  const long double q_round = 8.0L * (h.Q.size() + 1) * u * derivative_bound(h.Q, 0);
+  const long double p_round = 8.0L * (h.P.size() + 1) * u * derivative_bound(h.P, 0);
+  const long double dq_round = 8.0L * (h.Q.size() + 1) * u * derivative_bound(h.Q, 1);
+  const long double dp_round = 8.0L * (h.P.size() + 1) * u * derivative_bound(h.P, 1);
   long evaluations = 0;
   bool above = false;
-  auto piece = [&](long double mid, long double half) {
-    // cos(k mid), sin(k mid) by the angle-addition recurrence: one cos and one sin per piece.
+  // Whether |H| < c is proved on [mid - half, mid + half] by either bound.
+  auto proved = [&](long double mid, long double half) {
+    ++evaluations;
     const long double c1 = std::cos(mid), s1 = std::sin(mid);
-    long double ck = 1.0L, sk = 0.0L, t = 0.0L, slope = 0.0L;
+    long double ck = 1.0L, sk = 0.0L, t = 0.0L, slope = 0.0L;  // cos(k mid), sin(k mid) by recurrence
     for (size_t k = 0; k < a.size(); ++k) {
       t += a[k] * ck;
       slope -= static_cast<long double>(k) * a[k] * sk;
@@ -221,34 +244,44 @@ GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations) 
       sk = sk * c1 + ck * s1;
       ck = next;
     }
-    ++evaluations;
-    if (t > eps) above = true;  // |H(e^{i mid})| > c
-    return Piece{mid, half, t + half * std::abs(slope) + 0.5L * half * half * curvature};
+    if (t + half * std::abs(slope) + 0.5L * half * half * curvature < -t_round) return true;
+    const LComplex z = std::polar(1.0L, mid);
+    const auto [q, dq] = value_and_slope(h.Q, z);
+    const auto [p, dp] = value_and_slope(h.P, z);
+    const long double aq_m = std::abs(q), ap_m = std::abs(p);
+    if (aq_m - q_round > level * (ap_m + p_round)) above = true;  // |H(e^{i mid})| > c beyond rounding
+    const long double q_hi = aq_m + half * (std::abs(dq) + dq_round) + 0.5L * half * half * q2 + q_round;
+    const long double p_lo = ap_m - half * (std::abs(dp) + dp_round) - 0.5L * half * half * p2 - p_round;
+    return p_lo > 0.0L && q_hi < level * p_lo;
   };
   // The start: 128 intervals, finer towards theta = 0 where poles near lambda = 1 make narrow
-  // peaks; the splitting refines where the bounds need it (the start changes the cost, not the
-  // answer).
+  // peaks; unproved intervals are halved, widest first (the start changes the cost, not the answer).
   std::vector<long double> edges;
   for (int j = 0; j <= 128; ++j) edges.push_back(static_cast<long double>(kPi) * j / 128);
   for (int j = 0; j <= 40; ++j) edges.push_back(1e-7L * std::pow(10.0L, 5.0L * j / 40.0L));
   edges.push_back(0.0L);
   std::sort(edges.begin(), edges.end());
   edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
-  std::vector<Piece> heap;
+  using Piece = std::pair<long double, long double>;  // (half, mid): a max-heap on the half-width
+  std::vector<Piece> open;
   for (size_t j = 0; j + 1 < edges.size(); ++j) {
-    heap.push_back(piece(0.5L * (edges[j] + edges[j + 1]), 0.5L * (edges[j + 1] - edges[j])));
+    const long double mid = 0.5L * (edges[j] + edges[j + 1]), half = 0.5L * (edges[j + 1] - edges[j]);
+    if (!proved(mid, half)) open.emplace_back(half, mid);
   }
-  std::make_heap(heap.begin(), heap.end());
+  std::make_heap(open.begin(), open.end());
   for (;;) {
     if (above) return GainTest::kAbove;
-    const Piece top = heap.front();
-    if (top.bound < -eps) return GainTest::kBelow;  // every interval's bound is below
-    if (evaluations + 2 > max_evaluations || top.half < 1e-18L) return GainTest::kUnresolved;
-    std::pop_heap(heap.begin(), heap.end());
-    heap.pop_back();
+    if (open.empty()) return GainTest::kBelow;  // proved on every interval
+    const Piece top = open.front();
+    if (evaluations + 2 > max_evaluations || top.first < 1e-18L) return GainTest::kUnresolved;
+    std::pop_heap(open.begin(), open.end());
+    open.pop_back();
     for (long double side : {-0.5L, 0.5L}) {
-      heap.push_back(piece(top.mid + side * top.half, 0.5L * top.half));
-      std::push_heap(heap.begin(), heap.end());
+      const long double mid = top.second + side * top.first, half = 0.5L * top.first;
+      if (!proved(mid, half)) {
+        open.emplace_back(half, mid);
+        std::push_heap(open.begin(), open.end());
+      }
     }
   }
 }

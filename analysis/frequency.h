@@ -57,14 +57,18 @@ struct LoopGainMaximum {
 /// local maximum of the samples refined by golden-section search to 1e-13 rad.
 LoopGainMaximum max_loop_gain(const LoopTransfer& h);
 
-/// Whether |H(e^{i theta})| < c on the whole unit circle, decided without sampling error:
-/// |H| < c  <=>  T(theta) = |Q(e^{i theta})|^2 - c^2 |P(e^{i theta})|^2 < 0, and T is a cosine
-/// polynomial sum_k a_k cos(k theta) whose coefficients are autocorrelations of those of Q and P.
-/// Branch and bound over theta intervals [m - d, m + d] of [0, pi]: there
-/// T <= T(m) + d |T'(m)| + d^2 / 2 sum_k k^2 |a_k|, and an interval whose bound is below
-/// -eps (eps a bound of the rounding of the long-double sums) is done; the interval of largest
-/// bound is split until every bound is below -eps (kBelow), a midpoint has T(m) > 0 (kAbove:
-/// |H| > c there), or `max_evaluations` is spent (kUnresolved).
+/// Whether |H(e^{i theta})| < c on the whole unit circle, decided without sampling error by
+/// branch and bound over theta intervals [m - d, m + d] of [0, pi]. An interval is proved by
+/// either of two bounds, each widened by a bound of the long-double rounding:
+///  - T(theta) = |Q|^2 - c^2 |P|^2 = sum_k a_k cos(k theta) (a_k autocorrelations of the
+///    coefficients) is below T(m) + d |T'(m)| + d^2 / 2 sum_k k^2 |a_k|, which must be < 0
+///    (tight to second order at a maximum of |H|, where T' = 0);
+///  - |Q| <= |Q(m)| + d |Q_theta(m)| + d^2 / 2 sum_j j^2 |q_j| and |P| >= |P(m)| - (the same for
+///    P), Q and P by Horner, whose ratio must be < c: this one holds where Q and P both nearly
+///    vanish and T's coefficients cancel (the mismatch polynomial's common factor 1 - gamma lambda
+///    near lambda = 1 at small dt_ILC / b).
+/// Unproved intervals are halved until none is left (kBelow), a midpoint has |Q| > c |P| beyond
+/// rounding (kAbove), or `max_evaluations` is spent (kUnresolved).
 enum class GainTest { kBelow, kAbove, kUnresolved };
 GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations = 200000);
 

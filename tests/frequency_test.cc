@@ -182,6 +182,28 @@ TEST(Frequency, TheLevelTestDecidesBothWays) {
   EXPECT_EQ(loop_gain_below(h, top * (1.0 + 1e-12), 200), GainTest::kUnresolved);
 }
 
+// Where Q and P both nearly vanish at lambda = 1 (the common factor 1 - gamma lambda of the
+// mismatch polynomial at small dt_ILC / b), the proof still goes through, and it is monotone in
+// the level: proved below c, proved below every larger c. (Cases of a hostile review, where the
+// cosine bound alone left the certificate unproved or contradicted a proved lower level.)
+TEST(Frequency, TheProofHoldsWhereQAndPNearlyVanishAtOne) {
+  IterationModel a = heavier(2400, 2.4, 1.0, 0.5, 0.1);  // dt_ILC = 1 ms, rho = 0.545
+  IterationModel b = heavier(30, 0.05, -1.0, -0.47506559823658234, 0.7312228422811324);
+  IterationModel c = model(20, 0.3, 1.0, 1.0310464472622385);
+  c.b = 1.0;
+  c.plant.height_error = -0.0015864916956288;
+  c.plant.actuation_lag = 0.10711079332274537;
+  for (const IterationModel& m : {a, b, c}) {
+    const LoopTransfer h = loop_transfer(m);
+    const double top = max_loop_gain(h).gain;
+    ASSERT_LT(top, 1.0);
+    EXPECT_EQ(loop_gain_below(h, top * (1.0 + 1e-5)), GainTest::kBelow) << m.n;
+    for (double level : {0.5 * (1.0 + top), 1.0, 2.0}) EXPECT_EQ(loop_gain_below(h, level), GainTest::kBelow);
+    EXPECT_TRUE(certificate_holds(m)) << m.n;
+    EXPECT_LT(spectral_radius_of(m), 1.0);  // what the certificate promises
+  }
+}
+
 TEST(Frequency, BodeSamplesHaveTheirUnits) {
   const IterationModel m = model(240, 2.4, 1.0, 1.5);
   const FrequencyResponse r = frequency_response(m, 101);
