@@ -288,8 +288,10 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
                           std::max(1.0, spectral_radius(r.eigenvalues));
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kPolynomial) throw;
-      r.reason = std::string("auto: the mismatch polynomial failed its validation (") + e.what() + "), dense";
-      route = Route::kDense;
+      // Large: matrix-free first (the dense route would take many minutes there).
+      route = dim >= kArnoldiMinDimension ? Route::kArnoldi : Route::kDense;
+      r.reason = std::string("auto: the mismatch polynomial failed its validation (") + e.what() + "), " +
+                 (route == Route::kArnoldi ? "matrix-free Arnoldi" : "dense");
     }
   }
   if (route == Route::kArnoldi) {
@@ -301,6 +303,11 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
                  std::to_string(a.dimension) + " eigenvalues)";
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
+      if (dim > kAutoDenseFallbackMaxDimension) {
+        throw NumericalError(r.reason + "; the Arnoldi iteration failed (" + e.what() +
+                             "); the dense route at dimension " + std::to_string(dim) +
+                             " would take minutes: run it explicitly with --method dense");
+      }
       // auto: the dense route, which fits.
       r.reason += std::string("; the Arnoldi iteration failed (") + e.what() + "), dense";
       route = Route::kDense;
@@ -344,6 +351,29 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
   return r;
 }
 
+namespace {
+
+// The automatic route's fallback once a faster route failed with `failure`: matrix-free Arnoldi
+// for a large matrix (unless that is what failed), then the dense route where it fits and takes
+// at most about a minute and a half (kAutoDenseFallbackMaxDimension); else the failure stands.
+double fallback_spectral_radius(const IterationModel& m, bool arnoldi_failed, std::string failure) {
+  const long dim = iteration_matrix_dimension(m);
+  if (!arnoldi_failed && dim >= kArnoldiMinDimension) {
+    try {
+      return arnoldi_spectrum(m).spectral_radius;
+    } catch (const NumericalError& e) {
+      failure += std::string("; the Arnoldi iteration failed (") + e.what() + ")";
+    }
+  }
+  if (!dense_route_fits(dim) || dim > kAutoDenseFallbackMaxDimension) {
+    throw NumericalError(failure + "; the dense route at dimension " + std::to_string(dim) +
+                         " would take minutes: run it explicitly with --method dense");
+  }
+  return spectral_radius(dense_spectrum(m));
+}
+
+}  // namespace
+
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
   validate(m);
   std::string reason;
@@ -356,18 +386,17 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
     case Route::kMismatch:
       try {
         return spectral_radius(mismatch_polynomial_spectrum(m));
-      } catch (const NumericalError&) {
-        if (method == SpectrumMethod::kPolynomial) throw;  // auto falls back to the dense route
+      } catch (const NumericalError& e) {
+        if (method == SpectrumMethod::kPolynomial) throw;
+        return fallback_spectral_radius(m, false, e.what());
       }
-      break;
     case Route::kArnoldi:
       try {
         return arnoldi_spectrum(m).spectral_radius;
-      } catch (const NumericalError&) {
-        // auto falls back to the dense route where the matrix fits; else the failure stands
+      } catch (const NumericalError& e) {
         if (method == SpectrumMethod::kArnoldi || !dense_route_fits(iteration_matrix_dimension(m))) throw;
+        return fallback_spectral_radius(m, true, e.what());
       }
-      break;
     case Route::kDense:
       break;
   }
@@ -404,9 +433,9 @@ double spectral_radius_of(const IterationModel& m, RootCache& cache) {
         rho = std::max(rho, std::abs(std::polar(std::pow(std::abs(lambda), m.n), m.n * std::arg(lambda))));
       }
     }
-  } catch (const NumericalError&) {
+  } catch (const NumericalError& e) {
     cache.roots.clear();
-    return spectral_radius(dense_spectrum(m));  // the automatic route's fallback
+    return fallback_spectral_radius(m, false, e.what());
   }
   return rho;
 }
