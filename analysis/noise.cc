@@ -284,6 +284,11 @@ double folded_normal_mean(double mean, double std) {
 }
 
 NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o) {
+  if (m.kl_sagittal != m.kl_lateral) {  // the analysis is the lateral axis's: no silent other gain
+    throw InputError("kl-sagittal",
+                     "the noise analysis takes one axis (lateral, --kl); for the sagittal axis run it "
+                     "with the sagittal gain as --kl (without a turn the axes have the same dynamics)");
+  }
   require_finite("sigma", o.sigma);
   require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
   require_finite("disturbance", o.disturbance);

@@ -588,5 +588,19 @@ TEST(Noise, CopOffsetStatisticsDoNotDependOnTheSampling) {
   }
 }
 
+// The analysis is one axis's: a sagittal gain that differs is refused by name, not ignored.
+TEST(Noise, ADifferentSagittalGainIsRefusedNotIgnored) {
+  IterationModel m = model(24, 2.4, 1.0, 0.5, ErrorSignal::kMeasured);
+  m.kl_sagittal = 1.0;
+  try {
+    noise_statistics(m, NoiseOptions{});
+    ADD_FAILURE() << "a sagittal gain other than the lateral one was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "kl-sagittal") << e.what();
+  }
+  m.kl_sagittal = m.kl_lateral;
+  EXPECT_NO_THROW(noise_statistics(m, NoiseOptions{}));
+}
+
 }  // namespace
 }  // namespace oilc
