@@ -18,7 +18,11 @@ nlohmann::json spectrum_json(const IterationModel& m, const SpectrumReport& r) {
   j["method"] = r.method;
   j["method_reason"] = r.reason;
   j["spectral_radius"] = r.spectral_radius;
-  j["stable"] = r.spectral_radius < 1.0;
+  j["spectral_radius_uncertainty"] = r.rho_uncertainty;
+  // Marginal (rho = 1 within its uncertainty) is neither stable nor unstable
+  // (docs/lifted-model.md): the verdict must not depend on the route.
+  j["marginal"] = r.marginal;
+  j["stable"] = r.spectral_radius < 1.0 && !r.marginal;
   j["rule_kf_minus_kl_below_one"] = std::abs(m.kf_ss - m.kl_lateral) < 1.0;
   nlohmann::json ev = nlohmann::json::array();
   for (const Complex& z : r.eigenvalues) ev.push_back({z.real(), z.imag()});
@@ -92,7 +96,9 @@ void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumRe
   out << "\n  method: " << r.method << " (" << r.reason << ")\n";
   out << std::setprecision(10);
   out << "  spectral radius rho = " << r.spectral_radius
-      << (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)") << "\n";
+      << (r.marginal ? "  (marginal: 1 within its uncertainty)"
+                     : (r.spectral_radius < 1 ? "  (stable)" : "  (UNSTABLE)"))
+      << "\n";
   out << "  rule |k_f - k_l| < 1: " << (std::abs(m.kf_ss - m.kl_lateral) < 1 ? "holds" : "violated") << "\n";
   if (r.norm2) {
     out << "  ||A||_2 = " << *r.norm2 << (*r.norm2 < 1 ? "  (monotonic in the 2-norm)" : "") << "\n";

@@ -847,6 +847,25 @@ TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
   EXPECT_NE(shown.find("oilc simulate (control ticks): done, "), std::string::npos) << shown;
 }
 
+// eig calls rho = 1 within its uncertainty marginal, whichever route computed it: k_l = 0, k_f = 1
+// keeps every offset (a Q-filter keeps constants), by the polynomial route without the filter and
+// the dense route with it.
+TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
+  for (const char* args : {"eig --kl 0 --no-norms --json", "eig --kl 0 --q-filter 2 --no-norms --json"}) {
+    const Outcome r = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.out;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_TRUE(j["marginal"].get<bool>()) << args;
+    EXPECT_FALSE(j["stable"].get<bool>()) << args;
+    EXPECT_LE(std::abs(j["spectral_radius"].get<double>() - 1.0),
+              j["spectral_radius_uncertainty"].get<double>());
+  }
+  const auto j = nlohmann::json::parse(
+      oilc::testing_support::run_shell(std::string(OILC_BINARY) + " eig --kl 0.5 --no-norms --json").out);
+  EXPECT_FALSE(j["marginal"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+}
+
 // Every analysis command reports the model it analysed, plant errors included, as `model`.
 TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
   const std::string model =
