@@ -216,13 +216,15 @@ GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations) 
   std::vector<long double> a(std::max(aq.size(), ap.size()), 0.0L);
   for (size_t k = 0; k < aq.size(); ++k) a[k] += aq[k];
   for (size_t k = 0; k < ap.size(); ++k) a[k] -= level * level * ap[k];
-  long double curvature = 0.0L, size = 0.0L;  // sum k^2 |a_k| bounds |T''|; the sums' magnitude
-  for (size_t k = 0; k < a.size(); ++k) {
-    curvature += static_cast<long double>(k * k) * std::abs(a[k]);
-    size +=
-        (k < aq.size() ? std::abs(aq[k]) : 0.0L) + level * level * (k < ap.size() ? std::abs(ap[k]) : 0.0L);
-  }
-  const long double t_round = 64.0L * a.size() * u * size;
+  // Rounding: every a_k and every term of T(m) is a sum of products |r_i r_j| at most
+  // (sum_j |q_j|)^2 + c^2 (sum_j |p_j|)^2 in total, cancellations included, and the cosine
+  // recurrence adds an error growing with k; t_round bounds both, generously.
+  const long double q1 = derivative_bound(h.Q, 0), p1 = derivative_bound(h.P, 0);
+  const long double size = q1 * q1 + level * level * p1 * p1;
+  const long double terms = static_cast<long double>(a.size() + 1);
+  const long double t_round = 64.0L * terms * terms * u * size;
+  long double curvature = terms * terms * t_round;  // sum k^2 |a_k| bounds |T''|, rounding included
+  for (size_t k = 0; k < a.size(); ++k) curvature += static_cast<long double>(k * k) * std::abs(a[k]);
   // Bound 2, Q and P by Horner (accurate where both nearly vanish and T's coefficients cancel):
   // |Q| <= |Q(m)| + d |Q_theta(m)| + d^2 / 2 sum_j j^2 |q_j|, |P| >= the same with minus signs.
   const long double q2 = derivative_bound(h.Q, 2), p2 = derivative_bound(h.P, 2);
