@@ -85,7 +85,6 @@ class MismatchPropagator {
 /// The mismatched step map of waypoint `waypoint` (one axis), (P + n) x (P + n).
 Eigen::MatrixXd mismatch_step_map(const LiftedSpec& spec, const PlantMismatch& plant, int waypoint = 0);
 
-/// Dimension of the lifted state: axes * (plant states + n + q_filter).
 /// The dcm-model measurement's white sensor noise through one waypoint interval of the sampled
 /// loop: the response of the plant states Y at its end (P rows) to a unit noise on the measured
 /// CoM position (column 2q) and velocity (column 2q + 1) at control sample q, which enters before
@@ -93,6 +92,7 @@ Eigen::MatrixXd mismatch_step_map(const LiftedSpec& spec, const PlantMismatch& p
 /// measurement.
 Eigen::MatrixXd sensor_noise_response(const PlantMismatch& plant, const WaypointInterval& w);
 
+/// Dimension of the lifted state: axes * (plant states + n + q_filter).
 long mismatch_dimension(const PlantMismatch& plant, const WaypointInterval& w, int n, int axes,
                         int q_filter = 0);
 
