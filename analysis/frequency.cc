@@ -228,8 +228,8 @@ GainTest loop_gain_below(const LoopTransfer& h, double c, long max_evaluations) 
   // Bound 2, Q and P by Horner (accurate where both nearly vanish and T's coefficients cancel):
   // |Q| <= |Q(m)| + d |Q_theta(m)| + d^2 / 2 sum_j j^2 |q_j|, |P| >= the same with minus signs.
   const long double q2 = derivative_bound(h.Q, 2), p2 = derivative_bound(h.P, 2);
-  const long double q_round = 8.0L * (h.Q.size() + 1) * u * derivative_bound(h.Q, 0);
-  const long double p_round = 8.0L * (h.P.size() + 1) * u * derivative_bound(h.P, 0);
+  const long double q_round = 8.0L * (h.Q.size() + 1) * u * q1;
+  const long double p_round = 8.0L * (h.P.size() + 1) * u * p1;
   const long double dq_round = 8.0L * (h.Q.size() + 1) * u * derivative_bound(h.Q, 1);
   const long double dp_round = 8.0L * (h.P.size() + 1) * u * derivative_bound(h.P, 1);
   long evaluations = 0;

@@ -255,6 +255,16 @@ SpectrumRoute spectrum_route(const IterationModel& m, SpectrumMethod method, std
 
 namespace {
 
+// The automatic route falls back to the dense route only where the matrix fits and the solve is
+// quick (at most about a minute and a half: kAutoDenseFallbackMaxDimension); else the failure
+// that led there stands, with the explicit route to ask for.
+void require_quick_dense_fallback(long dim, const std::string& failure) {
+  if (!dense_route_fits(dim) || dim > kAutoDenseFallbackMaxDimension) {
+    throw NumericalError(failure + "; the dense route at dimension " + std::to_string(dim) +
+                         " would take minutes: run it explicitly with --method dense");
+  }
+}
+
 // The eigenvalues mu = lambda^n of the mismatched loop, axis by axis (NumericalError when the
 // root finder's validation fails).
 std::vector<Complex> mismatch_polynomial_spectrum(const IterationModel& m) {
@@ -303,11 +313,7 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
                  std::to_string(a.dimension) + " eigenvalues)";
     } catch (const NumericalError& e) {
       if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
-      if (dim > kAutoDenseFallbackMaxDimension) {
-        throw NumericalError(r.reason + "; the Arnoldi iteration failed (" + e.what() +
-                             "); the dense route at dimension " + std::to_string(dim) +
-                             " would take minutes: run it explicitly with --method dense");
-      }
+      require_quick_dense_fallback(dim, r.reason + "; the Arnoldi iteration failed (" + e.what() + ")");
       // auto: the dense route, which fits.
       r.reason += std::string("; the Arnoldi iteration failed (") + e.what() + "), dense";
       route = Route::kDense;
@@ -354,8 +360,8 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
 namespace {
 
 // The automatic route's fallback once a faster route failed with `failure`: matrix-free Arnoldi
-// for a large matrix (unless that is what failed), then the dense route where it fits and takes
-// at most about a minute and a half (kAutoDenseFallbackMaxDimension); else the failure stands.
+// for a large matrix (unless that is what failed), then the dense route where that is quick
+// (require_quick_dense_fallback).
 double fallback_spectral_radius(const IterationModel& m, bool arnoldi_failed, std::string failure) {
   const long dim = iteration_matrix_dimension(m);
   if (!arnoldi_failed && dim >= kArnoldiMinDimension) {
@@ -365,10 +371,7 @@ double fallback_spectral_radius(const IterationModel& m, bool arnoldi_failed, st
       failure += std::string("; the Arnoldi iteration failed (") + e.what() + ")";
     }
   }
-  if (!dense_route_fits(dim) || dim > kAutoDenseFallbackMaxDimension) {
-    throw NumericalError(failure + "; the dense route at dimension " + std::to_string(dim) +
-                         " would take minutes: run it explicitly with --method dense");
-  }
+  require_quick_dense_fallback(dim, failure);
   return spectral_radius(dense_spectrum(m));
 }
 
