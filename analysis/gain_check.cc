@@ -1,7 +1,6 @@
 #include "analysis/gain_check.h"
 
 #include <cmath>
-#include <sstream>
 
 #include "model/defaults.h"
 #include "model/errors.h"
@@ -12,12 +11,7 @@ namespace oilc {
 const std::vector<ParameterSpec>& gain_file_parameters() {
   namespace d = defaults;
   using T = ParameterSpec::Type;
-  auto real = [](std::string key, double def, double lo, double hi, std::string unit, std::string what) {
-    std::ostringstream os;
-    os.precision(12);
-    os << def;
-    return ParameterSpec{std::move(key), T::kReal, os.str(), lo, hi, {}, std::move(unit), std::move(what)};
-  };
+  using parameter_specs::real;
   auto from_simulation = [](const std::string& key) { return simulation_parameter(key); };
   auto interval = [](std::string key, const std::string& of, bool whole) {
     const ParameterSpec& s = simulation_parameter(of);

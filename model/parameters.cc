@@ -27,6 +27,10 @@ std::string num(double v) {
   return os.str();
 }
 
+}  // namespace
+
+namespace parameter_specs {
+
 ParameterSpec real(std::string key, double def, double lo, double hi, std::string unit,
                    std::string description) {
   return {std::move(key), Type::kReal, num(def), lo, hi, {}, std::move(unit), std::move(description)};
@@ -48,8 +52,17 @@ ParameterSpec choice(std::string key, std::vector<std::string> choices, std::str
   std::string def = choices.front();
   return {std::move(key), Type::kChoice, def, 0, 0, std::move(choices), "", std::move(description)};
 }
+ParameterSpec path(std::string key, std::string description) {
+  return {std::move(key), Type::kPath, "", 0, 0, {}, "", std::move(description)};
+}
+ParameterSpec text(std::string key, std::string def, std::string description) {
+  return {std::move(key), Type::kText, std::move(def), 0, 0, {}, "", std::move(description)};
+}
+std::string default_text(double value) { return num(value); }
 
-}  // namespace
+}  // namespace parameter_specs
+
+using namespace parameter_specs;
 
 std::string ParameterSpec::allowed() const {
   switch (type) {
@@ -62,7 +75,9 @@ std::string ParameterSpec::allowed() const {
     case Type::kBoolean:
       return "true | false";
     case Type::kPath:
-      return "a file path (not given: none)";
+      return "a file path";
+    case Type::kText:
+      return "a name";
     case Type::kChoice: {
       std::string s;
       for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
@@ -111,14 +126,9 @@ const std::vector<ParameterSpec>& simulation_parameters() {
               "learned offsets around the waypoint (docs/model.md); 0: off; needs w < T_iter / dt_ILC"),
       real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
            "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
-      {"ilc.prelearn",
-       Type::kPath,
-       "",
-       0,
-       0,
-       {},
-       "",
-       "pre-learned knowledge database (oilc prelearn build): V_l of iteration 0 by (3.11)"},
+      path("ilc.prelearn",
+           "pre-learned knowledge database (oilc prelearn build): V_l of iteration 0 by (3.11); not given: "
+           "none"),
       integer("ilc.prelearn_k", 3, 1, 100000, "k nearest samples of the pre-learning prediction (3.7)"),
       choice("ilc.prelearn_distance", {"standardised", "mahalanobis", "thesis"},
              "distance (3.7): diag(Sigma)^-1, Sigma^-1 shrunk toward its diagonal, or Sigma as printed"),
@@ -245,6 +255,9 @@ void ParameterSet::set(const std::string& key, const std::string& value) {
     case Type::kPath:  // not given means none; a given path must name something
       if (value.empty()) throw InputError(key, "needs a file name (leave the key out for none)");
       break;
+    case Type::kText:
+      if (value.empty()) throw InputError(key, "needs a name");
+      break;
     case Type::kBoolean:
       if (value != "true" && value != "false") {
         throw InputError(key, "must be true or false, got '" + value + "'");
@@ -292,6 +305,11 @@ void ParameterSet::load_yaml(const std::string& path, const std::string& option,
 double ParameterSet::real(const std::string& key) const { return parse_real(key, text(key)); }
 long ParameterSet::integer(const std::string& key) const { return parse_integer(key, text(key)); }
 bool ParameterSet::boolean(const std::string& key) const { return text(key) == "true"; }
+bool ParameterSet::is_default(const std::string& key) const {
+  const ParameterSpec& s = spec(key);
+  if (s.type == Type::kReal || s.type == Type::kInteger) return real(key) == parse_real(key, s.default_value);
+  return text(key) == s.default_value;
+}
 std::optional<std::pair<double, double>> ParameterSet::interval(const std::string& key) const {
   const std::string& v = text(key);
   if (spec(key).type != ParameterSpec::Type::kInterval) throw InputError(key, "is not an interval");

@@ -13,8 +13,8 @@ namespace oilc {
 
 struct ParameterSpec {
   /// kInterval: two numbers [lo, hi] (YAML `[lo, hi]`, --set `lo,hi`), lo <= hi, inside [min, max].
-  /// kPath: a file name, any text ("" = none).
-  enum class Type { kReal, kInteger, kBoolean, kChoice, kInterval, kPath };
+  /// kPath: a file name, any text ("" = none). kText: a name (e.g. a link of a URDF), not empty.
+  enum class Type { kReal, kInteger, kBoolean, kChoice, kInterval, kPath, kText };
   std::string key;
   Type type;
   std::string default_value;
@@ -28,6 +28,22 @@ struct ParameterSpec {
   /// "[lo, hi] unit", "true | false" or "a | b | c".
   std::string allowed() const;
 };
+
+/// Entries of a parameter table (the one way tables are written; the default's text is the
+/// number to 12 significant digits).
+namespace parameter_specs {
+ParameterSpec real(std::string key, double def, double lo, double hi, std::string unit,
+                   std::string description);
+ParameterSpec integer(std::string key, long def, long lo, long hi, std::string description);
+ParameterSpec boolean(std::string key, bool def, std::string description);
+/// The first choice is the default.
+ParameterSpec choice(std::string key, std::vector<std::string> choices, std::string description);
+/// A file name; not given: none (or the meaning the description says).
+ParameterSpec path(std::string key, std::string description);
+ParameterSpec text(std::string key, std::string def, std::string description);
+/// A real default as a table writes it.
+std::string default_text(double value);
+}  // namespace parameter_specs
 
 /// Every key `oilc simulate` accepts, in documentation order.
 const std::vector<ParameterSpec>& simulation_parameters();
@@ -53,6 +69,8 @@ class ParameterSet {
   double real(const std::string& key) const;
   long integer(const std::string& key) const;
   bool boolean(const std::string& key) const;
+  /// The key holds its table's default (not given, or given as the default's text).
+  bool is_default(const std::string& key) const;
   const std::string& text(const std::string& key) const;
   /// An interval key's [lo, hi]; empty when the key was not given (its default is "").
   std::optional<std::pair<double, double>> interval(const std::string& key) const;

@@ -21,15 +21,34 @@ PointMassPlant::PointMassPlant(double model_mass, double b, double gravity, doub
       vrp_height_(vrp_height),
       errors_(errors),
       dist_(disturbances),
-      rng_(seed),
+      external_(disturbances, seed),
       cop_rng_(seed + kCopOffsetSeedOffset) {
   require_positive("robot.mass", model_mass, "kg");
   require_in_range("model.mass_error", errors.mass_error, -0.5, 1.0);
   require_in_range("model.height_error", errors.height_error, -0.5 * vrp_height, vrp_height, "m");
   require_in_range("model.actuation_lag", errors.actuation_lag, 0.0, 1.0, "s");
   require_int_in_range("model.delay_samples", errors.delay_samples, 0, 1000);
-  require_positive("disturbance.impulse_duration", dist_.impulse_duration, "s");
   require_in_range("disturbance.cop_offset_std", dist_.cop_offset_std, 0.0, 0.1, "m");
+}
+
+ExternalForces::ExternalForces(const Disturbances& disturbances, unsigned seed)
+    : dist_(disturbances), rng_(seed) {
+  require_positive("disturbance.impulse_duration", dist_.impulse_duration, "s");
+}
+
+Eigen::Vector2d ExternalForces::at(double t, const Phase& phase) {
+  Eigen::Vector2d external = Eigen::Vector2d::Zero();
+  if (t >= dist_.force_start) external = dist_.force;
+  if (phase.kind == PhaseKind::kDoubleSupport && phase.iteration >= 0 && phase.side != 0 &&
+      phase.transition_index != last_touchdown_phase_ && t + kPhaseTimeTolerance >= phase.t_start) {
+    last_touchdown_phase_ = phase.transition_index;
+    const double impulse = dist_.touchdown_impulse + dist_.touchdown_impulse_std * normal_(rng_);
+    impulse_force_ = impulse / dist_.impulse_duration;
+    impulse_until_ = phase.t_start + dist_.impulse_duration;
+    impulse_direction_ = rotate_planar(phase.heading, {0.0, static_cast<double>(phase.side)});
+  }
+  if (t < impulse_until_) external += impulse_force_ * impulse_direction_;
+  return external;
 }
 
 ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d& commanded,
@@ -75,16 +94,7 @@ ForceBreakdown PointMassPlant::forces(double t, double dt, const Eigen::Vector3d
     delay_head_ = (delay_head_ + 1) % delay_line_.size();
   }
   Eigen::Vector3d external = Eigen::Vector3d::Zero();
-  if (t >= dist_.force_start) external.head<2>() = dist_.force;
-  if (phase.kind == PhaseKind::kDoubleSupport && phase.iteration >= 0 && phase.side != 0 &&
-      phase.transition_index != last_touchdown_phase_ && t + kPhaseTimeTolerance >= phase.t_start) {
-    last_touchdown_phase_ = phase.transition_index;
-    const double impulse = dist_.touchdown_impulse + dist_.touchdown_impulse_std * normal_(rng_);
-    impulse_force_ = impulse / dist_.impulse_duration;
-    impulse_until_ = phase.t_start + dist_.impulse_duration;
-    impulse_direction_ = rotate_planar(phase.heading, {0.0, static_cast<double>(phase.side)});
-  }
-  if (t < impulse_until_) external.head<2>() += impulse_force_ * impulse_direction_;
+  external.head<2>() = external_.at(t, phase);
   return {contact, external, contact + external + true_mass_ * g};
 }
 

@@ -54,6 +54,26 @@ struct ForceBreakdown {
   Eigen::Vector3d total;    /**< contact + external + gravity on the true mass [N] */
 };
 
+/// The external forces of Disturbances on any plant: the constant push from force_start on, and
+/// a lateral force pulse at each touchdown (the start of a DS phase onto a foot), outward of the
+/// landing foot, of impulse touchdown_impulse + touchdown_impulse_std N(0, 1) over
+/// impulse_duration. The pulses draw from the stream seeded with `seed`.
+class ExternalForces {
+ public:
+  ExternalForces(const Disturbances& disturbances, unsigned seed);
+  /// The horizontal external force over the sample starting at t, in the plan phase at t [N].
+  Eigen::Vector2d at(double t, const Phase& phase);
+
+ private:
+  Disturbances dist_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  int last_touchdown_phase_ = -1;
+  double impulse_force_ = 0.0;   // lateral pulse force of the current touchdown [N]
+  double impulse_until_ = -1.0;  // [s]
+  Eigen::Vector2d impulse_direction_ = Eigen::Vector2d::Zero();
+};
+
 class PointMassPlant {
  public:
   PointMassPlant(double model_mass, double b, double gravity, double vrp_height, const ModelErrors& errors,
@@ -78,22 +98,17 @@ class PointMassPlant {
   double model_mass_, true_mass_, b_, gravity_, vrp_height_;
   ModelErrors errors_;
   Disturbances dist_;
-  std::mt19937_64 rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  ExternalForces external_;
   PointMassState state_;
   Eigen::Vector3d lagged_contact_ = Eigen::Vector3d::Zero();
   bool lag_started_ = false;
   bool actuation_at_rest_ = false;
-  std::vector<Eigen::Vector3d> delay_line_;  // realised contact forces of the last K samples
-  size_t delay_head_ = 0;                    // index of the oldest entry
-  int last_touchdown_phase_ = -1;
+  std::vector<Eigen::Vector3d> delay_line_;                // realised contact forces of the last K samples
+  size_t delay_head_ = 0;                                  // index of the oldest entry
   std::mt19937_64 cop_rng_;                                // the random CoP offsets' own stream
   std::normal_distribution<double> cop_normal_{0.0, 1.0};  // its own: a distribution caches draws
-  int last_stance_phase_ = -1;   // transition index of the SS phase cop_sample_ was drawn for
-  double cop_sample_ = 0.0;      // its random lateral CoP offset [m]
-  double impulse_force_ = 0.0;   // lateral pulse force of the current touchdown [N]
-  double impulse_until_ = -1.0;  // [s]
-  Eigen::Vector2d impulse_direction_ = Eigen::Vector2d::Zero();
+  int last_stance_phase_ = -1;  // transition index of the SS phase cop_sample_ was drawn for
+  double cop_sample_ = 0.0;     // its random lateral CoP offset [m]
 };
 
 /// VRP measurement of Section 2.1.4.

@@ -1,5 +1,6 @@
 #include "model/simulator.h"
 
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -147,7 +148,7 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
 
 // Initial state: standing at the start, or the prescribed DCM offset at iteration 0.
 void set_initial_state(const SimulationConfig& cfg, const SimulationOptions& opt, const StepPlan& plan,
-                       const Timing& tm, PointMassPlant& plant, VrpSensor& sensor) {
+                       const Timing& tm, PointMassPlant& plant) {
   const double t0 = static_cast<double>(tm.j_begin) * tm.dt;
   const PlanSample d = plan.evaluate(t0);
   PointMassState s;
@@ -156,7 +157,6 @@ void set_initial_state(const SimulationConfig& cfg, const SimulationOptions& opt
   if (opt.start_at_oilc) xi.head<2>() += opt.initial_dcm_offset;
   s.velocity = (xi - s.com) / cfg.walk.b;  // xi = x + b x_dot (2.1)
   plant.set_state(s);
-  sensor.reset(s);
 }
 
 // The result before the run: one zeroed IterationErrors per recorded iteration.
@@ -175,14 +175,16 @@ SimulationResult empty_result(const SimulationOptions& opt, const Timing& tm) {
 // At the very first waypoint no earlier sample exists: the errors the pre-update reference
 // gives now, from copies of the plant and the sensor (the run itself is not advanced).
 ErrorSample first_waypoint_errors(const SimulationConfig& cfg, const VrpOilcLearner& oilc,
-                                  const DcmController& controller, const PointMassPlant& plant,
+                                  const DcmController& controller, const WalkingPlant& plant,
                                   const VrpSensor& sensor, const PlanSample& desired, const Phase& phase,
                                   const Eigen::Vector3d& xi, double t, double dt) {
-  const PointMassState& st = plant.state();
+  const std::unique_ptr<WalkingPlant> probe = plant.clone();
+  if (!probe)
+    throw InputError("learn_at_first_waypoint", "needs a plant that can be copied (the point mass)");
+  const PointMassState st = plant.estimate();
   const LearnedReference pre = oilc.preview(0);
   const Eigen::Vector3d vc = controller.commanded_vrp(pre.vrp, pre.dcm, xi);
-  PointMassPlant probe = plant;
-  const ForceBreakdown f = probe.forces(t, dt, controller.commanded_force(cfg.mass, st.com, vc), phase);
+  const ForceBreakdown f = probe->advance(t, dt, controller.commanded_force(cfg.mass, st.com, vc), phase);
   VrpSensor probe_sensor = sensor;
   const Eigen::Vector3d vm = probe_sensor.measure(st, f, plant.true_mass());
   ErrorSample e;
@@ -204,16 +206,17 @@ void accumulate_errors(IterationErrors& e, const Eigen::Vector2d& em, const Eige
   e.e_true += w * e_true.norm();
 }
 
-// After the run: its length, the final DCM offset and (stopped runs) the learned deviations of
-// the next iteration.
+// After the run (ended at tick j_stop): its length, the final DCM offset and (stopped runs) the
+// learned deviations of the next iteration.
 void finish_result(SimulationResult& out, const SimulationOptions& opt, const StepPlan& plan,
-                   const Timing& tm, const PointMassPlant& plant, const VrpOilcLearner* oilc, double b) {
-  out.ticks = tm.j_end - tm.j_begin;
+                   const Timing& tm, long j_stop, const WalkingPlant& plant, const VrpOilcLearner* oilc,
+                   double b) {
+  out.ticks = j_stop - tm.j_begin;
   out.simulated_time = static_cast<double>(out.ticks) * tm.dt;
-  const PointMassState& st = plant.state();
-  const PlanSample d = plan.evaluate(static_cast<double>(tm.j_end) * tm.dt);
+  const PointMassState st = plant.estimate();
+  const PlanSample d = plan.evaluate(static_cast<double>(j_stop) * tm.dt);
   out.final_dcm_offset = (st.com + b * st.velocity - d.dcm).head<2>();
-  if (oilc && opt.stop_after_iterations >= 0) {
+  if (oilc && opt.stop_after_iterations >= 0 && !out.fall) {
     const long first = static_cast<long>(opt.stop_after_iterations) * tm.n;
     out.final_deviations.resize(static_cast<size_t>(tm.n));
     for (int m = 0; m < tm.n; ++m) out.final_deviations[static_cast<size_t>(m)] = oilc->deviation(first + m);
@@ -222,9 +225,27 @@ void finish_result(SimulationResult& out, const SimulationOptions& opt, const St
     for (int j = 0; j < w; ++j)
       out.final_history[static_cast<size_t>(j)] = oilc->history_deviation(first - w + j);
   }
+  if (out.fall) {
+    // Only the iterations the plant completed before it fell.
+    const long done = std::max(0L, (j_stop - tm.j_oilc) / tm.ticks_per_iteration);
+    if (static_cast<long>(out.iterations.size()) > done) out.iterations.resize(static_cast<size_t>(done));
+  }
 }
 
 }  // namespace
+
+Plant point_mass_plant(const SimulationConfig& defaults) {
+  return {PlantKind::kPointMass, defaults,
+          [](const SimulationConfig& c, const SimulationOptions& o) { return simulate(c, o); }};
+}
+
+const char* plant_name(PlantKind kind) { return kind == PlantKind::kPointMass ? "point-mass" : "humanoid"; }
+
+PlantKind parse_plant(const std::string& option, const std::string& text) {
+  for (PlantKind k : {PlantKind::kPointMass, PlantKind::kHumanoid})
+    if (text == plant_name(k)) return k;
+  throw InputError(option, "must be point-mass | humanoid, got '" + text + "'");
+}
 
 int waypoints_per_iteration(const SimulationConfig& c) {
   StepPlan plan(c.walk);
@@ -237,18 +258,27 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   validate(cfg);
   const StepPlan plan(cfg.walk);
   const Timing tm = simulation_timing(cfg, opt, plan);
+  PointMassPlant point_mass(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(), cfg.model_errors,
+                            cfg.disturbances, cfg.seed);
+  if (opt.actuation_at_rest) point_mass.start_actuation_at_rest();
+  set_initial_state(cfg, opt, plan, tm, point_mass);
+  PointMassWalkingPlant plant(std::move(point_mass));
+  return run_closed_loop(cfg, opt, plan, plant);
+}
+
+SimulationResult run_closed_loop(const SimulationConfig& cfg, const SimulationOptions& opt,
+                                 const StepPlan& plan, WalkingPlant& plant) {
+  validate(cfg);
+  const Timing tm = simulation_timing(cfg, opt, plan);
   const double dt = tm.dt;
 
   const DcmController controller{cfg.walk.b, cfg.kxi};
-  PointMassPlant plant(cfg.mass, cfg.walk.b, cfg.walk.gravity, plan.vrp_height(), cfg.model_errors,
-                       cfg.disturbances, cfg.seed);
-  if (opt.actuation_at_rest) plant.start_actuation_at_rest();
   VrpSensor sensor(cfg.measurement, cfg.mass, cfg.walk.b, cfg.walk.gravity, dt, cfg.seed + kSensorSeedOffset);
+  sensor.reset(plant.estimate());
   std::mt19937_64 error_rng(cfg.seed + kErrorNoiseSeedOffset);
   std::normal_distribution<double> error_noise(0.0, std::max(cfg.disturbances.error_noise, 1e-300));
   const Learners learners = make_learner(cfg, opt, plan, tm);
   const VrpOilcLearner* oilc = learners.oilc.get();
-  set_initial_state(cfg, opt, plan, tm, plant, sensor);
   SimulationResult out = empty_result(opt, tm);
 
   ErrorSample last;
@@ -257,10 +287,12 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
   const double b = cfg.walk.b;
   const long total_ticks = tm.j_end - tm.j_begin;
   const long progress_ticks = std::max(1L, opt.progress_ticks);
-  for (long j = tm.j_begin; j < tm.j_end; ++j) {
+  const auto wall_start = std::chrono::steady_clock::now();
+  long j = tm.j_begin;
+  for (; j < tm.j_end; ++j) {
     if (opt.progress && (j - tm.j_begin) % progress_ticks == 0) opt.progress(j - tm.j_begin, total_ticks);
     const double t = static_cast<double>(j) * dt;
-    const PointMassState& st = plant.state();
+    const PointMassState st = plant.estimate();
     const Eigen::Vector3d xi = st.com + b * st.velocity;
     while (phase_index + 1 < plan.phases().size() &&
            t + kPhaseTimeTolerance >= plan.phases()[phase_index + 1].t_start) {
@@ -287,9 +319,13 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     }
     const ErrorSample used = last;  // what the learner saw at this tick
     const Eigen::Vector3d v_c = controller.commanded_vrp(ref.vrp, ref.dcm, xi);
+    // The VRP of the true total force is taken about the true CoM (the point mass: the same).
+    const Eigen::Vector3d true_com = plant.true_com();
     const ForceBreakdown forces =
-        plant.forces(t, dt, controller.commanded_force(cfg.mass, st.com, v_c), phase);
-    const Eigen::Vector3d v_m = sensor.measure(st, forces, plant.true_mass());
+        plant.advance(t, dt, controller.commanded_force(cfg.mass, st.com, v_c), phase);
+    const PointMassState sensed =
+        cfg.measurement.kind == MeasurementKind::kIdeal ? PointMassState{true_com, st.velocity} : st;
+    const Eigen::Vector3d v_m = sensor.measure(sensed, forces, plant.true_mass());
     last.measured = (desired.vrp - v_m).head<2>();
     last.commanded = (desired.vrp - v_c).head<2>();
     out.max_dcm_error = std::max(out.max_dcm_error, (xi - ref.dcm).norm());
@@ -297,7 +333,7 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     if (lt >= 0) {
       const long i = lt / tm.ticks_per_iteration;
       if (i < tm.iterations) {
-        const Eigen::Vector3d v_true = st.com - b * b * forces.total / plant.true_mass();
+        const Eigen::Vector3d v_true = true_com - b * b * forces.total / plant.true_mass();
         accumulate_errors(
             out.iterations[static_cast<size_t>(i)], frame.to_local(phase.heading, last.measured),
             frame.to_local(phase.heading, last.commanded), (desired.vrp - v_true).head<2>(), dt / tm.t_iter);
@@ -311,14 +347,19 @@ SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& 
     if (opt.record_trajectory && (j - tm.j_begin) % std::max(1, opt.trajectory_decimation) == 0) {
       out.trajectory.push_back({t, desired.vrp, ref.vrp, v_c, v_m, desired.dcm, ref.dcm, xi, st.com});
     }
-    plant.integrate(forces.total, dt);
-    if (!std::isfinite(plant.state().com.squaredNorm()) ||
-        !std::isfinite(plant.state().velocity.squaredNorm())) {
+    const PointMassState next = plant.estimate();
+    if (!std::isfinite(next.com.squaredNorm()) || !std::isfinite(next.velocity.squaredNorm())) {
       throw NumericalError("simulation diverged to a non-finite state at t = " + std::to_string(t) + " s");
     }
+    if ((out.fall = plant.fall())) {
+      ++j;  // the sample that ended in the fall was simulated
+      break;
+    }
   }
-  if (opt.progress) opt.progress(total_ticks, total_ticks);
-  finish_result(out, opt, plan, tm, plant, oilc, b);
+  if (opt.progress) opt.progress(out.fall ? j - tm.j_begin : total_ticks, total_ticks);
+  finish_result(out, opt, plan, tm, j, plant, oilc, b);
+  out.robot_mass = plant.true_mass();
+  out.wall_time = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   return out;
 }
 

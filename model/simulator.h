@@ -10,6 +10,7 @@
 #include "model/learner.h"
 #include "model/plant.h"
 #include "model/step_plan.h"
+#include "model/walking_plant.h"
 
 namespace oilc {
 
@@ -99,10 +100,37 @@ struct SimulationResult {
   /// reads in the next iteration (the lifted state's history, docs/lifted-model.md) [m].
   std::vector<Eigen::Vector2d> final_history;
   double max_dcm_error = 0.0; /**< max |xi - xi_ref| over the run [m] */
+  /// The plant fell: the run ended then, and `iterations` holds the iterations completed before.
+  std::optional<Fall> fall;
+  double robot_mass = 0.0; /**< the simulated robot's total mass [kg] */
+  double wall_time = 0.0;  /**< seconds the closed loop took on this machine [s] */
 };
 
-/// Validates the configuration (InputError naming the key) and runs it.
+/// Validates the configuration (InputError naming the key) and runs it on the point mass.
 SimulationResult simulate(const SimulationConfig& config, const SimulationOptions& options = {});
+
+/// The closed loop of simulate() on any plant, from the plant's present state at the first
+/// simulated tick (the caller puts it there): step plan -> learner -> DCM controller (3.3) ->
+/// commanded force (2.5) with the model mass config.mass -> plant -> VRP measurement -> learner.
+/// The loop ends early when the plant reports a fall. Options that look one sample ahead
+/// (learn_at_first_waypoint) need a plant that can be copied (InputError otherwise).
+SimulationResult run_closed_loop(const SimulationConfig& config, const SimulationOptions& options,
+                                 const StepPlan& plan, WalkingPlant& plant);
+
+/// Runs a walk on some plant.
+using PlantRunner = std::function<SimulationResult(const SimulationConfig&, const SimulationOptions&)>;
+
+/// A plant as the layers above the model see it (the humanoid's library stays out of them): its
+/// kind, its default configuration (the defaults of its keys, e.g. the humanoid's model.b) and
+/// how to run a walk on it.
+struct Plant {
+  PlantKind kind = PlantKind::kPointMass;
+  SimulationConfig defaults;
+  PlantRunner run;
+};
+
+/// The point mass as a Plant (simulate()), with `defaults` as its configuration.
+Plant point_mass_plant(const SimulationConfig& defaults = {});
 
 /// n = T_iter / dt_ILC, checked to be an integer (InputError otherwise).
 int waypoints_per_iteration(const SimulationConfig& config);

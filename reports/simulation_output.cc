@@ -1,6 +1,9 @@
 #include "reports/simulation_output.h"
 
+#include <cstdio>
 #include <iomanip>
+
+#include "io/atomic_file.h"
 
 #include "oilc_version.h"
 
@@ -21,6 +24,7 @@ nlohmann::json parameters_json(const ParameterSet& p) {
         break;
       case ParameterSpec::Type::kChoice:
       case ParameterSpec::Type::kPath:
+      case ParameterSpec::Type::kText:
         j[s.key] = p.text(s.key);
         break;
       case ParameterSpec::Type::kInterval: {
@@ -33,11 +37,18 @@ nlohmann::json parameters_json(const ParameterSet& p) {
   return j;
 }
 
-nlohmann::json simulation_json(const ParameterSet& p, const SimulationResult& r) {
+nlohmann::json simulation_json(const ParameterSet& p, const SimulationResult& r, PlantKind plant) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
+  j["plant"] = plant_name(plant);
   j["parameters"] = parameters_json(p);
-  j["units"] = {{"e_m", "m"}, {"e_c", "m"}, {"t", "s"}};
+  j["units"] = {{"e_m", "m"}, {"e_c", "m"}, {"t", "s"}, {"robot_mass", "kg"}, {"wall_time", "s"}};
+  j["robot_mass"] = r.robot_mass;
+  j["fell"] = r.fall.has_value();
+  j["fall"] =
+      r.fall ? nlohmann::json{{"time", r.fall->time}, {"cause", r.fall->cause}} : nlohmann::json(nullptr);
+  j["wall_time"] = r.wall_time;
+  j["real_time_factor"] = r.wall_time > 0.0 ? r.simulated_time / r.wall_time : 0.0;
   j["waypoints_per_iteration"] = r.waypoints_per_iteration;
   j["simulated_time"] = r.simulated_time;
   j["ticks"] = r.ticks;
@@ -73,13 +84,42 @@ void write_trajectory_csv(std::ostream& out, const SimulationResult& r) {
   }
 }
 
-void print_simulation_summary(std::ostream& out, const ParameterSet& p, const SimulationResult& r) {
-  out << "oilc simulate: " << p.text("ilc.learner") << (p.boolean("ilc.enabled") ? "" : " (disabled)")
-      << ", mode " << p.text("ilc.mode") << ", measurement " << p.text("measurement") << ", k_f SS/DS "
-      << p.real("ilc.kf_ss") << "/" << p.real("ilc.kf_ds") << ", k_l sa/la " << p.real("ilc.kl_sagittal")
-      << "/" << p.real("ilc.kl_lateral") << "\n";
+void write_iteration_errors_csv(const std::string& path,
+                                const std::vector<std::pair<std::string, SimulationResult>>& runs) {
+  write_file_atomically(path, [&](std::ostream& os) {
+    os << "run,iteration,e_m,e_c,e_true\n";
+    char buf[256];
+    for (const auto& [label, r] : runs) {
+      for (const auto& e : r.iterations) {
+        std::snprintf(buf, sizeof buf, "%s,%d,%.10g,%.10g,%.10g\n", label.c_str(), e.index, e.e_m, e.e_c,
+                      e.e_true);
+        os << buf;
+      }
+    }
+  });
+}
+
+double mean_of_last_iterations(const SimulationResult& r, int k, bool true_error) {
+  double s = 0.0;
+  for (int i = static_cast<int>(r.iterations.size()) - k; i < static_cast<int>(r.iterations.size()); ++i) {
+    s += true_error ? r.iterations[static_cast<size_t>(i)].e_true : r.iterations[static_cast<size_t>(i)].e_m;
+  }
+  return s / k;
+}
+
+void print_simulation_summary(std::ostream& out, const ParameterSet& p, const SimulationResult& r,
+                              PlantKind plant) {
+  out << "oilc simulate (" << plant_name(plant) << ", " << r.robot_mass << " kg): " << p.text("ilc.learner")
+      << (p.boolean("ilc.enabled") ? "" : " (disabled)") << ", mode " << p.text("ilc.mode")
+      << ", measurement " << p.text("measurement") << ", k_f SS/DS " << p.real("ilc.kf_ss") << "/"
+      << p.real("ilc.kf_ds") << ", k_l sa/la " << p.real("ilc.kl_sagittal") << "/" << p.real("ilc.kl_lateral")
+      << "\n";
   out << "  " << r.iterations.size() << " iterations of " << r.waypoints_per_iteration << " waypoints, "
       << std::fixed << std::setprecision(3) << r.simulated_time << " s simulated\n";
+  if (r.fall) {
+    out << "  FELL at t = " << std::setprecision(3) << r.fall->time << " s: " << r.fall->cause
+        << " (the iterations completed before are listed)\n";
+  }
   out << "  iteration   e_m [mm]   e_c [mm]   e_m lateral [mm]\n";
   for (const auto& e : r.iterations) {
     out << "  " << std::setw(9) << e.index << std::setw(11) << std::setprecision(3) << 1e3 * e.e_m
