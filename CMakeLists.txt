@@ -29,6 +29,7 @@ find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf CONFIG)  # the humanoid plant
 find_library(UMFPACK_LIBRARY NAMES umfpack REQUIRED)
 find_path(UMFPACK_INCLUDE_DIR NAMES umfpack.h PATH_SUFFIXES suitesparse REQUIRED)
 
@@ -37,6 +38,7 @@ configure_file(${CMAKE_SOURCE_DIR}/model/version.h.in ${CMAKE_BINARY_DIR}/genera
 include_directories(${CMAKE_SOURCE_DIR})
 
 add_subdirectory(model)
+add_subdirectory(humanoid)
 add_subdirectory(analysis)
 add_subdirectory(io)
 add_subdirectory(sweeps)
@@ -45,7 +47,7 @@ add_subdirectory(bench)
 
 # Everything the front end, the benchmarks and the tests link against.
 add_library(oilc_all INTERFACE)
-target_link_libraries(oilc_all INTERFACE oilc_model oilc_analysis oilc_io oilc_sweeps oilc_reports oilc_bench)
+target_link_libraries(oilc_all INTERFACE oilc_model oilc_humanoid oilc_analysis oilc_io oilc_sweeps oilc_reports oilc_bench)
 
 add_subdirectory(cli)
 add_subdirectory(python)

@@ -23,6 +23,8 @@
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/iteration_model.h"
 #include "analysis/robustness.h"
+#include "humanoid/humanoid_config.h"
+#include "humanoid/humanoid_simulation.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/threads.h"
@@ -57,6 +59,36 @@ nlohmann::json bench_simulation(std::ostream& out) {
   return {{"simulated_seconds", simulated},
           {"real_time_factor_median", rates[1]},
           {"real_time_factor_best", rates[2]}};
+}
+
+// The humanoid (docs/humanoid.md): Atlas walking at 1 kHz, per contact geometry of the soles.
+nlohmann::json bench_humanoid(std::ostream& out, bool quick) {
+  nlohmann::json rows = nlohmann::json::array();
+  const std::vector<std::string> shapes =
+      quick ? std::vector<std::string>{"box"} : std::vector<std::string>{"box", "points", "mesh"};
+  out << "humanoid: Atlas in DART at 1 kHz, one walking iteration (T_SS 0.9 s, T_DS 0.3 s) with learning, "
+         "one core\n";
+  for (const std::string& shape : shapes) {
+    ParameterSet p(humanoid::humanoid_parameters());
+    p.set("humanoid.sole", shape);
+    p.set("walk.iterations", "1");
+    p.set("measurement", "force-sensor");
+    const humanoid::HumanoidRun run =
+        humanoid::simulate_humanoid(to_simulation_config(p), humanoid::to_humanoid_settings(p));
+    const double rtf = run.real_time_factor();
+    out << "  soles " << std::setw(6) << shape << ": " << std::fixed << std::setprecision(2) << rtf
+        << " x real time (" << std::setprecision(0) << 1e6 * run.controller_time_per_sample
+        << " us controller + " << 1e6 * run.world_time_per_sample << " us DART per sample)"
+        << (run.simulation.fall ? ", fell" : "") << "\n";
+    out.unsetf(std::ios::fixed);
+    rows.push_back({{"sole", shape},
+                    {"simulated_seconds", run.simulation.simulated_time},
+                    {"real_time_factor", rtf},
+                    {"controller_seconds_per_sample", run.controller_time_per_sample},
+                    {"dart_seconds_per_sample", run.world_time_per_sample},
+                    {"fell", run.simulation.fall.has_value()}});
+  }
+  return rows;
 }
 
 nlohmann::json bench_routes(std::ostream& out, int configs) {
@@ -398,6 +430,7 @@ nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   nlohmann::json j;
   j["machine"] = {{"hardware_threads", std::thread::hardware_concurrency()}};
   j["simulation"] = bench_simulation(out);
+  j["humanoid"] = bench_humanoid(out, o.quick);
   j["routes"] = bench_routes(out, o.quick ? 10 : 40);
   j["figure_3_7"] = bench_figure37(out);
   j["map"] = bench_map(out, o.quick ? 200 : 1000);

@@ -16,6 +16,8 @@ PACKAGES=(
   libyaml-cpp-dev          # YAML configuration files
   libtbb-dev               # parallel sweeps
   libspectra-dev           # Arnoldi eigenvalues of large lifted systems
+  libdart-dev libdart-utils-urdf-dev   # the humanoid plant: multi-body dynamics, contacts, URDF
+  dart-doc                 # DART's data: the Atlas robot (atlas_v3_no_head.urdf) and its ground
   pybind11-dev python3-pybind11 python3-pytest   # the Python module and its tests
   python3-scipy            # independent cross-checks in the Python tests
   clang-format             # the style check of .ci/run (scripts/format.sh --check)

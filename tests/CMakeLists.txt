@@ -26,6 +26,13 @@ oilc_test(cli_test cli_test.cc LIBS oilc_bench)
 target_compile_definitions(cli_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_test oilc)
 oilc_test(sweeps_test sweeps_test.cc LIBS oilc_sweeps)
+# The humanoid (docs/humanoid.md): the solver, the foot schedule, the mass table, the robot's
+# loading and its keys everywhere; its walks in DART in the Release suite only (DART itself is
+# not instrumented, and under the sanitizers one walk of our controller takes minutes).
+oilc_test(humanoid_test humanoid_test.cc LIBS oilc_humanoid)
+if(NOT OILC_SANITIZE)
+  oilc_test(humanoid_walk_test humanoid_walk_test.cc LIBS oilc_humanoid)
+endif()
 
 # The main job end to end: data from oilc report, figures and index.html from the Python script.
 # The Release suite only: under the sanitizers it took 11 of the CI's 48 minutes, and what it
