@@ -16,7 +16,8 @@ add_library(oilc_analysis
   log_fit.cc
   noise.cc
   transient_metrics.cc
-  frequency.cc)
+  frequency.cc
+  learning_rate.cc)
 target_include_directories(oilc_analysis PUBLIC ${UMFPACK_INCLUDE_DIR})
 target_link_libraries(oilc_analysis PUBLIC oilc_model Eigen3::Eigen ${UMFPACK_LIBRARY} PRIVATE ${NLOPT_LIBRARIES} Ceres::ceres TBB::tbb)
 # Plain complex products and quotients (no C99 Annex G inf/nan recovery) in the root finder's

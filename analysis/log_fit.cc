@@ -436,4 +436,46 @@ UncertaintyBox uncertainty_from_fit(const PlantFit& f, double sigmas) {
   return box;
 }
 
+MeasuredForceScale measured_force_scale(const DcmLog& log, const PlantFit& fit, double from, double to) {
+  if (!log.has_vrp)
+    throw InputError("--log", "'" + log.source + "' has no measured VRP (v_m) to read the force scale from");
+  const size_t count = log.samples.size();
+  // The realised force per unit model mass of every sample, times b^2, with the fit's lag and delay.
+  std::vector<Eigen::Vector2d> lagged(count);
+  const double a = fit.lag_coefficient;
+  for (size_t k = 0; k < count; ++k) {
+    const Eigen::Vector2d f = log.samples[k].x - log.samples[k].v_c;
+    lagged[k] = k == 0 ? f : Eigen::Vector2d(a * lagged[k - 1] + (1.0 - a) * f);
+  }
+  // Least squares of y = s l + c_axis over the window (an offset per axis: the disturbance).
+  double sll = 0, sly = 0, sl[2] = {0, 0}, sy[2] = {0, 0}, m = 0, syy = 0;
+  for (size_t k = 0; k < count; ++k) {
+    const LogSample& q = log.samples[k];
+    if (q.t < from || q.t > to) continue;
+    const long j = static_cast<long>(k) - fit.delay_samples;
+    const Eigen::Vector2d l = lagged[static_cast<size_t>(std::max(0L, j))];
+    const Eigen::Vector2d y = q.x - q.v_m;
+    for (int i = 0; i < 2; ++i) {
+      sll += l[i] * l[i];
+      sly += l[i] * y[i];
+      syy += y[i] * y[i];
+      sl[i] += l[i];
+      sy[i] += y[i];
+    }
+    m += 1.0;
+  }
+  if (m < 10) throw InputError("--from/--to", "fewer than 10 samples of the log in the window");
+  // With an offset per axis: centre each axis.
+  const double lc = sll - (sl[0] * sl[0] + sl[1] * sl[1]) / m;
+  const double yc = sly - (sl[0] * sy[0] + sl[1] * sy[1]) / m;
+  const double ycc = syy - (sy[0] * sy[0] + sy[1] * sy[1]) / m;
+  if (!(lc > 0.0))
+    throw InputError("--log", "'" + log.source + "' has no horizontal force to read a scale from");
+  MeasuredForceScale out;
+  out.scale = yc / lc;
+  const double residual = std::max(0.0, ycc - out.scale * yc);
+  out.scale_std = std::sqrt(residual / std::max(1.0, 2.0 * m - 3.0) / lc);
+  return out;
+}
+
 }  // namespace oilc

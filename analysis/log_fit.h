@@ -22,10 +22,11 @@
 namespace oilc {
 
 struct LogSample {
-  double t;                                    /**< [s] */
-  Eigen::Vector2d v_c;                         /**< commanded VRP, x and y [m] */
-  Eigen::Vector2d xi;                          /**< measured DCM, x and y [m] */
-  Eigen::Vector2d x = Eigen::Vector2d::Zero(); /**< CoM, x and y [m] (if the log has it) */
+  double t;                                      /**< [s] */
+  Eigen::Vector2d v_c;                           /**< commanded VRP, x and y [m] */
+  Eigen::Vector2d xi;                            /**< measured DCM, x and y [m] */
+  Eigen::Vector2d x = Eigen::Vector2d::Zero();   /**< CoM, x and y [m] (if the log has it) */
+  Eigen::Vector2d v_m = Eigen::Vector2d::Zero(); /**< measured VRP, x and y [m] (if the log has it) */
   long row = 0; /**< line of the file (the header is line 1); 0 if not from a file */
 };
 
@@ -33,6 +34,7 @@ struct DcmLog {
   std::string source; /**< the file, for messages */
   std::vector<LogSample> samples;
   bool has_com = false; /**< columns x_x and x_y present */
+  bool has_vrp = false; /**< the measured VRP v_m present */
 };
 
 /// Reads the columns t, v_c_x, v_c_y, xi_x, xi_y and, if present, x_x, x_y of a CSV with a header
@@ -119,5 +121,20 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
 /// becomes a mass_error range (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are
 /// one force scale to the learning. The delay is the fitted integer, [K, K].
 UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = 3.0);
+
+/// The force scale the learner's VRP measurement sees (docs/validation.md): with the plant fit's
+/// lag and delay, the realised force per unit model mass l_k (as in fit_plant_model), the scale s
+/// of the least-squares fit x - v_m = s l + const (both axes, the samples of the fit's window).
+/// kappa scales the CoM's acceleration, x_dd = kappa l / b^2; s is what the measurement reports:
+/// the VRP of the total force (ideal) and of the CoM's motion (dcm-model) see s = kappa, a
+/// force sensor (2.16) sees the contact force the robot realises, s = h, the force scale
+/// (1 + height_error / dz) of the mismatch model, while a mass error changes kappa alone. So
+/// with a force-sensor log, kappa = h / (1 + mass_error) splits into both. InputError naming
+/// `--log` if the log has no measured VRP.
+struct MeasuredForceScale {
+  double scale = 1.0;     /**< s [-] */
+  double scale_std = 0.0; /**< its standard error [-] */
+};
+MeasuredForceScale measured_force_scale(const DcmLog& log, const PlantFit& fit, double from, double to);
 
 }  // namespace oilc

@@ -211,19 +211,20 @@ WorkEstimate locus_cost(const LocusSpec& s, bool output) {
   return e;
 }
 
-WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt) {
+WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt, PlantKind plant) {
   const WalkParameters& w = c.walk;
   const double seconds =
       w.start_transfer + w.iterations * 2.0 * (w.single_support + w.double_support) + w.stand_hold;
   const double steps = seconds / c.dt_s;
   const double samples = opt.record_trajectory ? steps / opt.trajectory_decimation : 0.0;
   WorkEstimate e;
-  e.flops = steps * kFlopsPerSimulationStep;
+  e.flops = steps * (plant == PlantKind::kHumanoid ? kFlopsPerHumanoidStep : kFlopsPerSimulationStep);
   e.memory_bytes = 250.0 * samples;
   e.output_bytes = 310.0 * samples;
   std::ostringstream os;
   os.precision(3);
-  os << steps << " control steps of " << c.dt_s << " s";
+  os << steps << " control steps of " << c.dt_s << " s"
+     << (plant == PlantKind::kHumanoid ? " on the humanoid" : "");
   e.route = os.str();
   return e;
 }

@@ -106,9 +106,13 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr
 
 /// Each control step of sim.dt costs about kFlopsPerSimulationStep; a recorded sample is held
 /// as about 250 bytes and written as a CSV row of about 310.
-WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt);
+WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt,
+                             PlantKind plant = PlantKind::kPointMass);
 /// 0.15 s for the 240 000 steps of `oilc simulate --set walk.iterations=100` on the machine
 /// this was written on.
 inline constexpr double kFlopsPerSimulationStep = 1e3;
+/// The humanoid (Atlas): its whole-body controller and DART's step per control sample, about
+/// 0.3 ms per sample on the 2-core machine this was written on (`oilc bench`, docs/benchmarks.md).
+inline constexpr double kFlopsPerHumanoidStep = 3e5;
 
 }  // namespace oilc

@@ -26,6 +26,7 @@ oilc_test(cli_test cli_test.cc LIBS oilc_bench)
 target_compile_definitions(cli_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(cli_test oilc)
 oilc_test(sweeps_test sweeps_test.cc LIBS oilc_sweeps)
+oilc_test(learning_rate_test learning_rate_test.cc LIBS oilc_analysis)
 # The humanoid (docs/humanoid.md): the solver, the foot schedule, the mass table, the robot's
 # loading and its keys everywhere; its walks in DART in the Release suite only (DART itself is
 # not instrumented, and under the sanitizers one walk of our controller takes minutes).

@@ -1,0 +1,159 @@
+#include "sweeps/validation.h"
+
+#include <cmath>
+#include <limits>
+
+#include "analysis/gain_check.h"
+#include "model/errors.h"
+#include "model/limits.h"
+
+namespace oilc {
+namespace {
+
+// The gains file's keys and the simulator's keys that mean the same quantity.
+struct KeyPair {
+  const char* gains;
+  const char* simulation;
+};
+constexpr KeyPair kSameQuantity[] = {
+    {"walking.t_ss", "walk.t_ss"},
+    {"walking.t_ds", "walk.t_ds"},
+    {"walking.dt_ilc", "ilc.dt"},
+    {"model.b", "model.b"},
+    {"model.kxi", "controller.kxi"},
+    {"learning.kf_ss", "ilc.kf_ss"},
+    {"learning.kf_ds", "ilc.kf_ds"},
+    {"learning.kl_sagittal", "ilc.kl_sagittal"},
+    {"learning.kl_lateral", "ilc.kl_lateral"},
+    {"learning.mode", "ilc.mode"},
+    {"learning.turn_angle", "walk.turn_angle"},
+    {"learning.q_filter", "ilc.q_filter"},
+    {"measurement", "measurement"},
+    {"measurement.lowpass_cutoff", "measurement.lowpass_cutoff"},
+};
+constexpr const char* kPlantErrors[] = {"model.mass_error", "model.height_error", "model.actuation_lag",
+                                        "model.delay_samples"};
+
+DcmLog log_of(const SimulationResult& run, double until) {
+  DcmLog log;
+  log.source = "the walk's log";
+  log.has_com = true;
+  log.has_vrp = true;
+  for (const TrajectoryRow& r : run.trajectory) {
+    if (r.t > until + 1e-9) break;
+    LogSample s;
+    s.t = r.t;
+    s.v_c = r.v_c.head<2>();
+    s.xi = r.xi.head<2>();
+    s.x = r.x.head<2>();
+    s.v_m = r.v_m.head<2>();
+    log.samples.push_back(s);
+  }
+  return log;
+}
+
+// One axis of `m`: both gains set to that axis's, no plane.
+IterationModel axis_model(IterationModel m, bool sagittal) {
+  const double kl = sagittal ? m.kl_sagittal : m.kl_lateral;
+  m.kl_sagittal = m.kl_lateral = kl;
+  m.planar = false;
+  return m;
+}
+
+AxisRadii radii(const IterationModel& m) {
+  return {spectral_radius_of(axis_model(m, true)), spectral_radius_of(axis_model(m, false))};
+}
+
+}  // namespace
+
+void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulation, bool with_plant_errors) {
+  for (const KeyPair& k : kSameQuantity) simulation.set(k.simulation, gains.text(k.gains));
+  for (const char* key : kPlantErrors) {
+    if (with_plant_errors) {
+      simulation.set(key, gains.text(key));
+    } else if (!gains.is_default(key)) {
+      throw InputError(key, "the plant has its own errors: a gains file for it keeps this at 0");
+    }
+  }
+  const double dt = gains.real("control.sample_time");
+  if (dt > 0.0) simulation.set("sim.dt", gains.text("control.sample_time"));
+}
+
+void validate(const ValidationSpec& s) {
+  require_int_in_range("--iterations", s.iterations, 5, limits::kMaxWalkIterations);
+  require_int_in_range("--log-iterations", s.log_iterations, 1, s.iterations);
+  require_in_range("--sigmas", s.sigmas, 0.0, 100.0);
+  require_int_in_range("--max-delay", s.max_delay, 0, simulation_parameter("model.delay_samples").max);
+  validate(s.robust);
+}
+
+ValidationResult run_validation(const ParameterSet& gains, const SimulationConfig& config,
+                                const PlantRunner& plant, const ValidationSpec& spec) {
+  validate(spec);
+  if (gains.real("learning.turn_angle") != 0.0) {
+    throw InputError("learning.turn_angle", "validate measures the rate on a straight walk: it must be 0");
+  }
+  const IterationModel file_model = gain_file_model(gains);
+  ValidationResult out;
+  IterationModel nominal = file_model;
+  nominal.plant = PlantMismatch{};
+  out.nominal = radii(nominal);
+
+  SimulationConfig walk = config;
+  walk.walk.iterations = spec.iterations;
+  walk.ilc_enabled = true;
+  SimulationOptions opt;
+  opt.record_waypoints = true;
+  opt.record_trajectory = true;
+  opt.progress = spec.progress;
+  SimulationResult run = plant(walk, opt);
+  const StepPlan plan(walk.walk);
+  out.log_end = plan.oilc_start() + spec.log_iterations * plan.iteration_duration();
+  const int completed = static_cast<int>(run.waypoints.size()) / std::max(1, run.waypoints_per_iteration);
+  if (!run.fall || completed >= 4) out.measured = measure_learning_rate(run);
+  if (!run.fall || (run.fall->time > out.log_end)) {
+    PlantFitOptions po;
+    po.b = walk.walk.b;
+    po.to = out.log_end;
+    po.max_delay = spec.max_delay;
+    const DcmLog log = log_of(run, out.log_end);
+    out.fit = fit_plant_model(log, po);
+    out.box = uncertainty_from_fit(out.fit, spec.sigmas);
+    IterationModel sampled = file_model;
+    sampled.plant = PlantMismatch{};
+    sampled.plant.mass_error = out.fit.mass_error_equivalent();
+    if (walk.measurement.kind == MeasurementKind::kForceSensor) {
+      // The force sensors see the contact force the robot realises: kappa splits into that force
+      // scale h (a height error of the mismatch model) and a mass error (analysis/log_fit.h).
+      out.force_scale =
+          measured_force_scale(log, out.fit, -std::numeric_limits<double>::infinity(), out.log_end);
+      const double dz = walk.walk.b * walk.walk.b * walk.walk.gravity;
+      const double h = out.force_scale->scale, h_std = out.force_scale->scale_std, k = spec.sigmas;
+      sampled.plant.height_error = (h - 1.0) * dz;
+      sampled.plant.mass_error = h / out.fit.kappa - 1.0;
+      out.box.height_error = {(h - k * h_std - 1.0) * dz, (h + k * h_std - 1.0) * dz};
+      out.box.mass_error = {(h - k * h_std) / (out.fit.kappa + k * out.fit.kappa_std) - 1.0,
+                            (h + k * h_std) / (out.fit.kappa - k * out.fit.kappa_std) - 1.0};
+    }
+    sampled.plant.actuation_lag = out.fit.actuation_lag;
+    sampled.plant.delay_samples = out.fit.delay_samples;
+    sampled.plant.measurement = walk.measurement.kind;
+    sampled.plant.lowpass_cutoff = walk.measurement.lowpass_cutoff;
+    sampled.plant.sample_time = out.fit.dt;
+    out.fitted_sampled = radii(sampled);
+    IterationModel continuous = sampled;
+    continuous.plant.sample_time = 0.0;
+    continuous.plant.delay_samples = 0;
+    continuous.plant.actuation_lag = out.fit.actuation_lag + out.fit.delay_samples * out.fit.dt;
+    if (continuous.plant.actuation_lag < kShortestContinuousLag) continuous.plant.actuation_lag = 0.0;
+    out.fitted = radii(continuous);
+    out.fitted_plant = sampled.plant;
+    out.robust = worst_case(sampled, out.box, spec.robust);
+  }
+  run.trajectory.clear();
+  run.trajectory.shrink_to_fit();
+  out.run = std::move(run);
+  return out;
+}
+
+}  // namespace oilc
