@@ -1,7 +1,9 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "humanoid/humanoid_simulation.h"
 #include "reports/claims.h"
+#include "reports/humanoid_report.h"
 
 namespace oilc::cli {
 
@@ -13,8 +15,17 @@ Action add_claims(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--json", *json,
                "the same as --format json: per claim its measured values, criterion and verdict");
-  return [format, json]() {
-    const auto claims = evaluate_claims();
+  auto plant = std::make_shared<std::string>("point-mass");
+  app.add_option(
+         "--plant", *plant,
+         "point-mass (the thesis's claims on the toolkit's models), or humanoid: Section 4.1's claims on "
+         "Atlas in DART (several minutes)")
+      ->capture_default_str();
+  return [format, json, plant]() {
+    const auto claims =
+        parse_plant("--plant", *plant) == PlantKind::kHumanoid
+            ? humanoid_claims(run_humanoid_experiments(humanoid::default_humanoid_plant(), &std::cerr))
+            : evaluate_claims();
     if (*json || *format == "json")
       std::cout << claims_json(claims).dump(2) << "\n";
     else if (*format == "markdown")

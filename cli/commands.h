@@ -27,5 +27,6 @@ Action add_tune(CLI::App& app);
 Action add_fit(CLI::App& app);
 Action add_noise(CLI::App& app);
 Action add_frequency(CLI::App& app);  // cli/frequency_command.cc
+Action add_validate(CLI::App& app);   // cli/validate_command.cc
 
 }  // namespace oilc::cli

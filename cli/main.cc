@@ -24,7 +24,7 @@ int main(int argc, char** argv) {
     CLI::App* sub = app.add_subcommand(name, help);
     actions[sub] = add(*sub);
   };
-  reg("simulate", "closed-loop point-mass simulation of DCM walking with the online learner",
+  reg("simulate", "closed-loop simulation of DCM walking with the online learner (point mass or humanoid)",
       oilc::cli::add_simulate);
   reg("keys", "list the configuration keys of `simulate` with defaults and ranges", oilc::cli::add_keys);
   reg("eig", "eigenvalues, spectral radius, ||A||_2 and transient peak of the iteration matrix",
@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
       oilc::cli::add_frequency);
   reg("prelearn", "pre-learned knowledge database (3.4)-(3.12): build, predict, validate",
       oilc::cli::add_prelearn);
+  reg("validate", "the learning rate predicted from a short log against a long walk (point mass or humanoid)",
+      oilc::cli::add_validate);
   reg("bench", "speed figures: simulation, polynomial vs dense vs numpy, maps", oilc::cli::add_bench);
   oilc::cli::require_finite_numbers(app);  // no empty, NaN or infinite number reaches a command
   try {

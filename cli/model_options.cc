@@ -168,6 +168,18 @@ std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, Parame
   return renamed;
 }
 
+void set_assignments(ParameterSet& p, const std::vector<std::string>& assignments,
+                     const std::string& option) {
+  for (const std::string& a : assignments) {
+    try {
+      p.set_assignment(a);
+    } catch (const InputError& e) {
+      if (e.parameter() != "--set") throw;
+      throw InputError(option, std::string(e.what()).substr(e.parameter().size() + 2));
+    }
+  }
+}
+
 GainsFile load_gains_file(const CLI::App& app, const std::string& path) {
   GainsFile g{ParameterSet(gain_file_parameters()), {}};
   g.keys.load_yaml(path, "--gains", false);  // an empty gains file names no gains

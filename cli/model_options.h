@@ -67,6 +67,8 @@ auto with_flag_names(const std::map<std::string, std::string>& renamed, F&& work
     throw as_typed(e, nullptr, renamed);
   }
 }
+/// Each KEY=VALUE of `assignments` set into `p`; a malformed one is refused naming `option`.
+void set_assignments(ParameterSet& p, const std::vector<std::string>& assignments, const std::string& option);
 /// --force: run work estimated beyond the time, memory or output limits (sweeps/work_cost.h).
 void add_force_option(CLI::App& app, bool& force);
 /// "FROM:TO" as two reals; InputError naming `name` otherwise.

@@ -1,9 +1,12 @@
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <sstream>
 
 #include "cli/commands.h"
 #include "cli/model_options.h"
+#include "humanoid/humanoid_config.h"
+#include "humanoid/humanoid_simulation.h"
 #include "io/atomic_file.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
@@ -21,8 +24,13 @@ Action add_simulate(CLI::App& app) {
     int decimation = 1;
     bool force = false;
     bool quiet = false;
+    std::string plant = "point-mass";
   };
   auto o = std::make_shared<Opts>();
+  app.add_option("--plant", o->plant,
+                 "point-mass, or humanoid: the multi-body robot in DART (docs/humanoid.md; its keys: "
+                 "`oilc keys --plant humanoid`)")
+      ->capture_default_str();
   app.add_option("--config", o->config, "YAML file of configuration keys (see `oilc keys`)");
   app.add_option("--set", o->sets, "KEY=VALUE, overrides the file; repeatable");
   app.add_flag("--json", o->json, "print one JSON object instead of the summary");
@@ -32,14 +40,20 @@ Action add_simulate(CLI::App& app) {
   add_force_option(app, o->force);
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   return [o]() {
-    ParameterSet p;
+    const PlantKind plant = parse_plant("--plant", o->plant);
+    ParameterSet p(plant == PlantKind::kHumanoid ? humanoid::humanoid_parameters() : simulation_parameters());
     if (!o->config.empty()) p.load_yaml(o->config, "--config", true);  // empty: every default
     for (const auto& s : o->sets) p.set_assignment(s);
     SimulationOptions opt;
     opt.record_trajectory = !o->trajectory_csv.empty();
     opt.trajectory_decimation = o->decimation;
     const SimulationConfig config = to_simulation_config(p);
-    require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, std::cerr, "oilc simulate");
+    std::optional<humanoid::HumanoidSettings> robot;
+    if (plant == PlantKind::kHumanoid) robot = humanoid::to_humanoid_settings(p);
+    if (!o->trajectory_csv.empty())
+      resolve_output_path(o->trajectory_csv, "--trajectory-csv");  // before the work
+    require_feasible(simulation_cost(config, opt, plant), "walk.iterations", o->force, std::cerr,
+                     "oilc simulate");
     std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known
     if (!o->quiet) {
       opt.progress = [&progress](long done, long total) {
@@ -48,26 +62,44 @@ Action add_simulate(CLI::App& app) {
         progress->set_done(done);
       };
     }
-    const SimulationResult r = simulate(config, opt);
+    std::optional<humanoid::HumanoidRun> run;
+    if (robot) run = humanoid::simulate_humanoid(config, *robot, opt);
+    const SimulationResult r = run ? run->simulation : simulate(config, opt);
     if (progress) progress->finish();
+    if (run && !o->quiet) humanoid::print_humanoid_timing(std::cerr, *run);
     if (!o->trajectory_csv.empty()) {
       write_file_atomically(
           o->trajectory_csv, [&](std::ostream& os) { write_trajectory_csv(os, r); }, "--trajectory-csv");
     }
     if (o->json) {
-      std::cout << simulation_json(p, r).dump(2) << "\n";
+      nlohmann::json j = simulation_json(p, r, plant);
+      if (run) j["humanoid"] = humanoid::humanoid_run_json(*run);
+      std::cout << j.dump(2) << "\n";
     } else {
-      print_simulation_summary(std::cout, p, r);
+      print_simulation_summary(std::cout, p, r, plant);
+      if (run) humanoid::print_humanoid_run(std::cout, *run);
     }
-    return 0;
+    return r.fall ? 1 : 0;  // a fall: the walk failed (README, exit statuses)
   };
 }
 
 Action add_keys(CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
-  app.add_flag("--markdown", *markdown, "print the table as Markdown (docs/configuration.md)");
-  return [markdown]() {
-    const auto& specs = simulation_parameters();
+  auto plant = std::make_shared<std::string>("point-mass");
+  app.add_flag("--markdown", *markdown,
+               "print the table as Markdown (docs/configuration.md, docs/humanoid.md)");
+  app.add_option("--plant", *plant,
+                 "point-mass (every key), or humanoid: its own keys and defaults, beside those of point-mass")
+      ->capture_default_str();
+  return [markdown, plant]() {
+    const bool humanoid = parse_plant("--plant", *plant) == PlantKind::kHumanoid;
+    // The humanoid's own: its `humanoid.` keys and the keys whose default it changes.
+    std::vector<ParameterSpec> specs;
+    for (const auto& s : humanoid ? humanoid::humanoid_parameters() : simulation_parameters()) {
+      const bool own =
+          s.key.rfind("humanoid.", 0) == 0 || simulation_parameter(s.key).default_value != s.default_value;
+      if (!humanoid || own) specs.push_back(s);
+    }
     if (*markdown) {
       std::cout << "| key | default | allowed | meaning |\n|---|---|---|---|\n";
       for (const auto& s : specs) {
@@ -78,6 +110,11 @@ Action add_keys(CLI::App& app) {
       for (const auto& s : specs) {
         std::cout << s.key << " = " << s.default_value << (s.unit.empty() ? "" : " " + s.unit) << "   ("
                   << s.allowed() << ")  " << s.description << "\n";
+      }
+      if (humanoid) {
+        std::cout << "and every key of `oilc keys` but these, which apply to the point mass only:";
+        for (const auto& k : humanoid::point_mass_only_keys()) std::cout << " " << k.key;
+        std::cout << "\n";
       }
     }
     return 0;

@@ -13,6 +13,7 @@
 #include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
 #include "reports/scenarios.h"
+#include "reports/simulation_output.h"
 #include "sweeps/boundary.h"
 
 namespace oilc {
@@ -70,14 +71,6 @@ double last_unstable_t(int n, double kf, double kl) {
     if (rho(n, 0.01 * i, kf, kl) >= 1.0) last = 0.01 * i;
   }
   return last;
-}
-
-double mean_tail(const SimulationResult& r, int k, bool true_error = false) {
-  double s = 0.0;
-  for (int i = static_cast<int>(r.iterations.size()) - k; i < static_cast<int>(r.iterations.size()); ++i) {
-    s += true_error ? r.iterations[i].e_true : r.iterations[i].e_m;
-  }
-  return s / k;
 }
 
 // "Converged by T_iter = 1.2 s": holds when the deviation `key` (>= 0) is invisible on the plot,
@@ -372,9 +365,9 @@ Claim kf_one() {  // k_f = 1 drives v_m or v_c to v_d
     }
   }
   SimulationConfig c = pushed_walk(6);
-  const double sim = mean_tail(simulate(c), 3);
+  const double sim = mean_of_last_iterations(simulate(c), 3);
   c.ilc_enabled = false;
-  const double none = mean_tail(simulate(c), 3);
+  const double none = mean_of_last_iterations(simulate(c), 3);
   return judged_claim("kf-one", "Section 3.3, after (3.72) and (3.73)",
                       "with k_f = 1, v_m -> v_d (measured mode) and v_c -> v_d (commanded mode)",
                       "n = 240, 30 N push: largest converged offset " + fmt("%.1e", worst) +
@@ -413,7 +406,7 @@ Claim fig45() {  // Figure 4.5: learning speed vs k_l
     for (const auto& e : r.iterations) {
       if (reach < 0 && e.e_m < 0.3 * r.iterations[0].e_m) reach = e.index;
     }
-    finals.push_back(mean_tail(r, 4));
+    finals.push_back(mean_of_last_iterations(r, 4));
     m << "k_l = " << kl << ": " << reach << " it., " << fmt("%.2f", 1e3 * finals.back()) << " mm; ";
   }
   IterationModel v = constant_gain_model(240, 2.4, 1.0, kFig45LearningGains.back());
@@ -436,9 +429,9 @@ Claim fig45() {  // Figure 4.5: learning speed vs k_l
 
 Claim fig44() {  // Figure 4.4: constant vs varying k_f under non-repetitive touchdowns
   SimulationConfig c = fig4_4_walk();
-  const double constant = mean_tail(simulate(c), 8);
+  const double constant = mean_of_last_iterations(simulate(c), 8);
   c.gains.kf_double_support = defaults::kForgettingFactorDs;
-  const double varying = mean_tail(simulate(c), 8);
+  const double varying = mean_of_last_iterations(simulate(c), 8);
   return judged_claim(
       "fig4.4", "Section 4.1.1, Figures 4.3, 4.4",
       "with a constant k_f = 1 the non-repetitive DS discontinuities make the error grow again; k_f = 0.5 in "

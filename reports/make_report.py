@@ -467,6 +467,98 @@ def frequency(folder):
     return save(fig, folder, "frequency.png")
 
 
+def humanoid_trajectories(folder):
+    fig, axes = plt.subplots(2, 2, figsize=(12, 6), sharex=True)
+    for col, (name, label) in enumerate([("humanoid_fig4_2_off.csv", "without learning"),
+                                         ("humanoid_fig4_2_on.csv", "with VRP-OILC (k_f = k_l = 1)")]):
+        rows = read_csv(folder, name)
+        t = np.array([float(r["t"]) for r in rows])
+        for row, axis, what in [(0, "x", "sagittal"), (1, "y", "lateral")]:
+            ax = axes[row][col]
+            ax.plot(t, [float(r["v_d_" + axis]) for r in rows], "k", lw=1, label="v_d (desired)")
+            ax.plot(t, [float(r["v_m_" + axis]) for r in rows], "tab:red", lw=0.8, label="v_m (force sensors)")
+            ax.plot(t, [float(r["v_c_" + axis]) for r in rows], "tab:green", lw=0.8, alpha=0.7,
+                    label="v_c (commanded)")
+            ax.set_ylabel(f"{what} VRP {axis} [m]")
+            ax.grid(alpha=0.3)
+            if row == 0:
+                ax.set_title(label, fontsize=9)
+    axes[0][0].legend(fontsize=7, ncol=3)
+    for ax in axes[1]:
+        ax.set_xlabel("t [s]")
+    fig.suptitle("Atlas in DART, Table A.1's mass errors: T_SS 0.9 s, T_DS 0.3 s, 0.15 m steps (thesis Figure 4.2)")
+    return save(fig, folder, "humanoid_fig4_2.png")
+
+
+def humanoid_predictions(folder):
+    rows = read_csv(folder, "humanoid_predictions.csv")
+    fig, ax = plt.subplots(figsize=(6.5, 5.5))
+    measured, nominal, fitted = [], [], []
+    for r in rows:
+        if not r["measured"]:
+            continue
+        measured.append(float(r["measured"]))
+        nominal.append(float(r["nominal"]))
+        fitted.append(float(r["fitted"]))
+    lo, hi = 0.0, max(measured + nominal + fitted) * 1.1
+    ax.plot([lo, hi], [lo, hi], "k:", lw=1, label="prediction = measurement")
+    ax.plot(measured, nominal, "s", mfc="none", label="nominal model (the thesis's)")
+    ax.plot(measured, fitted, "o", label="fitted from 3 iterations of the log (oilc fit)")
+    ax.set_xlabel("measured rate on the humanoid [per iteration]")
+    ax.set_ylabel("predicted spectral radius")
+    ax.grid(alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title("oilc validate over gain pairs", fontsize=10)
+    table = ["<table><tr><th>k_f SS/DS</th><th>k_l</th><th>measured</th><th>nominal</th><th>fitted</th>"
+             "<th>sampled (every mode)</th><th>robust worst</th><th>kappa</th><th>force scale h</th></tr>"]
+    for r in rows:
+        def f(key, digits=4):
+            return f"{float(r[key]):.{digits}f}" if r[key] else "not resolved"
+        table.append(f"<tr><td>{r['kf_ss']}/{r['kf_ds']}</td><td>{r['kl']}</td><td>{f('measured')}</td>"
+                     f"<td>{f('nominal')}</td><td>{f('fitted')}</td><td>{f('fitted_sampled')}</td>"
+                     f"<td>{f('robust')}</td><td>{f('kappa')}</td><td>{f('force_scale')}</td></tr>")
+    table.append("</table>")
+    return save(fig, folder, "humanoid_predictions.png"), "".join(table)
+
+
+def humanoid_section(folder, verdict_colour):
+    if not os.path.exists(os.path.join(folder, "humanoid_claims.json")):
+        return []
+    claims = read_json(folder, "humanoid_claims.json")
+    parts = ["<h2>The whole-body simulation: Section 4.1 on a humanoid</h2>",
+             "<p>Atlas (DART's atlas_v3_no_head.urdf) in DART at 1 kHz, its link masses redistributed as in "
+             "Table A.1 at constant total mass, under the toolkit's whole-body torque controller; the learner "
+             "and the DCM controller are the point mass's. Claims judged on it (<code>oilc claims --plant "
+             "humanoid</code>):</p>",
+             "<table><tr><th>thesis</th><th>claim</th><th>measured</th><th>verdict</th></tr>"]
+    for c in claims:
+        parts.append(f"<tr><td>{html.escape(c['source'])}</td><td>{html.escape(c['statement'])}</td>"
+                     f"<td>{html.escape(c['measured'])}<br><code>{html.escape(c['command'])}</code></td>"
+                     f"<td style='background:{verdict_colour.get(c['verdict'], '#fff')}'><b>"
+                     f"{html.escape(c['verdict'])}</b></td></tr>")
+    parts.append("</table>")
+    png_pred, table = humanoid_predictions(folder)
+    figs = [
+        (humanoid_trajectories(folder), "Figure 4.2 on the humanoid: the VRP the force sensors measure (2.16) "
+         "against the desired one, without and with learning.", "humanoid_fig4_2_on.csv"),
+        (iteration_errors(folder, "humanoid_fig4_4.csv", "humanoid_fig4_4.png",
+                          "Atlas: constant versus varying k_f (thesis Figure 4.4)"),
+         "Figure 4.4 on the humanoid: the average measured VRP error per iteration without learning, with a "
+         "constant k_f = 1 and with k_f = 0.5 in DS (k_l = 1).", "humanoid_fig4_4.csv"),
+        (iteration_errors(folder, "humanoid_fig4_5.csv", "humanoid_fig4_5.png",
+                          "Atlas: the average measured VRP error for several k_l, k_f = 1 / 0.5 (thesis Figure 4.5)"),
+         "Figure 4.5 on the humanoid.", "humanoid_fig4_5.csv"),
+        (png_pred, "The learning rate the humanoid shows (the decay of the iteration-to-iteration change of the "
+         "learned offsets, docs/validation.md) against the spectral radius of the thesis's model and of the "
+         "mismatch model fitted from the first 3 iterations of the same walk's log.", "humanoid_predictions.csv"),
+    ]
+    for png, caption, data in figs:
+        parts.append(f"<figure><img src='{png}' alt='{html.escape(png)}'><figcaption>{html.escape(caption)} "
+                     f"Data: <a href='{data}'>{data}</a>.</figcaption></figure>")
+    parts.append(table)
+    return parts
+
+
 def main(folder):
     claims = read_json(folder, "claims.json")
     figs = []
@@ -578,6 +670,7 @@ def main(folder):
         parts.append(f"<figure><img src='{png}' alt='{html.escape(png)}'><figcaption>{html.escape(caption)} "
                      f"Data: <a href='{data}'>{data}</a>.</figcaption></figure>")
     parts.extend(robust_parts)
+    parts.extend(humanoid_section(folder, verdict_colour))
     parts.append("</body></html>")
     with open(os.path.join(folder, "index.html.tmp"), "w") as f:
         f.write("\n".join(parts))

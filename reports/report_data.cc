@@ -14,6 +14,7 @@
 #include "oilc_version.h"
 #include "reports/claims.h"
 #include "reports/frequency_report.h"
+#include "reports/humanoid_report.h"
 #include "reports/noise_report.h"
 #include "reports/pareto_report.h"
 #include "reports/prelearn_report.h"
@@ -40,25 +41,9 @@ void make_folder(const std::string& folder) {
   }
 }
 
-// One row per iteration: label, index, e_m, e_c, e_true [m].
-void write_iteration_errors(const std::string& path,
-                            const std::vector<std::pair<std::string, SimulationResult>>& runs) {
-  write_file_atomically(path, [&](std::ostream& os) {
-    os << "run,iteration,e_m,e_c,e_true\n";
-    char buf[256];
-    for (const auto& [label, r] : runs) {
-      for (const auto& e : r.iterations) {
-        std::snprintf(buf, sizeof buf, "%s,%d,%.10g,%.10g,%.10g\n", label.c_str(), e.index, e.e_m, e.e_c,
-                      e.e_true);
-        os << buf;
-      }
-    }
-  });
-}
-
 }  // namespace
 
-void write_report_data(const std::string& folder, std::ostream& log) {
+void write_report_data(const std::string& folder, std::ostream& log, const Plant* humanoid) {
   make_folder(folder);
   const auto start = std::chrono::steady_clock::now();
   auto step = [&](const std::string& what) {
@@ -135,7 +120,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
     runs.emplace_back("constant k_f = 1", simulate(c));
     c.gains.kf_double_support = defaults::kForgettingFactorDs;
     runs.emplace_back("k_f = 0.5 in DS", simulate(c));
-    write_iteration_errors(folder + "/sim_fig4_4.csv", runs);
+    write_iteration_errors_csv(folder + "/sim_fig4_4.csv", runs);
     manifest["files"].push_back("sim_fig4_4.csv");
   }
   {
@@ -145,7 +130,7 @@ void write_report_data(const std::string& folder, std::ostream& log) {
       std::snprintf(label, sizeof label, "k_l = %.1f", kl);
       runs.emplace_back(label, simulate(fig4_5_walk(kl)));
     }
-    write_iteration_errors(folder + "/sim_fig4_5.csv", runs);
+    write_iteration_errors_csv(folder + "/sim_fig4_5.csv", runs);
     manifest["files"].push_back("sim_fig4_5.csv");
   }
   step("robustness: the thesis's gains against plant errors");
@@ -158,6 +143,11 @@ void write_report_data(const std::string& folder, std::ostream& log) {
   for (const std::string& f : write_q_filter_data(folder)) manifest["files"].push_back(f);
   step("frequency view: |H| and the Nyquist curve of the thesis's constant gains");
   for (const std::string& f : write_frequency_report_data(folder)) manifest["files"].push_back(f);
+  if (humanoid) {
+    step("the humanoid: Figures 4.2, 4.4, 4.5 on Atlas and the prediction table of oilc validate");
+    for (const std::string& f : write_humanoid_report_data(folder, *humanoid, log))
+      manifest["files"].push_back(f);
+  }
   step("pre-learning: Figure 4.6 analog");
   for (const std::string& f : write_prelearn_data(folder)) manifest["files"].push_back(f);
   step("claims");

@@ -5,9 +5,12 @@
 #include <ostream>
 #include <string>
 
+#include "model/simulator.h"
+
 namespace oilc {
 
-/// Writes into `folder` (created if missing). Progress on `log`.
-void write_report_data(const std::string& folder, std::ostream& log);
+/// Writes into `folder` (created if missing). Progress on `log`. With `humanoid`, also the
+/// humanoid section (reports/humanoid_report.h: several minutes).
+void write_report_data(const std::string& folder, std::ostream& log, const Plant* humanoid = nullptr);
 
 }  // namespace oilc

@@ -193,6 +193,7 @@ class Contract : public ::testing::Test {
         {"robust", {{"--quiet", ""}, {"--gains", "boxed.yaml"}, {"--grid", "2"}}},
         {"tune", {{"--gains", "gains.yaml"}, {"--max-evaluations", "10"}}},
         {"fit", {{"--log", "walk.csv"}, {"--uncertainty-out", "u.yaml"}}},
+        {"validate", {{"--quiet", ""}, {"--gains", "gains.yaml"}, {"--iterations", "5"}}},
         {"claims", {}},
         {"report", {{"--output", "folder"}}},
         {"bench", {{"--quick", ""}, {"--no-numpy", ""}}},
@@ -250,7 +251,7 @@ const std::set<std::string> kOutputPaths = {"--output", "--trajectory-csv", "--u
 // bench's Python and script are run only for the numpy comparison (the base turns it off).
 const std::set<std::string> kPrograms = {"--python", "--numpy-script"};
 // Options whose every text is valid: KEY=VALUE has its own cases below.
-const std::set<std::string> kFreeText = {"--set"};
+const std::set<std::string> kFreeText = {"--set", "--gains-set"};
 
 std::vector<std::string> bad_numbers(const std::string& type) {
   std::vector<std::string> v = {"", "nan", "NaN", "inf", "-inf", "1e400", "-1e400", "abc", "1,2", "0x"};
@@ -358,6 +359,8 @@ std::vector<std::string> bad_values(const ParameterSpec& s) {
       return {"", "nan", "1e400", "abc", "[1, 2]"};
     case T::kPath:  // a file that must exist and be readable as its kind (e.g. ilc.prelearn)
       return {"", "missing.json", ".", "gains.yaml", "[1, 2]", "{a: 1}"};
+    case T::kText:  // a name (a link of the humanoid's URDF): any non-empty text, checked where used
+      return {"", "[1, 2]", "{a: 1}"};
   }
   return {};
 }
