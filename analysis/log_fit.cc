@@ -1,10 +1,13 @@
 #include "analysis/log_fit.h"
 
 #include <ceres/ceres.h>
+#include <glog/logging.h>
 
 #include <Eigen/SVD>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <functional>
 #include <map>
@@ -15,6 +18,16 @@
 
 namespace oilc {
 namespace {
+
+// Ceres logs through glog on stderr ("Covariance matrix is near rank deficient ...", before a
+// refusal that says it in the fit's own words): only fatal errors are let through, once.
+void quiet_ceres_logging() {
+  static const bool quiet = [] {
+    FLAGS_minloglevel = google::GLOG_FATAL;
+    return true;
+  }();
+  (void)quiet;
+}
 
 [[noreturn]] void refuse(const DcmLog& log, const std::string& message) {
   throw InputError("--log", "'" + log.source + "': " + message);
@@ -29,10 +42,17 @@ std::string row_text(const LogSample& s) {
 DcmLog read_dcm_log(const std::string& path) {
   DcmLog out;
   out.source = path;
+  require_regular_input(path, "--log");  // a FIFO or a device would block
   std::ifstream f(path);
   if (!f) refuse(out, "cannot read the file");
   std::string line;
-  if (!std::getline(f, line)) refuse(out, "the file is empty");
+  // A log written on Windows ends its lines with CR LF: the CR is not part of the last column.
+  const auto next_line = [&]() {
+    if (!std::getline(f, line)) return false;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    return true;
+  };
+  if (!next_line()) refuse(out, "the file is empty");
   std::map<std::string, int> column;
   {
     std::stringstream ss(line);
@@ -54,7 +74,7 @@ DcmLog read_dcm_log(const std::string& path) {
   }
   long row = 1;
   std::vector<double> v(names.size());
-  while (std::getline(f, line)) {
+  while (next_line()) {
     ++row;
     std::vector<std::string> cells;
     std::stringstream ss(line);
@@ -231,6 +251,7 @@ struct DcmStep {
 }  // namespace
 
 DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to) {
+  quiet_ceres_logging();
   const ParameterSpec& range = simulation_parameter("model.b");
   require_in_range("--b-initial", b_initial, range.min, range.max, "s");
   check_sampling(log);
@@ -336,10 +357,13 @@ double lag_of(double a, double dt) { return a <= 0.0 ? 0.0 : a >= 1.0 ? HUGE_VAL
 }  // namespace
 
 PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
+  quiet_ceres_logging();
   const ParameterSpec& b_range = simulation_parameter("model.b");
   require_in_range("--b", o.b, b_range.min, b_range.max, "s");
   const ParameterSpec& delay_range = simulation_parameter("model.delay_samples");
-  require_int_in_range("--max-delay", o.max_delay, static_cast<long>(delay_range.min),
+  // The best delay must lie below the largest one tried (the cost is seen to rise beyond it), so
+  // at least the delays 0 and 1 are tried.
+  require_int_in_range("--max-delay", o.max_delay, std::max(1L, static_cast<long>(delay_range.min)),
                        static_cast<long>(delay_range.max));
   if (!log.has_com) {
     refuse(
@@ -384,6 +408,21 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
     check_converged(summary, fit.p, 4, "the plant (kappa, lag, d)");
     throw NumericalError("the plant (kappa, lag, d): Ceres converged at no delay 0.." +
                          std::to_string(o.max_delay));
+  }
+  if (out.delay_samples == o.max_delay) {
+    // A minimum on the bound of the search is no minimum: the cost may fall further beyond it
+    // (a delay of 20 samples searched up to 10 gives a wrong kappa and lag that fit well).
+    const bool top = o.max_delay >= static_cast<long>(delay_range.max);
+    char rms[64];
+    std::snprintf(rms, sizeof rms, "%.3g m there, %.3g m at delay 0", out.rms_per_delay.back(),
+                  out.rms_per_delay.front());
+    throw InputError("--max-delay",
+                     "'" + log.source + "': the best delay is " + std::to_string(out.delay_samples) +
+                         " samples, the largest tried; the residual may fall further beyond it (RMS " + rms +
+                         ")" +
+                         (top ? ", and that is the largest delay model.delay_samples takes: the log's delay "
+                                "cannot be identified"
+                              : ": widen --max-delay"));
   }
   PlantProblem fit;
   build_plant_problem(fit, log, first, last, dt, o.b, out.delay_samples, best);

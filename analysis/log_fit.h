@@ -74,14 +74,16 @@ DcmFit fit_dcm_model(const DcmLog& log, double b_initial, double from, double to
 // predicts x and xi one sample ahead from the logged x_k, x_dot_k. The lag and the delay line run
 // over the whole log from its first sample (as the simulator starts them at the first force);
 // the residuals (x and xi, both axes) cover the window. kappa, tau and d are fitted by Ceres for
-// each delay K = 0..max_delay; the delay with the smallest cost is kept. d is the constant VRP
+// each delay K = 0..max_delay; the delay with the smallest cost is kept, and refused (InputError
+// naming `--max-delay`) when it is max_delay itself: a minimum on the bound of the search may lie
+// beyond it. d is the constant VRP
 // disturbance: a constant external force F on the true mass gives d = -b^2 F / m_true.
 
 struct PlantFitOptions {
   double b = defaults::kTimeConstant;                     /**< the model's b [s] (`--b`, range of model.b) */
   double from = -std::numeric_limits<double>::infinity(); /**< window [s] */
   double to = std::numeric_limits<double>::infinity();
-  int max_delay = 10; /**< delays tried 0..max_delay (`--max-delay`) [samples] */
+  int max_delay = 10; /**< delays tried 0..max_delay (`--max-delay`, at least 1) [samples] */
 };
 
 struct PlantFit {

@@ -39,8 +39,13 @@ Action add_fit(CLI::App& app) {
                  "write the plant fit as an uncertainty: block for a gains file (YAML)");
   app.add_option("--sigmas", o->sigmas, "width of that block in standard deviations")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
-  return [o]() {
+  return [o, &app]() {
     const bool dcm_stage = o->stage != "plant", plant_stage = o->stage != "dcm";
+    // The width of the uncertainty block: refused when out of range, and when there is no block.
+    require_in_range("--sigmas", o->sigmas, 0.0, 10.0);
+    if (app.count("--sigmas") > 0 && o->uncertainty_out.empty()) {
+      throw InputError("--sigmas", "sets the width of the --uncertainty-out block; give --uncertainty-out");
+    }
     if (!o->uncertainty_out.empty()) {
       if (!plant_stage)
         throw InputError("--uncertainty-out", "needs the plant stage (--stage plant or both)");

@@ -264,8 +264,43 @@ TEST(PlantFit, NeedsTheCoMAndBoundedOptions) {
   o = {};
   o.max_delay = 101;
   EXPECT_EQ(
-      message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [0, 100]", 0),
+      message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [1, 100]", 0),
       0u);
+  o.max_delay = 0;  // the best delay must lie below the largest one tried
+  EXPECT_EQ(
+      message_of([&] { fit_plant_model(log, o); }).rfind("--max-delay: must be an integer in [1, 100]", 0),
+      0u);
+}
+
+TEST(PlantFit, ABestDelayOnTheBoundOfTheSearchIsRefusedNamingTheOptionToWiden) {
+  // Was: a plant with a delay of 20 samples fitted with the default --max-delay 10 gave delay 10,
+  // kappa 1.0235 +- 0.0007 and a lag of 10.5 ms (the truth: 1 and 0), exit 0, and an
+  // uncertainty box without the true plant; the residual falls all the way to the bound.
+  ScratchDir dir("fit_delay_bound");
+  SimulationConfig c = short_push_walk();
+  c.walk.single_support = 0.25;
+  c.walk.double_support = 0.05;
+  c.ilc_enabled = true;  // oilc simulate's default, as in the reproduction
+  c.model_errors.delay_samples = 20;
+  const DcmLog log = read_dcm_log(write_simulated_log(dir, c, "log.csv"));
+  PlantFitOptions o;
+  o.b = c.walk.b;
+  try {
+    fit_plant_model(log, o);
+    ADD_FAILURE() << "a fit on the bound of the delay search was returned";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "--max-delay") << e.what();
+    EXPECT_NE(std::string(e.what()).find("widen --max-delay"), std::string::npos) << e.what();
+  }
+  o.max_delay = 30;  // wide enough: the minimum is inside the search, at the truth
+  const PlantFit f = fit_plant_model(log, o);
+  EXPECT_EQ(f.delay_samples, 20);
+  EXPECT_NEAR(f.kappa, 1.0, 1e-6);
+  EXPECT_LT(f.actuation_lag, 1e-3);
+  ASSERT_EQ(f.rms_per_delay.size(), 31u);
+  EXPECT_GT(f.rms_per_delay[21], f.rms_per_delay[20]);  // the cost rises again beyond it
+  o.max_delay = 20;  // the truth on the bound: refused too (nothing says it lies no further)
+  EXPECT_THROW(fit_plant_model(log, o), InputError);
 }
 
 TEST(PlantFit, ALogWithoutExcitationIsRefused) {
