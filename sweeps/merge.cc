@@ -1,14 +1,20 @@
 // oilc merge: a sharded sweep back into the file of the unsharded run, trusting nothing a
 // shard's files say until it is checked (see merge_shards in sweep.h).
+#include <sys/stat.h>
+
 #include <algorithm>
 #include <cerrno>
 #include <climits>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 
+#include "analysis/arnoldi.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "model/errors.h"
@@ -58,6 +64,34 @@ class Sidecar {
     return v.get<std::string>();
   }
 
+  double number(const nlohmann::json& parent, const std::string& key, const std::string& field) const {
+    const nlohmann::json& v = member(parent, key, field);
+    if (!v.is_number() || !std::isfinite(v.get<double>()))
+      refuse(file_, "field '" + field + "' must be a finite number, got " + shown(v));
+    return v.get<double>();
+  }
+
+  bool boolean(const nlohmann::json& parent, const std::string& key, const std::string& field) const {
+    const nlohmann::json& v = member(parent, key, field);
+    if (!v.is_boolean()) refuse(file_, "field '" + field + "' must be true or false, got " + shown(v));
+    return v.get<bool>();
+  }
+
+  std::string text(const nlohmann::json& parent, const std::string& key, const std::string& field) const {
+    const nlohmann::json& v = member(parent, key, field);
+    if (!v.is_string()) refuse(file_, "field '" + field + "' must be a string, got " + shown(v));
+    return v.get<std::string>();
+  }
+
+  bool has(const nlohmann::json& parent, const std::string& key) const { return parent.contains(key); }
+
+  const nlohmann::json& list(const nlohmann::json& parent, const std::string& key,
+                             const std::string& field) const {
+    const nlohmann::json& v = member(parent, key, field);
+    if (!v.is_array()) refuse(file_, "field '" + field + "' must be a list, got " + shown(v));
+    return v;
+  }
+
   std::vector<std::string> strings(const nlohmann::json& parent, const std::string& key,
                                    const std::string& field) const {
     const nlohmann::json& v = member(parent, key, field);
@@ -104,6 +138,7 @@ Shard read_sidecar(const std::string& csv) {
   Shard s;
   s.csv = csv;
   s.sidecar_file = csv + ".json";
+  require_regular_input(s.sidecar_file, "shards");  // a FIFO or a device would block
   std::ifstream f(s.sidecar_file);
   if (!f) throw InputError("shards", "missing sidecar '" + s.sidecar_file + "'");
   try {
@@ -138,6 +173,186 @@ Shard read_sidecar(const std::string& csv) {
   return s;
 }
 
+// The sweep the sidecars record, rebuilt to check every row against it: the grid from the swept
+// axes' texts (which must give the values recorded beside them), the fixed part of the model,
+// the columns.
+struct SweepRows {
+  SweepSpec spec;
+  std::optional<Grid> grid;
+  /// The sidecar's "planar" is the fixed model's needs_plane(): with a fixed sagittal gain and no
+  /// turning it may only say that the fixed gains differed, not whether --planar was given.
+  bool planar_known = true;
+  long eig = -1, re = -1, im = -1, abs = -1, rho = -1, norm2 = -1, peak = -1, peak_power = -1, rms = -1,
+       stochastic = -1, stationary = -1;
+};
+
+IterationModel fixed_model(const Sidecar& r, const std::string& file, const nlohmann::json& meta,
+                           SweepSpec& spec, bool& planar_known) {
+  const nlohmann::json& f = r.object(meta, "fixed", "fixed");
+  IterationModel m;
+  m.ds_share = r.number(f, "ds_share", "fixed.ds_share");
+  spec.kf_ds_follows_kf = f.contains("kf_ds") && f["kf_ds"] == "= kf";
+  if (!spec.kf_ds_follows_kf) m.kf_ds = r.number(f, "kf_ds", "fixed.kf_ds");
+  spec.kl_sagittal_follows_kl = f.contains("kl_sagittal") && f["kl_sagittal"] == "= kl";
+  if (!spec.kl_sagittal_follows_kl) m.kl_sagittal = r.number(f, "kl_sagittal", "fixed.kl_sagittal");
+  m.turn_angle = r.number(f, "turn_angle_deg", "fixed.turn_angle_deg") * M_PI / 180.0;
+  const std::string mode = r.text(f, "mode", "fixed.mode");
+  if (mode != "measured" && mode != "commanded")
+    refuse(file, "field 'fixed.mode' must be measured or commanded");
+  m.mode = mode == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  const std::string terminal = r.text(f, "terminal", "fixed.terminal");
+  if (terminal != "analysis" && terminal != "printed")
+    refuse(file, "field 'fixed.terminal' must be analysis or printed");
+  m.terminal = terminal == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
+  m.planar = r.boolean(f, "planar", "fixed.planar");
+  planar_known = !(m.planar && !spec.kl_sagittal_follows_kl && m.turn_angle == 0.0);
+  if (!planar_known) m.planar = false;
+  m.q_filter = static_cast<int>(r.integer(f, "q_filter", "fixed.q_filter", 0, 1000000));
+  m.plant.mass_error = r.number(f, "mass_error", "fixed.mass_error");
+  m.plant.height_error = r.number(f, "height_error", "fixed.height_error");
+  m.plant.actuation_lag = r.number(f, "actuation_lag", "fixed.actuation_lag");
+  m.plant.delay_samples = static_cast<int>(r.integer(f, "delay_samples", "fixed.delay_samples", 0, 1000000));
+  try {
+    m.plant.measurement =
+        parse_measurement("fixed.measurement", r.text(f, "measurement", "fixed.measurement"));
+  } catch (const InputError& e) {
+    refuse(file, std::string("field ") + e.what());
+  }
+  m.plant.lowpass_cutoff = r.number(f, "lowpass_cutoff", "fixed.lowpass_cutoff");
+  m.plant.sample_time = r.number(f, "sample_time", "fixed.sample_time");
+  return m;
+}
+
+SweepRows sweep_rows(const Shard& shard) {
+  const std::string& file = shard.sidecar_file;
+  const nlohmann::json& meta = shard.meta;
+  const Sidecar r(file);
+  SweepRows out;
+  SweepSpec& spec = out.spec;
+  spec.base = fixed_model(r, file, meta, spec, out.planar_known);
+  spec.sweep_waypoint_duration = r.boolean(meta, "sweep_waypoint_duration", "sweep_waypoint_duration");
+  const std::string method = r.text(meta, "method", "method");
+  if (method == "auto") {
+    spec.method = SpectrumMethod::kAuto;
+  } else if (method == "dense") {
+    spec.method = SpectrumMethod::kDense;
+  } else if (method == "poly") {
+    spec.method = SpectrumMethod::kPolynomial;
+  } else if (method == "arnoldi") {
+    spec.method = SpectrumMethod::kArnoldi;
+  } else {
+    refuse(file, "field 'method' must be auto, dense, poly or arnoldi");
+  }
+  spec.norms = r.boolean(meta, "norms", "norms");
+  if (spec.norms) spec.max_power = static_cast<int>(r.integer(meta, "max_power", "max_power", 1, 1000000));
+  if (r.has(meta, "noise_sigma")) spec.noise_sigma = r.number(meta, "noise_sigma", "noise_sigma");
+  spec.eigenvalues = std::find(shard.columns.begin(), shard.columns.end(), "eig") != shard.columns.end();
+  const nlohmann::json& swept = r.object(meta, "swept", "swept");
+  const std::string duration = spec.sweep_waypoint_duration ? "T" : "t_iter";
+  const std::vector<std::pair<std::string, std::string*>> axes = {{"waypoints", &spec.waypoints},
+                                                                  {duration, &spec.duration},
+                                                                  {"kf", &spec.kf},
+                                                                  {"kl", &spec.kl},
+                                                                  {"b", &spec.b},
+                                                                  {"kxi", &spec.kxi}};
+  if (swept.size() != axes.size()) {
+    refuse(file,
+           "field 'swept' must hold the axes waypoints, " + duration + ", kf, kl, b, kxi and no others");
+  }
+  for (const auto& [name, text] : axes) {
+    const std::string field = "swept." + name;
+    const nlohmann::json& axis = r.object(swept, name, field);
+    *text = r.text(axis, "text", field + ".text");
+    const nlohmann::json& values = r.list(axis, "values", field + ".values");
+    ParameterValues parsed;
+    try {
+      parsed = parse_values(name, *text, std::max<long>(1, static_cast<long>(values.size())));
+    } catch (const InputError& e) {
+      refuse(file, "field '" + field + ".text': " + e.what());
+    }
+    bool same = parsed.values.size() == values.size();
+    for (size_t i = 0; same && i < values.size(); ++i) {
+      same = values[i].is_number() && values[i].get<double>() == parsed.values[i];
+    }
+    if (!same) refuse(file, "field '" + field + ".values' are not the values of its text '" + *text + "'");
+  }
+  out.grid.emplace(sweep_grid(spec));
+  if (out.grid->size() != shard.configurations) {
+    refuse(file, "field 'configurations' is " + std::to_string(shard.configurations) + ", its grid has " +
+                     std::to_string(out.grid->size()));
+  }
+  if (sweep_columns(spec) != shard.columns) {
+    refuse(file, "field 'columns' are not the columns of the sweep it records");
+  }
+  const auto column = [&](const char* name) {
+    const auto it = std::find(shard.columns.begin(), shard.columns.end(), name);
+    return it == shard.columns.end() ? -1L : static_cast<long>(it - shard.columns.begin());
+  };
+  out.eig = column("eig");
+  out.re = column("re");
+  out.im = column("im");
+  out.abs = column("abs");
+  out.rho = column("spectral_radius");
+  out.norm2 = column("norm2");
+  out.peak = column("transient_peak");
+  out.peak_power = column("transient_peak_power");
+  out.rms = column("rms_offset");
+  out.stochastic = column("stochastic_rms");
+  out.stationary = column("noise_stationary");
+  return out;
+}
+
+// What the rows of one configuration must be.
+struct ConfigurationRows {
+  long index = -1;
+  std::string prefix;
+  /// Eigenvalue rows (-1: not known: the Arnoldi route returns the few largest); a second
+  /// count where the sidecar cannot tell whether the model was planar.
+  long eigenvalues = -1, eigenvalues_planar = -1;
+};
+
+ConfigurationRows configuration_rows(const SweepRows& rows, long index, const std::string& csv,
+                                     const std::string& where) {
+  ConfigurationRows c;
+  c.index = index;
+  IterationModel m;
+  // Every route returns all eigenvalues but Arnoldi (the few largest), which a failed mismatch
+  // polynomial also falls back to at kArnoldiMinDimension and above.
+  const auto count = [&](const IterationModel& x) -> long {
+    const SpectrumRoute route = spectrum_route(x, rows.spec.method);
+    const long dim = iteration_matrix_dimension(x);
+    if (route == SpectrumRoute::kArnoldi) return -1;
+    if (route == SpectrumRoute::kMismatch && rows.spec.method != SpectrumMethod::kPolynomial &&
+        dim >= kArnoldiMinDimension)
+      return -1;
+    return dim;
+  };
+  try {
+    m = sweep_configuration(rows.spec, rows.grid->at(index));
+    validate(m);
+    if (rows.eig >= 0) {
+      c.eigenvalues = count(m);
+      if (!rows.planar_known && !m.needs_plane()) {
+        IterationModel planar = m;
+        planar.planar = true;
+        c.eigenvalues_planar = count(planar);
+        if (c.eigenvalues_planar < 0) c.eigenvalues = -1;
+      }
+    }
+  } catch (const InputError& e) {
+    refuse(csv, where + ": configuration " + std::to_string(index) +
+                    " of the grid its sidecar records is not a model a sweep computes (" + e.what() + ")");
+  }
+  c.prefix = sweep_row_prefix(index, m);
+  return c;
+}
+
+std::string print17(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.17g", v);
+  return b;
+}
+
 // Rows per configuration of an eigenvalue sweep, by waypoint count: the matrix size, the same
 // for every configuration with the same n.
 using EigenvalueCounts = std::map<double, long>;
@@ -145,7 +360,9 @@ using EigenvalueCounts = std::map<double, long>;
 // Reads one shard CSV, checks it line by line and against its sidecar, and hands every line
 // (without its newline) to `emit`; the header only when `with_header`.
 template <class Emit>
-void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenvalues, Emit&& emit) {
+void check_shard_csv(const Shard& s, const SweepRows& sweep, bool with_header, EigenvalueCounts& eigenvalues,
+                     Emit&& emit) {
+  require_regular_input(s.csv, "shards");
   std::ifstream in(s.csv, std::ios::binary);
   if (!in) refuse(s.csv, "cannot be read");
   const auto eig = std::find(s.columns.begin(), s.columns.end(), "eig");
@@ -155,6 +372,10 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
   Fnv1a64 checksum;
   std::string line;
   std::vector<double> v(s.columns.size());
+  std::vector<std::string> fields(s.columns.size());
+  ConfigurationRows expected;  // of the configuration of the last row
+  std::string repeated;        // the columns after the eigenvalue, the same in each of its rows
+  double previous_modulus = 0.0, previous_arg = 0.0;
   long line_no = 0, rows = 0, last_config = s.begin - 1, last_eig = -1;
   const auto n_col = std::find(s.columns.begin(), s.columns.end(), "waypoints");
   double last_n = 0.0;
@@ -166,6 +387,12 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
       refuse(s.csv, where + ": configuration " + std::to_string(last_config) + " has " +
                         std::to_string(last_eig + 1) + " eigenvalue rows, others with the same waypoints " +
                         std::to_string(it->second));
+    }
+    const long k = last_eig + 1;
+    if (expected.eigenvalues >= 0 && k != expected.eigenvalues && k != expected.eigenvalues_planar) {
+      refuse(s.csv, where + ": configuration " + std::to_string(last_config) + " has " + std::to_string(k) +
+                        " eigenvalue rows, its iteration matrix has " + std::to_string(expected.eigenvalues) +
+                        " eigenvalues");
     }
   };
   while (std::getline(in, line)) {
@@ -194,6 +421,7 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
       if (field.empty() || *stop != '\0' || errno == ERANGE || !std::isfinite(v[c])) {
         refuse(s.csv, where + ", column " + s.columns[c] + ": '" + field + "' is not a finite number");
       }
+      fields[c] = field;
       pos = comma + 1;
     }
     const double config = v[0];
@@ -218,6 +446,69 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
       refuse(s.csv, where + ": configuration " + line.substr(0, line.find(',')) +
                         " is repeated or out of order (rows must follow the grid, each once)");
     }
+    // The row against the sweep its sidecar records: each number written as the sweep writes it,
+    // the parameters those of its configuration, the results in their ranges.
+    for (size_t c = 0; c < s.columns.size(); ++c) {
+      if (print17(v[c]) != fields[c]) {
+        refuse(s.csv, where + ", column " + s.columns[c] + ": '" + fields[c] +
+                          "' is not written as a sweep writes numbers (%.17g: '" + print17(v[c]) + "')");
+      }
+    }
+    const long index = static_cast<long>(config);
+    if (index != expected.index) expected = configuration_rows(sweep, index, s.csv, where);
+    if (line.compare(0, expected.prefix.size(), expected.prefix) != 0 ||
+        line[expected.prefix.size()] != ',') {
+      refuse(s.csv, where + ": the parameters of configuration " + std::to_string(index) +
+                        " are not those of its point of the grid the sidecar records (" + expected.prefix +
+                        ")");
+    }
+    const auto at = [&](long column) { return v[static_cast<size_t>(column)]; };
+    const auto nonnegative = [&](long column) {
+      if (column >= 0 && !(at(column) >= 0.0)) {
+        refuse(s.csv, where + ", column " + s.columns[static_cast<size_t>(column)] + ": " +
+                          fields[static_cast<size_t>(column)] + " is negative");
+      }
+    };
+    for (long column :
+         {sweep.rho, sweep.abs, sweep.norm2, sweep.peak, sweep.peak_power, sweep.rms, sweep.stochastic})
+      nonnegative(column);
+    if (sweep.peak_power >= 0 && (at(sweep.peak_power) != std::floor(at(sweep.peak_power)) ||
+                                  at(sweep.peak_power) > sweep.spec.max_power)) {
+      refuse(s.csv, where + ", column transient_peak_power: must be a whole power in [0, " +
+                        std::to_string(sweep.spec.max_power) + "]");
+    }
+    if (sweep.stationary >= 0) {
+      const double st = at(sweep.stationary);
+      if (st != 0.0 && st != 1.0) refuse(s.csv, where + ", column noise_stationary: must be 0 or 1");
+      if (st == 0.0 && (at(sweep.rms) != 0.0 || at(sweep.stochastic) != 0.0)) {
+        refuse(s.csv, where + ": noise_stationary 0 with a non-zero RMS (no stationary statistics there)");
+      }
+    }
+    if (sweep.eig >= 0) {
+      const double modulus = at(sweep.abs), re = at(sweep.re), im = at(sweep.im);
+      if (std::abs(modulus - std::abs(Complex(re, im))) >
+          4.0 * std::numeric_limits<double>::epsilon() * modulus) {
+        refuse(s.csv, where + ", column abs: " + fields[static_cast<size_t>(sweep.abs)] +
+                          " is not |re + i im| = " + print17(std::abs(Complex(re, im))));
+      }
+      std::string tail;
+      for (size_t c = static_cast<size_t>(sweep.abs) + 1; c < fields.size(); ++c) tail += "," + fields[c];
+      if (at(sweep.eig) == 0.0) {
+        repeated = tail;
+      } else {
+        const double before = previous_modulus;
+        if (modulus > before || (modulus == before && std::arg(Complex(re, im)) < previous_arg)) {
+          refuse(s.csv, where + ": the eigenvalues of configuration " + std::to_string(index) +
+                            " are not in the sweep's order (decreasing modulus)");
+        }
+        if (tail != repeated) {
+          refuse(s.csv,
+                 where + ": the columns after the eigenvalue differ from the configuration's first row");
+        }
+      }
+      previous_modulus = modulus;
+      previous_arg = std::arg(Complex(re, im));
+    }
     last_config = static_cast<long>(config);
     ++rows;
     emit(line);
@@ -241,10 +532,32 @@ void check_shard_csv(const Shard& s, bool with_header, EigenvalueCounts& eigenva
 
 }  // namespace
 
+namespace {
+
+// Whether two paths name the same existing file (links followed, hard links included).
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa, sb;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
+}
+
+}  // namespace
+
 void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output) {
   if (shard_csvs.empty()) throw InputError("shards", "no shard files given");
   if (output.empty()) throw InputError("--output", "the merge needs an output file");
   check_output_pair(output);
+  // The merged pair must not replace a shard or a sidecar it reads (also through a link).
+  for (const std::string& out : {output, output + ".json"}) {
+    for (const std::string& csv : shard_csvs) {
+      for (const std::string& in : {csv, csv + ".json"}) {
+        if (same_file(out, in)) {
+          throw InputError("--output", "'" + out + "' is the input '" + in +
+                                           "': the merge would replace what it reads; choose another output");
+        }
+      }
+    }
+  }
   std::vector<Shard> shards;
   for (const auto& path : shard_csvs) shards.push_back(read_sidecar(path));
   const auto without_shard_fields = [](nlohmann::json m) {
@@ -269,13 +582,14 @@ void merge_shards(const std::vector<std::string>& shard_csvs, const std::string&
     }
     ordered[static_cast<size_t>(s.index)] = &s;
   }
+  const SweepRows sweep = sweep_rows(first);
   Fnv1a64 checksum;
   long rows = 0;
   EigenvalueCounts eigenvalues;
   AtomicFileSet files;  // the merged CSV and its sidecar replace the old pair together
   files.add(output, [&](std::ostream& os) {
     for (size_t i = 0; i < ordered.size(); ++i) {
-      check_shard_csv(*ordered[i], i == 0, eigenvalues, [&](const std::string& line) {
+      check_shard_csv(*ordered[i], sweep, i == 0, eigenvalues, [&](const std::string& line) {
         os << line << '\n';
         checksum.update(line);
         checksum.update("\n");

@@ -73,13 +73,7 @@ IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v
 }
 
 std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m) {
-  std::string prefix;
-  append_number(prefix, static_cast<double>(index));
-  for (double x :
-       {static_cast<double>(m.n), m.t_iter, m.waypoint_duration(), m.kf_ss, m.kl_lateral, m.b, m.kxi}) {
-    prefix += ',';
-    append_number(prefix, x);
-  }
+  const std::string prefix = sweep_row_prefix(index, m);
   std::string norms;
   if (spec.norms) {
     const Eigen::MatrixXd A = build_iteration_matrix(m);
@@ -244,6 +238,23 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   progress.finish();
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return outcome;
+}
+
+std::vector<std::string> sweep_columns(const SweepSpec& spec) { return columns(spec); }
+
+IterationModel sweep_configuration(const SweepSpec& spec, const std::vector<double>& values) {
+  return configuration(spec, values);
+}
+
+std::string sweep_row_prefix(long index, const IterationModel& m) {
+  std::string prefix;
+  append_number(prefix, static_cast<double>(index));
+  for (double x :
+       {static_cast<double>(m.n), m.t_iter, m.waypoint_duration(), m.kf_ss, m.kl_lateral, m.b, m.kxi}) {
+    prefix += ',';
+    append_number(prefix, x);
+  }
+  return prefix;
 }
 
 nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum) {

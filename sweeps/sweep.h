@@ -57,6 +57,15 @@ struct SweepOutcome {
 /// The grid a spec describes (axes: waypoints, t_iter or T, kf, kl, b, kxi).
 Grid sweep_grid(const SweepSpec& spec);
 
+/// The columns of the sweep's CSV.
+std::vector<std::string> sweep_columns(const SweepSpec& spec);
+/// The model of the grid point with these axis values (in the order of sweep_grid): the one
+/// mapping from grid values to a model, used by the sweep and by merge_shards' check of rows.
+IterationModel sweep_configuration(const SweepSpec& spec, const std::vector<double>& values);
+/// The fields every row of configuration `index` (model `m`) starts with, as the sweep writes
+/// them: config, waypoints, t_iter, T, kf, kl, b, kxi (%.17g, comma-separated).
+std::string sweep_row_prefix(long index, const IterationModel& m);
+
 /// Runs the sweep and writes `csv_path` and `csv_path + ".json"` as one atomic pair. The
 /// sidecar's "csv" field records what the CSV holds: data rows (after the header), bytes and
 /// the FNV-1a 64 checksum of the bytes (16 hex digits).
@@ -68,8 +77,14 @@ nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum);
 /// Rebuilds a sweep from all its shards (any order). Checks every sidecar field it relies on
 /// (type and range), that the shards belong together and cover the grid, and every shard CSV
 /// against its sidecar: header, row count, bytes and checksum, finite numbers in every column,
-/// configurations in order, each once, inside the shard's range. InputError naming the file
-/// otherwise. Writes `output` and its sidecar as the unsharded run would, as one atomic pair.
+/// configurations in order, each once, inside the shard's range. Each row also against the sweep
+/// the sidecar records: its parameters are those of its configuration of the grid, every number
+/// is written as the sweep writes it (%.17g: no sign, space, hex or other spelling), the values
+/// lie in their ranges (rho, |lambda| and the norms >= 0, |lambda| = |re + i im|, the eigenvalues
+/// of a configuration sorted as the sweep sorts them and as many as the matrix has, where the
+/// route returns them all). InputError naming the file otherwise; also an output that is, or
+/// resolves to, one of the shards or sidecars. Writes `output` and its sidecar as the unsharded
+/// run would, as one atomic pair.
 void merge_shards(const std::vector<std::string>& shard_csvs, const std::string& output);
 
 }  // namespace oilc

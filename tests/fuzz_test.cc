@@ -3,7 +3,8 @@
 // reader. Each input is either accepted with finite, in-range values or refused with an
 // InputError; nothing else (no other exception, no crash, no NaN accepted). Properties on top:
 // a printed list parses back to the same doubles, a range gives FROM + i STEP, a shard whose
-// bytes changed is never merged.
+// bytes changed is never merged, and an edit of a shard that leaves a parseable CSV (and a
+// sidecar rewritten to match it) is refused or merges to the unsharded result.
 //
 // CI runs a few seconds' worth. OILC_FUZZ_SCALE=K runs K times as many inputs, OILC_FUZZ_SEED=S
 // another seed (docs/testing.md records a long run).
@@ -21,6 +22,7 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/log_fit.h"
+#include "io/checksum.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "model/prelearn_config.h"
@@ -397,6 +399,263 @@ TEST(Fuzz, MergeNeverAcceptsAShardWhoseBytesChanged) {
     std::ofstream(s1, std::ios::binary) << good;
     std::ofstream(s1 + ".json", std::ios::binary) << sidecar;
   }
+}
+
+// The lines of a CSV (without their newlines); `text` ends with one.
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> out;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) out.push_back(l);
+  return out;
+}
+
+std::vector<std::string> fields_of(const std::string& line) {
+  std::vector<std::string> out;
+  size_t start = 0;
+  for (size_t comma = line.find(','); comma != std::string::npos; comma = line.find(',', start)) {
+    out.push_back(line.substr(start, comma - start));
+    start = comma + 1;
+  }
+  out.push_back(line.substr(start));
+  return out;
+}
+
+std::string joined(const std::vector<std::string>& parts, char sep) {
+  std::string out;
+  for (size_t i = 0; i < parts.size(); ++i) out += (i ? std::string(1, sep) : "") + parts[i];
+  return out;
+}
+
+// A CSV a reader takes: the header's field count on every line, each field a finite number.
+bool parseable(const std::string& text) {
+  const std::vector<std::string> lines = lines_of(text);
+  if (lines.empty() || text.back() != '\n') return false;
+  const size_t width = fields_of(lines.front()).size();
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::vector<std::string> f = fields_of(lines[i]);
+    if (f.size() != width) return false;
+    for (const std::string& x : f) {
+      char* end = nullptr;
+      const double v = std::strtod(x.c_str(), &end);
+      if (x.empty() || *end != '\0' || !std::isfinite(v)) return false;
+    }
+  }
+  return true;
+}
+
+// The sidecar of `csv` rewritten to record its rows, bytes and checksum: an edit that "fixes"
+// the sidecar too, as a user editing a shard by hand would.
+void reseal(const std::string& csv) {
+  const std::string text = read(csv);
+  oilc::Fnv1a64 checksum;
+  checksum.update(text);
+  nlohmann::json j = nlohmann::json::parse(read(csv + ".json"));
+  j["csv"] = oilc::csv_content_json(static_cast<long>(lines_of(text).size()) - 1, checksum);
+  std::ofstream(csv + ".json", std::ios::binary) << j.dump(2) << "\n";
+}
+
+// An edit of one shard's structure: a key field (config, a parameter, the eigenvalue index) set
+// to another number, any field respelt (the same value written otherwise), a row deleted,
+// repeated, moved or swapped, key fields swapped between rows. Computed values are left alone
+// but for their spelling: changing one to another valid number is a different result no check
+// short of recomputing it can refuse (docs/stability-region.md).
+std::string structural_edit(std::mt19937_64& rng, const std::string& text, size_t key_columns) {
+  std::vector<std::string> lines = lines_of(text);
+  const size_t rows = lines.size() - 1, width = fields_of(lines[0]).size();
+  std::uniform_int_distribution<size_t> row(1, rows), key(0, key_columns - 1), any(0, width - 1);
+  std::uniform_int_distribution<int> op(0, 6);
+  const std::vector<std::string> numbers = {"0", "1", "2", "3", "0.5", "-1", "1.5", "4", "12", "0.6"};
+  const size_t r = row(rng), r2 = row(rng);
+  std::vector<std::string> f = fields_of(lines[r]);
+  switch (op(rng)) {
+    case 0:  // a key field set to another number
+      f[key(rng)] = numbers[rng() % numbers.size()];
+      lines[r] = joined(f, ',');
+      break;
+    case 1: {  // a key field taken from another row
+      const size_t c = key(rng);
+      f[c] = fields_of(lines[r2])[c];
+      lines[r] = joined(f, ',');
+      break;
+    }
+    case 2: {  // a field respelt: its value kept
+      const size_t c = any(rng);
+      const double v = std::strtod(f[c].c_str(), nullptr);
+      char b[64];
+      switch (rng() % 5) {
+        case 0:
+          f[c] = "+" + f[c];
+          break;
+        case 1:
+          f[c] = " " + f[c];
+          break;
+        case 2:
+          std::snprintf(b, sizeof b, "%a", v);
+          f[c] = b;
+          break;
+        case 3:
+          std::snprintf(b, sizeof b, "%.17e", v);
+          f[c] = b;
+          break;
+        default:
+          f[c] = "0" + f[c];  // a leading zero
+          break;
+      }
+      lines[r] = joined(f, ',');
+      break;
+    }
+    case 3:  // a row deleted
+      lines.erase(lines.begin() + static_cast<long>(r));
+      break;
+    case 4:  // a row repeated
+      lines.insert(lines.begin() + static_cast<long>(r), lines[r]);
+      break;
+    case 5:  // two rows swapped
+      std::swap(lines[r], lines[r2]);
+      break;
+    default: {  // a key field swapped between two rows
+      std::vector<std::string> g = fields_of(lines[r2]);
+      const size_t c = key(rng);
+      std::swap(f[c], g[c]);
+      lines[r] = joined(f, ',');
+      lines[r2] = joined(g, ',');
+      break;
+    }
+  }
+  return joined(lines, '\n') + "\n";
+}
+
+TEST(Fuzz, AnEditedShardThatStillParsesIsRefusedOrMergesToTheUnshardedRun) {
+  ScratchDir dir("fuzz_merge_sealed");
+  std::mt19937_64 rng(seed() + 6);
+  long edits = 0, refused = 0;
+  for (const bool eigenvalues : {false, true}) {
+    oilc::SweepSpec spec;
+    spec.waypoints = "1,2";
+    spec.kl = "0:1.5:0.5";
+    spec.eigenvalues = eigenvalues;
+    spec.norms = eigenvalues;
+    spec.progress = false;
+    const std::string whole = dir / "whole.csv", s0 = dir / "s0.csv", s1 = dir / "s1.csv",
+                      out = dir / "m.csv";
+    oilc::run_sweep(spec, whole);
+    spec.sharded = true;
+    spec.shard_count = 2;
+    spec.shard_index = 0;
+    oilc::run_sweep(spec, s0);
+    spec.shard_index = 1;
+    oilc::run_sweep(spec, s1);
+    const std::string unsharded = read(whole), good = read(s1), sidecar = read(s1 + ".json");
+    oilc::merge_shards({s0, s1}, out);
+    ASSERT_EQ(read(out), unsharded);                 // the untouched shards merge to the unsharded run
+    const size_t key_columns = eigenvalues ? 9 : 8;  // config, seven parameters (and eig)
+    for (long k = 0; k < 150 * scale(); ++k) {
+      const std::string text = structural_edit(rng, good, key_columns);
+      if (!parseable(text)) continue;  // the property is about CSVs a reader takes
+      ++edits;
+      std::ofstream(s1, std::ios::binary) << text;
+      reseal(s1);
+      std::remove(out.c_str());
+      try {
+        oilc::merge_shards({s0, s1}, out);
+        EXPECT_EQ(read(out), unsharded) << "an edited shard merged to another result; the shard was\n"
+                                        << text;
+      } catch (const InputError& e) {
+        ++refused;
+        EXPECT_NE(std::string(e.what()).find(dir.path()), std::string::npos) << "names no file: " << e.what();
+      } catch (const std::exception& e) {
+        ADD_FAILURE() << "not an InputError: " << e.what() << "\nfrom\n" << text;
+      }
+      std::ofstream(s1, std::ios::binary) << good;
+      std::ofstream(s1 + ".json", std::ios::binary) << sidecar;
+    }
+  }
+  std::printf(
+      "%ld structural edits that leave a parseable CSV: %ld refused, %ld merged to the unsharded run\n",
+      edits, refused, edits - refused);
+  EXPECT_GT(edits, 100);
+  EXPECT_GT(refused, edits / 2);  // most edits change something (a few put a byte back as it was)
+}
+
+// The edits of the reliability issue (round 3), each with the sidecar rewritten to match: merge
+// took them all (exit 0), handing configurations other configurations' parameters.
+TEST(MergeChecks, EditsOfAResealedShardThatChangeItsMeaningAreRefused) {
+  ScratchDir dir("merge_sealed");
+  const auto shards = [&](oilc::SweepSpec spec) {
+    spec.progress = false;
+    spec.sharded = true;
+    spec.shard_count = 2;
+    for (int i = 0; i < 2; ++i) {
+      spec.shard_index = i;
+      oilc::run_sweep(spec, dir / ("s" + std::to_string(i) + ".csv"));
+    }
+  };
+  const std::string s0 = dir / "s0.csv", s1 = dir / "s1.csv", out = dir / "m.csv";
+  const auto refused = [&](const std::string& edited, const std::string& what) {
+    const std::string good = read(s1), sidecar = read(s1 + ".json");
+    ASSERT_TRUE(parseable(edited)) << what;
+    std::ofstream(s1, std::ios::binary) << edited;
+    reseal(s1);
+    std::remove(out.c_str());
+    try {
+      oilc::merge_shards({s0, s1}, out);
+      ADD_FAILURE() << what << " was merged";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(s1), std::string::npos) << what << ": " << e.what();
+    }
+    EXPECT_FALSE(std::ifstream(out).good()) << what;
+    std::ofstream(s1, std::ios::binary) << good;
+    std::ofstream(s1 + ".json", std::ios::binary) << sidecar;
+  };
+  // One row per configuration: kl = 0, 0.75, 1.5 for n = 1, 2; shard 1 holds configurations 3-5.
+  oilc::SweepSpec spec;
+  spec.waypoints = "1,2";
+  spec.kl = "0:1.5:0.75";
+  shards(spec);
+  oilc::merge_shards({s0, s1}, out);  // as written, they merge
+  const std::vector<std::string> rows = lines_of(read(s1));
+  ASSERT_EQ(rows.size(), 4u);
+  const auto edited = [&](size_t row, size_t column, const std::string& value) {
+    std::vector<std::string> lines = rows;
+    std::vector<std::string> f = fields_of(lines[row]);
+    f[column] = value;
+    lines[row] = joined(f, ',');
+    return joined(lines, '\n') + "\n";
+  };
+  {  // the configurations keep their numbers, their parameters and results are swapped
+    std::vector<std::string> lines = rows;
+    std::vector<std::string> a = fields_of(lines[1]), b = fields_of(lines[2]);
+    for (size_t c = 1; c < a.size(); ++c) std::swap(a[c], b[c]);
+    lines[1] = joined(a, ',');
+    lines[2] = joined(b, ',');
+    refused(joined(lines, '\n') + "\n", "configurations with each other's parameters");
+  }
+  ASSERT_EQ(fields_of(rows[1])[5], "0");  // kl of configuration 3
+  refused(edited(1, 5, "1.5"), "a changed k_l");
+  refused(edited(1, 1, "1"), "a changed n");
+  ASSERT_EQ(fields_of(rows[2])[5], "0.75");
+  for (const char* spelling : {"+0.75", " 0.75", "0x1.8p-1", "7.5e-1", "0.750"}) {
+    refused(edited(2, 5, spelling), std::string("k_l written as '") + spelling + "'");
+  }
+  const std::string rho = fields_of(rows[2])[8];
+  refused(edited(2, 8, "-" + rho), "a negative rho");
+  refused(edited(2, 8, "+" + rho), "rho written with a sign");
+  // Eigenvalue rows: n = 1 (2 eigenvalues) in shard 0, n = 2 (3 eigenvalues) in shard 1, so no
+  // other configuration has the same n to compare the count with.
+  spec.waypoints = "1,2";
+  spec.kl = "1";
+  spec.eigenvalues = true;
+  shards(spec);
+  oilc::merge_shards({s0, s1}, out);
+  std::vector<std::string> eig = lines_of(read(s1));
+  ASSERT_EQ(eig.size(), 4u);  // the header and the three eigenvalues of n = 2
+  eig.pop_back();
+  refused(joined(eig, '\n') + "\n", "a deleted eigenvalue row");
+  eig = lines_of(read(s1));
+  std::vector<std::string> f = fields_of(eig[1]);
+  f[11] = "-" + f[11];  // abs
+  eig[1] = joined(f, ',');
+  refused(joined(eig, '\n') + "\n", "a negative |lambda|");
 }
 
 }  // namespace
