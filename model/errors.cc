@@ -1,5 +1,7 @@
 #include "model/errors.h"
 
+#include <sys/stat.h>
+
 #include <cmath>
 #include <sstream>
 
@@ -40,6 +42,18 @@ void require_int_in_range(const std::string& name, long value, long lo, long hi)
     throw InputError(name, "must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) +
                                "], got " + std::to_string(value));
   }
+}
+
+void require_regular_input(const std::string& path, const std::string& option) {
+  struct stat st;
+  if (::stat(path.c_str(), &st) != 0 || S_ISREG(st.st_mode)) return;
+  const std::string kind = S_ISDIR(st.st_mode)    ? "a directory"
+                           : S_ISFIFO(st.st_mode) ? "a FIFO"
+                           : S_ISCHR(st.st_mode)  ? "a character device"
+                           : S_ISBLK(st.st_mode)  ? "a block device"
+                           : S_ISSOCK(st.st_mode) ? "a socket"
+                                                  : "not a regular file";
+  throw InputError(option, "'" + path + "' is " + kind + ", not a regular file");
 }
 
 long require_whole_multiple(const std::string& name, double numerator, double denominator,

@@ -12,6 +12,8 @@ class InputError : public std::invalid_argument {
   InputError(std::string parameter, const std::string& message)
       : std::invalid_argument(parameter + ": " + message), parameter_(std::move(parameter)) {}
   const std::string& parameter() const { return parameter_; }
+  /// The message without the parameter: what() is "parameter: reason".
+  std::string reason() const { return std::string(what()).substr(parameter_.size() + 2); }
 
  private:
   std::string parameter_;
@@ -46,6 +48,11 @@ void require_positive(const std::string& name, double value, const std::string& 
 void require_in_range(const std::string& name, double value, double lo, double hi,
                       const std::string& unit = "");
 void require_int_in_range(const std::string& name, long value, long lo, long hi);
+
+/// Before an input file is opened: InputError naming `option` when `path` exists and is not a
+/// regular file (a directory, a FIFO, a device, a socket: reading would block or never end). A
+/// missing file is left to the reader's own "cannot read" message.
+void require_regular_input(const std::string& path, const std::string& option);
 
 /// The whole number k >= 1 with numerator = k * denominator, to a relative 1e-6 (durations
 /// typed in decimal are rarely exact in binary). InputError naming `name` with `what` and the

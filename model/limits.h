@@ -21,6 +21,10 @@ inline constexpr long kMaxQFilter = 1000;
 /// Walking iterations of one step plan (walk.iterations).
 inline constexpr long kMaxWalkIterations = 100000;
 
+/// Largest |Delta V| component of a pre-learned list read from a database [m]: a walk learns VRP
+/// offsets of centimetres; beyond this a file is not a walk's (and its RMS may overflow).
+inline constexpr double kMaxPrelearnOffset = 10.0;
+
 // Largest |gain| accepted, by layer: what a user may configure is narrow; what the simulator
 // and the analysis accept from code is wider, so that maps and searches may go past the
 // configured ranges.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -12,6 +13,8 @@
 #include <sstream>
 
 #include "model/errors.h"
+#include "model/limits.h"
+#include "model/parameters.h"
 
 namespace oilc {
 namespace {
@@ -248,10 +251,34 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
                                          const std::string& option) {
   const Reader r(path, option);
   json j;
+  // A key repeated in one object: JSON readers differ (nlohmann keeps the last, others the
+  // first), so it is refused, named with the keys of the objects it lies in.
+  std::vector<std::set<std::string>> keys_of_object;
+  std::vector<std::string> open_keys;
+  std::string repeated;
+  const json::parser_callback_t repeated_keys = [&](int, json::parse_event_t event, json& parsed) {
+    if (event == json::parse_event_t::object_start) {
+      keys_of_object.emplace_back();
+    } else if (event == json::parse_event_t::object_end) {
+      keys_of_object.pop_back();
+      if (open_keys.size() > keys_of_object.size()) open_keys.resize(keys_of_object.size());
+    } else if (event == json::parse_event_t::key && !keys_of_object.empty()) {
+      const std::string key = parsed.get<std::string>();
+      open_keys.resize(keys_of_object.size());
+      open_keys.back() = key;
+      if (!keys_of_object.back().insert(key).second && repeated.empty()) {
+        for (const std::string& k : open_keys) repeated += (repeated.empty() ? "" : ".") + k;
+      }
+    }
+    return true;
+  };
   try {
-    j = json::parse(text);
+    j = json::parse(text, repeated_keys);
   } catch (const json::exception& e) {
     throw InputError(option, "'" + path + "': not a JSON file (" + std::string(e.what()) + ")");
+  }
+  if (!repeated.empty()) {
+    r.fail(repeated, "given twice in one object (JSON readers differ on which one counts); give it once");
   }
   if (!j.is_object()) r.fail("(top level)", "expected a JSON object");
   const json& format = r.member(j, "format", "format");
@@ -271,6 +298,19 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
   }
   db.extract_iteration = ex.get<int>();
   db.conditions = r.strings(r.member(j, "conditions", "conditions"), "conditions");
+  // Every condition is a configuration key with a value in its range (a path key may be empty:
+  // not given).
+  ParameterSet keys_checked;
+  const auto check_key = [&](ParameterSet& into, const std::string& key, const std::string& value,
+                             const std::string& field) {
+    try {
+      const ParameterSpec& spec = simulation_parameter(key);
+      if (!(spec.type == ParameterSpec::Type::kPath && value.empty())) into.set(key, value);
+    } catch (const InputError& e) {
+      r.fail(field + "." + key, e.reason());
+    }
+  };
+  for (const auto& [key, value] : db.conditions) check_key(keys_checked, key, value, "conditions");
   const json& axes = r.member(j, "axes", "axes");
   if (!axes.is_array() || axes.empty()) r.fail("axes", "expected a non-empty array");
   std::set<std::string> keys;
@@ -281,6 +321,18 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     PrelearnAxis ax{r.text(r.member(axes[a], "key", f + ".key"), f + ".key"),
                     r.text(r.member(axes[a], "unit", f + ".unit"), f + ".unit")};
     if (ax.key.empty() || !keys.insert(ax.key).second) r.fail(f + ".key", "empty or repeated");
+    // A numeric configuration key, in that key's unit (the ranges below are the key's).
+    const ParameterSpec* spec = nullptr;
+    for (const ParameterSpec& k : simulation_parameters()) {
+      if (k.key == ax.key) spec = &k;
+    }
+    if (spec == nullptr ||
+        (spec->type != ParameterSpec::Type::kReal && spec->type != ParameterSpec::Type::kInteger)) {
+      r.fail(f, "'" + ax.key + "' is not a numeric configuration key of the walk");
+    }
+    if (spec->unit != ax.unit) {
+      r.fail(f, "unit '" + ax.unit + "' differs from the unit of " + ax.key + " ('" + spec->unit + "')");
+    }
     db.axes.push_back(std::move(ax));
   }
   const json& samples = r.member(j, "samples", "samples");
@@ -296,21 +348,36 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     if (!theta.is_array() || theta.size() != db.axes.size()) {
       r.fail(f + ".theta", "expected " + std::to_string(db.axes.size()) + " numbers, one per axis");
     }
+    // Each number in the range of the configuration key it is (an axis value, a timing, a gain).
+    const auto in_range = [&](double x, const std::string& key, const std::string& field) {
+      const ParameterSpec& spec = simulation_parameter(key);
+      if (x < spec.min || x > spec.max) r.fail(field, "must be " + spec.allowed() + " (as " + key + ")");
+      return x;
+    };
     for (size_t a = 0; a < theta.size(); ++a) {
-      out.theta.push_back(r.number(theta[a], f + ".theta[" + std::to_string(a) + "]"));
+      const std::string fa = f + ".theta[" + std::to_string(a) + "]";
+      out.theta.push_back(in_range(r.number(theta[a], fa), db.axes[a].key, fa));
     }
-    out.t_ss = r.number(r.member(s, "t_ss", f + ".t_ss"), f + ".t_ss", true);
-    out.t_ds = r.number(r.member(s, "t_ds", f + ".t_ds"), f + ".t_ds", true);
-    out.dt_ilc = r.number(r.member(s, "dt_ilc", f + ".dt_ilc"), f + ".dt_ilc", true);
+    out.t_ss =
+        in_range(r.number(r.member(s, "t_ss", f + ".t_ss"), f + ".t_ss", true), "walk.t_ss", f + ".t_ss");
+    out.t_ds =
+        in_range(r.number(r.member(s, "t_ds", f + ".t_ds"), f + ".t_ds", true), "walk.t_ds", f + ".t_ds");
+    out.dt_ilc = in_range(r.number(r.member(s, "dt_ilc", f + ".dt_ilc"), f + ".dt_ilc", true), "ilc.dt",
+                          f + ".dt_ilc");
     out.settings = r.strings(r.member(s, "settings", f + ".settings"), f + ".settings");
+    ParameterSet walk = keys_checked;  // the conditions, then the sample's own settings
+    for (const auto& [key, value] : out.settings) check_key(walk, key, value, f + ".settings");
     const json& g = r.member(s, "gains", f + ".gains");
     if (!g.is_object()) r.fail(f + ".gains", "expected an object");
     r.only(g, {"kf_ss", "kf_ds", "kl_sagittal", "kl_lateral"}, f + ".gains");
-    out.kf_ss = r.number(r.member(g, "kf_ss", f + ".gains.kf_ss"), f + ".gains.kf_ss");
-    out.kf_ds = r.number(r.member(g, "kf_ds", f + ".gains.kf_ds"), f + ".gains.kf_ds");
-    out.kl_sagittal =
-        r.number(r.member(g, "kl_sagittal", f + ".gains.kl_sagittal"), f + ".gains.kl_sagittal");
-    out.kl_lateral = r.number(r.member(g, "kl_lateral", f + ".gains.kl_lateral"), f + ".gains.kl_lateral");
+    const auto gain = [&](const std::string& name) {
+      const std::string fg = f + ".gains." + name;
+      return in_range(r.number(r.member(g, name, fg), fg), "ilc." + name, fg);
+    };
+    out.kf_ss = gain("kf_ss");
+    out.kf_ds = gain("kf_ds");
+    out.kl_sagittal = gain("kl_sagittal");
+    out.kl_lateral = gain("kl_lateral");
     long n = 0;
     try {
       n = prelearn_waypoints(timing_of(out), "dt_ilc");
@@ -325,7 +392,24 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     for (size_t w = 0; w < dv.size(); ++w) {
       const std::string fw = f + ".delta_v[" + std::to_string(w) + "]";
       if (!dv[w].is_array() || dv[w].size() != 2) r.fail(fw, "expected [x, y] in metres");
-      out.delta_v.emplace_back(r.number(dv[w][0], fw), r.number(dv[w][1], fw));
+      const Eigen::Vector2d d(r.number(dv[w][0], fw), r.number(dv[w][1], fw));
+      if (!(d.cwiseAbs().maxCoeff() <= limits::kMaxPrelearnOffset)) {
+        char bound[32];
+        std::snprintf(bound, sizeof bound, "%g", limits::kMaxPrelearnOffset);
+        r.fail(fw, std::string("must lie within +-") + bound +
+                       " m (a learned VRP offset; a walk learns centimetres)");
+      }
+      out.delta_v.push_back(d);
+    }
+    // The k-NN prediction tells samples apart by label and by theta only.
+    for (size_t k = 0; k < db.samples.size(); ++k) {
+      if (db.samples[k].label == out.label) {
+        r.fail(f + ".label", "'" + out.label + "' is also the label of samples[" + std::to_string(k) + "]");
+      }
+      if (db.samples[k].theta == out.theta) {
+        r.fail(f + ".theta", "is also the theta of samples[" + std::to_string(k) +
+                                 "]: two samples at one point cannot be told apart (a duplicate?)");
+      }
     }
     db.samples.push_back(std::move(out));
   }
@@ -336,6 +420,7 @@ PrelearnDatabase read_prelearn_database(const std::string& path, const std::stri
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec))
     throw InputError(option, "'" + path + "' is a directory, not a database");
+  require_regular_input(path, option);  // a FIFO or a device would block
   std::ifstream file(path, std::ios::binary);
   std::stringstream text;
   if (file) text << file.rdbuf();

@@ -4,6 +4,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <mutex>
 
@@ -70,6 +71,12 @@ void apply_thesis_prelearn_defaults(ParameterSet& p) {
 }
 
 namespace {
+
+std::string p_text(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
 
 // The sample's walk, checked: errors name the key (and the sample).
 SimulationConfig checked_sample_config(const PrelearnBuildSpec& spec, const PrelearnSampleSpec& sample) {
@@ -150,6 +157,35 @@ PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec) {
     db.conditions[ps.key] = spec.conditions.text(ps.key);
   // Validate every sample before any simulation, in order (the first bad one is reported).
   for (const PrelearnSampleSpec& sample : spec.samples) sample_config(spec, sample);
+  // The database must be one a prediction can use (parse_prelearn_database refuses it otherwise):
+  // each axis varies over the samples, and no two samples share a theta.
+  std::vector<std::vector<double>> theta;
+  for (const PrelearnSampleSpec& sample : spec.samples) {
+    ParameterSet p = spec.conditions;
+    for (const auto& [key, value] : sample.settings) p.set(key, value);
+    std::vector<double> t;
+    for (const std::string& axis : spec.axes) t.push_back(p.real(axis));
+    theta.push_back(t);
+  }
+  const std::string option = spec.samples.front().origin.empty() ? "--axes" : "--samples";
+  for (size_t a = 0; a < spec.axes.size() && theta.size() > 1; ++a) {
+    bool varies = false;
+    for (const auto& t : theta) varies = varies || t[a] != theta.front()[a];
+    if (!varies) {
+      throw InputError("--axes", "'" + spec.axes[a] + "' has the same value, " + p_text(theta.front()[a]) +
+                                     ", in every sample: the prediction cannot scale that axis (vary it "
+                                     "in the samples, --samples, or leave it out)");
+    }
+  }
+  for (size_t i = 0; i < theta.size(); ++i) {
+    for (size_t j = 0; j < i; ++j) {
+      if (theta[i] == theta[j]) {
+        throw InputError(option, "samples '" + spec.samples[j].label + "' and '" + spec.samples[i].label +
+                                     "' have the same theta on the axes: the prediction cannot tell them "
+                                     "apart (add an axis they differ in, or leave one out)");
+      }
+    }
+  }
   db.samples.resize(spec.samples.size());
   const auto limit = limit_threads(spec.threads);
   Progress progress(std::cerr, "oilc prelearn build", static_cast<long>(spec.samples.size()), spec.progress);

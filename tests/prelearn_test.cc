@@ -268,6 +268,50 @@ TEST(PrelearnFile, BadForeignOrIncompatibleFilesAreRefusedNamingTheField) {
   EXPECT_THROW(read_prelearn_database("/nonexistent/db.json", "--database"), InputError);
 }
 
+TEST(PrelearnFile, EveryFieldIsCheckedWhenTheDatabaseIsRead) {
+  // Was accepted: predict printed "RMS Delta V: inf mm" (exit 0) for 1e308, took gains and
+  // timings outside their keys' ranges, settings that are no configuration, two samples with one
+  // label or one theta (validate then reported 0.000 mm for the duplicate).
+  expect_refused([](auto& j) { j["samples"][0]["delta_v"][3][0] = 1e308; }, "samples[0].delta_v[3]");
+  expect_refused([](auto& j) { j["samples"][2]["delta_v"][0][1] = -11.0; }, "samples[2].delta_v[0]");
+  expect_refused([](auto& j) { j["samples"][0]["gains"]["kf_ss"] = 99; }, "samples[0].gains.kf_ss");
+  expect_refused([](auto& j) { j["samples"][1]["gains"]["kl_lateral"] = -6; }, "samples[1].gains.kl_lateral");
+  expect_refused([](auto& j) { j["samples"][0]["t_ss"] = 99.0; }, "samples[0].t_ss");
+  expect_refused([](auto& j) { j["samples"][0]["dt_ilc"] = 20.0; }, "samples[0].dt_ilc");
+  expect_refused([](auto& j) { j["samples"][0]["theta"][1] = 500.0; }, "samples[0].theta[1]");  // deg
+  expect_refused([](auto& j) { j["samples"][1]["settings"]["walk.t_ss"] = "abc"; },
+                 "samples[1].settings.walk.t_ss");
+  expect_refused([](auto& j) { j["samples"][1]["settings"]["walk.no_such_key"] = "1"; },
+                 "samples[1].settings.walk.no_such_key");
+  expect_refused([](auto& j) { j["conditions"]["ilc.kf_ss"] = "7"; }, "conditions.ilc.kf_ss");
+  expect_refused([](auto& j) { j["conditions"]["no.such"] = "1"; }, "conditions.no.such");
+  expect_refused([](auto& j) { j["axes"][0]["key"] = "walk.no_such_key"; }, "axes[0]");
+  expect_refused([](auto& j) { j["axes"][1]["unit"] = "rad"; }, "axes[1]");
+  expect_refused([](auto& j) { j["samples"][2]["label"] = j["samples"][0]["label"]; }, "samples[2].label");
+  expect_refused([](auto& j) { j["samples"][3]["theta"] = j["samples"][1]["theta"]; }, "samples[3].theta");
+  // A key given twice in one object: a parser keeps one of them (nlohmann the last), so the
+  // text is edited, not the parsed object.
+  const std::string text = prelearn_database_text(toy_database());
+  for (const auto& [from, to, field] : std::vector<std::array<std::string, 3>>{
+           {"\"label\":\"s1\"", "\"label\":\"s1\",\"label\":\"s9\"", "samples.label"},
+           {"\"kf_ss\":", "\"kf_ss\":1.0,\"kf_ss\":", "samples.gains.kf_ss"},
+           {"\"extract_iteration\": 1", "\"extract_iteration\": 1, \"extract_iteration\": 2",
+            "extract_iteration"}}) {
+    const size_t at = text.find(from);
+    ASSERT_NE(at, std::string::npos) << from;
+    const std::string twice = text.substr(0, at) + to + text.substr(at + from.size());
+    try {
+      parse_prelearn_database(twice, "dup.json", "--database");
+      ADD_FAILURE() << "accepted " << field << " twice";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("field '" + field + "': given twice"), std::string::npos)
+          << e.what();
+    }
+  }
+  // The file as written still reads back.
+  EXPECT_EQ(parse_prelearn_database(text, "db.json", "--database").samples.size(), 4u);
+}
+
 TEST(PrelearnFile, OtherAxesAreRefusedByTheWalk) {
   ScratchDir dir("prelearn_axes");
   for (auto [key, unit] : {std::pair{"walk.nonsense", "m"}, {"walk.turn_angle", "rad"}, {"ilc.mode", ""}}) {
@@ -315,6 +359,35 @@ TEST(PrelearnBuild, TwiceIsByteIdenticalWhateverTheThreads) {
   EXPECT_EQ(db.conditions.at("disturbance.force_lateral"), "30");
   // Delta V of iteration 1 is learned from iteration 0: not zero under a 30 N push.
   EXPECT_GT(std::abs(db.samples[0].delta_v[50].y()), 1e-3);
+}
+
+TEST(PrelearnBuild, ADatabaseThePredictionCannotUseIsRefusedBeforeAnyWalk) {
+  // Was: `build --axes disturbance.force_lateral` wrote a database (every theta 0) that predict
+  // then refused ("the same value in every sample").
+  PrelearnBuildSpec spec;
+  apply_thesis_prelearn_defaults(spec.conditions);
+  spec.axes = {"disturbance.force_lateral"};
+  spec.progress = false;
+  try {
+    build_prelearn_database(spec);
+    ADD_FAILURE() << "a constant axis was built";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.parameter(), "--axes");
+    EXPECT_NE(std::string(e.what()).find("'disturbance.force_lateral' has the same value"), std::string::npos)
+        << e.what();
+  }
+  // Two samples at one theta (a and c differ in T_DS only, which is no axis).
+  spec.axes = {"walk.t_ss", "walk.step_length"};
+  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.step_length", "0.1"}}, ""},
+                  {"b", {{"walk.t_ss", "0.9"}, {"walk.step_length", "0.2"}}, ""},
+                  {"c", {{"walk.t_ss", "0.8"}, {"walk.step_length", "0.1"}, {"walk.t_ds", "0.3"}}, ""}};
+  try {
+    build_prelearn_database(spec);
+    ADD_FAILURE() << "two samples with one theta were built";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("samples 'a' and 'c' have the same theta"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(PrelearnBuild, DeltaVIsTheLearnedMinusTheOriginalListOfIterationOne) {
@@ -591,7 +664,7 @@ TEST(PrelearnSamples, BadSampleFilesAreRefusedNamingTheWalkAndNoFileIsWritten) {
       {"samples:\n  - {label: a, walk: {t_ss: 0.8}, walk.t_ss: 0.9}\n", "given more than once"},
       {"samples:\n  - {label: a}\n---\nsamples: []\n", "YAML documents"},
       {"samples: [\n", "malformed YAML"},
-      {"samples:\n  - {label: a, label: b}\n", "samples[0].label is given more than once"},
+      {"samples:\n  - {label: a, label: b}\n", "samples[0]: label: is given twice"},
       {"samples:\n  - {label: \"a\\0b\", walk: {t_ss: 99}}\n", "samples[0].label must be printable text"},
       {"samples:\n  - {label: a, ilc: {prelearn: db.json}}\n", "samples[0] ('a'): ilc.prelearn"},
       {"samples:\n  - {label: a, walk: {iterations: 1}}\n", "samples[0] ('a'): walk.iterations: must be >="},
