@@ -7,6 +7,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "model/defaults.h"
@@ -177,6 +179,13 @@ double parse_real(const std::string& key, const std::string& text) {
   char* end = nullptr;
   errno = 0;
   const double v = std::strtod(begin, &end);
+  if (!text.empty() && end != begin && *end == '\0' && errno == ERANGE &&
+      std::abs(v) < std::numeric_limits<double>::min()) {
+    // Underflow: finite, but below the normal doubles (1e-310 is subnormal), not "not finite".
+    throw InputError(key, "'" + text +
+                              "' is smaller in magnitude than the smallest normal number (2.2e-308): "
+                              "give 0 or a larger value");
+  }
   if (text.empty() || end == begin || *end != '\0' || errno == ERANGE || !std::isfinite(v)) {
     throw InputError(key, "expected a finite real number, got '" + text + "'");
   }
@@ -276,7 +285,11 @@ void ParameterSet::load_yaml(const std::string& path, const std::string& option,
   }
   if (!root.IsMap()) throw InputError(option, "'" + path + "' must hold a map of keys");
   YamlAssignments assignments;
-  flatten_yaml_keys(root, "", assignments, path, option);
+  std::set<std::string> quoted;
+  flatten_yaml_keys(root, "", assignments, path, option, &quoted);
+  refuse_quoted_numbers(
+      assignments, quoted, [this](const std::string& key) -> const ParameterSpec& { return spec(key); },
+      path);
   for (const auto& [key, value] : assignments) {
     // `walk: {t_ss: {a: 1}}` gives walk.t_ss.a: a map where walk.t_ss wants a value.
     for (auto dot = key.rfind('.'); dot != std::string::npos && dot > 0; dot = key.rfind('.', dot - 1)) {

@@ -1,5 +1,7 @@
 #include "model/prelearn_config.h"
 
+#include <set>
+
 #include "model/errors.h"
 #include "model/yaml_document.h"
 
@@ -8,6 +10,11 @@ namespace oilc {
 std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option) {
   const YAML::Node root = read_yaml_document(path, option);
   const std::string file = "'" + path + "': ";
+  try {
+    refuse_repeated_keys(root, "", path);
+  } catch (const InputError& e) {
+    throw InputError(option, file + e.what());
+  }
   if (!root.IsMap() || root.size() != 1 || !root["samples"]) {
     throw InputError(option, file + "must hold a map with the one key 'samples' (a list of walks)");
   }
@@ -23,6 +30,11 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
     if (!entry.IsMap()) throw InputError(option, where + " must be a map (label and configuration keys)");
     PrelearnSampleSpec sample;
     YamlAssignments keys;
+    try {
+      refuse_repeated_keys(entry, "", path);
+    } catch (const InputError& e) {
+      throw InputError(option, where + ": " + e.what());
+    }
     for (const auto& kv : entry) {
       if (kv.first.IsScalar() && kv.first.Scalar() == "label") {
         if (!sample.label.empty()) throw InputError(option, where + ".label is given more than once");
@@ -39,8 +51,10 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
       }
       YAML::Node one;
       one[kv.first] = kv.second;
+      std::set<std::string> quoted;
       try {
-        flatten_yaml_keys(one, "", keys, path, option);
+        flatten_yaml_keys(one, "", keys, path, option, &quoted);
+        refuse_quoted_numbers(keys, quoted, simulation_parameter, path);
       } catch (const InputError& e) {
         throw InputError(option, where + ": " + e.what());
       }
