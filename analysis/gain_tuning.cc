@@ -175,6 +175,12 @@ TuningResult tune_gains(const TuningSpec& s) {
   }
   unpack(x, out.kl, out.kf_ds);
   out.worst_rho = worst_case_radius(s, out.kl, out.kf_ds, &out.rho_per_t_iter, true);
+  // The optimum of the search need not converge (the range or the timings allow no stable
+  // gain): the verdict of oilc eig at each timing of the nominal plant, marginal included.
+  for (double t : s.t_iters) {
+    out.marginal = out.marginal || spectral_radius_estimate(tuning_model(s, t, out.kl, out.kf_ds)).marginal;
+  }
+  out.converges = out.worst_rho < 1.0 && !out.marginal;
   out.algorithm = "NLopt DIRECT-L + BOBYQA";
   return out;
 }

@@ -41,6 +41,11 @@ struct TuningResult {
   std::vector<double> rho_per_t_iter; /**< rho at each T_iter */
   int evaluations = 0;
   std::string algorithm;
+  /// Whether the learning converges at the optimum: worst_rho < 1 and no timing marginal (rho = 1
+  /// within its uncertainty, the rule of oilc eig). An optimum that does not converge is still
+  /// returned (the least divergent gains of the range); `oilc tune` exits 1 on it.
+  bool converges = false;
+  bool marginal = false;
 };
 
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.

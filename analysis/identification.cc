@@ -178,8 +178,8 @@ SimulatedFixedPoint simulated_fixed_point(const StandingExperiment& e, double fo
   }
 }
 
-FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
-                                          bool run_simulation, double max_sim_dt) {
+void validate_fixed_point_inputs(const IterationModel& m, double force_lateral, double mass,
+                                 bool run_simulation, double max_sim_dt) {
   validate(m);
   require_finite("--force-lateral", force_lateral);
   // The robot's mass within the simulator's key robot.mass (the one home of that range), named
@@ -201,9 +201,21 @@ FixedPointComparison compare_fixed_points(const IterationModel& m, double force_
     }
   }
   if (m.needs_plane()) throw InputError("kl-sagittal", "fixed points are computed for one axis");
+}
+
+FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
+                                          bool run_simulation, double max_sim_dt) {
+  validate_fixed_point_inputs(m, force_lateral, mass, run_simulation, max_sim_dt);
   FixedPointComparison out;
   out.d = disturbance_of_force(force_lateral, m.b, mass);
-  out.spectral_radius = spectral_radius_of(m);
+  const RadiusEstimate rho = spectral_radius_estimate(m);
+  out.spectral_radius = rho.rho;
+  out.rho_uncertainty = rho.uncertainty;
+  out.marginal = rho.marginal;
+  if (out.marginal) {
+    if (run_simulation) out.simulation_note = "not simulated: rho = 1 within its uncertainty (marginal)";
+    return out;
+  }
   const LiftedSpec s = lifted_spec(m);
   if (!m.plant.is_nominal()) {
     // The closed forms and the sparse route know the nominal plant only.

@@ -93,6 +93,12 @@ struct IterationModel;
 struct FixedPointComparison {
   double d = 0.0; /**< VRP disturbance -b^2 F / m [m] */
   double spectral_radius = 0.0;
+  /// rho = 1 within its numerical uncertainty (spectral_radius_estimate, the rule of `oilc eig`):
+  /// neither converging nor diverging, and no offsets are computed (I - A is singular or nearly so).
+  bool marginal = false;
+  double rho_uncertainty = 0.0; /**< of spectral_radius where it was computed (near 1), else NaN */
+  /// The learning converges to the offsets: rho < 1 and not marginal.
+  bool converges() const { return spectral_radius < 1.0 && !marginal; }
   std::optional<VrpOffsets> closed_form; /**< (3.72)/(3.73): n = 1, constant gains */
   VrpOffsets lifted;                     /**< (I - A)^{-1} c */
   std::optional<VrpOffsets> sparse;      /**< periodic steady state (analysis terminal) */
@@ -101,8 +107,13 @@ struct FixedPointComparison {
   std::string simulation_note;
 };
 
+/// The checks of compare_fixed_points' inputs, before any work (InputError naming the flag).
+void validate_fixed_point_inputs(const IterationModel& m, double force_lateral, double mass,
+                                 bool run_simulation, double max_sim_dt);
+
 /// Standing still under a constant lateral force [N] on a robot of `mass` [kg]; the simulation
-/// uses the largest step <= max_sim_dt that divides T_iter / n.
+/// uses the largest step <= max_sim_dt that divides T_iter / n. A marginal rho returns no offsets
+/// (the fields of the routes are left empty).
 FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
                                           bool run_simulation = true, double max_sim_dt = 1e-4);
 

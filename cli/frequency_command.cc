@@ -30,7 +30,7 @@ Action add_frequency(CLI::App& app) {
     // The exact rho beside H costs what `oilc eig --no-norms` costs: refused alike when it is long.
     require_spectrum_feasible(m, SpectrumMethod::kAuto, false, 0, "--waypoints", o->force, "oilc frequency");
     const FrequencyResponse r = frequency_response(m, o->points);
-    const double rho = spectral_radius_of(m);
+    const RadiusEstimate rho = spectral_radius_estimate(m);
     if (!o->output.empty()) write_frequency_csv(o->output, m, r, rho);
     if (o->json) {
       std::cout << frequency_json(m, r, rho).dump(2) << "\n";

@@ -529,12 +529,8 @@ py::dict py_fixed_point(py::kwargs kw) {
     py::gil_scoped_release unlocked;
     c = compare_fixed_points(m, force, mass, simulation, sim_dt);
   }
-  nlohmann::json j = fixed_point_json(m, force, mass, c);
-  const bool converges = c.spectral_radius < 1.0;
-  j["converges"] = converges;
-  if (!converges)
-    j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
-  return to_python(j);
+  // converges, marginal and the note as the command's JSON has them.
+  return to_python(fixed_point_json(m, force, mass, c));
 }
 
 py::dict py_simulate_config(py::object config, py::kwargs kw) {

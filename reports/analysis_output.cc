@@ -145,8 +145,11 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
   j["description"] = "converged lateral VRP minus desired VRP at the first waypoint instant";
   j["d"] = c.d;
   j["spectral_radius"] = c.spectral_radius;
+  j["spectral_radius_uncertainty"] =
+      std::isfinite(c.rho_uncertainty) ? nlohmann::json(c.rho_uncertainty) : nlohmann::json(nullptr);
+  j["marginal"] = c.marginal;
   j["closed_form"] = c.closed_form ? offsets(*c.closed_form) : nlohmann::json(nullptr);
-  j["lifted"] = offsets(c.lifted);
+  j["lifted"] = c.marginal ? nlohmann::json(nullptr) : offsets(c.lifted);
   j["sparse"] = c.sparse ? offsets(*c.sparse) : nlohmann::json(nullptr);
   if (c.simulated) {
     j["simulated"] = offsets(c.simulated->first_waypoint);
@@ -168,9 +171,14 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
     diff["simulated_minus_lifted"] = offsets({c.simulated->first_waypoint.measured - c.lifted.measured,
                                               c.simulated->first_waypoint.commanded - c.lifted.commanded});
   j["differences"] = diff;
-  // With rho >= 1 the learning diverges: (I - A)^-1 c is an equilibrium it never reaches.
-  j["converges"] = c.spectral_radius < 1.0;
-  if (!(c.spectral_radius < 1.0)) {
+  // With rho >= 1 the learning diverges: (I - A)^-1 c is an equilibrium it never reaches. A
+  // marginal rho (1 within its uncertainty, as oilc eig calls it) has no offsets at all.
+  j["converges"] = c.converges();
+  if (c.marginal) {
+    j["note"] =
+        "rho = 1 within its uncertainty (marginal): the learning neither converges nor diverges; "
+        "no offsets";
+  } else if (!(c.spectral_radius < 1.0)) {
     j["note"] = "rho >= 1: the learning diverges; the offsets are an unstable equilibrium, not a limit";
   }
   return j;
@@ -178,6 +186,12 @@ nlohmann::json fixed_point_json(const IterationModel& m, double force, double ma
 
 void print_fixed_points(std::ostream& out, const IterationModel& m, double force,
                         const FixedPointComparison& c) {
+  if (c.marginal) {
+    out << "oilc fixed-point: rho = " << c.spectral_radius
+        << " (marginal: 1 within its uncertainty): the learning does not converge, there are no converged "
+           "VRP offsets\n";
+    return;
+  }
   if (!(c.spectral_radius < 1.0)) {
     out << "oilc fixed-point: rho = " << c.spectral_radius
         << " >= 1: the learning diverges, there are no converged VRP offsets\n";

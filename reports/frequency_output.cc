@@ -18,7 +18,8 @@ nlohmann::json coefficients(const std::vector<long double>& c) {
 
 }  // namespace
 
-nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& r, double rho) {
+nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& r,
+                              const RadiusEstimate& rho) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
   j["parameters"] = model_json(m);
@@ -43,7 +44,10 @@ nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& 
   j["poles_allowed_outside"] = r.h.spurious;
   j["h_stable"] = r.h_stable;
   j["certified"] = r.certified;
-  j["spectral_radius"] = rho;
+  j["spectral_radius"] = rho.rho;
+  // 1 within its uncertainty: neither stable nor unstable, as oilc eig says (docs/lifted-model.md).
+  j["marginal"] = rho.marginal;
+  j["stable"] = rho.rho < 1.0 && !rho.marginal;
   // The closed-form upper k_l edge near lambda = 1 (nominal plant only; docs/thesis-claims.md).
   const bool nominal = r.h.source == "four-term";
   j["same_waypoint_weight_ratio"] =
@@ -62,7 +66,8 @@ nlohmann::json frequency_json(const IterationModel& m, const FrequencyResponse& 
   return j;
 }
 
-void print_frequency(std::ostream& out, const IterationModel& m, const FrequencyResponse& r, double rho) {
+void print_frequency(std::ostream& out, const IterationModel& m, const FrequencyResponse& r,
+                     const RadiusEstimate& rho) {
   char line[512];
   std::snprintf(line, sizeof line, "loop transfer H = Q/P (%s polynomial), n = %d, dt_ILC = %.6g s\n",
                 r.h.source.c_str(), m.n, r.h.dt);
@@ -86,8 +91,10 @@ void print_frequency(std::ostream& out, const IterationModel& m, const Frequency
   out << "certificate (H stable and max |H| < 1 => rho < 1): "
       << (r.certified ? "holds: stable" : "does not hold (says nothing: the condition is only sufficient)")
       << "\n";
-  std::snprintf(line, sizeof line, "exact spectral radius rho = %.12g (%s)\n", rho,
-                rho < 1.0 ? "stable" : "unstable");
+  std::snprintf(line, sizeof line, "exact spectral radius rho = %.12g (%s)\n", rho.rho,
+                rho.marginal    ? "marginal: 1 within its uncertainty"
+                : rho.rho < 1.0 ? "stable"
+                                : "unstable");
   out << line;
   if (r.h.source == "four-term") {
     std::snprintf(line, sizeof line,
@@ -100,7 +107,7 @@ void print_frequency(std::ostream& out, const IterationModel& m, const Frequency
 }
 
 void write_frequency_csv(const std::string& path, const IterationModel& m, const FrequencyResponse& r,
-                         double rho) {
+                         const RadiusEstimate& rho) {
   std::string csv = "theta,frequency_hz,magnitude,phase,re,im\n";
   char line[512];
   for (const FrequencyPoint& p : r.points) {

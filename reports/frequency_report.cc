@@ -32,7 +32,7 @@ std::vector<std::string> write_frequency_report_data(const std::string& folder) 
   std::vector<std::string> files;
   for (const auto& [stem, m] : frequency_report_cases()) {
     const FrequencyResponse r = frequency_response(m, kFrequencyReportPoints);
-    write_frequency_csv(folder + "/" + stem + ".csv", m, r, spectral_radius_of(m));
+    write_frequency_csv(folder + "/" + stem + ".csv", m, r, spectral_radius_estimate(m));
     files.push_back(stem + ".csv");
     files.push_back(stem + ".csv.json");
   }

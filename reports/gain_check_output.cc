@@ -92,6 +92,9 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
   j["margin_scale"] = r.margin_scale_defined ? nlohmann::json(r.margin_scale) : nlohmann::json(nullptr);
   j["margin_scale_capped"] = r.margin_scale_capped;
   j["margin_scale_cap"] = r.options.scale_cap;
+  // What the margin scale stands for: the scaled box clipped to the keys' ranges.
+  j["margin_scale_box"] = r.margin_scale_defined ? box_json(r.margin_box) : nlohmann::json(nullptr);
+  j["margin_scale_box_clipped"] = r.margin_box_clipped;
   nlohmann::json sens = nlohmann::json::object(), units = nlohmann::json::object(),
                  sides = nlohmann::json::object();
   auto opt = [](const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); };
@@ -136,6 +139,21 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
     out << "  margin scale: the box scaled by up to " << r.margin_scale
         << " about the nominal plant is stable (bisection to " << r.options.scale_tolerance << ")\n";
   }
+  if (r.margin_scale_defined && !r.margin_box_clipped.empty()) {
+    // The scaled box reaches beyond a key's range: say what was searched, not the scaled box.
+    const nlohmann::json searched = box_json(r.margin_box), given = box_json(r.box);
+    out << "    clipped to the keys' ranges at that scale, so what was searched is";
+    for (const std::string& e : r.margin_box_clipped) {
+      out << " " << e << " [" << searched[e][0].get<double>() << ", " << searched[e][1].get<double>() << "]";
+    }
+    out << " (the box given: ";
+    for (size_t i = 0; i < r.margin_box_clipped.size(); ++i) {
+      const std::string& e = r.margin_box_clipped[i];
+      out << (i ? ", " : "") << e << " [" << given[e][0].get<double>() << ", " << given[e][1].get<double>()
+          << "]";
+    }
+    out << ")\n";
+  }
   out << "  sensitivities d rho / d error at the nominal plant:";
   for (const Sensitivity& s : r.sensitivities) {
     out << "  " << s.error << " ";
@@ -152,6 +170,8 @@ nlohmann::json tune_json(const TuningSpec& s, const TuningResult& r) {
   return {{"kl", r.kl},
           {"kf_ds", r.kf_ds},
           {"worst_spectral_radius", r.worst_rho},
+          {"converges", r.converges},
+          {"marginal", r.marginal},
           {"t_iter", s.t_iters},
           {"spectral_radius_per_t_iter", r.rho_per_t_iter},
           {"evaluations", r.evaluations},
@@ -168,6 +188,12 @@ void print_tune(std::ostream& out, const TuningSpec& s, const TuningResult& r) {
   }
   out << "  worst-case rho = " << r.worst_rho
       << (s.box ? " (over the timings and the gains file's uncertainty box)" : "") << "\n";
+  if (!r.converges) {
+    out << "  DOES NOT CONVERGE: "
+        << (r.marginal ? "rho = 1 within its uncertainty (marginal)" : "worst-case rho >= 1")
+        << "; no gain of the search range converges at these timings (widen --kl-range or change "
+           "--t-iter)\n";
+  }
   if (!s.base.plant.is_nominal()) out << "  plant: " << errors_text(s.base.plant) << "\n";
 }
 
