@@ -84,8 +84,8 @@ nlohmann::json region_json(const RegionSpec& spec, const RegionMap& map) {
   j["cells"] = map.cells;
   j["false_stable_cells"] = map.false_stable;
   j["false_unstable_cells"] = map.false_unstable;
-  j["false_stable_area"] = map.false_stable * map.cell_area;
-  j["false_unstable_area"] = map.false_unstable * map.cell_area;
+  j["false_stable_area"] = map.false_stable_area;
+  j["false_unstable_area"] = map.false_unstable_area;
   if (!map.rows.empty()) {
     j["exact"] = {{"area_rule_only", map.area_rule_only},
                   {"area_true_only", map.area_true_only},
@@ -100,9 +100,9 @@ void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& ma
       << " x k_l " << map.kl.text << " (" << map.cells << " cells"
       << (spec.box ? "; each the worst case over the uncertainty box" : "") << ")\n";
   out << "  rule |k_f - k_l| < 1 says stable, system is not: " << map.false_stable << " cells ("
-      << map.false_stable * map.cell_area << " in k_f k_l area)\n";
+      << map.false_stable_area << " in k_f k_l area)\n";
   out << "  rule says unstable, system is stable:          " << map.false_unstable << " cells ("
-      << map.false_unstable * map.cell_area << ")\n";
+      << map.false_unstable_area << ")\n";
   if (!map.rows.empty()) {
     out << std::setprecision(6) << "  exact per k_f row: area accepted by the rule only "
         << map.area_rule_only << ", by the system only " << map.area_true_only
@@ -124,6 +124,8 @@ nlohmann::json locus_json(const LocusSpec& spec, const LocusResult& r) {
           {"from", spec.from},
           {"to", spec.to},
           {"steps", spec.steps},
+          {"crossing_probes", r.crossing_probes},
+          {"crossing_gap", r.crossing_gap},
           {"model", model_json(spec.base)}};
 }
 
@@ -139,6 +141,9 @@ void print_locus(std::ostream& out, const LocusSpec& spec, const LocusResult& r)
         << (c.eigenvalue.imag() < 0 ? " - " : " + ") << std::abs(c.eigenvalue.imag()) << "i)\n";
   }
   if (r.crossings.empty()) out << "  no crossing of the unit circle in the range\n";
+  out << "  crossings searched between " << r.crossing_probes << " values of "
+      << locus_parameter_name(spec.over) << " (largest gap " << r.crossing_gap
+      << "): two crossings closer than a gap are not seen\n";
 }
 
 }  // namespace oilc

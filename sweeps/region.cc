@@ -36,12 +36,46 @@ double step_of(const ParameterValues& p) {
   return (*hi - *lo) / static_cast<double>(p.values.size() - 1);
 }
 
+// A value given twice would count its cells twice (and give them no width): refused by name.
+void refuse_repeated_values(const ParameterValues& p) {
+  std::vector<double> v = p.values;
+  std::sort(v.begin(), v.end());
+  const auto twice = std::adjacent_find(v.begin(), v.end());
+  if (twice != v.end()) {
+    char value[32];
+    std::snprintf(value, sizeof value, "%.17g", *twice);
+    throw InputError(p.name, std::string("gives the value ") + value + " twice ('" + p.text +
+                                 "'): each value of the map's grid once");
+  }
+}
+
+// The width of each value's cell along one axis, in the given order: half the distance to each
+// neighbour in ascending order, a whole spacing at either end. A range's cells all have its step
+// (n cells of a range cover n step, as before); a list's cells their own widths.
+std::vector<double> cell_widths(const ParameterValues& p) {
+  const size_t n = p.values.size();
+  std::vector<double> w(n, 0.0);
+  if (n < 2) return w;
+  std::vector<size_t> order(n);
+  std::iota(order.begin(), order.end(), size_t{0});
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return p.values[a] < p.values[b]; });
+  const auto at = [&](size_t k) { return p.values[order[k]]; };
+  for (size_t k = 0; k < n; ++k) {
+    const double left = k > 0 ? at(k) - at(k - 1) : at(1) - at(0);
+    const double right = k + 1 < n ? at(k + 1) - at(k) : at(k) - at(k - 1);
+    w[order[k]] = 0.5 * (left + right);
+  }
+  return w;
+}
+
 }  // namespace
 
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   RegionMap map;
   map.kf = parse_values("kf", spec.kf, 100000);
   map.kl = parse_values("kl", spec.kl, 100000);
+  refuse_repeated_values(map.kf);
+  refuse_repeated_values(map.kl);
   const long nf = static_cast<long>(map.kf.values.size()), nl = static_cast<long>(map.kl.values.size());
   map.cells = nf * nl;
   IterationModel probe = spec.base;
@@ -74,6 +108,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     progress.set_done(r1);
   }
   progress.finish();
+  const std::vector<double> kf_width = cell_widths(map.kf), kl_width = cell_widths(map.kl);
   for (long c = 0; c < map.cells; ++c) {
     const double kf = map.kf.values[static_cast<size_t>(c / nl)];
     const double kl = map.kl.values[static_cast<size_t>(c % nl)];
@@ -82,8 +117,11 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       ++map.marginal;
       continue;
     }
+    const double area = kf_width[static_cast<size_t>(c / nl)] * kl_width[static_cast<size_t>(c % nl)];
     map.false_stable += rule && !stable;
     map.false_unstable += !rule && stable;
+    if (rule && !stable) map.false_stable_area += area;
+    if (!rule && stable) map.false_unstable_area += area;
   }
   map.cell_area = step_of(map.kf) * step_of(map.kl);
   const auto [kl_min, kl_max] = std::minmax_element(map.kl.values.begin(), map.kl.values.end());
@@ -157,6 +195,8 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   j["false_unstable_cells"] = map.false_unstable;
   j["marginal_cells"] = map.marginal;
   j["cell_area"] = map.cell_area;
+  j["false_stable_area"] = map.false_stable_area;
+  j["false_unstable_area"] = map.false_unstable_area;
   j["exact_rows"] = !map.rows.empty();
   if (!map.rows.empty()) {
     j["area_rule_only"] = map.area_rule_only;

@@ -43,14 +43,19 @@ struct RegionMap {
   /// stable nor unstable, counted here and in neither false_* count; "stable" 0 in the CSV.
   long marginal = 0;
   std::vector<char> marginal_cell; /**< row-major like rho */
-  double cell_area = 0.0;          /**< dk_f dk_l of the grid (0 for lists) */
-  std::vector<RowBoundary> rows;   /**< exact per-k_f comparison (constant gains only) */
-  double max_rule_only = 0.0;      /**< largest per-row length the rule wrongly accepts */
+  double cell_area = 0.0;          /**< mean dk_f times mean dk_l of the grid */
+  /// The false cells' area, each cell weighted by its widths (half the distance to each neighbour,
+  /// a whole spacing at the ends): count x cell_area for ranges, right for uneven lists too.
+  double false_stable_area = 0.0;
+  double false_unstable_area = 0.0;
+  std::vector<RowBoundary> rows; /**< exact per-k_f comparison (constant gains only) */
+  double max_rule_only = 0.0;    /**< largest per-row length the rule wrongly accepts */
   double max_true_only = 0.0;
   double area_rule_only = 0.0; /**< integrated over k_f (trapezoid) */
   double area_true_only = 0.0;
 };
 
+/// InputError naming kf or kl for a value given twice.
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows = true);
 
 /// CSV kf,kl,spectral_radius,stable,rule_stable (worst_spectral_radius over the box when the

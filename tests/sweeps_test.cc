@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -259,6 +260,36 @@ TEST(Locus, AWideStepStillResolvesTheCrossingOnTheUnitCircle) {
   EXPECT_THROW(compute_locus(s), NumericalError);
 }
 
+TEST(Locus, TwoStepsFindTheCrossingsBetweenThem) {
+  // Was: "no crossing" with --steps 2 (rho > 1 at both ends), where --steps 3 found 0.42759 and
+  // 0.78418 as `boundary --critical-t-iter` does. The crossings are searched between every
+  // value with a spectrum and a coarse locus adds the scan of kLocusCrossingScan values.
+  LocusSpec s;
+  s.base = constant_gain_model(12, 0.6, 1.0, 1.9);
+  s.over = LocusParameter::kIterationDuration;
+  s.from = 0.2;
+  s.to = 1.0;
+  s.steps = 2;
+  const LocusResult r = compute_locus(s);
+  const CriticalDuration c = critical_iteration_duration(s.base, 0.2, 1.0);
+  ASSERT_EQ(c.crossings.size(), 2u);
+  ASSERT_EQ(r.crossings.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) EXPECT_NEAR(r.crossings[i].parameter, c.crossings[i], 1e-8) << i;
+  EXPECT_TRUE(r.crossings[0].leaving);
+  EXPECT_FALSE(r.crossings[1].leaving);
+  EXPECT_GE(r.crossing_probes, kLocusCrossingScan);
+  EXPECT_LE(r.crossing_gap, (s.to - s.from) / (kLocusCrossingScan - 1) * (1.0 + 1e-12));
+  // Over k_l: the upper end of the stable interval, against the exact boundary.
+  s.over = LocusParameter::kLearningGain;
+  s.from = 0.5;
+  s.to = 3.0;
+  const LocusResult k = compute_locus(s);
+  const StabilityIntervals b = stability_intervals(s.base, FreeGain::kLearningGain, 0.5, 3.0);
+  ASSERT_EQ(b.intervals.size(), 1u);
+  ASSERT_EQ(k.crossings.size(), 1u);
+  EXPECT_NEAR(k.crossings[0].parameter, b.intervals[0].hi, 2e-9);
+}
+
 TEST(Locus, OptimalAssignmentFindsThePermutation) {
   const std::vector<Complex> a = {{0, 0}, {1, 0}, {0, 1}, {1, 1}};
   const std::vector<int> perm = {2, 0, 3, 1};
@@ -325,6 +356,51 @@ std::string input_error_of(F&& f) {
     return e.what();
   }
   return "(no InputError)";
+}
+
+TEST(Region, ARepeatedGridValueIsRefusedAndListCellsHaveTheirWidths) {
+  // Was: k_f 0,0,0.5,1,1.5 counted the k_f = 0 row twice and gave another false-stable area
+  // than 0:1.5:0.5.
+  RegionSpec s;
+  s.base = constant_gain_model(240, 1.2, 1.0, 1.0);
+  s.progress = false;
+  s.kl = "1.5:2.5:0.01";
+  for (const char* kf : {"0,0,0.5,1,1.5", "1,0.5,1"}) {
+    s.kf = kf;
+    EXPECT_EQ(input_error_of([&] { compute_region(s); }).rfind("kf: gives the value", 0), 0u) << kf;
+  }
+  s.kf = "1";
+  s.kl = "1.9,2,1.9";
+  EXPECT_EQ(input_error_of([&] { compute_region(s); }).rfind("kl: gives the value 1.8999", 0), 0u);
+  // A list of a range's values has the range's areas; an uneven list weights each cell by its width.
+  s.kl = "1.5:2.5:0.01";
+  s.kf = "0:1.5:0.5";
+  const RegionMap range = compute_region(s);
+  s.kf = "0,0.5,1,1.5";
+  const RegionMap list = compute_region(s);
+  ASSERT_GT(range.false_stable, 0);
+  EXPECT_NEAR(list.false_stable_area, range.false_stable_area, 1e-12);
+  EXPECT_NEAR(range.false_stable_area, range.false_stable * range.cell_area, 1e-12);
+  // Uneven k_f: each false-stable cell weighs its k_f width (half the distance to each
+  // neighbour, a whole one at the ends: 1, 0.75 and 0.5 here) times the k_l step, counted by hand.
+  s.kf = "0,1,1.5";
+  const RegionMap uneven = compute_region(s);
+  const std::map<double, double> width = {{0.0, 1.0}, {1.0, 0.75}, {1.5, 0.5}};
+  const long nl = static_cast<long>(uneven.kl.values.size());
+  double area = 0.0;
+  long cells = 0;
+  for (long c = 0; c < uneven.cells; ++c) {
+    const double kf = uneven.kf.values[static_cast<size_t>(c / nl)];
+    const double kl = uneven.kl.values[static_cast<size_t>(c % nl)];
+    if (std::abs(kf - kl) < 1.0 && !(uneven.rho[static_cast<size_t>(c)] < 1.0) &&
+        !uneven.marginal_cell[static_cast<size_t>(c)]) {
+      area += width.at(kf) * 0.01;
+      ++cells;
+    }
+  }
+  ASSERT_EQ(cells, uneven.false_stable);
+  ASSERT_GT(cells, 0);
+  EXPECT_NEAR(uneven.false_stable_area, area, 1e-12);
 }
 
 TEST(AtomicFile, RefusesAnOutputThatIsNotARegularFile) {
