@@ -35,7 +35,7 @@ Action add_locus(CLI::App& app) {
   app.add_flag("--json", o->json, "print the crossings as JSON");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   add_force_option(app, o->force);
-  return [o]() {
+  return [o, &app]() {
     LocusSpec s;
     s.base = o->model.model();
     s.over = o->over == "kl"   ? LocusParameter::kLearningGain
@@ -51,15 +51,29 @@ Action add_locus(CLI::App& app) {
       throw InputError("--from", "must be below --to, got --from " + std::to_string(s.from) + " --to " +
                                      std::to_string(s.to));
     }
+    // An end that is no valid value of the swept parameter names --from or --to; an error of
+    // another option (--mass-error 5) names that option.
+    const std::vector<std::string> swept =
+        s.over == LocusParameter::kLearningGain       ? std::vector<std::string>{"--kl"}
+        : s.over == LocusParameter::kForgettingFactor ? std::vector<std::string>{"--kf", "--kf-ds"}
+                                                      : std::vector<std::string>{"--t-iter"};
     for (const auto& [flag, value] : {std::pair<const char*, double>{"--from", s.from}, {"--to", s.to}}) {
       try {
         validate(locus_model(s, value));
       } catch (const InputError& e) {
+        const InputError typed = as_typed(e, &app);
+        if (std::find(swept.begin(), swept.end(), typed.parameter()) == swept.end()) throw typed;
         throw InputError(flag, std::string(e.what()));
       }
     }
     if (!o->output.empty()) check_output_pair(o->output);
-    require_feasible(locus_cost(s, !o->output.empty()), "--steps", o->force, std::cerr, "oilc locus");
+    require_feasible(locus_cost(s, !o->output.empty()), "--steps", o->force, estimate_log(o->quiet),
+                     "oilc locus");
+    // The estimate counts one spectrum per step; the step halvings are counted as they come.
+    const bool force = o->force;
+    s.on_work = [s, force](long spectra, int steps_done) {
+      require_locus_feasible(s, spectra, steps_done, force);
+    };
     const LocusResult r = compute_locus(s);
     if (!o->output.empty()) write_locus_csv(s, r, o->output);
     if (o->json) {

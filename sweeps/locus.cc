@@ -89,16 +89,32 @@ Snapshot reorder(const Snapshot& s, const std::vector<int>& perm) {
   return out;
 }
 
-Snapshot advance(const LocusSpec& s, double pa, const Snapshot& a, double pb, int depth, LocusResult& r) {
+double max_modulus(const Snapshot& s) {
+  double m = 0.0;
+  for (const Complex& z : s.mu) m = std::max(m, std::abs(z));
+  return m;
+}
+
+// Every parameter value whose spectrum was computed, with max |mu| - 1 there: the crossings are
+// searched between consecutive ones (steps and refinements alike).
+using Probes = std::vector<std::pair<double, double>>;
+
+// `done`: the steps tracked before this one, for LocusSpec::on_work (called after every spectrum:
+// the halvings of one step can take long).
+Snapshot advance(const LocusSpec& s, double pa, const Snapshot& a, double pb, int depth, LocusResult& r,
+                 Probes& probes, int done) {
   const Snapshot b = snapshot(s, pb);
+  ++r.spectra;
+  if (s.on_work) s.on_work(r.spectra, done);
+  probes.emplace_back(pb, max_modulus(b) - 1.0);
   if (b.track.size() != a.track.size()) throw NumericalError("locus: spectrum size changed");
   std::vector<int> perm;
   if (nearest_assignment(a.track, b.track, perm)) return reorder(b, perm);
   if (depth < s.max_refinement) {
     ++r.refinements;
     const double mid = 0.5 * (pa + pb);
-    const Snapshot m = advance(s, pa, a, mid, depth + 1, r);
-    const Snapshot bb = advance(s, mid, m, pb, depth + 1, r);
+    const Snapshot m = advance(s, pa, a, mid, depth + 1, r, probes, done);
+    const Snapshot bb = advance(s, mid, m, pb, depth + 1, r, probes, done);
     return bb;
   }
   ++r.hungarian_assignments;
@@ -189,6 +205,8 @@ LocusResult compute_locus(const LocusSpec& s) {
     r.parameters.push_back(k == s.steps - 1 ? s.to : s.from + (s.to - s.from) * k / (s.steps - 1));
   }
   Snapshot cur = snapshot(s, r.parameters[0]);
+  r.spectra = 1;
+  Probes probes = {{r.parameters[0], max_modulus(cur) - 1.0}};
   r.branches.assign(cur.mu.size(), {});
   auto record = [&](const Snapshot& sn) {
     int best = 0;
@@ -201,18 +219,32 @@ LocusResult compute_locus(const LocusSpec& s) {
   record(cur);
   Progress progress(std::cerr, "oilc locus", s.steps, s.progress);
   for (int k = 1; k < s.steps; ++k) {
-    cur = advance(s, r.parameters[k - 1], cur, r.parameters[k], 0, r);
+    cur = advance(s, r.parameters[k - 1], cur, r.parameters[k], 0, r, probes, k);
     record(cur);
     progress.set_done(k + 1);
   }
   progress.finish();
-  // Crossings of the maximum-eigenvalue locus: bisection of rho(p) - 1.
+  // Crossings of the maximum-eigenvalue locus: sign changes of rho - 1 between consecutive
+  // parameter values with a spectrum (the steps, the refinements and, for a coarse locus, at
+  // least kLocusCrossingScan evenly spaced values), then bisection of rho(p) - 1. Two crossings
+  // between neighbouring values are not seen: the largest gap is reported.
   auto f = [&](double p) { return spectral_radius_of(locus_model(s, p), s.method) - 1.0; };
-  for (int k = 0; k + 1 < s.steps; ++k) {
-    const double ra = std::abs(r.branches[static_cast<size_t>(r.max_branch[k])][k]) - 1.0;
-    const double rb = std::abs(r.branches[static_cast<size_t>(r.max_branch[k + 1])][k + 1]) - 1.0;
+  if (s.steps < kLocusCrossingScan) {
+    for (int k = 1; k + 1 < kLocusCrossingScan; ++k) {
+      const double p = s.from + (s.to - s.from) * k / (kLocusCrossingScan - 1);
+      probes.emplace_back(p, f(p));
+    }
+  }
+  std::sort(probes.begin(), probes.end());
+  probes.erase(std::unique(probes.begin(), probes.end(),
+                           [](const auto& a, const auto& b) { return a.first == b.first; }),
+               probes.end());
+  r.crossing_probes = static_cast<long>(probes.size());
+  for (size_t k = 0; k + 1 < probes.size(); ++k) {
+    r.crossing_gap = std::max(r.crossing_gap, probes[k + 1].first - probes[k].first);
+    const double ra = probes[k].second, rb = probes[k + 1].second;
     if ((ra < 0) == (rb < 0)) continue;
-    const double p = bisect_sign_change(f, r.parameters[k], r.parameters[k + 1], s.crossing_tolerance);
+    const double p = bisect_sign_change(f, probes[k].first, probes[k + 1].first, s.crossing_tolerance);
     SpectrumOptions o;
     o.method = s.method;
     o.norms = false;
@@ -222,7 +254,7 @@ LocusResult compute_locus(const LocusSpec& s) {
       std::ostringstream msg;
       msg.precision(12);
       msg << "locus: could not resolve the crossing of the unit circle between "
-          << locus_parameter_name(s.over) << " = " << r.parameters[k] << " and " << r.parameters[k + 1]
+          << locus_parameter_name(s.over) << " = " << probes[k].first << " and " << probes[k + 1].first
           << ": the bisection ends at " << p << " with |lambda| = " << std::abs(sr.eigenvalues.front())
           << " (more than " << s.crossing_residual << " from 1); use more --steps or a narrower range";
       throw NumericalError(msg.str());
@@ -271,6 +303,8 @@ void write_locus_csv(const LocusSpec& spec, const LocusResult& r, const std::str
   j["method"] = r.method;
   j["refinements"] = r.refinements;
   j["hungarian_assignments"] = r.hungarian_assignments;
+  j["crossing_probes"] = r.crossing_probes;
+  j["crossing_gap"] = r.crossing_gap;
   nlohmann::json cs = nlohmann::json::array();
   for (const auto& c : r.crossings) {
     cs.push_back({{"parameter", c.parameter},

@@ -3,6 +3,7 @@
 // continuity between steps with an assignment between consecutive spectra (not by sorting by
 // modulus, which swaps branches where they cross in modulus), the maximum-eigenvalue locus,
 // and the parameter values where it crosses the unit circle (bisection of rho - 1).
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,10 @@
 namespace oilc {
 
 enum class LocusParameter { kLearningGain, kForgettingFactor, kIterationDuration };
+
+/// A locus of fewer steps also computes rho at this many evenly spaced values (ends included)
+/// to look for crossings: two steps alone would miss a pair of crossings between them.
+inline constexpr int kLocusCrossingScan = 101;
 
 struct LocusSpec {
   IterationModel base;
@@ -25,6 +30,11 @@ struct LocusSpec {
   double crossing_residual = 1e-6;
   int max_refinement = 10; /**< step halvings allowed where an assignment is ambiguous */
   bool progress = false;   /**< progress lines on stderr (steps tracked, then crossings) */
+  /// Called after each spectrum of the tracking with the spectra computed so far (steps and the
+  /// refinements' step halvings) and the steps tracked before the one in progress (the first value
+  /// counts as one), so that a caller can stop a locus whose halvings make it far longer than its
+  /// estimate (sweeps/work_cost.h: require_locus_feasible). Empty: no calls.
+  std::function<void(long spectra, int steps_done)> on_work;
 };
 
 struct LocusCrossing {
@@ -41,8 +51,15 @@ struct LocusResult {
   std::string method;            /**< route and tracking space */
   int refinements = 0;           /**< intermediate steps inserted */
   int hungarian_assignments = 0; /**< steps that needed the optimal assignment */
+  long spectra = 0;              /**< spectra computed for the tracking (steps and refinements) */
+  /// The crossings are the sign changes of rho - 1 between consecutive values of the parameter
+  /// with a spectrum (steps, refinements, the scan of a coarse locus): how many there were and
+  /// the largest gap between neighbours (a pair of crossings closer than a gap is not seen).
+  long crossing_probes = 0;
+  double crossing_gap = 0.0;
 };
 
+/// Crossings: see LocusResult::crossing_probes.
 /// NumericalError where a sign change of rho - 1 does not bisect to a point on the unit circle
 /// (within crossing_residual), e.g. a non-finite spectrum at one end of a wide step.
 LocusResult compute_locus(const LocusSpec& spec);
