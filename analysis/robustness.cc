@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <nlopt.hpp>
 
 #include "model/errors.h"
@@ -130,7 +129,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
   // line, never on the thread count.
   const long line = static_cast<long>(values[0].size()), lines = total / line;
   const long block = std::max(1L, 64 / line);
-  const bool show = o.progress && refine;
+  const bool show = o.progress && refine;  // the quick searches of the margin scale report as a stage
   for (long b0 = 0; b0 < lines; b0 += block) {
     const long b1 = std::min(lines, b0 + block);
     tbb::parallel_for(b0, b1, [&](long l) {
@@ -138,7 +137,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       for (long i = l * line; i < (l + 1) * line; ++i)
         rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
     });
-    if (show) std::cerr << "oilc robust: grid " << b1 * line << " / " << total << "\n";
+    if (show) o.progress("grid", b1 * line, total);
   }
   WorstCase out;
   out.grid_points = static_cast<int>(total);
@@ -303,9 +302,16 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
       r.margin_scale_capped = true;
     } else {
       if (hi > 1.0) (stable(1.0) ? lo : hi) = 1.0;  // the box itself decides the first bracket
+      // Bisection steps to the tolerance, for the progress lines.
+      const long steps = static_cast<long>(
+          std::ceil(std::log2(std::max(2.0, (hi - lo) / (o.scale_tolerance * std::max(1.0, lo))))));
+      long step = 0;
       while (hi - lo > o.scale_tolerance * std::max(1.0, lo)) {
         const double mid = 0.5 * (lo + hi);
-        if (o.progress) std::cerr << "oilc robust: margin scale in [" << lo << ", " << hi << "]\n";
+        if (o.progress) {
+          const long done = step++;
+          o.progress("margin scale", done, std::max(steps, done + 1));
+        }
         if (stable(mid))
           lo = mid;
         else
@@ -313,6 +319,21 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
       }
     }
     r.margin_scale = lo;
+    r.margin_box = scaled_box(m.plant, box, r.margin_scale);
+    // Which ranges the key ranges clipped: the scaled range without the clip, against the box.
+    for (const ContinuousError& e : kContinuous) {
+      const double nom = m.plant.*e.field;
+      const auto [lo_in, hi_in] = box.*e.range;
+      const auto [lo_out, hi_out] = r.margin_box.*e.range;
+      if (lo_out != nom + r.margin_scale * (lo_in - nom) || hi_out != nom + r.margin_scale * (hi_in - nom)) {
+        r.margin_box_clipped.push_back(e.name);
+      }
+    }
+    const double delay = m.plant.delay_samples, scale = r.margin_scale;
+    if (r.margin_box.delay_samples.first != std::floor(delay + scale * (box.delay_samples.first - delay)) ||
+        r.margin_box.delay_samples.second != std::ceil(delay + scale * (box.delay_samples.second - delay))) {
+      r.margin_box_clipped.push_back("delay_samples");
+    }
   }
   return r;
 }

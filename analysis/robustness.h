@@ -7,6 +7,7 @@
 // grid value (it is a whole number of control samples). The margin scale is the largest s in
 // [0, cap] for which the box scaled by s about the nominal plant is stable throughout, found by
 // bisection on s (the scaled boxes are nested, so their worst case grows with s).
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -25,7 +26,10 @@ struct RobustOptions {
   double scale_tolerance = 1e-3; /**< bisection stops when the bracket is this narrow */
   int quick_grid = 3; /**< grid points per range of the quick search (no refinement): each bisection step of
                          the margin scale and each objective of a robust tune */
-  bool progress = false; /**< progress lines on stderr for long runs */
+  /// Called as the search goes with what is done of how much in a named stage ("grid", "margin
+  /// scale"), for progress lines: the CLI wires it to sweeps/progress.h (analysis/ does not
+  /// print). Empty: no calls.
+  std::function<void(const std::string& stage, long done, long total)> progress;
 };
 
 /// InputError naming the option for values out of range.
@@ -68,6 +72,11 @@ struct RobustReport {
   bool margin_scale_defined = false; /**< the nominal errors lie in the box */
   double margin_scale = 0.0;         /**< largest stable scale s of the box, <= cap */
   bool margin_scale_capped = false;  /**< stable up to the cap */
+  /// The box the margin scale stands for: scaled_box at margin_scale, each range clipped to its
+  /// key's allowed range, and which ranges were clipped ("mass_error", ...): there "s times the
+  /// box" was not searched whole, only this part of it.
+  UncertaintyBox margin_box;
+  std::vector<std::string> margin_box_clipped;
   std::vector<Sensitivity> sensitivities;
   long evaluations = 0; /**< all spectral radii computed */
 };

@@ -7,6 +7,7 @@
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "reports/noise_output.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 
@@ -21,7 +22,7 @@ Action add_noise(CLI::App& app) {
     double noise_position = 0.0;
     double noise_velocity = 0.0;
     std::string route = "auto";
-    bool json = false;
+    bool json = false, run_anyway = false;  // --force
   };
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model);
@@ -57,6 +58,7 @@ Action add_noise(CLI::App& app) {
       ->check(CLI::IsMember({"auto", "dense", "iterative"}))
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
+  add_force_option(app, o->run_anyway);
   return [o]() {
     const IterationModel m = o->model.model();
     NoiseOptions no;
@@ -70,6 +72,7 @@ Action add_noise(CLI::App& app) {
     no.method = o->route == "dense"       ? NoiseMethod::kDense
                 : o->route == "iterative" ? NoiseMethod::kIterative
                                           : NoiseMethod::kAuto;
+    require_feasible(noise_cost(m, no), "--waypoints", o->run_anyway, std::cerr, "oilc noise");
     const NoiseStatistics s = noise_statistics(m, no);
     if (o->json) {
       std::cout << noise_json(m, o->force, o->mass, s).dump(2) << "\n";

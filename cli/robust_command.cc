@@ -6,7 +6,9 @@
 #include "cli/model_options.h"
 #include "model/errors.h"
 #include "reports/gain_check_output.h"
+#include "sweeps/progress.h"
 #include "sweeps/threads.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc::cli {
 
@@ -15,7 +17,7 @@ Action add_robust(CLI::App& app) {
     std::string gains;
     RobustOptions robust;
     int threads = 0;
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
   app.add_option("--gains", o->gains, "gains YAML with an uncertainty: block (as for check)")->required();
@@ -38,6 +40,7 @@ Action add_robust(CLI::App& app) {
   app.add_option("--threads", o->threads, "worker threads, 0 = all cores")->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
+  add_force_option(app, o->force);
   return [o, &app]() {
     const auto limit = limit_threads(o->threads);
     validate(o->robust);
@@ -45,9 +48,17 @@ Action add_robust(CLI::App& app) {
     const IterationModel m = gain_file_model(p);
     const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, m.plant);
     if (!box) throw InputError("--gains", "'" + o->gains + "' has no uncertainty: block");
+    validate(m);
+    require_feasible(robust_cost(m, *box, o->robust), "--grid", o->force, estimate_log(o->quiet),
+                     "oilc robust");
     RobustOptions opts = o->robust;
-    opts.progress = !o->quiet;
+    // Progress lines (sweeps/progress.h): after the quiet time, at most one every two seconds.
+    auto progress = std::make_shared<StagedProgress>(std::cerr, "oilc robust", !o->quiet);
+    opts.progress = [progress](const std::string& stage, long done, long total) {
+      progress->update(stage, done, total);
+    };
     const RobustReport r = robust_analysis(m, *box, opts);
+    progress->finish();
     if (o->json) {
       std::cout << robust_json(m, r).dump(2) << "\n";
     } else {

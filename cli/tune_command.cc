@@ -18,27 +18,6 @@
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
-namespace {
-
-// Progress lines on stderr (sweeps/progress.h) for the stages the tuning reports.
-struct ProgressLines {
-  bool enabled = true;
-  std::string stage;
-  std::unique_ptr<Progress> lines;
-  void update(const std::string& now, long done, long total) {
-    if (!lines || now != stage) {
-      if (lines) lines->finish();
-      lines = std::make_unique<Progress>(std::cerr, "oilc tune (" + now + ")", total, enabled);
-      stage = now;
-    }
-    lines->set_done(done);
-  }
-  void finish() {
-    if (lines) lines->finish();
-  }
-};
-
-}  // namespace
 
 Action add_tune(CLI::App& app) {
   struct Opts {
@@ -109,8 +88,8 @@ Action add_tune(CLI::App& app) {
     std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;
     s.box = with_flag_names(renamed, [&] { return gain_file_uncertainty(p, s.base.plant); });
-    auto progress = std::make_shared<ProgressLines>();
-    progress->enabled = !o->quiet;
+    // Progress lines on stderr (sweeps/progress.h) for the stages the tuning reports.
+    auto progress = std::make_shared<StagedProgress>(std::cerr, "oilc tune", !o->quiet);
     s.progress = [progress](const std::string& stage, long done, long total) {
       progress->update(stage, done, total);
     };
@@ -125,7 +104,7 @@ Action add_tune(CLI::App& app) {
       validate_front_options(f);
       validate(s, false);  // the ranges before the estimate (which assumes them)
       if (!o->output.empty()) check_output_pair(o->output);
-      require_feasible(tuning_cost(s, &f), "--points", o->force, std::cerr, "oilc tune");
+      require_feasible(tuning_cost(s, &f), "--points", o->force, estimate_log(o->quiet), "oilc tune");
       const ParetoResult r = pareto_front(f);
       progress->finish();
       if (!o->output.empty()) write_pareto_csv(f, r, o->output);
@@ -136,7 +115,7 @@ Action add_tune(CLI::App& app) {
       }
       return 0;
     }
-    require_feasible(tuning_cost(s), "--t-iter", o->force, std::cerr, "oilc tune");
+    require_feasible(tuning_cost(s), "--t-iter", o->force, estimate_log(o->quiet), "oilc tune");
     const TuningResult r = tune_gains(s);
     progress->finish();
     if (o->json) {
@@ -144,7 +123,8 @@ Action add_tune(CLI::App& app) {
     } else {
       print_tune(std::cout, s, r);
     }
-    return 0;
+    // Gains that do not converge are no answer: exit 1 like a failed check.
+    return r.converges ? 0 : 1;
   };
 }
 

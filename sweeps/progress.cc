@@ -63,4 +63,17 @@ void Progress::finish() {
   out_ << line << std::flush;
 }
 
+void StagedProgress::update(const std::string& stage, long done, long total) {
+  if (!lines_ || stage != stage_) {
+    if (lines_) lines_->finish();
+    lines_ = std::make_unique<Progress>(out_, label_ + " (" + stage + ")", total, enabled_);
+    stage_ = stage;
+  }
+  lines_->set_done(done);
+}
+
+void StagedProgress::finish() {
+  if (lines_) lines_->finish();
+}
+
 }  // namespace oilc

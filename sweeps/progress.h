@@ -1,6 +1,7 @@
 #pragma once
 // Progress lines for long runs (what long work costs before it starts: sweeps/work_cost.h).
 #include <chrono>
+#include <memory>
 #include <ostream>
 #include <string>
 
@@ -26,6 +27,24 @@ class Progress {
   double quiet_, interval_;
   std::chrono::steady_clock::time_point start_, last_;
   bool printed_ = false;
+};
+
+/// Progress lines of work in named stages ("grid", "margin scale", ...): a Progress per stage,
+/// the one before finished when the stage changes. `update` fits the progress callbacks of the
+/// libraries below the sweeps (analysis/ does not print).
+class StagedProgress {
+ public:
+  StagedProgress(std::ostream& out, std::string label, bool enabled)
+      : out_(out), label_(std::move(label)), enabled_(enabled) {}
+  void update(const std::string& stage, long done, long total);
+  void finish();
+
+ private:
+  std::ostream& out_;
+  std::string label_;
+  bool enabled_;
+  std::string stage_;
+  std::unique_ptr<Progress> lines_;
 };
 
 }  // namespace oilc

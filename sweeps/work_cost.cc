@@ -6,7 +6,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "model/parameters.h"
 #include "sweeps/grid.h"
@@ -203,12 +205,158 @@ WorkEstimate locus_cost(const LocusSpec& s, bool output) {
   const double branches = static_cast<double>(iteration_matrix_dimension(s.base));
   const double steps = std::max(s.steps, 0);
   WorkEstimate e;
-  e.flops = steps * (each.flops + 10.0 * branches * branches);
+  // A coarse locus also computes rho at the values of its crossing scan (sweeps/locus.h).
+  const double scan = std::max(0.0, static_cast<double>(kLocusCrossingScan) - steps);
+  e.flops = steps * (each.flops + 10.0 * branches * branches) + scan * each.flops;
   e.memory_bytes = each.memory_bytes + steps * branches * 16.0;
   e.output_bytes = output ? steps * branches * 90.0 : 0.0;
   e.route = std::to_string(s.steps) + " steps of " + each.route + ", " +
             std::to_string(static_cast<long>(branches)) + " branches";
   return e;
+}
+
+namespace {
+
+// rho (with the marginal verdict) for an estimate where it is cheap (at most a tenth of the time
+// limit), else nothing.
+std::optional<RadiusEstimate> cheap_spectral_radius(const IterationModel& m) {
+  if (spectrum_cost(m).seconds() > 0.1 * work_limits().seconds) return std::nullopt;
+  try {
+    return spectral_radius_estimate(m);
+  } catch (const std::exception&) {
+    return std::nullopt;  // the work itself reports it
+  }
+}
+
+std::vector<int> searched_delays(const UncertaintyBox& box, int points) {
+  // As analysis/robustness.cc spreads them: all when they are few, else `points` rounded values.
+  std::vector<int> v;
+  const int lo = box.delay_samples.first, hi = box.delay_samples.second;
+  if (hi - lo + 1 <= points) {
+    for (int k = lo; k <= hi; ++k) v.push_back(k);
+    return v;
+  }
+  for (int i = 0; i < points; ++i) {
+    v.push_back(static_cast<int>(std::lround(lo + static_cast<double>(hi - lo) * i / (points - 1))));
+  }
+  v.erase(std::unique(v.begin(), v.end()), v.end());
+  return v;
+}
+
+}  // namespace
+
+WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o) {
+  double ranges = 0.0;
+  for (const auto& r : {box.mass_error, box.height_error, box.actuation_lag}) ranges += r.second > r.first;
+  const std::vector<int> delays = searched_delays(box, o.delay_points);
+  // One spectral radius at each delay (the other errors do not change the route or the size).
+  double per_point = 0.0, memory = 0.0;
+  for (int k : delays) {
+    IterationModel x = m;
+    x.plant.delay_samples = k;
+    x.plant.actuation_lag = std::max(box.actuation_lag.second, m.plant.actuation_lag);
+    const WorkEstimate e = spectrum_cost(x);
+    per_point += e.flops / static_cast<double>(delays.size());
+    memory = std::max(memory, e.memory_bytes);
+  }
+  const double continuous = std::pow(static_cast<double>(o.grid), ranges);
+  const double quick = std::pow(static_cast<double>(o.quick_grid), ranges);
+  const double grid = continuous * static_cast<double>(delays.size());
+  const double refine = static_cast<double>(o.refine_starts) * (o.refine_evaluations + 1.0);
+  const double bisections = std::ceil(std::log2(std::max(2.0, o.scale_cap / o.scale_tolerance))) + 2.0;
+  const double margin = box.is_point() ? 0.0 : bisections * quick * static_cast<double>(delays.size());
+  WorkEstimate e;
+  e.flops = (grid + refine + 10.0 + margin) * per_point;
+  e.memory_bytes = memory + 8.0 * grid;
+  std::ostringstream os;
+  os.precision(6);
+  os << grid << " grid points (" << o.grid << " per range, " << delays.size() << " delays), " << refine
+     << " refinement and " << margin << " margin-scale evaluations";
+  e.route = os.str();
+  return e;
+}
+
+WorkEstimate noise_cost(const IterationModel& m, const NoiseOptions& o) {
+  const double n = static_cast<double>(std::max(m.n, 1));
+  const double d = static_cast<double>(iteration_matrix_dimension(m));
+  const double plant = std::max(1.0, d - n - m.q_filter);
+  const std::optional<RadiusEstimate> estimate = cheap_spectral_radius(m);
+  const std::optional<double> rho = estimate ? std::optional<double>(estimate->rho) : std::nullopt;
+  // Learning iterations for the covariance (it converges as rho^(2k)) to the tolerance.
+  double iterations = o.max_iterations;
+  if (rho && *rho < 1.0) {
+    iterations = *rho > 0.0 ? std::log(o.tolerance) / (2.0 * std::log(*rho)) + 2.0 : 2.0;
+    iterations = std::min<double>(std::max(iterations, 2.0), o.max_iterations);
+  }
+  const bool dense = o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && d <= 1200);
+  WorkEstimate e;
+  e.flops = n * 2.0 * (plant + 2.0) * d * (2.0 * d);  // the pass that builds A and the inputs
+  std::ostringstream os;
+  os.precision(4);
+  if (dense) {
+    const double doublings = std::min(80.0, std::ceil(std::log2(std::max(2.0, iterations))) + 1.0);
+    e.flops += 10.0 * d * d * d + 6.0 * doublings * d * d * d;
+    e.memory_bytes = 8.0 * 8.0 * d * d;
+    os << "dense " << static_cast<long>(d) << " x " << static_cast<long>(d) << ", " << doublings
+       << " doublings";
+  } else {
+    e.flops += iterations * n * (4.0 * (plant + 1.0) + 30.0) * d * d;
+    e.memory_bytes = 6.0 * 8.0 * d * d;
+    os << "step recursion at dimension " << static_cast<long>(d) << ", " << iterations
+       << " learning iterations";
+  }
+  if (o.disturbance != 0.0) e.flops += 2.0 / 3.0 * d * d * d;
+  e.route = os.str();
+  return e;
+}
+
+WorkEstimate fixed_point_cost(const IterationModel& m, bool simulate, double max_sim_dt) {
+  const double n = static_cast<double>(std::max(m.n, 1));
+  const double d = static_cast<double>(iteration_matrix_dimension(m));
+  WorkEstimate e;
+  e.flops = n * 2.0 * d * d + 2.0 * d * d * d;
+  e.memory_bytes = 3.0 * 8.0 * d * d;
+  std::ostringstream os;
+  os << "full-pivot LU of " << static_cast<long>(d) << " x " << static_cast<long>(d);
+  const std::optional<RadiusEstimate> rho = simulate ? cheap_spectral_radius(m) : std::nullopt;
+  // Not simulated where the learning does not converge (rho >= 1 or marginal), nor with a --sim-dt
+  // out of its range (refused by compare_fixed_points).
+  const bool converges = !rho || (rho->rho < 1.0 && !rho->marginal);
+  if (simulate && converges && max_sim_dt >= 1e-6 && max_sim_dt <= 0.01) {
+    const double needed =
+        rho ? std::ceil(std::log(1e-12) / std::log(std::clamp(rho->rho, 1e-3, 1.0 - 1e-16))) + 8.0 : 4000.0;
+    const double iterations = std::min(std::max(needed, 16.0), 4000.0);
+    const double T = m.waypoint_duration();
+    const double dt = m.plant.sample_time > 0.0 ? m.plant.sample_time : T / std::ceil(T / max_sim_dt - 1e-9);
+    const double steps = iterations * m.t_iter / dt;
+    e.flops += steps * kFlopsPerSimulationStep;
+    os << " and a simulation of up to " << static_cast<long>(iterations) << " iterations";
+  }
+  e.route = os.str();
+  return e;
+}
+
+void require_locus_feasible(const LocusSpec& s, long spectra, int steps_done, bool force,
+                            const WorkLimits& limits) {
+  if (force || s.steps < 2) return;
+  const WorkEstimate one = spectrum_cost(s.base, s.method);
+  const double per_spectrum = one.flops;
+  // The step in progress is counted as done: it took at least the spectra so far.
+  const double projected =
+      static_cast<double>(spectra) * (s.steps - 1.0) / static_cast<double>(std::max(1, steps_done));
+  const double seconds = projected * per_spectrum / kAssumedFlopRate;
+  // Refused once the projection is over the limit and the work done is no longer small (a few
+  // halvings early on do not condemn a locus that is quick otherwise).
+  const double done = static_cast<double>(spectra) * per_spectrum / kAssumedFlopRate;
+  if (seconds <= limits.seconds || done <= 0.1 * limits.seconds) return;
+  std::ostringstream os;
+  os.precision(3);
+  os << "the locus halves its steps where branches come close: " << spectra << " spectra for "
+     << std::max(1, steps_done) << " of its " << s.steps - 1 << " steps, about " << human_seconds(seconds)
+     << " of arithmetic at that rate, more than the limit of " << human_seconds(limits.seconds)
+     << " (a spectrum: " << spectrum_cost(s.base, s.method).route
+     << "); use fewer --steps or a narrower range; --force runs it anyway";
+  throw WorkLimitError("--steps", os.str());
 }
 
 WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt) {

@@ -5,7 +5,9 @@
 
 #include "analysis/gain_tuning.h"
 #include "analysis/iteration_model.h"
+#include "analysis/noise.h"
 #include "analysis/pareto.h"
+#include "analysis/robustness.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/locus.h"
@@ -96,6 +98,14 @@ WorkEstimate region_cost(const RegionSpec& s, bool output);
 /// eigenvalue and step) and, when `output`, written as CSV rows of about 90 bytes each.
 WorkEstimate locus_cost(const LocusSpec& s, bool output);
 
+/// While a locus runs (LocusSpec::on_work): its estimate counts one spectrum per step, but an
+/// ambiguous assignment halves a step up to max_refinement times. Refuses the locus
+/// (WorkLimitError naming `--steps`, unless `force`) once the spectra so far, projected over the
+/// remaining steps at the rate of the steps done, exceed the time limit (and the work done is
+/// over a tenth of it).
+void require_locus_feasible(const LocusSpec& s, long spectra, int steps_done, bool force,
+                            const WorkLimits& limits = work_limits());
+
 /// Every objective evaluation computes rho at each T_iter (over the quick grid of the box when
 /// there is one); the search makes up to max_evaluations of them, plus one check of the start
 /// point and the final full evaluation. The Pareto front (`pareto` given) evaluates every grid
@@ -103,6 +113,30 @@ WorkEstimate locus_cost(const LocusSpec& s, bool output);
 /// T_iter; each refinement round is counted as the grid once more (it evaluates the neighbours
 /// of the front, at most the grid's size in one gain).
 WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto = nullptr);
+
+/// A robust analysis (analysis/robustness.h): a spectral radius at every grid point of the box
+/// (o.grid values per continuous range of positive width times the delay values), the
+/// refinement's evaluations, the sensitivities and the margin scale's quick searches (one quick
+/// grid per bisection step, log2(cap / tolerance) steps); each point costs spectrum_cost of the
+/// model with that point's delay (the delay sets the size of the matrix), summed over the delays.
+WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o);
+
+/// oilc noise (analysis/noise.h) on its d-dimensional lifted loop: one pass through the n step
+/// maps builds A and the noise inputs (about 2 (P + 2) d (2 d) per step, P the plant states);
+/// the dense route (auto up to d = 1200) then takes the eigenvalues (10 d^3) and Smith's doubling
+/// (6 d^3 per doubling, as many as 2^j reaches the iterations below), the iterative route per
+/// learning iteration n congruences of about (4 (P + 1) + 30) d^2 (the 30 for the copies and
+/// transposes of the d x d covariance: n = 1200 took 199 s, this gives 197 s); the learning iterations are
+/// ln(tolerance) / (2 ln rho) + 2 (at most max_iterations), rho by the polynomial route where it
+/// is cheap, else the worst case; and the mean's LU (2/3 d^3) under a push.
+WorkEstimate noise_cost(const IterationModel& m, const NoiseOptions& o);
+
+/// oilc fixed-point: the lifted route builds the d-dimensional affine map (n step propagations
+/// of about 2 d^2) and solves (I - A) s = c by full-pivot LU (about 2 d^3 with its pivot
+/// searches); the closed form and the sparse route are O(n); with `simulate` the standing walk
+/// of up to 4000 iterations (as many as rho^k needs to fall to 1e-12, as compare_fixed_points
+/// runs it) at `max_sim_dt`, each control step kFlopsPerSimulationStep.
+WorkEstimate fixed_point_cost(const IterationModel& m, bool simulate, double max_sim_dt);
 
 /// Each control step of sim.dt costs about kFlopsPerSimulationStep; a recorded sample is held
 /// as about 250 bytes and written as a CSV row of about 310.
