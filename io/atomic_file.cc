@@ -1,5 +1,6 @@
 #include "io/atomic_file.h"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <signal.h>
 #include <sys/stat.h>
@@ -9,6 +10,7 @@
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -28,10 +30,44 @@ std::atomic<int> g_committing{0};  // commits in progress: signals wait until th
 std::atomic<int> g_pending{0};     // a signal that arrived during a commit
 static_assert(std::atomic<int>::is_always_lock_free, "the signal handler needs lock-free atomics");
 
+// The staging folder of the live AtomicFolder (one at a time): an open descriptor and its path,
+// and the folder the AtomicFolder created (removed too when empty), for the signal handler.
+std::atomic<int> g_folder_fd{-1};
+char g_folder_path[kPathBytes];
+char g_created_path[kPathBytes];
+
+// Removes the staging folder and what it holds with async-signal-safe calls only (getdents64,
+// unlinkat, lseek, rmdir); a folder a pass empties is read again until nothing is left.
+void remove_staging_folder() {
+  const int fd = g_folder_fd.load();
+  if (fd < 0) return;
+  alignas(8) static char buffer[8192];
+  for (int pass = 0; pass < 64; ++pass) {
+    ::lseek(fd, 0, SEEK_SET);
+    bool any = false;
+    for (;;) {
+      const ssize_t n = ::getdents64(fd, buffer, sizeof buffer);
+      if (n <= 0) break;
+      for (ssize_t at = 0; at < n;) {
+        const auto* d = reinterpret_cast<const struct dirent64*>(buffer + at);
+        at += d->d_reclen;
+        const char* name = d->d_name;
+        if (name[0] == '.' && (name[1] == '\0' || (name[1] == '.' && name[2] == '\0'))) continue;
+        any = true;
+        if (::unlinkat(fd, name, 0) != 0) ::unlinkat(fd, name, AT_REMOVEDIR);
+      }
+    }
+    if (!any) break;
+  }
+  ::rmdir(g_folder_path);
+  if (g_created_path[0] != '\0') ::rmdir(g_created_path);
+}
+
 void unlink_live_temporaries() {
   for (int i = 0; i < kSlots; ++i) {
     if (g_state[i].load() == 2) ::unlink(g_paths[i]);
   }
+  remove_staging_folder();
 }
 
 extern "C" void on_terminating_signal(int sig) {
@@ -179,6 +215,19 @@ void AtomicFileSet::add(const std::string& path, const std::function<void(std::o
   entries_.push_back(e);
 }
 
+void AtomicFileSet::adopt(const std::string& path, const std::string& written) {
+  if (committed_) throw std::logic_error("AtomicFileSet::adopt after commit");
+  const std::string target = resolve_output_path(path, option_);
+  for (const Entry& e : entries_) {
+    if (e.target == target) throw InputError(option_, "'" + path + "' is the same file as another output");
+  }
+  const int mode = existing_mode(target);
+  if (mode >= 0 && ::chmod(written.c_str(), static_cast<mode_t>(mode)) != 0) {
+    throw InputError(option_, "cannot set the mode of '" + written + "': " + reason());
+  }
+  entries_.push_back(Entry{target, written, register_temporary(written)});
+}
+
 void AtomicFileSet::commit() {
   if (committed_) return;
   // The targets were checked by add; check again that none became a directory, FIFO, ...
@@ -240,6 +289,95 @@ void AtomicFileSet::commit() {
   entries_.clear();
   committed_ = true;
   end_commit();
+}
+
+namespace {
+
+// mkdir -p; whether the last level was created here.
+bool make_folder(const std::string& folder, const std::string& option) {
+  std::string partial;
+  bool created = false;
+  for (size_t i = 0; i <= folder.size(); ++i) {
+    if (i == folder.size() || folder[i] == '/') {
+      if (!partial.empty()) {
+        if (::mkdir(partial.c_str(), 0755) == 0) {
+          created = true;
+        } else if (errno != EEXIST) {
+          throw InputError(option, "cannot create '" + partial + "': " + reason());
+        }
+      }
+    }
+    if (i < folder.size()) partial += folder[i];
+  }
+  struct stat st;
+  if (::stat(folder.c_str(), &st) != 0 || !S_ISDIR(st.st_mode)) {
+    throw InputError(option, "'" + folder + "' is not a directory");
+  }
+  return created;
+}
+
+}  // namespace
+
+AtomicFolder::AtomicFolder(std::string folder, std::string option)
+    : folder_(std::move(folder)), option_(std::move(option)) {
+  if (folder_.empty()) throw InputError(option_, "the output folder is empty");
+  if (g_folder_fd.load() >= 0) throw std::logic_error("AtomicFolder: one at a time");
+  const bool created = make_folder(folder_, option_);
+  staging_ = folder_ + "/.oilc-staging." + std::to_string(::getpid());
+  if (staging_.size() >= kPathBytes) throw InputError(option_, "the output folder's path is too long");
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);  // a leftover of an earlier process with the same id
+  if (::mkdir(staging_.c_str(), 0755) != 0) {
+    const std::string why = reason();
+    if (created) ::rmdir(folder_.c_str());
+    throw InputError(option_, "cannot create a temporary folder in '" + folder_ + "': " + why);
+  }
+  std::memcpy(g_folder_path, staging_.c_str(), staging_.size() + 1);
+  g_created_path[0] = '\0';
+  if (created && folder_.size() < kPathBytes)
+    std::memcpy(g_created_path, folder_.c_str(), folder_.size() + 1);
+  const int fd = ::open(staging_.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd < 0) {
+    const std::string why = reason();
+    discard();
+    throw InputError(option_, "cannot open the temporary folder '" + staging_ + "': " + why);
+  }
+  g_folder_fd.store(fd);
+}
+
+AtomicFolder::~AtomicFolder() {
+  if (!committed_) discard();
+}
+
+void AtomicFolder::discard() {
+  const int fd = g_folder_fd.exchange(-1);
+  std::error_code ec;
+  std::filesystem::remove_all(staging_, ec);
+  if (g_created_path[0] != '\0') ::rmdir(g_created_path);
+  g_created_path[0] = '\0';
+  if (fd >= 0) ::close(fd);
+}
+
+void AtomicFolder::commit() {
+  if (committed_) return;
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(staging_)) {
+    if (!e.is_regular_file()) {
+      throw InputError(option_, "the temporary folder '" + staging_ + "' holds '" + e.path().string() +
+                                    "', which is not a file");
+    }
+    names.push_back(e.path().filename().string());
+  }
+  {
+    AtomicFileSet files(option_);
+    for (const std::string& name : names) files.adopt(folder_ + "/" + name, staging_ + "/" + name);
+    files.commit();  // all or none; signals are held back during the renames
+  }
+  const int fd = g_folder_fd.exchange(-1);
+  ::rmdir(staging_.c_str());
+  g_created_path[0] = '\0';
+  if (fd >= 0) ::close(fd);
+  committed_ = true;
 }
 
 void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& write,

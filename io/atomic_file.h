@@ -33,6 +33,9 @@ class AtomicFileSet {
   AtomicFileSet& operator=(const AtomicFileSet&) = delete;
 
   void add(const std::string& path, const std::function<void(std::ostream&)>& write);
+  /// Adds a file written and flushed already (`written`, on the file system of `path`) as the new
+  /// content of `path`: commit renames it over `path`; an uncommitted set removes it.
+  void adopt(const std::string& path, const std::string& written);
   void commit();
 
  private:
@@ -44,6 +47,30 @@ class AtomicFileSet {
   void discard();
   std::string option_;
   std::vector<Entry> entries_;
+  bool committed_ = false;
+};
+
+/// A folder of outputs that replace their previous versions together (`oilc report`): they are
+/// written into a temporary folder inside `folder` (created with its parents if missing); SIGINT
+/// and SIGTERM remove that temporary folder with what it holds (and `folder` if it was created
+/// for this and is empty), as does the destructor of an uncommitted one. `commit` moves every
+/// file the temporary folder holds over its namesake in `folder` as one AtomicFileSet (all or
+/// none) and removes it. Files of `folder` it does not hold are not touched. InputError naming
+/// `option` for a `folder` that is not a directory or cannot be created. One at a time.
+class AtomicFolder {
+ public:
+  explicit AtomicFolder(std::string folder, std::string option = "--output");
+  ~AtomicFolder();
+  AtomicFolder(const AtomicFolder&) = delete;
+  AtomicFolder& operator=(const AtomicFolder&) = delete;
+
+  /// Where the outputs are written until the commit.
+  const std::string& path() const { return staging_; }
+  void commit();
+
+ private:
+  void discard();
+  std::string folder_, staging_, option_;
   bool committed_ = false;
 };
 

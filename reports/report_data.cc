@@ -28,18 +28,6 @@
 namespace oilc {
 namespace {
 
-void make_folder(const std::string& folder) {
-  std::string partial;
-  for (size_t i = 0; i <= folder.size(); ++i) {
-    if (i == folder.size() || folder[i] == '/') {
-      if (!partial.empty() && ::mkdir(partial.c_str(), 0755) != 0 && errno != EEXIST) {
-        throw InputError("--output", "cannot create '" + partial + "': " + std::strerror(errno));
-      }
-    }
-    if (i < folder.size()) partial += folder[i];
-  }
-}
-
 // One row per iteration: label, index, e_m, e_c, e_true [m].
 void write_iteration_errors(const std::string& path,
                             const std::vector<std::pair<std::string, SimulationResult>>& runs) {
@@ -58,8 +46,12 @@ void write_iteration_errors(const std::string& path,
 
 }  // namespace
 
-void write_report_data(const std::string& folder, std::ostream& log) {
-  make_folder(folder);
+void write_report_data(const std::string& target, std::ostream& log) {
+  // Every file is written into a temporary folder first and replaces its previous version in
+  // `target` only when all are written, together: an interrupted or failed report leaves the
+  // previous one as it was, not a mix of old and new files.
+  AtomicFolder staged(target);
+  const std::string& folder = staged.path();
   const auto start = std::chrono::steady_clock::now();
   auto step = [&](const std::string& what) {
     const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -166,7 +158,8 @@ void write_report_data(const std::string& folder, std::ostream& log) {
                         [&](std::ostream& os) { os << claims_json(claims).dump(2) << "\n"; });
   manifest["files"].push_back("claims.json");
   write_file_atomically(folder + "/manifest.json", [&](std::ostream& os) { os << manifest.dump(2) << "\n"; });
-  step("data written to " + folder);
+  staged.commit();
+  step("data written to " + target);
 }
 
 }  // namespace oilc

@@ -7,7 +7,8 @@
 
 namespace oilc {
 
-/// Writes into `folder` (created if missing). Progress on `log`.
+/// Writes into `folder` (created if missing), all files together or none (io/atomic_file.h,
+/// AtomicFolder): an interrupted report leaves the previous files. Progress on `log`.
 void write_report_data(const std::string& folder, std::ostream& log);
 
 }  // namespace oilc
