@@ -312,6 +312,11 @@ SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& 
       r.method = "arnoldi (Spectra, " + std::to_string(a.eigenvalues.size()) + " of " +
                  std::to_string(a.dimension) + " eigenvalues)";
     } catch (const NumericalError& e) {
+      if (o.method == SpectrumMethod::kArnoldi && dense_route_fits(dim)) {
+        // Asked for explicitly: no fallback, but the route that answers is named.
+        throw NumericalError(std::string(e.what()) + "; the dense route applies at dimension " +
+                             std::to_string(dim) + ": use --method dense (or auto)");
+      }
       if (o.method == SpectrumMethod::kArnoldi || !dense_route_fits(dim)) throw;  // never a partial answer
       require_quick_dense_fallback(dim, r.reason + "; the Arnoldi iteration failed (" + e.what() + ")");
       // auto: the dense route, which fits.

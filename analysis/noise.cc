@@ -243,7 +243,15 @@ class LateralLoop {
 Eigen::MatrixXd sensor_noise_factor(const IterationModel& m, const NoiseOptions& o) {
   if (o.sensor_position_std == 0.0 && o.sensor_velocity_std == 0.0) return {};
   const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
-  Eigen::MatrixXd S = sensor_noise_response(m.plant, w);
+  Eigen::MatrixXd S;
+  try {
+    S = sensor_noise_response(m.plant, w);
+  } catch (const InputError& e) {
+    // Named as the option given: the velocity noise alone is not --noise-position.
+    if (e.parameter() == "noise-position" && o.sensor_position_std == 0.0)
+      throw InputError("noise-velocity", e.reason());
+    throw;
+  }
   for (Eigen::Index q = 0; q < S.cols(); ++q)
     S.col(q) *= q % 2 == 0 ? o.sensor_position_std : o.sensor_velocity_std;
   const Eigen::MatrixXd Q = S * S.transpose();

@@ -49,6 +49,8 @@ Action add_boundary(CLI::App& app) {
     if (o->critical) {
       if (!has_kf || !has_kl) throw InputError("--critical-t-iter", "needs both --kf and --kl");
       const auto [lo, hi] = parse_range("--t-range", o->t_range);
+      if (!(lo > 0.0))
+        throw InputError("--t-range", "needs FROM > 0 s (a duration), got '" + o->t_range + "'");
       if (!(hi > lo)) throw InputError("--t-range", "needs FROM < TO, got '" + o->t_range + "'");
       const CriticalDuration c = critical_iteration_duration(m, lo, hi, 600, o->tolerance);
       if (o->json)
@@ -61,11 +63,33 @@ Action add_boundary(CLI::App& app) {
     const FreeGain free = has_kf ? FreeGain::kLearningGain : FreeGain::kForgettingFactor;
     const auto [lo, hi] = parse_range("--range", o->range);
     if (!(hi > lo)) throw InputError("--range", "needs FROM < TO, got '" + o->range + "'");
+    // The model's own errors name their flags; an end of the range that is no valid gain names --range.
+    validate(m);
+    for (const double g : {lo, hi}) {
+      try {
+        validate(with_free_gain(m, free, g));
+      } catch (const InputError& e) {
+        throw InputError("--range", "an end of '" + o->range + "' is not a valid " +
+                                        (free == FreeGain::kLearningGain ? "k_l" : "k_f") + ": " +
+                                        e.reason());
+      }
+    }
     if (o->certificate && !has_kf)
       throw InputError("--certificate", "needs --kf (the certificate's free gain is k_l)");
     std::vector<CertifiedInterval> certified;  // first: it refuses what it does not cover at once
     if (o->certificate) certified = certified_learning_gain_intervals(m, lo, hi, o->tolerance);
-    const StabilityIntervals s = stability_intervals(m, free, lo, hi, o->tolerance);
+    StabilityIntervals s;
+    try {
+      s = stability_intervals(m, free, lo, hi, o->tolerance);
+    } catch (const NumericalError& e) {
+      // The spectra's advice of --method dense is for oilc eig: boundary has no such option.
+      const std::string what = e.what(), advice = "run it explicitly with --method dense";
+      const auto at = what.find(advice);
+      if (at == std::string::npos) throw;
+      throw NumericalError(what.substr(0, at) +
+                           "oilc boundary does not take --method (it would need that dense solve at each "
+                           "of its scan points); check single gains with oilc eig --method dense");
+    }
     if (o->certificate) require_certified_inside_exact(certified, s);
     if (o->json) {
       nlohmann::json j = intervals_json(m, free, s);

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "model/errors.h"
 #include "reports/claims.h"
 
 namespace oilc::cli {
@@ -13,7 +14,12 @@ Action add_claims(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--json", *json,
                "the same as --format json: per claim its measured values, criterion and verdict");
-  return [format, json]() {
+  return [format, json, &app]() {
+    // --json is --format json: with another --format the two contradict each other.
+    if (*json && app.count("--format") > 0 && *format != "json") {
+      throw InputError("--format",
+                       "'" + *format + "' contradicts --json (the same as --format json); give one");
+    }
     const auto claims = evaluate_claims();
     if (*json || *format == "json")
       std::cout << claims_json(claims).dump(2) << "\n";

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <limits>
 
 #include "analysis/gain_check.h"
@@ -70,9 +71,20 @@ void add_plant_options(CLI::App& app, ModelOptions& o) {
   app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
       ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"}))
       ->capture_default_str();
-  app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
-                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))
-      ->capture_default_str();
+  CLI::Option* lowpass =
+      app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
+                     "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))
+          ->capture_default_str();
+  // The cutoff of the dcm-model filters means nothing for another measurement: refused, not
+  // ignored. With a gains file the file may set the measurement (apply_plant_flags checks then).
+  app.parse_complete_callback([&app, &o, lowpass]() {
+    if (lowpass->count() > 0 && o.measurement != "dcm-model" &&
+        app.get_option_no_throw("--gains") == nullptr) {
+      throw CLI::ValidationError(
+          "--lowpass-cutoff",
+          "sets the filters of --measurement dcm-model; the measurement is " + o.measurement);
+    }
+  });
   app.add_option("--sample-time", o.sample_time,
                  "control period dt_s of the sampled loop [s]; 0 = continuous time")
       ->capture_default_str();
@@ -165,6 +177,11 @@ std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, Parame
       throw as_typed(e, nullptr, renamed);
     }
   }
+  if (renamed.count("measurement.lowpass_cutoff") && p.text("measurement") != "dcm-model") {
+    throw InputError(
+        "--lowpass-cutoff",
+        "sets the filters of the dcm-model measurement; the measurement is " + p.text("measurement"));
+  }
   return renamed;
 }
 
@@ -200,6 +217,11 @@ InputError as_typed(const InputError& e, const CLI::App* command,
 void add_force_option(CLI::App& app, bool& force) {
   app.add_flag("--force", force,
                "run work estimated beyond the time, memory or output limits (see docs/configuration.md)");
+}
+
+std::ostream& estimate_log(bool quiet) {
+  static std::ostream nowhere(nullptr);  // a stream without a buffer writes nothing
+  return quiet ? nowhere : std::cerr;
 }
 
 std::pair<double, double> parse_range(const std::string& name, const std::string& text) {

@@ -69,6 +69,8 @@ auto with_flag_names(const std::map<std::string, std::string>& renamed, F&& work
 }
 /// --force: run work estimated beyond the time, memory or output limits (sweeps/work_cost.h).
 void add_force_option(CLI::App& app, bool& force);
+/// Where a command prints its work estimate: stderr, or nowhere under --quiet.
+std::ostream& estimate_log(bool quiet);
 /// "FROM:TO" as two reals; InputError naming `name` otherwise.
 std::pair<double, double> parse_range(const std::string& name, const std::string& text);
 

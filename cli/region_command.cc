@@ -48,7 +48,8 @@ Action add_region(CLI::App& app) {
       }
     }
     if (!o->output.empty()) check_output_pair(o->output);
-    require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, std::cerr, "oilc region");
+    require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, estimate_log(o->quiet),
+                     "oilc region");
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);
     if (o->json)

@@ -39,7 +39,8 @@ Action add_simulate(CLI::App& app) {
     opt.record_trajectory = !o->trajectory_csv.empty();
     opt.trajectory_decimation = o->decimation;
     const SimulationConfig config = to_simulation_config(p);
-    require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, std::cerr, "oilc simulate");
+    require_feasible(simulation_cost(config, opt), "walk.iterations", o->force, estimate_log(o->quiet),
+                     "oilc simulate");
     std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known
     if (!o->quiet) {
       opt.progress = [&progress](long done, long total) {

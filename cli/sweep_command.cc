@@ -55,7 +55,7 @@ Action add_sweep(CLI::App& app) {
       parse_shard(o->shard, s.shard_index, s.shard_count);
       s.sharded = true;
     }
-    require_feasible(sweep_cost(s), "--output", o->force, std::cerr, "oilc sweep");
+    require_feasible(sweep_cost(s), "--output", o->force, estimate_log(o->quiet), "oilc sweep");
     const SweepOutcome r = run_sweep(s, o->output);
     std::cerr << "oilc sweep: " << r.configurations << " configurations, " << r.rows << " rows in "
               << r.seconds << " s -> " << o->output << "\n";
