@@ -6,6 +6,7 @@
 // the working directory as it was: no file created, no existing output changed (bytes and
 // modification time).
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 
 #include <array>
@@ -158,6 +159,11 @@ class Contract : public ::testing::Test {
     }
     ASSERT_EQ(run(d, {"prelearn", "build", "--quiet", "--output", "db.json"}).status, 0);
     fs::create_directory(*dir_ / "folder");
+    // Inputs that are not regular files: a FIFO would block a reader that opened it.
+    for (const char* f : {"fifo.json", "fifo.csv", "fifo.csv.json"}) {
+      ASSERT_EQ(::mkfifo((*dir_ / f).c_str(), 0644), 0) << f;
+    }
+    fs::create_symlink("s0.csv", *dir_ / "link.csv");  // an output that resolves to an input
   }
   static void TearDownTestSuite() {
     delete dir_;
@@ -492,12 +498,77 @@ TEST_F(Contract, TheCasesOfTheReliabilityIssue) {
       {{"boundary", "--kf", "1", "--tolerance", "0"}, "--tolerance"},
       {{"boundary", "--kf", "1", "--kl", "1", "--critical-t-iter", "--t-range", "2:1"}, "--t-range"},
       {{"fixed-point", "--sim-dt", "0"}, "--sim-dt"},
-      {{"fixed-point", "--waypoints", "1", "--kl", "0", "--no-simulation"}, "--kl"},
       {{"fit", "--log", "walk.csv", "--from", "5", "--to", "1"}, "--from"},
       {{"fit", "--log", "walk.csv", "--max-delay", "-1"}, "--max-delay"},
       {{"simulate", "--decimation", "0"}, "--decimation"},
   };
   for (const auto& [args, name] : cases) expect_refused(args, name);
+}
+
+// Round 3: a YAML key given twice is read as the union of both by yaml-cpp and as the last one
+// by PyYAML: refused at any depth, by its name.
+TEST_F(Contract, ARepeatedYamlKeyIsRefusedAtAnyDepth) {
+  const std::string file = *dir_ / "repeated.yaml";
+  const std::string gains = "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n";
+  const std::vector<std::pair<std::string, std::string>> gains_files = {
+      {gains + "learning: {kf_ss: 1, kf_ds: 1}\nlearning: {kl_sagittal: 0.5, kl_lateral: 0.5}\n", "learning"},
+      {gains + "learning: {kf_ss: 1, kf_ss: 0.5}\n", "learning.kf_ss"},
+      {gains + "uncertainty: {mass_error: [-0.1, 0.1]}\nuncertainty: {actuation_lag: [0, 0.01]}\n",
+       "uncertainty"},
+      {gains + "uncertainty:\n  mass_error: [-0.1, 0.1]\n  mass_error: [0, 0.2]\n", "uncertainty.mass_error"},
+      {"walking: {t_ss: 0.25, t_ds: 0.05, t_ss: 0.3}\n", "walking.t_ss"},
+  };
+  for (const auto& [text, name] : gains_files) {
+    std::ofstream(file) << text;
+    for (const auto& args : std::vector<std::vector<std::string>>{
+             {"check", "--gains", file},
+             {"tune", "--gains", file, "--max-evaluations", "10"},
+             {"robust", "--quiet", "--grid", "2", "--gains", file},
+             {"region", "--quiet", "--waypoints", "4", "--kf", "1", "--kl", "0,1", "--robust", file}}) {
+      expect_refused(args, name);
+    }
+  }
+  const std::vector<std::pair<std::string, std::string>> configs = {
+      {"walk: {iterations: 1}\nwalk: {t_ss: 0.7}\n", "walk"},
+      {"walk: {iterations: 1, iterations: 2}\n", "walk.iterations"},
+      {"measurement: {type: dcm-model, type: ideal}\n", "measurement.type"},
+      {"walk:\n  t_ss: {a: 1, a: 2}\n", "walk.t_ss.a"},  // three deep (and a map where a value goes)
+      {"walk.t_ss: 0.7\nwalk.t_ss: 0.8\n", "walk.t_ss"},
+  };
+  for (const auto& [text, name] : configs) {
+    std::ofstream(file) << text;
+    expect_refused(
+        {"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--config", file}, name);
+  }
+  // A sample set: the top-level list, and two maps in one walk.
+  std::ofstream(file) << "samples:\n  - {label: a, walk: {t_ss: 0.7}, walk: {t_ds: 0.2}}\n";
+  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walk");
+  std::ofstream(file) << "samples:\n  - label: a\n    walk: {t_ss: 0.7, t_ss: 0.8}\n";
+  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walk.t_ss");
+  std::ofstream(file) << "samples:\n  - {label: a}\nsamples:\n  - {label: b}\n";
+  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "samples");
+  fs::remove(file);
+}
+
+// Round 3: merge's output must not be one of its inputs, by name, through a link, or the sidecar
+// of an input (the shard and its sidecar were replaced by the merged pair).
+TEST_F(Contract, AMergeOutputThatIsOrResolvesToAnInputIsRefused) {
+  for (const char* output : {"s0.csv", "./s0.csv", "link.csv", "s0.csv.json"}) {
+    expect_refused({"merge", "--output", output, "s0.csv"}, "--output");
+  }
+}
+
+// Round 3: inputs that are not regular files are refused at once, as the YAML inputs are (a FIFO
+// blocked predict, validate, simulate with ilc.prelearn, fit and merge). A shorter timeout than
+// run()'s, so that a regression fails in seconds.
+TEST_F(Contract, InputsThatAreNotRegularFilesAreRefused) {
+  const std::string quick = "timeout 30";
+  expect_refused({"prelearn", "predict", "--database", "fifo.json"}, "--database", quick);
+  expect_refused({"prelearn", "validate", "--database", "fifo.json"}, "--database", quick);
+  expect_refused({"simulate", "--set", "walk.iterations=1", "--set", "ilc.prelearn=fifo.json"},
+                 "ilc.prelearn", quick);
+  expect_refused({"fit", "--log", "fifo.json"}, "--log", quick);
+  expect_refused({"merge", "--output", "merged.csv", "fifo.csv"}, "fifo.csv.json", quick);
 }
 
 }  // namespace

@@ -9,9 +9,12 @@
 #include <unistd.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -925,8 +928,11 @@ TEST(Cli, CheckAndTuneTakeThePlantFlags) {
   // tune: the tuned gains' rho is the rho of the flagged plant.
   const Outcome t =
       run("tune --json --max-evaluations 20 --gains " + gains + " --sample-time 0.001 --delay-samples 3");
-  ASSERT_EQ(t.status, 0) << t.out;
+  ASSERT_NE(t.status, 2) << t.out;
   const auto jt = nlohmann::json::parse(t.out);
+  // With a 50 ms lag and 3 samples of delay no k_l of the range converges: flagged, exit 1.
+  EXPECT_EQ(jt["converges"].get<bool>(), jt["worst_spectral_radius"].get<double>() < 1.0);
+  EXPECT_EQ(t.status, jt["converges"].get<bool>() ? 0 : 1) << t.out;
   EXPECT_EQ(jt["model"]["delay_samples"], 3);
   EXPECT_EQ(jt["model"]["sample_time"], 0.001);
   std::ostringstream args;
@@ -1024,6 +1030,282 @@ TEST(Cli, BoundaryCertificateAddsCertifiedIntervalsInsideTheExactOnes) {
   const Outcome kl = run("boundary --waypoints 24 --kl 1 --certificate");
   EXPECT_EQ(kl.status, 2) << kl.out;
   EXPECT_NE(kl.out.find("--certificate"), std::string::npos) << kl.out;
+}
+
+// ---- Reliability, round 3.
+
+// A fixed point at a marginal map is no fixed point the learning reaches: exit 1 and no offsets,
+// by the rule of oilc eig (rho = 1 within its uncertainty). Was: --kl 1e-14 at n = 12 printed
+// "converged" offsets whose routes differ by 0.014 mm with exit 0, and --kl 0 exit 3.
+TEST(Cli, AMarginalFixedPointHasNoOffsetsAndExitsOne) {
+  for (const char* kl : {"1e-14", "0"}) {
+    const std::string args = std::string("fixed-point --waypoints 12 --kf 1 --kl ") + kl + " --no-simulation";
+    const Outcome eig = run(std::string("eig --waypoints 12 --kf 1 --kl ") + kl + " --no-norms --json");
+    ASSERT_EQ(eig.status, 0) << eig.out;
+    ASSERT_TRUE(nlohmann::json::parse(eig.out)["marginal"].get<bool>()) << kl;  // the one rule
+    const Outcome text = run(args);
+    EXPECT_EQ(text.status, 1) << text.out;
+    EXPECT_NE(text.out.find("marginal"), std::string::npos) << text.out;
+    EXPECT_EQ(text.out.find("converged VRP offsets at the first waypoint"), std::string::npos) << text.out;
+    const Outcome json = run(args + " --json");
+    EXPECT_EQ(json.status, 1) << json.out;
+    const auto j = nlohmann::json::parse(json.out);
+    EXPECT_TRUE(j["marginal"].get<bool>());
+    EXPECT_FALSE(j["converges"].get<bool>());
+    EXPECT_TRUE(j["lifted"].is_null());
+    EXPECT_TRUE(j["sparse"].is_null());
+  }
+  // frequency says marginal where eig does (was "(unstable)").
+  const Outcome f = run("frequency --kf 1 --kl 0");
+  EXPECT_EQ(f.status, 0) << f.out;
+  EXPECT_NE(f.out.find("exact spectral radius rho = 1 (marginal"), std::string::npos) << f.out;
+  const auto fj = nlohmann::json::parse(run("frequency --kf 1 --kl 0 --json").out);
+  EXPECT_TRUE(fj["marginal"].get<bool>());
+  EXPECT_FALSE(fj["stable"].get<bool>());
+  const auto stable = nlohmann::json::parse(run("frequency --kf 1 --kl 1.5 --json").out);
+  EXPECT_FALSE(stable["marginal"].get<bool>());
+  EXPECT_TRUE(stable["stable"].get<bool>());
+}
+
+// tune returned gains that do not converge with exit 0 and nothing in the JSON to say so.
+TEST(Cli, TuneFlagsAnOptimumThatDoesNotConvergeAndExitsOne) {
+  ScratchDir dir("cli_tune_diverging");
+  put(dir / "g.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n");
+  const Outcome high = run("tune --gains " + dir / "g.yaml" + " --kl-range 3:4 --json");
+  EXPECT_EQ(high.status, 1) << high.out;
+  const auto j = nlohmann::json::parse(high.out);
+  EXPECT_FALSE(j["converges"].get<bool>());
+  EXPECT_GE(j["worst_spectral_radius"].get<double>(), 1.0);
+  const Outcome text = run("tune --gains " OILC_SOURCE_DIR "/examples/toro_gains.yaml --t-iter 0.02");
+  EXPECT_EQ(text.status, 1) << text.out;
+  EXPECT_NE(text.out.find("DOES NOT CONVERGE"), std::string::npos) << text.out;
+  const Outcome good = run("tune --gains " + dir / "g.yaml" + " --json");
+  ASSERT_EQ(good.status, 0) << good.out;
+  EXPECT_TRUE(nlohmann::json::parse(good.out)["converges"].get<bool>());
+}
+
+// robust clipped the scaled box to the keys' ranges and said "10 times the box" all the same.
+TEST(Cli, RobustSaysWhatRangeTheMarginScaleSearched) {
+  ScratchDir dir("cli_robust_clip");
+  put(dir / "b.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
+      "uncertainty: {mass_error: [-0.1, 0.1]}\n");
+  const Outcome text = run("robust --quiet --grid 2 --gains " + dir / "b.yaml");
+  ASSERT_EQ(text.status, 0) << text.out;
+  EXPECT_NE(text.out.find("stable up to 10 times the box (the cap)"), std::string::npos) << text.out;
+  // 10 times [-0.1, 0.1] is [-1, 1]; model.mass_error allows [-0.5, 1].
+  EXPECT_NE(text.out.find("searched is mass_error [-0.5, 1]"), std::string::npos) << text.out;
+  const auto j = nlohmann::json::parse(run("robust --quiet --grid 2 --json --gains " + dir / "b.yaml").out);
+  EXPECT_EQ(j["margin_scale_box_clipped"], nlohmann::json::array({"mass_error"}));
+  EXPECT_EQ(j["margin_scale_box"]["mass_error"], nlohmann::json::array({-0.5, 1.0}));
+  // Where the scaled box fits, nothing is clipped.
+  put(dir / "s.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
+      "uncertainty: {mass_error: [-0.01, 0.01]}\n");
+  const auto k = nlohmann::json::parse(run("robust --quiet --grid 2 --json --gains " + dir / "s.yaml").out);
+  EXPECT_TRUE(k["margin_scale_box_clipped"].empty()) << k.dump();
+}
+
+// report replaced its files one by one: a SIGTERM left 11 new files beside old ones. Now they
+// are written into a temporary folder and replace the old ones together.
+TEST(Cli, AnInterruptedReportLeavesThePreviousReportWhole) {
+  ScratchDir dir("cli_report_signal");
+  const std::string out = dir / "report";
+  ASSERT_EQ(::mkdir(out.c_str(), 0755), 0);
+  const std::vector<std::string> old = {"fig3_4.csv",   "fig3_4.csv.json", "fig3_5.csv",
+                                        "q_filter.csv", "manifest.json",   "notes.txt"};
+  for (const std::string& f : old) put(out + "/" + f, "previous " + f + "\n");
+  const pid_t pid = spawn({"report", "--output", out});
+  ASSERT_GT(pid, 0);
+  // Stopped once the first figures' files are written (into the folder before the fix).
+  const auto written = [&]() {
+    if (slurp(out + "/fig3_5.csv.json") != "") return true;  // written into the folder itself
+    for (const auto& e : std::filesystem::directory_iterator(out)) {
+      if (e.is_directory() && std::ifstream(e.path() / "fig3_5.csv.json").good()) return true;
+    }
+    return false;
+  };
+  bool started = false;
+  for (int k = 0; k < 6000 && !started; ++k) {
+    started = written();
+    if (!started) ::usleep(10000);
+  }
+  ASSERT_TRUE(started) << "the report wrote nothing";
+  ASSERT_EQ(::kill(pid, SIGTERM), 0);
+  int rc = 0;
+  ASSERT_EQ(::waitpid(pid, &rc, 0), pid);
+  ASSERT_TRUE(WIFEXITED(rc));
+  EXPECT_EQ(WEXITSTATUS(rc), 143);
+  std::vector<std::string> left;
+  for (const auto& e : std::filesystem::directory_iterator(out)) left.push_back(e.path().filename().string());
+  std::sort(left.begin(), left.end());
+  std::vector<std::string> expected = old;
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(left, expected);  // no new file, no temporary folder
+  for (const std::string& f : old) EXPECT_EQ(slurp(out + "/" + f), "previous " + f + "\n") << f;
+}
+
+// Work without bound: each refused by its estimate unless --force (the limits of
+// docs/configuration.md), instead of running for minutes or hours.
+TEST(Cli, LongNoiseFixedPointAndRobustRunsAreRefusedUnlessForced) {
+  ScratchDir dir("cli_round3_limits");
+  put(dir / "box.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
+      "control: {sample_time: 0.001}\n"
+      "uncertainty: {mass_error: [-0.1, 0.1], height_error: [-0.01, 0.01], actuation_lag: [0, 0.01], "
+      "delay_samples: [0, 100]}\n");
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"noise --waypoints 3000", "oilc: --waypoints: this needs about"},
+      {"fixed-point --waypoints 5000 --no-simulation", "oilc: --waypoints: this needs about"},
+      {"robust --quiet --grid 50 --delay-points 101 --gains " + dir / "box.yaml",
+       "oilc: --grid: this needs about"},
+  };
+  for (const auto& [args, prefix] : cases) {
+    const Outcome r = run(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args << ": " << r.out;
+    EXPECT_NE(r.out.find("--force runs it anyway"), std::string::npos) << r.out;
+  }
+  // A locus within its estimate (82 s) whose step halvings make it far longer (about 10 s a step:
+  // it ran for minutes) stops once the halvings so far, projected, exceed the limit (a timeout
+  // guards the test against the old behaviour).
+  const Outcome locus = run_env("timeout 120 ", "locus --sample-time 0.001 --delay-samples 100 --steps 200");
+  EXPECT_EQ(locus.status, 2) << locus.out;
+  EXPECT_NE(locus.out.find("oilc: --steps: the locus halves its steps where branches come close"),
+            std::string::npos)
+      << locus.out;
+  EXPECT_NE(locus.out.find("--force runs it anyway"), std::string::npos) << locus.out;
+  // --force is an option of each (a tiny limit refuses, --force runs).
+  const std::string tiny = "OILC_LIMIT_SECONDS=1e-9 ";
+  for (const std::string& args : {std::string("noise --waypoints 12 --t-iter 0.6"),
+                                  std::string("fixed-point --waypoints 12 --no-simulation")}) {
+    EXPECT_EQ(run_env(tiny, args).status, 2) << args;
+    const Outcome forced = run_env(tiny, args + " --force");
+    EXPECT_EQ(forced.status, 0) << args << ": " << forced.out;
+    EXPECT_NE(forced.out.find("over the limit, run because of --force"), std::string::npos) << forced.out;
+  }
+}
+
+// Messages that named the wrong thing, said the wrong thing or said nothing (round 3, item 14).
+TEST(Cli, MessagesNameWhatWasWrong) {
+  ScratchDir dir("cli_round3_messages");
+  struct Case {
+    std::string args;
+    std::string prefix;  // what the message starts with
+    std::string text;    // what it must say ("" for nothing more)
+  };
+  put(dir / "three.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\nuncertainty: {mass_error: [-0.1, 0, 0.1]}\n");
+  put(dir / "quoted.yaml", "walking: {t_ss: \"0.25\", t_ds: 0.05, dt_ilc: 0.05}\n");
+  put(dir / "quoted_config.yaml", "walk: {t_ss: '0.7'}\n");
+  const std::vector<Case> cases = {
+      {"locus --mass-error 5", "oilc: --mass-error:", ""},  // was "--from: mass-error"
+      {"noise --noise-velocity 0.01", "oilc: --noise-velocity:", "dcm-model"},
+      {"boundary --kf 1 --range -1e300:1e300", "oilc: --range:", "not a valid k_l"},  // was --kl
+      {"boundary --kf 1 --kl 1 --critical-t-iter --t-range 0:1", "oilc: --t-range:", "FROM > 0"},
+      {"sweep --quiet --kl 0:1e-300:1e-310 --output " + dir / "s.csv",
+       "oilc: --kl:", "smallest normal number"},
+      {"check --gains " + dir / "three.yaml", "oilc: uncertainty.mass_error:", "got a list of 3 items"},
+      {"check --gains " + dir / "quoted.yaml", "oilc: walking.t_ss:", "quoted"},
+      {"simulate --config " + dir / "quoted_config.yaml", "oilc: walk.t_ss:", "quoted"},
+      {"eig --lowpass-cutoff 10", "oilc: --lowpass-cutoff:", "dcm-model"},
+      {"check --gains " OILC_SOURCE_DIR "/examples/toro_gains.yaml --lowpass-cutoff 10",
+       "oilc: --lowpass-cutoff:", "dcm-model"},
+      {"claims --json --format text", "oilc: --format:", "--json"},
+  };
+  for (const Case& c : cases) {
+    const Outcome r = run(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << ": " << r.out;
+    EXPECT_EQ(r.out.rfind(c.prefix, 0), 0u) << c.args << ": " << r.out;
+    EXPECT_NE(r.out.find(c.text), std::string::npos) << c.args << ": " << r.out;
+  }
+  EXPECT_TRUE(dir.entries() == (std::vector<std::string>{"quoted.yaml", "quoted_config.yaml", "three.yaml"}))
+      << "a refused command wrote a file";
+  // The same options where they apply still run.
+  EXPECT_EQ(
+      run("eig --waypoints 24 --measurement dcm-model --sample-time 0.001 --lowpass-cutoff 20 --no-norms")
+          .status,
+      0);
+  // fit: --sigmas without the block it widens is refused; a log with CR LF line ends reads as LF.
+  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " +
+                dir / "walk.csv")
+                .status,
+            0);
+  const Outcome sigmas = run("fit --log " + dir / "walk.csv" + " --sigmas -1");
+  EXPECT_EQ(sigmas.status, 2) << sigmas.out;
+  EXPECT_EQ(sigmas.out.rfind("oilc: --sigmas:", 0), 0u) << sigmas.out;
+  const Outcome sigmas_alone = run("fit --log " + dir / "walk.csv" + " --sigmas 2");
+  EXPECT_EQ(sigmas_alone.status, 2) << sigmas_alone.out;
+  EXPECT_NE(sigmas_alone.out.find("--uncertainty-out"), std::string::npos) << sigmas_alone.out;
+  std::string crlf;
+  for (char ch : slurp(dir / "walk.csv")) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  put(dir / "crlf.csv", crlf);
+  const Outcome lf = run("fit --json --log " + dir / "walk.csv");
+  const Outcome cr = run("fit --json --log " + dir / "crlf.csv");
+  ASSERT_EQ(lf.status, 0) << lf.out;
+  ASSERT_EQ(cr.status, 0) << cr.out;  // was: "has no column x_x"
+  EXPECT_EQ(nlohmann::json::parse(cr.out)["plant"], nlohmann::json::parse(lf.out)["plant"]);
+  // A log scaled to 1e-12 m is refused in the fit's words, without Ceres' own log lines (it
+  // printed "WARNING: Logging before InitGoogleLogging() ..." and a covariance_impl.cc error).
+  std::istringstream rows(slurp(dir / "walk.csv"));
+  std::string line, scaled;
+  std::getline(rows, line);
+  scaled = line + "\n";
+  while (std::getline(rows, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    for (int c = 0; std::getline(cells, cell, ','); ++c) {
+      char b[40];
+      std::snprintf(b, sizeof b, "%.10g", c == 0 ? std::stod(cell) : 1e-12 * std::stod(cell));
+      scaled += (c ? "," : "") + std::string(b);
+    }
+    scaled += "\n";
+  }
+  put(dir / "small.csv", scaled);
+  const Outcome small = run("fit --log " + dir / "small.csv");
+  EXPECT_EQ(small.status, 2) << small.out;
+  EXPECT_EQ(small.out.rfind("oilc: --log:", 0), 0u) << small.out;  // the first line is oilc's
+  // An explicit --method arnoldi that does not converge (clustered moduli) stays a numerical
+  // failure, and names the route that answers (it said nothing of it).
+  const Outcome arnoldi = run("eig --waypoints 120 --actuation-lag 0.02 --method arnoldi --no-norms");
+  EXPECT_EQ(arnoldi.status, 3) << arnoldi.out;
+  EXPECT_NE(arnoldi.out.find("the dense route applies at dimension 123: use --method dense"),
+            std::string::npos)
+      << arnoldi.out;
+  EXPECT_EQ(run("eig --waypoints 120 --actuation-lag 0.02 --method dense --no-norms").status, 0);
+  // --quiet silences the estimate too (it printed under --quiet).
+  const Outcome quiet = run_env("OILC_LIMIT_SECONDS=1e-9 ", "locus --waypoints 4 --steps 5 --force --quiet");
+  EXPECT_EQ(quiet.status, 0) << quiet.out;
+  EXPECT_EQ(quiet.out.find("estimated"), std::string::npos) << quiet.out;
+  const Outcome loud = run_env("OILC_LIMIT_SECONDS=1e-9 ", "locus --waypoints 4 --steps 5 --force");
+  EXPECT_NE(loud.out.find("estimated"), std::string::npos) << loud.out;
+}
+
+// robust printed a progress line for every block of the grid (1,159 lines in 25 s): now the
+// progress machinery's, a line at most every 2 s per stage with the time left.
+TEST(Cli, RobustProgressLinesComeAtMostEveryTwoSeconds) {
+  ScratchDir dir("cli_robust_progress");
+  put(dir / "box.yaml",
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
+      "uncertainty: {mass_error: [-0.1, 0.1], height_error: [-0.01, 0.01], actuation_lag: [0, 0.01]}\n");
+  const auto start = std::chrono::steady_clock::now();
+  const std::string args = "robust --grid 12 --gains " + dir / "box.yaml";
+  const std::string shown = progress_runs(args).stderr_only.out;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  long lines = 0;
+  for (char c : shown) lines += c == '\n';
+  // Two stages (the grid, the margin scale), each a first line, one per 2 s, a closing line; the
+  // elapsed time covers the three runs of progress_runs.
+  EXPECT_LE(lines, 2 * (3 + static_cast<long>(seconds / 2.0))) << shown;
+  EXPECT_NE(shown.find("oilc robust (grid):"), std::string::npos) << shown;
+  EXPECT_NE(shown.find("left"), std::string::npos) << shown;
+  EXPECT_EQ(shown.find("oilc robust: grid "), std::string::npos) << shown;  // the old per-block lines
 }
 
 }  // namespace
