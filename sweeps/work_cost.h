@@ -126,7 +126,8 @@ WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, con
 /// the dense route (auto up to d = 1200) then takes the eigenvalues (10 d^3) and Smith's doubling
 /// (6 d^3 per doubling, as many as 2^j reaches the iterations below), the iterative route per
 /// learning iteration n congruences of about (4 (P + 1) + 30) d^2 (the 30 for the copies and
-/// transposes of the d x d covariance: n = 1200 took 199 s, this gives 197 s); the learning iterations are
+/// transposes of the d x d covariance: n = 1200 took 199 s on the loaded 2-core machine, this gives
+/// 4.1 min); the learning iterations are
 /// ln(tolerance) / (2 ln rho) + 2 (at most max_iterations), rho by the polynomial route where it
 /// is cheap, else the worst case; and the mean's LU (2/3 d^3) under a push.
 WorkEstimate noise_cost(const IterationModel& m, const NoiseOptions& o);
