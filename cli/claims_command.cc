@@ -2,6 +2,7 @@
 
 #include "cli/commands.h"
 #include "humanoid/humanoid_simulation.h"
+#include "model/errors.h"
 #include "reports/claims.h"
 #include "reports/humanoid_report.h"
 
@@ -21,7 +22,12 @@ Action add_claims(CLI::App& app) {
          "point-mass (the thesis's claims on the toolkit's models), or humanoid: Section 4.1's claims on "
          "Atlas in DART (several minutes)")
       ->capture_default_str();
-  return [format, json, plant]() {
+  return [format, json, plant, &app]() {
+    // --json is --format json: with another --format the two contradict each other.
+    if (*json && app.count("--format") > 0 && *format != "json") {
+      throw InputError("--format",
+                       "'" + *format + "' contradicts --json (the same as --format json); give one");
+    }
     const auto claims =
         parse_plant("--plant", *plant) == PlantKind::kHumanoid
             ? humanoid_claims(run_humanoid_experiments(humanoid::default_humanoid_plant(), &std::cerr))

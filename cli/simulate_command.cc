@@ -52,7 +52,7 @@ Action add_simulate(CLI::App& app) {
     if (plant == PlantKind::kHumanoid) robot = humanoid::to_humanoid_settings(p);
     if (!o->trajectory_csv.empty())
       resolve_output_path(o->trajectory_csv, "--trajectory-csv");  // before the work
-    require_feasible(simulation_cost(config, opt, plant), "walk.iterations", o->force, std::cerr,
+    require_feasible(simulation_cost(config, opt, plant), "walk.iterations", o->force, estimate_log(o->quiet),
                      "oilc simulate");
     std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known
     if (!o->quiet) {

@@ -9,8 +9,9 @@
 
 namespace oilc {
 
-/// Writes into `folder` (created if missing). Progress on `log`. With `humanoid`, also the
-/// humanoid section (reports/humanoid_report.h: several minutes).
+/// Writes into `folder` (created if missing), all files together or none (io/atomic_file.h,
+/// AtomicFolder): an interrupted report leaves the previous files. Progress on `log`. With
+/// `humanoid`, also the humanoid section (reports/humanoid_report.h: several minutes).
 void write_report_data(const std::string& folder, std::ostream& log, const Plant* humanoid = nullptr);
 
 }  // namespace oilc
