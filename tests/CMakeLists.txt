@@ -79,3 +79,10 @@ oilc_test(pareto_test pareto_test.cc LIBS oilc_reports)
 target_compile_definitions(pareto_test PRIVATE OILC_BINARY="$<TARGET_FILE:oilc>" OILC_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 add_dependencies(pareto_test oilc)
 oilc_test(q_filter_report_test q_filter_report_test.cc LIBS oilc_reports)
+# Properties that the route comparisons above cannot see (each kills a plausible bug of
+# scripts/mutate.sh; docs/testing.md).
+oilc_test(merge_shard_set_test merge_shard_set_test.cc LIBS oilc_sweeps)
+oilc_test(prelearn_validation_test prelearn_validation_test.cc LIBS oilc_sweeps)
+oilc_test(noise_properties_test noise_properties_test.cc LIBS oilc_analysis)
+oilc_test(fit_spread_test fit_spread_test.cc LIBS oilc_analysis)
+oilc_test(planar_boundary_test planar_boundary_test.cc LIBS oilc_sweeps)

@@ -255,3 +255,50 @@ TEST(Arnoldi, NonConvergenceIsAnError) {
 
 }  // namespace
 }  // namespace oilc
+
+namespace oilc {
+namespace {
+
+// Two starts that disagree are refused, not reconciled. n = 120, T_iter = 1.2 s, k_f 1 / 0.5,
+// k_l 0.5, a 10 % mass error and a 10 ms lag: the dominant moduli cluster, and of the two runs
+// from the route's fixed start vectors one converges to a Ritz value 6.3e-12 below the other
+// (and below the dense rho) while its residual claims 4.6e-13: a single run would pass a wrong
+// value off as accurate to its residual. The route must refuse (NumericalError naming the
+// disagreement), and auto must then give the dense route's radius.
+TEST(Arnoldi, TwoStartsThatDisagreeAreRefusedAndAutoTakesTheDenseRoute) {
+  IterationModel m = constant_gain_model(120, 1.2, 1.0, 0.5);
+  m.kf_ds = 0.5;
+  m.plant.mass_error = 0.1;
+  m.plant.actuation_lag = 0.01;
+  SpectrumOptions o;
+  o.norms = false;
+  o.method = SpectrumMethod::kDense;
+  const SpectrumReport dense = analyse_spectrum(m, o);
+  try {
+    const ArnoldiSpectrum a = arnoldi_spectrum(m);
+    ADD_FAILURE() << "answered " << a.spectral_radius << " +- " << a.rho_uncertainty << " (dense "
+                  << dense.spectral_radius << ")";
+  } catch (const NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("disagree"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(spectral_radius_of(m), dense.spectral_radius);
+  // Other subspaces on the same clustered case: each answer within 1e-10 of the dense route and
+  // with the uncertainty of a converged Ritz pair, or a refusal.
+  int answered = 0;
+  for (const auto& [nev, ncv] : {std::pair{1, 16}, std::pair{3, 16}, std::pair{4, 30}, std::pair{6, 30}}) {
+    ArnoldiOptions ao;
+    ao.eigenvalues = nev;
+    ao.subspace = ncv;
+    try {
+      const ArnoldiSpectrum a = arnoldi_spectrum(m, ao);
+      ++answered;
+      EXPECT_LE(std::abs(a.spectral_radius - dense.spectral_radius), 1e-10) << nev << " / " << ncv;
+      EXPECT_LT(a.rho_uncertainty, 1e-9) << nev << " / " << ncv;
+    } catch (const NumericalError&) {
+    }
+  }
+  std::printf("answered %d of 4 subspaces\n", answered);
+}
+
+}  // namespace
+}  // namespace oilc
