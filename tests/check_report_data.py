@@ -1,12 +1,16 @@
 #!/usr/bin/python3
 """Checks the data behind the report (`oilc report --output DIR`): each figure's CSV has the
 promised columns, finite numbers in their physical ranges and internally consistent values,
-and each claim has a verdict and the numbers it was computed from. Usage: check_report_data.py DIR
+and each claim has a verdict and the numbers it was computed from. With the `oilc` binary as a
+second argument, samples of the report's numbers are also recomputed by the commands a user would
+run for them (eig by the dense route, noise, frequency, boundary) and must agree.
+Usage: check_report_data.py DIR [OILC]
 """
 import csv
 import json
 import math
 import os
+import subprocess
 import sys
 
 folder = sys.argv[1]
@@ -180,6 +184,85 @@ for c in claims:
             failures.append(f"claim {c.get('id')}: empty {key}")
     if not any(ch.isdigit() for ch in c.get("measured", "")):
         failures.append(f"claim {c.get('id')}: the measured text holds no number")
+
+
+def oilc_json(*args):
+    p = subprocess.run([sys.argv[2], *map(str, args), "--json"], capture_output=True, text=True, timeout=600)
+    if p.returncode != 0:
+        failures.append(f"oilc {' '.join(map(str, args))}: exit {p.returncode}: {p.stderr.strip()[:200]}")
+        return None
+    return json.loads(p.stdout)
+
+
+def dense_rho(n, t_iter, kf, kl):
+    j = oilc_json("eig", "--no-norms", "--method", "dense", "--waypoints", n, "--t-iter", repr(t_iter), "--kf",
+                  repr(kf), "--kl", repr(kl))
+    return j["spectral_radius"] if j else math.nan
+
+
+def agree(what, report, command, rel=1e-9):
+    if not abs(report - command) <= rel * max(abs(command), 1e-300):
+        failures.append(f"{what}: the report has {report!r}, the command {command!r}")
+
+
+if len(sys.argv) > 2:
+    checked = 0
+    # Spectra of Figures 3.4 and 3.7: the largest |lambda| of a configuration, every 40th.
+    for name in ["fig3_4.csv", "fig3_7.csv"]:
+        largest = {}
+        for r in rows(name, EIG):
+            key = (int(float(r["waypoints"])), float(r["t_iter"]), float(r["kf"]), float(r["kl"]))
+            largest[key] = max(largest.get(key, 0.0), float(r["abs"]))
+        for key in sorted(largest)[::40]:
+            agree(f"{name} {key}", largest[key], dense_rho(*key))
+            checked += 1
+    # The largest branch of the 240-waypoint locus at five gains.
+    locus = [r for r in rows("fig3_8.csv", LOCUS) if r["is_max"] == "1"]
+    for r in locus[:: max(1, len(locus) // 5)]:
+        agree(f"fig3_8.csv k_l = {r['kl']}", float(r["abs"]), dense_rho(240, 2.4, 1.0, float(r["kl"])))
+        checked += 1
+    # Cells of a stability map.
+    region = rows("region_240_1.2.csv", REGION)
+    for r in region[:: max(1, len(region) // 6)]:
+        agree(f"region_240_1.2.csv ({r['kf']}, {r['kl']})", float(r["spectral_radius"]),
+              dense_rho(240, 1.2, float(r["kf"]), float(r["kl"])))
+        checked += 1
+    # The noise prediction of every row against `oilc noise` with the sidecar's settings.
+    with open(os.path.join(folder, "noise_vs_kl.csv.json")) as f:
+        npar = json.load(f)["parameters"]
+    for r in rows("noise_vs_kl.csv", NOISE):
+        j = oilc_json("noise", "--waypoints", npar["waypoints"], "--t-iter", repr(npar["t_iter"]), "--kf",
+                      repr(npar["kf"]), "--kl", r["kl"], "--mode", r["mode"], "--sample-time", repr(npar["dt_s"]),
+                      "--mass-error", repr(npar["mass_error"]), "--sigma", repr(npar["sigma"]))
+        if j:
+            agree(f"noise_vs_kl.csv {r['mode']} k_l {r['kl']} rms_offset", float(r["predicted_rms_offset"]),
+                  j["rms_offset"], 1e-12)
+            agree(f"noise_vs_kl.csv {r['mode']} k_l {r['kl']} rms_commanded", float(r["predicted_rms_commanded"]),
+                  j["rms_commanded_error"], 1e-12)
+            checked += 1
+    # A frequency figure's maximum and radius against `oilc frequency`.
+    with open(os.path.join(folder, "frequency_kl1.csv.json")) as f:
+        meta = json.load(f)
+    par = meta["parameters"]
+    j = oilc_json("frequency", "--waypoints", par["waypoints"], "--t-iter", repr(par["t_iter"]), "--kf",
+                  repr(par["kf_ss"]), "--kl", repr(par["kl_lateral"]))
+    if j:
+        agree("frequency_kl1.csv.json max_gain", meta["max_gain"], j["max_gain"], 1e-12)
+        agree("frequency_kl1.csv.json spectral_radius", meta["spectral_radius"], j["spectral_radius"], 1e-12)
+        checked += 1
+    # The 240-waypoint boundary that Figure 3.8's claim cites, against `oilc boundary`.
+    j = oilc_json("boundary", "--waypoints", 240, "--t-iter", 2.4, "--kf", 1)
+    fig38 = [c for c in claims if c.get("id") == "fig3.8"]
+    if j and fig38:
+        values = {v["key"]: v["value"] for v in fig38[0].get("values", [])}
+        if "upper_crossing_240" not in values:
+            failures.append(f"claim fig3.8 has no upper_crossing_240: {sorted(values)}")
+        else:
+            agree("claim fig3.8 upper_crossing_240", values["upper_crossing_240"], j["intervals"][0][1], 1e-10)
+            checked += 1
+    if checked < 20:
+        failures.append(f"only {checked} report numbers recomputed by the commands")
+    print(f"report numbers recomputed by the commands: {checked}")
 
 if failures:
     print("\n".join(failures[:40]))

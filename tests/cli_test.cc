@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -65,18 +66,55 @@ TEST(Cli, SimulateJsonHasTheIterationErrors) {
   EXPECT_TRUE(j["iterations"][1].contains("e_c"));
 }
 
+// The trajectory CSV holds every row of the run and only those: with --decimation 1 one row per
+// control tick (as many as the JSON's ticks), times on the 1 ms grid, every field a finite number,
+// the largest |xi - xi_l| over the rows the run's own max_dcm_tracking_error (computed in the
+// simulation loop, not from the file); with --decimation 10 exactly every tenth of those rows.
 TEST(Cli, TrajectoryCsvIsWrittenWhole) {
-  const std::string csv = ::testing::TempDir() + "/oilc_cli_traj.csv";
-  const Outcome r = run("simulate --set walk.iterations=1 --trajectory-csv " + csv + " --decimation 10");
+  const ScratchDir dir("cli_traj");
+  const std::string all = dir / "all.csv", tenth = dir / "tenth.csv";
+  const std::string walk = "simulate --json --set walk.iterations=1 --set disturbance.force_lateral=30";
+  const Outcome r = run(walk + " --trajectory-csv " + all + " --decimation 1");
   ASSERT_EQ(r.status, 0) << r.out;
-  std::ifstream f(csv);
-  std::string header, line;
-  std::getline(f, header);
-  EXPECT_EQ(header.substr(0, 10), "t,v_d_x,v_");
-  long rows = 0;
-  while (std::getline(f, line)) ++rows;
-  EXPECT_GT(rows, 300);  // 1 iteration + start and stop phases, every 10 ms
-  std::remove(csv.c_str());
+  ASSERT_EQ(run(walk + " --trajectory-csv " + tenth + " --decimation 10").status, 0);
+  const auto j = nlohmann::json::parse(r.out);
+  const long ticks = j["ticks"].get<long>();
+  const double dt = j["parameters"]["sim.dt"].get<double>();
+  ASSERT_GT(ticks, 1000);
+  auto lines_of = [](const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    const std::string bytes = ss.str();
+    EXPECT_FALSE(bytes.empty());
+    EXPECT_EQ(bytes.back(), '\n') << path;  // the last row is complete
+    std::vector<std::string> lines;
+    std::stringstream in(bytes);
+    for (std::string line; std::getline(in, line);) lines.push_back(line);
+    return lines;
+  };
+  const std::vector<std::string> rows = lines_of(all), decimated = lines_of(tenth);
+  ASSERT_EQ(rows.front().substr(0, 10), "t,v_d_x,v_");
+  ASSERT_EQ(static_cast<long>(rows.size()) - 1, ticks);
+  double max_dcm = 0.0, t0 = 0.0;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    std::vector<double> v;
+    std::stringstream ss(rows[i]);
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 25u) << "row " << i;
+    for (double x : v) ASSERT_TRUE(std::isfinite(x)) << "row " << i;
+    if (i == 1) t0 = v[0];
+    EXPECT_NEAR(v[0], t0 + (i - 1) * dt, 1e-9) << "row " << i;
+    // columns: t, v_d, v_l, v_c, v_m, xi_d, xi_l (16..18), xi (19..21), x
+    max_dcm = std::max(max_dcm, std::sqrt(std::pow(v[19] - v[16], 2) + std::pow(v[20] - v[17], 2) +
+                                          std::pow(v[21] - v[18], 2)));
+  }
+  const double reported = j["max_dcm_tracking_error"].get<double>();
+  EXPECT_GT(reported, 1e-4);
+  EXPECT_NEAR(max_dcm, reported, 1e-8 + 1e-6 * reported);  // the CSV prints 10 digits
+  ASSERT_EQ(static_cast<long>(decimated.size()) - 1, (ticks + 9) / 10);
+  EXPECT_EQ(decimated.front(), rows.front());
+  for (size_t i = 1; i < decimated.size(); ++i) EXPECT_EQ(decimated[i], rows[1 + 10 * (i - 1)]) << i;
 }
 
 TEST(Cli, EigRefusesBadParametersByName) {
@@ -559,8 +597,48 @@ TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
     g << std::ifstream(std::string(OILC_SOURCE_DIR) + "/examples/toro_gains.yaml").rdbuf()
       << std::ifstream(block).rdbuf();
   }
-  const Outcome c = run("check --gains " + gains);
-  EXPECT_NE(c.status, 2) << c.out;
+  // The block is the fit's estimates +- 3 of its standard deviations: kappa +- 3 sigma as a mass
+  // error 1 / kappa - 1 (exact), the lag as the image of its coefficient's interval (to first order
+  // lag +- 3 sigma_lag), the delay the fitted integer, the log's period as the control's; and it
+  // holds the plant the log was simulated with (mass error 0.1, lag 20 ms, 2 samples).
+  std::map<std::string, std::pair<double, double>> range;
+  double sample_time = 0.0;
+  {
+    std::ifstream in(block);
+    for (std::string line; std::getline(in, line);) {
+      const size_t colon = line.find(':'), open = line.find('['), comma = line.find(','),
+                   close = line.find(']');
+      if (line.rfind("  sample_time:", 0) == 0) sample_time = std::stod(line.substr(colon + 1));
+      if (open == std::string::npos || line[0] == '#') continue;
+      range[line.substr(2, colon - 2)] = {std::stod(line.substr(open + 1, comma - open - 1)),
+                                          std::stod(line.substr(comma + 1, close - comma - 1))};
+    }
+  }
+  ASSERT_EQ(range.size(), 4u);
+  const double kappa = j["kappa"].get<double>(), ks = j["kappa_std"].get<double>();
+  EXPECT_NEAR(range["mass_error"].first, 1.0 / (kappa + 3.0 * ks) - 1.0, 1e-15);
+  EXPECT_NEAR(range["mass_error"].second, 1.0 / (kappa - 3.0 * ks) - 1.0, 1e-15);
+  const double lag = j["actuation_lag"].get<double>(), ls = j["actuation_lag_std"].get<double>();
+  ASSERT_GT(ls, 0.0);
+  const double width = range["actuation_lag"].second - range["actuation_lag"].first;
+  EXPECT_NEAR(width, 6.0 * ls, 0.02 * width);
+  EXPECT_NEAR(0.5 * (range["actuation_lag"].first + range["actuation_lag"].second), lag, 0.02 * width);
+  EXPECT_EQ(range["height_error"], (std::pair<double, double>{0.0, 0.0}));
+  EXPECT_EQ(range["delay_samples"], (std::pair<double, double>{2.0, 2.0}));
+  EXPECT_EQ(sample_time, j["dt"].get<double>());
+  EXPECT_LE(range["mass_error"].first, 0.1);
+  EXPECT_GE(range["mass_error"].second, 0.1);
+  EXPECT_LE(range["actuation_lag"].first, 0.02);
+  EXPECT_GE(range["actuation_lag"].second, 0.02);
+  // check reads that box: its JSON states the same ranges.
+  const Outcome c = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " check --json --gains " +
+                                                     gains + " 2>/dev/null");
+  ASSERT_NE(c.status, 2) << c.out;
+  const auto jc = nlohmann::json::parse(c.out);
+  for (const char* key : {"mass_error", "height_error", "actuation_lag", "delay_samples"}) {
+    EXPECT_EQ(jc["uncertainty"][key][0].get<double>(), range[key].first) << key;
+    EXPECT_EQ(jc["uncertainty"][key][1].get<double>(), range[key].second) << key;
+  }
   // The plant stage needs the CoM; the DCM stage alone does not.
   const std::string dcm_only = dir / "dcm.csv";
   {
@@ -847,19 +925,76 @@ TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
   EXPECT_NE(shown.find("oilc simulate (control ticks): done, "), std::string::npos) << shown;
 }
 
-// eig calls rho = 1 within its uncertainty marginal, whichever route computed it: k_l = 0, k_f = 1
-// keeps every offset (a Q-filter keeps constants), by the polynomial route without the filter and
-// the dense route with it.
+// One marginal table through every route. k_l = 0 learns nothing: u_{k+n} = k_f u_k, so with
+// |k_f| = 1 in every phase the offsets keep their modulus and rho = 1 exactly, whatever the plant
+// (its own modes are stable). eig by each route that applies and `check` must all call it
+// marginal: neither stable nor unstable. n = 240 and 1200, constant k_f = +-1 and per-phase
+// k_f (1 in SS, -1 in DS), the nominal plant, a 20 ms lag and the 1 kHz sampled loop; the dense
+// route at n = 240 only (a 1200-dimensional dense spectrum takes tens of seconds), the polynomial
+// routes for constant gains only (per-phase k_f has none: refused by name). A Q-filter keeps
+// constants too (the dense route with its history).
 TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
-  for (const char* args : {"eig --kl 0 --no-norms --json", "eig --kl 0 --q-filter 2 --no-norms --json"}) {
-    const Outcome r = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + args);
-    ASSERT_EQ(r.status, 0) << args << ": " << r.out;
-    const auto j = nlohmann::json::parse(r.out);
-    EXPECT_TRUE(j["marginal"].get<bool>()) << args;
-    EXPECT_FALSE(j["stable"].get<bool>()) << args;
-    EXPECT_LE(std::abs(j["spectral_radius"].get<double>() - 1.0),
-              j["spectral_radius_uncertainty"].get<double>());
+  const ScratchDir dir("cli_marginal");
+  struct Gains {
+    const char* name;
+    double kf_ss, kf_ds;
+  };
+  const Gains gains[] = {{"kf 1", 1.0, 1.0}, {"kf -1", -1.0, -1.0}, {"kf 1 / -1", 1.0, -1.0}};
+  const std::pair<const char*, std::string> plants[] = {
+      {"nominal", ""}, {"lag 20 ms", " --actuation-lag 0.02"}, {"sampled 1 ms", " --sample-time 0.001"}};
+  int cases = 0;
+  for (int n : {240, 1200}) {
+    for (const Gains& g : gains) {
+      for (const auto& [plant, flags] : plants) {
+        std::ostringstream model;
+        model << " --waypoints " << n << " --t-iter 2.4 --kl 0 --kf " << g.kf_ss << " --kf-ds " << g.kf_ds
+              << flags;
+        const bool constant = g.kf_ss == g.kf_ds;
+        for (const char* method : {"dense", "poly", "arnoldi", "auto"}) {
+          if (std::string(method) == "dense" && n > 240) continue;
+          const std::string args = "eig --json --no-norms --method " + std::string(method) + model.str();
+          const Outcome r = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + args + " 2>&1");
+          if (std::string(method) == "poly" && !constant) {
+            EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+            EXPECT_EQ(r.out.rfind("oilc: --method: ", 0), 0u) << args << ": " << r.out;
+            continue;
+          }
+          ASSERT_EQ(r.status, 0) << args << ": " << r.out;
+          const auto j = nlohmann::json::parse(r.out);
+          EXPECT_TRUE(j["marginal"].get<bool>())
+              << args << ": rho " << j["spectral_radius"] << " +- " << j["spectral_radius_uncertainty"];
+          EXPECT_FALSE(j["stable"].get<bool>()) << args;
+          EXPECT_LE(std::abs(j["spectral_radius"].get<double>() - 1.0),
+                    j["spectral_radius_uncertainty"].get<double>())
+              << args;
+          ++cases;
+        }
+        // check: the same model from a gains file, a failed check (exit 1) that says marginal (at
+        // n = 240: at 1200 check's ||A||_2 and transient peak of the dense matrix exceed the work
+        // limit).
+        if (n > 240) continue;
+        const std::string file = dir / ("g" + std::to_string(cases) + ".yaml");
+        std::ofstream(file) << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: " << 2.4 / n << "}\n"
+                            << "learning: {kf_ss: " << g.kf_ss << ", kf_ds: " << g.kf_ds
+                            << ", kl_sagittal: 0, kl_lateral: 0, mode: measured}\n";
+        const std::string args = "check --json --gains " + file + flags;
+        const Outcome c = oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + args + " 2>&1");
+        EXPECT_EQ(c.status, 1) << args << ": " << c.out;
+        if (c.status == 1) {
+          const auto j = nlohmann::json::parse(c.out);
+          EXPECT_TRUE(j["marginal"].get<bool>()) << args;
+          EXPECT_FALSE(j["pass"].get<bool>()) << args;
+        }
+      }
+    }
   }
+  EXPECT_EQ(cases, 3 * 3 * 4 - 3 + 3 * 3 * 3 - 3);  // every route that applies, each case once
+  const Outcome q = oilc::testing_support::run_shell(std::string(OILC_BINARY) +
+                                                     " eig --kl 0 --q-filter 2 --no-norms --json");
+  ASSERT_EQ(q.status, 0) << q.out;
+  const auto jq = nlohmann::json::parse(q.out);
+  EXPECT_TRUE(jq["marginal"].get<bool>());
+  EXPECT_FALSE(jq["stable"].get<bool>());
   const auto j = nlohmann::json::parse(
       oilc::testing_support::run_shell(std::string(OILC_BINARY) + " eig --kl 0.5 --no-norms --json").out);
   EXPECT_FALSE(j["marginal"].get<bool>());
@@ -881,6 +1016,23 @@ TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
     EXPECT_EQ(j["model"]["mass_error"], 0.1) << command;
     EXPECT_EQ(j["model"]["waypoints"], 12) << command;
   }
+}
+
+// The model object states the turn in the unit the user typed it in (degrees), for a flag and for
+// a gains file's learning.turn_angle alike.
+TEST(Cli, TheModelObjectStatesTheTurnInDegrees) {
+  const Outcome e =
+      run("eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 0.8 --turn-angle 12.5");
+  ASSERT_EQ(e.status, 0) << e.out;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(e.out)["model"]["turn_angle_deg"].get<double>(), 12.5);
+  ScratchDir dir("cli_turn");
+  const std::string gains = dir / "g.yaml";
+  std::ofstream(gains)
+      << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+         "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.8, kl_lateral: 0.8, turn_angle: -20}\n";
+  const Outcome c = run("check --json --gains " + gains);
+  ASSERT_NE(c.status, 2) << c.out;
+  EXPECT_DOUBLE_EQ(nlohmann::json::parse(c.out)["model"]["turn_angle_deg"].get<double>(), -20.0);
 }
 
 // The frequency view and its certificate cover one axis without a Q-filter: the rest is refused
@@ -969,10 +1121,25 @@ TEST(Cli, FrequencyPrintsTheCertificateBesideTheExactRho) {
   const auto l = nlohmann::json::parse(lag.out);
   EXPECT_EQ(l["source"], "mismatch");
   EXPECT_EQ(l["poles_allowed_outside"], 1);
+  // The text: 1.9985 lies above the certified edge (1 + k_f) / (1 + r) and just below the exact
+  // one (1.99858): the certificate does not hold because max |H| >= 1, while the exact rho the text
+  // prints is the dense route's (eig --method dense), below 1.
   const Outcome text = run("frequency --waypoints 240 --t-iter 2.4 --kf 1 --kl 1.9985");
   ASSERT_EQ(text.status, 0) << text.out;
   EXPECT_NE(text.out.find("does not hold"), std::string::npos) << text.out;
-  EXPECT_NE(text.out.find("rho = 0.9999"), std::string::npos) << text.out;
+  auto number_after = [&](const std::string& label) {
+    const size_t at = text.out.find(label);
+    EXPECT_NE(at, std::string::npos) << label << " in " << text.out;
+    return at == std::string::npos ? NAN : std::stod(text.out.substr(at + label.size()));
+  };
+  const double printed_rho = number_after("exact spectral radius rho = ");
+  const double max_gain = number_after("max |H(e^{i theta})| = ");
+  const auto dense = nlohmann::json::parse(
+      run("eig --json --no-norms --method dense --waypoints 240 --t-iter 2.4 --kf 1 --kl 1.9985").out);
+  EXPECT_NEAR(printed_rho, dense["spectral_radius"].get<double>(), 1e-11);
+  EXPECT_LT(printed_rho, 1.0);
+  EXPECT_NE(text.out.find(printed_rho < 1.0 ? "(stable)" : "(unstable)"), std::string::npos) << text.out;
+  EXPECT_GE(max_gain, 1.0);
 }
 
 TEST(Cli, FrequencyCsvHasItsSidecarAndBadInputNamesTheFlag) {

@@ -532,10 +532,13 @@ namespace oilc {
 namespace {
 
 // The held disturbances (a touchdown pulse over one interval, the CoP offset over an SS phase) in
-// continuous time against the sampled loop at a fine dt_s: the same statistics to O(dt_s). In
-// continuous time the learner reads such a disturbance through the feed-through d_d at the instant
-// after an interval it acted over, not at the instant it starts (the left limit there is free
-// of it); the sampled loop has no feed-through, its reading is the sample before the instant.
+// continuous time against the sampled loop at fine dt_s: the sampled statistics converge to the
+// continuous ones at first order in dt_s, so that the Richardson extrapolation 2 s(dt/2) - s(dt)
+// of the loops at 0.5 and 0.25 ms must meet the continuous value far closer than either loop
+// (measured: within 1.3e-5 relative, the loops themselves 2e-5 to 1.7e-3 away). In continuous time
+// the learner reads such a disturbance through the feed-through d_d at the instant after an
+// interval it acted over, not at the instant it starts (the left limit there is free of it); the
+// sampled loop has no feed-through, its reading is the sample before the instant.
 TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
   for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
     for (auto [kf, kl] : {std::pair{1.0, 0.7}, std::pair{0.8, 1.2}}) {
@@ -548,11 +551,18 @@ TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
         const NoiseStatistics c = noise_statistics(m, o);
         m.plant.sample_time = 0.0005;
         const NoiseStatistics s = noise_statistics(m, o);
+        m.plant.sample_time = 0.00025;
+        const NoiseStatistics h = noise_statistics(m, o);
         const std::string what = std::string(source == 0 ? "impulse" : "CoP") + " kl " + std::to_string(kl) +
                                  (mode == ErrorSignal::kMeasured ? " measured" : " commanded");
-        EXPECT_LT(rel(c.rms_offset, s.rms_offset), 1e-2) << what;
-        EXPECT_LT(rel(c.rms_commanded_error, s.rms_commanded_error), 1e-2) << what;
-        EXPECT_LT(rel(c.rms_measured_error, s.rms_measured_error), 1e-2) << what;
+        const double cs[3] = {c.rms_offset, c.rms_commanded_error, c.rms_measured_error};
+        const double ss[3] = {s.rms_offset, s.rms_commanded_error, s.rms_measured_error};
+        const double hs[3] = {h.rms_offset, h.rms_commanded_error, h.rms_measured_error};
+        for (int q = 0; q < 3; ++q) {
+          EXPECT_GT(cs[q], 1e-5) << what << " " << q;
+          EXPECT_LT(rel(hs[q], cs[q]), 2e-3) << what << " " << q;
+          EXPECT_LT(rel(2.0 * hs[q] - ss[q], cs[q]), 5e-5) << what << " " << q;
+        }
       }
     }
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -479,7 +480,63 @@ TEST(PrelearnCli, BuildTwiceIsByteIdenticalAndPredictAtASampleReturnsIt) {
   }
   const Outcome v = oilc_cli("prelearn validate --json --database " + (dir / "a.json"), err);
   ASSERT_EQ(v.status, 0) << v.err;
-  EXPECT_EQ(nlohmann::json::parse(v.out)["samples"].size(), 12u);
+  const nlohmann::json jv = nlohmann::json::parse(v.out);
+  ASSERT_EQ(jv["samples"].size(), 12u);
+  ASSERT_EQ(jv["distance"], "standardised");
+  ASSERT_EQ(jv["resampling"], "phase");
+  const int k = jv["k"].get<int>();
+  // The standardised distance worked out by hand. Leaving out sample 0 (SSW d_sa -0.10 m at
+  // 0.8 / 0.2 s), the other eleven have step lengths 0.15 (six), 0 (four) and -0.10 (one): mean
+  // 0.8 / 11, variance 0.145 / 11 - (0.8 / 11)^2 = 0.955 / 121; lateral steps +-0.08 (two each),
+  // else 0: variance 4 * 0.0064 / 11 = 0.0256 / 11. The lateral walks at the same timing (samples
+  // 2 and 3) differ by 0.1 m and 0.08 m on these axes only: d = sqrt(0.01 * 121 / 0.955 + 0.0064 *
+  // 11 / 0.0256) = sqrt(1.21 / 0.955 + 2.75) = 2.0042494, the two nearest.
+  const nlohmann::json& first = jv["samples"][0]["neighbours"];
+  EXPECT_EQ(first[0]["sample"], 2);
+  EXPECT_EQ(first[1]["sample"], 3);
+  EXPECT_NEAR(first[0]["distance"].get<double>(), std::sqrt(1.21 / 0.955 + 2.75), 1e-12);
+  EXPECT_NEAR(first[1]["distance"].get<double>(), std::sqrt(1.21 / 0.955 + 2.75), 1e-12);
+  // Every row against a leave-one-out by hand: the population deviations of the other eleven,
+  // the k nearest, weights 1/d, each neighbour's list mapped onto the sample's timing (3.9), the
+  // RMS of the difference.
+  for (int i = 0; i < 12; ++i) {
+    const PrelearnSample& si = db.samples[i];
+    const size_t axes = db.axes.size();
+    std::vector<double> mean(axes, 0.0), var(axes, 0.0);
+    for (int o = 0; o < 12; ++o)
+      for (size_t a = 0; a < axes; ++a)
+        if (o != i) mean[a] += db.samples[o].theta[a] / 11.0;
+    for (int o = 0; o < 12; ++o)
+      for (size_t a = 0; a < axes; ++a)
+        if (o != i) var[a] += std::pow(db.samples[o].theta[a] - mean[a], 2) / 11.0;
+    std::vector<std::pair<double, int>> d;
+    for (int o = 0; o < 12; ++o) {
+      if (o == i) continue;
+      double q = 0.0;
+      for (size_t a = 0; a < axes; ++a) q += std::pow(db.samples[o].theta[a] - si.theta[a], 2) / var[a];
+      d.push_back({std::sqrt(q), o});
+    }
+    std::stable_sort(d.begin(), d.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+    d.resize(static_cast<size_t>(k));
+    double wsum = 0.0;
+    for (const auto& [dist, o] : d) wsum += 1.0 / dist;
+    std::vector<Eigen::Vector2d> pred(si.delta_v.size(), Eigen::Vector2d::Zero());
+    for (const auto& [dist, o] : d) {
+      const auto r =
+          resample_delta_v(db.samples[o], {si.t_ss, si.t_ds, si.dt_ilc}, PrelearnResampling::kPhase);
+      for (size_t w = 0; w < pred.size(); ++w) pred[w] += (1.0 / dist / wsum) * r[w];
+    }
+    double e2 = 0.0;
+    for (size_t w = 0; w < pred.size(); ++w) e2 += (pred[w] - si.delta_v[w]).squaredNorm();
+    const double rms = std::sqrt(e2 / pred.size());
+    const nlohmann::json& row = jv["samples"][i];
+    EXPECT_NEAR(row["rms_error"].get<double>(), rms, 1e-12 * rms) << i;
+    EXPECT_GT(rms, 1e-5) << i;
+    for (int q = 0; q < k; ++q) {
+      EXPECT_EQ(row["neighbours"][q]["sample"].get<int>(), d[q].second) << i;
+      EXPECT_NEAR(row["neighbours"][q]["distance"].get<double>(), d[q].first, 1e-12 * d[q].first) << i;
+    }
+  }
 }
 
 TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {

@@ -13,7 +13,7 @@ done
 [ "$(head -1 "$out/robust_sensitivity.csv")" = "gains,mode,error,value,spectral_radius" ] || { echo "robust_sensitivity.csv header"; exit 1; }
 [ "$(head -1 "$out/robust_tolerance.csv")" = "gains,mode,error,direction,limit,within_range" ] || { echo "robust_tolerance.csv header"; exit 1; }
 awk -F, 'NR > 1 && !($5 + 0 >= 0 && $5 + 0 < 1e6) { bad = 1 } END { exit bad }' "$out/robust_sensitivity.csv" || { echo "robust_sensitivity.csv: bad rho"; exit 1; }
-/usr/bin/python3 "$(dirname "$0")/check_report_data.py" "$out"
+/usr/bin/python3 "$(dirname "$0")/check_report_data.py" "$out" "$oilc"
 n=$(grep -c "<tr><td>" "$out/index.html")
 [ "$n" -ge 15 ] || { echo "claims table has $n rows"; exit 1; }
 echo "report ok: $n claims"

@@ -3,6 +3,7 @@
 // must give the same verdict; the margin scale must separate stable from unstable scaled boxes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/gain_check.h"
@@ -70,6 +71,66 @@ TEST(Robustness, TheWorstCaseIsAttainedInTheBoxAndNoFineGridPointExceedsIt) {
     // The search (5 per range + BOBYQA) may not miss what an 11-point grid finds.
     EXPECT_GE(w.spectral_radius, fine - 1e-9) << "kf " << kf << " kl " << kl;
   }
+}
+
+// The maximum over the lag is inside the box, between its grid points: with the dcm-model
+// measurement (5 Hz filters) rho rises and falls with the lag (n = 24, T_iter = 1.2 s, k_f = 1,
+// k_l = 0.3: a peak near 63 ms). The grid of the search alone misses it by 2e-4; the refinement
+// must find it, as a scan of the lag (81 points, then golden-section search on the best bracket)
+// at both ends of the mass range does.
+TEST(Robustness, TheRefinementFindsAMaximumBetweenTheGridPoints) {
+  IterationModel m = small_model(1.0, 0.3);
+  m.plant.measurement = MeasurementKind::kDcmModel;
+  UncertaintyBox box;
+  box.actuation_lag = {0.03, 0.07};
+  box.mass_error = {-0.05, 0.05};
+  double scanned = 0.0;
+  for (double mass : {-0.05, 0.05}) {
+    auto at = [&](double lag) {
+      PlantMismatch p = m.plant;
+      p.mass_error = mass;
+      p.actuation_lag = lag;
+      return rho_at(m, p);
+    };
+    int best = 0;
+    double best_rho = 0.0;
+    for (int i = 0; i <= 80; ++i) {
+      const double r = at(0.03 + 0.04 * i / 80);
+      if (r > best_rho) {
+        best_rho = r;
+        best = i;
+      }
+    }
+    double a = 0.03 + 0.04 * std::max(best - 1, 0) / 80, b = 0.03 + 0.04 * std::min(best + 1, 80) / 80;
+    const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+    double x1 = b - g * (b - a), x2 = a + g * (b - a), f1 = at(x1), f2 = at(x2);
+    for (int it = 0; it < 40; ++it) {
+      if (f1 < f2) {
+        a = x1;
+        x1 = x2;
+        f1 = f2;
+        x2 = a + g * (b - a);
+        f2 = at(x2);
+      } else {
+        b = x2;
+        x2 = x1;
+        f2 = f1;
+        x1 = b - g * (b - a);
+        f1 = at(x1);
+      }
+    }
+    scanned = std::max({scanned, best_rho, f1, f2});
+  }
+  RobustOptions grid_only;
+  grid_only.refine_starts = 0;
+  const double grid = worst_case(m, box, grid_only).spectral_radius;
+  ASSERT_LT(grid, scanned - 1e-5);  // the case needs the refinement
+  const WorstCase w = worst_case(m, box, RobustOptions{});
+  EXPECT_TRUE(inside(box, w.point));
+  EXPECT_NEAR(rho_at(m, w.point), w.spectral_radius, 1e-12);
+  EXPECT_GE(w.spectral_radius, scanned - 1e-8);
+  EXPECT_GT(w.point.actuation_lag, 0.035);
+  EXPECT_LT(w.point.actuation_lag, 0.065);
 }
 
 TEST(Robustness, TheBoxVerdictAgreesWithBruteForceOnBothSidesOfTheBoundary) {
@@ -192,8 +253,20 @@ TEST(Robustness, ARobustTuneDoesAtLeastAsWellOverTheBoxAsTheNominalTune) {
     return worst_case(m, *s.box, s.robust).spectral_radius;
   };
   EXPECT_NEAR(robust.worst_rho, over_box(robust.kl), 1e-12);
-  EXPECT_LE(robust.worst_rho, over_box(nominal.kl) + 1e-3);
-  EXPECT_NE(robust.kl, nominal.kl);  // the lag moves the best gain
+  // No k_l of the range does better over the box: a 25-point scan of [0.05, 2.5] and an 11-point
+  // scan at 0.005 spacing around its best.
+  double best = over_box(s.kl_lo), best_kl = s.kl_lo;
+  for (int i = 1; i < 25; ++i) {
+    const double kl = s.kl_lo + (s.kl_hi - s.kl_lo) * i / 24, r = over_box(kl);
+    if (r < best) {
+      best = r;
+      best_kl = kl;
+    }
+  }
+  for (int i = -5; i <= 5; ++i) best = std::min(best, over_box(best_kl + 0.005 * i));
+  EXPECT_LE(robust.worst_rho, best + 1e-6);
+  // and the nominal tune's gain (the deadbeat k_l near 1) is clearly worse on the box.
+  EXPECT_GT(over_box(nominal.kl), robust.worst_rho + 0.01);
 }
 
 TEST(Robustness, ARobustRegionIsInsideTheNominalOneAndHoldsTheWorstCasePerCell) {

@@ -5,11 +5,15 @@
 // numbers the table's verdicts rest on, by other calls than the table's (a second route).
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include <cmath>
 #include <set>
 #include <stdexcept>
 
+#include "analysis/arnoldi.h"
 #include "analysis/iteration_model.h"
+#include "analysis/lifted_model.h"
 #include "reports/claims.h"
 #include "reports/robustness_report.h"
 #include "sweeps/boundary.h"
@@ -150,6 +154,47 @@ double rho(int n, double t_iter, double kf, double kl) {
   return spectral_radius_of(constant_gain_model(n, t_iter, kf, kl));
 }
 
+// Second routes for the numbers the claims rest on, sharing no code with the polynomial route and
+// the theta route of the boundaries: the dense eigenvalues of the matrix built from the step
+// equations, the thesis's printed one-waypoint matrix (3.27)/(3.33), and the matrix-free Arnoldi
+// operator.
+double dense_rho(const IterationModel& m) { return spectral_radius_of(m, SpectrumMethod::kDense); }
+
+double closed_form_rho(double t_iter, double kf, double kl) {
+  const IterationModel m = constant_gain_model(1, t_iter, kf, kl);
+  const Eigen::Matrix2d A = one_waypoint_matrix_closed_form(t_iter, m.b, m.kxi, kf, kl);
+  return A.eigenvalues().cwiseAbs().maxCoeff();
+}
+
+// The k_l in [lo, hi] where rho(k_l) - 1 changes sign (one crossing in the bracket), by the
+// Illinois variant of regula falsi to 1e-12; `rho_of` computes rho for a k_l.
+template <class Rho>
+double crossing(Rho rho_of, double lo, double hi) {
+  double flo = rho_of(lo) - 1.0, fhi = rho_of(hi) - 1.0;
+  EXPECT_NE(flo < 0.0, fhi < 0.0) << "no sign change in [" << lo << ", " << hi << "]";
+  int side = 0;
+  for (int it = 0; it < 200 && hi - lo > 1e-12; ++it) {
+    const double x = (lo * fhi - hi * flo) / (fhi - flo), fx = rho_of(x) - 1.0;
+    if ((fx < 0.0) == (flo < 0.0)) {
+      lo = x;
+      flo = fx;
+      if (side == -1) fhi *= 0.5;
+      side = -1;
+    } else {
+      hi = x;
+      fhi = fx;
+      if (side == 1) flo *= 0.5;
+      side = 1;
+    }
+    if (fx == 0.0) return x;
+  }
+  return 0.5 * (lo + hi);
+}
+
+double dense_kl_crossing(int n, double t_iter, double kf, double lo, double hi) {
+  return crossing([&](double kl) { return dense_rho(constant_gain_model(n, t_iter, kf, kl)); }, lo, hi);
+}
+
 const double kGains[] = {0.1, 0.5, 1.0};
 
 TEST(ThesisClaims, Figure34_UnstableOnlyForKf1BelowT02_FailsForKf05Kl1) {
@@ -180,9 +225,20 @@ TEST(ThesisClaims, Figure34_ConvergedByT12OnlyToAboutOnePercent) {
       worst_24 = std::max(worst_24, std::abs(rho(1, 2.4, kf, kl) - std::abs(kf - kl)));
     }
   }
-  EXPECT_GT(worst_12, 5e-3);
-  EXPECT_LT(worst_12, 2e-2);
-  EXPECT_LT(worst_24, 1e-3);
+  // The same distances by the thesis's printed one-waypoint matrix (3.27)/(3.33).
+  double closed_12 = 0.0, closed_24 = 0.0;
+  for (double kf : kGains) {
+    for (double kl : kGains) {
+      closed_12 = std::max(closed_12, std::abs(closed_form_rho(1.2, kf, kl) - std::abs(kf - kl)));
+      closed_24 = std::max(closed_24, std::abs(closed_form_rho(2.4, kf, kl) - std::abs(kf - kl)));
+    }
+  }
+  EXPECT_NEAR(worst_12, closed_12, 1e-10);
+  EXPECT_NEAR(worst_24, closed_24, 1e-10);
+  // "Converged" is not exact at 1.2 s (the distance is far above rounding) and shrinks like
+  // e^{-k_xi T}: by 2.4 s by at least the factor e^{-k_xi 1.2 s} / 10.
+  EXPECT_GT(closed_12, 1e-3);
+  EXPECT_LT(closed_24, 10.0 * std::exp(-4.0 * 1.2) * closed_12);
 }
 
 TEST(ThesisClaims, Figure34_StableBetween02And12) {
@@ -213,10 +269,16 @@ TEST(ThesisClaims, Figure37_240WaypointsStableAboveTIter02AndNearPoint2ByTIter12
   // above; at 2.4 s 0.20016.
   for (int i = 21; i <= 240; ++i) EXPECT_LT(rho(240, 0.01 * i, 0.8, 1.0), 1.0);
   const double at12 = rho(240, 1.2, 0.8, 1.0), at24 = rho(240, 2.4, 0.8, 1.0);
-  EXPECT_GT(at12 - 0.2, 5e-3);
-  EXPECT_LT(at12 - 0.2, 1e-2);
-  EXPECT_LT(at24 - 0.2, 3e-4);
-  EXPECT_GT(at24, 0.2);  // approached from above, never reached
+  // The numbers against the dense eigenvalues of the built matrix (no polynomial).
+  const double dense12 = dense_rho(constant_gain_model(240, 1.2, 0.8, 1.0));
+  const double dense24 = dense_rho(constant_gain_model(240, 2.4, 0.8, 1.0));
+  EXPECT_NEAR(at12, dense12, 1e-10);
+  EXPECT_NEAR(at24, dense24, 1e-10);
+  // Above 0.2 by far more than rounding at 1.2 s, approached from above at 2.4 s, the distance
+  // shrinking with the coupling e^{-k_xi T} of neighbouring iterations (by at least e^{-4 * 1.2}).
+  EXPECT_GT(dense12 - 0.2, 1e-3);
+  EXPECT_GT(dense24, 0.2);
+  EXPECT_LT(dense24 - 0.2, 10.0 * std::exp(-4.0 * 1.2) * (dense12 - 0.2));
 }
 
 TEST(ThesisClaims, Section321_ShortIterationsDestabiliseKf1ForAnyWaypointCount) {
@@ -239,9 +301,12 @@ TEST(ThesisClaims, Figures36And38_CrossingAtKl2HoldsForTwoWaypointsNotFor240) {
   const GainInterval two = stable_kl(2, 2.4, 1.0), many = stable_kl(240, 2.4, 1.0);
   EXPECT_NEAR(two.lo, 0.0, 1e-9);
   EXPECT_NEAR(many.lo, 0.0, 1e-9);
-  EXPECT_NEAR(two.hi, 2.0, 1e-5);
-  EXPECT_LT(many.hi, 2.0 - 1e-3);
-  EXPECT_GT(many.hi, 2.0 - 2e-3);
+  EXPECT_NEAR(two.hi, 2.0, 1e-5);  // the thesis's value
+  // 240 waypoints: the end of the theta route against the crossing of the dense rho, which is
+  // far below the thesis's 2 (the stretch the rule wrongly accepts is 1.4e-3 wide).
+  const double dense_end = dense_kl_crossing(240, 2.4, 1.0, 1.99, 2.0);
+  EXPECT_NEAR(many.hi, dense_end, 1e-8);
+  EXPECT_GT(2.0 - dense_end, 1e-3);
   // The maximum-eigenvalue loci themselves differ visibly near the upper crossing.
   LocusSpec s;
   s.base = gains(2, 2.4, 1.0);
@@ -265,16 +330,23 @@ TEST(ThesisClaims, Section323_RuleIsNotExactAtTIter12ForAnyN) {
   // accepted stretch shrinks with T_iter but is still 1.4e-3 at 2.4 s.
   const double at12 = stable_kl(240, 1.2, 1.0).hi, at18 = stable_kl(240, 1.8, 1.0).hi,
                at24 = stable_kl(240, 2.4, 1.0).hi;
-  EXPECT_LT(at12, 1.96);
-  EXPECT_GT(at12, 1.94);
+  // The ends against the dense route's crossings (Illinois regula falsi on dense rho - 1).
+  const double dense12 = dense_kl_crossing(240, 1.2, 1.0, 1.9, 2.0);
+  EXPECT_NEAR(at12, dense12, 1e-8);
+  EXPECT_GT(2.0 - dense12, 1e-2);  // the rule accepts a stretch of 0.05 that diverges
   EXPECT_LT(at12, at18);
   EXPECT_LT(at18, at24);
   EXPECT_LT(at24, 2.0);
   // Two waypoints err the other way at the lower end: for k_f = 0.5 the rule accepts
   // k_l in (-0.5, -0.4949) at T_iter = 1.2 s although the system is unstable there.
-  EXPECT_GT(stable_kl(2, 1.2, 0.5).lo, -0.5 + 1e-3);
-  // One waypoint: the true region is slightly larger than the rule's at both ends.
+  const double two_lo = stable_kl(2, 1.2, 0.5).lo;
+  EXPECT_NEAR(two_lo, dense_kl_crossing(2, 1.2, 0.5, -0.6, -0.45), 1e-9);
+  EXPECT_GT(two_lo, -0.5 + 1e-3);
+  // One waypoint: the true region is slightly larger than the rule's at both ends, by the printed
+  // closed form as well.
   const GainInterval one = stable_kl(1, 1.2, 0.5);
+  EXPECT_NEAR(one.lo, crossing([](double kl) { return closed_form_rho(1.2, 0.5, kl); }, -0.6, -0.5), 1e-9);
+  EXPECT_NEAR(one.hi, crossing([](double kl) { return closed_form_rho(1.2, 0.5, kl); }, 1.5, 1.6), 1e-9);
   EXPECT_LT(one.lo, -0.5);
   EXPECT_GT(one.hi, 1.5);
 }
@@ -288,7 +360,16 @@ TEST(ThesisClaims, Section411_VaryingForgettingFactorConvergesForKlBelow15) {
   const StabilityIntervals s = stability_intervals(m, FreeGain::kLearningGain, -0.5, 2.5, 1e-6, 30);
   ASSERT_EQ(s.intervals.size(), 1u);
   EXPECT_NEAR(s.intervals[0].lo, 0.0, 1e-6);
-  EXPECT_GT(s.intervals[0].hi, 1.499);
+  // The end against the matrix-free Arnoldi route (shares nothing with the dense builder), and
+  // below the thesis's 1.5.
+  const double arnoldi_end = crossing(
+      [&](double kl) {
+        IterationModel x = m;
+        x.kl_lateral = x.kl_sagittal = kl;
+        return arnoldi_spectrum(x).spectral_radius;
+      },
+      1.495, 1.505);
+  EXPECT_NEAR(s.intervals[0].hi, arnoldi_end, 2e-6);
   EXPECT_LT(s.intervals[0].hi, 1.5);
 }
 

@@ -11,6 +11,25 @@ def cli_eigenvalues(j):
     return np.array([complex(re, im) for re, im in j["eigenvalues"]])
 
 
+def numpy_rho(**model):
+    """The spectral radius by numpy's LAPACK on the matrix oilc builds (not oilc's eigensolver)."""
+    return float(np.max(np.abs(np.linalg.eigvals(oilc.iteration_matrix(**model)))))
+
+
+def model_keywords(model):
+    """The keywords of oilc.iteration_matrix for a command's `model` object (nominal plant)."""
+    return dict(waypoints=model["waypoints"], t_iter=model["t_iter"], ds_share=model["ds_share"], b=model["b"],
+                kxi=model["kxi"], kf=model["kf_ss"], kf_ds=model["kf_ds"], kl=model["kl_lateral"],
+                kl_sagittal=model["kl_sagittal"], turn_angle=model["turn_angle_deg"], mode=model["mode"],
+                terminal=model["terminal"])
+
+
+def numpy_kl_crossing(lo, hi, **model):
+    """Where rho(k_l) = 1, by scipy's Brent method on numpy_rho."""
+    from scipy.optimize import brentq
+    return brentq(lambda kl: numpy_rho(kl=kl, **model) - 1.0, lo, hi, xtol=1e-13)
+
+
 @pytest.mark.parametrize("kw,flags", [
     (dict(waypoints=240, t_iter=2.4, kf=0.8, kl=1.0), ["--waypoints", 240, "--t-iter", 2.4, "--kf", 0.8, "--kl", 1]),
     (dict(waypoints=24, t_iter=1.2, kf=1.0, kl=1.0, actuation_lag=0.02),
@@ -48,7 +67,8 @@ def test_boundary_is_the_commands_json_and_brackets_rho_equal_one():
     assert r.route == j["route"] and r.rule_interval == j["rule_interval"]
     assert len(r.intervals) == 1
     lo, hi = r.intervals[0]
-    assert hi == pytest.approx(1.99858, abs=1e-5)
+    # The end where numpy's eigenvalues of the built matrix cross 1 (Brent's method).
+    assert hi == pytest.approx(numpy_kl_crossing(1.99, 2.0, waypoints=240, t_iter=2.4, kf=1), abs=1e-8)
     # The dense route (shares nothing with the boundary's polynomial) on either side of the end.
     inside = oilc.eig(waypoints=240, t_iter=2.4, kf=1, kl=hi - 1e-6, method="dense", norms=False)
     outside = oilc.eig(waypoints=240, t_iter=2.4, kf=1, kl=hi + 1e-6, method="dense", norms=False)
@@ -60,6 +80,14 @@ def test_critical_t_iter_is_the_commands_json():
     j = cli_json("boundary", "--waypoints", 240, "--kf", 1, "--kl", 1.97, "--critical-t-iter")
     assert r.critical_t_iter == j["critical_t_iter"]
     np.testing.assert_array_equal(r.crossings, j["crossings"])
+    # Each crossing is where numpy's eigenvalues of the built matrix cross 1 in T_iter.
+    from scipy.optimize import brentq
+    assert len(r.crossings) >= 1
+    for c in r.crossings:
+        root = brentq(lambda t: numpy_rho(waypoints=240, t_iter=t, kf=1, kl=1.97) - 1.0, c - 1e-4, c + 1e-4,
+                      xtol=1e-13)
+        assert c == pytest.approx(root, abs=1e-8)
+    assert r.critical_t_iter == max(r.crossings)
 
 
 def test_fixed_point_is_the_commands_json_and_the_routes_agree():
@@ -81,9 +109,17 @@ def test_check_from_a_file_and_from_a_dict_is_the_commands_json():
                        "learning": {"kf_ss": 1.0, "kf_ds": 0.5, "kl_sagittal": 1.0, "kl_lateral": 0.5,
                                     "mode": "commanded", "turn_angle": 0}}, margin=0.05)
     assert same.spectral_radius == r.spectral_radius and same["pass"] == r["pass"]
+    # The model the check reports (for the file: 240 waypoints, k_f 1 / 0.5, k_l 1 / 0.5,
+    # commanded), its matrix's radius by numpy, and the verdict that rho < 1 - margin gives.
+    assert (r.model["waypoints"], r.model["kf_ds"], r.model["kl_lateral"], r.model["mode"]) == (240, 0.5, 0.5,
+                                                                                                 "commanded")
+    rho = numpy_rho(**model_keywords(r.model))
+    assert r.spectral_radius == pytest.approx(rho, rel=1e-9)
+    assert r["pass"] == (rho < 0.95)
     # Dotted keys; gains beyond the boundary fail like `oilc check` (exit 1).
     bad = oilc.check({"learning.kf_ss": 1.0, "learning.kl_lateral": 2.1, "learning.kl_sagittal": 2.1})
     assert bad["pass"] is False and bad.spectral_radius > 1
+    assert bad.spectral_radius == pytest.approx(numpy_rho(**model_keywords(bad.model)), rel=1e-9)
 
 
 def test_boundary_end_by_scipy_root_finding_on_the_dense_route():
@@ -135,6 +171,8 @@ def test_every_model_keyword_is_the_commands_option(name, value):
     j = cli_json("eig", *flags)
     assert r.parameters == j["parameters"] and r.spectral_radius == j["spectral_radius"]
     assert r.parameters != oilc.eig(norms=False, waypoints=12, kf=0.9, kl=0.8).parameters  # the keyword took effect
+    # numpy's eigenvalues of the matrix built with the same keywords give the same radius.
+    assert r.spectral_radius == pytest.approx(numpy_rho(**kw), rel=1e-9, abs=1e-12)
 
 
 def test_delay_samples_is_the_commands_option():
@@ -142,3 +180,7 @@ def test_delay_samples_is_the_commands_option():
     j = cli_json("eig", "--waypoints", 12, "--kf", 0.9, "--kl", 0.8, "--sample-time", 0.001, "--delay-samples", 4,
                  "--no-norms")
     assert r.parameters == j["parameters"] and r.spectral_radius == j["spectral_radius"]
+    rho = numpy_rho(waypoints=12, kf=0.9, kl=0.8, sample_time=0.001, delay_samples=4)
+    assert r.spectral_radius == pytest.approx(rho, rel=1e-9)
+    # the delay changes the radius (four samples of the 1 kHz loop)
+    assert abs(rho - numpy_rho(waypoints=12, kf=0.9, kl=0.8, sample_time=0.001)) > 1e-6

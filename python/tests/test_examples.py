@@ -32,9 +32,15 @@ def test_notebook_figure_3_8(tmp_path):
                        capture_output=True, text=True, env=env, timeout=600)
     assert p.returncode == 0, p.stderr
     assert out.stat().st_size > 10000 and out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    # It reports where the locus leaves the unit circle: k_l = 1.99858 (docs/thesis-claims.md).
+    # It reports where the locus leaves the unit circle (docs/thesis-claims.md: 1.99858), to its six
+    # printed decimals where numpy's eigenvalues of the built matrix cross 1 (Brent's method).
+    import numpy as np
+    from scipy.optimize import brentq
+    import oilc
+    root = brentq(lambda kl: np.max(np.abs(np.linalg.eigvals(
+        oilc.iteration_matrix(waypoints=240, t_iter=2.4, kf=1.0, kl=kl)))) - 1.0, 1.99, 2.0, xtol=1e-13)
     m = re.search(r"leaves the unit circle at k_l = ([0-9.]+)", p.stdout)
-    assert m and float(m.group(1)) == pytest.approx(1.99858, abs=1e-5)
+    assert m and float(m.group(1)) == pytest.approx(root, abs=6e-7)
 
 
 def test_library_md_shows_the_consumer():
