@@ -45,8 +45,8 @@ double mean_abs_by_quadrature(double mean, double std) {
 }
 
 TEST(NoiseFoldedNormal, MeanAbsoluteValueOfABiasedOffsetAgreesWithQuadrature) {
-  const std::pair<double, double> cases[] = {{0.0, 1.0},    {1.0, 1.0},     {-1.0, 1.0},   {2.5, 0.7},
-                                             {-2.5, 0.7},   {0.1, 3.0},     {-3e-3, 1e-3}, {4e-4, 1e-3},
+  const std::pair<double, double> cases[] = {{0.0, 1.0},   {1.0, 1.0},   {-1.0, 1.0},   {2.5, 0.7},
+                                             {-2.5, 0.7},  {0.1, 3.0},   {-3e-3, 1e-3}, {4e-4, 1e-3},
                                              {1e-3, 1e-4}, {-1e-3, 2e-4}};
   for (const auto& [mean, std] : cases) {
     EXPECT_LT(rel(folded_normal_mean(mean, std), mean_abs_by_quadrature(mean, std)), 1e-9)
@@ -143,6 +143,73 @@ TEST(NoiseFoldedNormal, ExpectedLateralErrorAgreesWithAMonteCarloOfTheSimulator)
       << "Monte Carlo " << mean << " +- " << se << ", predicted " << pred.expected_e_m_lateral;
   // The interval is narrow enough to tell the folded normal from its two parts alone.
   EXPECT_LT(3.0 * se, 0.2 * std::abs(pred.expected_e_m_lateral - pred.repetitive_residual));
+}
+
+// Where the random touchdown impulses act: at the first waypoint of every DS phase (the
+// simulator's impulse starts at the touchdown). Averaged over the iteration a shift of the impulse
+// by a phase changes nothing when the gains are the same at every waypoint, so this compares the
+// pattern over the waypoints: the variance of u and of v_m - v_d at each waypoint instant of the
+// simulator's last iteration (200 seeds, impulses only, k_f 1 in SS and 0.5 in DS) against the
+// prediction per waypoint, each within 4 standard errors of its sample variance. The walk of
+// noise_test's Monte Carlo (T_SS 0.2 s, T_DS 0.1 s: waypoints 4, 5 and 10, 11 in DS).
+TEST(NoiseTouchdownImpulse, ThePerWaypointVarianceFollowsTheTouchdownsOfTheSimulator) {
+  constexpr int n = 12, kIterations = 14, kSeeds = 200;
+  const double kf_ss = 1.0, kf_ds = 0.5, kl = 0.8, impulse = 0.5;
+  IterationModel m = constant_gain_model(n, 0.6, kf_ss, kl);
+  m.kf_ds = kf_ds;
+  m.ds_share = 1.0 / 3.0;
+  m.plant.sample_time = 0.005;
+  SimulationConfig cfg;
+  NoiseOptions o;
+  o.sigma = 0.0;
+  o.touchdown_impulse_std = impulse;
+  o.mass = cfg.mass;
+  const NoiseStatistics pred = noise_statistics(m, o);
+  cfg.gains = {kf_ss, kf_ds, kl, kl};
+  cfg.disturbances.touchdown_impulse_std = impulse;
+  cfg.disturbances.impulse_duration = 0.05;  // the pulse fills the touchdown waypoint's interval
+  cfg.walk.single_support = 0.2;
+  cfg.walk.double_support = 0.1;
+  cfg.walk.iterations = kIterations + 2;  // Algorithm 1 stops learning before the plan ends
+  cfg.dt_ilc = 0.05;
+  cfg.dt_s = 0.005;
+  SimulationOptions so;
+  so.record_waypoints = true;
+  so.stop_after_iterations = kIterations;
+  std::vector<std::vector<double>> u(n), e(n);
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    cfg.seed = 9000u + static_cast<unsigned>(seed);
+    const SimulationResult r = simulate(cfg, so);
+    ASSERT_EQ(r.waypoints_per_iteration, n);
+    for (const WaypointRow& w : r.waypoints) {
+      if (w.index / n != kIterations - 1) continue;
+      u[w.index % n].push_back(w.learned.y());
+      e[w.index % n].push_back(w.measured_before.y());
+    }
+  }
+  double lowest = 1e300, highest = 0.0;
+  for (int j = 0; j < n; ++j) {
+    for (int q = 0; q < 2; ++q) {
+      const std::vector<double>& x = q == 0 ? u[j] : e[j];
+      ASSERT_EQ(x.size(), static_cast<size_t>(kSeeds));
+      double mean = 0.0, m2 = 0.0, m4 = 0.0;
+      for (double v : x) mean += v / kSeeds;
+      for (double v : x) {
+        m2 += std::pow(v - mean, 2) / kSeeds;
+        m4 += std::pow(v - mean, 4) / kSeeds;
+      }
+      const double se = std::sqrt((m4 - m2 * m2) / kSeeds);  // of the sample variance
+      const double p =
+          std::pow(q == 0 ? pred.rms_offset_per_waypoint[j] : pred.rms_measured_per_waypoint[j], 2);
+      EXPECT_NEAR(m2, p, 4.0 * se) << (q == 0 ? "u" : "v_m - v_d") << " at waypoint " << j;
+      if (q == 1) {
+        lowest = std::min(lowest, p);
+        highest = std::max(highest, p);
+      }
+    }
+  }
+  // The pattern is pronounced: the variance differs by a factor of more than 2 over the waypoints.
+  EXPECT_GT(highest, 2.0 * lowest);
 }
 
 // h = (dz + height_error) / dz, dz = b^2 g: the realised horizontal force, the CoP's shift

@@ -339,6 +339,32 @@ TEST(PrelearnBuild, DeltaVIsTheLearnedMinusTheOriginalListOfIterationOne) {
   }
 }
 
+// (3.4) on a circle walk: Delta V is the learned offset of iteration 1 in that iteration's own
+// frame G_1, whose heading is one turn (Delta alpha = 10 deg): R_1^T (V_l,1 - V_d,1) with
+// R_1^T = [cos a, sin a; -sin a, cos a], written out here, applied to the offsets the simulator
+// records in the world frame.
+TEST(PrelearnBuild, DeltaVOfACircleWalkIsInTheFrameOfIterationOne) {
+  PrelearnBuildSpec spec = small_build(1);
+  spec.axes = {"walk.turn_angle"};
+  spec.samples = {{"circle", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.turn_angle", "10"}}, ""}};
+  const PrelearnDatabase db = build_prelearn_database(spec);
+  ParameterSet p = spec.conditions;
+  for (const auto& [k, v] : spec.samples[0].settings) p.set(k, v);
+  SimulationOptions o;
+  o.record_waypoints = true;
+  const SimulationResult r = simulate(to_simulation_config(p), o);
+  const int n = r.waypoints_per_iteration;
+  const double a = 10.0 * M_PI / 180.0, c = std::cos(a), sn = std::sin(a);
+  double largest = 0.0;
+  for (int m = 0; m < n; ++m) {
+    const Eigen::Vector2d w = r.waypoints[static_cast<size_t>(n + m)].learned;  // world frame
+    const Eigen::Vector2d local(c * w.x() + sn * w.y(), -sn * w.x() + c * w.y());
+    EXPECT_LT((local - db.samples[0].delta_v[static_cast<size_t>(m)]).norm(), 1e-12) << m;
+    largest = std::max(largest, w.norm());
+  }
+  EXPECT_GT(largest, 1e-3);  // under the 30 N push the frames differ by far more than rounding
+}
+
 TEST(PrelearnSimulation, KeyInitialisesTheListBy311) {
   // ilc.prelearn through a file and SimulationConfig::prelearned give the same walk, and the
   // learned VRP of iteration 0 is V_d + Delta V(theta*) (3.11) at every waypoint.

@@ -189,6 +189,28 @@ TEST(Robustness, ScaledBoxesAreNestedAboutTheNominalPlantAndClippedToTheKeyRange
   EXPECT_DOUBLE_EQ(huge.mass_error.second, 1.0);
 }
 
+// A delay counts whole samples: the scaled box holds the smallest whole-sample range that
+// contains the exactly scaled one, nominal + s (end - nominal) rounded outward at both ends (a
+// box must never leave out a delay the scaled uncertainty allows), and the boxes stay nested.
+TEST(Robustness, ScaledDelayRangesAreTheSmallestWholeRangesHoldingTheScaledOne) {
+  PlantMismatch nominal;
+  nominal.sample_time = 0.001;
+  nominal.delay_samples = 2;
+  UncertaintyBox box;
+  box.delay_samples = {0, 5};
+  std::pair<int, int> previous{2, 2};
+  for (int i = 0; i <= 20; ++i) {
+    const double s = 0.1 * i;
+    const UncertaintyBox b = scaled_box(nominal, box, s);
+    const double lo = 2.0 + s * (0.0 - 2.0), hi = 2.0 + s * (5.0 - 2.0);
+    EXPECT_EQ(b.delay_samples.first, std::max(0, static_cast<int>(std::floor(lo)))) << "scale " << s;
+    EXPECT_EQ(b.delay_samples.second, static_cast<int>(std::ceil(hi))) << "scale " << s;
+    EXPECT_LE(b.delay_samples.first, previous.first) << "scale " << s;
+    EXPECT_GE(b.delay_samples.second, previous.second) << "scale " << s;
+    previous = b.delay_samples;
+  }
+}
+
 TEST(Robustness, SensitivitiesMatchASecondDifferenceStep) {
   IterationModel m = small_model(1.0, 0.8);
   m.plant.actuation_lag = 0.01;
