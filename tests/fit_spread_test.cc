@@ -94,7 +94,8 @@ TEST(PlantFitSpread, ReportedStandardDeviationsMatchTheSpreadOverSeededLogs) {
                           [](const PlantFit& f) { return f.lag_coefficient_std; });
   const Spread kappa =
       spread([](const PlantFit& f) { return f.kappa; }, [](const PlantFit& f) { return f.kappa_std; });
-  const Spread dy = spread([](const PlantFit& f) { return f.d.y(); }, [](const PlantFit& f) { return f.d_std.y(); });
+  const Spread dy =
+      spread([](const PlantFit& f) { return f.d.y(); }, [](const PlantFit& f) { return f.d_std.y(); });
   // The estimates scatter about the truth (unbiased to a fraction of their spread).
   EXPECT_NEAR(lag.mean, truth.lag, 0.5 * lag.std);
   EXPECT_NEAR(kappa.mean, truth.kappa, 0.5 * kappa.std);

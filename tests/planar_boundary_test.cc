@@ -67,8 +67,9 @@ TEST(PlanarBoundary, TheSagittalGainStaysWhereTheModelHasIt) {
       both.kl_sagittal = both.kl_lateral;
       const StabilityIntervals equal = stability_intervals(both, FreeGain::kLearningGain, -0.5, 3.0);
       ASSERT_FALSE(equal.intervals.empty());
-      EXPECT_GT(std::abs(equal.intervals.back().hi - ends[1]) + std::abs(equal.intervals.front().lo - ends[0]),
-                1e-3)
+      EXPECT_GT(
+          std::abs(equal.intervals.back().hi - ends[1]) + std::abs(equal.intervals.front().lo - ends[0]),
+          1e-3)
           << "turn " << turn << " kl_sa " << kl_sa;
     }
   }

@@ -67,7 +67,8 @@ ByHand leave_one_out_by_hand(const PrelearnDatabase& db, int i, int k) {
   std::vector<std::pair<double, int>> d;
   for (int s : others) {
     double q = 0.0;
-    for (size_t a = 0; a < axes; ++a) q += std::pow(db.samples[s].theta[a] - db.samples[i].theta[a], 2) / var[a];
+    for (size_t a = 0; a < axes; ++a)
+      q += std::pow(db.samples[s].theta[a] - db.samples[i].theta[a], 2) / var[a];
     d.push_back({std::sqrt(q), s});
   }
   std::stable_sort(d.begin(), d.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
@@ -123,7 +124,8 @@ TEST(PrelearnValidation, LeaveOneOutAgreesWithTheByHandRoute) {
         EXPECT_NEAR(rows[i].neighbours[q].distance, h.distances[q], 1e-12 * h.distances[q]);
         EXPECT_NEAR(rows[i].neighbours[q].weight, h.weights[q], 1e-12);
       }
-      EXPECT_NEAR(rows[i].rms_error, h.rms_error, 1e-12 * h.rms_error + 1e-17) << "k " << k << " sample " << i;
+      EXPECT_NEAR(rows[i].rms_error, h.rms_error, 1e-12 * h.rms_error + 1e-17)
+          << "k " << k << " sample " << i;
       EXPECT_GT(rows[i].rms_error, 1e-4);
     }
   }
