@@ -943,6 +943,8 @@ TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
   const std::pair<const char*, std::string> plants[] = {
       {"nominal", ""}, {"lag 20 ms", " --actuation-lag 0.02"}, {"sampled 1 ms", " --sample-time 0.001"}};
   int cases = 0;
+  double worst_ratio = 0.0;  // the largest |rho - 1| / uncertainty: how clearly each verdict holds
+  std::string worst;
   for (int n : {240, 1200}) {
     for (const Gains& g : gains) {
       for (const auto& [plant, flags] : plants) {
@@ -964,9 +966,13 @@ TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
           EXPECT_TRUE(j["marginal"].get<bool>())
               << args << ": rho " << j["spectral_radius"] << " +- " << j["spectral_radius_uncertainty"];
           EXPECT_FALSE(j["stable"].get<bool>()) << args;
-          EXPECT_LE(std::abs(j["spectral_radius"].get<double>() - 1.0),
-                    j["spectral_radius_uncertainty"].get<double>())
-              << args;
+          const double ratio = std::abs(j["spectral_radius"].get<double>() - 1.0) /
+                               j["spectral_radius_uncertainty"].get<double>();
+          EXPECT_LE(ratio, 1.0) << args;
+          if (ratio > worst_ratio) {
+            worst_ratio = ratio;
+            worst = args;
+          }
           ++cases;
         }
         // check: the same model from a gains file, a failed check (exit 1) that says marginal (at
@@ -989,6 +995,7 @@ TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
     }
   }
   EXPECT_EQ(cases, 3 * 3 * 4 - 3 + 3 * 3 * 3 - 3);  // every route that applies, each case once
+  std::printf("largest |rho - 1| / uncertainty %.3g (%s)\n", worst_ratio, worst.c_str());
   const Outcome q = oilc::testing_support::run_shell(std::string(OILC_BINARY) +
                                                      " eig --kl 0 --q-filter 2 --no-norms --json");
   ASSERT_EQ(q.status, 0) << q.out;

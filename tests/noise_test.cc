@@ -1,6 +1,7 @@
 // Stationary noise statistics of the learning loop (analysis/noise.h, docs/noise.md): the two
 // Lyapunov routes against each other, the e^{-T_iter/b} -> 0 asymptote, the mean against the
 // sparse periodic fixed point, and a Monte Carlo of the closed-loop simulator (200 seeds).
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -540,6 +541,7 @@ namespace {
 // interval it acted over, not at the instant it starts (the left limit there is free of it); the
 // sampled loop has no feed-through, its reading is the sample before the instant.
 TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
+  double worst_loop = 0.0, worst_extrapolated = 0.0;
   for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
     for (auto [kf, kl] : {std::pair{1.0, 0.7}, std::pair{0.8, 1.2}}) {
       for (int source = 0; source < 2; ++source) {
@@ -562,10 +564,16 @@ TEST(Noise, HeldDisturbancesAgreeBetweenContinuousAndFinelySampledLoops) {
           EXPECT_GT(cs[q], 1e-5) << what << " " << q;
           EXPECT_LT(rel(hs[q], cs[q]), 2e-3) << what << " " << q;
           EXPECT_LT(rel(2.0 * hs[q] - ss[q], cs[q]), 5e-5) << what << " " << q;
+          worst_loop = std::max(worst_loop, rel(hs[q], cs[q]));
+          worst_extrapolated = std::max(worst_extrapolated, rel(2.0 * hs[q] - ss[q], cs[q]));
         }
       }
     }
   }
+  std::printf(
+      "largest relative distance to the continuous statistics: the 0.25 ms loop %.2e, "
+      "the extrapolation %.2e\n",
+      worst_loop, worst_extrapolated);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
@@ -126,6 +127,8 @@ TEST(Robustness, TheRefinementFindsAMaximumBetweenTheGridPoints) {
   const double grid = worst_case(m, box, grid_only).spectral_radius;
   ASSERT_LT(grid, scanned - 1e-5);  // the case needs the refinement
   const WorstCase w = worst_case(m, box, RobustOptions{});
+  std::printf("worst rho: grid alone %.9f, scan %.9f, search %.9f at a lag of %.2f ms\n", grid, scanned,
+              w.spectral_radius, 1e3 * w.point.actuation_lag);
   EXPECT_TRUE(inside(box, w.point));
   EXPECT_NEAR(rho_at(m, w.point), w.spectral_radius, 1e-12);
   EXPECT_GE(w.spectral_radius, scanned - 1e-8);
