@@ -53,8 +53,11 @@ AxisRate axis_rate(const std::vector<Eigen::VectorXd>& differences) {
     parallel.push_back(std::abs(u.dot(v)) /
                        (norms[static_cast<size_t>(i)] * norms[static_cast<size_t>(i + 1)]));
   }
-  if (median(parallel) < kParallel)
-    a.floor = median(std::vector<double>(norms.begin() + tail_start, norms.end()));
+  // A decay (or growth) also changes its size by about the same factor at every step; a floor
+  // whose differences keep one shape (a non-repetitive event at the same waypoints, of varying size
+  // and sign, as a humanoid's contact timing gives) changes it irregularly.
+  if (median(parallel) < kParallel || ratio_spread(norms, tail_start, k - 1) > kDecaySpread)
+    a.floor = *std::max_element(norms.begin() + tail_start, norms.end());
   // The decay until it first reaches the floor (a later excursion of the noise above it does not
   // count), then up to kRateRatios ratios ending there.
   int last = kFirstDifference - 1;

@@ -63,6 +63,32 @@ TEST(LearningRate, ANoiseFloorEndsTheWindowAndTheRateComesFromAbove) {
   }
 }
 
+// A floor of one shape: an event at the same few waypoints every iteration, of random size and sign
+// (a contact that comes a sample earlier or later). Consecutive differences of the floor are then
+// parallel, and only their irregular sizes tell the floor from a decay.
+TEST(LearningRate, AFloorOfOneShapeIsAFloor) {
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> z;
+  Eigen::VectorXd event = Eigen::VectorXd::Zero(240);
+  event.segment(100, 3) << 1.0, -2.0, 1.0;
+  event.normalize();
+  int floors = 0, trials = 0;
+  for (double r : {0.3, 0.5}) {
+    for (int trial = 0; trial < 50; ++trial, ++trials) {
+      std::vector<Eigen::VectorXd> d = decay(0.04, r, 12);
+      for (auto& e : d) e += 2e-4 * z(rng) * event;  // 1/200 of the first difference
+      const AxisRate a = axis_rate(d);
+      ASSERT_TRUE(a.rate) << r << " trial " << trial;
+      EXPECT_NEAR(*a.rate, r, 0.05 * r) << r << " trial " << trial << " floor " << a.floor;
+      floors += a.floor > 0.0;
+      EXPECT_GT(a.norms[static_cast<size_t>(a.last)], kAboveFloor * a.floor);
+    }
+  }
+  // Every run reaches the floor; it is missed only where the draws of the tail happen to shrink
+  // steadily, like a decay.
+  EXPECT_GE(floors, 0.95 * trials);
+}
+
 TEST(LearningRate, ALearningAtItsFloorWithinAnIterationIsNotResolved) {
   // Deadbeat learning: the first difference, then nothing but the floor.
   std::mt19937_64 rng(5);
