@@ -643,7 +643,7 @@ def main(folder):
 
     verdict_colour = {"holds": "#d7f5d7", "approximately": "#fff3c4", "fails": "#f8d0d0",
                       "not reproduced": "#e4e4f4", "reproduced by a force-scale error": "#d7f5d7",
-                      "reproduced by an actuation delay": "#d7f5d7"}
+                      "reproduced by an actuation delay": "#d7f5d7", "larger error, no divergence": "#fff3c4"}
     parts = ["<!doctype html><html><head><meta charset='utf-8'><title>oilc report</title>",
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto;padding:1em}"
              "figure{margin:2em 0}img{max-width:100%}td,th{border:1px solid #bbb;padding:4px;vertical-align:top;"

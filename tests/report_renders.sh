@@ -5,7 +5,7 @@ oilc=$1 script=$2 out=$3
 rm -rf "$out"
 "$oilc" report --output "$out" 2>/dev/null
 /usr/bin/python3 "$script" "$out"
-for png in fig3_4 fig3_5 fig3_6 fig3_7 fig3_8 regions sim_fig4_2 sim_fig4_4 sim_fig4_5 sim_fig3_2 robust_sensitivity robust_region noise_vs_kl pareto_front prelearn_fig4_6 q_filter frequency; do
+for png in fig3_4 fig3_5 fig3_6 fig3_7 fig3_8 regions sim_fig4_2 sim_fig4_4 sim_fig4_5 sim_fig3_2 robust_sensitivity robust_region noise_vs_kl pareto_front prelearn_fig4_6 q_filter frequency humanoid_fig4_2 humanoid_fig4_4 humanoid_fig4_5 humanoid_predictions; do
   [ -s "$out/$png.png" ] || { echo "missing $png.png"; exit 1; }
   grep -q "src='$png.png'" "$out/index.html" || { echo "index.html lacks $png.png"; exit 1; }
 done
