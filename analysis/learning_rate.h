@@ -39,7 +39,7 @@ namespace oilc {
 /// floor) [-].
 inline constexpr double kParallel = 0.9;
 /// The largest max / min of the tail's ratios d_{i+1} / d_i for which it is a decay [-].
-inline constexpr double kDecaySpread = 1.5;
+inline constexpr double kDecaySpread = 1.25;
 /// The ratios used end before the d_i fall to this many floors: a floor orthogonal to the decay
 /// moves a difference by at most (1 / kAboveFloor)^2 / 2 = 2 %.
 inline constexpr double kAboveFloor = 5.0;

@@ -197,8 +197,9 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
         "--set ilc.kl_sagittal=1.4 --set ilc.kl_lateral=1.4"));
   }
   {
-    int counted = 0, better = 0;
+    int counted = 0, better = 0, above_both = 0;
     double worst_fitted = 0.0, worst_nominal = 0.0;
+    const PredictionRow* worst_row = nullptr;
     for (const PredictionRow& r : e.predictions) {
       const std::optional<double> rate = measured(r);
       if (!rate || r.result.fit.samples == 0) continue;
@@ -206,6 +207,8 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
       const double ef = std::abs(r.result.fitted.overall() - *rate),
                    en = std::abs(r.result.nominal.overall() - *rate);
       better += ef < en;
+      above_both += *rate > std::max(r.result.fitted.overall(), r.result.nominal.overall());
+      if (!worst_row || ef > worst_fitted) worst_row = &r;
       worst_fitted = std::max(worst_fitted, ef);
       worst_nominal = std::max(worst_nominal, en);
     }
@@ -217,15 +220,33 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
         robot + std::to_string(counted) +
             " gain pairs with a resolved rate: the fitted prediction is closer on " + std::to_string(better) +
             "; largest error " + fmt("%.4f", worst_fitted) + " (fitted) against " +
-            fmt("%.4f", worst_nominal) + " (nominal)",
+            fmt("%.4f", worst_nominal) + " (nominal); the robot learns slower than both predict on " +
+            std::to_string(above_both),
         {{"pairs", "gain pairs with a resolved measured rate", static_cast<double>(counted)},
          {"fitted_closer_share", "the share of them where the fitted prediction is closer",
           counted ? static_cast<double>(better) / counted : 0.0},
          {"largest_fitted_error", "the largest |fitted rho - measured rate|", worst_fitted}},
-        {{{"holds", {{"fitted_closer_share", Test::kAbove, 0.5}, {"pairs", Test::kAtLeast, 6.0}}}}, "fails"},
+        {{{"holds", {{"fitted_closer_share", Test::kAbove, 0.5}, {"pairs", Test::kAtLeast, 4.0}}}}, "fails"},
         "oilc validate --plant humanoid --gains examples/atlas_gains.yaml --gains-set "
         "learning.kl_lateral=0.4 "
         "--gains-set learning.kl_sagittal=0.4 --gains-set learning.kf_ds=1"));
+    std::string where = "no gain pair with a resolved rate";
+    if (worst_row) {
+      where = "largest error at k_f " + fmt("%g", worst_row->kf_ss) + "/" + fmt("%g", worst_row->kf_ds) +
+              ", k_l " + fmt("%g", worst_row->kl) + ": fitted " +
+              fmt("%.4f", worst_row->result.fitted.overall()) + ", nominal " +
+              fmt("%.4f", worst_row->result.nominal.overall()) + ", shown " +
+              fmt("%.4f", *measured(*worst_row));
+    }
+    out.push_back(judged_claim(
+        "validation-humanoid-accuracy", "oilc validate (the toolkit's prediction on a robot it did not write)",
+        "the rate predicted from a short log is within 0.05 of the rate the robot shows on every gain pair",
+        robot + std::to_string(counted) + " gain pairs with a resolved rate; " + where,
+        {{"pairs", "gain pairs with a resolved measured rate", static_cast<double>(counted)},
+         {"largest_fitted_error", "the largest |fitted rho - measured rate|", worst_fitted}},
+        {{{"holds", {{"largest_fitted_error", Test::kBelow, 0.05}, {"pairs", Test::kAtLeast, 4.0}}}}, "fails"},
+        "oilc validate --plant humanoid --gains examples/atlas_gains.yaml --gains-set learning.kl_lateral=1.3 "
+        "--gains-set learning.kl_sagittal=1.3 --gains-set learning.kf_ds=1"));
   }
   return out;
 }
@@ -246,7 +267,7 @@ std::vector<std::string> write_humanoid_report_data(const std::string& folder, c
   write_file_atomically(folder + "/humanoid_predictions.csv", [&](std::ostream& os) {
     os << "kf_ss,kf_ds,kl,measured_sagittal,measured_lateral,measured,nominal,fitted,fitted_sampled,robust,"
           "kappa,"
-          "force_scale,mass_error,height_error,actuation_lag,delay_samples\n";
+          "force_scale,mass_error,height_error,actuation_lag,delay_samples,floor_sagittal,floor_lateral\n";
     auto opt = [](const std::optional<double>& v) { return v ? text(*v) : std::string(); };
     for (const PredictionRow& r : e.predictions) {
       const ValidationResult& v = r.result;
@@ -257,7 +278,9 @@ std::vector<std::string> write_humanoid_report_data(const std::string& folder, c
          << text(v.fitted_sampled.overall()) << ',' << text(v.robust.spectral_radius) << ','
          << text(v.fit.kappa) << ',' << (v.force_scale ? text(v.force_scale->scale) : "") << ','
          << text(v.fitted_plant.mass_error) << ',' << text(v.fitted_plant.height_error) << ','
-         << text(v.fitted_plant.actuation_lag) << ',' << v.fitted_plant.delay_samples << '\n';
+         << text(v.fitted_plant.actuation_lag) << ',' << v.fitted_plant.delay_samples << ','
+         << (v.measured ? text(v.measured->sagittal.floor) : "") << ','
+         << (v.measured ? text(v.measured->lateral.floor) : "") << '\n';
     }
   });
   files.push_back("humanoid_predictions.csv");

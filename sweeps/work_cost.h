@@ -146,8 +146,9 @@ WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions&
 /// 0.15 s for the 240 000 steps of `oilc simulate --set walk.iterations=100` on the machine
 /// this was written on.
 inline constexpr double kFlopsPerSimulationStep = 1e3;
-/// The humanoid (Atlas): its whole-body controller and DART's step per control sample, about
-/// 0.3 ms per sample on the 2-core machine this was written on (`oilc bench`, docs/benchmarks.md).
-inline constexpr double kFlopsPerHumanoidStep = 3e5;
+/// The humanoid (Atlas): its whole-body controller and DART's step per control sample. Measured
+/// 0.5 ms per sample on an unloaded core of the 2-core machine this was written on and up to 0.9 ms
+/// on a loaded one (`oilc bench`, docs/benchmarks.md); the estimate takes 0.6 ms.
+inline constexpr double kFlopsPerHumanoidStep = 6e5;
 
 }  // namespace oilc
