@@ -239,13 +239,16 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
               fmt("%.4f", *measured(*worst_row));
     }
     out.push_back(judged_claim(
-        "validation-humanoid-accuracy", "oilc validate (the toolkit's prediction on a robot it did not write)",
+        "validation-humanoid-accuracy",
+        "oilc validate (the toolkit's prediction on a robot it did not write)",
         "the rate predicted from a short log is within 0.05 of the rate the robot shows on every gain pair",
         robot + std::to_string(counted) + " gain pairs with a resolved rate; " + where,
         {{"pairs", "gain pairs with a resolved measured rate", static_cast<double>(counted)},
          {"largest_fitted_error", "the largest |fitted rho - measured rate|", worst_fitted}},
-        {{{"holds", {{"largest_fitted_error", Test::kBelow, 0.05}, {"pairs", Test::kAtLeast, 4.0}}}}, "fails"},
-        "oilc validate --plant humanoid --gains examples/atlas_gains.yaml --gains-set learning.kl_lateral=1.3 "
+        {{{"holds", {{"largest_fitted_error", Test::kBelow, 0.05}, {"pairs", Test::kAtLeast, 4.0}}}},
+         "fails"},
+        "oilc validate --plant humanoid --gains examples/atlas_gains.yaml --gains-set "
+        "learning.kl_lateral=1.3 "
         "--gains-set learning.kl_sagittal=1.3 --gains-set learning.kf_ds=1"));
   }
   return out;
