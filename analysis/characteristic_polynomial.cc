@@ -192,6 +192,37 @@ std::vector<Complex> companion_roots(const FourTermPolynomial& p) {
   return roots;
 }
 
+// The circle roots of p, indexed as the roots of the K = 0 polynomial they start from: the n-th
+// roots of c, lambda_0 at angle (arg c + 2 pi j) / n. With real coefficients (one axis) the roots
+// come in conjugate pairs, and so do the starting points; one of each pair is computed.
+struct CircleRoots {
+  int n = 1;
+  double radius = 0.0;  // |c|^{1/n}
+  double phase = 0.0;   // the angle of lambda_0 for j = 0
+  bool real = false;
+  bool positive = false;
+  Complex a;  // E + K
+
+  explicit CircleRoots(const FourTermPolynomial& p)
+      : n(p.n),
+        radius(std::pow(std::abs(p.c), 1.0 / p.n)),
+        real(p.c.imag() == 0.0 && p.K.imag() == 0.0),
+        positive(p.c.real() > 0.0),
+        a(p.E + p.K) {
+    phase = real ? (positive ? 0.0 : M_PI / n) : std::arg(p.c) / n;
+  }
+  // With real coefficients, the index whose root is the conjugate of root j.
+  int partner(int j) const { return positive ? (n - j) % n : n - 1 - j; }
+  Complex start_of(int j) const { return std::polar(radius, phase + kTwoPi * j / n); }
+  // Root j by Newton from lambda_0. First-order correction of the K = 0 root lambda_0:
+  // lambda^n = c (1 + K / (lambda - a)) gives lambda ~ lambda_0 (1 + K / (n (lambda_0 - a))).
+  Complex root(const FourTermPolynomial& p, int j, bool log_form, bool* ok) const {
+    const Complex root0 = start_of(j);
+    const Complex start = root0 * (1.0 + fast_div(p.K, static_cast<double>(n) * (root0 - a)));
+    return log_form ? polish_log(p, start, 60, ok) : polish_plain(p, start, 40, ok);
+  }
+};
+
 // Newton from the roots of the K = 0 polynomial (the n-th roots of c); the last root from the
 // sum of all roots (E + K), polished on p itself. `log_form` uses the logarithmic Newton map,
 // slower but convergent from further away.
@@ -201,33 +232,23 @@ std::vector<Complex> newton_roots(const FourTermPolynomial& p, bool log_form, bo
   *stayed_home = true;
   const int n = p.n;
   std::vector<Complex> roots(static_cast<size_t>(n) + 1);
-  const double radius = std::pow(std::abs(p.c), 1.0 / n);
-  // Real coefficients (one axis): the roots come in conjugate pairs, and so do the starting
-  // points, lambda_0 at angle (arg c + 2 pi j) / n; compute one of each pair.
-  const bool real = p.c.imag() == 0.0 && p.K.imag() == 0.0;
-  const bool positive = p.c.real() > 0.0;
-  const double phase = real ? (positive ? 0.0 : M_PI / n) : std::arg(p.c) / n;
-  const double half_spacing = radius * std::sin(M_PI / n);  // half the distance of neighbours
+  const CircleRoots circle(p);
+  const double half_spacing = circle.radius * std::sin(M_PI / n);  // half the distance of neighbours
   Complex sum = 0.0;
-  const Complex a = p.E + p.K;
   for (int j = 0; j < n; ++j) {
-    if (real) {
-      const int partner = positive ? (n - j) % n : n - 1 - j;
+    if (circle.real) {
+      const int partner = circle.partner(j);
       if (partner < j) {
         roots[static_cast<size_t>(j)] = std::conj(roots[static_cast<size_t>(partner)]);
         sum += roots[static_cast<size_t>(j)];
         continue;
       }
     }
-    // First-order correction of the K = 0 root lambda_0: lambda^n = c (1 + K / (lambda - a))
-    // gives lambda ~ lambda_0 (1 + K / (n (lambda_0 - a))).
-    const Complex root0 = std::polar(radius, phase + kTwoPi * j / n);
-    const Complex start = root0 * (1.0 + fast_div(p.K, static_cast<double>(n) * (root0 - a)));
     Complex& r = roots[static_cast<size_t>(j)];
     bool ok = false;
-    r = log_form ? polish_log(p, start, 60, &ok) : polish_plain(p, start, 40, &ok);
+    r = circle.root(p, j, log_form, &ok);
     *converged = *converged && ok;
-    *stayed_home = *stayed_home && modulus(r - root0) < half_spacing;
+    *stayed_home = *stayed_home && modulus(r - circle.start_of(j)) < half_spacing;
     sum += r;
   }
   bool ok = false;
@@ -411,6 +432,165 @@ double polynomial_spectral_radius(const FourTermPolynomial& p) {
   const double rho = std::pow(largest, static_cast<double>(p.n));
   if (!std::isfinite(rho)) throw NumericalError("polynomial route: spectral radius overflow");
   return rho;
+}
+
+namespace {
+
+// H(lambda) = c (lambda - E) / (lambda - a), a = E + K: p = (lambda - a) (lambda^n - H), so the
+// roots are lambda^n = H(lambda) (analysis/split_radius.h with P = lambda - a, Q = -c (lambda - E)).
+struct Mobius {
+  Complex c, a;
+  double E;
+  Complex H(Complex l) const { return c * fast_div(l - E, l - a); }
+  // lambda H'/H = lambda (E - a) / ((lambda - E)(lambda - a)): the rate of arg H and log |H| along
+  // a circle (d/dtheta of log H(R e^{i theta}) is i times it).
+  Complex rate(Complex l) const { return fast_div(l * (E - a), (l - E) * (l - a)); }
+};
+
+// Distance from z to the arc of |lambda| = R between the angles lo < hi.
+double arc_distance(Complex z, double R, double lo, double hi) {
+  const double mz = modulus(z);
+  double t = std::atan2(z.imag(), z.real());
+  t -= kTwoPi * std::floor((t - lo) / kTwoPi);  // into [lo, lo + 2 pi)
+  if (t <= hi) return std::abs(mz - R);
+  return std::min(modulus(std::polar(R, lo) - z), modulus(std::polar(R, hi) - z));
+}
+
+// The angle where |H| is largest on the circle |lambda| = r: |lambda - E|^2 / |lambda - a|^2 is
+// stationary where alpha sin theta + beta cos theta = gamma (the derivative of the quotient of
+// r^2 + E^2 - 2 r E cos theta and r^2 + |a|^2 - 2 r (a_r cos theta + a_i sin theta)).
+double largest_gain_angle(const Mobius& h, double r) {
+  const double ar = h.a.real(), ai = h.a.imag(), E = h.E;
+  const double alpha = E * (r * r + std::norm(h.a)) - ar * (r * r + E * E);
+  const double beta = ai * (r * r + E * E), gamma = 2.0 * r * E * ai;
+  const double s = std::hypot(alpha, beta);
+  if (!(s > 0.0)) return 0.0;
+  const double phi = std::atan2(alpha, beta), d = std::acos(std::clamp(gamma / s, -1.0, 1.0));
+  const double t1 = phi + d, t2 = phi - d;
+  return std::norm(h.H(std::polar(r, t1))) >= std::norm(h.H(std::polar(r, t2))) ? t1 : t2;
+}
+
+// Whether every root of p has |lambda| < R, R^n = level, by the count of analysis/split_radius.h:
+// the roots outside are the zero a of P = lambda - a outside R plus the phase points of the circle
+// (arg H(R e^{i theta}) - n theta a multiple of 2 pi) where |H| > R^n. For this H the set where
+// |H| > R^n is one arc, in closed form: |c|^2 |lambda - E|^2 > level^2 |lambda - a|^2 is
+// X cos theta + Y sin theta < Z. Each phase point in that arc (widened by its rounding) is
+// located and |H| evaluated there. kUndecided where a phase point lies within its rounding of the
+// level (`needed`: by how much, relative, the level must rise to decide it) or a bound fails.
+enum class Count { kNone, kUndecided };
+Count count_outside(const FourTermPolynomial& p, const Mobius& h, double level, double* needed) {
+  constexpr double eps = std::numeric_limits<double>::epsilon();
+  const int n = p.n;
+  const double R = std::exp(std::log(level) / n);
+  // n log R differs from log level by the rounding of R: the correction, in extended precision.
+  const double shift = static_cast<double>(std::log(static_cast<long double>(level)) -
+                                           n * std::log(static_cast<long double>(R)));
+  const double ma = modulus(h.a);
+  if (!(ma < R * (1.0 - 64.0 * eps))) return Count::kUndecided;  // a outside (or on) the circle
+  const double E = h.E, c2 = std::norm(h.c), L2 = level * level, R2 = R * R;
+  const double X = 2.0 * R * (E * c2 - L2 * h.a.real()), Y = -2.0 * R * L2 * h.a.imag();
+  const double Z = c2 * (R2 + E * E) - L2 * (R2 + ma * ma);
+  const double s = std::hypot(X, Y);
+  const double err = 16.0 * eps * (c2 * (R2 + E * E) + L2 * (R2 + ma * ma) + 2.0 * R * (E * c2 + L2 * ma));
+  if (Z + err < -s) return Count::kNone;  // |H| < R^n on the whole circle
+  if (!(s > 0.0) || Z - err >= s) return Count::kUndecided;
+  const double t = std::clamp(Z / s, -1.0, 1.0), dt = err / s;
+  const double half =
+      std::acos(-t) + std::min(M_PI, dt / std::sqrt(std::max(1.0 - t * t, dt)) + std::sqrt(2.0 * dt));
+  if (half >= M_PI) return Count::kUndecided;
+  const double center = std::atan2(Y, X) + M_PI, lo = center - half, hi = center + half;
+  // The phase psi = arg H - n theta falls monotonically over the arc when |d arg H / d theta|,
+  // at most |lambda H'/H| <= R |E - a| / (|lambda - E| |lambda - a|), stays below n.
+  const double rate = R * modulus(E - h.a) / (arc_distance(E, R, lo, hi) * arc_distance(h.a, R, lo, hi));
+  if (!(rate < n)) return Count::kUndecided;
+  // psi(theta) - psi(lo): the change of arg H summed over pieces where it is below 1 rad.
+  const Complex H_lo = h.H(std::polar(R, lo));
+  auto psi_from_lo = [&](double theta, Complex H) {
+    const int pieces = 1 + static_cast<int>(rate * (theta - lo));
+    double turn = 0.0;
+    Complex previous = H_lo;
+    for (int i = 1; i < pieces; ++i) {
+      const Complex next = h.H(std::polar(R, lo + (theta - lo) * i / pieces));
+      turn += std::arg(next / previous);
+      previous = next;
+    }
+    return turn + std::arg(H / previous) - n * (theta - lo);
+  };
+  const double psi_lo = std::remainder(std::arg(H_lo) - std::fmod(n * lo, kTwoPi), kTwoPi);
+  const double drop = psi_from_lo(hi, h.H(std::polar(R, hi)));  // negative
+  const long first = static_cast<long>(std::floor(psi_lo / kTwoPi));
+  const long last = static_cast<long>(std::floor((psi_lo + drop) / kTwoPi));
+  if (first - last > 4) return Count::kUndecided;  // more than a few roots at or above the level
+  for (long k = first; k > last; --k) {
+    // Phase point k: psi_lo + psi_from_lo(theta) = 2 pi k, by Newton (d psi / d theta = Re rate - n).
+    const double target = kTwoPi * k - psi_lo;
+    double theta = lo + (hi - lo) * target / drop, miss = 0.0;
+    for (int it = 0; it < 5; ++it) {
+      const Complex l = std::polar(R, theta);
+      miss = psi_from_lo(theta, h.H(l)) - target;
+      theta = std::clamp(theta - miss / (h.rate(l).real() - n), lo, hi);
+    }
+    const Complex l = std::polar(R, theta);
+    miss = psi_from_lo(theta, h.H(l)) - target;
+    // log |H| - n log R there; its rounding (a few eps, and |lambda H'/H| <= rate times the
+    // rounding of lambda); and how much it can change between theta and the phase point, which the
+    // residual of psi and the rounding of n theta place within (|miss| + ...) / (n - rate).
+    const double g = std::log(modulus(h.H(l)) / level) + shift;
+    const double psi_rounding = 4.0 * eps * (n * (std::abs(lo) + std::abs(hi)) + 10.0);
+    const double eta = 16.0 * eps * (1.0 + rate) + rate * (std::abs(miss) + psi_rounding) / (n - rate);
+    if (!(g < -eta)) {
+      *needed = std::max(*needed, g + 2.0 * eta);
+      return Count::kUndecided;
+    }
+  }
+  return Count::kNone;
+}
+
+}  // namespace
+
+RadiusOnly radius_only(const FourTermPolynomial& p) {
+  RadiusOnly out;
+  const int n = p.n;
+  auto all_roots = [&] {
+    out.spectral_radius = polynomial_spectral_radius(p);
+    out.certified = false;
+    return out;
+  };
+  // The companion route (small n) and the closed form (c = 0) are not the roots computed below.
+  if (p.c == Complex(0.0, 0.0) || n + 1 <= kCompanionLimit) return all_roots();
+  const CircleRoots circle(p);
+  const Mobius h{p.c, circle.a, p.E};
+  // The roots nearest the largest |H| on the circle of the roots: mu_j = H(lambda_j).
+  const double top = largest_gain_angle(h, circle.radius);
+  const long j0 = std::lround((top - circle.phase) * n / kTwoPi);
+  double largest = 0.0;
+  int done[3] = {-1, -1, -1};
+  for (int d = -1; d <= 1; ++d) {
+    int j = static_cast<int>(((j0 + d) % n + n) % n);
+    if (circle.real) j = std::min(j, circle.partner(j));  // the computed one of a conjugate pair
+    if (std::find(std::begin(done), std::end(done), j) != std::end(done)) continue;
+    done[d + 1] = j;
+    bool ok = false;
+    const Complex r = circle.root(p, j, false, &ok);
+    if (!ok || !finite(r) || !(backward_error(p, r) < 1e-11)) return all_roots();
+    largest = std::max(largest, modulus(r));
+  }
+  const double rho = std::pow(largest, static_cast<double>(n));  // as polynomial_spectral_radius
+  if (!(rho > 0.0) || !std::isfinite(rho)) return all_roots();
+  // Where a phase point lies within its rounding of the level (the rounding of |H| grows with
+  // |lambda H'/H|), once more with the level raised by what that needs, if it is small.
+  double slack = radius_certificate_slack(n), needed = 0.0;
+  Count count = count_outside(p, h, rho * (1.0 + slack), &needed);
+  if (count == Count::kUndecided && needed > 0.0 && needed < kLargestRaisedSlack) {
+    slack = (1.0 + slack) * std::exp(2.0 * needed) - 1.0;
+    needed = 0.0;
+    count = count_outside(p, h, rho * (1.0 + slack), &needed);
+  }
+  if (count != Count::kNone) return all_roots();
+  out.spectral_radius = rho;
+  out.certified = true;
+  out.slack = slack;
+  return out;
 }
 
 }  // namespace oilc

@@ -18,6 +18,7 @@
 
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/split_radius.h"
 
 namespace oilc {
 
@@ -55,6 +56,14 @@ PolynomialSpectrum polynomial_spectrum(const FourTermPolynomial& p, bool backwar
 
 /// Spectral radius alone (the same roots; no eigenvalue list is kept).
 double polynomial_spectral_radius(const FourTermPolynomial& p);
+
+/// The spectral radius at the cost of a few roots: Newton on the roots next to the largest
+/// |H(lambda)| = |c (lambda - E) / (lambda - a)| along their circle (the same computation as the
+/// all-roots route's for each of them), certified by counting the roots outside the circle
+/// |lambda|^n = rho (1 + radius_certificate_slack(n)) (analysis/split_radius.h): none. Where a
+/// root does not converge or the count is not zero or not decided, polynomial_spectral_radius
+/// answers (certified false). Small n (the companion matrix) and c = 0 go there directly.
+RadiusOnly radius_only(const FourTermPolynomial& p);
 
 /// Numerical uncertainty of every |mu| = |lambda|^n from the roots' backward errors: to first
 /// order a root moves by eta S / |p'(lambda)| (eta its backward error, at least eps; S the sum of

@@ -265,6 +265,23 @@ void require_quick_dense_fallback(long dim, const std::string& failure) {
   }
 }
 
+// The spectral radius of the mismatched loop by the radius-only route, axis by axis (the roots of
+// its fallbacks warm-started from and left in `cache` when given; NumericalError when the root
+// finder's validation fails).
+double mismatch_radius(const IterationModel& m, RootCache* cache = nullptr) {
+  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+  const PlantBlock block = plant_block(m.plant, w, m.mode);
+  std::vector<double> gains{m.kl_lateral};
+  if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
+  if (cache != nullptr && cache->roots.size() != gains.size()) cache->roots.assign(gains.size(), {});
+  double rho = 0.0;
+  for (size_t axis = 0; axis < gains.size(); ++axis) {
+    const SplitPolynomial p = mismatch_polynomial(block, w, m.n, m.kf_ss, gains[axis]);
+    rho = std::max(rho, radius_only(p, cache != nullptr ? &cache->roots[axis] : nullptr).spectral_radius);
+  }
+  return rho;
+}
+
 // The eigenvalues mu = lambda^n of the mismatched loop, axis by axis (NumericalError when the
 // root finder's validation fails).
 std::vector<Complex> mismatch_polynomial_spectrum(const IterationModel& m) {
@@ -382,13 +399,14 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
   std::string reason;
   switch (spectrum_route(m, method, &reason)) {
     case Route::kFourTerm: {
+      // The radius-only route: a few roots and their count (or, uncertified, all roots).
       double r = 0.0;
-      for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, polynomial_spectral_radius(p));
+      for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, radius_only(p).spectral_radius);
       return r;
     }
     case Route::kMismatch:
       try {
-        return spectral_radius(mismatch_polynomial_spectrum(m));
+        return mismatch_radius(m);
       } catch (const NumericalError& e) {
         if (method == SpectrumMethod::kPolynomial) throw;
         return fallback_spectral_radius(m, false, e.what());
@@ -413,34 +431,12 @@ double spectral_radius_of(const IterationModel& m, RootCache& cache) {
     cache.roots.clear();
     return spectral_radius_of(m);
   }
-  const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
-  const PlantBlock block = plant_block(m.plant, w, m.mode);
-  std::vector<double> gains{m.kl_lateral};
-  if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
-  if (cache.roots.size() != gains.size()) cache.roots.assign(gains.size(), {});
-  double rho = 0.0;
   try {
-    for (size_t axis = 0; axis < gains.size(); ++axis) {
-      const SplitPolynomial p = mismatch_polynomial(block, w, m.n, m.kf_ss, gains[axis]);
-      std::vector<Complex>& roots = cache.roots[axis];
-      if (roots.empty()) {
-        roots = mismatch_polynomial_roots(p);
-      } else {
-        try {
-          roots = mismatch_polynomial_roots(p, roots);
-        } catch (const NumericalError&) {
-          roots = mismatch_polynomial_roots(p);  // cold, as spectral_radius_of would
-        }
-      }
-      for (Complex lambda : roots) {  // mu = lambda^n as in mismatch_polynomial_spectrum
-        rho = std::max(rho, std::abs(std::polar(std::pow(std::abs(lambda), m.n), m.n * std::arg(lambda))));
-      }
-    }
+    return mismatch_radius(m, &cache);
   } catch (const NumericalError& e) {
     cache.roots.clear();
     return fallback_spectral_radius(m, false, e.what());
   }
-  return rho;
 }
 
 bool is_marginal(double rho, double uncertainty) { return std::abs(rho - 1.0) <= uncertainty; }

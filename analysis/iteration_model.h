@@ -101,7 +101,11 @@ struct SpectrumOptions {
 
 SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& options = {});
 
-/// Spectral radius only, by the fastest route that applies (no sorting, no norms).
+/// Spectral radius only, by the fastest route that applies (no sorting, no norms). The polynomial
+/// routes (auto or poly) take their radius-only form, radius_only() of
+/// analysis/characteristic_polynomial.h and analysis/mismatch_polynomial.h: a few roots and a
+/// count of the roots outside a circle just beyond them, or all roots where the count is not the
+/// expected one (docs/lifted-model.md, "The spectral radius alone").
 double spectral_radius_of(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto);
 
 /// The roots of the last mismatch polynomial(s) solved, one list per axis: searches over plants
@@ -111,9 +115,10 @@ struct RootCache {
   std::vector<std::vector<Complex>> roots;
 };
 
-/// spectral_radius_of(m) by the automatic route; where that is the mismatch polynomial, its roots
-/// are warm-started from `cache` (cold when the cache does not fit or the warm start fails its
-/// validation) and left in it. The same spectral radius to rounding.
+/// spectral_radius_of(m) by the automatic route; where that is the mismatch polynomial and its
+/// radius-only route falls back to all roots, those are warm-started from `cache` (cold when the
+/// cache does not fit or the warm start fails its validation) and left in it. The same spectral
+/// radius to rounding.
 double spectral_radius_of(const IterationModel& m, RootCache& cache);
 
 /// A result within its numerical uncertainty of 1 is "marginal": neither stable nor unstable.

@@ -1,5 +1,7 @@
 #include "analysis/mismatch_polynomial.h"
 
+#include "analysis/split_radius.h"
+
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
@@ -146,6 +148,45 @@ std::vector<Complex> initial_guesses(const SplitPolynomial& p) {
   return z;
 }
 
+// Coefficients at rounding level (below 1e-14 of the largest) carry no information: decays over
+// long intervals and states the plant overwrites every interval leave them. Zeroed, they become
+// exact roots at zero (eigenvalues mu = 0) instead of noise for the iteration; the backward error
+// this costs is checked like every other.
+SplitPolynomial truncated(const SplitPolynomial& input) {
+  SplitPolynomial p = input;
+  double big = 0.0;
+  for (double c : p.P) big = std::max(big, std::abs(c));
+  for (double c : p.Q) big = std::max(big, std::abs(c));
+  for (double& c : p.P) c = std::abs(c) <= 1e-14 * big ? 0.0 : c;
+  for (double& c : p.Q) c = std::abs(c) <= 1e-14 * big ? 0.0 : c;
+  return p;
+}
+
+// Three Newton steps in extended precision against the untruncated coefficients (the plant's
+// poles near 1 make the double coefficients cancel there); the polished root where it lowers the
+// extended backward error, else r.
+Complex polished(const SplitPolynomial& input, Complex r) {
+  using LC = std::complex<long double>;
+  LC x(r.real(), r.imag());
+  for (int it = 0; it < 3; ++it) {
+    const LC P = horner(input.P_extended, x), dP = horner_derivative(input.P_extended, x);
+    const LC Q = horner(input.Q_extended, x), dQ = horner_derivative(input.Q_extended, x);
+    const long double nn = static_cast<long double>(input.n);
+    LC step;
+    if (std::abs(x) > 1.0L) {
+      const LC t = std::pow(1.0L / x, input.n);
+      step = (P + t * Q) / (nn * P / x + dP + t * dQ);
+    } else {
+      const LC xn = std::pow(x, input.n);
+      step = (xn * P + Q) / (nn * xn / x * P + xn * dP + dQ);
+    }
+    if (!std::isfinite(std::abs(step))) break;
+    x -= step;
+  }
+  const Complex out(static_cast<double>(x.real()), static_cast<double>(x.imag()));
+  return extended_backward_error(input, out) < extended_backward_error(input, r) ? out : r;
+}
+
 }  // namespace
 
 Complex SplitPolynomial::operator()(Complex lambda) const {
@@ -210,16 +251,7 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input,
 
 namespace {
 std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm) {
-  // Coefficients at rounding level (below 1e-14 of the largest) carry no information: decays
-  // over long intervals and states the plant overwrites every interval leave them. Zeroed,
-  // they become exact roots at zero (eigenvalues mu = 0) instead of noise for the iteration;
-  // the backward error this costs is checked below like every other.
-  SplitPolynomial p = input;
-  double big = 0.0;
-  for (double c : p.P) big = std::max(big, std::abs(c));
-  for (double c : p.Q) big = std::max(big, std::abs(c));
-  for (double& c : p.P) c = std::abs(c) <= 1e-14 * big ? 0.0 : c;
-  for (double& c : p.Q) c = std::abs(c) <= 1e-14 * big ? 0.0 : c;
+  const SplitPolynomial p = truncated(input);
   const int N = p.degree();
   std::vector<Complex> z = initial_guesses(p);
   if (static_cast<int>(z.size()) != N)
@@ -320,25 +352,7 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
     }
     // Only the roots near the largest modulus decide rho (mu = lambda^n): polish those.
     if (std::abs(r) < 0.99 * largest) continue;
-    using LC = std::complex<long double>;
-    LC x(r.real(), r.imag());
-    for (int it = 0; it < 3; ++it) {
-      const LC P = horner(input.P_extended, x), dP = horner_derivative(input.P_extended, x);
-      const LC Q = horner(input.Q_extended, x), dQ = horner_derivative(input.Q_extended, x);
-      const long double nn = static_cast<long double>(input.n);
-      LC step;
-      if (std::abs(x) > 1.0L) {
-        const LC t = std::pow(1.0L / x, input.n);
-        step = (P + t * Q) / (nn * P / x + dP + t * dQ);
-      } else {
-        const LC xn = std::pow(x, input.n);
-        step = (xn * P + Q) / (nn * xn / x * P + xn * dP + dQ);
-      }
-      if (!std::isfinite(std::abs(step))) break;
-      x -= step;
-    }
-    const Complex polished(static_cast<double>(x.real()), static_cast<double>(x.imag()));
-    if (extended_backward_error(input, polished) < extended_backward_error(input, r)) r = polished;
+    r = polished(input, r);
   }
   // Validation: finite, small backward error, the sum of the roots, the spurious root present.
   size_t spurious = z.size();
@@ -381,5 +395,105 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
   return z;
 }
 }  // namespace
+
+namespace {
+
+// |mu| of a root as the all-roots route computes it (iteration_model.cc): |polar(|lambda|^n, n arg lambda)|.
+double eigenvalue_modulus(Complex lambda, int n) {
+  return std::abs(std::polar(std::pow(std::abs(lambda), n), n * std::arg(lambda)));
+}
+
+// The root of p near a phase point: Newton on p from `start` in double (stopping as the Aberth
+// iteration does), then the extended polish of the all-roots route, and its validation
+// (backward error). NaN when it fails or lands on the spurious root 1/gamma.
+Complex root_near(const SplitPolynomial& input, const SplitPolynomial& p, Complex start) {
+  const Complex failed(std::numeric_limits<double>::quiet_NaN(), 0.0);
+  Complex z = start;
+  double last = 1e300;
+  bool converged = false;
+  for (int it = 0; it < 60 && !converged; ++it) {
+    const Complex step = newton_ratio(p, z);
+    if (!std::isfinite(step.real()) || !std::isfinite(step.imag())) return failed;
+    z -= step;
+    const double size = std::abs(step), scale = std::abs(z);
+    converged = size <= 1e-14 * scale || (size <= 1e-11 * scale && size > 0.5 * last);
+    last = size;
+  }
+  if (!converged || !(backward_error(p, z) <= 1e-10)) return failed;
+  if (std::abs(z - p.spurious) <= 1e-7 * p.spurious) return failed;
+  z = polished(input, z);
+  if (!(backward_error(p, z) <= 1e-10) && !(extended_backward_error(input, z) <= 1e-10)) return failed;
+  return z;
+}
+
+}  // namespace
+
+RadiusOnly radius_only(const SplitPolynomial& input, std::vector<Complex>* warm) {
+  RadiusOnly out;
+  const int n = input.n;
+  auto all_roots = [&] {
+    out.spectral_radius = 0.0;
+    out.certified = false;
+    std::vector<Complex> roots;
+    if (warm != nullptr && !warm->empty()) {
+      try {
+        roots = mismatch_polynomial_roots(input, *warm);
+      } catch (const NumericalError&) {
+        roots = mismatch_polynomial_roots(input);  // cold, as without the warm start
+      }
+    } else {
+      roots = mismatch_polynomial_roots(input);
+    }
+    for (Complex r : roots) out.spectral_radius = std::max(out.spectral_radius, eigenvalue_modulus(r, n));
+    if (warm != nullptr) *warm = std::move(roots);
+    return out;
+  };
+  if (n < kRadiusOnlyMinWaypoints || input.P_extended.empty()) return all_roots();
+  const SplitPolynomial p = truncated(input);
+  std::vector<std::complex<long double>> P(input.P_extended.begin(), input.P_extended.end()),
+      Q(input.Q_extended.begin(), input.Q_extended.end());
+  const SplitRootCounter f(n, P, Q);
+  // The roots next to the phase points of the highest |H| (mu = lambda^n = H(lambda)): started
+  // radially where |lambda|^n = |H|. First on the unit circle, then on the circle of the largest
+  // root found if that lies elsewhere.
+  double rho = 0.0;
+  auto candidates = [&](const std::vector<SplitRootCounter::PhasePoint>& points, double level) {
+    const double R = std::exp(std::log(level) / n);
+    for (const auto& x : points) {
+      const Complex r = root_near(input, p, std::polar(R * std::exp(x.excess / n), x.theta));
+      if (std::isfinite(r.real())) rho = std::max(rho, eigenvalue_modulus(r, n));
+    }
+  };
+  candidates(f.peaks(1.0, kPeakTie, 4), 1.0);
+  if (rho > 0.0 && std::abs(std::log(rho)) > 1e-3 * n) candidates(f.peaks(rho, kPeakTie, 4), rho);
+  if (!(rho > 0.0) || !std::isfinite(rho)) return all_roots();
+  // The count: outside |lambda|^n = rho (1 + slack) only the spurious root 1/gamma (when it lies
+  // there). More: the roots above were missed; search for their phase points and count again.
+  double slack = radius_certificate_slack(n);
+  for (int attempt = 0; attempt < 3; ++attempt) {
+    const double level = rho * (1.0 + slack);
+    const double R = std::exp(std::log(level) / n);
+    if (std::abs(input.spurious - R) <= 1e-9 * R) return all_roots();
+    const int expected = input.spurious > R ? 1 : 0;
+    const SplitRootCounter::Count count = f.outside(level);
+    if (count.decided && count.outside == expected) {
+      out.spectral_radius = rho;
+      out.certified = true;
+      out.slack = slack;
+      return out;
+    }
+    if (!count.decided) {
+      if (!(count.needed > 0.0 && count.needed < kLargestRaisedSlack)) return all_roots();
+      slack = (1.0 + slack) * std::exp(2.0 * count.needed) - 1.0;
+    } else if (count.outside > expected) {
+      const double before = rho;
+      candidates(f.largest(level, kPeakTie, 8), level);
+      if (!(rho > before)) return all_roots();
+    } else {
+      return all_roots();
+    }
+  }
+  return all_roots();
+}
 
 }  // namespace oilc

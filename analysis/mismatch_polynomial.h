@@ -16,6 +16,7 @@
 
 #include "analysis/mismatch_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/split_radius.h"
 
 namespace oilc {
 
@@ -50,5 +51,21 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p);
 /// when the two match in the number of roots and of exact zeros (else the polygon's guesses).
 /// The validation is the same; a failure is a NumericalError as above.
 std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p, const std::vector<Complex>& warm);
+
+/// The spectral radius alone (the largest |mu| over the eigenvalue roots) at the cost of a few
+/// roots: Newton from the phase points next to the highest maxima of |H| = |Q / P| along the
+/// circle (mu = lambda^n = H(lambda) at a root), each root polished as mismatch_polynomial_roots
+/// polishes it, certified by counting the roots outside |lambda|^n = rho (1 + slack)
+/// (analysis/split_radius.h): only the spurious root 1/gamma, or none when it lies inside. Where
+/// the count finds more, the roots above are searched for and counted again; where it cannot be
+/// decided, or for n below kRadiusOnlyMinWaypoints, the all-roots route answers (certified false;
+/// its NumericalError passes through), warm-started from `warm` when that is given and not empty
+/// (cold where the warm start fails), and leaves its roots there.
+RadiusOnly radius_only(const SplitPolynomial& p, std::vector<Complex>* warm = nullptr);
+
+/// Below this n the all-roots route is cheap and the phase points are not dense enough for the count.
+inline constexpr int kRadiusOnlyMinWaypoints = 32;
+/// Phase points of maxima of |H| within this of the highest (in log |H|) are candidates.
+inline constexpr double kPeakTie = 0.05;
 
 }  // namespace oilc

@@ -6,6 +6,8 @@
 #include <cmath>
 
 #include "analysis/iteration_model.h"
+#include "analysis/mismatch_model.h"
+#include "analysis/mismatch_polynomial.h"
 #include "analysis/robustness.h"
 
 namespace oilc {
@@ -24,13 +26,24 @@ TEST(WarmStart, AlongALineOfPlantsItGivesTheColdSpectralRadius) {
     m.plant.actuation_lag = 0.0123;
     m.plant.delay_samples = 2;
     RootCache cache;
+    std::vector<Complex> previous;  // the all-roots finder itself, warm-started along the line
     for (int i = 0; i <= 6; ++i) {
       m.plant.mass_error = -0.1 + 0.05 * i;
       const double cold = spectral_radius_of(m);
       const double warm = spectral_radius_of(m, cache);
       EXPECT_NEAR(warm, cold, 1e-12 * std::max(1.0, cold)) << i;
       ASSERT_EQ(cache.roots.size(), 1u);
-      EXPECT_GT(cache.roots.front().size(), 240u);  // n + plant states roots (minus 1/gamma)
+      // The radius-only route fills the cache only where it falls back to all roots.
+      EXPECT_TRUE(cache.roots.front().empty() || cache.roots.front().size() > 240u);
+      const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
+      const SplitPolynomial p = mismatch_polynomial(plant_block(m.plant, w, m.mode), w, m.n, 1.0, 1.0);
+      previous = previous.empty() ? mismatch_polynomial_roots(p) : mismatch_polynomial_roots(p, previous);
+      EXPECT_GT(previous.size(), 240u);  // n + plant states roots (minus 1/gamma)
+      double rho = 0.0;
+      for (Complex l : mismatch_polynomial_roots(p)) rho = std::max(rho, std::pow(std::abs(l), m.n));
+      double rho_warm = 0.0;
+      for (Complex l : previous) rho_warm = std::max(rho_warm, std::pow(std::abs(l), m.n));
+      EXPECT_NEAR(rho_warm, rho, 1e-12 * std::max(1.0, rho)) << i;
     }
     // A plant with more states: the cached roots do not fit, the finder starts cold.
     m.plant.delay_samples = 3;
