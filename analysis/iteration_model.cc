@@ -1,8 +1,10 @@
 #include "analysis/iteration_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
+#include <unordered_map>
 
 #include "analysis/arnoldi.h"
 #include "analysis/mismatch_model.h"
@@ -265,19 +267,62 @@ void require_quick_dense_fallback(long dim, const std::string& failure) {
   }
 }
 
+// The plant's parts of the mismatch polynomial (the eigenvalues of its blocks, most of the cost of a
+// radius) for the plants met last on this thread: a map over gains (region --robust, tune with a
+// box) meets the same plants of the box in every cell. The same numbers as recomputed.
+struct PlantKey {
+  PlantMismatch plant;
+  double T, b, kxi;
+  ErrorSignal mode;
+  bool operator==(const PlantKey& o) const {
+    const PlantMismatch &p = plant, &q = o.plant;
+    return p.mass_error == q.mass_error && p.height_error == q.height_error &&
+           p.actuation_lag == q.actuation_lag && p.delay_samples == q.delay_samples &&
+           p.measurement == q.measurement && p.lowpass_cutoff == q.lowpass_cutoff &&
+           p.sample_time == q.sample_time && T == o.T && b == o.b && kxi == o.kxi && mode == o.mode;
+  }
+};
+struct PlantKeyHash {
+  size_t operator()(const PlantKey& k) const {
+    size_t h = 0;
+    auto mix = [&h](double v) { h = h * 1000003u ^ std::hash<double>()(v); };
+    for (double v : {k.plant.mass_error, k.plant.height_error, k.plant.actuation_lag, k.plant.lowpass_cutoff,
+                     k.plant.sample_time, k.T, k.b, k.kxi})
+      mix(v);
+    mix(k.plant.delay_samples);
+    mix(static_cast<double>(k.plant.measurement) + 8.0 * static_cast<double>(k.mode));
+    return h;
+  }
+};
+constexpr size_t kPlantCacheSize = 4096;
+
+std::atomic<bool> radius_only_routes{true};
+
+const PlantPolynomials& plant_polynomials_of(const IterationModel& m, const WaypointInterval& w) {
+  thread_local std::unordered_map<PlantKey, PlantPolynomials, PlantKeyHash> cache;
+  if (!radius_only_routes) cache.clear();  // as before the radius-only routes: every plant anew
+  const PlantKey key{m.plant, w.T, w.b, w.kxi, m.mode};
+  const auto found = cache.find(key);
+  if (found != cache.end()) return found->second;
+  if (cache.size() >= kPlantCacheSize) cache.clear();
+  return cache.emplace(key, plant_polynomials(plant_block(m.plant, w, m.mode))).first->second;
+}
+
 // The spectral radius of the mismatched loop by the radius-only route, axis by axis (the roots of
 // its fallbacks warm-started from and left in `cache` when given; NumericalError when the root
 // finder's validation fails).
 double mismatch_radius(const IterationModel& m, RootCache* cache = nullptr) {
   const WaypointInterval w = waypoint_interval(m.waypoint_duration(), m.b, m.kxi);
-  const PlantBlock block = plant_block(m.plant, w, m.mode);
+  const PlantPolynomials& plant = plant_polynomials_of(m, w);
   std::vector<double> gains{m.kl_lateral};
   if (m.needs_plane()) gains.insert(gains.begin(), m.kl_sagittal);
   if (cache != nullptr && cache->roots.size() != gains.size()) cache->roots.assign(gains.size(), {});
   double rho = 0.0;
   for (size_t axis = 0; axis < gains.size(); ++axis) {
-    const SplitPolynomial p = mismatch_polynomial(block, w, m.n, m.kf_ss, gains[axis]);
-    rho = std::max(rho, radius_only(p, cache != nullptr ? &cache->roots[axis] : nullptr).spectral_radius);
+    const SplitPolynomial p = mismatch_polynomial(plant, w, m.n, m.kf_ss, gains[axis]);
+    std::vector<Complex>* warm = cache != nullptr ? &cache->roots[axis] : nullptr;
+    rho = std::max(
+        rho, radius_only_routes ? radius_only(p, warm).spectral_radius : all_roots_spectral_radius(p, warm));
   }
   return rho;
 }
@@ -401,7 +446,8 @@ double spectral_radius_of(const IterationModel& m, SpectrumMethod method) {
     case Route::kFourTerm: {
       // The radius-only route: a few roots and their count (or, uncertified, all roots).
       double r = 0.0;
-      for (const FourTermPolynomial& p : polynomials(m)) r = std::max(r, radius_only(p).spectral_radius);
+      for (const FourTermPolynomial& p : polynomials(m))
+        r = std::max(r, radius_only_routes ? radius_only(p).spectral_radius : polynomial_spectral_radius(p));
       return r;
     }
     case Route::kMismatch:
@@ -438,6 +484,8 @@ double spectral_radius_of(const IterationModel& m, RootCache& cache) {
     return fallback_spectral_radius(m, false, e.what());
   }
 }
+
+void use_radius_only_routes(bool on) { radius_only_routes = on; }
 
 bool is_marginal(double rho, double uncertainty) { return std::abs(rho - 1.0) <= uncertainty; }
 

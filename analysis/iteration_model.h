@@ -121,6 +121,11 @@ struct RootCache {
 /// radius to rounding.
 double spectral_radius_of(const IterationModel& m, RootCache& cache);
 
+/// For `oilc bench` and tests, to compare the routes in one run: off, spectral_radius_of takes every
+/// root of the polynomial routes (and builds every plant's polynomial anew), as before the
+/// radius-only routes. On by default; process-wide.
+void use_radius_only_routes(bool on);
+
 /// A result within its numerical uncertainty of 1 is "marginal": neither stable nor unstable.
 bool is_marginal(double rho, double uncertainty);
 

@@ -204,26 +204,40 @@ int SplitPolynomial::degree() const {
   return d;
 }
 
+PlantPolynomials plant_polynomials(const PlantBlock& b) {
+  PlantPolynomials out;
+  out.D = characteristic(b.Phi);
+  for (int i = 0; i < 3; ++i) {
+    // Determinant lemma: det(lambda I - Phi - Gamma_i C) = D - C adj(lambda I - Phi) Gamma_i.
+    out.N[i] = add(out.D, scale(-1.0L, characteristic(b.Phi + b.Gamma.col(i) * b.C)));
+    out.N[i].pop_back();  // the monic terms cancel exactly
+  }
+  out.d_u = b.d_u;
+  out.d_r = b.d_r;
+  return out;
+}
+
 SplitPolynomial mismatch_polynomial(const PlantBlock& b, const WaypointInterval& w, int n, double kf,
                                     double kl) {
   require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
-  const Poly D = characteristic(b.Phi);
-  Poly N[3];
-  for (int i = 0; i < 3; ++i) {
-    // Determinant lemma: det(lambda I - Phi - Gamma_i C) = D - C adj(lambda I - Phi) Gamma_i.
-    N[i] = add(D, scale(-1.0L, characteristic(b.Phi + b.Gamma.col(i) * b.C)));
-    N[i].pop_back();  // the monic terms cancel exactly
-  }
+  return mismatch_polynomial(plant_polynomials(b), w, n, kf, kl);
+}
+
+SplitPolynomial mismatch_polynomial(const PlantPolynomials& pp, const WaypointInterval& w, int n, double kf,
+                                    double kl) {
+  require_int_in_range("waypoints", n, 1, limits::kMaxAnalysisWaypoints);
+  const Poly& D = pp.D;
+  const Poly* N = pp.N;
   const long double g = w.gamma, c = w.beta + w.gamma * w.alpha;
   const long double s0 = w.alpha, s1 = c - w.alpha * g,
                     sn = -c * std::pow(g, static_cast<long double>(n - 1));
   const long double kfl = kf, kll = kl;
   const Poly lam{0.0L, 1.0L}, one_minus{1.0L, -g};
-  const Poly tail = add(mul(lam, N[2]), scale(b.d_r, D));  // lambda N_2 + d_r D
+  const Poly tail = add(mul(lam, N[2]), scale(pp.d_r, D));  // lambda N_2 + d_r D
   SplitPolynomial p;
   p.n = n;
   p.P_extended = add(mul(one_minus, D), scale(kll * sn, tail));
-  const Poly learn = add(add(N[0], mul(lam, N[1])), scale(b.d_u, D));  // N_0 + lambda N_1 + d_u D
+  const Poly learn = add(add(N[0], mul(lam, N[1])), scale(pp.d_u, D));  // N_0 + lambda N_1 + d_u D
   p.Q_extended =
       add(mul(one_minus, add(scale(-kfl, D), scale(kll, learn))), scale(kll, mul(tail, Poly{s0, s1})));
   p.P.assign(p.P_extended.begin(), p.P_extended.end());
@@ -428,24 +442,36 @@ Complex root_near(const SplitPolynomial& input, const SplitPolynomial& p, Comple
 
 }  // namespace
 
+double all_roots_spectral_radius(const SplitPolynomial& input, std::vector<Complex>* warm) {
+  std::vector<Complex> roots;
+  if (warm != nullptr && !warm->empty()) {
+    try {
+      roots = mismatch_polynomial_roots(input, *warm);
+    } catch (const NumericalError&) {
+      roots = mismatch_polynomial_roots(input);  // cold, as without the warm start
+    }
+  } else {
+    roots = mismatch_polynomial_roots(input);
+  }
+  double rho = 0.0;
+  for (Complex r : roots) rho = std::max(rho, eigenvalue_modulus(r, input.n));
+  if (warm != nullptr) *warm = std::move(roots);
+  return rho;
+}
+
 RadiusOnly radius_only(const SplitPolynomial& input, std::vector<Complex>* warm) {
   RadiusOnly out;
   const int n = input.n;
   auto all_roots = [&] {
-    out.spectral_radius = 0.0;
-    out.certified = false;
-    std::vector<Complex> roots;
-    if (warm != nullptr && !warm->empty()) {
-      try {
-        roots = mismatch_polynomial_roots(input, *warm);
-      } catch (const NumericalError&) {
-        roots = mismatch_polynomial_roots(input);  // cold, as without the warm start
-      }
-    } else {
-      roots = mismatch_polynomial_roots(input);
+    // The Aberth iteration costs O(N^2) per sweep: beyond kAllRootsMaxDegree it would take minutes
+    // to hours; the failure stands (the automatic route then goes matrix-free or dense).
+    if (input.degree() > kAllRootsMaxDegree) {
+      throw NumericalError(
+          "mismatch polynomial: the radius-only count was not decided at n = " + std::to_string(n) +
+          ", and all " + std::to_string(input.degree()) + " roots would take too long");
     }
-    for (Complex r : roots) out.spectral_radius = std::max(out.spectral_radius, eigenvalue_modulus(r, n));
-    if (warm != nullptr) *warm = std::move(roots);
+    out.spectral_radius = all_roots_spectral_radius(input, warm);
+    out.certified = false;
     return out;
   };
   if (n < kRadiusOnlyMinWaypoints || input.P_extended.empty()) return all_roots();

@@ -37,6 +37,20 @@ struct SplitPolynomial {
 SplitPolynomial mismatch_polynomial(const PlantBlock& block, const WaypointInterval& w, int n, double kf,
                                     double kl);
 
+/// The parts of that polynomial that depend on the plant block alone, not on n or the gains:
+/// D = det(lambda I - Phi) and N_i = C adj(lambda I - Phi) Gamma_i (from the eigenvalues of the
+/// block's matrices, in extended precision: most of the polynomial's cost), and the feed-through.
+struct PlantPolynomials {
+  std::vector<long double> D;    /**< ascending powers, monic */
+  std::vector<long double> N[3]; /**< ascending powers */
+  double d_u = 0.0, d_r = 0.0;
+};
+PlantPolynomials plant_polynomials(const PlantBlock& block);
+
+/// The same polynomial from the plant's parts (the same numbers as from the block).
+SplitPolynomial mismatch_polynomial(const PlantPolynomials& plant, const WaypointInterval& w, int n,
+                                    double kf, double kl);
+
 /// det(lambda I - M) of the same step map, evaluated from the polynomial (for tests).
 Complex mismatch_characteristic_value(const SplitPolynomial& p, const WaypointInterval& w, Complex lambda);
 
@@ -59,9 +73,17 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& p, const s
 /// (analysis/split_radius.h): only the spurious root 1/gamma, or none when it lies inside. Where
 /// the count finds more, the roots above are searched for and counted again; where it cannot be
 /// decided, or for n below kRadiusOnlyMinWaypoints, the all-roots route answers (certified false;
-/// its NumericalError passes through), warm-started from `warm` when that is given and not empty
-/// (cold where the warm start fails), and leaves its roots there.
+/// its NumericalError passes through; above kAllRootsMaxDegree a NumericalError), warm-started from `warm`
+/// when that is given and not empty (cold where the warm start fails), and leaves its roots there.
 RadiusOnly radius_only(const SplitPolynomial& p, std::vector<Complex>* warm = nullptr);
+
+/// The largest |mu| over all eigenvalue roots (mismatch_polynomial_roots, warm-started from `warm` as
+/// radius_only does): the route radius_only falls back to.
+double all_roots_spectral_radius(const SplitPolynomial& p, std::vector<Complex>* warm = nullptr);
+
+/// radius_only falls back to all roots only up to this degree (the Aberth iteration is O(N^2) per
+/// sweep: about a second at N = 4000); beyond, an undecided count is a NumericalError.
+inline constexpr int kAllRootsMaxDegree = 4000;
 
 /// Below this n the all-roots route is cheap and the phase points are not dense enough for the count.
 inline constexpr int kRadiusOnlyMinWaypoints = 32;

@@ -102,8 +102,8 @@ SplitRootCounter::SplitRootCounter(int n, std::vector<std::complex<long double>>
 // P, P', Q, Q' at lambda = R e^{i theta} by Horner, in double or, `precise`, in extended
 // precision; lambda itself in double (its rounding moves the excess by about eps |lambda H'/H|,
 // added to eta). pi (the end of the upper half for real coefficients) lies exactly on the real axis.
-SplitRootCounter::Point SplitRootCounter::evaluate(double theta, double R, long double n_log_R, long double ap,
-                                                   long double aq, bool precise) const {
+SplitRootCounter::Point SplitRootCounter::evaluate(double theta, double R, long double n_log_R,
+                                                   long double ap, long double aq, bool precise) const {
   const double cs = theta == kPi ? -1.0 : std::cos(theta), sn = theta == kPi ? 0.0 : std::sin(theta);
   Point out;
   out.theta = theta;
@@ -115,11 +115,14 @@ SplitRootCounter::Point SplitRootCounter::evaluate(double theta, double R, long 
       return;
     }
     const long double degree = static_cast<long double>(std::max(P_.size(), Q_.size()));
-    out.excess = static_cast<double>(static_cast<long double>(0.5 * std::log(static_cast<double>(nq / np))) - n_log_R);
+    out.excess =
+        static_cast<double>(static_cast<long double>(0.5 * std::log(static_cast<double>(nq / np))) - n_log_R);
     // Horner's rounding, about 2 (degree + 1) eps of the sum of |terms| relative to the value (the
     // double coefficients are the extended ones rounded: within that); the logarithm's.
-    const long double s = std::sqrt(static_cast<long double>(np)), t = std::sqrt(static_cast<long double>(nq));
-    out.eta = static_cast<double>(2.0L * (degree + 1.0L) * eps * (ap / s + (nq > 0 ? aq / t : 0.0L))) + 4.0 * kEps;
+    const long double s = std::sqrt(static_cast<long double>(np)),
+                      t = std::sqrt(static_cast<long double>(nq));
+    out.eta =
+        static_cast<double>(2.0L * (degree + 1.0L) * eps * (ap / s + (nq > 0 ? aq / t : 0.0L))) + 4.0 * kEps;
     // H = -Q / P (its direction: -Q conj P); lambda H'/H = lambda (Q'/Q - P'/P).
     const auto h = decltype(q){-q.re, -q.im} * conj(p);
     out.arg_h = std::atan2(static_cast<double>(h.im), static_cast<double>(h.re));
@@ -177,7 +180,7 @@ struct SplitRootCounter::Circle {
   double start = 0.0, span = 0.0;  // the arcs cover [start, start + span]
   bool phase_at_zero = false, phase_at_pi = false;
   long evaluations = 0;
-  long double ap = 0.0L, aq = 0.0L;                  // sum |coefficient| R^k of P and Q: their rounding
+  long double ap = 0.0L, aq = 0.0L;        // sum |coefficient| R^k of P and Q: their rounding
   std::vector<double> taylor_p, taylor_q;  // Taylor coefficients of such sums at R
   std::vector<Point> edge;
 
@@ -433,7 +436,7 @@ SplitRootCounter::Count SplitRootCounter::outside(double level, long max_evaluat
 }
 
 std::vector<SplitRootCounter::PhasePoint> SplitRootCounter::largest(double level, double tie, int most,
-                                                                     long max_evaluations) const {
+                                                                    long max_evaluations) const {
   std::vector<PhasePoint> best;
   if (!usable_ || !(level > 0.0) || !std::isfinite(level)) return best;
   Circle c(*this, level);
@@ -505,7 +508,8 @@ std::vector<SplitRootCounter::PhasePoint> SplitRootCounter::peaks(double level, 
     if (!(l.slope > 0.0 && r.slope < 0.0)) continue;
     Point best = l.excess > r.excess ? l : r;
     for (int it = 0; it < 4; ++it) {  // the secant on the slope, keeping the bracket
-      const double theta = std::clamp(l.theta - l.slope * (r.theta - l.theta) / (r.slope - l.slope), l.theta, r.theta);
+      const double theta =
+          std::clamp(l.theta - l.slope * (r.theta - l.theta) / (r.slope - l.slope), l.theta, r.theta);
       const Point m = c.at(theta);
       if (m.excess > best.excess) best = m;
       (m.slope > 0.0 ? l : r) = m;

@@ -77,14 +77,15 @@ class SplitRootCounter {
   struct Point;
   struct Arc;
   struct Circle;
-  Point evaluate(double theta, double R, long double n_log_R, long double ap, long double aq, bool precise) const;
+  Point evaluate(double theta, double R, long double n_log_R, long double ap, long double aq,
+                 bool precise) const;
   void bound(const Point& l, const Point& r, const Circle& circle, Arc& arc) const;
   int n_;
   std::vector<std::complex<long double>> P_, Q_;
-  std::vector<Complex> Pd_, Qd_;                // the same in double (the arcs' bounds)
-  std::vector<double> P_abs_, Q_abs_;           // |coefficients| (rounding bounds)
-  bool real_ = false;                           // real coefficients: conjugate symmetry
-  bool usable_ = false;                         // degrees within the count's reach
+  std::vector<Complex> Pd_, Qd_;       // the same in double (the arcs' bounds)
+  std::vector<double> P_abs_, Q_abs_;  // |coefficients| (rounding bounds)
+  bool real_ = false;                  // real coefficients: conjugate symmetry
+  bool usable_ = false;                // degrees within the count's reach
 };
 
 }  // namespace oilc

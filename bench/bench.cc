@@ -22,9 +22,12 @@
 #include "analysis/arnoldi.h"
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/iteration_model.h"
+#include "analysis/mismatch_model.h"
+#include "analysis/mismatch_polynomial.h"
 #include "analysis/robustness.h"
 #include "model/errors.h"
 #include "model/simulator.h"
+#include "sweeps/region.h"
 #include "sweeps/threads.h"
 
 namespace oilc {
@@ -78,6 +81,22 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
       rho_poly[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
   }
   const double poly = seconds_since(t0) / (configs * reps);
+  // The same radii by every root (the route before the radius-only one), in the same run.
+  use_radius_only_routes(false);
+  std::vector<double> rho_all(ms.size());
+  t0 = Clock::now();
+  for (int r = 0; r < reps / 4; ++r) {
+    for (size_t i = 0; i < ms.size(); ++i)
+      rho_all[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
+  }
+  const double all_roots = seconds_since(t0) / (configs * (reps / 4));
+  use_radius_only_routes(true);
+  long certified = 0, identical = 0;
+  const WaypointInterval w = waypoint_interval(2.4 / 240, ms[0].b, ms[0].kxi);
+  for (size_t i = 0; i < ms.size(); ++i) {
+    certified += radius_only(characteristic_polynomial(w, 240, ms[i].kf_ss, ms[i].kl_lateral)).certified;
+    identical += rho_all[i] == rho_poly[i];
+  }
   // The whole spectrum by the polynomial route, for the sweep with --eigenvalues.
   t0 = Clock::now();
   SpectrumOptions o;
@@ -93,11 +112,17 @@ nlohmann::json bench_routes(std::ostream& out, int configs) {
       << std::setprecision(4) << "  dense (build A + Eigen eigensolver): " << dense * 1e3 << " ms/config, "
       << 1.0 / dense << " configs/s\n"
       << "  polynomial, spectral radius:        " << poly * 1e6 << " us/config, " << 1.0 / poly
-      << " configs/s\n"
+      << " configs/s (radius only: " << certified << " of " << configs << " certified by the count)\n"
+      << "  polynomial, radius from all roots:  " << all_roots * 1e6 << " us/config (" << all_roots / poly
+      << " x the radius-only time; the same double in " << identical << " of " << configs << ")\n"
       << "  polynomial, all 241 eigenvalues:    " << poly_full * 1e6 << " us/config\n"
       << "  speed-up " << dense / poly << " x;  max |rho_dense - rho_poly| = " << worst << "\n";
   return {{"dense_seconds_per_config", dense},
           {"poly_seconds_per_config", poly},
+          {"all_roots_seconds_per_config", all_roots},
+          {"radius_only_speedup", all_roots / poly},
+          {"radius_only_certified", certified},
+          {"radius_only_identical", identical},
           {"poly_full_spectrum_seconds_per_config", poly_full},
           {"speedup", dense / poly},
           {"max_abs_rho_difference", worst},
@@ -141,11 +166,65 @@ nlohmann::json bench_map(std::ostream& out, int side) {
           {"stable_cells", stable}};
 }
 
+// The worst case over the box of examples/toro_gains_uncertain.yaml (mass [-0.1, 0.2], height
+// [-0.05, 0.05] m, lag [0, 0.02] s) per (k_f, k_l) cell, n = 240, T_iter = 2.4 s, as `oilc region
+// --robust` maps it, on every 10th (--quick: 25th) line of its default grid (0:1.5:0.01 x -1:2.5:0.01),
+// and what that makes of the default grid.
+nlohmann::json bench_robust_region(std::ostream& out, bool quick) {
+  RegionSpec spec;
+  spec.base = constant_gain_model(240, 2.4, 1.0, 1.0);
+  spec.kf = quick ? "0:1.5:0.25" : "0:1.5:0.1";
+  spec.kl = quick ? "-1:2.5:0.25" : "-1:2.5:0.1";
+  spec.progress = false;
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  box.actuation_lag = {0.0, 0.02};
+  spec.box = box;
+  const auto t0 = Clock::now();
+  const RegionMap map = compute_region(spec, false);
+  const double t = seconds_since(t0);
+  long stable = 0;
+  for (double r : map.rho) stable += r < 1.0;
+  const double per_cell = t / static_cast<double>(map.cells);
+  const double full = per_cell * 151.0 * 351.0;
+  out << "robust region (worst case over the box of examples/toro_gains_uncertain.yaml, quick grid, n = "
+         "240), "
+      << map.cells << " cells, " << tbb::this_task_arena::max_concurrency()
+      << " threads: " << std::setprecision(3) << t << " s (" << per_cell * 1e3 << " ms per cell, " << stable
+      << " stable); the default 151 x 351 grid at "
+      << "that rate: " << full << " s\n";
+  return {
+      {"cells", map.cells}, {"seconds", t}, {"seconds_per_cell", per_cell}, {"default_grid_seconds", full}};
+}
+
 nlohmann::json bench_large_n(std::ostream& out) {
   const int n = 100000;
-  const auto t0 = Clock::now();
+  auto t0 = Clock::now();
   const double r = spectral_radius_of(constant_gain_model(n, 2.4, 0.8, 1.0), SpectrumMethod::kPolynomial);
   const double t = seconds_since(t0);
+  // n = 10^6 (dt_ILC = 2.4 us) by the radius-only routes: the four-term polynomial, and the mismatch
+  // polynomial of a 20 ms lag in continuous time; each the median of 5.
+  const int big = 1000000;
+  IterationModel lagged = constant_gain_model(big, 2.4, 1.0, 1.0);
+  lagged.plant.actuation_lag = 0.02;
+  double t_big[2] = {0.0, 0.0}, r_big[2] = {0.0, 0.0};
+  std::string failure[2];
+  for (int k = 0; k < 2; ++k) {
+    std::vector<double> times;
+    for (int rep = 0; rep < 5 && failure[k].empty(); ++rep) {
+      t0 = Clock::now();
+      try {
+        r_big[k] = spectral_radius_of(k == 0 ? constant_gain_model(big, 2.4, 0.8, 1.0) : lagged,
+                                      SpectrumMethod::kPolynomial);
+      } catch (const NumericalError& e) {
+        failure[k] = e.what();
+      }
+      times.push_back(seconds_since(t0));
+    }
+    std::sort(times.begin(), times.end());
+    t_big[k] = times[times.size() / 2];
+  }
   std::string refusal;
   try {
     require_dense_route_fits(n + 1);
@@ -153,8 +232,20 @@ nlohmann::json bench_large_n(std::ostream& out) {
     refusal = e.what();
   }
   out << "n = 100000 by the polynomial route: " << std::setprecision(3) << t * 1e3
-      << " ms (rho = " << std::setprecision(10) << r << ")\n  dense route: " << refusal << "\n";
-  return {{"n", n}, {"seconds", t}, {"spectral_radius", r}, {"dense_refusal", refusal}};
+      << " ms (rho = " << std::setprecision(10) << r << ")\n  dense route: " << refusal << "\n"
+      << "n = 1000000 radius only: four-term " << std::setprecision(3) << t_big[0] * 1e3
+      << " ms (rho = " << std::setprecision(10) << r_big[0] << "), mismatch (20 ms lag) "
+      << std::setprecision(3) << t_big[1] * 1e3 << " ms ("
+      << (failure[1].empty() ? "rho = " + std::to_string(r_big[1]) : "failed: " + failure[1]) << ")\n";
+  return {{"n", n},
+          {"seconds", t},
+          {"spectral_radius", r},
+          {"dense_refusal", refusal},
+          {"million_four_term_seconds", t_big[0]},
+          {"million_four_term_rho", r_big[0]},
+          {"million_mismatch_seconds", t_big[1]},
+          {"million_mismatch_rho", failure[1].empty() ? nlohmann::json(r_big[1]) : nlohmann::json(nullptr)},
+          {"million_mismatch_failure", failure[1]}};
 }
 
 }  // namespace
@@ -319,6 +410,35 @@ nlohmann::json bench_mismatch(std::ostream& out, int configs) {
   const double poly = seconds_since(t0) / configs;
   double worst = 0.0;
   for (size_t i = 0; i < ms.size(); ++i) worst = std::max(worst, std::abs(rho_dense[i] - rho_poly[i]));
+  // Every root (the route before the radius-only one), end to end as above, and the root finding
+  // alone on the same polynomials: all roots against the radius-only route.
+  use_radius_only_routes(false);
+  std::vector<double> rho_all(ms.size());
+  t0 = Clock::now();
+  for (size_t i = 0; i < ms.size(); ++i) rho_all[i] = spectral_radius_of(ms[i], SpectrumMethod::kPolynomial);
+  const double all_roots = seconds_since(t0) / configs;
+  use_radius_only_routes(true);
+  std::vector<SplitPolynomial> ps;
+  for (const IterationModel& x : ms) {
+    const WaypointInterval w = waypoint_interval(x.waypoint_duration(), x.b, x.kxi);
+    ps.push_back(mismatch_polynomial(plant_block(x.plant, w, x.mode), w, x.n, x.kf_ss, x.kl_lateral));
+  }
+  t0 = Clock::now();
+  for (const SplitPolynomial& p : ps) all_roots_spectral_radius(p);
+  const double roots_only = seconds_since(t0) / configs;
+  long certified = 0, identical = 0;
+  const int reps = 10;
+  t0 = Clock::now();
+  for (int r = 0; r < reps; ++r) {
+    for (size_t i = 0; i < ps.size(); ++i) {
+      const RadiusOnly x = radius_only(ps[i]);
+      if (r == 0) {
+        certified += x.certified;
+        identical += x.spectral_radius == rho_all[i];
+      }
+    }
+  }
+  const double radius_only_time = seconds_since(t0) / (configs * reps);
   IterationModel m = constant_gain_model(240, 2.4, 1.0, 1.0);
   m.plant.sample_time = 0.001;
   UncertaintyBox box;
@@ -329,20 +449,39 @@ nlohmann::json bench_mismatch(std::ostream& out, int configs) {
   t0 = Clock::now();
   const WorstCase w = worst_case(m, box, RobustOptions{});
   const double robust = seconds_since(t0);
+  use_radius_only_routes(false);
+  t0 = Clock::now();
+  const WorstCase w_all = worst_case(m, box, RobustOptions{});
+  const double robust_all = seconds_since(t0);
+  use_radius_only_routes(true);
   out << std::setprecision(3)
       << "mismatch model, n = 240, sampled at 1 ms, random lag/delay/mass/height errors (" << configs
       << " configs), one core\n"
       << "  dense " << dense * 1e3 << " ms, split polynomial " << poly * 1e3 << " ms per spectral radius ("
       << dense / poly << "x); max |rho_dense - rho_poly| = " << worst << "\n"
+      << "  split polynomial by all roots " << all_roots * 1e3 << " ms per spectral radius ("
+      << all_roots / poly << " x the radius-only time, plant blocks and polynomials included)\n"
+      << "  root finding alone: all roots " << roots_only * 1e3 << " ms, radius only "
+      << radius_only_time * 1e6 << " us (" << roots_only / radius_only_time << "x; " << certified << " of "
+      << configs << " certified, the same double as all roots in " << identical << ")\n"
       << "  robust worst case, k_f = k_l = 1, 5 x 5 x 5 x 4 grid + BOBYQA (" << w.evaluations
-      << " spectra): " << robust << " s, worst rho " << w.spectral_radius << "\n";
+      << " spectra): " << robust << " s, worst rho " << std::setprecision(15) << w.spectral_radius
+      << std::setprecision(3) << "; by all roots " << robust_all << " s (" << robust_all / robust
+      << "x), worst rho " << std::setprecision(15) << w_all.spectral_radius << "\n";
   out << std::setprecision(6);
   return {{"dense_ms", dense * 1e3},
           {"poly_ms", poly * 1e3},
+          {"all_roots_ms", all_roots * 1e3},
+          {"root_finding_all_roots_ms", roots_only * 1e3},
+          {"root_finding_radius_only_ms", radius_only_time * 1e3},
+          {"radius_only_certified", certified},
+          {"radius_only_identical", identical},
           {"max_rho_difference", worst},
           {"robust_seconds", robust},
+          {"robust_all_roots_seconds", robust_all},
           {"robust_evaluations", w.evaluations},
-          {"robust_worst_rho", w.spectral_radius}};
+          {"robust_worst_rho", w.spectral_radius},
+          {"robust_all_roots_worst_rho", w_all.spectral_radius}};
 }
 
 // Per-phase gains (k_f = 1 in SS, 0.5 in DS: no polynomial route) at growing n: the dense route
@@ -401,6 +540,7 @@ nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   j["routes"] = bench_routes(out, o.quick ? 10 : 40);
   j["figure_3_7"] = bench_figure37(out);
   j["map"] = bench_map(out, o.quick ? 200 : 1000);
+  j["robust_region"] = bench_robust_region(out, o.quick);
   j["large_n"] = bench_large_n(out);
   j["mismatch"] = bench_mismatch(out, o.quick ? 10 : 40);
   j["arnoldi"] = bench_arnoldi(out, o.quick);

@@ -70,6 +70,7 @@ oilc_test(transient_metrics_test transient_metrics_test.cc LIBS oilc_analysis)
 oilc_test(planar_identification_test planar_identification_test.cc LIBS oilc_analysis)
 oilc_test(arnoldi_test arnoldi_test.cc LIBS oilc_analysis)
 oilc_test(warm_start_test warm_start_test.cc LIBS oilc_analysis)
+oilc_test(radius_only_test radius_only_test.cc LIBS oilc_analysis)
 oilc_test(frequency_test frequency_test.cc LIBS oilc_sweeps)
 oilc_test(prelearn_test prelearn_test.cc LIBS oilc_reports)
 add_dependencies(prelearn_test oilc)  # runs the binary beside the tests' folder
