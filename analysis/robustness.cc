@@ -88,6 +88,11 @@ struct Refinement {
 
 }  // namespace
 
+std::vector<int> searched_delays(const UncertaintyBox& box, const RobustOptions& o, bool quick) {
+  const int lo = box.delay_samples.first, hi = box.delay_samples.second;
+  return delay_values(lo, hi, !quick && hi - lo + 1 <= kAllDelaysUpTo ? kAllDelaysUpTo : o.delay_points);
+}
+
 void validate(const RobustOptions& o) {
   require_int_in_range("--grid", o.grid, 2, 50);
   require_int_in_range("--delay-points", o.delay_points, 2, 101);
@@ -106,8 +111,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
     const auto [lo, hi] = box.*e.range;
     values.push_back(grid_values(lo, hi, refine ? o.grid : o.quick_grid));
   }
-  const std::vector<int> delays =
-      delay_values(box.delay_samples.first, box.delay_samples.second, o.delay_points);
+  const std::vector<int> delays = searched_delays(box, o, quick);
   long total = static_cast<long>(delays.size());
   for (const auto& v : values) total *= static_cast<long>(v.size());
   auto point = [&](long index) {
@@ -143,6 +147,8 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
   WorstCase out;
   out.grid_points = static_cast<int>(total);
   out.evaluations = total;
+  out.delays_searched = static_cast<int>(delays.size());
+  out.all_delays = out.delays_searched == box.delay_samples.second - box.delay_samples.first + 1;
   std::vector<long> order(static_cast<size_t>(total));
   for (long i = 0; i < total; ++i) order[static_cast<size_t>(i)] = i;
   // Largest first; ties by index, so that the result does not depend on the thread count.

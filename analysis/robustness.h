@@ -16,9 +16,14 @@
 
 namespace oilc {
 
+/// The full search (robust, check, tune's result) tries every delay value of a box that holds at
+/// most this many (the key's whole range holds 101).
+inline constexpr int kAllDelaysUpTo = 101;
+
 struct RobustOptions {
-  int grid = 5;                  /**< points per continuous error range, ends included */
-  int delay_points = 4;          /**< delay values tried, ends included (all when fewer) */
+  int grid = 5;         /**< points per continuous error range, ends included */
+  int delay_points = 4; /**< delay values tried by the quick search, and by the full search over a box of more
+                           than kAllDelaysUpTo values; ends included (all when fewer) */
   int refine_starts = 3;         /**< best grid points refined by BOBYQA */
   int refine_evaluations = 40;   /**< BOBYQA evaluations per start */
   double scale_cap = 10.0;       /**< largest margin scale searched */
@@ -33,10 +38,16 @@ void validate(const RobustOptions& o);
 
 struct WorstCase {
   double spectral_radius = 0.0;
-  PlantMismatch point;  /**< the plant where it is attained */
-  long evaluations = 0; /**< spectral radii computed */
-  int grid_points = 0;  /**< of them on the grid */
+  PlantMismatch point;     /**< the plant where it is attained */
+  long evaluations = 0;    /**< spectral radii computed */
+  int grid_points = 0;     /**< of them on the grid */
+  int delays_searched = 1; /**< delay values of the grid */
+  bool all_delays = true;  /**< every delay value of the box among them (else the worst may lie between) */
 };
+
+/// The delay values a search tries: every one of the box's when it holds at most kAllDelaysUpTo
+/// (full search) or delay_points (quick), else delay_points of them evenly spread, ends included.
+std::vector<int> searched_delays(const UncertaintyBox& box, const RobustOptions& o, bool quick);
 
 /// The worst spectral radius of `m` (its plant is the nominal point) over `box`: the full
 /// search (grid + refinement), or with `quick` the quick grid alone.

@@ -21,7 +21,9 @@ Action add_robust(CLI::App& app) {
   app.add_option("--gains", o->gains, "gains YAML with an uncertainty: block (as for check)")->required();
   app.add_option("--grid", o->robust.grid, "grid points per error range, ends included [2, 50]")
       ->capture_default_str();
-  app.add_option("--delay-points", o->robust.delay_points, "delay values tried at most [2, 101]")
+  app.add_option("--delay-points", o->robust.delay_points,
+                 "delay values tried by the quick search (margin scale) [2, 101]; the worst case tries every "
+                 "delay value of the box")
       ->capture_default_str();
   app.add_option("--refine-starts", o->robust.refine_starts, "best grid points refined by BOBYQA [0, 20]")
       ->capture_default_str();

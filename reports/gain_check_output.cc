@@ -106,6 +106,8 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
   j["uncertainty"] = box_json(r.box);
   j["search"] = {{"grid_per_range", r.options.grid},
                  {"delay_points", r.options.delay_points},
+                 {"delay_values_searched", r.worst.delays_searched},
+                 {"all_delay_values_searched", r.worst.all_delays},
                  {"grid_points", r.worst.grid_points},
                  {"refine_starts", r.options.refine_starts},
                  {"refine_evaluations", r.options.refine_evaluations},
@@ -126,8 +128,10 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
       << errors_text(r.worst.point)
       << (r.worst.spectral_radius < 1.0 ? "  (stable throughout)" : "  (UNSTABLE)") << "\n";
   out << "    searched: " << r.worst.grid_points << " grid points (" << r.options.grid << " per range, "
-      << r.options.delay_points << " delay values at most), then BOBYQA from the best "
-      << r.options.refine_starts << "\n";
+      << (r.worst.all_delays
+              ? "every delay value"
+              : std::to_string(r.worst.delays_searched) + " delay values: the worst may lie between them")
+      << "), then BOBYQA from the best " << r.options.refine_starts << "\n";
   if (!r.margin_scale_defined) {
     out << "  margin scale: not defined (the nominal errors do not lie in the box, or the box is a point)\n";
   } else if (r.margin_scale_capped) {

@@ -79,6 +79,10 @@ nlohmann::json region_json(const RegionSpec& spec, const RegionMap& map) {
   j["oilc_version"] = OILC_VERSION;
   j["model"] = model_json(spec.base);
   j["uncertainty"] = spec.box ? box_json(*spec.box) : nlohmann::json(nullptr);
+  if (spec.box) {
+    j["delay_values_searched"] = map.delays_searched;
+    j["all_delay_values_searched"] = map.all_delays;
+  }
   j["kf"] = map.kf.text;
   j["kl"] = map.kl.text;
   j["cells"] = map.cells;
@@ -99,6 +103,11 @@ void print_region(std::ostream& out, const RegionSpec& spec, const RegionMap& ma
   out << "oilc region: n = " << spec.base.n << ", T_iter = " << spec.base.t_iter << " s, k_f " << map.kf.text
       << " x k_l " << map.kl.text << " (" << map.cells << " cells"
       << (spec.box ? "; each the worst case over the uncertainty box" : "") << ")\n";
+  if (spec.box && !map.all_delays) {
+    out << "  delay: " << map.delays_searched << " of the box's "
+        << spec.box->delay_samples.second - spec.box->delay_samples.first + 1
+        << " values searched per cell: the worst may lie between them\n";
+  }
   out << "  rule |k_f - k_l| < 1 says stable, system is not: " << map.false_stable << " cells ("
       << map.false_stable * map.cell_area << " in k_f k_l area)\n";
   out << "  rule says unstable, system is stable:          " << map.false_unstable << " cells ("

@@ -51,6 +51,11 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   const auto limit = limit_threads(spec.threads);
   map.rho.assign(static_cast<size_t>(map.cells), 0.0);
   map.marginal_cell.assign(static_cast<size_t>(map.cells), 0);
+  if (spec.box) {
+    map.delays_searched = static_cast<int>(searched_delays(*spec.box, spec.robust, true).size());
+    map.all_delays =
+        map.delays_searched == spec.box->delay_samples.second - spec.box->delay_samples.first + 1;
+  }
   Progress progress(std::cerr, "oilc region", nf, spec.progress);
   const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));
   for (long r0 = 0; r0 < nf; r0 += rows_per_block) {
@@ -150,6 +155,10 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   j["command"] = "region";
   j["model"] = model_json(spec.base);
   j["uncertainty"] = spec.box ? box_json(*spec.box) : nlohmann::json(nullptr);
+  if (spec.box) {
+    j["delay_values_searched"] = map.delays_searched;
+    j["all_delay_values_searched"] = map.all_delays;
+  }
   j["kf"] = {{"text", map.kf.text}, {"count", map.kf.values.size()}};
   j["kl"] = {{"text", map.kl.text}, {"count", map.kl.values.size()}};
   j["cells"] = map.cells;

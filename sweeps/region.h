@@ -49,6 +49,10 @@ struct RegionMap {
   double max_true_only = 0.0;
   double area_rule_only = 0.0; /**< integrated over k_f (trapezoid) */
   double area_true_only = 0.0;
+  /// With a box: the delay values each cell's quick search tries (searched_delays), and whether
+  /// they are all of the box's (else the worst may lie between them).
+  int delays_searched = 0;
+  bool all_delays = true;
 };
 
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows = true);

@@ -161,6 +161,54 @@ TEST(Robustness, ADelayRangeOnAContinuousModelIsRefusedByName) {
   }
 }
 
+// rho over the delay is not monotone (k_f 1, k_l 0.6, measured, sampled at 1 ms: it peaks near 9, 19
+// and 29 samples): the full search tries every delay value of a box of at most 101 and finds the
+// largest rho of them all, one at a time; the quick search tries --delay-points of them and says so.
+TEST(Robustness, TheFullSearchTriesEveryDelayValueOfTheBox) {
+  IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.6);
+  m.plant.sample_time = 0.001;
+  UncertaintyBox box;
+  box.delay_samples = {0, 30};
+  double worst = 0.0;
+  int at = -1;
+  for (int d = 0; d <= 30; ++d) {
+    PlantMismatch p = m.plant;
+    p.delay_samples = d;
+    const double r = rho_at(m, p);
+    if (r > worst) {
+      worst = r;
+      at = d;
+    }
+  }
+  const WorstCase full = worst_case(m, box, RobustOptions{});
+  EXPECT_TRUE(full.all_delays);
+  EXPECT_EQ(full.delays_searched, 31);
+  EXPECT_EQ(full.point.delay_samples, at);
+  EXPECT_DOUBLE_EQ(full.spectral_radius, worst);
+  EXPECT_EQ(at % 10, 9);  // between the four values an evenly spread search tries (0, 10, 20, 30)
+  const WorstCase quick = worst_case(m, box, RobustOptions{}, true);
+  EXPECT_FALSE(quick.all_delays);
+  EXPECT_EQ(quick.delays_searched, 4);
+  EXPECT_LT(quick.spectral_radius, worst);
+  EXPECT_EQ(quick.point.delay_samples % 10, 0);
+  // region --robust maps the quick search per cell, and says that it did not try every delay.
+  RegionSpec s;
+  s.base = m;
+  s.kf = "1";
+  s.kl = "0.6";
+  s.progress = false;
+  s.box = box;
+  const RegionMap map = compute_region(s, false);
+  EXPECT_DOUBLE_EQ(map.rho.front(), quick.spectral_radius);
+  EXPECT_EQ(map.delays_searched, 4);
+  EXPECT_FALSE(map.all_delays);
+  // A box of no more values than --delay-points: every one, quick or not.
+  box.delay_samples = {3, 5};
+  const WorstCase small = worst_case(m, box, RobustOptions{}, true);
+  EXPECT_TRUE(small.all_delays);
+  EXPECT_EQ(small.delays_searched, 3);
+}
+
 TEST(Robustness, ThePlanarSpectrumOfAMismatchedPlaneIsTheUnionOfItsAxes) {
   // The decoupled route (two one-axis problems) against the planar matrix itself.
   IterationModel m = constant_gain_model(24, 1.2, 1.0, 0.5);
