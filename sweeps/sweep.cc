@@ -55,9 +55,9 @@ IterationModel configuration(const SweepSpec& spec, const std::vector<double>& v
     std::ostringstream got;
     got.precision(12);
     got << n;
-    throw InputError("--waypoints", "must be whole numbers in [1, " +
-                                        std::to_string(limits::kMaxAnalysisWaypoints) + "], got " +
-                                        got.str());
+    throw InputError(
+        "--waypoints",
+        "must be an integer in [1, " + std::to_string(limits::kMaxAnalysisWaypoints) + "], got " + got.str());
   }
   m.n = static_cast<int>(n);
   // The swept duration is named as typed: --t is the waypoint duration T, not T_iter = n T.

@@ -92,6 +92,27 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
   return e;
 }
 
+WorkEstimate radius_cost(const IterationModel& m, SpectrumMethod method, bool plant_known) {
+  const SpectrumRoute path = spectrum_route(m, method);
+  if (path != SpectrumRoute::kFourTerm && path != SpectrumRoute::kMismatch)
+    return spectrum_cost(m, method, false);
+  const double axes = m.needs_plane() ? 2.0 : 1.0;
+  WorkEstimate e;
+  std::ostringstream route;
+  if (path == SpectrumRoute::kFourTerm) {
+    e.flops = axes * kRadiusOnlyFourTermFlops;
+    route << "radius only, four-term polynomial";
+  } else {
+    const double states = static_cast<double>(iteration_matrix_dimension(m)) / axes - m.n;
+    e.flops = axes * kRadiusOnlyMismatchFlops +
+              (plant_known ? 0.0 : kPlantPolynomialFlops * std::pow(states + 1.0, 3.0));
+    route << "radius only, mismatch polynomial of " << states << " plant states";
+  }
+  e.memory_bytes = 4096.0 * axes;
+  e.route = route.str();
+  return e;
+}
+
 WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds) {
   WorkEstimate e = each;
   e.flops *= count;
@@ -183,16 +204,52 @@ WorkEstimate sweep_cost(const SweepSpec& s) {
   m.n = static_cast<int>(*std::max_element(n.begin(), n.end()));
   const ShardRange range = shard_range(grid.size(), s.shard_index, s.shard_count);
   const double configurations = static_cast<double>(range.end - range.begin);
-  WorkEstimate e = repeated(spectrum_cost(m, s.method, s.norms, s.max_power), configurations);
+  // Rows without eigenvalues or norms need the spectral radius alone.
+  const WorkEstimate each =
+      s.eigenvalues || s.norms ? spectrum_cost(m, s.method, s.norms, s.max_power) : radius_cost(m, s.method);
+  WorkEstimate e = repeated(each, configurations);
   e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
   return e;
 }
 
+namespace {
+
+// The plants of a search over a box: per range of positive width quick_grid (quick) or grid points,
+// times the delay values searched_delays tries.
+double box_grid_points(const UncertaintyBox& b, const RobustOptions& r, bool quick) {
+  double count = static_cast<double>(searched_delays(b, r, quick).size());
+  for (const auto& range : {b.mass_error, b.height_error, b.actuation_lag})
+    count *= range.second > range.first ? (quick ? r.quick_grid : r.grid) : 1;
+  return count;
+}
+
+// The plant of the box's upper corner in `m` (its route and size stand for the box's).
+IterationModel box_corner(IterationModel m, const UncertaintyBox& b) {
+  m.plant.mass_error = b.mass_error.second;
+  m.plant.height_error = b.height_error.second;
+  m.plant.actuation_lag = b.actuation_lag.second;
+  if (m.plant.sample_time == 0.0 && m.plant.actuation_lag < kShortestContinuousLag)
+    m.plant.actuation_lag = 0.0;
+  if (m.plant.sample_time > 0.0) m.plant.delay_samples = b.delay_samples.second;
+  return m;
+}
+
+}  // namespace
+
 WorkEstimate region_cost(const RegionSpec& s, bool output) {
   const double cells = static_cast<double>(parse_values("--kf", s.kf).values.size()) *
                        static_cast<double>(parse_values("--kl", s.kl).values.size());
-  const double plants = s.box ? std::pow(static_cast<double>(s.robust.quick_grid), 4.0) : 1.0;
-  WorkEstimate e = repeated(spectrum_cost(s.base), cells * plants);
+  WorkEstimate e;
+  if (s.box) {
+    // Each plant's polynomials once (the cells meet the same plants), a radius per cell and plant.
+    const IterationModel corner = box_corner(s.base, *s.box);
+    const double plants = box_grid_points(*s.box, s.robust, true);
+    e = repeated(radius_cost(corner, SpectrumMethod::kAuto, true), cells * plants);
+    const WorkEstimate first = radius_cost(corner);
+    e.flops += plants * (first.flops - radius_cost(corner, SpectrumMethod::kAuto, true).flops);
+  } else {
+    e = repeated(radius_cost(s.base), cells);
+  }
   e.memory_bytes += 8.0 * cells;
   e.output_bytes = output ? 80.0 * cells : 0.0;
   return e;
@@ -264,27 +321,20 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
     m.t_iter = t;
     m.n = static_cast<int>(std::clamp<double>(std::round(t / s.dt_ilc), 1.0, 1e8));
     if (s.tune_kf_ds) m.kf_ds = 0.5 * (s.kf_ds_lo + s.kf_ds_hi);  // varying k_f: the dense route
-    const WorkEstimate e = spectrum_cost(m);
+    const WorkEstimate e = radius_cost(s.box ? box_corner(m, *s.box) : m);
     per_objective += e.flops;
     memory = std::max(memory, e.memory_bytes);
   }
   // With a box: each objective is the quick grid (quick_grid values per range of the box and
-  // up to delay_points delays), the result the full search (grid values per range, the delays
+  // the delays of searched_delays), the result the full search (grid values per range, the delays
   // and the refinements); a range of zero width is one value.
   const RobustOptions& r = s.robust;
-  auto box_points = [&s](int per_range, int delay_points) {
-    const UncertaintyBox& b = *s.box;
-    double count = std::min<double>(delay_points, b.delay_samples.second - b.delay_samples.first + 1.0);
-    for (const auto& range : {b.mass_error, b.height_error, b.actuation_lag})
-      count *= range.second > range.first ? per_range : 1;
-    return count;
-  };
   const bool continuous = s.box && (s.box->mass_error.second > s.box->mass_error.first ||
                                     s.box->height_error.second > s.box->height_error.first ||
                                     s.box->actuation_lag.second > s.box->actuation_lag.first);
-  const double quick = s.box ? box_points(r.quick_grid, r.delay_points) : 1.0;
+  const double quick = s.box ? box_grid_points(*s.box, r, true) : 1.0;
   const double full =
-      s.box ? box_points(r.grid, r.delay_points) +
+      s.box ? box_grid_points(*s.box, r, false) +
                   (continuous ? static_cast<double>(r.refine_starts) * r.refine_evaluations : 0.0)
             : 1.0;
   WorkEstimate total;

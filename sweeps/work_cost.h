@@ -28,6 +28,23 @@ inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conserv
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
 
+/// A spectral radius alone by the radius-only route of the four-term polynomial (a few roots and
+/// their count), about constant in n: `oilc bench --quick` measured 2.2 us at n = 240 and 2.7 us
+/// at n = 10^6 on the shared 2-core machine this was written on (load 3.6); the 1001 x 1001 map
+/// `oilc region --kf 0:1.5:0.0015 --kl -1:2.5:0.0035` with its exact rows took 8.3 s of CPU,
+/// 8.3 us per cell (1e4 at the assumed rate is 10 us).
+inline constexpr double kRadiusOnlyFourTermFlops = 1e4;
+/// The same of the mismatch polynomial, its plant polynomials apart: 53 us at n = 240, sampled at
+/// 1 ms (`oilc bench --quick`, "root finding alone"); the default grid of `oilc region --robust
+/// examples/toro_gains_uncertain.yaml` (53001 cells of 27 plants) took 103 s of CPU at load 3.8,
+/// 72 us per radius with its fallbacks to all roots (k_l = 0, where H = -Q / P is constant, and
+/// k_f = k_l: about 5 % of the radii of a coarse grid, fewer of a fine one, 2 ms each).
+inline constexpr double kRadiusOnlyMismatchFlops = 8e4;
+/// The plant polynomials of a mismatch polynomial, per (plant states + 1)^3 (the eigenvalues of
+/// four blocks in extended precision): the bench's end-to-end time less its root finding, 77 us
+/// at 5-8 states.
+inline constexpr double kPlantPolynomialFlops = 250.0;
+
 /// Work refused for its estimated cost: not a malformed value but a resource limit, of the same
 /// family as a matrix too large for the dense route (exit status 2, `--force` overrides it).
 class WorkLimitError : public ResourceLimitError {
@@ -50,6 +67,12 @@ struct WorkEstimate {
 /// the transient peak when `norms`).
 WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto,
                            bool norms = false, int max_power = 400);
+
+/// The cost of one spectral radius of `m` alone (spectral_radius_of): the radius-only route where
+/// a polynomial applies (with the plant's polynomials unless `plant_known`: a map over gains meets
+/// the same plants again), else the spectrum's.
+WorkEstimate radius_cost(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto,
+                         bool plant_known = false);
 
 /// `count` times `each` (memory: one at a time unless `memory_adds`).
 WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds = false);
@@ -87,8 +110,8 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
 /// eigenvalues. One core is assumed (the threads divide the time).
 WorkEstimate sweep_cost(const SweepSpec& s);
 
-/// A spectral radius per (k_f, k_l) cell (over the box's quick grid, up to quick_grid^4 plants,
-/// with a box), held as 8 bytes and written as a CSV row of about 80 bytes when `output`.
+/// A spectral radius per (k_f, k_l) cell (radius_cost; with a box over its quick grid, each plant's
+/// polynomials once), held as 8 bytes and written as a CSV row of about 80 bytes when `output`.
 WorkEstimate region_cost(const RegionSpec& s, bool output);
 
 /// Each step: a spectrum at the step's value and the assignment of its eigenvalues to the

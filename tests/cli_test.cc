@@ -21,6 +21,7 @@
 #include "bench/bench.h"
 #include "model/errors.h"
 #include "sweeps/progress.h"
+#include "sweeps/region.h"
 #include "sweeps/work_cost.h"
 #include "tests/test_support.h"
 
@@ -789,6 +790,47 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   EXPECT_THROW(oilc::require_feasible(big, "--x", false, log, "t", limits), oilc::WorkLimitError);
   EXPECT_NO_THROW(oilc::require_feasible(big, "--x", true, log, "t", limits));
   EXPECT_NE(log.str().find("run because of --force"), std::string::npos);
+}
+
+// The spectral radius alone costs what the radius-only routes cost, about constant in n, and a
+// robust map pays each plant's polynomials once: the default robust region (about 100 s of CPU on
+// the shared 2-core machine, docs/configuration.md) and a 1001 x 1001 nominal map (about 8 s) are
+// under the default limit of 2 min, the map of every eigenvalue is not cheaper than that of rho.
+TEST(WorkEstimate, ARadiusAloneCostsTheRadiusOnlyRoute) {
+  oilc::IterationModel m;  // the thesis's defaults: n = 240, constant gains
+  const double radius240 = oilc::radius_cost(m).flops;
+  EXPECT_LT(radius240, oilc::spectrum_cost(m).flops);
+  m.n = 1000000;
+  EXPECT_EQ(oilc::radius_cost(m).flops, radius240);  // a few roots and their count at any n
+  EXPECT_EQ(oilc::radius_cost(m, oilc::SpectrumMethod::kDense).flops,
+            oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops);
+  m.n = 240;
+  m.plant.actuation_lag = 0.02;  // the mismatch polynomial: its plant's polynomials apart
+  EXPECT_GT(oilc::radius_cost(m).flops, oilc::radius_cost(m, oilc::SpectrumMethod::kAuto, true).flops);
+
+  oilc::RegionSpec nominal;
+  nominal.kf = "0:1.5:0.0015";
+  nominal.kl = "-1:2.5:0.0035";
+  EXPECT_LT(oilc::region_cost(nominal, false).seconds(), 30.0);
+  oilc::RegionSpec robust;  // the default grid, the box of examples/toro_gains_uncertain.yaml
+  oilc::UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  box.actuation_lag = {0.0, 0.02};
+  robust.box = box;
+  const double seconds = oilc::region_cost(robust, false).seconds();
+  EXPECT_LT(seconds, 120.0);
+  // 53001 cells of 3 x 3 x 3 plants; a delay box [0, 3] holds 4 values (a longer delay than 24
+  // plant states takes the dense route, counted as such).
+  robust.base.plant.sample_time = 0.001;
+  const double sampled = oilc::region_cost(robust, false).seconds();
+  box.delay_samples = {0, 3};
+  robust.box = box;
+  EXPECT_NEAR(oilc::region_cost(robust, false).seconds() / sampled, 4.0, 0.05);
+  robust.kl = "-1:2.5:0.02";  // 176 k_l values of 351: half the cells
+  box.delay_samples = {0, 0};
+  robust.box = box;
+  EXPECT_NEAR(oilc::region_cost(robust, false).seconds() / sampled, 176.0 / 351.0, 0.01);
 }
 
 // Progress lines: none before the quiet time, then the fraction done and a closing line;
