@@ -45,7 +45,8 @@ AxisRate axis_rate(const std::vector<Eigen::VectorXd>& differences) {
   if (k < kFirstDifference + 2) return a;
   // The last half of the d_i, at least kTailPoints of them.
   const int tail = std::min(k - kFirstDifference, std::max(kTailPoints, (k - kFirstDifference) / 2));
-  const int tail_start = k - tail;
+  // Not the first ratio's differences: the transient from iteration 0 is no floor.
+  const int tail_start = std::max(k - tail, std::min(k - 2, kFirstDifference + 2));
   std::vector<double> parallel;  // |cos| of consecutive differences in the tail
   for (int i = tail_start; i + 1 < k; ++i) {
     const Eigen::VectorXd& u = differences[static_cast<size_t>(i)];
@@ -68,13 +69,16 @@ AxisRate axis_rate(const std::vector<Eigen::VectorXd>& differences) {
   a.last = last;
   a.rate =
       std::pow(norms[static_cast<size_t>(last)] / norms[static_cast<size_t>(first)], 1.0 / (last - first));
-  a.settled = ratio_spread(norms, first, last) <= kSettled;
+  a.settled = last - first >= 2 && ratio_spread(norms, first, last) <= kSettled;  // one ratio: unknown
   return a;
 }
 
 MeasuredRate measure_learning_rate(const SimulationResult& run) {
   const int n = run.waypoints_per_iteration;
-  const int iterations = n > 0 ? static_cast<int>(run.waypoints.size()) / n : 0;
+  // The walking iterations completed (the closing step and the standing after it are no iteration).
+  const int iterations =
+      n > 0 ? std::min(static_cast<int>(run.waypoints.size()) / n, static_cast<int>(run.iterations.size()))
+            : 0;
   if (iterations < 4) {
     throw InputError("--iterations",
                      "the learning rate needs at least 4 iterations of learned offsets, got " +

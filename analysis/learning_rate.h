@@ -22,8 +22,8 @@
 // a decay and there is no floor; otherwise the floor is the largest d_i of the tail. The measured
 // rate is the geometric mean of the last kRateRatios ratios before the d_i first fall to
 // kAboveFloor times the floor (fewer ratios, down to one, if fewer are there; none: not resolved,
-// and only the upper bound d_1 / d_0 is known). `settled` says whether those ratios agree within
-// 10 %: if not, the run is too short for the long-run rate, and the rate is a lower bound for a
+// and only the upper bound d_1 / d_0 is known). `settled` says whether those ratios (at least two)
+// agree within 10 %: if not, the run is too short for the long-run rate, and the rate is a lower bound for a
 // slowing decay.
 // A rate r needs about ln(20) / ln(1 / r) + 3 iterations before the floor of a walk whose
 // non-repetitive part is 1 % of the first difference (r = 0.3: 6; r = 0.6: 9; r = 0.9: 32).

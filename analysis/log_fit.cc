@@ -457,7 +457,7 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& o) {
 }
 
 UncertaintyBox uncertainty_from_fit(const PlantFit& f, double sigmas) {
-  require_in_range("--sigmas", sigmas, 0.0, 10.0);
+  require_in_range("--sigmas", sigmas, 0.0, kMaxUncertaintySigmas);
   auto clip = [](const std::string& key, double lo, double hi) {
     const ParameterSpec& s = simulation_parameter(key);
     lo = std::min(std::max(lo, s.min), s.max);

@@ -123,6 +123,8 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
 /// becomes a mass_error range (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are
 /// one force scale to the learning. The delay is the fitted integer, [K, K].
 UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = 3.0);
+/// The widest box uncertainty_from_fit makes [standard deviations].
+inline constexpr double kMaxUncertaintySigmas = 10.0;
 
 /// The force scale the learner's VRP measurement sees (docs/validation.md): with the plant fit's
 /// lag and delay, the realised force per unit model mass l_k (as in fit_plant_model), the scale s

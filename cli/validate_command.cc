@@ -41,7 +41,7 @@ Action add_validate(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--sigmas", o->spec.sigmas, "width of the fit's uncertainty box [standard deviations]")
       ->capture_default_str();
-  app.add_option("--max-delay", o->spec.max_delay, "delays the fit tries, 0..K [control samples]")
+  app.add_option("--max-delay", o->spec.max_delay, "delays the fit tries, 0..K (K >= 1) [control samples]")
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
@@ -54,6 +54,7 @@ Action add_validate(CLI::App& app) {
     ParameterSet sim(plant == PlantKind::kHumanoid ? humanoid::humanoid_parameters()
                                                    : simulation_parameters());
     apply_gains_to_simulation(gains.keys, sim, plant == PlantKind::kPointMass);
+    refuse_gains_keys(o->sets);
     set_assignments(sim, o->sets, "--set");
     const SimulationConfig config = to_simulation_config(sim);
     const Plant runner = plant == PlantKind::kHumanoid
@@ -63,7 +64,7 @@ Action add_validate(CLI::App& app) {
     sized.walk.iterations = o->spec.iterations;
     SimulationOptions costed;
     costed.record_trajectory = true;
-    require_feasible(simulation_cost(sized, costed, plant), "--iterations", o->force, std::cerr,
+    require_feasible(simulation_cost(sized, costed, plant), "--iterations", o->force, estimate_log(o->quiet),
                      "oilc validate");
     std::unique_ptr<Progress> progress;
     if (!o->quiet) {

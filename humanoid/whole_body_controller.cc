@@ -254,9 +254,11 @@ Eigen::VectorXd standing_configuration(Robot& model, const Eigen::Vector3d& com,
     sk.setVelocities(Eigen::VectorXd::Zero(n));
   }
   if (!(err < 1e-4)) {
-    throw NumericalError(
-        "humanoid: no standing configuration puts the soles on their footholds and the CoM at " +
-        std::to_string(com.z()) + " m height (residual " + std::to_string(err) + " m)");
+    // Out of the robot's reach: the CoM height b^2 g (model.b) or feet that cannot carry it.
+    throw InputError("model.b", "the robot cannot stand with its CoM at " + std::to_string(com.z()) +
+                                    " m above the soles (b^2 g; the task residual is " + std::to_string(err) +
+                                    " in m and rad): give a b the robot's legs reach, or check "
+                                    "humanoid.urdf, humanoid.left_foot and humanoid.right_foot");
   }
   return sk.getPositions();
 }

@@ -7,6 +7,7 @@
 #include "analysis/gain_check.h"
 #include "io/atomic_file.h"
 #include "model/defaults.h"
+#include "model/errors.h"
 #include "reports/simulation_output.h"
 
 namespace oilc {
@@ -118,6 +119,15 @@ HumanoidExperiments run_humanoid_experiments(const Plant& plant, std::ostream* l
 std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
   std::vector<Claim> out;
   const std::string robot = "Atlas in DART, Table A.1's mass errors, force-sensor VRP, ";
+  for (const auto& [label, r] : e.fig4_4) {
+    // Figure 4.4's claims compare whole walks: a fall leaves nothing to compare.
+    if (r.fall || static_cast<int>(r.iterations.size()) < kTailIterations + 1) {
+      throw NumericalError(
+          "the humanoid's Figure 4.4 walk (" + label + ") ended after " +
+          std::to_string(r.iterations.size()) + " iterations" +
+          (r.fall ? " (fell at " + fmt("%.3f", r.fall->time) + " s: " + r.fall->cause + ")" : ""));
+    }
+  }
   {
     const SimulationResult& off = e.fig4_4[0].second;
     const SimulationResult& constant = e.fig4_4[1].second;

@@ -79,11 +79,35 @@ void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulati
   if (dt > 0.0) simulation.set("sim.dt", gains.text("control.sample_time"));
 }
 
+void refuse_gains_keys(const std::vector<std::string>& assignments) {
+  for (const std::string& a : assignments) {
+    const std::string key = a.substr(0, a.find('='));
+    for (const KeyPair& k : kSameQuantity) {
+      if (key == k.simulation) {
+        throw InputError("--set", "'" + key + "' comes from the gains file (" + k.gains +
+                                      "): give it as --gains-set " + k.gains +
+                                      "=VALUE, so that the walk and "
+                                      "the predictions see the same value");
+      }
+    }
+    for (const char* fixed : {"ilc.learner", "ilc.enabled", "walk.iterations", "sim.dt"}) {
+      if (key == fixed) {
+        throw InputError("--set",
+                         "'" + key + "' is set by validate (VRP-OILC learning from the start, " +
+                             "--iterations, the gains file's control.sample_time): it may not be given");
+      }
+    }
+  }
+}
+
 void validate(const ValidationSpec& s) {
-  require_int_in_range("--iterations", s.iterations, 5, limits::kMaxWalkIterations);
+  require_int_in_range("--iterations", s.iterations, kMinValidationIterations, limits::kMaxWalkIterations);
   require_int_in_range("--log-iterations", s.log_iterations, 1, s.iterations);
-  require_in_range("--sigmas", s.sigmas, 0.0, 100.0);
-  require_int_in_range("--max-delay", s.max_delay, 0, simulation_parameter("model.delay_samples").max);
+  require_in_range("--sigmas", s.sigmas, 0.0, kMaxUncertaintySigmas);
+  // As the fit refuses them (analysis/log_fit.cc), but before the walk.
+  const ParameterSpec& delay = simulation_parameter("model.delay_samples");
+  require_int_in_range("--max-delay", s.max_delay, std::max(1L, static_cast<long>(delay.min)),
+                       static_cast<long>(delay.max));
   validate(s.robust);
 }
 
@@ -109,7 +133,7 @@ ValidationResult run_validation(const ParameterSet& gains, const SimulationConfi
   SimulationResult run = plant(walk, opt);
   const StepPlan plan(walk.walk);
   out.log_end = plan.oilc_start() + spec.log_iterations * plan.iteration_duration();
-  const int completed = static_cast<int>(run.waypoints.size()) / std::max(1, run.waypoints_per_iteration);
+  const int completed = static_cast<int>(run.iterations.size());  // the walking iterations done
   if (!run.fall || completed >= 4) out.measured = measure_learning_rate(run);
   if (!run.fall || (run.fall->time > out.log_end)) {
     PlantFitOptions po;
@@ -117,7 +141,16 @@ ValidationResult run_validation(const ParameterSet& gains, const SimulationConfi
     po.to = out.log_end;
     po.max_delay = spec.max_delay;
     const DcmLog log = log_of(run, out.log_end);
-    out.fit = fit_plant_model(log, po);
+    try {
+      out.fit = fit_plant_model(log, po);
+    } catch (const InputError& e) {
+      // The fit names its own options (--log, --from/--to); here the log is the walk's first
+      // --log-iterations iterations.
+      if (e.parameter() == "--max-delay") throw;
+      throw InputError("--log-iterations", "the fit of the walk's first " +
+                                               std::to_string(spec.log_iterations) +
+                                               " iterations: " + e.reason());
+    }
     out.box = uncertainty_from_fit(out.fit, spec.sigmas);
     IterationModel sampled = file_model;
     sampled.plant = PlantMismatch{};

@@ -23,6 +23,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/learning_rate.h"
 #include "analysis/log_fit.h"
@@ -38,6 +39,13 @@ namespace oilc {
 /// file's plant errors too when `with_plant_errors` (the point mass: the file's errors are the
 /// truth), else they must be 0 (InputError naming the key: the plant has its own).
 void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulation, bool with_plant_errors);
+/// Refuses (InputError naming `--set`) a --set KEY=VALUE of a key the gains file sets (use
+/// --gains-set) or validate itself sets (ilc.learner, ilc.enabled, walk.iterations, sim.dt): the
+/// walk and the predictions must see the same gains.
+void refuse_gains_keys(const std::vector<std::string>& assignments);
+/// The fewest iterations validate walks: the floor test needs five differences after the
+/// transient ones (analysis/learning_rate.h).
+inline constexpr int kMinValidationIterations = 10;
 
 struct ValidationSpec {
   int iterations = 12;    /**< the long walk (walk.iterations) */

@@ -199,7 +199,7 @@ class Contract : public ::testing::Test {
         {"robust", {{"--quiet", ""}, {"--gains", "boxed.yaml"}, {"--grid", "2"}}},
         {"tune", {{"--gains", "gains.yaml"}, {"--max-evaluations", "10"}}},
         {"fit", {{"--log", "walk.csv"}, {"--uncertainty-out", "u.yaml"}}},
-        {"validate", {{"--quiet", ""}, {"--gains", "gains.yaml"}, {"--iterations", "5"}}},
+        {"validate", {{"--quiet", ""}, {"--gains", "gains.yaml"}, {"--iterations", "10"}}},
         {"claims", {}},
         {"report", {{"--output", "folder"}}},
         {"bench", {{"--quick", ""}, {"--no-numpy", ""}}},

@@ -119,5 +119,23 @@ TEST(LearningRate, OnThePointMassItIsTheSpectralRadiusOfTheLiftedModel) {
   }
 }
 
+// The closing step and the standing after the last iteration record waypoints too; they are not
+// learning iterations, and their zero differences must not read as a floor.
+TEST(LearningRate, StandingAfterTheWalkIsNoIteration) {
+  SimulationConfig c;
+  c.walk.iterations = 8;
+  c.walk.stand_hold = 20.0;  // [s]: eight more iterations' worth of waypoints
+  c.gains = {1.0, 1.0, 0.5, 0.5};
+  c.disturbances.force = {0.0, 30.0};
+  SimulationOptions o;
+  o.record_waypoints = true;
+  const MeasuredRate m = measure_learning_rate(simulate(c, o));
+  EXPECT_EQ(m.iterations, 8);
+  EXPECT_EQ(m.lateral.norms.size(), 7u);
+  ASSERT_TRUE(m.lateral.rate);
+  const double rho = spectral_radius_of(constant_gain_model(240, 2.4, 1.0, 0.5));
+  EXPECT_NEAR(*m.lateral.rate, rho, 0.02 * rho);
+}
+
 }  // namespace
 }  // namespace oilc
