@@ -56,7 +56,11 @@ if(NOT OILC_SANITIZE)
   add_test(NAME docs_keys_table
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
                    ${CMAKE_SOURCE_DIR}/docs/configuration.md "| key | default | allowed | meaning |" keys --markdown)
-  set_tests_properties(docs_claims_table docs_keys_table PROPERTIES LABELS unit TIMEOUT 600)
+  add_test(NAME docs_humanoid_keys_table
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
+                   ${CMAKE_SOURCE_DIR}/docs/humanoid.md "| key | default | allowed | meaning |" keys --plant humanoid
+                   --markdown)
+  set_tests_properties(docs_claims_table docs_keys_table docs_humanoid_keys_table PROPERTIES LABELS unit TIMEOUT 600)
 endif()
 oilc_test(tuning_fit_test tuning_fit_test.cc LIBS oilc_analysis)
 oilc_test(mismatch_model_test mismatch_model_test.cc LIBS oilc_analysis)
