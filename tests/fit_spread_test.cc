@@ -74,16 +74,23 @@ TEST(PlantFitSpread, ReportedStandardDeviationsMatchTheSpreadOverSeededLogs) {
   const Truth truth;
   PlantFitOptions o;
   o.b = truth.b;
-  o.max_delay = 0;
+  o.max_delay = 2;  // the fit tries 0, 1, 2 and must find 0 (a best at the bound is refused)
   constexpr int kSeeds = 60;
   std::vector<PlantFit> fits;
-  for (int seed = 0; seed < kSeeds; ++seed) fits.push_back(fit_plant_model(noisy_log(truth, 100 + seed), o));
+  // The reported std is that of the continuous parameters at the chosen delay: the spread is taken
+  // over the fits that found the true delay, which most must.
+  for (int seed = 0; seed < kSeeds; ++seed) {
+    const PlantFit f = fit_plant_model(noisy_log(truth, 100 + seed), o);
+    if (f.delay_samples == 0) fits.push_back(f);
+  }
+  ASSERT_GE(fits.size(), 0.8 * kSeeds);
+  const double count = static_cast<double>(fits.size());
   auto spread = [&](auto value, auto reported) {
     Spread s;
-    for (const PlantFit& f : fits) s.mean += value(f) / kSeeds;
+    for (const PlantFit& f : fits) s.mean += value(f) / count;
     for (const PlantFit& f : fits) {
-      s.std += std::pow(value(f) - s.mean, 2) / (kSeeds - 1);
-      s.reported += reported(f) / kSeeds;
+      s.std += std::pow(value(f) - s.mean, 2) / (count - 1);
+      s.reported += reported(f) / count;
     }
     s.std = std::sqrt(s.std);
     return s;
