@@ -285,34 +285,23 @@ std::optional<RadiusEstimate> cheap_spectral_radius(const IterationModel& m) {
   }
 }
 
-std::vector<int> searched_delays(const UncertaintyBox& box, int points) {
-  // As analysis/robustness.cc spreads them: all when they are few, else `points` rounded values.
-  std::vector<int> v;
-  const int lo = box.delay_samples.first, hi = box.delay_samples.second;
-  if (hi - lo + 1 <= points) {
-    for (int k = lo; k <= hi; ++k) v.push_back(k);
-    return v;
-  }
-  for (int i = 0; i < points; ++i) {
-    v.push_back(static_cast<int>(std::lround(lo + static_cast<double>(hi - lo) * i / (points - 1))));
-  }
-  v.erase(std::unique(v.begin(), v.end()), v.end());
-  return v;
-}
-
 }  // namespace
 
 WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o) {
   double ranges = 0.0;
   for (const auto& r : {box.mass_error, box.height_error, box.actuation_lag}) ranges += r.second > r.first;
-  const std::vector<int> delays = searched_delays(box, o.delay_points);
-  // One spectral radius at each delay (the other errors do not change the route or the size).
+  // The delays the worst case and the refinement try, and those of the margin scale's quick searches
+  // (analysis/robustness.h).
+  const std::vector<int> delays = searched_delays(box, o, false);
+  const double quick_delays = static_cast<double>(searched_delays(box, o, true).size());
+  // One spectral radius at each delay (the other errors do not change the route or the size), by
+  // the radius-only route where it applies, as the search computes it.
   double per_point = 0.0, memory = 0.0;
   for (int k : delays) {
     IterationModel x = m;
     x.plant.delay_samples = k;
     x.plant.actuation_lag = std::max(box.actuation_lag.second, m.plant.actuation_lag);
-    const WorkEstimate e = spectrum_cost(x);
+    const WorkEstimate e = radius_cost(x);
     per_point += e.flops / static_cast<double>(delays.size());
     memory = std::max(memory, e.memory_bytes);
   }
@@ -321,7 +310,7 @@ WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, con
   const double grid = continuous * static_cast<double>(delays.size());
   const double refine = static_cast<double>(o.refine_starts) * (o.refine_evaluations + 1.0);
   const double bisections = std::ceil(std::log2(std::max(2.0, o.scale_cap / o.scale_tolerance))) + 2.0;
-  const double margin = box.is_point() ? 0.0 : bisections * quick * static_cast<double>(delays.size());
+  const double margin = box.is_point() ? 0.0 : bisections * quick * quick_delays;
   WorkEstimate e;
   e.flops = (grid + refine + 10.0 + margin) * per_point;
   e.memory_bytes = memory + 8.0 * grid;
