@@ -135,13 +135,8 @@ TEST(FootSchedule, EachSwingLeavesAndReachesItsFootholdAtRestAndPeaksAtTheStepHe
 // ---------------------------------------------------------------------------------------------
 // The robot, its mass table and the refusals of bad robots.
 
-RobotDescription atlas() {
-  RobotDescription d;
-  d.urdf = default_urdf();
-  d.left_foot = "l_foot";
-  d.right_foot = "r_foot";
-  return d;
-}
+// The robot of the humanoid keys' defaults (Atlas, its feet, box soles).
+RobotDescription atlas() { return to_humanoid_settings(ParameterSet(humanoid_parameters())).robot; }
 
 TEST(MassTable, TableA1MovesMassWithinEachGroupAtConstantTotalMass) {
   // The thesis's table keeps the total mass of TORO: its changes sum to zero within each group.

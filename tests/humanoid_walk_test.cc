@@ -11,13 +11,8 @@
 namespace oilc::humanoid {
 namespace {
 
-RobotDescription atlas() {
-  RobotDescription d;
-  d.urdf = default_urdf();
-  d.left_foot = "l_foot";
-  d.right_foot = "r_foot";
-  return d;
-}
+// The robot of the humanoid keys' defaults (Atlas, its feet, box soles).
+RobotDescription atlas() { return to_humanoid_settings(ParameterSet(humanoid_parameters())).robot; }
 
 SimulationConfig walk(int iterations, bool learning) {
   SimulationConfig c;
