@@ -15,9 +15,17 @@ add_compile_options(-Wall -Wextra)
 if(OILC_WERROR)
   add_compile_options(-Werror)
 endif()
+# The sanitised CI build (docs/testing.md, "Under the sanitizers"): AddressSanitizer and the
+# arithmetic checks of UndefinedBehaviorSanitizer (signed overflow, shifts, bounds, float casts,
+# division by zero, enums, returns). Not its checks of every pointer (alignment, null, vptr,
+# object size, nonnull attributes): inside Eigen's expression templates they made each file
+# take 2.2 times as long to compile and the instrumented build alone most of the CI's hour, while
+# AddressSanitizer already stops at a null or stray access.
 if(OILC_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
-  add_link_options(-fsanitize=address,undefined)
+  set(OILC_SANITIZERS -fsanitize=address,undefined
+                      -fno-sanitize=alignment,null,vptr,object-size,nonnull-attribute,returns-nonnull-attribute)
+  add_compile_options(${OILC_SANITIZERS} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(${OILC_SANITIZERS})
 endif()
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

@@ -23,6 +23,7 @@
 
 #include "analysis/gain_check.h"
 #include "model/parameters.h"
+#include "tests/sanitized_build.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -309,7 +310,7 @@ class ContractOptions : public Contract, public ::testing::WithParamInterface<st
 TEST_P(ContractOptions, BadValuesOfEveryOptionAreRefusedByTheFlag) {
   const std::string command = GetParam();
   const auto options = options_of(dir_->path(), command);
-  long tested = 0;
+  long tested = 0, options_tested = 0;
   for (const OptionInfo& o : options) {
     if (o.type.empty() || kPrograms.count(o.flag) || kFreeText.count(o.flag)) continue;
     std::vector<std::string> values;
@@ -323,6 +324,13 @@ TEST_P(ContractOptions, BadValuesOfEveryOptionAreRefusedByTheFlag) {
     } else {
       values = bad_numbers(o.type);
     }
+    // Under the sanitizers (half a second per process of the instrumented binary) one bad value
+    // per option, taken in turn, so that the options of a command still meet all of them
+    // (tests/sanitized_build.h).
+    if (oilc::testing_support::kSanitizedBuild && !values.empty()) {
+      values = {values[static_cast<size_t>(options_tested) % values.size()]};
+    }
+    ++options_tested;
     for (const auto& v : values) {
       expect_refused(with(command, o.flag, v), o.flag);
       ++tested;
@@ -378,10 +386,24 @@ std::string yaml_line(const std::string& key, const std::string& value, bool nes
   return key.substr(0, dot) + ":\n  " + key.substr(dot + 1) + ": " + value + "\n";
 }
 
+// Every key in Release; under the sanitizers (a few hundred processes of the instrumented
+// binary each, 11 minutes per test) the first key of each type, which runs every bad value
+// through the parser of that type (tests/sanitized_build.h).
+std::vector<ParameterSpec> sample_under_sanitizers(const std::vector<ParameterSpec>& all) {
+  if (!oilc::testing_support::kSanitizedBuild) return all;
+  std::vector<ParameterSpec> sample;
+  for (const ParameterSpec& s : all) {
+    const bool seen =
+        std::any_of(sample.begin(), sample.end(), [&](const ParameterSpec& t) { return t.type == s.type; });
+    if (!seen) sample.push_back(s);
+  }
+  return sample;
+}
+
 TEST_F(Contract, BadValuesOfEveryGainsFileKeyAreRefusedByTheKey) {
   const std::string file = *dir_ / "bad_gains.yaml";
   bool nested = false;
-  for (const ParameterSpec& s : oilc::gain_file_parameters()) {
+  for (const ParameterSpec& s : sample_under_sanitizers(oilc::gain_file_parameters())) {
     for (const std::string& v : bad_values(s)) {
       nested = !nested;
       {
@@ -406,7 +428,7 @@ TEST_F(Contract, BadValuesOfEveryGainsFileKeyAreRefusedByTheKey) {
 TEST_F(Contract, BadValuesOfEveryConfigurationKeyAreRefusedByTheKey) {
   const std::string file = *dir_ / "bad_config.yaml";
   bool nested = false;
-  for (const ParameterSpec& s : oilc::simulation_parameters()) {
+  for (const ParameterSpec& s : sample_under_sanitizers(oilc::simulation_parameters())) {
     for (const std::string& v : bad_values(s)) {
       nested = !nested;
       std::ofstream(file) << yaml_line(s.key, v, nested);

@@ -17,6 +17,7 @@
 #include "analysis/mismatch_polynomial.h"
 #include "model/errors.h"
 #include "sweeps/boundary.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -259,6 +260,7 @@ void expect_certificate_implies_stability(const IterationModel& m, int* certifie
 }
 
 TEST(Frequency, CertificateImpliesSpectralRadiusBelowOne) {
+  OILC_RELEASE_ONLY("the certificate over a grid of gains and plants");
   int certified = 0, uncertified = 0;
   for (int n : {12, 60, 240}) {
     for (double kf : {0.5, 1.0, 1.5}) {

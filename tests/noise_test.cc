@@ -18,6 +18,7 @@
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/sweep.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -586,6 +587,7 @@ namespace {
 // depend on how finely the learner samples (dt_ILC 10 ms -> 5 ms) or the loop runs (dt_s 1 ms ->
 // 0.5 ms), to 1 %.
 TEST(Noise, CopOffsetStatisticsDoNotDependOnTheSampling) {
+  OILC_RELEASE_ONLY("the noise statistics at two dt_ILC and two modes");
   for (ErrorSignal mode : {ErrorSignal::kMeasured, ErrorSignal::kCommanded}) {
     NoiseOptions o;
     o.sigma = 0.0;

@@ -21,6 +21,7 @@
 #include "io/checksum.h"
 #include "model/errors.h"
 #include "test_support.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -156,6 +157,7 @@ TEST(ParetoFront, IsNonDominatedAndDominatesTheRestInOneAndTwoGains) {
 // The numbers are those of the functions `oilc noise`, `oilc check` and `oilc eig` call, on a
 // model built here by hand (not by tuning_model).
 TEST(ParetoFront, ObjectivesAreTheNoiseSpectrumAndTransientFunctionsNumbers) {
+  OILC_RELEASE_ONLY("noise and transients at every front point");
   ParetoSpec s = toro(1.2, 0.01);
   s.tuning.t_iters = {1.2, 1.8};
   s.points = 6;
@@ -242,6 +244,7 @@ TEST(ParetoFront, OverABoxRhoIsTheFullWorstCase) {
 // per update (the noise has the same std at every update) converge as dt_ILC -> 0. Halving
 // dt_ILC changes them by less than 1 %, and leaves the front's gains as they were.
 TEST(ParetoFront, ObjectivesDoNotChangeWhenDtIlcIsRefined) {
+  OILC_RELEASE_ONLY("two fronts, at two dt_ILC");
   ParetoSpec coarse = toro(1.2, 0.01), fine = toro(1.2, 0.005);
   coarse.points = fine.points = 7;
   coarse.tuning.kl_hi = fine.tuning.kl_hi = 1.25;
@@ -312,6 +315,7 @@ std::string gains_with(const ScratchDir& dir, const std::string& name, double kl
 // The front's numbers are what `oilc check`, `oilc noise` and `oilc eig` print for its gains,
 // and the CSV and sidecar hold every point evaluated.
 TEST(ParetoCli, TheFrontsNumbersAreThoseOfCheckNoiseAndEig) {
+  OILC_RELEASE_ONLY("a front checked by check, noise and eig processes");
   ScratchDir dir("pareto_cli");
   const std::string csv = dir / "front.csv";
   const Outcome r = oilc("tune --quiet --objective pareto --gains " + kGains +
@@ -356,6 +360,7 @@ TEST(ParetoCli, TheFrontsNumbersAreThoseOfCheckNoiseAndEig) {
 }
 
 TEST(ParetoCli, OverABoxRhoIsWhatRobustAndCheckPrint) {
+  OILC_RELEASE_ONLY("a front over a box, checked by robust and check processes");
   ScratchDir dir("pareto_box");
   const std::string box = "uncertainty: {mass_error: [-0.1, 0.2]}\n";
   const Outcome r = oilc("tune --quiet --objective pareto --json --points 3 --kl-range 0.4:0.8 --gains " +

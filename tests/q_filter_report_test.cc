@@ -21,6 +21,7 @@
 #include "reports/analysis_output.h"
 #include "reports/frequency_report.h"
 #include "reports/q_filter_report.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -40,6 +41,7 @@ TEST(QFilterReport, WidthsComeFromTheSmoothingTime) {
 // oilc eig: analyse_spectrum; oilc noise: noise_statistics), the settings built here from the
 // docs' commands rather than taken from the study, and the noise by its other Lyapunov route.
 TEST(QFilterReport, RowsAreWhatRobustEigAndNoiseGiveForTheSameSettings) {
+  OILC_RELEASE_ONLY("every row of the report recomputed");
   const QFilterStudy s = q_filter_study();
   const std::vector<QFilterRow> rows = q_filter_rows(s);
   ASSERT_EQ(rows.size(), s.smoothing_ms.size());

@@ -17,6 +17,7 @@
 #include "analysis/robustness.h"
 #include "analysis/split_radius.h"
 #include "model/errors.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -151,6 +152,7 @@ void expect_mismatch_agreement(int count, int n, unsigned seed, double certified
 }
 
 TEST(RadiusOnly, MismatchAgreesWithAllRootsOnTenThousandConfigurations) {
+  OILC_RELEASE_ONLY("ten thousand all-roots radii");
   expect_mismatch_agreement(10000, 48, 7, 0.6);
 }
 

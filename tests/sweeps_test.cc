@@ -24,6 +24,7 @@
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
 #include "sweeps/threads.h"
+#include "tests/sanitized_build.h"
 #include "tests/test_support.h"
 
 namespace oilc {
@@ -162,6 +163,7 @@ TEST(Sweep, BadInputLeavesNoFileBehind) {
 }
 
 TEST(Boundary, ThetaRouteAndScanRouteAgree) {
+  OILC_RELEASE_ONLY("dense scans against the theta route over 18 models");
   for (int n : {1, 2, 60}) {
     for (double t_iter : {0.3, 1.2, 2.4}) {
       for (double kf : {0.5, 1.0}) {

@@ -18,6 +18,7 @@
 #include "reports/robustness_report.h"
 #include "sweeps/boundary.h"
 #include "sweeps/locus.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -88,6 +89,7 @@ TEST(ClaimsCriterion, FirstRuleWhoseConditionsAllHoldDecides) {
 }
 
 TEST(ClaimsTable, EveryVerdictFollowsFromItsValuesAndMovesWithThem) {
+  OILC_RELEASE_ONLY("every claim of the table evaluated");
   const std::vector<Claim> claims = evaluate_claims();
   ASSERT_EQ(claims.size(), claims_table().size());
   std::set<std::string> ids;
@@ -352,6 +354,7 @@ TEST(ThesisClaims, Section323_RuleIsNotExactAtTIter12ForAnyN) {
 }
 
 TEST(ThesisClaims, Section411_VaryingForgettingFactorConvergesForKlBelow15) {
+  OILC_RELEASE_ONLY("a scan of dense spectra over k_l");
   // "the framework should converge for 0 < k_l < 1.5 when 0.5 <= k_f <= 1": with k_f = 1 in SS
   // and 0.5 in DS (240 waypoints, T_iter = 2.4 s) the stable k_l interval is (0, 1.49975).
   IterationModel m = gains(240, 2.4, 1.0);

@@ -11,6 +11,7 @@
 #include "analysis/lifted_model.h"
 #include "analysis/transient_metrics.h"
 #include "model/errors.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -35,6 +36,7 @@ IterationModel model(int n, const Gains& g) {
 }
 
 TEST(TransientMetrics, InvariantUnderDtIlcRefinement) {
+  OILC_RELEASE_ONLY("the metrics at two dt_ILC for every case");
   for (const Gains& g : kCases) {
     for (bool learned : {false, true}) {
       if (learned && g.mode == ErrorSignal::kCommanded) continue;  // test time: the measured cases suffice
@@ -145,6 +147,7 @@ TEST(TransientMetrics, RhoShiftIsGovernedByExpMinusTIterOverB) {
 // halving dt_ILC with w scaled by 4 keeps the metrics, within the 1 % of the unfiltered
 // invariance test above (and the same iterations to 10x).
 TEST(TransientMetrics, WithTheQFilterInvariantUnderDtIlcRefinementAtFixedSmoothingTime) {
+  OILC_RELEASE_ONLY("the metrics at two dt_ILC for every case");
   struct Case {
     Gains g;
     int w240;  // half-width at n = 240; 4 w240 at n = 480
