@@ -31,6 +31,7 @@
 #include "model/simulator.h"
 #include "sweeps/region.h"
 #include "sweeps/threads.h"
+#include "sweeps/work_cost.h"
 
 namespace oilc {
 namespace {
@@ -564,6 +565,72 @@ nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
   return rows;
 }
 
+// What the cost estimates that refuse long work (sweeps/work_cost.h) say against the time the
+// same work takes here: estimate / measured above 1 is conservative; below 1 the limits would let
+// through more than they promise. Three routes: a dense spectrum (per-phase k_f), the robust
+// search of the README (`oilc robust --gains examples/toro_gains_uncertain.yaml`) and a nominal
+// region of radius-only cells.
+nlohmann::json bench_estimates(std::ostream& out, bool quick) {
+  nlohmann::json rows = nlohmann::json::array();
+  auto report = [&](const std::string& name, const WorkEstimate& e, double measured) {
+    out << "  " << std::left << std::setw(46) << name << std::right << std::setprecision(3) << " estimated "
+        << e.seconds() << " s, measured " << measured << " s: estimate / measured " << e.seconds() / measured
+        << "\n";
+    rows.push_back({{"case", name},
+                    {"estimated_seconds", e.seconds()},
+                    {"measured_seconds", measured},
+                    {"ratio", e.seconds() / measured},
+                    {"workers", e.workers}});
+  };
+  out << "cost estimates against measured times (" << tbb::this_task_arena::max_concurrency()
+      << " threads)\n";
+  {
+    const int n = quick ? 480 : 1000;
+    IterationModel m = constant_gain_model(n, 2.4, 1.0, 0.5);
+    m.kf_ds = 0.5;
+    SpectrumOptions so;
+    so.method = SpectrumMethod::kDense;
+    so.norms = false;
+    const auto t0 = Clock::now();
+    const SpectrumReport r = analyse_spectrum(m, so);
+    report("dense spectrum, k_f 1 / 0.5, n = " + std::to_string(n), spectrum_cost(m, SpectrumMethod::kDense),
+           seconds_since(t0));
+    (void)r;
+  }
+  {
+    // examples/toro_gains_uncertain.yaml: T_SS 0.9 s, T_DS 0.3 s, dt_ILC 10 ms, k_f 1 / 0.5,
+    // k_l 1 (sagittal) / 0.5 (lateral), commanded, and its box.
+    IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.5);
+    m.kf_ds = 0.5;
+    m.kl_sagittal = 1.0;
+    m.mode = ErrorSignal::kCommanded;
+    UncertaintyBox box;
+    box.mass_error = {-0.1, 0.2};
+    box.height_error = {-0.05, 0.05};
+    box.actuation_lag = {0.0, 0.02};
+    RobustOptions o;
+    if (quick) o.grid = 3;
+    const auto t0 = Clock::now();
+    const RobustReport r = robust_analysis(m, box, o);
+    report("robust, toro_gains_uncertain box, grid " + std::to_string(o.grid), robust_cost(m, box, o),
+           seconds_since(t0));
+    (void)r;
+  }
+  {
+    RegionSpec spec;
+    spec.base = constant_gain_model(240, 2.4, 1.0, 1.0);
+    spec.kf = quick ? "0:1.5:0.0075" : "0:1.5:0.0015";
+    spec.kl = quick ? "-1:2.5:0.0175" : "-1:2.5:0.0035";
+    spec.progress = false;
+    const auto t0 = Clock::now();
+    const RegionMap map = compute_region(spec);  // with its exact rows, as `oilc region` computes it
+    report("nominal region, " + std::to_string(map.cells) + " cells, n = 240", region_cost(spec, false),
+           seconds_since(t0));
+  }
+  out << std::setprecision(6);
+  return rows;
+}
+
 nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   const auto limit = limit_threads(o.threads);
   nlohmann::json j;
@@ -578,6 +645,7 @@ nlohmann::json run_benchmarks(const BenchOptions& o, std::ostream& out) {
   j["mismatch"] = bench_mismatch(out, o.quick ? 10 : 40);
   j["arnoldi"] = bench_arnoldi(out, o.quick);
   j["numpy"] = bench_numpy(out, o);
+  j["estimates"] = bench_estimates(out, o.quick);
   return j;
 }
 

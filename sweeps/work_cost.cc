@@ -1,5 +1,6 @@
 #include "sweeps/work_cost.h"
 
+#include <tbb/global_control.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -42,6 +43,13 @@ std::string human_bytes(double b) {
   return os.str();
 }
 
+// " on 2 threads (3.3 min of one core)" for work shared over threads, else nothing.
+std::string on_threads(const WorkEstimate& e) {
+  if (e.workers <= 1.0) return "";
+  return " on " + std::to_string(static_cast<long>(e.workers)) + " threads (" +
+         human_seconds(e.cpu_seconds()) + " on one)";
+}
+
 double env_limit(const char* name, double fallback) {
   const char* text = std::getenv(name);
   if (text == nullptr || *text == '\0') return fallback;
@@ -67,7 +75,7 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
   const double blocks = two_axes ? 2.0 : 1.0;
   std::ostringstream route;
   if (path == SpectrumRoute::kDense) {
-    e.flops = blocks * 10.0 * block * block * block;
+    e.flops = blocks * 10.0 * block * block * block * (kAssumedFlopRate / kDenseFlopRate);
     e.memory_bytes = dense_route_memory_bytes(static_cast<long>(block));
     route << "dense " << static_cast<long>(block) << " x " << static_cast<long>(block)
           << (two_axes ? ", two axes" : "");
@@ -85,7 +93,7 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
   }
   if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to
                                                    // max_power products and SVDs
-    e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0));
+    e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0)) * (kAssumedFlopRate / kDenseFlopRate);
     e.memory_bytes = std::max(e.memory_bytes, 4.0 * 8.0 * d * d);
     route << " + ||A||_2 and up to " << max_power << " powers of the " << static_cast<long>(d) << " x "
           << static_cast<long>(d) << " matrix";
@@ -115,6 +123,11 @@ WorkEstimate radius_cost(const IterationModel& m, SpectrumMethod method, bool pl
   return e;
 }
 
+double parallel_workers() {
+  return static_cast<double>(
+      std::max<size_t>(1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+}
+
 WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds) {
   WorkEstimate e = each;
   e.flops *= count;
@@ -142,8 +155,8 @@ void require_feasible(const WorkEstimate& e, const std::string& parameter, bool 
                       const std::string& label, const WorkLimits& limits) {
   std::string over;
   if (e.seconds() > limits.seconds) {
-    over = "about " + human_seconds(e.seconds()) + " of arithmetic, more than the limit of " +
-           human_seconds(limits.seconds);
+    over = "about " + human_seconds(e.seconds()) + " of arithmetic" + on_threads(e) +
+           ", more than the limit of " + human_seconds(limits.seconds);
   } else if (e.memory_bytes > limits.memory_bytes) {
     over = "about " + human_bytes(e.memory_bytes) + " of memory, more than the limit of " +
            human_bytes(limits.memory_bytes);
@@ -156,8 +169,8 @@ void require_feasible(const WorkEstimate& e, const std::string& parameter, bool 
                          "this needs " + over + " (estimated from " + e.route + "); --force runs it anyway");
   }
   if (!over.empty() || e.seconds() > kEstimateShownAbove) {
-    log << label << ": estimated " << human_seconds(e.seconds()) << ", " << human_bytes(e.memory_bytes)
-        << " of memory"
+    log << label << ": estimated " << human_seconds(e.seconds()) << on_threads(e) << ", "
+        << human_bytes(e.memory_bytes) << " of memory"
         << (e.output_bytes > 0 ? ", " + human_bytes(e.output_bytes) + " of output" : std::string()) << " ("
         << e.route << ")" << (over.empty() ? "" : "; over the limit, run because of --force") << "\n"
         << std::flush;
@@ -211,6 +224,7 @@ WorkEstimate sweep_cost(const SweepSpec& s) {
       s.eigenvalues || s.norms ? spectrum_cost(m, s.method, s.norms, s.max_power) : radius_cost(m, s.method);
   WorkEstimate e = repeated(each, configurations);
   e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
+  e.workers = parallel_workers();  // the configurations (sweeps/sweep.cc)
   return e;
 }
 
@@ -251,9 +265,20 @@ WorkEstimate region_cost(const RegionSpec& s, bool output) {
     e.flops += plants * (first.flops - radius_cost(corner, SpectrumMethod::kAuto, true).flops);
   } else {
     e = repeated(radius_cost(s.base), cells);
+    // The exact rows, where compute_region computes them (a constant-gain axis, k_l of positive width).
+    const ParameterValues kl = parse_values("--kl", s.kl);
+    const auto [kl_min, kl_max] = std::minmax_element(kl.values.begin(), kl.values.end());
+    if (*kl_max > *kl_min && polynomial_route_applies(s.base) && !s.base.needs_plane()) {
+      const double rows = static_cast<double>(parse_values("--kf", s.kf).values.size());
+      const double n = static_cast<double>(std::max(s.base.n, 1));
+      e.flops += rows * kExactRowFlopsPerSquaredWaypoint * n * n;
+      e.route += " and " + std::to_string(static_cast<long>(rows)) +
+                 " exact rows (theta route, n = " + std::to_string(s.base.n) + ")";
+    }
   }
   e.memory_bytes += 8.0 * cells;
   e.output_bytes = output ? 80.0 * cells : 0.0;
+  e.workers = parallel_workers();  // the cells (sweeps/region.cc)
   return e;
 }
 
@@ -319,6 +344,7 @@ WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, con
   os << grid << " grid points (" << o.grid << " per range, " << delays.size() << " delays), " << refine
      << " refinement and " << margin << " margin-scale evaluations";
   e.route = os.str();
+  e.workers = parallel_workers();  // the grid's lines and the refinement's starts (analysis/robustness.cc)
   return e;
 }
 
@@ -512,6 +538,7 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
           << ", each rho, the noise and the transient metrics at " << s.t_iters.size()
           << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
           << " waypoints" << (s.box ? ", rho by the full search of the box" : "");
+    total.workers = parallel_workers();  // the front's points (analysis/pareto.cc)
   }
   total.route = route.str();
   return total;

@@ -1,5 +1,6 @@
 #pragma once
 // What long work will cost, before it starts, and the limits that refuse it.
+#include <algorithm>
 #include <ostream>
 #include <string>
 
@@ -26,6 +27,12 @@ namespace oilc {
 inline constexpr double kArnoldiProducts = 600.0; /**< operator products of the two Arnoldi runs */
 inline constexpr double kArnoldiSubspace = 40.0;  /**< Krylov vectors held */
 inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conservative */
+/// The rate of Eigen's dense routines (real Schur form, singular values, products) on one core:
+/// `oilc eig --method dense --no-norms --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5` took 1.85 s at
+/// n = 1000 (10 d^3 = 1.0e10 flops: 5.4e9 flop/s) and 0.24 s at n = 480 on the quiet 2-core
+/// machine this was written on; `oilc bench` prints estimate / measured. Counted at 3e9, a margin
+/// for a loaded machine: the dense estimates of spectrum_cost are its flops at this rate.
+inline constexpr double kDenseFlopRate = 3e9;
 /// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
@@ -36,6 +43,12 @@ inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
 /// `oilc region --kf 0:1.5:0.0015 --kl -1:2.5:0.0035` with its exact rows took 8.3 s of CPU,
 /// 8.3 us per cell (1e4 at the assumed rate is 10 us).
 inline constexpr double kRadiusOnlyFourTermFlops = 1e4;
+/// A region's exact rows (sweeps/region.h: the stable k_l intervals at each k_f by the theta
+/// route), per row and per waypoint squared: `oilc region --quiet --waypoints N --kf 0:1.5:0.0075
+/// --kl -1:2.5:0.0175` took 0.38, 1.41, 5.76 and 25.5 s of CPU for its 201 rows at N = 120, 240,
+/// 480 and 960 on the quiet 2-core machine this was written on (1.2e-7 N^2 s per row; counted at
+/// twice that, a margin for a loaded machine).
+inline constexpr double kExactRowFlopsPerSquaredWaypoint = 250.0;
 /// The same of the mismatch polynomial, its plant polynomials apart: 53 us at n = 240, sampled at
 /// 1 ms (`oilc bench --quick`, "root finding alone"); the default grid of `oilc region --robust
 /// examples/toro_gains_uncertain.yaml` (53001 cells of 27 plants) took 103 s of CPU at load 3.8,
@@ -62,8 +75,15 @@ struct WorkEstimate {
   double memory_bytes = 0.0; /**< held at once */
   double output_bytes = 0.0; /**< written */
   std::string route;         /**< what was counted, e.g. "dense 241 x 241" */
-  double seconds() const { return flops / kAssumedFlopRate; }
+  double workers = 1.0; /**< threads the work is shared over (its parallel loops), see parallel_workers */
+  /// The time it takes on `workers` threads (the limits are on this, the time a user waits).
+  double seconds() const { return cpu_seconds() / std::max(workers, 1.0); }
+  double cpu_seconds() const { return flops / kAssumedFlopRate; }
 };
+
+/// The threads a parallel loop gets now (all cores, or what --threads allowed): the work of a
+/// robust search, a region, a sweep or a Pareto front is shared over them.
+double parallel_workers();
 
 /// The cost of one spectrum of `m` by `method` (with ||A||_2 and up to `max_power` powers for
 /// the transient peak when `norms`).
@@ -109,7 +129,7 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
 
 /// A sweep shard: at most a spectrum at the grid's largest n (with the norms when asked) per
 /// configuration, and a row of about 200 bytes, or about 250 bytes per eigenvalue with
-/// eigenvalues. One core is assumed (the threads divide the time).
+/// eigenvalues. The configurations are shared over parallel_workers() threads.
 WorkEstimate sweep_cost(const SweepSpec& s);
 
 /// A spectral radius per (k_f, k_l) cell (radius_cost; with a box over its quick grid, each plant's

@@ -26,7 +26,9 @@
 #include "model/errors.h"
 #include "sweeps/progress.h"
 #include "sweeps/region.h"
+#include "sweeps/threads.h"
 #include "sweeps/work_cost.h"
+#include "tests/sanitized_build.h"
 #include "tests/test_support.h"
 
 namespace {
@@ -214,6 +216,7 @@ TEST(Cli, FixedPointOfADivergingIterationIsNotReportedAsConverged) {
 }
 
 TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
+  OILC_RELEASE_ONLY("check, eig and boundary processes on the TORO gains");
   const std::string dir = OILC_SOURCE_DIR "/examples/";
   // The thesis's TORO gains (varying k_f, per-axis k_l): stable, exit 0.
   const Outcome toro = run("check --json --gains " + dir + "toro_gains.yaml");
@@ -577,6 +580,7 @@ TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
 namespace {
 
 TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
+  OILC_RELEASE_ONLY("a simulated walk, a fit and a robust check, each a process");
   ScratchDir dir("cli_fit_plant");
   const std::string log = dir / "walk.csv", block = dir / "uncertainty.yaml", gains = dir / "gains.yaml";
   ASSERT_EQ(
@@ -790,7 +794,7 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
       << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: 0.001}\nlearning: {kf_ds: 0.5}\n";
   const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 0.5 in DS: the dense route
   const std::vector<std::pair<std::string, std::string>> cases = {
-      {"eig --waypoints 3000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
+      {"eig --waypoints 5000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
       {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
@@ -861,7 +865,9 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   EXPECT_EQ(oilc::spectrum_cost(m).flops, oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops);
   const double one = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 1).flops;
   const double many = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 101).flops;
-  EXPECT_NEAR(many - one, 100.0 * 6.0 * std::pow(241.0, 3), 1.0);  // a product and an SVD per power
+  // A product and an SVD per power, at the rate of Eigen's dense routines.
+  EXPECT_NEAR(many - one, 100.0 * 6.0 * std::pow(241.0, 3) * oilc::kAssumedFlopRate / oilc::kDenseFlopRate,
+              1.0);
   oilc::WorkLimits limits;
   limits.seconds = 1.0;
   std::ostringstream log;
@@ -871,6 +877,35 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   EXPECT_THROW(oilc::require_feasible(big, "--x", false, log, "t", limits), oilc::WorkLimitError);
   EXPECT_NO_THROW(oilc::require_feasible(big, "--x", true, log, "t", limits));
   EXPECT_NE(log.str().find("run because of --force"), std::string::npos);
+}
+
+// Parallel work (a region's cells) is timed over the threads it gets; its arithmetic is not.
+TEST(WorkEstimate, ParallelWorkIsSharedOverTheThreadsItGets) {
+  oilc::RegionSpec s;
+  s.base = oilc::constant_gain_model(240, 2.4, 1.0, 1.0);
+  s.kf = "0:1.5:0.01";
+  s.kl = "-1:2.5:0.01";
+  oilc::WorkEstimate one, two;
+  {
+    const auto limit = oilc::limit_threads(1);
+    one = oilc::region_cost(s, false);
+  }
+  {
+    const auto limit = oilc::limit_threads(2);
+    two = oilc::region_cost(s, false);
+  }
+  EXPECT_EQ(one.workers, 1.0);
+  EXPECT_DOUBLE_EQ(one.seconds(), one.cpu_seconds());
+  EXPECT_DOUBLE_EQ(two.cpu_seconds(), one.cpu_seconds());
+  EXPECT_GE(two.workers, 1.0);
+  EXPECT_DOUBLE_EQ(two.seconds() * two.workers, two.cpu_seconds());
+  // A dense spectrum runs on one thread whatever the limit.
+  {
+    const auto limit = oilc::limit_threads(2);
+    oilc::IterationModel m = oilc::constant_gain_model(240, 2.4, 1.0, 0.5);
+    m.kf_ds = 0.5;
+    EXPECT_EQ(oilc::spectrum_cost(m).workers, 1.0);
+  }
 }
 
 // The spectral radius alone costs what the radius-only routes cost, about constant in n, and a
@@ -979,6 +1014,7 @@ TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
 // routes for constant gains only (per-phase k_f has none: refused by name). A Q-filter keeps
 // constants too (the dense route with its history).
 TEST(Cli, EigCallsAMarginalRadiusMarginalByEveryRoute) {
+  OILC_RELEASE_ONLY("eig by every route on each marginal model");
   const ScratchDir dir("cli_marginal");
   struct Gains {
     const char* name;
@@ -1368,6 +1404,7 @@ TEST(Cli, AnInterruptedReportLeavesThePreviousReportWhole) {
 // Work without bound: each refused by its estimate unless --force (the limits of
 // docs/configuration.md), instead of running for minutes or hours.
 TEST(Cli, LongNoiseFixedPointAndRobustRunsAreRefusedUnlessForced) {
+  OILC_RELEASE_ONLY("the forced runs of each refused command");
   ScratchDir dir("cli_round3_limits");
   put(dir / "box.yaml",
       "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
