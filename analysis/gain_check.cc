@@ -57,7 +57,11 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
       from_simulation("model.mass_error"),
       from_simulation("model.height_error"),
       from_simulation("model.actuation_lag"),
-      from_simulation("model.delay_samples"),
+      [&] {  // in samples of the file's control period, not of the simulator's sim.dt
+        ParameterSpec s = from_simulation("model.delay_samples");
+        s.description = "pure delay of the realised contact force, in control samples of control.sample_time";
+        return s;
+      }(),
       from_simulation("measurement"),
       from_simulation("measurement.lowpass_cutoff"),
       real("control.sample_time", 0.0, 0.0, simulation_parameter("sim.dt").max, "s",

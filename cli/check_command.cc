@@ -21,7 +21,7 @@ Action add_check(CLI::App& app) {
   app.add_option("--margin", o->margin, "pass only if rho <= 1 - margin (the worst case with a box)")
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
-  add_plant_options(app, o->plant);
+  add_plant_options(app, o->plant, true);
   add_force_option(app, o->force);
   return [o, &app]() {
     const GainsFile gains = load_gains_file(app, o->gains);

@@ -26,7 +26,9 @@ int main(int argc, char** argv) {
   };
   reg("simulate", "closed-loop simulation of DCM walking with the online learner (point mass or humanoid)",
       oilc::cli::add_simulate);
-  reg("keys", "list the configuration keys of `simulate` with defaults and ranges", oilc::cli::add_keys);
+  reg("keys",
+      "list the configuration keys of `simulate` (or of a gains file, --gains) with defaults and ranges",
+      oilc::cli::add_keys);
   reg("eig", "eigenvalues, spectral radius, ||A||_2 and transient peak of the iteration matrix",
       oilc::cli::add_eig);
   reg("fixed-point", "converged VRP under a constant lateral force, by every route",

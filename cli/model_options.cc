@@ -50,31 +50,36 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
   add_plant_options(app, o);
 }
 
-void add_plant_options(CLI::App& app, ModelOptions& o) {
+void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file) {
+  // Over a gains file a flag left out keeps the file's value: --help says so instead of the
+  // built-in default, which would not apply.
+  const auto by_default = [over_gains_file](CLI::Option* opt) {
+    if (over_gains_file) {
+      opt->description(opt->get_description() + " (default: the gains file's value)");
+    } else {
+      opt->capture_default_str();
+    }
+    return opt;
+  };
   auto range = [](const char* key) {
     const ParameterSpec& s = simulation_parameter(key);
     return " (" + s.allowed() + ")";
   };
-  app.add_option("--mass-error", o.mass_error,
-                 "plant: true mass / model mass - 1" + range("model.mass_error"))
-      ->capture_default_str();
-  app.add_option("--height-error", o.height_error,
-                 "plant: CoM height estimate error [m]" + range("model.height_error"))
-      ->capture_default_str();
-  app.add_option("--actuation-lag", o.actuation_lag,
-                 "plant: first-order lag of the contact force [s]" + range("model.actuation_lag"))
-      ->capture_default_str();
-  app.add_option("--delay-samples", o.delay_samples,
-                 "plant: pure delay of the contact force [control samples]" + range("model.delay_samples") +
-                     "; needs --sample-time")
-      ->capture_default_str();
-  app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
-      ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"}))
-      ->capture_default_str();
+  by_default(app.add_option("--mass-error", o.mass_error,
+                            "plant: true mass / model mass - 1" + range("model.mass_error")));
+  by_default(app.add_option("--height-error", o.height_error,
+                            "plant: CoM height estimate error [m]" + range("model.height_error")));
+  by_default(
+      app.add_option("--actuation-lag", o.actuation_lag,
+                     "plant: first-order lag of the contact force [s]" + range("model.actuation_lag")));
+  by_default(app.add_option("--delay-samples", o.delay_samples,
+                            "plant: pure delay of the contact force [control samples]" +
+                                range("model.delay_samples") + "; needs --sample-time"));
+  by_default(app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
+                 ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"})));
   CLI::Option* lowpass =
-      app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
-                     "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff"))
-          ->capture_default_str();
+      by_default(app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
+                                "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff")));
   // The cutoff of the dcm-model filters means nothing for another measurement: refused, not
   // ignored. With a gains file the file may set the measurement (apply_plant_flags checks then).
   app.parse_complete_callback([&app, &o, lowpass]() {
@@ -85,9 +90,8 @@ void add_plant_options(CLI::App& app, ModelOptions& o) {
           "sets the filters of --measurement dcm-model; the measurement is " + o.measurement);
     }
   });
-  app.add_option("--sample-time", o.sample_time,
-                 "control period dt_s of the sampled loop [s]; 0 = continuous time")
-      ->capture_default_str();
+  by_default(app.add_option("--sample-time", o.sample_time,
+                            "control period dt_s of the sampled loop [s]; 0 = continuous time"));
 }
 
 void add_method_option(CLI::App& app, std::string& method) {

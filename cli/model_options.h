@@ -23,7 +23,9 @@ struct ModelOptions : ModelSettings {
 /// --waypoints/--t-iter/--b/--kxi (a sweep takes lists for them).
 void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains = true, bool with_scalars = true);
 /// The plant options alone (--mass-error, ..., --sample-time), for commands with a gains file.
-void add_plant_options(CLI::App& app, ModelOptions& o);
+/// `over_gains_file`: the flags override a gains file's keys (check, tune), so --help shows "the
+/// gains file's value" as their default rather than the built-in one.
+void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file = false);
 void add_method_option(CLI::App& app, std::string& method);
 SpectrumMethod parse_method(const std::string& method);
 /// The one check of every numeric option's text: refuses an empty value (CLI11 would read it

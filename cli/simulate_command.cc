@@ -3,11 +3,13 @@
 #include <optional>
 #include <sstream>
 
+#include "analysis/gain_check.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "humanoid/humanoid_config.h"
 #include "humanoid/humanoid_simulation.h"
 #include "io/atomic_file.h"
+#include "model/errors.h"
 #include "model/parameters.h"
 #include "reports/simulation_output.h"
 #include "sweeps/progress.h"
@@ -85,14 +87,24 @@ Action add_simulate(CLI::App& app) {
 
 Action add_keys(CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
+  auto gains = std::make_shared<bool>(false);
   auto plant = std::make_shared<std::string>("point-mass");
   app.add_flag("--markdown", *markdown,
                "print the table as Markdown (docs/configuration.md, docs/humanoid.md)");
+  app.add_flag(
+      "--gains", *gains,
+      "the keys of a gains file (check, tune, robust, region --robust, validate) instead of simulate's");
   app.add_option("--plant", *plant,
                  "point-mass (every key), or humanoid: its own keys and defaults, beside those of point-mass")
       ->capture_default_str();
-  return [markdown, plant]() {
+  return [markdown, gains, plant, &app]() {
     const bool humanoid = parse_plant("--plant", *plant) == PlantKind::kHumanoid;
+    if (*gains) {
+      if (app.count("--plant") > 0)
+        throw InputError("--plant", "a gains file has no plant; drop --plant or --gains");
+      print_key_table(std::cout, gain_file_parameters(), *markdown, "gains-file key");
+      return 0;
+    }
     // The humanoid's own: its `humanoid.` keys and the keys whose default it changes.
     std::vector<ParameterSpec> specs;
     for (const auto& s : humanoid ? humanoid::humanoid_parameters() : simulation_parameters()) {
@@ -100,22 +112,11 @@ Action add_keys(CLI::App& app) {
           s.key.rfind("humanoid.", 0) == 0 || simulation_parameter(s.key).default_value != s.default_value;
       if (!humanoid || own) specs.push_back(s);
     }
-    if (*markdown) {
-      std::cout << "| key | default | allowed | meaning |\n|---|---|---|---|\n";
-      for (const auto& s : specs) {
-        std::cout << "| `" << s.key << "` | " << s.default_value << (s.unit.empty() ? "" : " " + s.unit)
-                  << " | " << s.allowed() << " | " << s.description << " |\n";
-      }
-    } else {
-      for (const auto& s : specs) {
-        std::cout << s.key << " = " << s.default_value << (s.unit.empty() ? "" : " " + s.unit) << "   ("
-                  << s.allowed() << ")  " << s.description << "\n";
-      }
-      if (humanoid) {
-        std::cout << "and every key of `oilc keys` but these, which apply to the point mass only:";
-        for (const auto& k : humanoid::point_mass_only_keys()) std::cout << " " << k.key;
-        std::cout << "\n";
-      }
+    print_key_table(std::cout, specs, *markdown);
+    if (humanoid && !*markdown) {
+      std::cout << "and every key of `oilc keys` but these, which apply to the point mass only:";
+      for (const auto& k : humanoid::point_mass_only_keys()) std::cout << " " << k.key;
+      std::cout << "\n";
     }
     return 0;
   };

@@ -64,7 +64,7 @@ Action add_tune(CLI::App& app) {
   app.add_option("--output", o->output, "pareto: CSV of every gain evaluated (and a JSON sidecar)");
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
-  add_plant_options(app, o->plant);
+  add_plant_options(app, o->plant, true);
   add_force_option(app, o->force);
   return [o, &app]() {
     const bool pareto = o->objective == "pareto";

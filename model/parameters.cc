@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -10,6 +11,7 @@
 #include <limits>
 #include <set>
 #include <sstream>
+#include <vector>
 
 #include "model/defaults.h"
 #include "model/errors.h"
@@ -224,11 +226,57 @@ ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(spe
   for (const auto& s : specs_) values_[s.key] = s.default_value;
 }
 
+namespace {
+
+// The edit distance of two keys (insertions, deletions and substitutions of one character).
+size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<size_t> row(b.size() + 1);
+  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (size_t i = 1; i <= a.size(); ++i) {
+    size_t diagonal = row[0];
+    row[0] = i;
+    for (size_t j = 1; j <= b.size(); ++j) {
+      const size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string nearest_key(const std::string& key, const std::vector<ParameterSpec>& specs) {
+  // A key is near when a few edits reach it (a third of its length at most), or when the typed
+  // key is a prefix of exactly one key ("learning.kl_lat").
+  // The nearest by edit distance only when no other key is as near.
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max(), ties = 0;
+  std::vector<std::string> extensions;
+  for (const auto& s : specs) {
+    const size_t d = edit_distance(key, s.key);
+    if (d == 0) return s.key;
+    if (d < best_distance) {
+      best_distance = d, best = s.key, ties = 1;
+    } else if (d == best_distance) {
+      ++ties;
+    }
+    if (!key.empty() && s.key.size() > key.size() && s.key.compare(0, key.size(), key) == 0)
+      extensions.push_back(s.key);
+  }
+  if (extensions.size() == 1) return extensions.front();
+  if (ties == 1 && best_distance <= std::max<size_t>(2, key.size() / 3)) return best;
+  return "";
+}
+
 const ParameterSpec& ParameterSet::spec(const std::string& key) const {
   for (const auto& s : specs_) {
     if (s.key == key) return s;
   }
-  throw InputError(key, "unknown key (see `oilc keys` or docs/configuration.md)");
+  const std::string near = nearest_key(key, specs_);
+  throw InputError(key, "unknown key" + (near.empty() ? std::string() : "; did you mean `" + near + "`?") +
+                            " (`oilc keys` lists simulate's keys, `oilc keys --gains` a gains file's; "
+                            "docs/configuration.md)");
 }
 
 void ParameterSet::set(const std::string& key, const std::string& value) {

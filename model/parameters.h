@@ -47,6 +47,9 @@ std::string default_text(double value);
 
 /// Every key `oilc simulate` accepts, in documentation order.
 const std::vector<ParameterSpec>& simulation_parameters();
+/// The key of `specs` an unknown `key` was probably meant to be (a few edits away, or the one key
+/// it begins), or "" when none is near: the suggestion of an unknown-key error.
+std::string nearest_key(const std::string& key, const std::vector<ParameterSpec>& specs);
 /// The entry of `key` in simulation_parameters() (its range is the one home of that range).
 const ParameterSpec& simulation_parameter(const std::string& key);
 

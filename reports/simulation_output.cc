@@ -128,4 +128,38 @@ void print_simulation_summary(std::ostream& out, const ParameterSet& p, const Si
   out.unsetf(std::ios::fixed);
 }
 
+namespace {
+
+// The default with its unit; a key with no default (an uncertainty range) is "not set".
+std::string default_text(const ParameterSpec& s) {
+  if (s.default_value.empty()) return "not set";
+  return s.default_value + (s.unit.empty() ? "" : " " + s.unit);
+}
+
+std::string markdown_cell(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void print_key_table(std::ostream& out, const std::vector<ParameterSpec>& specs, bool markdown,
+                     const std::string& first_column) {
+  if (markdown) {
+    out << "| " << first_column << " | default | allowed | meaning |\n|---|---|---|---|\n";
+    for (const auto& s : specs) {
+      out << "| `" << s.key << "` | " << markdown_cell(default_text(s)) << " | " << markdown_cell(s.allowed())
+          << " | " << markdown_cell(s.description) << " |\n";
+    }
+    return;
+  }
+  for (const auto& s : specs) {
+    out << s.key << " = " << default_text(s) << "   (" << s.allowed() << ")  " << s.description << "\n";
+  }
+}
+
 }  // namespace oilc

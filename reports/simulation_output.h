@@ -26,5 +26,11 @@ void write_iteration_errors_csv(const std::string& path,
 double mean_of_last_iterations(const SimulationResult& r, int k, bool true_error = false);
 void print_simulation_summary(std::ostream& out, const ParameterSet& parameters,
                               const SimulationResult& result, PlantKind plant = PlantKind::kPointMass);
+/// The table of `oilc keys`: one line per key (key = default unit (allowed) meaning), or with
+/// `markdown` the table of the docs (docs/configuration.md), a '|' inside a cell escaped as "\|".
+/// `first_column` heads the key column ("gains-file key" tells the two tables of
+/// docs/configuration.md apart).
+void print_key_table(std::ostream& out, const std::vector<ParameterSpec>& specs, bool markdown,
+                     const std::string& first_column = "key");
 
 }  // namespace oilc

@@ -21,7 +21,22 @@ cp -r "$SRC/examples/consumer" "$WORK/consumer"
 cmake -S "$WORK/consumer" -B "$WORK/consumer-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/configure.log"
 cmake --build "$WORK/consumer-build" -j "${JOBS:-2}" >"$WORK/build.log"
 ctest --test-dir "$WORK/consumer-build" --output-on-failure
-# Also with only the components it links (the package then needs no nlohmann_json).
+# Each documented component alone, linked by a program: the package must find every target
+# that component's libraries link (a missing find_dependency fails at CMake's generate step,
+# "target ... not found"), and load no module above it.
+for c in model analysis io sweeps reports; do
+  mkdir -p "$WORK/component-$c"
+  echo 'int main() { return 0; }' >"$WORK/component-$c/main.cc"
+  cat >"$WORK/component-$c/CMakeLists.txt" <<CMAKE
+cmake_minimum_required(VERSION 3.25)
+project(oilc_component_$c LANGUAGES CXX)
+find_package(oilc CONFIG REQUIRED COMPONENTS $c)
+add_executable(uses_$c main.cc)
+target_link_libraries(uses_$c PRIVATE oilc::$c)
+CMAKE
+  cmake -S "$WORK/component-$c" -B "$WORK/component-$c/build" -DCMAKE_PREFIX_PATH="$PREFIX" \
+    >"$WORK/component-$c.log" 2>&1 || { echo "COMPONENTS $c alone:"; cat "$WORK/component-$c.log"; exit 1; }
+done
 mkdir -p "$WORK/components"
 cat >"$WORK/components/CMakeLists.txt" <<'CMAKE'
 cmake_minimum_required(VERSION 3.25)

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "analysis/gain_check.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
@@ -28,6 +29,24 @@ TEST(Parameters, UnknownKeyIsRefusedByName) {
   const std::string m = message_of([&] { p.set("walk.t_sss", "0.9"); });
   EXPECT_NE(m.find("walk.t_sss"), std::string::npos);
   EXPECT_NE(m.find("unknown key"), std::string::npos);
+  EXPECT_NE(m.find("did you mean `walk.t_ss`?"), std::string::npos) << m;
+}
+
+// The suggestion is the key a typo was meant to be, in either table, and none for a word that
+// is near no key.
+TEST(Parameters, AnUnknownKeySuggestsTheNearestKey) {
+  const auto& gains = oilc::gain_file_parameters();
+  EXPECT_EQ(oilc::nearest_key("learning.kl_lat", gains), "learning.kl_lateral");  // the one it begins
+  EXPECT_EQ(oilc::nearest_key("learning.kl_laterl", gains), "learning.kl_lateral");
+  EXPECT_EQ(oilc::nearest_key("walking.dtilc", gains), "walking.dt_ilc");
+  EXPECT_EQ(oilc::nearest_key("learning.k", gains), "");  // begins several keys: no guess
+  EXPECT_EQ(oilc::nearest_key("banana", gains), "");
+  EXPECT_EQ(oilc::nearest_key("walk.iteratons", oilc::simulation_parameters()), "walk.iterations");
+  for (const auto& s : gains) EXPECT_EQ(oilc::nearest_key(s.key, gains), s.key);
+  ParameterSet g(gains);
+  const std::string m = message_of([&] { g.set("learning.kl_lat", "0.5"); });
+  EXPECT_NE(m.find("did you mean `learning.kl_lateral`?"), std::string::npos) << m;
+  EXPECT_NE(m.find("oilc keys --gains"), std::string::npos) << m;
 }
 
 TEST(Parameters, MalformedAndNonFiniteValuesAreRefused) {
