@@ -20,7 +20,7 @@ inline constexpr bool kSanitizedBuild = false;
 }  // namespace oilc::testing_support
 
 /// In a test body: under the sanitizers, skip the test (reported as skipped, with `why`).
-#define OILC_RELEASE_ONLY(why)                                                        \
-  do {                                                                                \
+#define OILC_RELEASE_ONLY(why)                                                                     \
+  do {                                                                                             \
     if (::oilc::testing_support::kSanitizedBuild) GTEST_SKIP() << "Release suite only: " << (why); \
   } while (false)
