@@ -16,8 +16,8 @@ if(OILC_WERROR)
   add_compile_options(-Werror)
 endif()
 # The sanitised CI build (docs/testing.md, "Under the sanitizers"): AddressSanitizer and the
-# arithmetic checks of UndefinedBehaviorSanitizer (signed overflow, shifts, bounds, float casts,
-# division by zero, enums, returns). Not its checks of every pointer (alignment, null, vptr,
+# arithmetic checks of UndefinedBehaviorSanitizer (signed overflow, shifts, bounds, integer
+# division by zero, enums, bools, returns). Not its checks of every pointer (alignment, null, vptr,
 # object size, nonnull attributes): inside Eigen's expression templates they made each file
 # take 2.2 times as long to compile and the instrumented build alone most of the CI's hour, while
 # AddressSanitizer already stops at a null or stray access.

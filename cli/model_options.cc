@@ -55,7 +55,7 @@ void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file) {
   // built-in default, which would not apply.
   const auto by_default = [over_gains_file](CLI::Option* opt) {
     if (over_gains_file) {
-      opt->description(opt->get_description() + " (default: the gains file's value)");
+      opt->description(opt->get_description() + " (default: the gains file's value, else the built-in one)");
     } else {
       opt->capture_default_str();
     }
@@ -74,7 +74,10 @@ void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file) {
                      "plant: first-order lag of the contact force [s]" + range("model.actuation_lag")));
   by_default(app.add_option("--delay-samples", o.delay_samples,
                             "plant: pure delay of the contact force [control samples]" +
-                                range("model.delay_samples") + "; needs --sample-time"));
+                                range("model.delay_samples") +
+                                (over_gains_file ? "; needs a control period (--sample-time or the file's "
+                                                   "control.sample_time)"
+                                                 : "; needs --sample-time")));
   by_default(app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
                  ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"})));
   CLI::Option* lowpass =

@@ -101,7 +101,7 @@ Action add_keys(CLI::App& app) {
     const bool humanoid = parse_plant("--plant", *plant) == PlantKind::kHumanoid;
     if (*gains) {
       if (app.count("--plant") > 0)
-        throw InputError("--plant", "a gains file has no plant; drop --plant or --gains");
+        throw InputError("--plant", "--gains lists the keys of a gains file, which do not depend on --plant");
       print_key_table(std::cout, gain_file_parameters(), *markdown, "gains-file key");
       return 0;
     }

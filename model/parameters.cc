@@ -228,27 +228,30 @@ ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(spe
 
 namespace {
 
-// The edit distance of two keys (insertions, deletions and substitutions of one character).
+// The edit distance of two keys: insertions, deletions, substitutions and swaps of two
+// neighbouring characters (walk.t_sd is one edit from walk.t_ds), each one edit.
 size_t edit_distance(const std::string& a, const std::string& b) {
-  std::vector<size_t> row(b.size() + 1);
-  for (size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = j;
   for (size_t i = 1; i <= a.size(); ++i) {
-    size_t diagonal = row[0];
-    row[0] = i;
     for (size_t j = 1; j <= b.size(); ++j) {
-      const size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
+      d[i][j] =
+          std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1])
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
     }
   }
-  return row[b.size()];
+  return d[a.size()][b.size()];
 }
 
 }  // namespace
 
 std::string nearest_key(const std::string& key, const std::vector<ParameterSpec>& specs) {
-  // A key is near when a few edits reach it (a third of its length at most), or when the typed
-  // key is a prefix of exactly one key ("learning.kl_lat").
+  // A key is near when the typed key, with its section, begins exactly one key
+  // ("learning.kl_lat"), or, when it begins none, when a few edits reach it (a third of its
+  // length at most) and no other key is as near. A key that begins several ("ilc.kf") gets no
+  // guess.
   // The nearest by edit distance only when no other key is as near.
   std::string best;
   size_t best_distance = std::numeric_limits<size_t>::max(), ties = 0;
@@ -261,10 +264,12 @@ std::string nearest_key(const std::string& key, const std::vector<ParameterSpec>
     } else if (d == best_distance) {
       ++ties;
     }
-    if (!key.empty() && s.key.size() > key.size() && s.key.compare(0, key.size(), key) == 0)
+    if (key.find('.') != std::string::npos && s.key.size() > key.size() &&
+        s.key.compare(0, key.size(), key) == 0)
       extensions.push_back(s.key);
   }
   if (extensions.size() == 1) return extensions.front();
+  if (extensions.size() > 1) return "";
   if (ties == 1 && best_distance <= std::max<size_t>(2, key.size() / 3)) return best;
   return "";
 }

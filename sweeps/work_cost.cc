@@ -1,6 +1,7 @@
 #include "sweeps/work_cost.h"
 
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,7 +44,7 @@ std::string human_bytes(double b) {
   return os.str();
 }
 
-// " on 2 threads (3.3 min of one core)" for work shared over threads, else nothing.
+// " on 2 threads (3.3 min on one)" for work shared over threads, else nothing.
 std::string on_threads(const WorkEstimate& e) {
   if (e.workers <= 1.0) return "";
   return " on " + std::to_string(static_cast<long>(e.workers)) + " threads (" +
@@ -123,9 +124,14 @@ WorkEstimate radius_cost(const IterationModel& m, SpectrumMethod method, bool pl
   return e;
 }
 
-double parallel_workers() {
-  return static_cast<double>(
-      std::max<size_t>(1, tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)));
+double parallel_workers(int threads) {
+  // The limit in force (oneTBB returns a --threads above the machine's as it was asked) and what
+  // the arena has; a command's own --threads when it installs it only after the estimate.
+  size_t workers =
+      std::min<size_t>(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism),
+                       static_cast<size_t>(std::max(1, tbb::this_task_arena::max_concurrency())));
+  if (threads > 0) workers = std::min(workers, static_cast<size_t>(threads));
+  return static_cast<double>(std::max<size_t>(1, workers));
 }
 
 WorkEstimate repeated(const WorkEstimate& each, double count, bool memory_adds) {
@@ -224,7 +230,7 @@ WorkEstimate sweep_cost(const SweepSpec& s) {
       s.eigenvalues || s.norms ? spectrum_cost(m, s.method, s.norms, s.max_power) : radius_cost(m, s.method);
   WorkEstimate e = repeated(each, configurations);
   e.output_bytes = configurations * (s.eigenvalues ? 250.0 * iteration_matrix_dimension(m) : 200.0);
-  e.workers = parallel_workers();  // the configurations (sweeps/sweep.cc)
+  e.workers = parallel_workers(s.threads);  // the configurations (sweeps/sweep.cc)
   return e;
 }
 
@@ -278,7 +284,7 @@ WorkEstimate region_cost(const RegionSpec& s, bool output) {
   }
   e.memory_bytes += 8.0 * cells;
   e.output_bytes = output ? 80.0 * cells : 0.0;
-  e.workers = parallel_workers();  // the cells (sweeps/region.cc)
+  e.workers = parallel_workers(s.threads);  // the cells (sweeps/region.cc)
   return e;
 }
 
@@ -344,7 +350,9 @@ WorkEstimate robust_cost(const IterationModel& m, const UncertaintyBox& box, con
   os << grid << " grid points (" << o.grid << " per range, " << delays.size() << " delays), " << refine
      << " refinement and " << margin << " margin-scale evaluations";
   e.route = os.str();
-  e.workers = parallel_workers();  // the grid's lines and the refinement's starts (analysis/robustness.cc)
+  // The grid's lines and the refinement's starts (analysis/robustness.cc), no more workers than starts
+  // or lines.
+  e.workers = std::min(parallel_workers(), std::max(1.0, std::min<double>(o.refine_starts, grid / o.grid)));
   return e;
 }
 

@@ -30,19 +30,20 @@ inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conserv
 /// The rate of Eigen's dense routines (real Schur form, singular values, products) on one core:
 /// `oilc eig --method dense --no-norms --t-iter 2.4 --kf 1 --kf-ds 0.5 --kl 0.5` took 1.85 s at
 /// n = 1000 (10 d^3 = 1.0e10 flops: 5.4e9 flop/s) and 0.24 s at n = 480 on the quiet 2-core
-/// machine this was written on; `oilc bench` prints estimate / measured. Counted at 3e9, a margin
-/// for a loaded machine: the dense estimates of spectrum_cost are its flops at this rate.
-inline constexpr double kDenseFlopRate = 3e9;
+/// machine this was written on; at load 2 (a CI run beside it) n = 480 took 0.29 s of CPU and 0.45 s.
+/// `oilc bench` prints estimate / measured. Counted at 2.5e9, a margin for a loaded machine: the
+/// dense estimates of spectrum_cost are its flops at this rate.
+inline constexpr double kDenseFlopRate = 2.5e9;
 /// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
 
 /// A spectral radius alone by the radius-only route of the four-term polynomial (a few roots and
 /// their count), about constant in n: `oilc bench --quick` measured 2.2 us at n = 240 and 2.7 us
-/// at n = 10^6 on the shared 2-core machine this was written on (load 3.6); the 1001 x 1001 map
-/// `oilc region --kf 0:1.5:0.0015 --kl -1:2.5:0.0035` with its exact rows took 8.3 s of CPU,
-/// 8.3 us per cell (1e4 at the assumed rate is 10 us).
-inline constexpr double kRadiusOnlyFourTermFlops = 1e4;
+/// at n = 10^6 on the shared 2-core machine this was written on (load 3.6), and the cells of a
+/// 201 x 201 map without its exact rows 1.6 us each on the quiet machine (its "cost estimates"
+/// section); counted at 4 us (the exact rows are counted apart, kExactRowFlopsPerSquaredWaypoint).
+inline constexpr double kRadiusOnlyFourTermFlops = 4e3;
 /// A region's exact rows (sweeps/region.h: the stable k_l intervals at each k_f by the theta
 /// route), per row and per waypoint squared: `oilc region --quiet --waypoints N --kf 0:1.5:0.0075
 /// --kl -1:2.5:0.0175` took 0.38, 1.41, 5.76 and 25.5 s of CPU for its 201 rows at N = 120, 240,
@@ -81,9 +82,11 @@ struct WorkEstimate {
   double cpu_seconds() const { return flops / kAssumedFlopRate; }
 };
 
-/// The threads a parallel loop gets now (all cores, or what --threads allowed): the work of a
-/// robust search, a region, a sweep or a Pareto front is shared over them.
-double parallel_workers();
+/// The threads a parallel loop gets now (all cores, or what --threads allowed, never more than
+/// the task arena has), at most `threads` when that is positive (a command's own --threads, set
+/// only after its estimate): the work of a robust search, a region, a sweep or a Pareto front is
+/// shared over them.
+double parallel_workers(int threads = 0);
 
 /// The cost of one spectrum of `m` by `method` (with ||A||_2 and up to `max_power` powers for
 /// the transient peak when `norms`).

@@ -310,7 +310,8 @@ class ContractOptions : public Contract, public ::testing::WithParamInterface<st
 TEST_P(ContractOptions, BadValuesOfEveryOptionAreRefusedByTheFlag) {
   const std::string command = GetParam();
   const auto options = options_of(dir_->path(), command);
-  long tested = 0, options_tested = 0;
+  long tested = 0;
+  std::map<std::string, size_t> turns;  // per list of bad values: the options that took it
   for (const OptionInfo& o : options) {
     if (o.type.empty() || kPrograms.count(o.flag) || kFreeText.count(o.flag)) continue;
     std::vector<std::string> values;
@@ -324,13 +325,14 @@ TEST_P(ContractOptions, BadValuesOfEveryOptionAreRefusedByTheFlag) {
     } else {
       values = bad_numbers(o.type);
     }
-    // Under the sanitizers (half a second per process of the instrumented binary) one bad value
-    // per option, taken in turn, so that the options of a command still meet all of them
-    // (tests/sanitized_build.h).
+    // Under the sanitizers (half a second per process of the instrumented binary) the first
+    // option of each kind (its list of bad values) gets every value, the others one each, in
+    // turn (tests/sanitized_build.h).
     if (oilc::testing_support::kSanitizedBuild && !values.empty()) {
-      values = {values[static_cast<size_t>(options_tested) % values.size()]};
+      size_t& turn = turns[values.front() + "|" + values.back() + "|" + std::to_string(values.size())];
+      if (turn > 0) values = {values[turn % values.size()]};
+      ++turn;
     }
-    ++options_tested;
     for (const auto& v : values) {
       expect_refused(with(command, o.flag, v), o.flag);
       ++tested;

@@ -580,7 +580,6 @@ TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
 namespace {
 
 TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
-  OILC_RELEASE_ONLY("a simulated walk, a fit and a robust check, each a process");
   ScratchDir dir("cli_fit_plant");
   const std::string log = dir / "walk.csv", block = dir / "uncertainty.yaml", gains = dir / "gains.yaml";
   ASSERT_EQ(
@@ -1404,7 +1403,6 @@ TEST(Cli, AnInterruptedReportLeavesThePreviousReportWhole) {
 // Work without bound: each refused by its estimate unless --force (the limits of
 // docs/configuration.md), instead of running for minutes or hours.
 TEST(Cli, LongNoiseFixedPointAndRobustRunsAreRefusedUnlessForced) {
-  OILC_RELEASE_ONLY("the forced runs of each refused command");
   ScratchDir dir("cli_round3_limits");
   put(dir / "box.yaml",
       "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
@@ -1427,12 +1425,17 @@ TEST(Cli, LongNoiseFixedPointAndRobustRunsAreRefusedUnlessForced) {
   // A locus within its estimate (82 s) whose step halvings make it far longer (about 10 s a step:
   // it ran for minutes) stops once the halvings so far, projected, exceed the limit (a timeout
   // guards the test against the old behaviour).
-  const Outcome locus = run_env("timeout 120 ", "locus --sample-time 0.001 --delay-samples 100 --steps 200");
-  EXPECT_EQ(locus.status, 2) << locus.out;
-  EXPECT_NE(locus.out.find("oilc: --steps: the locus halves its steps where branches come close"),
-            std::string::npos)
-      << locus.out;
-  EXPECT_NE(locus.out.find("--force runs it anyway"), std::string::npos) << locus.out;
+  // Not under the sanitizers (tests/sanitized_build.h): the dense spectra before the stop take
+  // minutes there.
+  if (!oilc::testing_support::kSanitizedBuild) {
+    const Outcome locus =
+        run_env("timeout 120 ", "locus --sample-time 0.001 --delay-samples 100 --steps 200");
+    EXPECT_EQ(locus.status, 2) << locus.out;
+    EXPECT_NE(locus.out.find("oilc: --steps: the locus halves its steps where branches come close"),
+              std::string::npos)
+        << locus.out;
+    EXPECT_NE(locus.out.find("--force runs it anyway"), std::string::npos) << locus.out;
+  }
   // --force is an option of each (a tiny limit refuses, --force runs).
   const std::string tiny = "OILC_LIMIT_SECONDS=1e-9 ";
   for (const std::string& args : {std::string("noise --waypoints 12 --t-iter 0.6"),

@@ -21,9 +21,10 @@ cp -r "$SRC/examples/consumer" "$WORK/consumer"
 cmake -S "$WORK/consumer" -B "$WORK/consumer-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/configure.log"
 cmake --build "$WORK/consumer-build" -j "${JOBS:-2}" >"$WORK/build.log"
 ctest --test-dir "$WORK/consumer-build" --output-on-failure
-# Each documented component alone, linked by a program: the package must find every target
-# that component's libraries link (a missing find_dependency fails at CMake's generate step,
-# "target ... not found"), and load no module above it.
+# Each documented component alone, in a project whose program links it (configured and
+# generated, not built): the package must find every target that component's libraries link (a
+# missing find_dependency fails at CMake's generate step, "target ... not found"), and load no
+# module above it.
 for c in model analysis io sweeps reports; do
   mkdir -p "$WORK/component-$c"
   echo 'int main() { return 0; }' >"$WORK/component-$c/main.cc"
@@ -31,6 +32,14 @@ for c in model analysis io sweeps reports; do
 cmake_minimum_required(VERSION 3.25)
 project(oilc_component_$c LANGUAGES CXX)
 find_package(oilc CONFIG REQUIRED COMPONENTS $c)
+set(order model analysis io sweeps reports)
+list(FIND order $c mine)
+foreach(other IN LISTS order)
+  list(FIND order \${other} theirs)
+  if(theirs GREATER mine AND TARGET oilc::\${other})
+    message(FATAL_ERROR "COMPONENTS $c also loaded oilc::\${other}")
+  endif()
+endforeach()
 add_executable(uses_$c main.cc)
 target_link_libraries(uses_$c PRIVATE oilc::$c)
 CMAKE

@@ -39,7 +39,13 @@ TEST(Parameters, AnUnknownKeySuggestsTheNearestKey) {
   EXPECT_EQ(oilc::nearest_key("learning.kl_lat", gains), "learning.kl_lateral");  // the one it begins
   EXPECT_EQ(oilc::nearest_key("learning.kl_laterl", gains), "learning.kl_lateral");
   EXPECT_EQ(oilc::nearest_key("walking.dtilc", gains), "walking.dt_ilc");
-  EXPECT_EQ(oilc::nearest_key("learning.k", gains), "");  // begins several keys: no guess
+  EXPECT_EQ(oilc::nearest_key("learning.k", gains), "");      // begins several keys: no guess
+  EXPECT_EQ(oilc::nearest_key("learning.kf_sd", gains), "");  // one swap from kf_ds, one edit from kf_ss
+  EXPECT_EQ(oilc::nearest_key("walking.t_sd", gains), "");
+  EXPECT_EQ(oilc::nearest_key("c", gains), "");  // a bare letter is no section's prefix
+  EXPECT_EQ(oilc::nearest_key("ilc.kf", oilc::simulation_parameters()), "");  // ilc.kf_ss and ilc.kf_ds
+  EXPECT_EQ(oilc::nearest_key("walk.iteartions", oilc::simulation_parameters()),
+            "walk.iterations");  // a swap
   EXPECT_EQ(oilc::nearest_key("banana", gains), "");
   EXPECT_EQ(oilc::nearest_key("walk.iteratons", oilc::simulation_parameters()), "walk.iterations");
   for (const auto& s : gains) EXPECT_EQ(oilc::nearest_key(s.key, gains), s.key);

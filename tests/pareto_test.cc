@@ -315,7 +315,6 @@ std::string gains_with(const ScratchDir& dir, const std::string& name, double kl
 // The front's numbers are what `oilc check`, `oilc noise` and `oilc eig` print for its gains,
 // and the CSV and sidecar hold every point evaluated.
 TEST(ParetoCli, TheFrontsNumbersAreThoseOfCheckNoiseAndEig) {
-  OILC_RELEASE_ONLY("a front checked by check, noise and eig processes");
   ScratchDir dir("pareto_cli");
   const std::string csv = dir / "front.csv";
   const Outcome r = oilc("tune --quiet --objective pareto --gains " + kGains +

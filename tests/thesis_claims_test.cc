@@ -89,7 +89,6 @@ TEST(ClaimsCriterion, FirstRuleWhoseConditionsAllHoldDecides) {
 }
 
 TEST(ClaimsTable, EveryVerdictFollowsFromItsValuesAndMovesWithThem) {
-  OILC_RELEASE_ONLY("every claim of the table evaluated");
   const std::vector<Claim> claims = evaluate_claims();
   ASSERT_EQ(claims.size(), claims_table().size());
   std::set<std::string> ids;
