@@ -18,8 +18,8 @@ endif()
 # The sanitised CI build (docs/testing.md, "Under the sanitizers"): AddressSanitizer and the
 # arithmetic checks of UndefinedBehaviorSanitizer (signed overflow, shifts, bounds, integer
 # division by zero, enums, bools, returns). Not its checks of every pointer (alignment, null, vptr,
-# object size, nonnull attributes): inside Eigen's expression templates they made each file
-# take 2.2 times as long to compile and the instrumented build alone most of the CI's hour, while
+# object size, nonnull attributes): inside Eigen's expression templates they made a file take
+# about 1.6 times as long to compile at -O1 (analysis/spectrum.cc, docs/testing.md), while
 # AddressSanitizer already stops at a null or stray access.
 if(OILC_SANITIZE)
   set(OILC_SANITIZERS -fsanitize=address,undefined

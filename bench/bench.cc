@@ -203,17 +203,22 @@ nlohmann::json bench_map(std::ostream& out, int side) {
 // [-0.05, 0.05] m, lag [0, 0.02] s) per (k_f, k_l) cell, n = 240, T_iter = 2.4 s, as `oilc region
 // --robust` maps it, on every 10th (--quick: 25th) line of its default grid (0:1.5:0.01 x -1:2.5:0.01),
 // and what that makes of the default grid.
+// The uncertainty block of examples/toro_gains_uncertain.yaml.
+UncertaintyBox toro_uncertain_box() {
+  UncertaintyBox box;
+  box.mass_error = {-0.1, 0.2};
+  box.height_error = {-0.05, 0.05};
+  box.actuation_lag = {0.0, 0.02};
+  return box;
+}
+
 nlohmann::json bench_robust_region(std::ostream& out, bool quick) {
   RegionSpec spec;
   spec.base = constant_gain_model(240, 2.4, 1.0, 1.0);
   spec.kf = quick ? "0:1.5:0.25" : "0:1.5:0.1";
   spec.kl = quick ? "-1:2.5:0.25" : "-1:2.5:0.1";
   spec.progress = false;
-  UncertaintyBox box;
-  box.mass_error = {-0.1, 0.2};
-  box.height_error = {-0.05, 0.05};
-  box.actuation_lag = {0.0, 0.02};
-  spec.box = box;
+  spec.box = toro_uncertain_box();
   const auto t0 = Clock::now();
   const RegionMap map = compute_region(spec, false);
   const double t = seconds_since(t0);
@@ -592,10 +597,9 @@ nlohmann::json bench_estimates(std::ostream& out, bool quick) {
     so.method = SpectrumMethod::kDense;
     so.norms = false;
     const auto t0 = Clock::now();
-    const SpectrumReport r = analyse_spectrum(m, so);
+    analyse_spectrum(m, so);
     report("dense spectrum, k_f 1 / 0.5, n = " + std::to_string(n), spectrum_cost(m, SpectrumMethod::kDense),
            seconds_since(t0));
-    (void)r;
   }
   {
     // examples/toro_gains_uncertain.yaml: T_SS 0.9 s, T_DS 0.3 s, dt_ILC 10 ms, k_f 1 / 0.5,
@@ -604,17 +608,13 @@ nlohmann::json bench_estimates(std::ostream& out, bool quick) {
     m.kf_ds = 0.5;
     m.kl_sagittal = 1.0;
     m.mode = ErrorSignal::kCommanded;
-    UncertaintyBox box;
-    box.mass_error = {-0.1, 0.2};
-    box.height_error = {-0.05, 0.05};
-    box.actuation_lag = {0.0, 0.02};
+    const UncertaintyBox box = toro_uncertain_box();
     RobustOptions o;
     if (quick) o.grid = 3;
     const auto t0 = Clock::now();
-    const RobustReport r = robust_analysis(m, box, o);
+    robust_analysis(m, box, o);
     report("robust, toro_gains_uncertain box, grid " + std::to_string(o.grid), robust_cost(m, box, o),
            seconds_since(t0));
-    (void)r;
   }
   {
     RegionSpec spec;

@@ -70,6 +70,12 @@ std::vector<double> cell_widths(const ParameterValues& p) {
 
 }  // namespace
 
+bool region_has_exact_rows(const RegionSpec& spec, const ParameterValues& kl) {
+  const auto [lo, hi] = std::minmax_element(kl.values.begin(), kl.values.end());
+  return lo != kl.values.end() && *hi > *lo && !spec.box && polynomial_route_applies(spec.base) &&
+         !spec.base.needs_plane();
+}
+
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   RegionMap map;
   map.kf = parse_values("kf", spec.kf, 100000);
@@ -130,9 +136,7 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
   }
   map.cell_area = step_of(map.kf) * step_of(map.kl);
   const auto [kl_min, kl_max] = std::minmax_element(map.kl.values.begin(), map.kl.values.end());
-  // The exact rows need a k_l range of positive width; a single k_l value has no area.
-  if (exact_rows && *kl_max > *kl_min && !spec.box && polynomial_route_applies(spec.base) &&
-      !spec.base.needs_plane()) {
+  if (exact_rows && region_has_exact_rows(spec, map.kl)) {
     const double lo = *kl_min, hi = *kl_max;
     map.rows.resize(static_cast<size_t>(nf));
     tbb::parallel_for(0L, nf, [&](long i) {

@@ -62,6 +62,10 @@ struct RegionMap {
 /// InputError naming kf or kl for a value given twice.
 RegionMap compute_region(const RegionSpec& spec, bool exact_rows = true);
 
+/// Whether compute_region computes the exact rows (RegionMap::rows) over these k_l values: a
+/// constant-gain axis without a box, and a k_l range of positive width (one value has no area).
+bool region_has_exact_rows(const RegionSpec& spec, const ParameterValues& kl);
+
 /// CSV kf,kl,spectral_radius,stable,rule_stable (worst_spectral_radius over the box when the
 /// map is robust) and a JSON sidecar with the summary.
 void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path);

@@ -259,8 +259,9 @@ IterationModel box_corner(IterationModel m, const UncertaintyBox& b) {
 }  // namespace
 
 WorkEstimate region_cost(const RegionSpec& s, bool output) {
-  const double cells = static_cast<double>(parse_values("--kf", s.kf).values.size()) *
-                       static_cast<double>(parse_values("--kl", s.kl).values.size());
+  const ParameterValues kf = parse_values("--kf", s.kf), kl = parse_values("--kl", s.kl);
+  const double rows = static_cast<double>(kf.values.size());
+  const double cells = rows * static_cast<double>(kl.values.size());
   WorkEstimate e;
   if (s.box) {
     // Each plant's polynomials once (the cells meet the same plants), a radius per cell and plant.
@@ -271,11 +272,8 @@ WorkEstimate region_cost(const RegionSpec& s, bool output) {
     e.flops += plants * (first.flops - radius_cost(corner, SpectrumMethod::kAuto, true).flops);
   } else {
     e = repeated(radius_cost(s.base), cells);
-    // The exact rows, where compute_region computes them (a constant-gain axis, k_l of positive width).
-    const ParameterValues kl = parse_values("--kl", s.kl);
-    const auto [kl_min, kl_max] = std::minmax_element(kl.values.begin(), kl.values.end());
-    if (*kl_max > *kl_min && polynomial_route_applies(s.base) && !s.base.needs_plane()) {
-      const double rows = static_cast<double>(parse_values("--kf", s.kf).values.size());
+    // The exact rows, where compute_region computes them.
+    if (region_has_exact_rows(s, kl)) {
       const double n = static_cast<double>(std::max(s.base.n, 1));
       e.flops += rows * kExactRowFlopsPerSquaredWaypoint * n * n;
       e.route += " and " + std::to_string(static_cast<long>(rows)) +
