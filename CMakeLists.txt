@@ -12,6 +12,8 @@ option(OILC_WERROR "Treat warnings as errors" OFF)
 option(OILC_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 add_compile_options(-Wall -Wextra)
+# Each binary records only the shared libraries it calls (see Ceres below).
+add_link_options(LINKER:--as-needed)
 if(OILC_WERROR)
   add_compile_options(-Werror)
 endif()
@@ -35,6 +37,20 @@ find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(NLopt REQUIRED)
 find_package(Ceres REQUIRED)
+# Debian's Ceres names ATLAS's libf77blas and libatlas in its link interface. oilc calls neither
+# (Ceres calls LAPACK, and liblapack.so.3 brings its own BLAS), but the linker records libf77blas
+# for ATLAS's LAPACK, and the .deb would then depend on libatlas3-base instead of any BLAS and
+# LAPACK the machine has chosen (update-alternatives).
+# The same names come through BLAS::BLAS, which Ceres's FindSuiteSparse gives SuiteSparse::Config.
+foreach(target IN ITEMS Ceres::ceres BLAS::BLAS SuiteSparse::Config)
+  if(TARGET ${target})
+    get_target_property(links ${target} INTERFACE_LINK_LIBRARIES)
+    if(links)
+      list(FILTER links EXCLUDE REGEX "/lib(f77blas|atlas)\\.so$")
+      set_target_properties(${target} PROPERTIES INTERFACE_LINK_LIBRARIES "${links}")
+    endif()
+  endif()
+endforeach()
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
 find_package(DART 6.12 REQUIRED COMPONENTS utils-urdf CONFIG)  # the humanoid plant

@@ -21,9 +21,11 @@ foreach(module IN LISTS OILC_EXPORTED_MODULES)
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
   install(EXPORT oilc-${module} NAMESPACE oilc:: FILE oilc-${module}-targets.cmake
           DESTINATION ${OILC_INSTALL_CMAKEDIR} COMPONENT dev)
-  install(DIRECTORY ${CMAKE_SOURCE_DIR}/${module}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc/${module}
-          COMPONENT dev FILES_MATCHING PATTERN "*.h"
-          PATTERN "yaml_document.h" EXCLUDE)  # internal: yaml-cpp is private to oilc::model
+  # The module's headers by name, not its folder: a folder copy would also carry whatever a
+  # checkout holds beside them (reports/out/ of a report run, __pycache__/) as empty folders.
+  file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${module}/*.h)
+  list(FILTER headers EXCLUDE REGEX "/yaml_document\\.h$")  # internal: yaml-cpp is private to oilc::model
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc/${module} COMPONENT dev)
 endforeach()
 install(FILES ${CMAKE_BINARY_DIR}/generated/oilc_version.h ${CMAKE_SOURCE_DIR}/include/oilc/oilc.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc COMPONENT dev)

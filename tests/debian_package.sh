@@ -14,10 +14,24 @@ deb=${debs[0]}
 test "$(dpkg-deb -f "$deb" Package)" = oilc
 test "$(dpkg-deb -f "$deb" Version)" = "$VERSION" || { echo "version $(dpkg-deb -f "$deb" Version) != $VERSION"; exit 1; }
 dpkg-deb -f "$deb" Depends | grep -q libeigen3-dev
+# Run-time libraries as the machine provides them: LAPACK by its alternative ("liblapack3 |
+# liblapack.so.3"), never one BLAS implementation pinned by name.
+if dpkg-deb -f "$deb" Depends | grep -q -E "libatlas|libopenblas|libblis"; then
+  echo "a BLAS implementation is pinned in Depends: $(dpkg-deb -f "$deb" Depends)"; exit 1
+fi
 dpkg-deb -c "$deb" >"$WORK/contents.txt"
 for f in ./usr/bin/oilc ./usr/include/oilc/oilc.h ./usr/include/oilc/model/learner.h ./usr/lib/cmake/oilc/oilcConfig.cmake \
          ./usr/lib/liboilc_analysis.a $(ls "$BUILD"/python/oilc/_oilc*.so >/dev/null 2>&1 && echo ./usr/lib/python3/dist-packages/oilc/__init__.py); do
   grep -q " $f\$" "$WORK/contents.txt" || { echo "not in the package: $f"; exit 1; }
+done
+# Every folder under usr/include/oilc is a module's and holds headers (no empty folders of what a
+# checkout held beside them).
+grep -E "^d.* \./usr/include/oilc/.+/$" "$WORK/contents.txt" | sed 's|.* \./usr/include/oilc/||' | while read -r d; do
+  case "$d" in
+    model/ | analysis/ | io/ | sweeps/ | reports/) ;;
+    *) echo "not a module's folder in the package: usr/include/oilc/$d"; exit 1 ;;
+  esac
+  grep -q -E " \./usr/include/oilc/$d[a-z_0-9]+\.h\$" "$WORK/contents.txt" || { echo "no header in usr/include/oilc/$d"; exit 1; }
 done
 # The packaged program runs and reports the same version.
 dpkg-deb -x "$deb" "$WORK/root"
