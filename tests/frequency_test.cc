@@ -185,8 +185,8 @@ TEST(Frequency, TheLevelTestDecidesBothWays) {
 
 // Where Q and P both nearly vanish at lambda = 1 (the common factor 1 - gamma lambda of the
 // mismatch polynomial at small dt_ILC / b), the proof still goes through, and it is monotone in
-// the level: proved below c, proved below every larger c. (Cases of a hostile review, where the
-// cosine bound alone left the certificate unproved or contradicted a proved lower level.)
+// the level: proved below c, proved below every larger c. In these cases the cosine bound alone
+// leaves the certificate unproved or contradicts a proved lower level.
 TEST(Frequency, TheProofHoldsWhereQAndPNearlyVanishAtOne) {
   IterationModel a = heavier(2400, 2.4, 1.0, 0.5, 0.1);  // dt_ILC = 1 ms, rho = 0.545
   IterationModel b = heavier(30, 0.05, -1.0, -0.47506559823658234, 0.7312228422811324);
