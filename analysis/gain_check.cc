@@ -1,5 +1,6 @@
 #include "analysis/gain_check.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "model/defaults.h"
@@ -140,16 +141,18 @@ std::optional<UncertaintyBox> gain_file_uncertainty(const ParameterSet& p, const
   return box;
 }
 
-GainVerdict check_gains(const ParameterSet& p, double margin, int max_power, const RobustOptions& robust,
-                        SpectrumMethod method) {
+GainVerdict check_gains(const ParameterSet& p, const CheckOptions& options) {
+  const double margin = options.margin;
   require_in_range("--margin", margin, 0.0, 1.0);
+  require_int_in_range("--max-power", options.max_power, 1, kMaxPowerLimit);
   GainVerdict v;
   v.model = gain_file_model(p);
   v.margin = margin;
   const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, v.model.plant);
   SpectrumOptions o;
-  o.max_power = max_power;
-  o.method = method;
+  o.max_power = options.max_power;
+  o.norms = options.norms;
+  o.method = options.method;
   try {
     v.spectrum = analyse_spectrum(v.model, o);
   } catch (const InputError& e) {
@@ -166,8 +169,22 @@ GainVerdict check_gains(const ParameterSet& p, double margin, int max_power, con
   v.pass = !v.marginal && v.spectrum.spectral_radius <= 1.0 - margin;
   if (box) {  // every given range, also one of zero width, is where the robot may be
     v.box = *box;
-    v.robust = worst_case(v.model, v.box, robust);
+    v.robust = worst_case(v.model, v.box, options.robust);
     v.pass = v.pass && v.robust->spectral_radius <= 1.0 - margin;
+  }
+  v.axes = axis_radii(v.model);
+  double deciding = -1.0;
+  for (const AxisRadius& a : v.axes) {
+    double rho = a.spectral_radius;
+    if (v.robust) {
+      for (const AxisWorstCase& w : v.robust->axes) {
+        if (w.axis == a.axis) rho = std::max(rho, w.spectral_radius);
+      }
+    }
+    if (rho > deciding) {
+      deciding = rho;
+      v.deciding_axis = a.axis;
+    }
   }
   v.rule_says_stable = true;
   for (double kf : {v.model.kf_ss, v.model.kf_ds}) {

@@ -7,6 +7,7 @@
 #include <optional>
 
 #include "analysis/iteration_model.h"
+#include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
 #include "model/parameters.h"
 
@@ -30,13 +31,28 @@ struct GainVerdict {
   /// arithmetic cannot tell stable from unstable, and the check fails whatever the margin.
   bool marginal = false;
   bool rule_says_stable = false; /**< |k_f - k_l| < 1 for every k_f and k_l in the file */
+  /// The nominal rho of each independent axis (the worst cases per axis are in robust->axes);
+  /// empty when turning couples the axes.
+  std::vector<AxisRadius> axes;
+  /// The axis whose rho (the larger of nominal and worst case) decides the verdict: "sagittal",
+  /// "lateral", "both" (alike axes); empty when the axes are coupled.
+  std::string deciding_axis;
+};
+
+struct CheckOptions {
+  double margin = 0.0; /**< pass only if rho <= 1 - margin, [0, 1] (--margin) */
+  /// The nominal spectrum's ||A||_2 and transient peak (they build the matrix; the verdict does
+  /// not need them: --no-norms), and the powers the peak search may take (--max-power).
+  bool norms = true;
+  int max_power = kDefaultMaxPower;
+  RobustOptions robust;
+  /// The spectral route (auto in `oilc check`; the verdict must not depend on it).
+  SpectrumMethod method = SpectrumMethod::kAuto;
 };
 
 /// Without an uncertainty block the verdict is the nominal rho's; with one, the worst case
-/// over the box must also be <= 1 - margin. `method` is the spectral route (auto in `oilc
-/// check`; the verdict must not depend on it).
-GainVerdict check_gains(const ParameterSet& p, double margin, int max_power = 400,
-                        const RobustOptions& robust = {}, SpectrumMethod method = SpectrumMethod::kAuto);
+/// over the box must also be <= 1 - margin.
+GainVerdict check_gains(const ParameterSet& p, const CheckOptions& options = {});
 
 /// The `uncertainty:` block of a gains file, empty when the file has none; a range the block
 /// does not give holds that error at `nominal`'s value. `with_file_model`: the box goes with

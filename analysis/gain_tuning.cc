@@ -16,16 +16,24 @@ IterationModel tuning_model(const TuningSpec& s, double t_iter, double kl, doubl
   IterationModel m = s.base;
   m.t_iter = t_iter;
   m.n = static_cast<int>(std::lround(t_iter / s.dt_ilc));
-  m.kl_lateral = m.kl_sagittal = kl;
+  if (s.tune_kl && s.axes != TunedAxes::kLateral) m.kl_sagittal = kl;
+  if (s.tune_kl && s.axes != TunedAxes::kSagittal) m.kl_lateral = kl;
   m.kf_ds = kf_ds;
   return m;
+}
+
+std::string objective_axis(const TuningSpec& s) {
+  if (s.tune_kf_ds || s.axes == TunedAxes::kBoth) return "";
+  return s.axes == TunedAxes::kSagittal ? "sagittal" : "lateral";
 }
 
 double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vector<double>* per, bool full) {
   double worst = 0.0;
   if (per) per->clear();
+  const std::string axis = objective_axis(s);
   for (double t : s.t_iters) {
-    const IterationModel m = tuning_model(s, t, kl, kf_ds);
+    IterationModel m = tuning_model(s, t, kl, kf_ds);
+    if (!axis.empty() && axes_uncoupled(m)) m = axis_model(m, axis);
     const double r = s.box ? worst_case(m, *s.box, s.robust, !full).spectral_radius : spectral_radius_of(m);
     worst = std::max(worst, r);
     if (per) per->push_back(r);
@@ -34,6 +42,34 @@ double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vect
 }
 
 namespace {
+
+// `v` rounded to kPastedDigits significant digits, as printed.
+double pasted(double v) {
+  std::ostringstream os;
+  os.precision(kPastedDigits);
+  os << v;
+  return std::stod(os.str());
+}
+
+// Every axis of the result at one timing, worst over the box (the full search): each axis's
+// rho, and the plane's (their maximum, or the coupled plane's own).
+struct AxesAt {
+  std::vector<AxisRadius> axes;
+  double plane = 0.0;
+};
+AxesAt axes_at(const TuningSpec& s, const IterationModel& m) {
+  AxesAt out;
+  if (s.box) {
+    const WorstCase w = worst_case(m, *s.box, s.robust);
+    for (const AxisWorstCase& a : w.axes) out.axes.push_back({a.axis, a.kl, a.spectral_radius});
+    out.plane = w.spectral_radius;
+  } else {
+    out.axes = axis_radii(m);
+    out.plane = out.axes.empty() ? spectral_radius_of(m) : 0.0;
+    for (const AxisRadius& a : out.axes) out.plane = std::max(out.plane, a.spectral_radius);
+  }
+  return out;
+}
 
 // A search range FROM:TO of `option` must lie inside the range of the gains-file key it tunes
 // (the spec in gain_file_parameters() is the one home of that range).
@@ -65,7 +101,10 @@ void validate(const TuningSpec& s, bool evaluate) {
     require_whole_multiple("--t-iter", t, s.dt_ilc, std::to_string(t) + " s is not a multiple of dt_ILC");
   }
   if (!s.tune_kl && !s.tune_kf_ds) throw InputError("tune", "nothing to tune");
-  require_range_within_key("--kl-range", s.kl_lo, s.kl_hi, "learning.kl_lateral");
+  if (!s.tune_kl && s.axes != TunedAxes::kBoth)
+    throw InputError("--axis", "names whose k_l is tuned: it needs --tune kl or both");
+  require_range_within_key("--kl-range", s.kl_lo, s.kl_hi,
+                           s.axes == TunedAxes::kSagittal ? "learning.kl_sagittal" : "learning.kl_lateral");
   require_range_within_key("--kf-ds-range", s.kf_ds_lo, s.kf_ds_hi, "learning.kf_ds");
   require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
   if (!evaluate) return;
@@ -174,7 +213,39 @@ TuningResult tune_gains(const TuningSpec& s) {
     throw NumericalError(std::string("NLopt BOBYQA failed: ") + e.what());
   }
   unpack(x, out.kl, out.kf_ds);
-  out.worst_rho = worst_case_radius(s, out.kl, out.kf_ds, &out.rho_per_t_iter, true);
+  // The gains as printed, so that pasting them reproduces every number of the result.
+  out.kl = pasted(out.kl);
+  out.kf_ds = pasted(out.kf_ds);
+  // Every axis at every timing by the full search; the objective is the tuned axis's value, or
+  // the plane's when the tuned gains move both axes.
+  const std::string axis = objective_axis(s);
+  for (double t : s.t_iters) {
+    const IterationModel m = tuning_model(s, t, out.kl, out.kf_ds);
+    const AxesAt at = axes_at(s, m);
+    double objective = at.plane;
+    for (const AxisRadius& a : at.axes) {
+      if (a.axis == axis) objective = a.spectral_radius;
+    }
+    out.rho_per_t_iter.push_back(objective);
+    out.worst_rho = std::max(out.worst_rho, objective);
+    out.all_axes_rho = std::max(out.all_axes_rho, at.plane);
+    for (const AxisRadius& a : at.axes) {
+      auto same = std::find_if(out.axes.begin(), out.axes.end(),
+                               [&](const AxisRadius& b) { return b.axis == a.axis; });
+      if (same == out.axes.end()) {
+        out.axes.push_back(a);
+      } else {
+        same->spectral_radius = std::max(same->spectral_radius, a.spectral_radius);
+      }
+    }
+  }
+  double deciding = -1.0;  // a tie goes to the first axis, sagittal
+  for (const AxisRadius& a : out.axes) {
+    if (a.spectral_radius > deciding) {
+      deciding = a.spectral_radius;
+      out.deciding_axis = a.axis;
+    }
+  }
   // The optimum of the search need not converge (the range or the timings allow no stable
   // gain): the verdict of oilc eig at each timing of the nominal plant, marginal included.
   for (double t : s.t_iters) {

@@ -12,15 +12,21 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
 
 namespace oilc {
+
+/// Whose learning gain the search moves: both axes together, or one (the other keeps the gains
+/// file's value).
+enum class TunedAxes { kBoth, kSagittal, kLateral };
 
 struct TuningSpec {
   IterationModel base;                 /**< timing, model, fixed gains */
   std::vector<double> t_iters = {2.4}; /**< iteration durations to cover [s] */
   double dt_ilc = 0.01;                /**< waypoint spacing: n = T_iter / dt_ILC [s] */
-  bool tune_kl = true;                 /**< k_l (both axes move together) */
+  bool tune_kl = true;                 /**< k_l (of the axes in `axes`) */
+  TunedAxes axes = TunedAxes::kBoth;   /**< whose k_l is tuned */
   bool tune_kf_ds = false;             /**< the DS forgetting factor */
   double kl_lo = 0.05, kl_hi = 2.5;
   double kf_ds_lo = 0.3, kf_ds_hi = 1.0;
@@ -36,9 +42,18 @@ struct TuningSpec {
 };
 
 struct TuningResult {
+  /// The gains found, rounded to kPastedDigits significant digits: the numbers printed and
+  /// pasted into a gains file, at which every rho of the result is evaluated.
   double kl = 0.0, kf_ds = 0.0;
   double worst_rho = 0.0;             /**< the objective at the optimum */
-  std::vector<double> rho_per_t_iter; /**< rho at each T_iter */
+  std::vector<double> rho_per_t_iter; /**< the objective at each T_iter */
+  /// Each independent axis of the result, worst over the timings (and the box): the tuned axis
+  /// and the one that kept the file's gain (empty when turning couples the axes).
+  std::vector<AxisRadius> axes;
+  /// The largest rho over every axis, timing (and the box): what `oilc check` of the gains file
+  /// with the result pasted in compares with 1 - margin at the file's timing.
+  double all_axes_rho = 0.0;
+  std::string deciding_axis; /**< the axis of all_axes_rho ("both", ...; empty when coupled) */
   int evaluations = 0;
   std::string algorithm;
   /// Whether the learning converges at the optimum: worst_rho < 1 and no timing marginal (rho = 1
@@ -57,12 +72,21 @@ TuningResult tune_gains(const TuningSpec& spec);
 /// `evaluate` false: the ranges and values alone, before a cost estimate).
 void validate(const TuningSpec& spec, bool evaluate = true);
 
-/// The model the objective evaluates at T_iter = `t_iter`: n = T_iter / dt_ILC, k_l on both
-/// axes, k_f in DS.
+/// Significant digits of the tuned gains (the printed gains-file lines).
+inline constexpr int kPastedDigits = 6;
+
+/// The model the objective evaluates at T_iter = `t_iter`: n = T_iter / dt_ILC, k_l on the
+/// tuned axes (the other keeps the file's), k_f in DS.
 IterationModel tuning_model(const TuningSpec& spec, double t_iter, double kl, double kf_ds);
 
+/// The axis the objective covers: "sagittal" or "lateral" when only that axis's k_l is tuned
+/// (the other axis does not move), empty when the tuned gains move both (k_f in DS, or k_l of
+/// both axes).
+std::string objective_axis(const TuningSpec& spec);
+
 /// The objective: max over the spec's T_iter values (and the box, by the quick or with `full`
-/// the full robust search) of rho at (k_l, k_f in DS).
+/// the full robust search) of rho at (k_l, k_f in DS), of the objective axis alone when there is
+/// one.
 double worst_case_radius(const TuningSpec& spec, double kl, double kf_ds,
                          std::vector<double>* per_t_iter = nullptr, bool full = false);
 

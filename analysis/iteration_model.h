@@ -95,8 +95,8 @@ struct SpectrumReport {
 
 struct SpectrumOptions {
   SpectrumMethod method = SpectrumMethod::kAuto;
-  bool norms = true;   /**< also ||A||_2 and the transient peak (build the matrix) */
-  int max_power = 400; /**< powers searched for the transient peak */
+  bool norms = true;                /**< also ||A||_2 and the transient peak (build the matrix) */
+  int max_power = kDefaultMaxPower; /**< powers searched for the transient peak */
 };
 
 SpectrumReport analyse_spectrum(const IterationModel& m, const SpectrumOptions& options = {});

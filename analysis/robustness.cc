@@ -102,9 +102,12 @@ void validate(const RobustOptions& o) {
   require_int_in_range("--quick-grid", o.quick_grid, 2, 20);
 }
 
-WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o, bool quick) {
+namespace {
+
+// The search of one loop (one axis, or the coupled plane); `axis` names its progress stage.
+WorstCase search_worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
+                            bool quick, const std::string& axis) {
   const bool refine = !quick;
-  validate(o);
   std::vector<std::vector<double>> values;
   for (const ContinuousError& e : kContinuous) {
     const auto [lo, hi] = box.*e.range;
@@ -141,7 +144,7 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
       for (long i = l * line; i < (l + 1) * line; ++i)
         rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
     });
-    if (show) o.progress("grid", b1 * line, total);
+    if (show) o.progress(axis.empty() ? "grid" : "grid (" + axis + ")", b1 * line, total);
   }
   WorstCase out;
   out.grid_points = static_cast<int>(total);
@@ -215,6 +218,29 @@ WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const R
   return out;
 }
 
+}  // namespace
+
+WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o, bool quick) {
+  validate(o);
+  const std::vector<LearningAxis> axes = learning_axes(m);
+  if (axes.empty()) return search_worst_case(m, box, o, quick, "");
+  WorstCase out;
+  long evaluations = 0;
+  for (const LearningAxis& a : axes) {
+    const WorstCase w = search_worst_case(a.model, box, o, quick, axes.size() > 1 ? a.name : "");
+    evaluations += w.evaluations;
+    if (out.axes.empty() || w.spectral_radius > out.spectral_radius) {
+      std::vector<AxisWorstCase> kept = std::move(out.axes);
+      out = w;
+      out.axes = std::move(kept);
+      out.deciding_axis = a.name;
+    }
+    out.axes.push_back({a.name, a.kl, w.spectral_radius, w.point});
+  }
+  out.evaluations = evaluations;
+  return out;
+}
+
 UncertaintyBox scaled_box(const PlantMismatch& nominal, const UncertaintyBox& box, double s) {
   require_in_range("scale", s, 0.0, 1e3);
   UncertaintyBox out;
@@ -250,7 +276,8 @@ RobustReport robust_analysis(const IterationModel& m, const UncertaintyBox& box,
   r.box = box;
   r.options = o;
   r.nominal_spectral_radius = spectral_radius_of(m);
-  r.evaluations = 1;
+  r.nominal_axes = axis_radii(m);
+  r.evaluations = 1 + static_cast<long>(r.nominal_axes.size());
   r.worst = worst_case(m, box, o);
   r.evaluations += r.worst.evaluations;
 

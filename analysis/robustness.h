@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "analysis/learning_axes.h"
 #include "analysis/plant_mismatch.h"
 
 namespace oilc {
@@ -40,6 +41,14 @@ struct RobustOptions {
 /// InputError naming the option for values out of range.
 void validate(const RobustOptions& o);
 
+/// The worst case of one learning axis (analysis/learning_axes.h).
+struct AxisWorstCase {
+  std::string axis; /**< "sagittal", "lateral" or "both" */
+  double kl = 0.0;  /**< its learning gain */
+  double spectral_radius = 0.0;
+  PlantMismatch point; /**< the plant where that axis's worst case is attained */
+};
+
 struct WorstCase {
   double spectral_radius = 0.0;
   PlantMismatch point;     /**< the plant where it is attained */
@@ -47,6 +56,12 @@ struct WorstCase {
   int grid_points = 0;     /**< of them on the grid */
   int delays_searched = 1; /**< delay values of the grid */
   bool all_delays = true;  /**< every delay value of the box among them (else the worst may lie between) */
+  /// Per independent axis, each searched on its own (the larger sets spectral_radius and
+  /// point; a tie goes to the sagittal axis); empty when turning couples the axes and the plane
+  /// is searched as one.
+  std::vector<AxisWorstCase> axes;
+  /// The axis whose worst case is spectral_radius ("both" for alike axes; empty when coupled).
+  std::string deciding_axis;
 };
 
 /// The delay values a search tries: every one of the box's when it holds at most kAllDelaysUpTo
@@ -54,7 +69,9 @@ struct WorstCase {
 std::vector<int> searched_delays(const UncertaintyBox& box, const RobustOptions& o, bool quick);
 
 /// The worst spectral radius of `m` (its plant is the nominal point) over `box`: the full
-/// search (grid + refinement), or with `quick` the quick grid alone.
+/// search (grid + refinement), or with `quick` the quick grid alone. Two axes that do not couple
+/// are searched one after the other (grid_points is then the grid of one axis, evaluations
+/// the sum).
 /// @pre the box's ranges lie in the simulator's key ranges (gain files check that).
 WorstCase worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
                      bool quick = false);
@@ -79,6 +96,9 @@ struct RobustReport {
   UncertaintyBox box;
   RobustOptions options;
   double nominal_spectral_radius = 0.0;
+  /// The nominal rho of each independent axis (their worst cases: worst.axes); empty when
+  /// turning couples the axes.
+  std::vector<AxisRadius> nominal_axes;
   WorstCase worst;
   bool margin_scale_defined = false; /**< the nominal errors lie in the box */
   double margin_scale = 0.0;         /**< largest stable scale s of the box, <= cap */

@@ -27,8 +27,12 @@ struct TransientPeak {
   bool complete = false; /**< the powers had decayed below peak * 1e-6: no later maximum */
 };
 
+/// Powers A^k searched for the transient peak unless a caller says otherwise (--max-power).
+inline constexpr int kDefaultMaxPower = 400;
+inline constexpr int kMaxPowerLimit = 100000; /**< the largest --max-power accepted */
+
 /// Powers A^k up to `max_power`, stopping early once ||A^k||_2 has decayed to 1e-6 of the peak.
-TransientPeak transient_peak(const Eigen::MatrixXd& A, int max_power = 400);
+TransientPeak transient_peak(const Eigen::MatrixXd& A, int max_power = kDefaultMaxPower);
 
 /// Sorts by decreasing modulus, then by argument (a deterministic order for output).
 void sort_by_modulus(std::vector<Complex>& values);

@@ -572,7 +572,8 @@ nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
 
 // What the cost estimates that refuse long work (sweeps/work_cost.h) say against the time the
 // same work takes here: estimate / measured above 1 is conservative; below 1 the limits would let
-// through more than they promise. Three routes: a dense spectrum (per-phase k_f), the robust
+// through more than they promise. Four routes: a dense spectrum (per-phase k_f), one with the
+// transient search of its powers, the robust
 // search of the README (`oilc robust --gains examples/toro_gains_uncertain.yaml`) and a nominal
 // region of radius-only cells.
 nlohmann::json bench_estimates(std::ostream& out, bool quick) {
@@ -600,6 +601,21 @@ nlohmann::json bench_estimates(std::ostream& out, bool quick) {
     analyse_spectrum(m, so);
     report("dense spectrum, k_f 1 / 0.5, n = " + std::to_string(n), spectrum_cost(m, SpectrumMethod::kDense),
            seconds_since(t0));
+  }
+  {
+    // The transient search of `oilc check`: measured-error learning under a 15 ms lag contracts
+    // slowly (rho 0.98), so every power up to --max-power is taken.
+    const int n = quick ? 240 : 480, powers = 20;
+    IterationModel m = constant_gain_model(n, 2.4, 1.0, 0.5);
+    m.kf_ds = 0.5;
+    m.kl_sagittal = 1.0;
+    m.plant.actuation_lag = 0.015;
+    SpectrumOptions so;
+    so.max_power = powers;
+    const auto t0 = Clock::now();
+    analyse_spectrum(m, so);
+    report("spectrum + " + std::to_string(powers) + " powers, lag 15 ms, n = " + std::to_string(n),
+           spectrum_cost(m, SpectrumMethod::kAuto, true, powers), seconds_since(t0));
   }
   {
     // examples/toro_gains_uncertain.yaml: T_SS 0.9 s, T_DS 0.3 s, dt_ILC 10 ms, k_f 1 / 0.5,

@@ -14,7 +14,7 @@ Action add_eig(CLI::App& app) {
     bool json = false;
     bool no_norms = false;
     bool force = false;
-    int max_power = 400;
+    int max_power = kDefaultMaxPower;
     int list = 10;
   };
   auto o = std::make_shared<Opts>();
@@ -23,7 +23,7 @@ Action add_eig(CLI::App& app) {
   app.add_flag("--json", o->json, "print one JSON object");
   app.add_flag("--no-norms", o->no_norms, "skip ||A||_2 and the transient peak (no dense matrix)");
   app.add_option("--max-power", o->max_power, "powers A^k searched for the transient peak")
-      ->check(CLI::Range(1, 100000))
+      ->check(CLI::Range(1, kMaxPowerLimit))
       ->capture_default_str();
   app.add_option("--list", o->list, "eigenvalues listed in the text output")
       ->check(CLI::Range(0, 100000000))
@@ -36,8 +36,7 @@ Action add_eig(CLI::App& app) {
     so.norms = !o->no_norms;
     so.max_power = o->max_power;
     require_spectrum_feasible(m, so.method, so.norms, so.max_power, "--waypoints", o->force, "oilc eig",
-                              "--no-norms skips ||A||_2 and the transient peak, --method auto takes the "
-                              "polynomial route where it applies");
+                              "--method auto takes the polynomial route where it applies");
     const SpectrumReport r = analyse_spectrum(m, so);
     const EigenExtras extras = eigen_extras(m, r, o->json);  // the text has no learned-reference line
     if (o->json) {

@@ -21,7 +21,7 @@ namespace oilc::cli {
 
 Action add_tune(CLI::App& app) {
   struct Opts {
-    std::string gains, t_iters, tune = "kl", kl_range = "0.05:2.5", kf_ds_range = "0.3:1";
+    std::string gains, t_iters, tune = "kl", axis = "both", kl_range = "0.05:2.5", kf_ds_range = "0.3:1";
     int max_evaluations = 200;
     bool json = false, force = false, quiet = false;
     std::string objective = "rho", convergence = "rho", output;
@@ -35,7 +35,14 @@ Action add_tune(CLI::App& app) {
   app.add_option("--tune", o->tune, "kl, kf-ds or both")
       ->check(CLI::IsMember({"kl", "kf-ds", "both"}))
       ->capture_default_str();
-  app.add_option("--kl-range", o->kl_range, "search range FROM:TO of k_l, inside learning.kl_lateral's range")
+  app.add_option("--axis", o->axis,
+                 "whose k_l to tune: both (together), sagittal or lateral (the other axis keeps the gains "
+                 "file's k_l; the objective is that axis alone unless k_f in DS is tuned too)")
+      ->check(CLI::IsMember({"both", "sagittal", "lateral"}))
+      ->capture_default_str();
+  app.add_option("--kl-range", o->kl_range,
+                 "search range FROM:TO of k_l, inside the range of learning.kl_lateral (learning.kl_sagittal "
+                 "with --axis sagittal)")
       ->capture_default_str();
   app.add_option("--kf-ds-range", o->kf_ds_range,
                  "search range FROM:TO of k_f in DS, inside learning.kf_ds's range")
@@ -72,8 +79,9 @@ Action add_tune(CLI::App& app) {
     for (const char* flag : {"--convergence", "--noise-sigma", "--points", "--refine", "--output"}) {
       if (!pareto && app.count(flag) > 0) throw InputError(flag, "applies to --objective pareto only");
     }
-    if (pareto && app.count("--max-evaluations") > 0)
-      throw InputError("--max-evaluations", "applies to --objective rho only");
+    for (const char* flag : {"--max-evaluations", "--axis"}) {
+      if (pareto && app.count(flag) > 0) throw InputError(flag, "applies to --objective rho only");
+    }
     const GainsFile gains = load_gains_file(app, o->gains);
     const ParameterSet& p = gains.keys;
     const auto& renamed = gains.renamed;
@@ -84,6 +92,9 @@ Action add_tune(CLI::App& app) {
         o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
     s.tune_kl = o->tune != "kf-ds";
     s.tune_kf_ds = o->tune != "kl";
+    s.axes = o->axis == "sagittal"  ? TunedAxes::kSagittal
+             : o->axis == "lateral" ? TunedAxes::kLateral
+                                    : TunedAxes::kBoth;
     std::tie(s.kl_lo, s.kl_hi) = parse_range("--kl-range", o->kl_range);
     std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;

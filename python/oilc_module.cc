@@ -322,8 +322,8 @@ py::dict py_eig(py::kwargs kw) {
   SpectrumOptions so;
   so.method = method_from(a);
   so.norms = a.flag("norms", true);
-  so.max_power = static_cast<int>(a.integer("max_power", 400));
-  require_int_in_range("max_power", so.max_power, 1, 100000);
+  so.max_power = static_cast<int>(a.integer("max_power", kDefaultMaxPower));
+  require_int_in_range("max_power", so.max_power, 1, kMaxPowerLimit);
   a.finish();
   SpectrumReport r;
   EigenExtras extras;
@@ -619,7 +619,9 @@ py::dict py_check(py::object gains, py::kwargs kw) {
   GainVerdict v;
   {
     py::gil_scoped_release unlocked;
-    v = check_gains(p, margin);
+    CheckOptions options;
+    options.margin = margin;
+    v = check_gains(p, options);
   }
   return to_python(check_json(v));
 }

@@ -6,6 +6,14 @@
 #include "io/model_json.h"
 
 namespace oilc {
+
+std::string errors_text(const PlantMismatch& p) {
+  std::ostringstream os;
+  os << "mass_error " << p.mass_error << ", height_error " << p.height_error << " m, actuation_lag "
+     << p.actuation_lag << " s, delay " << p.delay_samples << " samples";
+  return os.str();
+}
+
 namespace {
 
 // Enough digits to show why a value next to 1 passes or fails.
@@ -15,14 +23,45 @@ std::string exact(double v) {
   return os.str();
 }
 
-}  // namespace
-
-std::string errors_text(const PlantMismatch& p) {
-  std::ostringstream os;
-  os << "mass_error " << p.mass_error << ", height_error " << p.height_error << " m, actuation_lag "
-     << p.actuation_lag << " s, delay " << p.delay_samples << " samples";
-  return os.str();
+// The per-axis lines of check and robust: each axis's nominal rho and worst case, and which sets
+// the answer.
+void print_axis_lines(std::ostream& out, const std::vector<AxisRadius>& nominal,
+                      const std::vector<AxisWorstCase>* worst, const std::string& deciding) {
+  if (nominal.empty()) {
+    out << "  axes: turning couples the sagittal and the lateral loop: one answer for the plane\n";
+    return;
+  }
+  if (nominal.size() == 1) return;  // alike axes: the line above is each axis's
+  for (const AxisRadius& a : nominal) {
+    out << "  " << a.axis << " (k_l = " << a.kl << "): rho = " << a.spectral_radius;
+    if (worst) {
+      for (const AxisWorstCase& w : *worst) {
+        if (w.axis == a.axis) out << ", worst case " << w.spectral_radius << " at " << errors_text(w.point);
+      }
+    }
+    out << (a.axis == deciding ? "  <- this axis decides" : "") << "\n";
+  }
 }
+
+nlohmann::json axes_json(const std::vector<AxisRadius>& nominal, const std::vector<AxisWorstCase>* worst) {
+  nlohmann::json axes = nlohmann::json::array();
+  for (const AxisRadius& a : nominal) {
+    nlohmann::json x = {{"axis", a.axis}, {"kl", a.kl}, {"spectral_radius", a.spectral_radius}};
+    x["worst_spectral_radius"] = nullptr;
+    x["worst_point"] = nullptr;
+    if (worst) {
+      for (const AxisWorstCase& w : *worst) {
+        if (w.axis != a.axis) continue;
+        x["worst_spectral_radius"] = w.spectral_radius;
+        x["worst_point"] = plant_errors_json(w.point);
+      }
+    }
+    axes.push_back(x);
+  }
+  return axes;  // empty: turning couples the axes
+}
+
+}  // namespace
 
 nlohmann::json check_json(const GainVerdict& v) {
   const SpectrumReport& s = v.spectrum;
@@ -37,6 +76,8 @@ nlohmann::json check_json(const GainVerdict& v) {
   j["rule_kf_minus_kl_below_one"] = v.rule_says_stable;
   j["method"] = s.method;
   j["model"] = model_json(v.model);
+  j["axes"] = axes_json(v.axes, v.robust ? &v.robust->axes : nullptr);
+  j["deciding_axis"] = v.deciding_axis.empty() ? nlohmann::json(nullptr) : nlohmann::json(v.deciding_axis);
   if (v.robust) {
     j["uncertainty"] = box_json(v.box);
     j["worst_spectral_radius"] = v.robust->spectral_radius;
@@ -64,6 +105,7 @@ void print_check(std::ostream& out, const GainVerdict& v) {
       out << "  worst case over the uncertainty box: rho = " << v.robust->spectral_radius << " at "
           << errors_text(v.robust->point) << "\n";
     }
+    print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis);
     return;  // no "diverges" note: rho = 1 within the arithmetic is not divergence
   }
   out << (v.pass ? "PASS" : "FAIL") << "  rho = " << s.spectral_radius;
@@ -75,7 +117,14 @@ void print_check(std::ostream& out, const GainVerdict& v) {
   out << "  [n = " << v.model.n << ", T_iter = " << v.model.t_iter << " s, " << s.method << "]\n";
   if (v.robust) {
     out << "  worst plant in the box: " << errors_text(v.robust->point) << " (" << v.robust->grid_points
-        << " grid points + refinement, " << v.robust->evaluations << " spectra)\n";
+        << " grid points" << (v.axes.size() > 1 ? " per axis" : "") << " + refinement, "
+        << v.robust->evaluations << " spectra)\n";
+  }
+  print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis);
+  if (v.model.mode == ErrorSignal::kCommanded) {
+    out << "note: commanded-error learning converges the commanded VRP to the plan (e_c); what separates the "
+           "measured VRP from the commanded one (a push, the contact-force lag, a model error) stays in e_m "
+           "(docs/gain-selection.md, \"Measured or commanded error\")\n";
   }
   if (v.rule_says_stable && decisive >= 1.0) {
     out << "note: the thesis's rule |k_f - k_l| < 1 accepts these gains, but rho >= 1"
@@ -89,6 +138,9 @@ nlohmann::json robust_json(const IterationModel& m, const RobustReport& r) {
   j["worst_spectral_radius"] = r.worst.spectral_radius;
   j["worst_point"] = plant_errors_json(r.worst.point);
   j["nominal_spectral_radius"] = r.nominal_spectral_radius;
+  j["axes"] = axes_json(r.nominal_axes, &r.worst.axes);
+  j["deciding_axis"] =
+      r.worst.deciding_axis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.worst.deciding_axis);
   j["margin_scale"] = r.margin_scale_defined ? nlohmann::json(r.margin_scale) : nlohmann::json(nullptr);
   j["margin_scale_capped"] = r.margin_scale_capped;
   j["margin_scale_cap"] = r.options.scale_cap;
@@ -134,7 +186,9 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
       << (r.worst.all_delays
               ? "every delay value"
               : std::to_string(r.worst.delays_searched) + " delay values: the worst may lie between them")
-      << "), then BOBYQA from the best " << r.options.refine_starts << "\n";
+      << "), then BOBYQA from the best " << r.options.refine_starts
+      << (r.nominal_axes.size() > 1 ? ", on each axis" : "") << "\n";
+  print_axis_lines(out, r.nominal_axes, &r.worst.axes, r.worst.deciding_axis);
   if (!r.margin_scale_defined) {
     out << "  margin scale: not defined (the nominal errors do not lie in the box, or the box is a point)\n";
   } else if (r.margin_scale_capped) {
@@ -170,23 +224,66 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
   out << "\n  " << r.evaluations << " spectra computed\n";
 }
 
+namespace {
+
+const char* tuned_axes_name(TunedAxes a) {
+  return a == TunedAxes::kBoth ? "both" : a == TunedAxes::kSagittal ? "sagittal" : "lateral";
+}
+
+// The gains-file keys the result sets, with their values as printed (kPastedDigits).
+std::vector<std::pair<std::string, double>> tuned_keys(const TuningSpec& s, const TuningResult& r) {
+  std::vector<std::pair<std::string, double>> keys;
+  if (s.tune_kl && s.axes != TunedAxes::kLateral) keys.emplace_back("kl_sagittal", r.kl);
+  if (s.tune_kl && s.axes != TunedAxes::kSagittal) keys.emplace_back("kl_lateral", r.kl);
+  if (s.tune_kf_ds) keys.emplace_back("kf_ds", r.kf_ds);
+  return keys;
+}
+
+}  // namespace
+
 nlohmann::json tune_json(const TuningSpec& s, const TuningResult& r) {
-  return {{"kl", r.kl},
-          {"kf_ds", r.kf_ds},
-          {"worst_spectral_radius", r.worst_rho},
-          {"converges", r.converges},
-          {"marginal", r.marginal},
-          {"t_iter", s.t_iters},
-          {"spectral_radius_per_t_iter", r.rho_per_t_iter},
-          {"evaluations", r.evaluations},
-          {"algorithm", r.algorithm},
-          {"over_uncertainty_box", s.box.has_value()},
-          {"model", model_json(s.base)}};
+  nlohmann::json lines = nlohmann::json::object();
+  for (const auto& [key, value] : tuned_keys(s, r)) lines["learning." + key] = value;
+  nlohmann::json axes = nlohmann::json::array();
+  for (const AxisRadius& a : r.axes) {
+    axes.push_back({{"axis", a.axis}, {"kl", a.kl}, {"worst_spectral_radius", a.spectral_radius}});
+  }
+  const std::string objective = objective_axis(s);
+  return {
+      {"kl", s.tune_kl ? nlohmann::json(r.kl) : nlohmann::json(nullptr)},
+      {"kf_ds", r.kf_ds},
+      {"tuned_axes", tuned_axes_name(s.axes)},
+      {"objective_axis", objective.empty() ? nlohmann::json(nullptr) : nlohmann::json(objective)},
+      {"worst_spectral_radius", r.worst_rho},
+      {"converges", r.converges},
+      {"marginal", r.marginal},
+      {"t_iter", s.t_iters},
+      {"spectral_radius_per_t_iter", r.rho_per_t_iter},
+      {"axes", axes},
+      {"all_axes_worst_spectral_radius", r.all_axes_rho},
+      {"deciding_axis", r.deciding_axis.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.deciding_axis)},
+      {"gains_file", lines},
+      {"evaluations", r.evaluations},
+      {"algorithm", r.algorithm},
+      {"over_uncertainty_box", s.box.has_value()},
+      {"model", model_json(s.base)}};
 }
 
 void print_tune(std::ostream& out, const TuningSpec& s, const TuningResult& r) {
-  out << "oilc tune (" << r.algorithm << ", " << r.evaluations << " evaluations): k_l = " << r.kl
-      << ", k_f in DS = " << r.kf_ds << ", k_f in SS = " << s.base.kf_ss << "\n";
+  out << "oilc tune (" << r.algorithm << ", " << r.evaluations << " evaluations): ";
+  if (!s.tune_kl) {
+    out << "k_l as in the gains file (sagittal " << s.base.kl_sagittal << ", lateral " << s.base.kl_lateral
+        << ")";
+  } else if (s.axes == TunedAxes::kBoth) {
+    out << "k_l = " << r.kl << " on both axes";
+  } else {
+    out << "k_l," << tuned_axes_name(s.axes) << " = " << r.kl << " (the "
+        << (s.axes == TunedAxes::kSagittal ? "lateral" : "sagittal") << " axis keeps the gains file's "
+        << (s.axes == TunedAxes::kSagittal ? s.base.kl_lateral : s.base.kl_sagittal) << ")";
+  }
+  out << ", k_f in DS = " << r.kf_ds << ", k_f in SS = " << s.base.kf_ss << "\n";
+  const std::string objective = objective_axis(s);
+  if (!objective.empty()) out << "  the objective: the " << objective << " axis alone (rho below is its)\n";
   for (size_t i = 0; i < s.t_iters.size(); ++i) {
     out << "  T_iter = " << s.t_iters[i] << " s: rho = " << r.rho_per_t_iter[i] << "\n";
   }
@@ -199,6 +296,30 @@ void print_tune(std::ostream& out, const TuningSpec& s, const TuningResult& r) {
            "--t-iter)\n";
   }
   if (!s.base.plant.is_nominal()) out << "  plant: " << errors_text(s.base.plant) << "\n";
+  if (r.axes.size() > 1) {
+    for (const AxisRadius& a : r.axes) {
+      const bool tuned = s.tune_kl && (s.axes == TunedAxes::kBoth || a.axis == tuned_axes_name(s.axes));
+      out << "  " << a.axis << " (k_l = " << a.kl << (tuned ? ", tuned" : ", the gains file's")
+          << "): worst-case rho = " << a.spectral_radius
+          << (a.axis == r.deciding_axis ? "  <- this axis decides oilc check" : "") << "\n";
+    }
+  } else if (r.axes.empty()) {
+    out << "  axes: turning couples the sagittal and the lateral loop: one answer for the plane\n";
+  }
+  if (r.all_axes_rho >= 1.0 && r.converges) {
+    out << "  note: with these gains the " << r.deciding_axis
+        << " axis does not converge (rho = " << r.all_axes_rho
+        << "): oilc check fails the gains file until that axis changes too\n";
+  }
+  out << "  gains-file lines (they replace those keys of the learning: block):\n";
+  out << "    learning:\n";
+  std::ostringstream v;
+  v.precision(kPastedDigits);
+  for (const auto& [key, value] : tuned_keys(s, r)) {
+    v.str("");
+    v << value;
+    out << "      " << key << ": " << v.str() << "\n";
+  }
 }
 
 }  // namespace oilc

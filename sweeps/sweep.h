@@ -36,7 +36,7 @@ struct SweepSpec {
   SpectrumMethod method = SpectrumMethod::kAuto;
   bool eigenvalues = false; /**< one row per eigenvalue instead of one per configuration */
   bool norms = false;       /**< add ||A||_2 and the transient peak (builds every matrix) */
-  int max_power = 400;
+  int max_power = kDefaultMaxPower;
   /// With a value: add the stationary noise columns (docs/noise.md) for white error-signal noise
   /// of this std [m]: rms_offset, stochastic_rms [m] and noise_stationary (0 where rho >= 1:
   /// no stationary statistics, both RMS columns 0 there).

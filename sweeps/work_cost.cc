@@ -94,7 +94,9 @@ WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method, bool 
   }
   if (norms && path != SpectrumRoute::kArnoldi) {  // the matrix is built (not by Arnoldi): ||A||_2 and up to
                                                    // max_power products and SVDs
-    e.flops += d * d * d * (4.0 + 6.0 * std::max(max_power, 0)) * (kAssumedFlopRate / kDenseFlopRate);
+    e.flops += d * d * d *
+               (kNormFlopsPerCubedDimension + kPowerFlopsPerCubedDimension * std::max(max_power, 0)) *
+               (kAssumedFlopRate / kDenseFlopRate);
     e.memory_bytes = std::max(e.memory_bytes, 4.0 * 8.0 * d * d);
     route << " + ||A||_2 and up to " << max_power << " powers of the " << static_cast<long>(d) << " x "
           << static_cast<long>(d) << " matrix";
@@ -190,13 +192,22 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
   const WorkLimits limits = work_limits();
   const WorkEstimate values = spectrum_cost(m, method, false);
   std::ostream quiet(nullptr);  // the intermediate check below prints nothing
+  // Where the eigenvalues alone fit, a refusal with the norms is the norms' and the powers'.
+  const bool eigenvalues_fit =
+      values.seconds() <= limits.seconds && values.memory_bytes <= limits.memory_bytes;
+  const std::string norms_hint =
+      "the eigenvalues alone fit; the cost is ||A||_2 and the transient search of up to " +
+      std::to_string(max_power) + " powers: --no-norms skips them, --max-power lowers the bound";
+  // ... and the option that bounds them is the one named.
+  const std::string named = norms && eigenvalues_fit ? "--max-power" : parameter;
   const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
     try {
-      require_feasible(e, parameter, force, log, label, limits);
+      require_feasible(e, named, force, log, label, limits);
     } catch (const WorkLimitError& err) {
-      if (hint.empty()) throw;
-      throw WorkLimitError(parameter,
-                           std::string(err.what()).substr(parameter.size() + 2) + " (" + hint + ")");
+      std::string hints = norms && eigenvalues_fit ? norms_hint : "";
+      if (!hint.empty()) hints += (hints.empty() ? "" : "; ") + hint;
+      if (hints.empty()) throw;
+      throw WorkLimitError(named, std::string(err.what()).substr(named.size() + 2) + " (" + hints + ")");
     }
   };
   if (!norms) return refuse_with_hint(values);

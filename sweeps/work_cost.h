@@ -34,6 +34,14 @@ inline constexpr double kAssumedFlopRate = 1e9;   /**< flop/s, one core, conserv
 /// `oilc bench` prints estimate / measured. Counted at 2.5e9, a margin for a loaded machine: the
 /// dense estimates of spectrum_cost are its flops at this rate.
 inline constexpr double kDenseFlopRate = 2.5e9;
+/// ||A||_2 (one SVD) and each power of the transient-peak search (a product and an SVD) of a
+/// built d x d matrix, in d^3 flops at kDenseFlopRate: `oilc check --force` of
+/// examples/toro_gains.yaml with dt_ilc 0.005, measured mode and --actuation-lag 0.015 (two axes,
+/// d = 966) took 2.06 s at --max-power 1 and 21.3 s at 41 on the quiet 2-core machine this was
+/// written on, 0.85 s of it the eigenvalues: 0.48 s per power (1.33 d^3) and about 0.7 s for
+/// ||A||_2 (2 d^3). Counted at 2 and 1.5.
+inline constexpr double kNormFlopsPerCubedDimension = 2.0;
+inline constexpr double kPowerFlopsPerCubedDimension = 1.5;
 /// Root finding and validation per waypoint; `oilc eig --waypoints 1000000 --no-norms` took 0.93 s
 /// on the 2-core machine this was written on (about 1e3 at the assumed rate).
 inline constexpr double kPolynomialFlopsPerWaypoint = 1e3;
@@ -91,7 +99,7 @@ double parallel_workers(int threads = 0);
 /// The cost of one spectrum of `m` by `method` (with ||A||_2 and up to `max_power` powers for
 /// the transient peak when `norms`).
 WorkEstimate spectrum_cost(const IterationModel& m, SpectrumMethod method = SpectrumMethod::kAuto,
-                           bool norms = false, int max_power = 400);
+                           bool norms = false, int max_power = kDefaultMaxPower);
 
 /// The cost of one spectral radius of `m` alone (spectral_radius_of): the radius-only route where
 /// a polynomial applies (with the plant's polynomials unless `plant_known`: a map over gains meets
@@ -118,9 +126,10 @@ void require_feasible(const WorkEstimate& e, const std::string& parameter, bool 
                       const std::string& label, const WorkLimits& limits = work_limits());
 
 /// Before one spectrum of `m`: refuses it by `parameter` when its estimate is over the limits,
-/// unless `force`. With `norms` the transient-peak search counts the powers it will take from rho
-/// (the search stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most `max_power`):
-/// the worst case of max_power powers would refuse most large matrices whose powers decay in a
+/// unless `force`; by --max-power, with a hint to --no-norms, when the eigenvalues alone would
+/// fit (the caller's command has both options). With `norms` the transient-peak search counts the powers it
+/// will take from rho (the search stops once the powers fell by 1e-6: ln 1e-6 / ln rho + 10, at most
+/// `max_power`): the worst case of max_power powers would refuse most large matrices whose powers decay in a
 /// few steps.
 /// rho is computed for this only when the worst case is over the limits and the eigenvalues take
 /// under a tenth of the time limit. `hint` (e.g. a faster route) is appended to a refusal.

@@ -516,6 +516,56 @@ TEST(Cli, RobustReportsTheWorstCaseTheMarginScaleAndTheSensitivities) {
   EXPECT_GT(j["sensitivities"]["actuation_lag"].get<double>(), 0.0);
 }
 
+TEST(Cli, TunedLinesPastedIntoTheGainsFileGiveCheckTheTunedRhoPerAxis) {
+  // Per-axis gains: the sagittal k_l = 1 and the lateral 0.3 are two loops; tune the lateral.
+  const std::string head =
+      "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
+      "uncertainty: {mass_error: [-0.1, 0.2], actuation_lag: [0, 0.01]}\n"
+      "learning:\n  kf_ss: 1.0\n  kf_ds: 0.5\n  kl_sagittal: 1.0\n  mode: commanded\n";
+  const std::string file = ::testing::TempDir() + "/oilc_cli_axis.yaml";
+  put(file, head + "  kl_lateral: 0.3\n");
+  const Outcome text = run("tune --quiet --axis lateral --max-evaluations 40 --gains " + file);
+  ASSERT_EQ(text.status, 0) << text.out;
+  // The printed lines, as a user would paste them under learning:.
+  const std::string marker = "    learning:\n";
+  const size_t at = text.out.find(marker);
+  ASSERT_NE(at, std::string::npos) << text.out;
+  std::istringstream lines(text.out.substr(at + marker.size()));
+  std::string line, pasted;
+  while (std::getline(lines, line) && line.rfind("      ", 0) == 0) pasted += "  " + line.substr(6) + "\n";
+  ASSERT_EQ(pasted.rfind("  kl_lateral: ", 0), 0u) << pasted;  // only the tuned key
+  const std::string tuned = ::testing::TempDir() + "/oilc_cli_axis_tuned.yaml";
+  put(tuned, head + pasted);
+
+  const Outcome json = run("tune --quiet --json --axis lateral --max-evaluations 40 --gains " + file);
+  ASSERT_EQ(json.status, 0) << json.out;
+  const auto t = nlohmann::json::parse(json.out);
+  EXPECT_EQ(t["objective_axis"], "lateral");
+  const Outcome c = run("check --json --gains " + tuned);
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out);
+  ASSERT_EQ(j["axes"].size(), 2u);
+  EXPECT_EQ(j["axes"][1]["axis"], "lateral");
+  EXPECT_EQ(j["axes"][1]["kl"].get<double>(), t["gains_file"]["learning.kl_lateral"].get<double>());
+  // The tuned axis's worst case is the tune's objective; the sagittal axis kept k_l = 1.
+  EXPECT_NEAR(j["axes"][1]["worst_spectral_radius"].get<double>(), t["worst_spectral_radius"].get<double>(),
+              1e-12);
+  EXPECT_EQ(j["axes"][0]["kl"].get<double>(), 1.0);
+  const double sagittal = std::max(j["axes"][0]["spectral_radius"].get<double>(),
+                                   j["axes"][0]["worst_spectral_radius"].get<double>());
+  const double lateral = std::max(j["axes"][1]["spectral_radius"].get<double>(),
+                                  j["axes"][1]["worst_spectral_radius"].get<double>());
+  EXPECT_EQ(j["deciding_axis"], sagittal >= lateral ? "sagittal" : "lateral");
+  EXPECT_EQ(j["deciding_axis"], t["deciding_axis"]);
+  EXPECT_NEAR(j["worst_spectral_radius"].get<double>(), std::max(sagittal, lateral), 1e-12);
+  // robust says the same per axis.
+  const Outcome r = run("robust --json --quiet --gains " + tuned);
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto rj = nlohmann::json::parse(r.out);
+  EXPECT_EQ(rj["axes"], j["axes"]);
+  EXPECT_EQ(rj["deciding_axis"], j["deciding_axis"]);
+}
+
 TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
   struct Case {
     std::string extra, named;
@@ -740,6 +790,23 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   const Outcome big = run("check --gains " + (dir / "big.yaml"));
   EXPECT_EQ(big.status, 0) << big.out;
   EXPECT_NE(big.out.find("n = 24000, T_iter = 24 s, arnoldi"), std::string::npos) << big.out;
+
+  // Measured-error learning under a lag at n = 480 is slow to contract (rho 0.994): the dense
+  // eigenvalues fit, the 400 powers of the transient search do not. The refusal names the
+  // option that bounds them, and the check without the norms runs.
+  std::ofstream(dir / "lag.yaml") << "walking: {t_ss: 0.9, t_ds: 0.3, dt_ilc: 0.005}\n"
+                                     "model: {actuation_lag: 0.015}\n"
+                                     "learning: {kf_ds: 0.5, kl_lateral: 0.5, mode: measured}\n";
+  const Outcome powers = run("check --gains " + (dir / "lag.yaml"));
+  EXPECT_EQ(powers.status, 2) << powers.out;
+  EXPECT_EQ(powers.out.rfind("oilc: --max-power: this needs about", 0), 0u) << powers.out;
+  EXPECT_NE(powers.out.find("--no-norms skips them"), std::string::npos) << powers.out;
+  const Outcome without = run("check --no-norms --json --gains " + (dir / "lag.yaml"));
+  ASSERT_EQ(without.status, 0) << without.out;
+  const auto j = nlohmann::json::parse(without.out);
+  EXPECT_TRUE(j["norm2"].is_null());
+  EXPECT_GT(j["spectral_radius"].get<double>(), 0.99);
+  EXPECT_EQ(run("check --no-norms --max-power 10 --gains " + (dir / "lag.yaml")).status, 2);
 }
 
 // Each refusal names what the user typed, in its units: not the derived T_iter for --t, not the
@@ -794,7 +861,8 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 0.5 in DS: the dense route
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"eig --waypoints 5000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
-      {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
+      // The eigenvalues alone fit (about 108 s): the norms and the powers are what is refused.
+      {"eig --waypoints 3000 --method dense", "oilc: --max-power: this needs about"},
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
       {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"),
@@ -864,8 +932,11 @@ TEST(WorkEstimate, ScalesWithTheRouteItCounts) {
   EXPECT_EQ(oilc::spectrum_cost(m).flops, oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense).flops);
   const double one = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 1).flops;
   const double many = oilc::spectrum_cost(m, oilc::SpectrumMethod::kDense, true, 101).flops;
-  // A product and an SVD per power, at the rate of Eigen's dense routines.
-  EXPECT_NEAR(many - one, 100.0 * 6.0 * std::pow(241.0, 3) * oilc::kAssumedFlopRate / oilc::kDenseFlopRate,
+  // A product and an SVD per power: linear in the powers, cubic in the dimension, at the rate of
+  // Eigen's dense routines.
+  EXPECT_NEAR(many - one,
+              100.0 * oilc::kPowerFlopsPerCubedDimension * std::pow(241.0, 3) * oilc::kAssumedFlopRate /
+                  oilc::kDenseFlopRate,
               1.0);
   oilc::WorkLimits limits;
   limits.seconds = 1.0;

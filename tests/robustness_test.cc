@@ -379,7 +379,7 @@ TEST(Robustness, AZeroWidthRangeIsStillWhereTheRobotMayBe) {
   // A fitted box can be a point; check must evaluate it, not skip it.
   ParameterSet p = small_gains_file();
   p.set("uncertainty.actuation_lag", "0.15,0.15");
-  const GainVerdict v = check_gains(p, 0.0);
+  const GainVerdict v = check_gains(p);
   ASSERT_TRUE(v.robust.has_value());
   EXPECT_LT(v.spectrum.spectral_radius, 1.0);
   EXPECT_GT(v.robust->spectral_radius, 1.0);

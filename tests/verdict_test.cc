@@ -20,6 +20,14 @@
 namespace oilc {
 namespace {
 
+CheckOptions options_of(double margin, int max_power, SpectrumMethod method = SpectrumMethod::kAuto) {
+  CheckOptions o;
+  o.margin = margin;
+  o.max_power = max_power;
+  o.method = method;
+  return o;
+}
+
 ParameterSet gains_file(const std::map<std::string, std::string>& values) {
   ParameterSet p(gain_file_parameters());
   for (const auto& [k, v] : values) p.set(k, v);
@@ -38,7 +46,7 @@ ParameterSet no_learning() {
 TEST(Marginal, NoLearningIsMarginalAndFailsByBothRoutes) {
   for (SpectrumMethod method : {SpectrumMethod::kDense, SpectrumMethod::kPolynomial}) {
     SCOPED_TRACE(method == SpectrumMethod::kDense ? "dense" : "poly");
-    const GainVerdict v = check_gains(no_learning(), 0.0, 50, {}, method);
+    const GainVerdict v = check_gains(no_learning(), options_of(0.0, 50, method));
     EXPECT_LE(std::abs(v.spectrum.spectral_radius - 1.0), v.spectrum.rho_uncertainty);
     EXPECT_GT(v.spectrum.rho_uncertainty, 0.0);
     EXPECT_LT(v.spectrum.rho_uncertainty, 1e-10);  // an uncertainty, not a blanket
@@ -67,7 +75,7 @@ TEST(Marginal, ASmallLearningGainIsDecidedTheSameWayByBothRoutes) {
     ParameterSet p = no_learning();
     p.set("learning.kl_sagittal", "0.001");
     p.set("learning.kl_lateral", "0.001");
-    const GainVerdict v = check_gains(p, 0.0, 50, {}, method);
+    const GainVerdict v = check_gains(p, options_of(0.0, 50, method));
     EXPECT_FALSE(v.marginal);
     EXPECT_TRUE(v.pass) << v.spectrum.spectral_radius;
     EXPECT_EQ(check_json(v)["marginal"], false);
@@ -152,13 +160,13 @@ TEST(Marginal, PolynomialUncertaintyCoversPerturbedRoots) {
 TEST(GainFile, MarginOutsideZeroToOneIsRefusedByName) {
   for (double margin : {-0.01, 1.01, std::nan("")}) {
     try {
-      check_gains(gains_file({}), margin, 10);
+      check_gains(gains_file({}), options_of(margin, 10));
       ADD_FAILURE() << "margin " << margin << " accepted";
     } catch (const InputError& e) {
       EXPECT_NE(std::string(e.what()).find("--margin"), std::string::npos) << e.what();
     }
   }
-  EXPECT_NO_THROW(check_gains(gains_file({}), 1.0, 10));
+  EXPECT_NO_THROW(check_gains(gains_file({}), options_of(1.0, 10)));
 }
 
 // ---- The gains file's mapping (gain_file_model) against models built by hand -------------
@@ -200,7 +208,7 @@ TEST(GainFile, PerAxisGainsWithTurningMatchAPlanarModelBuiltByHand) {
   std::swap(hand.kl_sagittal, hand.kl_lateral);
   EXPECT_GT((actual - planar_iteration_matrix(hand)).cwiseAbs().maxCoeff(), 1e-3);
   // And the spectra: by hand against the file's check.
-  const GainVerdict v = check_gains(p, 0.0, 50);
+  const GainVerdict v = check_gains(p, options_of(0.0, 50));
   std::swap(hand.kl_sagittal, hand.kl_lateral);
   EXPECT_NEAR(v.spectrum.spectral_radius, spectral_radius(dense_eigenvalues(planar_iteration_matrix(hand))),
               1e-12);
@@ -220,7 +228,7 @@ TEST(GainFile, RuleFlagIsTheRuleForEveryPairOfGains) {
                                                   {"learning.kf_ds", c.kf_ds},
                                                   {"learning.kl_sagittal", c.kl_s},
                                                   {"learning.kl_lateral", c.kl_l}}),
-                                      0.0, 10);
+                                      options_of(0.0, 10));
     EXPECT_EQ(v.rule_says_stable, c.rule) << c.kf_ss << " " << c.kf_ds << " " << c.kl_s << " " << c.kl_l;
   }
 }
