@@ -8,6 +8,7 @@ add_library(oilc_analysis
   fixed_point.cc
   identification.cc
   iteration_model.cc
+  spectrum_routes.cc
   learning_axes.cc
   model_settings.cc
   robustness.cc

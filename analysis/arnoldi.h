@@ -72,12 +72,4 @@ struct ArnoldiOptions {
 /// the geometric weights underflow.
 ArnoldiSpectrum arnoldi_spectrum(const IterationModel& m, const ArnoldiOptions& options = {});
 
-/// The dimension from which `--method auto` takes the matrix-free route where no polynomial
-/// route applies (docs/lifted-model.md gives the measurements behind it).
-constexpr long kArnoldiMinDimension = 1000;
-/// The largest dimension at which `--method auto` falls back to the dense route when a faster
-/// route failed (about a minute and a half of dense eigenvalues; beyond it the failure stands
-/// and the message points to an explicit --method dense, which the CLI estimates and limits).
-constexpr long kAutoDenseFallbackMaxDimension = 2000;
-
 }  // namespace oilc

@@ -8,6 +8,7 @@
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/limits.h"
 

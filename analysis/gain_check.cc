@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/limits.h"

@@ -6,9 +6,9 @@
 
 #include <optional>
 
-#include "analysis/iteration_model.h"
 #include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "model/parameters.h"
 
 namespace oilc {

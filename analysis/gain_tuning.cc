@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/gain_check.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 
 namespace oilc {

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/geometry.h"
 #include "model/limits.h"

@@ -1,4 +1,5 @@
 #include "analysis/learning_axes.h"
+#include "analysis/spectrum_routes.h"
 
 #include <stdexcept>
 

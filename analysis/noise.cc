@@ -348,7 +348,8 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   const Eigen::MatrixXd A = W.leftCols(dim);
   const Eigen::VectorXd c = W.col(dim + inputs);
 
-  const bool dense = o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && dim <= 1200);
+  const bool dense =
+      o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && dim <= kNoiseDenseMaxDimension);
   Eigen::MatrixXd P0;
   if (dense) {
     const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();

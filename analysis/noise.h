@@ -28,6 +28,9 @@
 namespace oilc {
 
 enum class NoiseMethod { kAuto, kDense, kIterative };
+/// The largest state dimension for which auto takes the dense route (eigenvalues and Smith's
+/// doubling); beyond it the step recursion.
+inline constexpr long kNoiseDenseMaxDimension = 1200;
 
 struct NoiseOptions {
   double sigma = 1e-3;      /**< std of the white noise on the learner's error signal [m] */
@@ -37,7 +40,7 @@ struct NoiseOptions {
   /// `mass`: a VRP disturbance of std b^2 J / (m T) for one interval. Exact for the simulator's
   /// `disturbance.impulse_duration` = dt_ILC; the repetitive mean impulse is not included.
   double touchdown_impulse_std = 0.0;
-  double mass = 77.5; /**< [kg], for the impulses */
+  double mass = defaults::kMass; /**< [kg], for the impulses */
   /// A random lateral CoP offset per footstep [m] (the simulator's disturbance.cop_offset_std):
   /// a fresh Gaussian sample at the first waypoint of every SS phase, held over that SS phase.
   /// It is an extra state c of the step map (c_{k+1} = c_k within a step, resampled at a step

@@ -13,6 +13,7 @@
 #include <sstream>
 
 #include "analysis/noise.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 #include "model/errors.h"
 

@@ -11,6 +11,7 @@
 #include <string>
 #include <utility>
 
+#include "model/defaults.h"
 #include "model/plant.h"
 
 namespace oilc {
@@ -26,7 +27,7 @@ struct PlantMismatch {
   double actuation_lag = 0.0; /**< first-order lag of the contact force [s]; 0 = none */
   int delay_samples = 0;      /**< pure delay of the contact force [samples of sample_time] */
   MeasurementKind measurement = MeasurementKind::kIdeal; /**< the learner's VRP measurement */
-  double lowpass_cutoff = 5.0;                           /**< cutoff of the dcm-model low-pass filters [Hz] */
+  double lowpass_cutoff = defaults::kLowpassCutoff;      /**< cutoff of the dcm-model low-pass filters [Hz] */
   double sample_time = 0.0;                              /**< control period dt_s [s]; 0 = continuous time */
 
   /// Whether the plant is the learner's model in continuous time: the nominal lifted model

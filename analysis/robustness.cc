@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlopt.hpp>
 
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 

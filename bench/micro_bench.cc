@@ -1,7 +1,7 @@
 // Google Benchmark micro-benchmarks of the hot paths (run build/bench/oilc_micro_bench).
 #include <benchmark/benchmark.h>
 
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "model/simulator.h"
 
 namespace {

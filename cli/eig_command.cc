@@ -1,5 +1,6 @@
 #include <iostream>
 
+#include "analysis/spectrum_routes.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "reports/analysis_output.h"

@@ -1,6 +1,7 @@
 #include <iostream>
 
 #include "analysis/frequency.h"
+#include "analysis/spectrum_routes.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "io/atomic_file.h"

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "analysis/gain_check.h"
+#include "analysis/spectrum_routes.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {

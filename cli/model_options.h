@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "analysis/iteration_model.h"
 #include "analysis/model_settings.h"
+#include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"

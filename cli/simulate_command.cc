@@ -11,6 +11,7 @@
 #include "io/atomic_file.h"
 #include "model/errors.h"
 #include "model/parameters.h"
+#include "model/simulation_config.h"
 #include "reports/simulation_output.h"
 #include "sweeps/progress.h"
 #include "sweeps/work_cost.h"

@@ -8,6 +8,7 @@
 #include "cli/model_options.h"
 #include "humanoid/humanoid_config.h"
 #include "humanoid/humanoid_simulation.h"
+#include "model/simulation_config.h"
 #include "reports/validation_output.h"
 #include "sweeps/progress.h"
 #include "sweeps/validation.h"

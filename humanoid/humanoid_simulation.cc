@@ -1,4 +1,5 @@
 #include "humanoid/humanoid_simulation.h"
+#include "model/simulation_config.h"
 
 #include <iomanip>
 

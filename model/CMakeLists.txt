@@ -5,7 +5,9 @@ add_library(oilc_model
   learner.cc
   plant.cc
   simulator.cc
+  parameter_spec.cc
   parameters.cc
+  simulation_config.cc
   yaml_document.cc)
 target_include_directories(oilc_model PUBLIC $<BUILD_INTERFACE:${CMAKE_SOURCE_DIR}> $<BUILD_INTERFACE:${CMAKE_BINARY_DIR}/generated>)
 target_link_libraries(oilc_model PUBLIC Eigen3::Eigen PRIVATE yaml-cpp)

@@ -14,6 +14,8 @@ inline constexpr double kGravity = 9.81;        /**< g [m/s^2] */
 
 // Robot (Section 4.1: total mass of TORO kept at 77.5 kg).
 inline constexpr double kMass = 77.5; /**< m [kg] */
+/// Cutoff of each first-order low-pass filter of the DCM-model VRP measurement (2.17) [Hz].
+inline constexpr double kLowpassCutoff = 5.0;
 
 // Walking (Section 4.1.1: T_SS = 0.9 s, T_DS = 0.3 s, 0.15 m sagittal steps).
 inline constexpr double kSingleSupport = 0.9;     /**< T_SS [s] */

@@ -16,7 +16,6 @@
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/limits.h"
-#include "model/prelearn_config.h"
 #include "model/yaml_document.h"
 
 namespace oilc {
@@ -24,72 +23,9 @@ namespace {
 
 using Type = ParameterSpec::Type;
 
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(12);
-  os << v;
-  return os.str();
-}
-
 }  // namespace
 
-namespace parameter_specs {
-
-ParameterSpec real(std::string key, double def, double lo, double hi, std::string unit,
-                   std::string description) {
-  return {std::move(key), Type::kReal, num(def), lo, hi, {}, std::move(unit), std::move(description)};
-}
-ParameterSpec integer(std::string key, long def, long lo, long hi, std::string description) {
-  return {std::move(key),
-          Type::kInteger,
-          std::to_string(def),
-          static_cast<double>(lo),
-          static_cast<double>(hi),
-          {},
-          "",
-          std::move(description)};
-}
-ParameterSpec boolean(std::string key, bool def, std::string description) {
-  return {std::move(key), Type::kBoolean, def ? "true" : "false", 0, 0, {}, "", std::move(description)};
-}
-ParameterSpec choice(std::string key, std::vector<std::string> choices, std::string description) {
-  std::string def = choices.front();
-  return {std::move(key), Type::kChoice, def, 0, 0, std::move(choices), "", std::move(description)};
-}
-ParameterSpec path(std::string key, std::string description) {
-  return {std::move(key), Type::kPath, "", 0, 0, {}, "", std::move(description)};
-}
-ParameterSpec text(std::string key, std::string def, std::string description) {
-  return {std::move(key), Type::kText, std::move(def), 0, 0, {}, "", std::move(description)};
-}
-std::string default_text(double value) { return num(value); }
-
-}  // namespace parameter_specs
-
 using namespace parameter_specs;
-
-std::string ParameterSpec::allowed() const {
-  switch (type) {
-    case Type::kReal:
-    case Type::kInteger:
-      return "[" + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
-    case Type::kInterval:
-      return std::string(whole ? "whole numbers " : "") + "[lo, hi] with " + num(min) +
-             " <= lo <= hi <= " + num(max) + (unit.empty() ? "" : " " + unit);
-    case Type::kBoolean:
-      return "true | false";
-    case Type::kPath:
-      return "a file path";
-    case Type::kText:
-      return "a name";
-    case Type::kChoice: {
-      std::string s;
-      for (size_t i = 0; i < choices.size(); ++i) s += (i ? " | " : "") + choices[i];
-      return s;
-    }
-  }
-  return "";
-}
 
 const std::vector<ParameterSpec>& simulation_parameters() {
   namespace d = defaults;
@@ -180,7 +116,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "before the low-pass filters; docs/noise.md)"),
       real("measurement.noise_velocity", 0.01, 0.0, 1.0, "m/s",
            "dcm-model: standard deviation of the CoM velocity noise (as the position noise)"),
-      real("measurement.lowpass_cutoff", 5.0, 0.1, 1000.0, "Hz",
+      real("measurement.lowpass_cutoff", defaults::kLowpassCutoff, 0.1, 1000.0, "Hz",
            "dcm-model: cutoff of the first-order filters on velocity and DCM rate (Chapter 5)"),
   };
   return specs;
@@ -386,61 +322,6 @@ std::optional<std::pair<double, double>> ParameterSet::interval(const std::strin
 const std::string& ParameterSet::text(const std::string& key) const {
   spec(key);
   return values_.at(key);
-}
-
-SimulationConfig to_simulation_config(const ParameterSet& p) {
-  SimulationConfig c;
-  WalkParameters& w = c.walk;
-  w.single_support = p.real("walk.t_ss");
-  w.double_support = p.real("walk.t_ds");
-  w.step_length = p.real("walk.step_length");
-  w.step_lateral = p.real("walk.step_lateral");
-  w.foot_separation = p.real("walk.foot_separation");
-  w.turn_angle = p.real("walk.turn_angle") * M_PI / 180.0;
-  w.iterations = static_cast<int>(p.integer("walk.iterations"));
-  const std::string& order = p.text("walk.polynomial_order");
-  w.order = order == "1"   ? PolynomialOrder::kLinear
-            : order == "3" ? PolynomialOrder::kCubic
-                           : PolynomialOrder::kQuintic;
-  w.start_transfer = p.real("walk.start_transfer");
-  w.stand_hold = p.real("walk.stand_hold");
-  w.b = p.real("model.b");
-  w.gravity = p.real("model.gravity");
-  c.ilc_enabled = p.boolean("ilc.enabled");
-  c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
-  c.signal = p.text("ilc.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
-  c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
-  c.gains.kf_single_support = p.real("ilc.kf_ss");
-  c.gains.kf_double_support = p.real("ilc.kf_ds");
-  c.gains.kl_sagittal = p.real("ilc.kl_sagittal");
-  c.gains.kl_lateral = p.real("ilc.kl_lateral");
-  c.q_filter = static_cast<int>(p.integer("ilc.q_filter"));
-  c.dt_ilc = p.real("ilc.dt");
-  c.dt_s = p.real("sim.dt");
-  c.seed = static_cast<unsigned>(p.integer("sim.seed"));
-  c.kxi = p.real("controller.kxi");
-  c.mass = p.real("robot.mass");
-  c.model_errors.mass_error = p.real("model.mass_error");
-  c.model_errors.height_error = p.real("model.height_error");
-  c.model_errors.actuation_lag = p.real("model.actuation_lag");
-  c.model_errors.delay_samples = static_cast<int>(p.integer("model.delay_samples"));
-  c.disturbances.force = {p.real("disturbance.force_sagittal"), p.real("disturbance.force_lateral")};
-  c.disturbances.force_start = p.real("disturbance.force_start");
-  c.disturbances.cop_offset_lateral = p.real("disturbance.cop_offset_lateral");
-  c.disturbances.cop_offset_sagittal = p.real("disturbance.cop_offset_sagittal");
-  c.disturbances.cop_offset_std = p.real("disturbance.cop_offset_std");
-  c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
-  c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
-  c.disturbances.error_noise = p.real("disturbance.error_noise");
-  const std::string& m = p.text("measurement");
-  c.measurement.kind = m == "ideal"          ? MeasurementKind::kIdeal
-                       : m == "force-sensor" ? MeasurementKind::kForceSensor
-                                             : MeasurementKind::kDcmModel;
-  c.measurement.noise_position = p.real("measurement.noise_position");
-  c.measurement.noise_velocity = p.real("measurement.noise_velocity");
-  c.measurement.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
-  c.prelearned = prelearned_offsets(p);  // ilc.prelearn: Delta V(theta*) for (3.11)
-  return c;
 }
 
 }  // namespace oilc

@@ -6,6 +6,7 @@
 #include <random>
 #include <vector>
 
+#include "model/defaults.h"
 #include "model/step_plan.h"
 
 namespace oilc {
@@ -37,9 +38,9 @@ enum class MeasurementKind { kIdeal, kForceSensor, kDcmModel };
 
 struct MeasurementSettings {
   MeasurementKind kind = MeasurementKind::kIdeal;
-  double noise_position = 1e-4; /**< std of the CoM position noise [m] (dcm-model) */
-  double noise_velocity = 1e-2; /**< std of the CoM velocity noise [m/s] (dcm-model) */
-  double lowpass_cutoff = 5.0;  /**< cutoff of each first-order low-pass filter [Hz] */
+  double noise_position = 1e-4;                     /**< std of the CoM position noise [m] (dcm-model) */
+  double noise_velocity = 1e-2;                     /**< std of the CoM velocity noise [m/s] (dcm-model) */
+  double lowpass_cutoff = defaults::kLowpassCutoff; /**< cutoff of each first-order low-pass filter [Hz] */
 };
 
 struct PointMassState {

@@ -10,7 +10,7 @@
 #include <utility>
 #include <vector>
 
-#include "model/parameters.h"
+#include "model/parameter_spec.h"
 
 namespace oilc {
 

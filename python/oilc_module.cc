@@ -19,11 +19,12 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/identification.h"
-#include "analysis/iteration_model.h"
 #include "analysis/model_settings.h"
+#include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
+#include "model/simulation_config.h"
 #include "oilc_version.h"
 #include "reports/analysis_output.h"
 #include "reports/gain_check_output.h"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iomanip>
 
+#include "analysis/spectrum_routes.h"
 #include "io/model_json.h"
 #include "oilc_version.h"
 #include "reports/noise_output.h"

@@ -5,7 +5,7 @@
 #include <ostream>
 
 #include "analysis/identification.h"
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 
 namespace oilc {

@@ -8,7 +8,7 @@
 #include <stdexcept>
 
 #include "analysis/fixed_point.h"
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "reports/prelearn_report.h"
 #include "reports/robustness_report.h"
@@ -25,19 +25,6 @@ std::string fmt(const char* f, double a) {
   char b[128];
   std::snprintf(b, sizeof b, f, std::abs(a) < 1e-12 ? 0.0 : a);  // ends found at 0 print as 0
   return b;
-}
-
-std::string bound_text(double v) {
-  std::ostringstream os;
-  os << std::setprecision(6) << v;
-  return os.str();
-}
-
-const Measurement& find_value(const std::vector<Measurement>& values, const std::string& key) {
-  for (const Measurement& m : values) {
-    if (m.key == key) return m;
-  }
-  throw std::invalid_argument("claim criterion: no measured value '" + key + "'");
 }
 
 // The tolerances the verdicts use, each named once.
@@ -484,81 +471,7 @@ Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
       "--set measurement.lowpass_cutoff=2 --set ilc.dt=0.1 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=0.5");
 }
 
-std::string test_text(const Condition& c, const std::string& what) {
-  switch (c.test) {
-    case Test::kBelow:
-      return what + " < " + bound_text(c.bound);
-    case Test::kAtMost:
-      return what + " <= " + bound_text(c.bound);
-    case Test::kAbove:
-      return what + " > " + bound_text(c.bound);
-    case Test::kAtLeast:
-      return what + " >= " + bound_text(c.bound);
-    case Test::kMagnitudeBelow:
-      return (c.target == 0.0 ? "|" + what + "|" : "|" + what + " - " + bound_text(c.target) + "|") + " < " +
-             bound_text(c.bound);
-    case Test::kYes:
-      return what;
-  }
-  return what;
-}
-
 }  // namespace
-
-bool condition_holds(const Condition& c, const std::vector<Measurement>& values) {
-  const double v = find_value(values, c.key).value;
-  switch (c.test) {
-    case Test::kBelow:
-      return v < c.bound;
-    case Test::kAtMost:
-      return v <= c.bound;
-    case Test::kAbove:
-      return v > c.bound;
-    case Test::kAtLeast:
-      return v >= c.bound;
-    case Test::kMagnitudeBelow:
-      return std::abs(v - c.target) < c.bound;
-    case Test::kYes:
-      return v == 1.0;
-  }
-  return false;
-}
-
-std::string judge(const Criterion& criterion, const std::vector<Measurement>& values) {
-  for (const Rule& r : criterion.rules) {
-    if (std::all_of(r.all.begin(), r.all.end(),
-                    [&](const Condition& c) { return condition_holds(c, values); })) {
-      return r.verdict;
-    }
-  }
-  return criterion.otherwise;
-}
-
-std::string describe(const Criterion& criterion, const std::vector<Measurement>& values) {
-  std::string out;
-  for (const Rule& r : criterion.rules) {
-    out += (out.empty() ? "" : "; ") + r.verdict + " if ";
-    for (size_t i = 0; i < r.all.size(); ++i) {
-      out += (i ? " and " : "") + test_text(r.all[i], find_value(values, r.all[i].key).what);
-    }
-  }
-  return out + "; " + criterion.otherwise + " otherwise";
-}
-
-Claim judged_claim(std::string id, std::string source, std::string statement, std::string measured,
-                   std::vector<Measurement> values, Criterion rule, std::string command) {
-  Claim c;
-  c.id = std::move(id);
-  c.source = std::move(source);
-  c.statement = std::move(statement);
-  c.measured = std::move(measured);
-  c.values = std::move(values);
-  c.rule = std::move(rule);
-  c.criterion = describe(c.rule, c.values);
-  c.verdict = judge(c.rule, c.values);
-  c.command = std::move(command);
-  return c;
-}
 
 const std::vector<ClaimEntry>& claims_table() {
   static const std::vector<ClaimEntry> table = {

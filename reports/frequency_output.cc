@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
 #include "oilc_version.h"

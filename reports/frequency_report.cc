@@ -1,6 +1,7 @@
 #include "reports/frequency_report.h"
 
 #include "analysis/frequency.h"
+#include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "reports/frequency_output.h"
 

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "analysis/spectrum_routes.h"
 #include "io/model_json.h"
 
 namespace oilc {

@@ -8,6 +8,7 @@
 #include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "reports/claims.h"
 #include "reports/simulation_output.h"
 
 namespace oilc {

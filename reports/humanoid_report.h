@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "reports/claims.h"
+#include "reports/verdict.h"
 #include "sweeps/validation.h"
 
 namespace oilc {

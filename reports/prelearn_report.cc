@@ -7,6 +7,7 @@
 #include "analysis/fixed_point.h"
 #include "io/atomic_file.h"
 #include "model/prelearn_config.h"
+#include "model/simulation_config.h"
 
 namespace oilc {
 namespace {

@@ -10,7 +10,7 @@
 #include "model/parameters.h"
 #include "model/prelearn.h"
 #include "model/simulator.h"
-#include "reports/claims.h"
+#include "reports/verdict.h"
 #include "sweeps/prelearn_build.h"
 
 namespace oilc {

@@ -9,6 +9,7 @@
 #include "analysis/fixed_point.h"
 #include "analysis/noise.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"

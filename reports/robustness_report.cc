@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "reports/scenarios.h"

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
-#include "reports/claims.h"
+#include "reports/verdict.h"
 
 namespace oilc {
 

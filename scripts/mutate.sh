@@ -54,7 +54,7 @@ locus-kf-ds|sweeps/boundary.cc|s/: base\.kf_ds \+ \(g - base\.kf_ss\);/: base.kf
 ss-ds-swap|analysis/iteration_model.cc|s/kf\[j\] = ss\[j\] \? m\.kf_ss : m\.kf_ds;/kf[j] = ss[j] ? m.kf_ds : m.kf_ss;/|second_route_test
 learner-kf-swap|model/learner.cc|s/now\.single_support \? s_\.gains\.kf_single_support : s_\.gains\.kf_double_support/now.single_support ? s_.gains.kf_double_support : s_.gains.kf_single_support/|learner_test simulator_test
 uncertainty-no-n|analysis/characteristic_polynomial.cc|s/const double rel = n \* dlambda \/ ml \+ rounding;/const double rel = dlambda \/ ml + rounding;/|characteristic_polynomial_test verdict_test
-dense-uncertainty-zero|analysis/iteration_model.cc|s/return static_cast<double>\(A\.rows\(\)\) \* std::numeric_limits<double>::epsilon\(\) \* A\.norm\(\);/return 0.0 * A.norm();/|verdict_test
+dense-uncertainty-zero|analysis/spectrum_routes.cc|s/return static_cast<double>\(A\.rows\(\)\) \* std::numeric_limits<double>::epsilon\(\) \* A\.norm\(\);/return 0.0 * A.norm();/|verdict_test
 region-marginal-counted|sweeps/region.cc|s/if \(map\.marginal_cell\[static_cast<size_t>\(c\)\]\) \{/if (false) {/|sweeps_test verdict_test
 noise-folded-erf|analysis/noise.cc|s/ \+ mean \* std::erf\(z \/ std::sqrt\(2\.0\)\);/ + mean;/|noise_test noise_properties_test
 noise-cop-height-scale|analysis/noise.cc|s/cop_scale_ = height_scale\(m\.plant, m\.b, defaults::kGravity\);/cop_scale_ = 1.0;/|noise_test noise_properties_test

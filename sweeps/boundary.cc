@@ -5,6 +5,7 @@
 #include <complex>
 #include <functional>
 
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 
 namespace oilc {

@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "analysis/frequency.h"
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 
 namespace oilc {
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
 #include "model/errors.h"

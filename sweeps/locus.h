@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 
 namespace oilc {
 

@@ -15,6 +15,7 @@
 #include <optional>
 
 #include "analysis/arnoldi.h"
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "model/errors.h"

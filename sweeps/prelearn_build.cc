@@ -11,6 +11,7 @@
 #include "model/errors.h"
 #include "model/geometry.h"
 #include "model/parameters.h"
+#include "model/simulation_config.h"
 #include "model/simulator.h"
 #include "sweeps/progress.h"
 #include "sweeps/threads.h"

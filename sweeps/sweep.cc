@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "analysis/noise.h"
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
 #include "model/errors.h"

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "io/checksum.h"
 #include "model/defaults.h"
 #include "sweeps/grid.h"

@@ -4,6 +4,7 @@
 #include <limits>
 
 #include "analysis/gain_check.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/limits.h"
 

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "analysis/spectrum_routes.h"
 #include "model/parameters.h"
 #include "sweeps/grid.h"
 
@@ -377,7 +378,8 @@ WorkEstimate noise_cost(const IterationModel& m, const NoiseOptions& o) {
     iterations = *rho > 0.0 ? std::log(o.tolerance) / (2.0 * std::log(*rho)) + 2.0 : 2.0;
     iterations = std::min<double>(std::max(iterations, 2.0), o.max_iterations);
   }
-  const bool dense = o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && d <= 1200);
+  const bool dense =
+      o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && d <= kNoiseDenseMaxDimension);
   WorkEstimate e;
   e.flops = n * 2.0 * (plant + 2.0) * d * (2.0 * d);  // the pass that builds A and the inputs
   std::ostringstream os;
@@ -481,7 +483,7 @@ double recursion_factor(const IterationModel& m) {
 // iteration, P = 3 plant states, until rho^k < 1e-12).
 double noise_flops(const IterationModel& m) {
   const double d = m.n + 3.0, iterations = std::log(1e-12) / std::log(recursion_factor(m));
-  if (d <= 1200) return 6.0 * d * d * d * (std::log2(std::max(iterations, 1.0)) + 2.0);
+  if (d <= kNoiseDenseMaxDimension) return 6.0 * d * d * d * (std::log2(std::max(iterations, 1.0)) + 2.0);
   return 2.0 * 3.0 * std::pow(static_cast<double>(m.n), 3.0) * iterations;
 }
 

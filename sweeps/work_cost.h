@@ -5,10 +5,10 @@
 #include <string>
 
 #include "analysis/gain_tuning.h"
-#include "analysis/iteration_model.h"
 #include "analysis/noise.h"
 #include "analysis/pareto.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "sweeps/locus.h"

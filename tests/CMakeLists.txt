@@ -46,6 +46,12 @@ if(NOT OILC_SANITIZE)
                    $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
   set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
 endif()
+# The include graph: the folders depend one way (model <- analysis <- io <- sweeps <- reports <-
+# cli) and no two files include each other (tests/include_graph.py); first its own check that it
+# can fail.
+add_test(NAME include_graph COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/include_graph.py ${CMAKE_SOURCE_DIR})
+add_test(NAME include_graph_self_test COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/include_graph.py --self-test)
+set_tests_properties(include_graph include_graph_self_test PROPERTIES LABELS unit)
 # The tables of the docs that a command prints are the command's, not copies that drift: the
 # claims table and the configuration keys. Checks of the docs, not of memory: not repeated under
 # the sanitizers (docs_claims_table: 151 s there, 14 s in Release).

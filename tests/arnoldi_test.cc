@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "analysis/arnoldi.h"
-#include "analysis/iteration_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 
 namespace oilc {

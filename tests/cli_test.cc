@@ -22,6 +22,7 @@
 #include <utility>
 #include <vector>
 
+#include "analysis/spectrum_routes.h"
 #include "bench/bench.h"
 #include "model/errors.h"
 #include "sweeps/progress.h"

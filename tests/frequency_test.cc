@@ -12,9 +12,9 @@
 
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/frequency.h"
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "sweeps/boundary.h"
 #include "tests/sanitized_build.h"

@@ -13,6 +13,7 @@
 #include "analysis/gain_tuning.h"
 #include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 
 namespace oilc {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/iteration_model.h"
 #include "analysis/learning_rate.h"
+#include "analysis/spectrum_routes.h"
 #include "model/simulator.h"
 
 namespace oilc {

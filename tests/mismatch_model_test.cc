@@ -9,9 +9,9 @@
 
 #include "analysis/fixed_point.h"
 #include "analysis/identification.h"
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "tests/test_support.h"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <random>
 
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_polynomial.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "tests/test_support.h"
 

@@ -10,6 +10,7 @@
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
+#include "model/simulation_config.h"
 #include "tests/test_support.h"
 
 namespace oilc {

@@ -17,6 +17,7 @@
 #include "analysis/noise.h"
 #include "analysis/pareto.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 #include "io/checksum.h"
 #include "model/errors.h"

@@ -7,7 +7,7 @@
 #include <cmath>
 #include <vector>
 
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "sweeps/boundary.h"
 
 namespace oilc {

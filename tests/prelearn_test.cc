@@ -16,6 +16,7 @@
 #include "model/errors.h"
 #include "model/prelearn.h"
 #include "model/prelearn_config.h"
+#include "model/simulation_config.h"
 #include "reports/prelearn_report.h"
 #include "sweeps/prelearn_build.h"
 #include "test_support.h"

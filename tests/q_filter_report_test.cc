@@ -15,6 +15,7 @@
 #include "analysis/frequency.h"
 #include "analysis/noise.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 #include "model/defaults.h"
 #include "model/errors.h"

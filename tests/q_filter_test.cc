@@ -12,11 +12,11 @@
 
 #include "analysis/fixed_point.h"
 #include "analysis/identification.h"
-#include "analysis/iteration_model.h"
 #include "analysis/lifted_model.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/noise.h"
 #include "analysis/spectrum.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/learner.h"
 #include "model/simulator.h"

@@ -11,10 +11,10 @@
 #include <random>
 
 #include "analysis/characteristic_polynomial.h"
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/split_radius.h"
 #include "model/errors.h"
 #include "tests/sanitized_build.h"

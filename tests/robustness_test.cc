@@ -9,8 +9,8 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
-#include "analysis/iteration_model.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "sweeps/region.h"
 

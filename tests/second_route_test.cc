@@ -7,9 +7,9 @@
 #include <algorithm>
 #include <cmath>
 
-#include "analysis/iteration_model.h"
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/spectrum_routes.h"
 #include "sweeps/boundary.h"
 #include "sweeps/locus.h"
 

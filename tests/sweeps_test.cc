@@ -14,7 +14,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "model/errors.h"

@@ -12,8 +12,8 @@
 #include <stdexcept>
 
 #include "analysis/arnoldi.h"
-#include "analysis/iteration_model.h"
 #include "analysis/lifted_model.h"
+#include "analysis/spectrum_routes.h"
 #include "reports/claims.h"
 #include "reports/robustness_report.h"
 #include "sweeps/boundary.h"

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/lifted_model.h"
+#include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 #include "model/errors.h"
 #include "tests/sanitized_build.h"

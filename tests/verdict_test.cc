@@ -9,9 +9,9 @@
 
 #include "analysis/characteristic_polynomial.h"
 #include "analysis/gain_check.h"
-#include "analysis/iteration_model.h"
 #include "analysis/lifted_model.h"
 #include "analysis/spectrum.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "reports/gain_check_output.h"
 #include "sweeps/boundary.h"

@@ -5,10 +5,10 @@
 
 #include <cmath>
 
-#include "analysis/iteration_model.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum_routes.h"
 
 namespace oilc {
 namespace {

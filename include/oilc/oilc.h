@@ -7,11 +7,13 @@
 //                               allocates nothing, for a real-time loop
 //   oilc::StepPlan              the step plan that gives the learner its waypoints (model/step_plan.h)
 //   oilc::constant_gain_model   the one-axis iteration model with constant gains
+//                               (analysis/iteration_model.h)
 //   oilc::spectral_radius_of    rho of the iteration matrix by the fastest route that applies
-//   oilc::analyse_spectrum      rho, eigenvalues, ||A||_2, transient peak (analysis/iteration_model.h)
+//   oilc::analyse_spectrum      rho, eigenvalues, ||A||_2, transient peak (analysis/spectrum_routes.h)
 //   oilc::InputError            bad input, naming the parameter (model/errors.h)
 // Higher modules (io, sweeps, reports) are included by their own headers, e.g. "sweeps/sweep.h".
 #include "analysis/iteration_model.h"
+#include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "model/learner.h"
 #include "model/step_plan.h"
