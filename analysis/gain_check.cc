@@ -156,6 +156,7 @@ GainVerdict check_gains(const ParameterSet& p, const CheckOptions& options) {
   o.method = options.method;
   try {
     v.spectrum = analyse_spectrum(v.model, o);
+    v.axes = axis_radii(v.model);
   } catch (const InputError& e) {
     // The library names the model's waypoint count; a gains file sets it with walking.dt_ilc.
     if (e.parameter() != "waypoints") throw;
@@ -173,7 +174,6 @@ GainVerdict check_gains(const ParameterSet& p, const CheckOptions& options) {
     v.robust = worst_case(v.model, v.box, options.robust);
     v.pass = v.pass && v.robust->spectral_radius <= 1.0 - margin;
   }
-  v.axes = axis_radii(v.model);
   double deciding = -1.0;
   for (const AxisRadius& a : v.axes) {
     double rho = a.spectral_radius;

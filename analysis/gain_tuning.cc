@@ -24,7 +24,8 @@ IterationModel tuning_model(const TuningSpec& s, double t_iter, double kl, doubl
 }
 
 std::string objective_axis(const TuningSpec& s) {
-  if (s.tune_kf_ds || s.axes == TunedAxes::kBoth) return "";
+  // Turning couples the axes: the objective is the plane's.
+  if (s.tune_kf_ds || s.axes == TunedAxes::kBoth || s.base.turn_angle != 0.0) return "";
   return s.axes == TunedAxes::kSagittal ? "sagittal" : "lateral";
 }
 
@@ -34,7 +35,7 @@ double worst_case_radius(const TuningSpec& s, double kl, double kf_ds, std::vect
   const std::string axis = objective_axis(s);
   for (double t : s.t_iters) {
     IterationModel m = tuning_model(s, t, kl, kf_ds);
-    if (!axis.empty() && axes_uncoupled(m)) m = axis_model(m, axis);
+    if (!axis.empty()) m = axis_model(m, axis);
     const double r = s.box ? worst_case(m, *s.box, s.robust, !full).spectral_radius : spectral_radius_of(m);
     worst = std::max(worst, r);
     if (per) per->push_back(r);
@@ -215,8 +216,8 @@ TuningResult tune_gains(const TuningSpec& s) {
   }
   unpack(x, out.kl, out.kf_ds);
   // The gains as printed, so that pasting them reproduces every number of the result.
-  out.kl = pasted(out.kl);
-  out.kf_ds = pasted(out.kf_ds);
+  if (s.tune_kl) out.kl = pasted(out.kl);
+  if (s.tune_kf_ds) out.kf_ds = pasted(out.kf_ds);
   // Every axis at every timing by the full search; the objective is the tuned axis's value, or
   // the plane's when the tuned gains move both axes.
   const std::string axis = objective_axis(s);
@@ -250,7 +251,11 @@ TuningResult tune_gains(const TuningSpec& s) {
   // The optimum of the search need not converge (the range or the timings allow no stable
   // gain): the verdict of oilc eig at each timing of the nominal plant, marginal included.
   for (double t : s.t_iters) {
-    out.marginal = out.marginal || spectral_radius_estimate(tuning_model(s, t, out.kl, out.kf_ds)).marginal;
+    // Of the objective's loop: an untuned axis that is marginal is the note of oilc tune's output,
+    // not a failure of the search.
+    IterationModel m = tuning_model(s, t, out.kl, out.kf_ds);
+    if (!axis.empty()) m = axis_model(m, axis);
+    out.marginal = out.marginal || spectral_radius_estimate(m).marginal;
   }
   out.converges = out.worst_rho < 1.0 && !out.marginal;
   out.algorithm = "NLopt DIRECT-L + BOBYQA";

@@ -42,16 +42,17 @@ struct TuningSpec {
 };
 
 struct TuningResult {
-  /// The gains found, rounded to kPastedDigits significant digits: the numbers printed and
-  /// pasted into a gains file, at which every rho of the result is evaluated.
+  /// The gains found, each tuned one rounded to kPastedDigits significant digits: the numbers
+  /// printed and pasted into a gains file, at which every rho of the result is evaluated.
   double kl = 0.0, kf_ds = 0.0;
   double worst_rho = 0.0;             /**< the objective at the optimum */
   std::vector<double> rho_per_t_iter; /**< the objective at each T_iter */
   /// Each independent axis of the result, worst over the timings (and the box): the tuned axis
   /// and the one that kept the file's gain (empty when turning couples the axes).
   std::vector<AxisRadius> axes;
-  /// The largest rho over every axis, timing (and the box): what `oilc check` of the gains file
-  /// with the result pasted in compares with 1 - margin at the file's timing.
+  /// The largest rho over every axis, timing (and the box): with the file's own timing alone
+  /// (no --t-iter), what `oilc check` of the gains file with the result pasted in compares with
+  /// 1 - margin.
   double all_axes_rho = 0.0;
   std::string deciding_axis; /**< the axis of all_axes_rho ("both", ...; empty when coupled) */
   int evaluations = 0;
@@ -81,7 +82,7 @@ IterationModel tuning_model(const TuningSpec& spec, double t_iter, double kl, do
 
 /// The axis the objective covers: "sagittal" or "lateral" when only that axis's k_l is tuned
 /// (the other axis does not move), empty when the tuned gains move both (k_f in DS, or k_l of
-/// both axes).
+/// both axes) or turning couples the axes.
 std::string objective_axis(const TuningSpec& spec);
 
 /// The objective: max over the spec's T_iter values (and the box, by the quick or with `full`

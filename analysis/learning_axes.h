@@ -26,13 +26,14 @@ std::vector<LearningAxis> learning_axes(const IterationModel& m);
 /// Whether the axes of `m` are one loop each (no turning, or a one-axis model).
 bool axes_uncoupled(const IterationModel& m);
 
-/// The spectral radius of each independent loop of `m` (spectral_radius_of, the automatic
-/// route); empty when turning couples the axes.
+/// One axis's spectral radius.
 struct AxisRadius {
   std::string axis;
   double kl = 0.0;
   double spectral_radius = 0.0;
 };
+/// The spectral radius of each independent loop of `m` (spectral_radius_of, the automatic
+/// route); empty when turning couples the axes.
 std::vector<AxisRadius> axis_radii(const IterationModel& m);
 
 /// The axis of `m` named `axis` ("sagittal" or "lateral"): its one-axis model. A model whose

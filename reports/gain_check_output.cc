@@ -27,7 +27,8 @@ std::string exact(double v) {
 // The per-axis lines of check and robust: each axis's nominal rho and worst case, and which sets
 // the answer.
 void print_axis_lines(std::ostream& out, const std::vector<AxisRadius>& nominal,
-                      const std::vector<AxisWorstCase>* worst, const std::string& deciding) {
+                      const std::vector<AxisWorstCase>* worst, const std::string& deciding,
+                      const char* mark) {
   if (nominal.empty()) {
     out << "  axes: turning couples the sagittal and the lateral loop: one answer for the plane\n";
     return;
@@ -40,7 +41,7 @@ void print_axis_lines(std::ostream& out, const std::vector<AxisRadius>& nominal,
         if (w.axis == a.axis) out << ", worst case " << w.spectral_radius << " at " << errors_text(w.point);
       }
     }
-    out << (a.axis == deciding ? "  <- this axis decides" : "") << "\n";
+    out << (a.axis == deciding ? mark : "") << "\n";
   }
 }
 
@@ -106,7 +107,8 @@ void print_check(std::ostream& out, const GainVerdict& v) {
       out << "  worst case over the uncertainty box: rho = " << v.robust->spectral_radius << " at "
           << errors_text(v.robust->point) << "\n";
     }
-    print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis);
+    print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis,
+                     "  <- this axis decides the verdict");
     return;  // no "diverges" note: rho = 1 within the arithmetic is not divergence
   }
   out << (v.pass ? "PASS" : "FAIL") << "  rho = " << s.spectral_radius;
@@ -118,10 +120,12 @@ void print_check(std::ostream& out, const GainVerdict& v) {
   out << "  [n = " << v.model.n << ", T_iter = " << v.model.t_iter << " s, " << s.method << "]\n";
   if (v.robust) {
     out << "  worst plant in the box: " << errors_text(v.robust->point) << " (" << v.robust->grid_points
-        << " grid points" << (v.axes.size() > 1 ? " per axis" : "") << " + refinement, "
-        << v.robust->evaluations << " spectra)\n";
+        << (v.robust->grid_points == 1 ? " grid point" : " grid points")
+        << (v.axes.size() > 1 ? " per axis" : "") << " + refinement, " << v.robust->evaluations
+        << " spectra)\n";
   }
-  print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis);
+  print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis,
+                   "  <- this axis decides the verdict");
   if (v.model.mode == ErrorSignal::kCommanded) {
     out << "note: commanded-error learning converges the commanded VRP to the plan (e_c); what separates the "
            "measured VRP from the commanded one (a push, the contact-force lag, a model error) stays in e_m "
@@ -189,7 +193,7 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
               : std::to_string(r.worst.delays_searched) + " delay values: the worst may lie between them")
       << "), then BOBYQA from the best " << r.options.refine_starts
       << (r.nominal_axes.size() > 1 ? ", on each axis" : "") << "\n";
-  print_axis_lines(out, r.nominal_axes, &r.worst.axes, r.worst.deciding_axis);
+  print_axis_lines(out, r.nominal_axes, &r.worst.axes, r.worst.deciding_axis, "  <- the worst case's axis");
   if (!r.margin_scale_defined) {
     out << "  margin scale: not defined (the nominal errors do not lie in the box, or the box is a point)\n";
   } else if (r.margin_scale_capped) {
@@ -302,10 +306,17 @@ void print_tune(std::ostream& out, const TuningSpec& s, const TuningResult& r) {
       const bool tuned = s.tune_kl && (s.axes == TunedAxes::kBoth || a.axis == tuned_axes_name(s.axes));
       out << "  " << a.axis << " (k_l = " << a.kl << (tuned ? ", tuned" : ", the gains file's")
           << "): worst-case rho = " << a.spectral_radius
-          << (a.axis == r.deciding_axis ? "  <- this axis decides oilc check" : "") << "\n";
+          << (a.axis == r.deciding_axis ? "  <- the largest" : "") << "\n";
     }
   } else if (r.axes.empty()) {
     out << "  axes: turning couples the sagittal and the lateral loop: one answer for the plane\n";
+  }
+  const std::string tuned = tuned_axes_name(s.axes);
+  if (objective.empty() && s.tune_kl && s.axes != TunedAxes::kBoth && r.axes.size() > 1 &&
+      r.deciding_axis != tuned) {
+    out << "  note: the objective covers both axes (k_f in DS moves both) and the " << r.deciding_axis
+        << " axis, which keeps the gains file's k_l, sets it: k_l," << tuned
+        << " is only one of the gains that keep its axis below that (--tune kl tunes it alone)\n";
   }
   if (r.all_axes_rho >= 1.0 && r.converges) {
     out << "  note: with these gains the " << r.deciding_axis

@@ -193,33 +193,39 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
   const WorkLimits limits = work_limits();
   const WorkEstimate values = spectrum_cost(m, method, false);
   std::ostream quiet(nullptr);  // the intermediate check below prints nothing
-  // Where the eigenvalues alone fit, a refusal with the norms is the norms' and the powers'.
-  const bool eigenvalues_fit =
-      values.seconds() <= limits.seconds && values.memory_bytes <= limits.memory_bytes;
-  const std::string norms_hint =
-      "the eigenvalues alone fit; the cost is ||A||_2 and the transient search of up to " +
-      std::to_string(max_power) + " powers: --no-norms skips them, --max-power lowers the bound";
-  // ... and the option that bounds them is the one named.
-  const std::string named = norms && eigenvalues_fit ? "--max-power" : parameter;
-  const auto refuse_with_hint = [&](const WorkEstimate& e, std::ostream& log = std::cerr) {
+  // Where the eigenvalues alone fit, a refusal with the norms is the norms' and the powers': the
+  // option named is --max-power when one power would fit too (fewer powers then help), else the
+  // caller's parameter, and the hint says which of them --no-norms skips.
+  const auto fits = [&](const WorkEstimate& e) {
+    return e.seconds() <= limits.seconds && e.memory_bytes <= limits.memory_bytes;
+  };
+  const bool eigenvalues_fit = fits(values);
+  const bool one_power_fits = norms && fits(spectrum_cost(m, method, true, std::min(max_power, 1)));
+  const std::string named = norms && eigenvalues_fit && one_power_fits ? "--max-power" : parameter;
+  const auto refuse_with_hint = [&](const WorkEstimate& e, int powers, std::ostream& log = std::cerr) {
     try {
       require_feasible(e, named, force, log, label, limits);
     } catch (const WorkLimitError& err) {
-      std::string hints = norms && eigenvalues_fit ? norms_hint : "";
+      std::string hints;
+      if (norms && eigenvalues_fit) {
+        hints = one_power_fits
+                    ? "the eigenvalues alone fit; the cost is the transient search of " +
+                          std::to_string(powers) + " powers: --max-power lowers it, --no-norms skips it"
+                    : "the eigenvalues alone fit; ||A||_2 and the powers do not: --no-norms skips them";
+      }
       if (!hint.empty()) hints += (hints.empty() ? "" : "; ") + hint;
       if (hints.empty()) throw;
       throw WorkLimitError(named, std::string(err.what()).substr(named.size() + 2) + " (" + hints + ")");
     }
   };
-  if (!norms) return refuse_with_hint(values);
+  if (!norms) return refuse_with_hint(values, 0);
   const WorkEstimate worst = spectrum_cost(m, method, true, max_power);
-  if (worst.seconds() <= limits.seconds && worst.memory_bytes <= limits.memory_bytes) {
-    return refuse_with_hint(values);  // within the limits even at max_power: say what is certain
-  }
-  if (force) return refuse_with_hint(worst);
+  if (fits(worst))
+    return refuse_with_hint(values, 0);  // within the limits even at max_power: say what is certain
+  if (force) return refuse_with_hint(worst, max_power);
   // rho for the estimate costs the eigenvalues once more: only when that is cheap.
-  if (values.seconds() > 0.1 * limits.seconds) return refuse_with_hint(worst);
-  refuse_with_hint(values, quiet);
+  if (values.seconds() > 0.1 * limits.seconds) return refuse_with_hint(worst, max_power);
+  refuse_with_hint(values, 0, quiet);
   const double rho = spectral_radius_of(m, method);
   int powers = max_power;
   if (rho < 1.0 && rho > 0.0) {
@@ -227,7 +233,7 @@ void require_spectrum_feasible(const IterationModel& m, SpectrumMethod method, b
   } else if (rho == 0.0) {
     powers = std::min(max_power, 10);
   }
-  refuse_with_hint(spectrum_cost(m, method, true, powers));
+  refuse_with_hint(spectrum_cost(m, method, true, powers), powers);
 }
 
 WorkEstimate sweep_cost(const SweepSpec& s) {

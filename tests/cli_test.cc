@@ -801,7 +801,9 @@ TEST(Cli, TuneAndCheckRefuseWhatTheyCannotComputeByName) {
   const Outcome powers = run("check --gains " + (dir / "lag.yaml"));
   EXPECT_EQ(powers.status, 2) << powers.out;
   EXPECT_EQ(powers.out.rfind("oilc: --max-power: this needs about", 0), 0u) << powers.out;
-  EXPECT_NE(powers.out.find("--no-norms skips them"), std::string::npos) << powers.out;
+  EXPECT_NE(powers.out.find("the transient search of 400 powers: --max-power lowers it, --no-norms skips it"),
+            std::string::npos)
+      << powers.out;
   const Outcome without = run("check --no-norms --json --gains " + (dir / "lag.yaml"));
   ASSERT_EQ(without.status, 0) << without.out;
   const auto j = nlohmann::json::parse(without.out);
@@ -862,8 +864,9 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   const std::string gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";  // k_f 0.5 in DS: the dense route
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"eig --waypoints 5000 --method dense --no-norms", "oilc: --waypoints: this needs about"},
-      // The eigenvalues alone fit (about 108 s): the norms and the powers are what is refused.
-      {"eig --waypoints 3000 --method dense", "oilc: --max-power: this needs about"},
+      // The eigenvalues alone fit (about 108 s), but not with ||A||_2 and one power: fewer powers
+      // would not help, so the size is named (and --no-norms in the hint).
+      {"eig --waypoints 3000 --method dense", "oilc: --waypoints: this needs about"},
       {"tune --gains " + gains + " --t-iter 0.01:2.4:0.01", "oilc: --t-iter: this needs about"},
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
       {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"),
@@ -880,6 +883,9 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
     EXPECT_NE(r.out.find("more than the limit of"), std::string::npos) << r.out;
   }
   EXPECT_TRUE(dir.entries() == std::vector<std::string>{"fine.yaml"});
+  EXPECT_NE(run("eig --waypoints 3000 --method dense")
+                .out.find("||A||_2 and the powers do not: --no-norms skips them"),
+            std::string::npos);
   // Large work that a fast route can do is routed there, not refused: the check with
   // dt_ilc = 1 ms and k_f 0.5 in DS (n = 2400, no polynomial) runs matrix-free.
   const Outcome routed = run("check --gains " + (dir / "fine.yaml"));

@@ -35,11 +35,27 @@ IterationModel per_axis_model(double kf, double kl_sagittal, double kl_lateral) 
 TEST(LearningAxes, ThePlaneIsTheUnionOfItsAxesOnRandomPlants) {
   std::mt19937 rng(20261220);
   std::uniform_real_distribution<double> gain(0.05, 1.9), kf(0.5, 1.0), mass(-0.2, 0.3), lag(0.0, 0.03);
-  for (int trial = 0; trial < 40; ++trial) {
+  for (int trial = 0; trial < 60; ++trial) {
     IterationModel m = per_axis_model(kf(rng), gain(rng), gain(rng));
-    if (trial % 2 == 1) {  // the mismatch polynomial's route for half of them
+    if (trial % 2 == 1) {  // the mismatch polynomial's route (or dense) for half of them
       m.plant.mass_error = mass(rng);
-      m.plant.actuation_lag = lag(rng) < 0.005 ? 0.0 : lag(rng);
+      const double l = lag(rng);
+      m.plant.actuation_lag = l < 0.005 ? 0.0 : l;
+    }
+    switch (trial % 6) {  // the other routes and loops: per-phase k_f, the Q-filter, a sampled delay
+      case 2:
+        m.kf_ds = kf(rng);
+        break;
+      case 3:
+        m.q_filter = 2;
+        break;
+      case 5:
+        m.plant.sample_time = 0.001;
+        m.plant.delay_samples = 3;
+        m.mode = ErrorSignal::kCommanded;
+        break;
+      default:
+        break;
     }
     const std::vector<AxisRadius> axes = axis_radii(m);
     ASSERT_EQ(axes.size(), 2u);
@@ -197,6 +213,43 @@ TEST(LearningAxes, OneTunedAxisPastedIntoTheFileReproducesTheTuneAndKeepsTheOthe
   // What check compares with 1 - margin is the result's all-axes rho, by the dense route.
   EXPECT_NEAR(v.spectrum.spectral_radius, r.all_axes_rho, 1e-9);
   EXPECT_EQ(v.deciding_axis, r.deciding_axis);
+}
+
+TEST(LearningAxes, TunedOneAxisWithTheOtherMarginalOrTurningOrAnUntunedLongGain) {
+  // The other axis marginal (k_f = 1, k_l = 0: rho = 1 exactly): the lateral search converges.
+  ParameterSet file = small_gains_file();
+  file.set("learning.kf_ds", "1");
+  file.set("learning.kl_sagittal", "0");
+  TuningSpec s;
+  s.base = gain_file_model(file);
+  s.dt_ilc = file.real("walking.dt_ilc");
+  s.t_iters = {s.base.t_iter};
+  s.axes = TunedAxes::kLateral;
+  s.max_evaluations = 40;
+  TuningResult r = tune_gains(s);
+  EXPECT_LT(r.worst_rho, 0.5);
+  EXPECT_TRUE(r.converges);
+  EXPECT_FALSE(r.marginal);
+  EXPECT_EQ(r.deciding_axis, "sagittal");
+  EXPECT_NEAR(r.all_axes_rho, 1.0, 1e-9);
+
+  // A k_f in DS of more digits than printed stays as the file has it when it is not tuned.
+  file = small_gains_file();
+  file.set("learning.kf_ds", "0.1234564999");
+  s.base = gain_file_model(file);
+  r = tune_gains(s);
+  EXPECT_EQ(r.kf_ds, 0.1234564999);
+
+  // Turning couples the axes: the objective is the plane's, by the dense route at the result.
+  file = small_gains_file();
+  file.set("learning.turn_angle", "5");
+  s.base = gain_file_model(file);
+  EXPECT_EQ(objective_axis(s), "");
+  r = tune_gains(s);
+  EXPECT_TRUE(r.axes.empty());
+  IterationModel plane = s.base;
+  plane.kl_lateral = r.kl;
+  EXPECT_NEAR(r.worst_rho, dense_radius(plane), 1e-9);
 }
 
 TEST(LearningAxes, TuningTheForgettingFactorKeepsEachAxisGain) {
