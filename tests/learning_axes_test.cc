@@ -185,14 +185,20 @@ ParameterSet pasted(ParameterSet p, const std::string& key, double value) {
   return p;
 }
 
-TEST(LearningAxes, OneTunedAxisPastedIntoTheFileReproducesTheTuneAndKeepsTheOtherAxis) {
-  const ParameterSet file = small_gains_file();
+// The tune of the lateral k_l of a gains file at its own timing.
+TuningSpec lateral_tuning(const ParameterSet& file, int evaluations) {
   TuningSpec s;
   s.base = gain_file_model(file);
   s.dt_ilc = file.real("walking.dt_ilc");
   s.t_iters = {s.base.t_iter};
   s.axes = TunedAxes::kLateral;
-  s.max_evaluations = 80;
+  s.max_evaluations = evaluations;
+  return s;
+}
+
+TEST(LearningAxes, OneTunedAxisPastedIntoTheFileReproducesTheTuneAndKeepsTheOtherAxis) {
+  const ParameterSet file = small_gains_file();
+  const TuningSpec s = lateral_tuning(file, 80);
   const TuningResult r = tune_gains(s);
   EXPECT_EQ(objective_axis(s), "lateral");
   // The optimum of the lateral axis alone: no gain of a scan, by the dense route, beats it (to
@@ -220,12 +226,7 @@ TEST(LearningAxes, TunedOneAxisWithTheOtherMarginalOrTurningOrAnUntunedLongGain)
   ParameterSet file = small_gains_file();
   file.set("learning.kf_ds", "1");
   file.set("learning.kl_sagittal", "0");
-  TuningSpec s;
-  s.base = gain_file_model(file);
-  s.dt_ilc = file.real("walking.dt_ilc");
-  s.t_iters = {s.base.t_iter};
-  s.axes = TunedAxes::kLateral;
-  s.max_evaluations = 40;
+  TuningSpec s = lateral_tuning(file, 40);
   TuningResult r = tune_gains(s);
   EXPECT_LT(r.worst_rho, 0.5);
   EXPECT_TRUE(r.converges);
