@@ -1,6 +1,7 @@
 add_library(oilc_analysis
   lifted_model.cc
   mismatch_model.cc
+  plant_mismatch.cc
   mismatch_polynomial.cc
   spectrum.cc
   arnoldi.cc

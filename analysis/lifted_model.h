@@ -49,8 +49,10 @@ struct WaypointGains {
 
 /// One axis (the straight-walking model of Section 3.2).
 struct LiftedSpec {
-  int n = 1;                          /**< waypoints per iteration */
-  double T = 2.4;                     /**< waypoint duration T = T_iter / n [s] */
+  int n = 1; /**< waypoints per iteration */
+  /// The waypoint duration T = T_iter / n [s] (the thesis's T, not T_iter); the default is the
+  /// one-waypoint model of Section 3.2.1 at the thesis's T_iter.
+  double T = defaults::kIterationDuration;
   double b = defaults::kTimeConstant; /**< [s] */
   double kxi = defaults::kDcmGain;    /**< [1/s] */
   ErrorSignal mode = ErrorSignal::kMeasured;
@@ -67,7 +69,7 @@ struct LiftedSpec {
 /// State: (x_x, x_y, u_0x, u_0y, ..., u_{n-1,x}, u_{n-1,y}) in the frame of the iteration.
 struct PlanarLiftedSpec {
   int n = 1;
-  double T = 2.4;
+  double T = defaults::kIterationDuration; /**< the waypoint duration T_iter / n [s], as in LiftedSpec */
   double b = defaults::kTimeConstant;
   double kxi = defaults::kDcmGain;
   double turn_angle = 0.0; /**< Delta alpha per iteration [rad] */

@@ -2,83 +2,13 @@
 
 #include <Eigen/LU>
 #include <cmath>
-#include <sstream>
 #include <unsupported/Eigen/MatrixFunctions>
 
 #include "model/defaults.h"
 #include "model/errors.h"
-#include "model/parameters.h"
 #include "model/trajectory.h"
 
 namespace oilc {
-
-bool UncertaintyBox::is_point() const {
-  return mass_error.first == mass_error.second && height_error.first == height_error.second &&
-         actuation_lag.first == actuation_lag.second && delay_samples.first == delay_samples.second;
-}
-
-bool PlantMismatch::is_nominal() const {
-  return mass_error == 0.0 && height_error == 0.0 && actuation_lag == 0.0 && delay_samples == 0 &&
-         measurement == MeasurementKind::kIdeal && sample_time == 0.0;
-}
-
-double height_scale(const PlantMismatch& p, double b, double gravity) {
-  const double dz = b * b * gravity;
-  return (dz + p.height_error) / dz;
-}
-
-namespace {
-void require_key_range(const std::string& flag, const std::string& key, double value) {
-  const ParameterSpec& s = simulation_parameter(key);
-  require_in_range(flag, value, s.min, s.max, s.unit);
-}
-}  // namespace
-
-void validate(const PlantMismatch& p, double waypoint_duration) {
-  require_key_range("mass-error", "model.mass_error", p.mass_error);
-  require_key_range("height-error", "model.height_error", p.height_error);
-  require_key_range("actuation-lag", "model.actuation_lag", p.actuation_lag);
-  if (p.sample_time == 0.0 && p.actuation_lag > 0.0 && p.actuation_lag < kShortestContinuousLag) {
-    std::ostringstream os;
-    os << "in continuous time a lag must be 0 or >= " << kShortestContinuousLag
-       << " s (shorter ones are no lag to the learning), got " << p.actuation_lag;
-    throw InputError("actuation-lag", os.str());
-  }
-  const ParameterSpec& delay = simulation_parameter("model.delay_samples");
-  require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(delay.min),
-                       static_cast<long>(delay.max));
-  require_key_range("lowpass-cutoff", "measurement.lowpass_cutoff", p.lowpass_cutoff);
-  require_finite("sample-time", p.sample_time);
-  if (p.sample_time < 0.0) throw InputError("sample-time", "must be >= 0 s (0: continuous time)");
-  if (p.sample_time > 0.0) {
-    const ParameterSpec& dt = simulation_parameter("sim.dt");
-    require_in_range("sample-time", p.sample_time, dt.min, dt.max, dt.unit);
-    require_whole_multiple("sample-time", waypoint_duration, p.sample_time,
-                           "the waypoint duration T = T_iter / n must be a whole multiple of it");
-  } else if (p.delay_samples > 0) {
-    throw InputError("delay-samples", "a delay in control samples needs --sample-time > 0");
-  }
-}
-
-const char* measurement_name(MeasurementKind kind) {
-  switch (kind) {
-    case MeasurementKind::kIdeal:
-      return "ideal";
-    case MeasurementKind::kForceSensor:
-      return "force-sensor";
-    case MeasurementKind::kDcmModel:
-      return "dcm-model";
-  }
-  return "ideal";
-}
-
-MeasurementKind parse_measurement(const std::string& name, const std::string& text) {
-  for (MeasurementKind k :
-       {MeasurementKind::kIdeal, MeasurementKind::kForceSensor, MeasurementKind::kDcmModel}) {
-    if (text == measurement_name(k)) return k;
-  }
-  throw InputError(name, "must be one of ideal | force-sensor | dcm-model, got '" + text + "'");
-}
 
 namespace {
 

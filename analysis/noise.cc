@@ -425,7 +425,6 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
   out.rms_commanded_error = std::sqrt(var_c);
   out.rms_measured_error = std::sqrt(var_m);
   out.repetitive_residual = residual;
-  out.stochastic_rms = out.rms_measured_error;
   out.expected_e_m_lateral = e_m;
   for (double v : {out.rms_offset, out.rms_commanded_error, out.rms_measured_error, out.repetitive_residual,
                    out.expected_e_m_lateral}) {

@@ -80,8 +80,9 @@ struct NoiseStatistics {
   double rms_offset = 0.0;                         /**< sqrt(mean_j Var u_j) [m] */
   double rms_commanded_error = 0.0;                /**< sqrt(mean_j Var(v_c - v_d)) [m] */
   double rms_measured_error = 0.0;                 /**< sqrt(mean_j Var(v_m - v_d)) [m] */
-  double repetitive_residual = 0.0; /**< mean_j |E(v_m - v_d)|: the fixed point's part of e_m [m] */
-  double stochastic_rms = 0.0;      /**< = rms_measured_error: the noise's part [m] */
+  /// mean_j |E(v_m - v_d)|: the fixed point's part of e_m [m] (rms_measured_error is the
+  /// noise's part, written as stochastic_rms by oilc noise, sweep and the report).
+  double repetitive_residual = 0.0;
   /// mean_j E|v_m - v_d| with v_m - v_d Gaussian: the lateral e_m (3.14) at the waypoint
   /// instants, repetitive and stochastic parts together [m].
   double expected_e_m_lateral = 0.0;

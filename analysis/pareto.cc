@@ -61,7 +61,7 @@ ParetoPoint evaluate_pareto_point(const ParetoSpec& s, double kl, double kf_ds) 
   bool reached = true;
   for (const IterationModel& m : models) {
     try {
-      p.stochastic_rms_per_t_iter.push_back(noise_statistics(m, no).stochastic_rms);
+      p.stochastic_rms_per_t_iter.push_back(noise_statistics(m, no).rms_measured_error);
     } catch (const NumericalError&) {
       // rho within rounding of 1 by the noise route's own matrix: no stationary statistics.
       p.stochastic_rms_per_t_iter.clear();

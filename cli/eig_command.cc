@@ -3,7 +3,7 @@
 #include "analysis/spectrum_routes.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
-#include "reports/analysis_output.h"
+#include "reports/spectrum_output.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {

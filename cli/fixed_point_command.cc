@@ -4,7 +4,7 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "model/defaults.h"
-#include "reports/analysis_output.h"
+#include "reports/fixed_point_output.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {

@@ -1,4 +1,4 @@
-add_library(oilc_reports simulation_output.cc analysis_output.cc sweep_output.cc gain_check_output.cc fit_output.cc robustness_report.cc claims.cc verdict.cc report_data.cc noise_output.cc noise_report.cc frequency_output.cc pareto_output.cc pareto_report.cc)
+add_library(oilc_reports simulation_output.cc spectrum_output.cc fixed_point_output.cc sweep_output.cc gain_check_output.cc fit_output.cc robustness_report.cc claims.cc verdict.cc report_data.cc noise_output.cc noise_report.cc frequency_output.cc pareto_output.cc pareto_report.cc)
 target_sources(oilc_reports PRIVATE prelearn_report.cc)
 target_sources(oilc_reports PRIVATE q_filter_report.cc frequency_report.cc)
 target_sources(oilc_reports PRIVATE validation_output.cc humanoid_report.cc)  # docs/validation.md, docs/humanoid.md

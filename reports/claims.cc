@@ -518,7 +518,7 @@ nlohmann::json claims_json(const std::vector<Claim>& claims) {
                  {"statement", c.statement},
                  {"measured", c.measured},
                  {"values", values},
-                 {"criterion", c.criterion},
+                 {"criterion", c.criterion_text},
                  {"verdict", c.verdict},
                  {"command", c.command}});
   }
@@ -529,14 +529,14 @@ void print_claims_markdown(std::ostream& out, const std::vector<Claim>& claims) 
   out << "| claim | thesis | toolkit measured | criterion | verdict |\n|---|---|---|---|---|\n";
   for (const auto& c : claims) {
     out << "| " << c.statement << " | " << c.source << " | " << c.measured << " (`" << c.command << "`) | "
-        << c.criterion << " | **" << c.verdict << "** |\n";
+        << c.criterion_text << " | **" << c.verdict << "** |\n";
   }
 }
 
 void print_claims_text(std::ostream& out, const std::vector<Claim>& claims) {
   for (const auto& c : claims) {
     out << "[" << c.verdict << "] " << c.source << ": " << c.statement << "\n    measured: " << c.measured
-        << "\n    criterion: " << c.criterion << "\n    reproduce: " << c.command << "\n";
+        << "\n    criterion: " << c.criterion_text << "\n    reproduce: " << c.command << "\n";
   }
 }
 

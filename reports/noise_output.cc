@@ -27,7 +27,7 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
   j["rms_commanded_error"] = s.rms_commanded_error;
   j["rms_measured_error"] = s.rms_measured_error;
   j["repetitive_residual"] = s.repetitive_residual;
-  j["stochastic_rms"] = s.stochastic_rms;
+  j["stochastic_rms"] = s.rms_measured_error;
   j["expected_e_m_lateral"] = s.expected_e_m_lateral;
   j["periodicity_residual"] = s.periodicity_residual;
   nlohmann::json per = nlohmann::json::array();
@@ -77,7 +77,7 @@ void print_noise(std::ostream& out, const IterationModel& m, double force, const
   out << "  stationary RMS [mm]:  u = v_l - v_d " << s.rms_offset * 1e3 << "   v_c - v_d "
       << s.rms_commanded_error * 1e3 << "   v_m - v_d " << s.rms_measured_error * 1e3 << "\n";
   out << "  e_m (lateral) [mm]:   repetitive " << s.repetitive_residual * 1e3 << "   stochastic RMS "
-      << s.stochastic_rms * 1e3 << "   expected " << s.expected_e_m_lateral * 1e3 << "\n";
+      << s.rms_measured_error * 1e3 << "   expected " << s.expected_e_m_lateral * 1e3 << "\n";
   out.unsetf(std::ios::floatfield);
 }
 

@@ -90,7 +90,7 @@ std::vector<QFilterRow> q_filter_rows(const QFilterStudy& s) {
         o.disturbance = disturbance_of_force(s.push_force, m.b, defaults::kMass);
         const NoiseStatistics st = noise_statistics(m, o);
         r.repetitive_residual = st.repetitive_residual;
-        r.stochastic_rms = st.stochastic_rms;
+        r.stochastic_rms = st.rms_measured_error;
         r.rms_offset = st.rms_offset;
       }
     }

@@ -86,16 +86,16 @@ std::string describe(const Criterion& criterion, const std::vector<Measurement>&
 }
 
 Claim judged_claim(std::string id, std::string source, std::string statement, std::string measured,
-                   std::vector<Measurement> values, Criterion rule, std::string command) {
+                   std::vector<Measurement> values, Criterion criterion, std::string command) {
   Claim c;
   c.id = std::move(id);
   c.source = std::move(source);
   c.statement = std::move(statement);
   c.measured = std::move(measured);
   c.values = std::move(values);
-  c.rule = std::move(rule);
-  c.criterion = describe(c.rule, c.values);
-  c.verdict = judge(c.rule, c.values);
+  c.criterion = std::move(criterion);
+  c.criterion_text = describe(c.criterion, c.values);
+  c.verdict = judge(c.criterion, c.values);
   c.command = std::move(command);
   return c;
 }

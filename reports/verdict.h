@@ -56,14 +56,14 @@ struct Claim {
   std::string statement;           /**< what the thesis says */
   std::string measured;            /**< what the toolkit measured, in words with the numbers */
   std::vector<Measurement> values; /**< the measured numbers the verdict is computed from */
-  Criterion rule;                  /**< how the verdict follows from `values` */
-  std::string criterion;           /**< describe(rule, values) */
-  std::string verdict;             /**< judge(rule, values) */
+  Criterion criterion;             /**< how the verdict follows from `values` */
+  std::string criterion_text;      /**< describe(criterion, values) */
+  std::string verdict;             /**< judge(criterion, values) */
   std::string command;             /**< an oilc command that shows it */
 };
 
-/// A claim from its measurement: fills `criterion` and `verdict` from `rule` and `values`.
+/// A claim from its measurement: fills `criterion_text` and `verdict` from `criterion` and `values`.
 Claim judged_claim(std::string id, std::string source, std::string statement, std::string measured,
-                   std::vector<Measurement> values, Criterion rule, std::string command);
+                   std::vector<Measurement> values, Criterion criterion, std::string command);
 
 }  // namespace oilc

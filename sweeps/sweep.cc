@@ -92,7 +92,7 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
       try {
         const NoiseStatistics st = noise_statistics(m, o);
         rms = st.rms_offset;
-        stochastic = st.stochastic_rms;
+        stochastic = st.rms_measured_error;
         stationary = 1.0;
       } catch (const NumericalError&) {
         // rho within rounding of 1 by the noise route's own matrix: no stationary statistics.

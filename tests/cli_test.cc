@@ -249,8 +249,6 @@ TEST(Cli, GainCheckAgreesWithEigAndBoundary) {
 
 // ---- Output files, merge, signals and --threads, end to end.
 
-using oilc::testing_support::ScratchDir;
-
 std::string slurp(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
   std::stringstream ss;
@@ -463,10 +461,6 @@ TEST(Cli, SigtermAndSigintDuringASweepRemoveTheTemporary) {
   }
 }
 
-}  // namespace
-
-namespace {
-
 // A small gains file (n = 12) for the robustness commands, with an optional extra block.
 std::string write_gains(const std::string& name, const std::string& extra) {
   const std::string path = ::testing::TempDir() + "/" + name;
@@ -595,12 +589,6 @@ TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
   EXPECT_NE(grid.out.find("--grid"), std::string::npos) << grid.out;
 }
 
-}  // namespace
-
-namespace {
-
-using oilc::testing_support::ScratchDir;
-
 TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
   ScratchDir dir("cli_fit");
   const std::string log = dir / "walk.csv";
@@ -625,10 +613,6 @@ TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
   EXPECT_NE(h.out.find("--log: '" + huge + "'"), std::string::npos) << h.out;
   EXPECT_EQ(h.out.find("inf"), std::string::npos) << h.out;
 }
-
-}  // namespace
-
-namespace {
 
 TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
   ScratchDir dir("cli_fit_plant");
@@ -838,12 +822,6 @@ TEST(Cli, MessagesNameTheFlagAsTypedAndItsRange) {
   ASSERT_EQ(column.status, 0) << column.out;
   EXPECT_EQ(nlohmann::json::parse(column.out)["cells"], 3);
 }
-
-}  // namespace
-
-namespace {
-
-using oilc::testing_support::ScratchDir;
 
 // Long work is refused before it starts unless --force (the cases of issue 9), by the
 // parameter that makes it large, with the limit and the way out named; no file is written.
@@ -1268,10 +1246,6 @@ TEST(Cli, CheckAndTuneTakeThePlantFlags) {
     EXPECT_EQ(r.out.rfind(prefix, 0), 0u) << args2 << ": " << r.out;
   }
 }
-
-}  // namespace
-
-namespace {
 
 TEST(Cli, FrequencyPrintsTheCertificateBesideTheExactRho) {
   const Outcome r = run("frequency --waypoints 240 --t-iter 2.4 --kf 1 --kl 1.5 --json");

@@ -180,7 +180,7 @@ TEST(ParetoFront, ObjectivesAreTheNoiseSpectrumAndTransientFunctionsNumbers) {
       EXPECT_EQ(p.spectral_radius_per_t_iter[k], rho);
       NoiseOptions no;
       no.sigma = 2e-3;
-      const double rms = noise_statistics(m, no).stochastic_rms;
+      const double rms = noise_statistics(m, no).rms_measured_error;
       EXPECT_EQ(p.stochastic_rms_per_t_iter[k], rms);
       const TransientMetrics t = transient_metrics(m);
       ASSERT_TRUE(t.iterations_to_10x.has_value());
@@ -238,7 +238,7 @@ TEST(ParetoFront, OverABoxRhoIsTheFullWorstCase) {
   EXPECT_GT(worst, spectral_radius_of(m));  // the box matters at these gains
   NoiseOptions no;
   no.sigma = s.noise_sigma;
-  EXPECT_EQ(*p.stochastic_rms, noise_statistics(m, no).stochastic_rms);
+  EXPECT_EQ(*p.stochastic_rms, noise_statistics(m, no).rms_measured_error);
 }
 
 // The objectives are physical: rho of the iteration map, iterations and the RMS of v_m - v_d

@@ -488,7 +488,7 @@ TEST(PrelearnFigure, FastWalkStartsLowerAndIsNoWorseLater) {
   for (size_t i = 1; i < np.size(); ++i) EXPECT_LE(p[i].e_m, 1.05 * np[i].e_m) << i;
   const Claim c = prelearn_claim(f);
   EXPECT_EQ(c.verdict, "holds") << c.measured;
-  EXPECT_FALSE(c.criterion.empty());
+  EXPECT_FALSE(c.criterion_text.empty());
 }
 
 TEST(PrelearnFigure, IterationZeroErrorDoesNotChangeWhenDtIsRefined) {

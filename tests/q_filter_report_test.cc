@@ -19,9 +19,9 @@
 #include "analysis/transient_metrics.h"
 #include "model/defaults.h"
 #include "model/errors.h"
-#include "reports/analysis_output.h"
 #include "reports/frequency_report.h"
 #include "reports/q_filter_report.h"
+#include "reports/spectrum_output.h"
 #include "tests/sanitized_build.h"
 
 namespace oilc {
@@ -97,13 +97,13 @@ TEST(QFilterReport, RowsAreWhatRobustEigAndNoiseGiveForTheSameSettings) {
     o.disturbance = disturbance_of_force(10.0, m.b, defaults::kMass);
     const NoiseStatistics dense = noise_statistics(m, o);
     EXPECT_EQ(r.repetitive_residual, dense.repetitive_residual) << r.q_filter;
-    EXPECT_EQ(r.stochastic_rms, dense.stochastic_rms) << r.q_filter;
+    EXPECT_EQ(r.stochastic_rms, dense.rms_measured_error) << r.q_filter;
     EXPECT_EQ(r.rms_offset, dense.rms_offset) << r.q_filter;
     if (r.q_filter == 2) {
       o.method = NoiseMethod::kIterative;
       const NoiseStatistics it = noise_statistics(m, o);
       EXPECT_NEAR(r.repetitive_residual, it.repetitive_residual, 1e-9 * it.repetitive_residual);
-      EXPECT_NEAR(r.stochastic_rms, it.stochastic_rms, 1e-6 * it.stochastic_rms);
+      EXPECT_NEAR(r.stochastic_rms, it.rms_measured_error, 1e-6 * it.rms_measured_error);
       EXPECT_NEAR(r.rms_offset, it.rms_offset, 1e-6 * it.rms_offset);
     }
   }

@@ -257,7 +257,7 @@ TEST(QFilter, TheNoiseAnalysisPicksUpTheFilterAndMatchesAMonteCarlo) {
     o.method = NoiseMethod::kIterative;
     const NoiseStatistics iterative = noise_statistics(m, o);
     EXPECT_NEAR(dense.rms_offset, iterative.rms_offset, 1e-8 * dense.rms_offset);
-    EXPECT_NEAR(dense.stochastic_rms, iterative.stochastic_rms, 1e-8 * dense.stochastic_rms);
+    EXPECT_NEAR(dense.rms_measured_error, iterative.rms_measured_error, 1e-8 * dense.rms_measured_error);
     IterationModel plain = m;
     plain.q_filter = 0;
     const double unfiltered = noise_statistics(plain, o).rms_offset;

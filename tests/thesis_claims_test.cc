@@ -101,37 +101,37 @@ TEST(ClaimsTable, EveryVerdictFollowsFromItsValuesAndMovesWithThem) {
       EXPECT_FALSE(text->empty());
     ASSERT_FALSE(c.values.empty());
     for (const Measurement& m : c.values) EXPECT_TRUE(std::isfinite(m.value)) << m.key;
-    ASSERT_FALSE(c.rule.rules.empty());
+    ASSERT_FALSE(c.criterion.rules.empty());
     // The verdict and the words are those of the criterion applied to the measured values.
-    EXPECT_EQ(c.verdict, judge(c.rule, c.values));
-    EXPECT_EQ(c.criterion, describe(c.rule, c.values));
+    EXPECT_EQ(c.verdict, judge(c.criterion, c.values));
+    EXPECT_EQ(c.criterion_text, describe(c.criterion, c.values));
     // Every possible verdict differs from the fallback, so that each rule decides something.
-    for (const Rule& r : c.rule.rules) EXPECT_NE(r.verdict, c.rule.otherwise);
+    for (const Rule& r : c.criterion.rules) EXPECT_NE(r.verdict, c.criterion.otherwise);
 
     // The first rule's verdict follows when its conditions hold, and another verdict as soon
     // as one of them is moved across its bound.
-    const Rule& first = c.rule.rules.front();
+    const Rule& first = c.criterion.rules.front();
     std::vector<Measurement> v = c.values;
     for (const Condition& k : first.all) set_value(v, k.key, satisfying(k));
-    EXPECT_EQ(judge(c.rule, v), first.verdict);
+    EXPECT_EQ(judge(c.criterion, v), first.verdict);
     for (const Condition& k : first.all) {
       std::vector<Measurement> w = v;
       set_value(w, k.key, violating(k));
-      EXPECT_NE(judge(c.rule, w), first.verdict) << k.key;
+      EXPECT_NE(judge(c.criterion, w), first.verdict) << k.key;
     }
     // The measured values themselves: moving one of them across a bound of the criterion, or
     // the values a rule tests all onto its side, changes the verdict (it is not fixed whatever
     // the numbers).
     bool moves = false;
-    for (const Rule& r : c.rule.rules) {
+    for (const Rule& r : c.criterion.rules) {
       std::vector<Measurement> all = c.values;
       for (const Condition& k : r.all) {
         std::vector<Measurement> w = c.values;
         set_value(w, k.key, condition_holds(k, c.values) ? violating(k) : satisfying(k));
-        moves = moves || judge(c.rule, w) != c.verdict;
+        moves = moves || judge(c.criterion, w) != c.verdict;
         set_value(all, k.key, satisfying(k));
       }
-      moves = moves || judge(c.rule, all) != c.verdict;
+      moves = moves || judge(c.criterion, all) != c.verdict;
     }
     EXPECT_TRUE(moves);
   }

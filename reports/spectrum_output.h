@@ -1,10 +1,10 @@
 #pragma once
-// JSON and text for `oilc eig` and `oilc fixed-point`.
+// JSON and text for `oilc eig`: the spectrum, the physical transient figures and the shift of rho.
+// `oilc fixed-point`: reports/fixed_point_output.h.
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 
-#include "analysis/identification.h"
 #include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 
@@ -32,11 +32,5 @@ nlohmann::json eig_json(const IterationModel& m, const SpectrumReport& r, const 
 /// The text of `oilc eig`, the transient figures included where they apply.
 void print_spectrum(std::ostream& out, const IterationModel& m, const SpectrumReport& r, int max_listed,
                     const EigenExtras& x = {});
-/// With `converges` (rho < 1); when the learning diverges a `note` says the offsets are an
-/// unstable equilibrium, and the text says there are no converged offsets.
-nlohmann::json fixed_point_json(const IterationModel& m, double force, double mass,
-                                const FixedPointComparison& c);
-void print_fixed_points(std::ostream& out, const IterationModel& m, double force,
-                        const FixedPointComparison& c);
 
 }  // namespace oilc
