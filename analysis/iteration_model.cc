@@ -1,8 +1,6 @@
 #include "analysis/iteration_model.h"
 
-#include <algorithm>
 #include <cmath>
-#include <limits>
 
 #include "analysis/mismatch_model.h"
 #include "model/errors.h"

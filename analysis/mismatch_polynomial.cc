@@ -412,7 +412,7 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
 
 namespace {
 
-// |mu| of a root as the all-roots route computes it (iteration_model.cc): |polar(|lambda|^n, n arg lambda)|.
+// |mu| of a root as the all-roots route computes it (spectrum_routes.cc): |polar(|lambda|^n, n arg lambda)|.
 double eigenvalue_modulus(Complex lambda, int n) {
   return std::abs(std::polar(std::pow(std::abs(lambda), n), n * std::arg(lambda)));
 }

@@ -1,6 +1,7 @@
 #include "model/parameter_spec.h"
 
 #include <sstream>
+#include <utility>
 
 namespace oilc {
 namespace {

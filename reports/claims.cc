@@ -3,9 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <iomanip>
 #include <sstream>
-#include <stdexcept>
 
 #include "analysis/fixed_point.h"
 #include "analysis/spectrum_routes.h"

@@ -56,11 +56,11 @@ learner-kf-swap|model/learner.cc|s/now\.single_support \? s_\.gains\.kf_single_s
 uncertainty-no-n|analysis/characteristic_polynomial.cc|s/const double rel = n \* dlambda \/ ml \+ rounding;/const double rel = dlambda \/ ml + rounding;/|characteristic_polynomial_test verdict_test
 dense-uncertainty-zero|analysis/spectrum_routes.cc|s/return static_cast<double>\(A\.rows\(\)\) \* std::numeric_limits<double>::epsilon\(\) \* A\.norm\(\);/return 0.0 * A.norm();/|verdict_test
 region-marginal-counted|sweeps/region.cc|s/if \(map\.marginal_cell\[static_cast<size_t>\(c\)\]\) \{/if (false) {/|sweeps_test verdict_test
-noise-folded-erf|analysis/noise.cc|s/ \+ mean \* std::erf\(z \/ std::sqrt\(2\.0\)\);/ + mean;/|noise_test noise_properties_test
-noise-cop-height-scale|analysis/noise.cc|s/cop_scale_ = height_scale\(m\.plant, m\.b, defaults::kGravity\);/cop_scale_ = 1.0;/|noise_test noise_properties_test
-noise-touchdown-phase|analysis/noise.cc|s/const bool touchdown = !ss\(k\) && ss\(k \+ n_ - 1\);/const bool touchdown = ss(k) \&\& !ss(k + n_ - 1);/|noise_test noise_properties_test
-noise-cop-every-waypoint|analysis/noise.cc|s/cop\.start\.push_back\(ss\(k\) && !ss\(k - 1\)\);/cop.start.push_back(ss(k));/|noise_test noise_properties_test
-noise-sensor-axes|analysis/noise.cc|s/q % 2 == 0 \? o\.sensor_position_std : o\.sensor_velocity_std/q % 2 == 0 ? o.sensor_velocity_std : o.sensor_position_std/|noise_test noise_properties_test
+noise-folded-erf|analysis/noise.cc|s/ \+ mean \* std::erf\(z \/ std::sqrt\(2\.0\)\);/ + mean;/|noise_test noise_disturbance_test noise_properties_test
+noise-cop-height-scale|analysis/noise.cc|s/cop_scale_ = height_scale\(m\.plant, m\.b, defaults::kGravity\);/cop_scale_ = 1.0;/|noise_test noise_disturbance_test noise_properties_test
+noise-touchdown-phase|analysis/noise.cc|s/const bool touchdown = !ss\(k\) && ss\(k \+ n_ - 1\);/const bool touchdown = ss(k) \&\& !ss(k + n_ - 1);/|noise_test noise_disturbance_test noise_properties_test
+noise-cop-every-waypoint|analysis/noise.cc|s/cop\.start\.push_back\(ss\(k\) && !ss\(k - 1\)\);/cop.start.push_back(ss(k));/|noise_test noise_disturbance_test noise_properties_test
+noise-sensor-axes|analysis/noise.cc|s/q % 2 == 0 \? o\.sensor_position_std : o\.sensor_velocity_std/q % 2 == 0 ? o.sensor_velocity_std : o.sensor_position_std/|noise_test noise_disturbance_test noise_properties_test
 freq-spurious|analysis/frequency.cc|s/h\.spurious = 1;/h.spurious = 0;/|frequency_test
 freq-q-sign|analysis/frequency.cc|s/for \(long double& q : h\.Q\) q = -q;/for (long double\& q : h.Q) q = +q;/|frequency_test
 freq-p-sign|analysis/frequency.cc|s/h\.P = \{-\(E \+ K\), 1\.0L\};/h.P = {-(E - K), 1.0L};/|frequency_test
@@ -71,9 +71,9 @@ arnoldi-frame|analysis/arnoldi.cc|s/const Eigen::Matrix2d Rt = rotation\(turn\)\
 robust-no-refinement|analysis/robustness.cc|s/if \(!refine .{2} o\.refine_starts == 0\) return out;/if (true) return out;/|robustness_test
 robust-delay-ceil|analysis/robustness.cc|s/std::floor\(nom \+ s \* \(box\.delay_samples\.first - nom\)\)/std::ceil(nom + s * (box.delay_samples.first - nom))/|robustness_test
 robust-sensitivity-sign|analysis/robustness.cc|s/- r\.nominal_spectral_radius\) \/ \(to - nom\);/- r.nominal_spectral_radius) \/ (nom - to);/|robustness_test
-mismatch-height-sign|analysis/mismatch_model.cc|s/return \(dz \+ p\.height_error\) \/ dz;/return (dz - p.height_error) \/ dz;/|mismatch_model_test
+mismatch-height-sign|analysis/plant_mismatch.cc|s/return \(dz \+ p\.height_error\) \/ dz;/return (dz - p.height_error) \/ dz;/|mismatch_model_test
 mismatch-sensor-mass|analysis/mismatch_model.cc|s/MeasurementKind::kForceSensor \? 1\.0 : 1\.0 \/ mass;/MeasurementKind::kForceSensor ? 1.0 \/ mass : 1.0;/|mismatch_model_test
-mismatch-push-read|analysis/mismatch_model.cc|s/m\.d_d = pl\.measurement == MeasurementKind::kIdeal \? 1\.0 \/ mass : 0\.0;/m.d_d = pl.measurement == MeasurementKind::kIdeal ? 1.0 : 0.0;/|mismatch_model_test noise_test
+mismatch-push-read|analysis/mismatch_model.cc|s/m\.d_d = pl\.measurement == MeasurementKind::kIdeal \? 1\.0 \/ mass : 0\.0;/m.d_d = pl.measurement == MeasurementKind::kIdeal ? 1.0 : 0.0;/|mismatch_model_test noise_test noise_disturbance_test
 mpoly-last-weight|analysis/mismatch_polynomial.cc|s/sn = -c \* std::pow\(g, static_cast<long double>\(n - 1\)\);/sn = -c * std::pow(g, static_cast<long double>(n));/|mismatch_polynomial_test
 mpoly-feedthrough|analysis/mismatch_polynomial.cc|s/scale\(b\.d_u, D\)\);  \/\/ N_0/scale(b.d_r, D));  \/\/ N_0/|mismatch_polynomial_test
 fit-lag-std-width|analysis/log_fit.cc|s/out\.actuation_lag_std = 0\.5 \* \(/out.actuation_lag_std = (/|log_fit_test fit_spread_test

@@ -62,7 +62,7 @@ double env_limit(const char* name, double fallback) {
 
 }  // namespace
 
-// The route is spectrum_route(), the choice of analyse_spectrum (analysis/iteration_model.cc): the dense
+// The route is spectrum_route(), the choice of analyse_spectrum (analysis/spectrum_routes.cc): the dense
 // route for SS/DS-varying k_f, the printed terminal, and a turning plane with per-axis gains or a plant that
 // is not the model; a polynomial route otherwise. A wrong guess only makes the estimate wrong, never a
 // result.

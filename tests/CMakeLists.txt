@@ -89,7 +89,7 @@ target_compile_definitions(cli_contract_test PRIVATE OILC_BINARY="$<TARGET_FILE:
 add_dependencies(cli_contract_test oilc)
 oilc_test(fuzz_test fuzz_test.cc LIBS oilc_sweeps)
 oilc_test(noise_test noise_test.cc LIBS oilc_sweeps)
-oilc_test(noise_disturbance_test noise_disturbance_test.cc LIBS oilc_sweeps)
+oilc_test(noise_disturbance_test noise_disturbance_test.cc LIBS oilc_analysis)
 oilc_test(q_filter_test q_filter_test.cc allocation_counter.cc LIBS oilc_sweeps)
 oilc_test(transient_metrics_test transient_metrics_test.cc LIBS oilc_analysis)
 oilc_test(planar_identification_test planar_identification_test.cc LIBS oilc_analysis)

@@ -14,7 +14,7 @@
 #include "humanoid/nnls.h"
 #include "model/dcm_controller.h"
 #include "model/errors.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 namespace oilc::humanoid {
 namespace {

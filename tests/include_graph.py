@@ -3,7 +3,7 @@ other (a file is its .h and its .cc together, so a .cc that includes a header wh
 includes the first file's header is a loop, even when no header includes itself).
 
     include_graph.py SOURCE_DIR
-    include_graph.py --self-test    (a scratch tree with one loop and one upward include)
+    include_graph.py --self-test    (a scratch tree with each kind of problem)
 
 Exit 1 with each offending include (file, line, target) or each loop (its files in order).
 """
@@ -16,7 +16,8 @@ import tempfile
 # What each folder may include besides itself; a generated header (oilc_version.h) and the
 # system's are not folders and are not checked. The chain model <- analysis <- io <- sweeps <-
 # reports <- cli; humanoid/ is a plant beside analysis (model only); bench/ measures the layers
-# below reports; python/ and include/ are front ends like cli/.
+# below reports; python/ and include/ are front ends of the library modules; cli/ and tests/ may
+# use everything but python/.
 ALLOWED = {
     "model": set(),
     "analysis": {"model"},
@@ -28,31 +29,58 @@ ALLOWED = {
     "cli": {"model", "analysis", "io", "sweeps", "humanoid", "reports", "bench"},
     "python": {"model", "analysis", "io", "sweeps", "reports"},
     "include": {"model", "analysis", "io", "sweeps", "reports"},
+    "tests": {"model", "analysis", "io", "sweeps", "humanoid", "reports", "bench", "cli"},
 }
-INCLUDE = re.compile(r'\s*#\s*include\s+"([^"]+)"')
+SOURCES = (".h", ".hpp", ".cc", ".cpp")
+INCLUDE = re.compile(r'\s*#\s*include\s*([<"])([^">]+)[">]')
+
+
+def include_lines(path):
+    """(line number, text) of a file with its /* */ comments blanked."""
+    with open(path, encoding="utf-8", errors="replace") as f:
+        text = f.read()
+    text = re.sub(r"/\*.*?\*/", lambda m: "\n" * m.group(0).count("\n"), text, flags=re.S)
+    return enumerate(text.split("\n"), 1)
 
 
 def read_graph(root):
-    """Edges between files (path without extension) and where each include was written."""
-    edges, where = {}, {}
+    """Edges between files (path without extension), where each include was written, and the
+    includes written in a way that hides their file (angle brackets, a path from the including
+    file's own folder, '..')."""
+    edges, where, style = {}, {}, []
     for folder in ALLOWED:
         for directory, _, names in os.walk(os.path.join(root, folder)):
             for name in sorted(names):
-                if not name.endswith((".h", ".cc")):
+                if not name.endswith(SOURCES):
                     continue
                 path = os.path.relpath(os.path.join(directory, name), root)
                 unit = os.path.splitext(path)[0]
                 edges.setdefault(unit, set())
-                with open(os.path.join(root, path), encoding="utf-8", errors="replace") as f:
-                    for number, line in enumerate(f, 1):
-                        m = INCLUDE.match(line)
-                        if not m:
-                            continue
-                        target = os.path.splitext(m.group(1))[0]
-                        if target != unit:
-                            edges[unit].add(target)
-                            where.setdefault((unit, target), f"{path}:{number}")
-    return edges, where
+                for number, line in include_lines(os.path.join(root, path)):
+                    m = INCLUDE.match(line)
+                    if not m:
+                        continue
+                    bracket, written = m.groups()
+                    at = f"{path}:{number}"
+                    beside = os.path.normpath(os.path.join(os.path.dirname(path), written))
+                    from_root = os.path.normpath(written)
+                    if ".." in written.split("/"):
+                        style.append(f"{at}: {written} is written with '..': write it from the source root")
+                        target = beside
+                    elif bracket == '"' and beside != from_root and os.path.isfile(os.path.join(root, beside)):
+                        style.append(f"{at}: {written} is written from the file's own folder: write {beside}")
+                        target = beside
+                    elif os.path.isfile(os.path.join(root, from_root)):
+                        if bracket == "<":
+                            style.append(f"{at}: <{written}> is a header of this tree: write it in quotes")
+                        target = from_root
+                    else:
+                        continue  # a system or generated header
+                    target = os.path.splitext(target)[0]
+                    if target != unit:
+                        edges[unit].add(target)
+                        where.setdefault((unit, target), at)
+    return edges, where, style
 
 
 def folder_violations(edges, where):
@@ -112,8 +140,8 @@ def loops(edges):
 
 
 def problems_of(root):
-    edges, where = read_graph(root)
-    problems = folder_violations(edges, where)
+    edges, where, style = read_graph(root)
+    problems = style + folder_violations(edges, where)
     for component in loops(edges):
         inside = set(component)
         links = [where[(a, b)] + f" ({a} -> {b})" for a in component for b in sorted(edges[a]) if b in inside]
@@ -122,15 +150,30 @@ def problems_of(root):
 
 
 def self_test():
-    """The checks can fail: a loop through a .cc and an include against the folder order."""
+    """The checks can fail: loops through a .cc and across folders, upward includes in quotes and in
+    angle brackets, an include from the file's own folder and one with '..', and an include in a
+    comment that is not one."""
     files = {
         "model/a.h": '#include "model/b.h"\n',
         "model/b.h": "",
         "model/b.cc": '#include "model/b.h"\n#include "model/a.h"\n',  # b -> a -> b
-        "model/c.h": '#include "sweeps/d.h"\n',  # model/ above sweeps/
-        "sweeps/d.h": '#include "model/c.h"\n',
-        "analysis/e.h": '#include "model/c.h"\n#include <vector>\n',
+        "model/c.h": '#include "sweeps/d.h"\n',  # model/ above sweeps/, and a loop with d
+        "sweeps/d.h": '#include "model/c.h"\n#include <vector>\n',
+        "model/f.hpp": "#include <reports/g.h>\n",  # upward, in angle brackets
+        "reports/g.h": "",
+        "analysis/e.h": '#include "e2.h"\n#include "../model/b.h"\n',  # own folder; '..'
+        "analysis/e2.h": "",
+        "io/k.cc": '/* #include "reports/g.h" */\n#include "analysis/e.h"\n',  # a comment is no include
     }
+    expected = [
+        "files that include each other: model/a, model/b",
+        "model/c.h:1: model/ includes sweeps/d.h, against the folder order",
+        "files that include each other: model/c, sweeps/d",
+        "model/f.hpp:1: <reports/g.h> is a header of this tree",
+        "model/f.hpp:1: model/ includes reports/g.h, against the folder order",
+        "analysis/e.h:1: e2.h is written from the file's own folder",
+        "analysis/e.h:2: ../model/b.h is written with '..'",
+    ]
     with tempfile.TemporaryDirectory() as root:
         for name, text in files.items():
             os.makedirs(os.path.join(root, os.path.dirname(name)), exist_ok=True)
@@ -138,12 +181,11 @@ def self_test():
                 f.write(text)
         problems, _ = problems_of(root)
     text = "\n".join(problems)
-    expected = ["model/a, model/b", "model/c.h:1: model/ includes sweeps/d.h", "model/c, sweeps/d"]
     missing = [e for e in expected if e not in text]
-    if missing or len(problems) != 3:
-        print("self-test: expected", expected, "got:\n" + text)
+    if missing or len(problems) != len(expected):
+        print("self-test: missing", missing, "got:\n" + text)
         return 1
-    print("include_graph self-test: the loops and the upward include are reported")
+    print(f"include_graph self-test: the {len(expected)} planted problems are reported, nothing else")
     return 0
 
 

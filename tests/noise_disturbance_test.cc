@@ -5,20 +5,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include <gtest/gtest.h>
 
-#include "analysis/fixed_point.h"
 #include "analysis/noise.h"
 #include "model/errors.h"
 #include "model/simulator.h"
-#include "sweeps/sweep.h"
 #include "tests/noise_test_support.h"
 #include "tests/sanitized_build.h"
 

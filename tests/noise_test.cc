@@ -2,10 +2,8 @@
 // noise on the error signal: the two Lyapunov routes against each other, the e^{-T_iter/b} -> 0
 // asymptote, the mean against the sparse periodic fixed point, and a Monte Carlo of the
 // closed-loop simulator (200 seeds). The other sources: noise_disturbance_test.cc.
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -20,7 +18,6 @@
 #include "model/simulator.h"
 #include "sweeps/sweep.h"
 #include "tests/noise_test_support.h"
-#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -164,6 +161,11 @@ TEST(Noise, RefusesBadInputAndDivergentLearning) {
   }
 }
 
+// The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
+// sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
+// over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
+// plant errors in five of the eight cases so that v_m, v_c and the two modes differ, and random
+// touchdown impulses (0.1 N s, a pulse over the touchdown waypoint's interval) in two.
 TEST(Noise, MonteCarloOfTheSimulatorAgreesWithTheLyapunovPrediction) {
   struct Case {
     double kf, kl;

@@ -96,9 +96,4 @@ inline void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistic
   }
 }
 
-// The closed-loop simulator with disturbance.error_noise, 200 seeds per case: the per-waypoint
-// sample variances of u = v_l - v_d, v_c - v_d and v_m - v_d in the last iteration, averaged
-// over the iteration, against the lifted prediction of the same sampled loop (dt_s = 5 ms), with
-// plant errors in five of the eight cases so that v_m, v_c and the two modes differ, and random
-
 }  // namespace oilc::noise_testing

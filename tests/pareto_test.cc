@@ -21,8 +21,8 @@
 #include "analysis/transient_metrics.h"
 #include "io/checksum.h"
 #include "model/errors.h"
-#include "test_support.h"
 #include "tests/sanitized_build.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {

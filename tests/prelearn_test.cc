@@ -19,7 +19,7 @@
 #include "model/simulation_config.h"
 #include "reports/prelearn_report.h"
 #include "sweeps/prelearn_build.h"
-#include "test_support.h"
+#include "tests/test_support.h"
 
 namespace oilc {
 namespace {
