@@ -16,6 +16,7 @@
 #include "analysis/noise.h"
 #include "model/defaults.h"
 #include "model/simulator.h"
+#include "tests/noise_test_support.h"
 
 namespace oilc {
 namespace {
@@ -97,15 +98,13 @@ TEST(NoiseFoldedNormal, ExpectedLateralErrorIsTheWaypointMeanOfTheFoldedNormal) 
 
 // The closed-loop simulator with a constant lateral push (the bias) and error-signal noise: the
 // mean over seeds of the mean |v_m - v_d| over the waypoints of the last iteration against
-// expected_e_m_lateral of the same sampled loop. The walk of noise_test's Monte Carlo (T_SS 0.2 s,
-// T_DS 0.1 s, dt_ILC 50 ms, dt_s 5 ms).
+// expected_e_m_lateral of the same sampled loop, on the Monte Carlo walk of the noise tests
+// (noise_testing::monte_carlo_walk).
 TEST(NoiseFoldedNormal, ExpectedLateralErrorAgreesWithAMonteCarloOfTheSimulator) {
   // A 2 N push (residual 0.61 mm) beside a noise of RMS 1.14 mm: both parts of e_m matter.
   const double kf = 0.8, kl = 0.6, sigma = 2e-3, force = 2.0;
   constexpr int n = 12, kIterations = 12, kSeeds = 200;
-  IterationModel m = constant_gain_model(n, 0.6, kf, kl);
-  m.ds_share = 1.0 / 3.0;
-  m.plant.sample_time = 0.005;
+  const IterationModel m = noise_testing::monte_carlo_model(kf, kl, ErrorSignal::kMeasured);
   NoiseOptions o;
   o.sigma = sigma;
   o.disturbance = disturbance_of_force(force, m.b, 77.5);
@@ -114,14 +113,7 @@ TEST(NoiseFoldedNormal, ExpectedLateralErrorAgreesWithAMonteCarloOfTheSimulator)
   cfg.gains = {kf, kf, kl, kl};
   cfg.disturbances.force = {0.0, force};
   cfg.disturbances.error_noise = sigma;
-  cfg.walk.single_support = 0.2;
-  cfg.walk.double_support = 0.1;
-  cfg.walk.iterations = kIterations + 2;  // Algorithm 1 stops learning before the plan ends
-  cfg.dt_ilc = 0.05;
-  cfg.dt_s = 0.005;
-  SimulationOptions so;
-  so.record_waypoints = true;
-  so.stop_after_iterations = kIterations;
+  const SimulationOptions so = noise_testing::monte_carlo_walk(cfg, kIterations);
   double sum = 0.0, sum2 = 0.0;
   for (int seed = 0; seed < kSeeds; ++seed) {
     cfg.seed = 7000u + static_cast<unsigned>(seed);

@@ -32,6 +32,22 @@ inline IterationModel monte_carlo_model(double kf, double kl, ErrorSignal mode) 
   return m;
 }
 
+// The simulator's walk of the Monte Carlo tests (T_SS = 0.2 s, T_DS = 0.1 s, dt_ILC = 50 ms,
+// dt_s = 5 ms: the 12 waypoints of monte_carlo_model) set in `cfg`, learning over `iterations`
+// (the plan has two more: Algorithm 1 stops learning before the plan ends); the options record
+// every waypoint.
+inline SimulationOptions monte_carlo_walk(SimulationConfig& cfg, int iterations) {
+  cfg.walk.single_support = 0.2;
+  cfg.walk.double_support = 0.1;
+  cfg.walk.iterations = iterations + 2;
+  cfg.dt_ilc = 0.05;
+  cfg.dt_s = 0.005;
+  SimulationOptions so;
+  so.record_waypoints = true;
+  so.stop_after_iterations = iterations;
+  return so;
+}
+
 // The Monte Carlo of the simulator (200 seeds from `seed_base`; the walk of T_SS = 0.2 s,
 // T_DS = 0.1 s, dt_ILC = 50 ms, dt_s = 5 ms, 14 observed iterations of 16 planned), for any
 // disturbance in `cfg`, against the prediction `pred`: the
@@ -46,14 +62,7 @@ inline void expect_monte_carlo_agrees(SimulationConfig cfg, const NoiseStatistic
   static const int kSeeds =
       std::getenv("OILC_MC_SEEDS") ? std::max(2, std::atoi(std::getenv("OILC_MC_SEEDS"))) : 200;
   constexpr int kIterations = 14, n = 12;
-  cfg.walk.single_support = 0.2;
-  cfg.walk.double_support = 0.1;
-  cfg.walk.iterations = kIterations + 2;  // Algorithm 1 stops learning before the plan ends
-  cfg.dt_ilc = 0.05;
-  cfg.dt_s = 0.005;
-  SimulationOptions so;
-  so.record_waypoints = true;
-  so.stop_after_iterations = kIterations;
+  const SimulationOptions so = monte_carlo_walk(cfg, kIterations);
   std::vector<std::vector<std::vector<double>>> samples(3, std::vector<std::vector<double>>(kSeeds));
   for (int seed = 0; seed < kSeeds; ++seed) {
     cfg.seed = seed_base + static_cast<unsigned>(seed);
