@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "analysis/spectrum_routes.h"
+#include "model/choice_names.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/limits.h"

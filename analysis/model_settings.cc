@@ -2,21 +2,10 @@
 
 #include <cmath>
 
+#include "model/choice_names.h"
 #include "model/errors.h"
 
 namespace oilc {
-namespace {
-
-const std::string& choice(const std::string& name, const std::string& value, const std::string& a,
-                          const std::string& b) {
-  if (value != a && value != b) {
-    throw InputError(name, "must be " + a + " or " + b + ", got '" + value + "'");
-  }
-  return value;
-}
-
-}  // namespace
-
 IterationModel to_iteration_model(const ModelSettings& s) {
   // In degrees, as typed (validate() checks the radians).
   require_in_range("turn_angle", s.turn_angle_deg, -180.0, 180.0, "deg");
@@ -33,10 +22,8 @@ IterationModel to_iteration_model(const ModelSettings& s) {
   m.ds_share = s.ds_share;
   m.planar = s.planar;
   m.q_filter = s.q_filter;
-  m.mode = choice("mode", s.mode, "measured", "commanded") == "commanded" ? ErrorSignal::kCommanded
-                                                                          : ErrorSignal::kMeasured;
-  m.terminal = choice("terminal", s.terminal, "analysis", "printed") == "printed" ? TerminalAnchor::kPrinted
-                                                                                  : TerminalAnchor::kAnalysis;
+  m.mode = parse_error_signal("mode", s.mode);
+  m.terminal = parse_terminal_anchor("terminal", s.terminal);
   m.plant.mass_error = s.mass_error;
   m.plant.height_error = s.height_error;
   m.plant.actuation_lag = s.actuation_lag;

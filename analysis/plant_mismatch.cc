@@ -55,24 +55,4 @@ void validate(const PlantMismatch& p, double waypoint_duration) {
   }
 }
 
-const char* measurement_name(MeasurementKind kind) {
-  switch (kind) {
-    case MeasurementKind::kIdeal:
-      return "ideal";
-    case MeasurementKind::kForceSensor:
-      return "force-sensor";
-    case MeasurementKind::kDcmModel:
-      return "dcm-model";
-  }
-  return "ideal";
-}
-
-MeasurementKind parse_measurement(const std::string& name, const std::string& text) {
-  for (MeasurementKind k :
-       {MeasurementKind::kIdeal, MeasurementKind::kForceSensor, MeasurementKind::kDcmModel}) {
-    if (text == measurement_name(k)) return k;
-  }
-  throw InputError(name, "must be one of ideal | force-sensor | dcm-model, got '" + text + "'");
-}
-
 }  // namespace oilc

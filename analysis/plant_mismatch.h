@@ -55,8 +55,4 @@ double height_scale(const PlantMismatch& p, double b, double gravity);
 /// delay needs sample_time > 0. InputError otherwise.
 void validate(const PlantMismatch& p, double waypoint_duration);
 
-/// "ideal", "force-sensor", "dcm-model" and back (InputError naming `name` for other text).
-const char* measurement_name(MeasurementKind kind);
-MeasurementKind parse_measurement(const std::string& name, const std::string& text);
-
 }  // namespace oilc

@@ -9,10 +9,34 @@
 #include "analysis/arnoldi.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 #include "model/limits.h"
 
 namespace oilc {
+
+namespace {
+constexpr SpectrumMethod kMethods[] = {SpectrumMethod::kAuto, SpectrumMethod::kDense,
+                                       SpectrumMethod::kPolynomial, SpectrumMethod::kArnoldi};
+}  // namespace
+
+const std::vector<std::string>& spectrum_method_names() {
+  static const std::vector<std::string> names = {"auto", "dense", "poly", "arnoldi"};
+  return names;
+}
+
+const char* spectrum_method_name(SpectrumMethod method) {
+  for (size_t i = 0; i < std::size(kMethods); ++i)
+    if (kMethods[i] == method) return spectrum_method_names()[i].c_str();
+  return spectrum_method_names().front().c_str();
+}
+
+SpectrumMethod parse_spectrum_method(const std::string& parameter, const std::string& text) {
+  for (size_t i = 0; i < std::size(kMethods); ++i)
+    if (spectrum_method_names()[i] == text) return kMethods[i];
+  throw InputError(parameter,
+                   "must be one of " + choice_list(spectrum_method_names()) + ", got '" + text + "'");
+}
 
 namespace {
 // The polynomial routes assume the unfiltered learning step u_{k+n} = k_f u_k - k_l e_k.

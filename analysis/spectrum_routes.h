@@ -25,6 +25,12 @@ constexpr long kAutoDenseFallbackMaxDimension = 2000;
 /// kArnoldiMinDimension.
 enum class SpectrumMethod { kAuto, kDense, kPolynomial, kArnoldi };
 
+/// auto | dense | poly | arnoldi, as --method takes them, and back (InputError naming
+/// `parameter` for other text).
+const std::vector<std::string>& spectrum_method_names();
+const char* spectrum_method_name(SpectrumMethod method);
+SpectrumMethod parse_spectrum_method(const std::string& parameter, const std::string& text);
+
 /// The route a spectrum of `m` takes for `method`: the four-term polynomial (nominal plant),
 /// the mismatch polynomial, the matrix-free Arnoldi route, or the dense eigensolver. `reason`
 /// gets why (e.g. "auto: constant gains, ..."). InputError when `method` is kPolynomial and no

@@ -9,6 +9,7 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/spectrum_routes.h"
+#include "model/choice_names.h"
 #include "sweeps/work_cost.h"
 
 namespace oilc::cli {
@@ -31,10 +32,10 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
     app.add_option("--kxi", o.kxi, "DCM controller gain k_xi [1/s]")->capture_default_str();
   }
   app.add_option("--mode", o.mode, "learn from the measured or the commanded VRP error")
-      ->check(CLI::IsMember({"measured", "commanded"}))
+      ->check(CLI::IsMember(error_signal_names()))
       ->capture_default_str();
   app.add_option("--terminal", o.terminal, "learned-DCM anchor: analysis or Algorithm 1 as printed")
-      ->check(CLI::IsMember({"analysis", "printed"}))
+      ->check(CLI::IsMember(terminal_anchor_names()))
       ->capture_default_str();
   add_optional_real(app, "--kf-ds", o.kf_ds, "forgetting factor in DS (varying k_f, Section 4.1.1)");
   add_optional_real(app, "--kl-sagittal", o.kl_sagittal, "sagittal learning gain (planar model)");
@@ -80,7 +81,7 @@ void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file) {
                                                    "control.sample_time)"
                                                  : "; needs --sample-time")));
   by_default(app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
-                 ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"})));
+                 ->check(CLI::IsMember(measurement_names())));
   CLI::Option* lowpass =
       by_default(app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
                                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff")));
@@ -102,16 +103,11 @@ void add_method_option(CLI::App& app, std::string& method) {
   app.add_option("--method", method,
                  "spectrum route: auto, dense (Eigen), poly (the characteristic polynomial) or arnoldi "
                  "(matrix-free, the few largest eigenvalues)")
-      ->check(CLI::IsMember({"auto", "dense", "poly", "arnoldi"}))
+      ->check(CLI::IsMember(spectrum_method_names()))
       ->capture_default_str();
 }
 
-SpectrumMethod parse_method(const std::string& method) {
-  if (method == "dense") return SpectrumMethod::kDense;
-  if (method == "poly") return SpectrumMethod::kPolynomial;
-  if (method == "arnoldi") return SpectrumMethod::kArnoldi;
-  return SpectrumMethod::kAuto;
-}
+SpectrumMethod parse_method(const std::string& method) { return parse_spectrum_method("--method", method); }
 
 CLI::Validator finite_number(bool integer) {
   return CLI::Validator(

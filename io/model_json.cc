@@ -1,4 +1,5 @@
 #include "io/model_json.h"
+#include "model/choice_names.h"
 
 #include <cmath>
 
@@ -16,8 +17,8 @@ nlohmann::json model_json(const IterationModel& m) {
           {"kl_sagittal", m.kl_sagittal},
           {"kl_lateral", m.kl_lateral},
           {"turn_angle_deg", m.turn_angle * 180.0 / M_PI},
-          {"mode", m.mode == ErrorSignal::kMeasured ? "measured" : "commanded"},
-          {"terminal", m.terminal == TerminalAnchor::kAnalysis ? "analysis" : "printed"},
+          {"mode", error_signal_name(m.mode)},
+          {"terminal", terminal_anchor_name(m.terminal)},
           {"planar", m.needs_plane()},
           {"q_filter", m.q_filter},
           {"mass_error", m.plant.mass_error},

@@ -5,6 +5,7 @@ add_library(oilc_model
   learner.cc
   plant.cc
   simulator.cc
+  choice_names.cc
   parameter_spec.cc
   parameters.cc
   simulation_config.cc

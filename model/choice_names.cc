@@ -44,7 +44,9 @@ const std::vector<std::string>& measurement_names() {
 }
 
 const char* error_signal_name(ErrorSignal signal) { return name(signal, error_signal_names(), kSignals); }
-const char* terminal_anchor_name(TerminalAnchor anchor) { return name(anchor, terminal_anchor_names(), kAnchors); }
+const char* terminal_anchor_name(TerminalAnchor anchor) {
+  return name(anchor, terminal_anchor_names(), kAnchors);
+}
 const char* measurement_name(MeasurementKind kind) { return name(kind, measurement_names(), kMeasurements); }
 
 ErrorSignal parse_error_signal(const std::string& parameter, const std::string& text) {

@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "model/choice_names.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/limits.h"
@@ -47,7 +48,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       boolean("ilc.enabled", true, "run the online learner (false: plain DCM control (2.14))"),
       choice("ilc.learner", {"vrp-oilc", "previous-iteration"},
              "Algorithm 1, or the failed design (3.16)-(3.19) of Section 3.1.5"),
-      choice("ilc.mode", {"measured", "commanded"}, "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
+      choice("ilc.mode", error_signal_names(), "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
       real("ilc.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
            limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in single support (thesis: 0 < k_f <= 1)"),
@@ -71,7 +72,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
              "distance (3.7): diag(Sigma)^-1, Sigma^-1 shrunk toward its diagonal, or Sigma as printed"),
       choice("ilc.prelearn_resampling", {"phase", "index", "thesis"},
              "(3.9): SS onto SS and DS onto DS, the index ratio, or (3.9) as printed"),
-      choice("ilc.terminal", {"analysis", "printed"},
+      choice("ilc.terminal", terminal_anchor_names(),
              "learned-DCM anchor: analysis (3.28)-(3.29) or Algorithm 1 line 20 as printed"),
       real("sim.dt", d::kSampleTime, 1e-5, 0.01, "s",
            "control and simulation sampling time dt_s; ilc.dt must be a multiple of it"),
@@ -106,7 +107,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
            "standard deviation of the touchdown impulse (non-repetitive part)"),
       real("disturbance.error_noise", 0.0, 0.0, 1.0, "m",
            "std of a white noise added to the learner's error signal at every waypoint update, per axis"),
-      choice("measurement", {"ideal", "force-sensor", "dcm-model"},
+      choice("measurement", measurement_names(),
              "VRP measurement: total-force VRP, FT sensors (2.16), DCM model (2.17)"),
       real("measurement.noise_position", 1e-4, 0.0, 0.1, "m",
            "dcm-model: standard deviation of the CoM position noise (white, drawn every control sample, "

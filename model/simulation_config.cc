@@ -1,5 +1,6 @@
 #include "model/simulation_config.h"
 
+#include "model/choice_names.h"
 #include "model/prelearn_config.h"
 
 namespace oilc {
@@ -24,7 +25,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   w.gravity = p.real("model.gravity");
   c.ilc_enabled = p.boolean("ilc.enabled");
   c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
-  c.signal = p.text("ilc.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  c.signal = parse_error_signal("ilc.mode", p.text("ilc.mode"));
   c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
   c.gains.kf_single_support = p.real("ilc.kf_ss");
   c.gains.kf_double_support = p.real("ilc.kf_ds");
@@ -48,10 +49,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.disturbances.touchdown_impulse = p.real("disturbance.touchdown_impulse");
   c.disturbances.touchdown_impulse_std = p.real("disturbance.touchdown_impulse_std");
   c.disturbances.error_noise = p.real("disturbance.error_noise");
-  const std::string& m = p.text("measurement");
-  c.measurement.kind = m == "ideal"          ? MeasurementKind::kIdeal
-                       : m == "force-sensor" ? MeasurementKind::kForceSensor
-                                             : MeasurementKind::kDcmModel;
+  c.measurement.kind = parse_measurement("measurement", p.text("measurement"));
   c.measurement.noise_position = p.real("measurement.noise_position");
   c.measurement.noise_velocity = p.real("measurement.noise_velocity");
   c.measurement.lowpass_cutoff = p.real("measurement.lowpass_cutoff");

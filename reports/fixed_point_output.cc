@@ -4,6 +4,7 @@
 #include <iomanip>
 
 #include "io/model_json.h"
+#include "model/choice_names.h"
 #include "oilc_version.h"
 
 namespace oilc {
@@ -77,9 +78,8 @@ void print_fixed_points(std::ostream& out, const IterationModel& m, double force
     return;
   }
   out << "oilc fixed-point: standing, n = " << m.n << ", T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss
-      << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
-      << " mode, lateral force " << force << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius
-      << "\n";
+      << ", k_l = " << m.kl_lateral << ", " << error_signal_name(m.mode) << " mode, lateral force " << force
+      << " N (d = " << c.d * 1e3 << " mm), rho = " << c.spectral_radius << "\n";
   out << "  converged VRP offsets at the first waypoint [mm]:    v_m - v_d      v_c - v_d\n"
       << std::fixed << std::setprecision(6);
   auto row = [&](const char* name, const VrpOffsets& o) {

@@ -5,6 +5,7 @@
 
 #include "analysis/spectrum_routes.h"
 #include "io/model_json.h"
+#include "model/choice_names.h"
 
 namespace oilc {
 

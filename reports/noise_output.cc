@@ -3,6 +3,7 @@
 #include <iomanip>
 
 #include "io/model_json.h"
+#include "model/choice_names.h"
 #include "oilc_version.h"
 
 namespace oilc {
@@ -61,7 +62,7 @@ nlohmann::json noise_json(const IterationModel& m, double force, double mass, co
 void print_noise(std::ostream& out, const IterationModel& m, double force, const NoiseStatistics& s) {
   out << "oilc noise: n = " << m.n << " waypoints, T_iter = " << m.t_iter << " s, k_f = " << m.kf_ss;
   if (!m.constant_gains()) out << " (SS) / " << m.kf_ds << " (DS)";
-  out << ", k_l = " << m.kl_lateral << ", " << (m.mode == ErrorSignal::kMeasured ? "measured" : "commanded")
+  out << ", k_l = " << m.kl_lateral << ", " << error_signal_name(m.mode)
       << " error, sigma = " << s.sigma * 1e3 << " mm, lateral force " << force << " N";
   if (s.touchdown_impulse_std > 0.0)
     out << ", touchdown impulses " << s.touchdown_impulse_std << " N s (std)";

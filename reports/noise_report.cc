@@ -8,6 +8,7 @@
 
 #include "analysis/noise.h"
 #include "io/atomic_file.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "oilc_version.h"
@@ -91,9 +92,8 @@ std::vector<std::string> write_noise_data(const std::string& folder) {
       }
       char line[512];
       std::snprintf(line, sizeof line, "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                    mode == ErrorSignal::kMeasured ? "measured" : "commanded", kl, p.rms_offset,
-                    p.rms_commanded_error, iu.mean, iu.lo, iu.hi, ic.mean, ic.lo, ic.hi,
-                    std::sqrt(offset_variance_asymptote(kKf, kl, kSigma)));
+                    error_signal_name(mode), kl, p.rms_offset, p.rms_commanded_error, iu.mean, iu.lo, iu.hi,
+                    ic.mean, ic.lo, ic.hi, std::sqrt(offset_variance_asymptote(kKf, kl, kSigma)));
       csv += line;
     }
   }

@@ -18,6 +18,7 @@
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 #include "sweeps/grid.h"
 #include "sweeps/sweep.h"
@@ -197,14 +198,15 @@ IterationModel fixed_model(const Sidecar& r, const std::string& file, const nloh
   spec.kl_sagittal_follows_kl = f.contains("kl_sagittal") && f["kl_sagittal"] == "= kl";
   if (!spec.kl_sagittal_follows_kl) m.kl_sagittal = r.number(f, "kl_sagittal", "fixed.kl_sagittal");
   m.turn_angle = r.number(f, "turn_angle_deg", "fixed.turn_angle_deg") * M_PI / 180.0;
-  const std::string mode = r.text(f, "mode", "fixed.mode");
-  if (mode != "measured" && mode != "commanded")
-    refuse(file, "field 'fixed.mode' must be measured or commanded");
-  m.mode = mode == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
-  const std::string terminal = r.text(f, "terminal", "fixed.terminal");
-  if (terminal != "analysis" && terminal != "printed")
-    refuse(file, "field 'fixed.terminal' must be analysis or printed");
-  m.terminal = terminal == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
+  // A choice of the sidecar: one of its names, refused by the file otherwise.
+  auto choice = [&](const std::string& field, const std::vector<std::string>& names) {
+    const std::string v = r.text(f, field, "fixed." + field);
+    if (!is_one_of(names, v))
+      refuse(file, "field 'fixed." + field + "' must be " + choice_list(names, " or "));
+    return v;
+  };
+  m.mode = parse_error_signal("fixed.mode", choice("mode", error_signal_names()));
+  m.terminal = parse_terminal_anchor("fixed.terminal", choice("terminal", terminal_anchor_names()));
   m.planar = r.boolean(f, "planar", "fixed.planar");
   planar_known = !(m.planar && !spec.kl_sagittal_follows_kl && m.turn_angle == 0.0);
   if (!planar_known) m.planar = false;
@@ -213,12 +215,7 @@ IterationModel fixed_model(const Sidecar& r, const std::string& file, const nloh
   m.plant.height_error = r.number(f, "height_error", "fixed.height_error");
   m.plant.actuation_lag = r.number(f, "actuation_lag", "fixed.actuation_lag");
   m.plant.delay_samples = static_cast<int>(r.integer(f, "delay_samples", "fixed.delay_samples", 0, 1000000));
-  try {
-    m.plant.measurement =
-        parse_measurement("fixed.measurement", r.text(f, "measurement", "fixed.measurement"));
-  } catch (const InputError& e) {
-    refuse(file, std::string("field ") + e.what());
-  }
+  m.plant.measurement = parse_measurement("fixed.measurement", choice("measurement", measurement_names()));
   m.plant.lowpass_cutoff = r.number(f, "lowpass_cutoff", "fixed.lowpass_cutoff");
   m.plant.sample_time = r.number(f, "sample_time", "fixed.sample_time");
   return m;
@@ -233,17 +230,9 @@ SweepRows sweep_rows(const Shard& shard) {
   spec.base = fixed_model(r, file, meta, spec, out.planar_known);
   spec.sweep_waypoint_duration = r.boolean(meta, "sweep_waypoint_duration", "sweep_waypoint_duration");
   const std::string method = r.text(meta, "method", "method");
-  if (method == "auto") {
-    spec.method = SpectrumMethod::kAuto;
-  } else if (method == "dense") {
-    spec.method = SpectrumMethod::kDense;
-  } else if (method == "poly") {
-    spec.method = SpectrumMethod::kPolynomial;
-  } else if (method == "arnoldi") {
-    spec.method = SpectrumMethod::kArnoldi;
-  } else {
-    refuse(file, "field 'method' must be auto, dense, poly or arnoldi");
-  }
+  if (!is_one_of(spectrum_method_names(), method))
+    refuse(file, "field 'method' must be " + choice_list(spectrum_method_names(), ", "));
+  spec.method = parse_spectrum_method("method", method);
   spec.norms = r.boolean(meta, "norms", "norms");
   if (spec.norms) spec.max_power = static_cast<int>(r.integer(meta, "max_power", "max_power", 1, 1000000));
   if (r.has(meta, "noise_sigma")) spec.noise_sigma = r.number(meta, "noise_sigma", "noise_sigma");

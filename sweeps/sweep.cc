@@ -130,20 +130,6 @@ std::string evaluate(const SweepSpec& spec, long index, const IterationModel& m)
   return out;
 }
 
-std::string method_name(SpectrumMethod m) {
-  switch (m) {
-    case SpectrumMethod::kDense:
-      return "dense";
-    case SpectrumMethod::kPolynomial:
-      return "poly";
-    case SpectrumMethod::kArnoldi:
-      return "arnoldi";
-    case SpectrumMethod::kAuto:
-      break;
-  }
-  return "auto";
-}
-
 nlohmann::json sidecar(const SweepSpec& spec, const Grid& grid) {
   nlohmann::json axes = nlohmann::json::object();
   for (const auto& a : grid.axes()) axes[a.name] = {{"text", a.text}, {"values", a.values}};
@@ -163,7 +149,7 @@ nlohmann::json sidecar(const SweepSpec& spec, const Grid& grid) {
   if (spec.kf_ds_follows_kf) j["fixed"]["kf_ds"] = "= kf";
   if (spec.kl_sagittal_follows_kl) j["fixed"]["kl_sagittal"] = "= kl";
   j["sweep_waypoint_duration"] = spec.sweep_waypoint_duration;
-  j["method"] = method_name(spec.method);
+  j["method"] = spectrum_method_name(spec.method);
   j["rows"] = spec.eigenvalues ? "one per eigenvalue" : "one per configuration";
   j["norms"] = spec.norms;
   if (spec.norms) j["max_power"] = spec.max_power;

@@ -12,6 +12,7 @@
 #include "analysis/mismatch_model.h"
 #include "analysis/spectrum.h"
 #include "analysis/spectrum_routes.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 #include "tests/test_support.h"
 
