@@ -1,6 +1,8 @@
 # Installation of oilc as a library (docs/library.md): the five module libraries as the exported
-# targets oilc::model, oilc::analysis, oilc::io, oilc::sweeps and oilc::reports, their headers
-# under <prefix>/include/oilc/<module>/, the umbrella header <oilc/oilc.h>, a CMake package
+# targets oilc::model, oilc::analysis, oilc::io, oilc::sweeps and oilc::reports, the public
+# header <oilc/oilc.h> (the stable entry points) and beside it, under
+# <prefix>/include/oilc/internal/<module>/, the modules' own headers (usable, not stable: they
+# may change between minor versions; the public header includes what it needs of them), a CMake package
 # (find_package(oilc CONFIG)), the `oilc` program, the Python module, and a Debian package by
 # CPack. The libraries stay static and are compiled as position-independent code, so that they
 # link into the Python extension and into a consumer's shared objects alike.
@@ -14,8 +16,9 @@ set(OILC_INSTALL_CMAKEDIR "${CMAKE_INSTALL_LIBDIR}/cmake/oilc" CACHE STRING "whe
 set(OILC_EXPORTED_MODULES model analysis io sweeps reports)
 foreach(module IN LISTS OILC_EXPORTED_MODULES)
   set_target_properties(oilc_${module} PROPERTIES EXPORT_NAME ${module} POSITION_INDEPENDENT_CODE ON)
+  # <oilc/oilc.h> from include/, the internal headers' own "model/learner.h" from internal/.
   target_include_directories(oilc_${module} INTERFACE
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/oilc> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/oilc/internal> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   install(TARGETS oilc_${module} EXPORT oilc-${module}
           ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT dev)
@@ -25,7 +28,7 @@ foreach(module IN LISTS OILC_EXPORTED_MODULES)
   # checkout holds beside them (reports/out/ of a report run, __pycache__/) as empty folders.
   file(GLOB headers CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/${module}/*.h)
   list(FILTER headers EXCLUDE REGEX "/yaml_document\\.h$")  # internal: yaml-cpp is private to oilc::model
-  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc/${module} COMPONENT dev)
+  install(FILES ${headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc/internal/${module} COMPONENT dev)
 endforeach()
 install(FILES ${CMAKE_BINARY_DIR}/generated/oilc_version.h ${CMAKE_SOURCE_DIR}/include/oilc/oilc.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/oilc COMPONENT dev)

@@ -9,13 +9,19 @@ WORK=$3
 rm -rf "$WORK" && mkdir -p "$WORK"
 PREFIX="$WORK/prefix"
 cmake --install "$BUILD" --prefix "$PREFIX" >"$WORK/install.log"
-for f in include/oilc/oilc.h include/oilc/oilc_version.h include/oilc/model/learner.h \
-         include/oilc/analysis/iteration_model.h lib/cmake/oilc/oilcConfig.cmake lib/cmake/oilc/oilcConfigVersion.cmake \
+for f in include/oilc/oilc.h include/oilc/oilc_version.h include/oilc/internal/model/learner.h \
+         include/oilc/internal/analysis/iteration_model.h lib/cmake/oilc/oilcConfig.cmake lib/cmake/oilc/oilcConfigVersion.cmake \
          lib/liboilc_model.a lib/liboilc_analysis.a bin/oilc; do
   test -e "$PREFIX/$f" || { echo "not installed: $f"; exit 1; }
 done
 # The installed package must not point back into the source or build tree.
 if grep -rlF -e "$SRC" -e "$BUILD" "$PREFIX/lib/cmake/oilc"; then echo "installed CMake files refer to the build or source tree"; exit 1; fi
+# The consumer includes the public header alone (docs/library.md: the internal headers are not
+# stable), so that building it shows <oilc/oilc.h> compiles by itself against the install.
+if grep -nE '#include *[<"](oilc/internal/|model/|analysis/|io/|sweeps/|reports/)' "$SRC"/examples/consumer/*.cc; then
+  echo "examples/consumer includes internal headers"; exit 1
+fi
+grep -q '#include <oilc/oilc.h>' "$SRC/examples/consumer/my_controller.cc" || { echo "the consumer does not include <oilc/oilc.h>"; exit 1; }
 # A copy of the consumer, so that its build cannot see the oilc sources beside it.
 cp -r "$SRC/examples/consumer" "$WORK/consumer"
 cmake -S "$WORK/consumer" -B "$WORK/consumer-build" -DCMAKE_PREFIX_PATH="$PREFIX" >"$WORK/configure.log"

@@ -20,19 +20,23 @@ if dpkg-deb -f "$deb" Depends | grep -q -E "libatlas|libopenblas|libblis"; then
   echo "a BLAS implementation is pinned in Depends: $(dpkg-deb -f "$deb" Depends)"; exit 1
 fi
 dpkg-deb -c "$deb" >"$WORK/contents.txt"
-for f in ./usr/bin/oilc ./usr/include/oilc/oilc.h ./usr/include/oilc/model/learner.h ./usr/lib/cmake/oilc/oilcConfig.cmake \
+for f in ./usr/bin/oilc ./usr/include/oilc/oilc.h ./usr/include/oilc/internal/model/learner.h ./usr/lib/cmake/oilc/oilcConfig.cmake \
          ./usr/lib/liboilc_analysis.a $(ls "$BUILD"/python/oilc/_oilc*.so >/dev/null 2>&1 && echo ./usr/lib/python3/dist-packages/oilc/__init__.py); do
   grep -q " $f\$" "$WORK/contents.txt" || { echo "not in the package: $f"; exit 1; }
 done
-# Every folder under usr/include/oilc is a module's and holds headers (no empty folders of what a
-# checkout held beside them).
+# usr/include/oilc holds the public headers and internal/; every folder under internal/ is a
+# module's and holds headers (no empty folders of what a checkout held beside them).
 grep -E "^d.* \./usr/include/oilc/.+/$" "$WORK/contents.txt" | sed 's|.* \./usr/include/oilc/||' | while read -r d; do
   case "$d" in
-    model/ | analysis/ | io/ | sweeps/ | reports/) ;;
-    *) echo "not a module's folder in the package: usr/include/oilc/$d"; exit 1 ;;
+    internal/) continue ;;
+    internal/model/ | internal/analysis/ | internal/io/ | internal/sweeps/ | internal/reports/) ;;
+    *) echo "not the internal folder or a module's folder under it: usr/include/oilc/$d"; exit 1 ;;
   esac
   grep -q -E " \./usr/include/oilc/$d[a-z_0-9]+\.h\$" "$WORK/contents.txt" || { echo "no header in usr/include/oilc/$d"; exit 1; }
 done
+# The public headers, and only they, sit in usr/include/oilc itself.
+public=$(grep -E " \./usr/include/oilc/[^/]+\.h\$" "$WORK/contents.txt" | sed 's|.* \./usr/include/oilc/||' | sort | paste -sd' ' -)
+[ "$public" = "oilc.h oilc_version.h" ] || { echo "public headers in usr/include/oilc: '$public'"; exit 1; }
 # The packaged program runs and reports the same version.
 dpkg-deb -x "$deb" "$WORK/root"
 "$WORK/root/usr/bin/oilc" --version | grep -qx "$VERSION"

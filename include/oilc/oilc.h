@@ -1,6 +1,6 @@
 #pragma once
-// Umbrella header of the oilc library (docs/library.md): the robot-side entry points of the
-// model and analysis modules. Link oilc::model and oilc::analysis.
+// The public header of the oilc library (docs/library.md): the stable robot-side entry points of
+// the model and analysis modules. Link oilc::model and oilc::analysis.
 //
 // Stable entry points:
 //   oilc::VrpOilcLearner        the online learner of Algorithm 1 (model/learner.h); update()
@@ -11,7 +11,9 @@
 //   oilc::spectral_radius_of    rho of the iteration matrix by the fastest route that applies
 //   oilc::analyse_spectrum      rho, eigenvalues, ||A||_2, transient peak (analysis/spectrum_routes.h)
 //   oilc::InputError            bad input, naming the parameter (model/errors.h)
-// Higher modules (io, sweeps, reports) are included by their own headers, e.g. "sweeps/sweep.h".
+// Everything else is internal (installed under include/oilc/internal/, not stable between minor
+// versions); the higher modules (io, sweeps, reports) are included by their own headers there,
+// e.g. "sweeps/sweep.h".
 #include "analysis/iteration_model.h"
 #include "analysis/spectrum_routes.h"
 #include "model/errors.h"
