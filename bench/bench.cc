@@ -21,8 +21,10 @@
 
 #include "analysis/arnoldi.h"
 #include "analysis/characteristic_polynomial.h"
+#include "analysis/gain_tuning.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
+#include "analysis/pareto.h"
 #include "analysis/robustness.h"
 #include "analysis/spectrum_routes.h"
 #include "humanoid/humanoid_config.h"
@@ -573,10 +575,10 @@ nlohmann::json bench_arnoldi(std::ostream& out, bool quick) {
 
 // What the cost estimates that refuse long work (sweeps/work_cost.h) say against the time the
 // same work takes here: estimate / measured above 1 is conservative; below 1 the limits would let
-// through more than they promise. Four routes: a dense spectrum (per-phase k_f), one with the
-// transient search of its powers, the robust
-// search of the README (`oilc robust --gains examples/toro_gains_uncertain.yaml`) and a nominal
-// region of radius-only cells.
+// through more than they promise. Six cases: a dense spectrum (per-phase k_f), one with the
+// transient search of its powers, the robust search of the README (`oilc robust --gains
+// examples/toro_gains_uncertain.yaml`), `oilc tune` and its Pareto front on that file, and a
+// nominal region of radius-only cells.
 nlohmann::json bench_estimates(std::ostream& out, bool quick) {
   nlohmann::json rows = nlohmann::json::array();
   auto report = [&](const std::string& name, const WorkEstimate& e, double measured) {
@@ -632,6 +634,30 @@ nlohmann::json bench_estimates(std::ostream& out, bool quick) {
     robust_analysis(m, box, o);
     report("robust, toro_gains_uncertain box, grid " + std::to_string(o.grid), robust_cost(m, box, o),
            seconds_since(t0));
+  }
+  {
+    // `oilc tune --gains examples/toro_gains_uncertain.yaml` (k_l on both axes over the box's quick
+    // grid) and its Pareto front as docs/gain-selection.md runs it (--points 6 --kl-range 0.05:0.8).
+    TuningSpec spec;
+    spec.base = constant_gain_model(240, 2.4, 1.0, 0.5);
+    spec.base.kf_ds = 0.5;
+    spec.base.kl_sagittal = 1.0;
+    spec.base.mode = ErrorSignal::kCommanded;
+    spec.box = toro_uncertain_box();
+    spec.max_evaluations = quick ? 20 : 200;
+    auto t0 = Clock::now();
+    tune_gains(spec);
+    report("tune, toro_gains_uncertain box, " + std::to_string(spec.max_evaluations) + " evaluations",
+           tuning_cost(spec), seconds_since(t0));
+    ParetoSpec front;
+    front.tuning = spec;
+    front.tuning.kl_lo = 0.05;
+    front.tuning.kl_hi = 0.8;
+    front.points = quick ? 3 : 6;
+    t0 = Clock::now();
+    pareto_front(front);
+    report("Pareto front, toro_gains_uncertain box, " + std::to_string(front.points) + " points",
+           tuning_cost(front.tuning, &front), seconds_since(t0));
   }
   {
     RegionSpec spec;

@@ -126,7 +126,9 @@ Action add_tune(CLI::App& app) {
       }
       return 0;
     }
-    require_feasible(tuning_cost(s), "--t-iter", o->force, estimate_log(o->quiet), "oilc tune");
+    // The cost grows with the timings and with the evaluations (each over the box's quick grid).
+    require_feasible(tuning_cost(s), s.t_iters.size() > 1 ? "--t-iter" : "--max-evaluations", o->force,
+                     estimate_log(o->quiet), "oilc tune");
     const TuningResult r = tune_gains(s);
     progress->finish();
     if (o->json) {

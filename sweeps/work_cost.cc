@@ -12,6 +12,7 @@
 #include <sstream>
 #include <vector>
 
+#include "analysis/learning_axes.h"
 #include "analysis/spectrum_routes.h"
 #include "model/parameters.h"
 #include "sweeps/grid.h"
@@ -504,15 +505,21 @@ double transient_flops(const IterationModel& m) {
 }  // namespace
 
 WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
-  double per_objective = 0.0, memory = 0.0;
+  // The objective's model (tuning_model: one k_l on the tuned axes, the other axis alone when
+  // only one is tuned) and the result's, which is evaluated on every axis.
+  double per_objective = 0.0, per_result = 0.0, memory = 0.0;
+  const std::string axis = objective_axis(s);
   for (double t : s.t_iters) {
-    IterationModel m = s.base;
-    m.t_iter = t;
-    m.n = static_cast<int>(std::clamp<double>(std::round(t / s.dt_ilc), 1.0, 1e8));
-    if (s.tune_kf_ds) m.kf_ds = 0.5 * (s.kf_ds_lo + s.kf_ds_hi);  // varying k_f: the dense route
+    const double kl = s.tune_kl ? 0.5 * (s.kl_lo + s.kl_hi) : s.base.kl_lateral;
+    const double kf = s.tune_kf_ds ? 0.5 * (s.kf_ds_lo + s.kf_ds_hi) : s.base.kf_ds;  // varying k_f: dense
+    IterationModel m = tuning_model(s, t, kl, kf);
+    m.n = std::clamp(m.n, 1, 100000000);
+    const WorkEstimate result = radius_cost(s.box ? box_corner(m, *s.box) : m);
+    if (!axis.empty()) m = axis_model(m, axis);
     const WorkEstimate e = radius_cost(s.box ? box_corner(m, *s.box) : m);
     per_objective += e.flops;
-    memory = std::max(memory, e.memory_bytes);
+    per_result += result.flops;
+    memory = std::max(memory, result.memory_bytes);
   }
   // With a box: each objective is the quick grid (quick_grid values per range of the box and
   // the delays of searched_delays), the result the full search (grid values per range, the delays
@@ -531,7 +538,7 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
   std::ostringstream route;
   const double longest = *std::max_element(s.t_iters.begin(), s.t_iters.end());
   if (pareto == nullptr) {
-    total.flops = per_objective * (quick * (s.max_evaluations + 1.0) + full);
+    total.flops = per_objective * quick * (s.max_evaluations + 1.0) + per_result * full;
     route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size()
           << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
           << " waypoints" << (s.box ? ", over the box's quick grid" : "");

@@ -874,6 +874,20 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
   EXPECT_EQ(run("check --gains " + gains).status, 0);
 }
 
+TEST(Cli, ATuneRefusalNamesWhatItsCostGrowsWith) {
+  // One timing: the evaluations (each over the box's quick grid) make the cost; several: they too.
+  const std::string tiny = "OILC_LIMIT_SECONDS=1e-9 ", gains = OILC_SOURCE_DIR "/examples/toro_gains.yaml";
+  Outcome r = run_env(tiny, "tune --gains " + gains);
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("oilc: --max-evaluations: this needs about", 0), 0u) << r.out;
+  r = run_env(tiny, "tune --gains " + gains + " --t-iter 1.8,2.4");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("oilc: --t-iter: this needs about", 0), 0u) << r.out;
+  r = run_env(tiny, "tune --gains " + gains + " --objective pareto --points 3");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_EQ(r.out.rfind("oilc: --points: this needs about", 0), 0u) << r.out;
+}
+
 TEST(Cli, ForceRunsWhatATinyLimitRefuses) {
   ScratchDir dir("cli_force");
   const std::string tiny = "OILC_LIMIT_SECONDS=1e-9 ";
