@@ -70,6 +70,8 @@ class HumanoidPlant final : public WalkingPlant {
   /// The links whose masses differ between the controller's model and the simulated robot.
   std::vector<LinkMass> changed_masses() const;
   const FootContact& contact(int foot) const { return contact_[foot]; }
+  /// What the whole-body controller asked for at the last sample (its torques were applied).
+  const WholeBodyCommand& last_command() const { return controller_->command(); }
   /// Samples in which a joint torque was clipped to the URDF's limit.
   long torque_limited_samples() const { return torque_limited_; }
   const Robot& robot() const { return robot_; }

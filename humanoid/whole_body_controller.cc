@@ -73,8 +73,8 @@ const WholeBodyCommand& WholeBodyController::compute(const WholeBodyTargets& tar
   for (int s = 0; s < 2; ++s)
     if (targets.feet[s].contact) stance.push_back(s);
   const auto p = static_cast<Eigen::Index>(stance.size());
-  const Eigen::Index m = 16 * p;  // 4 corners x 4 edges per sole
-  Eigen::MatrixXd b_lambda(n, m), c_lambda(3, m);
+  const Eigen::Index m = 16 * p;                                 // 4 corners x 4 edges per sole
+  Eigen::MatrixXd b_lambda(n, m), c_lambda(3, m), points(3, m);  // points: each column's corner
   Eigen::MatrixXd js(6 * p, n);
   Eigen::VectorXd as(6 * p);
   for (Eigen::Index k = 0; k < p; ++k) {
@@ -99,6 +99,7 @@ const WholeBodyCommand& WholeBodyController::compute(const WholeBodyTargets& tar
         w << r.cross(u), u;
         b_lambda.col(col) = j.transpose() * w;
         c_lambda.col(col) = u;
+        points.col(col) = t * corner;
         ++col;
       }
     }
@@ -198,7 +199,16 @@ const WholeBodyCommand& WholeBodyController::compute(const WholeBodyTargets& tar
   const Eigen::VectorXd qdd = x0 + x_lambda * lambda + x_y * y;
 
   // Joint torques from the model's dynamics, clipped to the limits.
+  command_.acceleration = qdd;
   command_.contact_force = c_lambda * lambda;
+  for (int s = 0; s < 2; ++s) command_.foot_force[s] = command_.cop[s] = Eigen::Vector3d::Zero();
+  for (Eigen::Index k = 0; k < p; ++k) {
+    const int s = stance[static_cast<size_t>(k)];
+    const auto cols = Eigen::seqN(16 * k, 16);
+    command_.foot_force[s] = c_lambda(Eigen::all, cols) * lambda(cols);
+    const Eigen::VectorXd normal = c_lambda(2, cols).transpose().cwiseProduct(lambda(cols));
+    if (command_.foot_force[s].z() > 0.0) command_.cop[s] = points(Eigen::all, cols) * normal / normal.sum();
+  }
   command_.torque = mass * qdd + bias - b_lambda * lambda;
   command_.torque.head(6).setZero();
   command_.torque_limited = false;

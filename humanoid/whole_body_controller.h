@@ -55,9 +55,14 @@ struct WholeBodyTargets {
 };
 
 struct WholeBodyCommand {
-  Eigen::VectorXd torque; /**< generalised forces, zero on the floating base [N m] */
+  Eigen::VectorXd torque;       /**< generalised forces, zero on the floating base [N m] */
+  Eigen::VectorXd acceleration; /**< the generalised accelerations it planned, base included */
   Eigen::Vector3d contact_force = Eigen::Vector3d::Zero(); /**< total contact force it planned for [N] */
-  bool torque_limited = false;                             /**< some joint torque was clipped to its limit */
+  /// Each foot's planned contact force and its centre of pressure, from the corner forces (zero
+  /// for a swing foot) [N], [m]: what the torques ask the ground for.
+  Eigen::Vector3d foot_force[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  Eigen::Vector3d cop[2] = {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
+  bool torque_limited = false; /**< some joint torque was clipped to its limit */
 };
 
 class WholeBodyController {
@@ -77,6 +82,7 @@ class WholeBodyController {
 
   /// Torques for the targets, at the state set last.
   const WholeBodyCommand& compute(const WholeBodyTargets& targets);
+  const WholeBodyCommand& command() const { return command_; } /**< the last computed */
 
  private:
   struct Work;

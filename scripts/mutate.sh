@@ -93,6 +93,31 @@ work-dense-flops|sweeps/work_cost.cc|s/e\.flops = blocks \* 10\.0 \* block \* bl
 io-fnv-prime|io/checksum.h|s/hash_ \*= 0x100000001b3ULL;/hash_ *= 0x100000001b5ULL;/|sweeps_test|Checksum.*
 io-model-turn-radians|io/model_json.cc|s/\{"turn_angle_deg", m\.turn_angle \* 180\.0 \/ M_PI\}/{"turn_angle_deg", m.turn_angle}/|cli_test|Cli.TheModelObjectStatesTheTurnInDegrees
 boundary-kl-sagittal|sweeps/boundary.cc|s/m\.kl_sagittal = base\.kl_sagittal == base\.kl_lateral \? g : base\.kl_sagittal;/m.kl_sagittal = g;/|planar_boundary_test sweeps_test second_route_test
+humanoid-a1-group|humanoid/mass_table.cc|s/removed\[row\.group\] \+= b->getMass\(\) - m;/removed[kTorso] += b->getMass() - m;/|humanoid_test
+humanoid-a1-row-group|humanoid/mass_table.cc|s/\{"RLEG_HIP_Y", 2\.6, 0\.6, "r_uglut", kRightLeg\}/{"RLEG_HIP_Y", 2.6, 0.6, "r_uglut", kLeftLeg}/|humanoid_test
+humanoid-a1-row-link|humanoid/mass_table.cc|s/\{"LLEG_ANKLE_R", 0\.4, 1\.4, "l_foot", kLeftLeg\}/{"LLEG_ANKLE_R", 0.4, 1.4, "l_talus", kLeftLeg}/|humanoid_test
+humanoid-inertia-unscaled|humanoid/mass_table.cc|s/in\.setMoment\(in\.getMoment\(\) \* ratio\);/in.setMoment(in.getMoment() * (ratio > 0.0 ? 1.0 : ratio));/|humanoid_test
+humanoid-mass-scale-ignored|humanoid/mass_table.cc|s/const double m = b->getMass\(\) \+ scale \* \(mass - b->getMass\(\)\);/const double m = b->getMass() + (scale > 0.0 ? 1.0 : scale) * (mass - b->getMass());/|humanoid_test
+humanoid-moved-twice|humanoid/mass_table.cc|s/moved \+= 0\.5 \* std::abs/moved += std::abs/|humanoid_test
+humanoid-model-gets-table|humanoid/humanoid_plant.cc|s/^    moved_ = apply_mass_table\(robot_, table, scale,/    apply_mass_table(model, table, scale, key); moved_ = apply_mass_table(robot_, table, scale,/|humanoid_walk_test
+humanoid-contact-sign|humanoid/humanoid_plant.cc|s/if \(b && b->getBodyNodePtr\(\) == robot_\.foot\[s\]\) sign = -1\.0;/if (b \&\& b->getBodyNodePtr() == robot_.foot[s]) sign = 1.0;/|humanoid_walk_test
+humanoid-cop-unweighted|humanoid/humanoid_plant.cc|s/moment\[s\] \+= c\.point \* f\.z\(\);/moment[s] += c.point;/|humanoid_walk_test
+humanoid-push-moment|humanoid/humanoid_plant.cc|s/addExtForce\(external, sk\.getCOM\(\), false, false\)/addExtForce(external, Eigen::Vector3d::Zero(), true, true)/|humanoid_walk_test
+humanoid-tilt-radians|humanoid/humanoid_plant.cc|s/base\.linear\(\)\(2, 2\), -1\.0, 1\.0\)\) \* 180\.0 \/ M_PI;/base.linear()(2, 2), -1.0, 1.0));/|humanoid_walk_test
+humanoid-cfm-unset|humanoid/humanoid_plant.cc|s/^  dart::constraint::ContactConstraint::setConstraintForceMixing\(settings\.contact_cfm\);//|humanoid_walk_test
+wbc-friction-edge|humanoid/whole_body_controller.cc|s/\(nz - g\.friction \* tx\)\.normalized\(\)/(nz + g.friction * tx).normalized()/|humanoid_test humanoid_walk_test
+wbc-corner-moment|humanoid/whole_body_controller.cc|s/w << r\.cross\(u\), u;/w << u.cross(r), u;/|humanoid_test humanoid_walk_test
+wbc-swing-damping-sign|humanoid/whole_body_controller.cc|s/g\.swing_damping \* \(v_d - j \* dq\)/g.swing_damping * (j * dq - v_d)/|humanoid_test humanoid_walk_test
+wbc-weight-sign|humanoid/whole_body_controller.cc|s/targets\.force - model_\.mass \* sk\.getGravity\(\)/targets.force + model_.mass * sk.getGravity()/|humanoid_test humanoid_walk_test
+wbc-heading-ignored|humanoid/whole_body_controller.cc|s/yaw_rotation\(targets\.heading\) \* pelvis/yaw_rotation(0.0) * pelvis/|humanoid_test humanoid_walk_test
+wbc-stance-damping-sign|humanoid/whole_body_controller.cc|s/- g\.stance_damping \* \(j \* dq\);/+ g.stance_damping * (j * dq);/|humanoid_test humanoid_walk_test
+wbc-posture-sign|humanoid/whole_body_controller.cc|s/g\.posture_stiffness \* \(q0_\.tail\(n - 6\) - q\.tail\(n - 6\)\)/g.posture_stiffness * (q.tail(n - 6) - q0_.tail(n - 6))/|humanoid_test humanoid_walk_test
+wbc-limit-flag|humanoid/whole_body_controller.cc|s/command_\.torque_limited = command_\.torque_limited .{2} t != command_\.torque\[i\];/command_.torque_limited = false;/|humanoid_test humanoid_walk_test
+foot-yaw-target|humanoid/foot_schedule.cc|s/target_yaw = ph\[j\]\.heading;/target_yaw = p.heading;/|humanoid_test
+foot-yaw-rate|humanoid/foot_schedule.cc|s/m\.yaw_rate = db \* \(s\.yaw_to - s\.yaw_from\) \/ duration;/m.yaw_rate = db * (s.yaw_to - s.yaw_from);/|humanoid_test
+nnls-step|humanoid/nnls.cc|s/alpha = std::min\(alpha, x\[i\] \/ \(x\[i\] - s\[i\]\)\);/alpha = std::min(alpha, s[i] \/ (x[i] - s[i]));/|humanoid_test
+config-friction-fixed|humanoid/humanoid_config.cc|s/h\.robot\.friction = p\.real\("humanoid\.friction"\);/h.robot.friction = 0.8;/|humanoid_test
+config-cfm-unread|humanoid/humanoid_config.cc|s/h\.contact_cfm = p\.real\("humanoid\.contact_cfm"\);//|humanoid_test humanoid_walk_test
 EOF
 )
 
@@ -110,7 +135,19 @@ matches() {  # whether the mutant id matches the command line (no arguments: eve
 mkdir -p "$SCRATCH" "$LOGS"
 echo "copying $SRC to $COPY"
 mkdir -p "$COPY"
-tar -C "$SRC" --exclude=./build --exclude=./.git -cf - . | tar -C "$COPY" -xf -
+# Only the files whose contents differ are copied, and they get a new modification time: tar
+# would give every file the tree's own (older) time, and a copy built by an earlier run whose
+# objects came from mutated files would then look up to date.
+STAGE="$SCRATCH/stage"
+rm -rf "$STAGE" && mkdir -p "$STAGE"
+tar -C "$SRC" --exclude=./build --exclude=./.git -cf - . | tar -C "$STAGE" -xf -
+(cd "$STAGE" && find . -type f) | while read -r f; do
+  if ! cmp -s "$STAGE/$f" "$COPY/$f"; then
+    mkdir -p "$(dirname "$COPY/$f")"
+    cp "$STAGE/$f" "$COPY/$f"
+  fi
+done
+rm -rf "$STAGE"
 
 if [ "$DRY" = 1 ]; then
   while IFS='|' read -r id file expr suites filter; do

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <fstream>
 #include <random>
+#include <sstream>
 
 #include "humanoid/foot_schedule.h"
 #include "humanoid/humanoid_config.h"
@@ -132,6 +133,32 @@ TEST(FootSchedule, EachSwingLeavesAndReachesItsFootholdAtRestAndPeaksAtTheStepHe
   EXPECT_NEAR((l - r).norm(), w.foot_separation, 1e-12);
 }
 
+TEST(FootSchedule, OnATurningWalkEachFootLandsAtTheHeadingOfThePhaseItStandsIn) {
+  WalkParameters w;
+  w.iterations = 3;
+  w.turn_angle = 0.3;  // [rad] per iteration
+  const StepPlan plan(w);
+  const FootSchedule feet(plan, 0.05);
+  double last_heading = 0.0;
+  int turned = 0;
+  for (const Phase& p : plan.phases()) {
+    if (p.kind != PhaseKind::kSingleSupport) continue;
+    const int stance = p.side > 0 ? 0 : 1, swing = 1 - stance;
+    // The stance foot points where the frame of its phase points (the foot set down for it).
+    EXPECT_NEAR(feet.at(stance, p.t_start + 0.5 * p.duration).yaw, p.heading, 1e-12);
+    turned += std::abs(p.heading - last_heading) > 1e-9;
+    last_heading = p.heading;
+    // The swing foot's yaw rate and acceleration are the derivatives of its yaw.
+    for (double u : {0.2, 0.5, 0.8}) {
+      const double t = p.t_start + u * p.duration, e = 1e-5;
+      const FootMotion a = feet.at(swing, t - e), m = feet.at(swing, t), b = feet.at(swing, t + e);
+      EXPECT_NEAR(m.yaw_rate, (b.yaw - a.yaw) / (2 * e), 1e-6);
+      EXPECT_NEAR(m.yaw_acceleration, (b.yaw_rate - a.yaw_rate) / (2 * e), 1e-4);
+    }
+  }
+  EXPECT_GE(turned, w.iterations);  // the headings change: the test sees the turn
+}
+
 // ---------------------------------------------------------------------------------------------
 // The robot, its mass table and the refusals of bad robots.
 
@@ -191,6 +218,75 @@ TEST(MassTable, RefusesUnknownLinksRepeatedLinksAndAChangedTotal) {
                      "humanoid.mass_scale");
 }
 
+TEST(MassTable, TheMassRemovedGoesToTheHeavierLinksInProportionToTheirGainsInTheTable) {
+  Robot robot = load_robot(atlas());
+  const std::map<std::string, double> masses = table_a1_masses(robot);
+  std::map<int, double> removed, table_gain;
+  for (const TableA1Row& row : table_a1()) {
+    if (!row.atlas_link) continue;
+    const double m0 = robot.skeleton->getBodyNode(row.atlas_link)->getMass();
+    if (row.modified < row.original)
+      removed[row.group] += m0 - masses.at(row.atlas_link);
+    else
+      table_gain[row.group] += row.modified - row.original;
+  }
+  double lost = 0.0;
+  for (const TableA1Row& row : table_a1()) {
+    if (!row.atlas_link || row.modified < row.original) continue;
+    const double gain = masses.at(row.atlas_link) - robot.skeleton->getBodyNode(row.atlas_link)->getMass();
+    EXPECT_NEAR(gain, removed[row.group] * (row.modified - row.original) / table_gain[row.group], 1e-12)
+        << row.atlas_link;
+  }
+  for (const auto& [group, kg] : removed) lost += kg;
+  // The mass moved is what the lighter links lose (= what the heavier ones gain), and a scaled
+  // table moves that times the scale, link by link.
+  Robot scaled = load_robot(atlas());
+  EXPECT_NEAR(apply_mass_table(robot, masses, 1.0, "humanoid.mass_errors"), lost, 1e-9);
+  EXPECT_NEAR(apply_mass_table(scaled, masses, 0.5, "humanoid.mass_scale"), 0.5 * lost, 1e-9);
+  const Robot original = load_robot(atlas());
+  for (const auto& [link, m] : masses) {
+    const double m0 = original.skeleton->getBodyNode(link)->getMass();
+    EXPECT_NEAR(scaled.skeleton->getBodyNode(link)->getMass(), m0 + 0.5 * (m - m0), 1e-12) << link;
+  }
+}
+
+TEST(MassTable, ALinkKeepsItsDensityItsInertiaScalesWithItsMass) {
+  Robot robot = load_robot(atlas());
+  const Robot original = load_robot(atlas());
+  const std::map<std::string, double> masses = table_a1_masses(robot);
+  apply_mass_table(robot, masses, 1.0, "humanoid.mass_errors");
+  for (const auto& [link, m] : masses) {
+    const dart::dynamics::Inertia& before = original.skeleton->getBodyNode(link)->getInertia();
+    const dart::dynamics::Inertia& after = robot.skeleton->getBodyNode(link)->getInertia();
+    const double ratio = m / before.getMass();
+    ASSERT_GT(std::abs(ratio - 1.0), 1e-3) << link;  // the table changes it
+    EXPECT_NEAR((after.getMoment() - ratio * before.getMoment()).norm(), 0.0,
+                1e-12 * before.getMoment().norm())
+        << link;
+    EXPECT_NEAR((after.getLocalCOM() - before.getLocalCOM()).norm(), 0.0, 1e-15) << link;
+  }
+}
+
+TEST(MassTable, EachLegRowMapsToTheAtlasLinkBehindTheJointOfItsName) {
+  // TORO's leg links are named by the joint in front of them (RLEG_HIP_R: behind the right hip's
+  // roll joint); Atlas's joints by side, place and axis (r_leg_hpx). Read from the URDF.
+  const std::map<std::string, std::string> joint = {{"HIP_R", "hpx"}, {"HIP_P", "hpy"},   {"HIP_Y", "hpz"},
+                                                    {"KNEE", "kny"},  {"ANKLE_R", "akx"}, {"ANKLE_P", "aky"}};
+  const Robot robot = load_robot(atlas());
+  int legs = 0;
+  for (const TableA1Row& row : table_a1()) {
+    const std::string toro = row.toro_link;
+    if (!row.atlas_link || toro.find("LEG_") != 1) continue;
+    const std::string side = toro[0] == 'R' ? "r" : "l";
+    EXPECT_EQ(row.group, toro[0] == 'R' ? 4 : 5) << toro;  // the right or the left leg's group
+    const dart::dynamics::BodyNode* b = robot.skeleton->getBodyNode(row.atlas_link);
+    ASSERT_NE(b, nullptr) << row.atlas_link;
+    EXPECT_EQ(b->getParentJoint()->getName(), side + "_leg_" + joint.at(toro.substr(5))) << toro;
+    ++legs;
+  }
+  EXPECT_EQ(legs, 9);  // 3 right, 6 left (Table A.1 changes no right ankle, no right hip pitch)
+}
+
 TEST(Robot, RefusesAMissingOrMalformedUrdfAndFeetItDoesNotHave) {
   ScratchDir dir("urdf");
   write(dir / "bad.urdf", "<robot name='x'><link name='a'>\n");
@@ -235,6 +331,55 @@ TEST(HumanoidConfig, RefusesThePointMassOnlyKeysByName) {
   ParameterSet p(humanoid_parameters());
   p.set("humanoid.mass_scale", "0.5");  // without mass_errors = scaled
   expect_input_error([&] { to_humanoid_settings(p); }, "humanoid.mass_scale");
+}
+
+TEST(HumanoidConfig, EveryHumanoidKeyReachesItsOwnSetting) {
+  // Each humanoid.* key set to another allowed value changes exactly one field of the settings.
+  auto num = [](double v) {
+    std::ostringstream os;
+    os.precision(17);
+    os << v;
+    return os.str();
+  };
+  auto fields = [&](const HumanoidSettings& h) {
+    return std::vector<std::string>{h.robot.urdf,          h.robot.left_foot,
+                                    h.robot.right_foot,    std::to_string(static_cast<int>(h.robot.sole)),
+                                    num(h.robot.friction), std::to_string(static_cast<int>(h.mass_errors)),
+                                    h.mass_table,          num(h.mass_scale),
+                                    num(h.step_height),    num(h.fall_drop),
+                                    num(h.fall_tilt),      num(h.contact_cfm)};
+  };
+  int keys = 0;
+  for (const ParameterSpec& spec : humanoid_parameters()) {
+    if (spec.key.rfind("humanoid.", 0) != 0) continue;
+    ++keys;
+    std::string value;
+    switch (spec.type) {
+      case ParameterSpec::Type::kReal: {
+        const double d = std::stod(spec.default_value);
+        value = parameter_specs::default_text(d + 0.25 * (spec.max - d));
+        break;
+      }
+      case ParameterSpec::Type::kChoice:
+        value = spec.choices.back();
+        break;
+      default:
+        value = "other_" + spec.key.substr(9);
+        break;
+    }
+    ParameterSet base(humanoid_parameters()), changed(humanoid_parameters());
+    if (spec.key == "humanoid.mass_scale") {
+      base.set("humanoid.mass_errors", "scaled");
+      changed.set("humanoid.mass_errors", "scaled");
+    }
+    changed.set(spec.key, value);
+    const std::vector<std::string> a = fields(to_humanoid_settings(base)),
+                                   b = fields(to_humanoid_settings(changed));
+    int differ = 0;
+    for (size_t i = 0; i < a.size(); ++i) differ += a[i] != b[i];
+    EXPECT_EQ(differ, 1) << spec.key << " = " << value;
+  }
+  EXPECT_EQ(keys, 12);
 }
 
 }  // namespace
