@@ -33,16 +33,22 @@ std::string growth_text(double g) {
 const char* mode_name(ErrorSignal m) { return m == ErrorSignal::kMeasured ? "measured" : "commanded"; }
 
 // The values of one error the report plots (continuous errors in continuous time; the delay in
-// samples of the 1 kHz loop).
+// samples of the 1 kHz loop). Each range holds every tolerance of robust_tolerance.csv that lies
+// inside the key's range (the mass: the key's whole range, -0.5 to 1; the lag to 0.15 s, past the
+// largest tolerated 0.119 s; the delay to 90 samples, past the first unstable 80, every sample
+// up to 10, where measured-error learning turns unstable).
 std::vector<double> report_values(const std::string& error) {
   std::vector<double> v;
   auto span = [&v](double lo, double hi, int n) {
     for (int i = 0; i < n; ++i) v.push_back(lo + (hi - lo) * i / (n - 1));
   };
-  if (error == "mass_error") span(-0.3, 0.3, 13);
-  if (error == "height_error") span(-0.15, 0.15, 13);
-  if (error == "actuation_lag") span(0.0, 0.05, 11);
-  if (error == "delay_samples") span(0.0, 8.0, 9);
+  if (error == "mass_error") span(-0.5, 1.0, 31);
+  if (error == "height_error") span(-0.3, 0.3, 25);
+  if (error == "actuation_lag") span(0.0, 0.15, 31);
+  if (error == "delay_samples") {
+    span(0.0, 10.0, 11);
+    span(15.0, 90.0, 16);
+  }
   return v;
 }
 
@@ -173,8 +179,10 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
 
   RegionSpec region;
   region.base = constant_gain_model(240, 2.4, 1.0, 1.0);
-  region.kf = "0.4:1:0.2";
-  region.kl = "0.1:1.9:0.2";
+  // The window of the nominal maps (regions.png) at a step of 0.02: 76 x 176 cells, each the
+  // worst case over the box: about 20 s of one core (docs/robustness.md).
+  region.kf = "0:1.5:0.02";
+  region.kl = "-1:2.5:0.02";
   region.progress = false;
   UncertaintyBox box;
   box.actuation_lag = {0.0, 0.02};
