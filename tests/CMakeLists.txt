@@ -44,7 +44,18 @@ if(NOT OILC_SANITIZE)
   add_test(NAME report_renders
            COMMAND ${CMAKE_COMMAND} -E env bash ${CMAKE_SOURCE_DIR}/tests/report_renders.sh
                    $<TARGET_FILE:oilc> ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
-  set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000)
+  set_tests_properties(report_renders PROPERTIES LABELS report TIMEOUT 1500 COST 1000 FIXTURES_SETUP report_data)
+  # The figures by matplotlib's API (tests/report_figures.py): units on every axis, no legend over
+  # data, no quoted value off its axis, no clipped data; drawn from report_renders's data (the
+  # fixture runs it first, also when this test is run alone), 7 s. Then the same checks
+  # against planted defects: each must fail.
+  add_test(NAME report_figures COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/report_figures.py
+                                       ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
+  add_test(NAME report_figures_self_test
+           COMMAND /usr/bin/python3 ${CMAKE_SOURCE_DIR}/tests/report_figures.py --self-test
+                   ${CMAKE_SOURCE_DIR}/reports/make_report.py ${CMAKE_BINARY_DIR}/report_test)
+  set_tests_properties(report_figures report_figures_self_test PROPERTIES LABELS report TIMEOUT 300
+                       FIXTURES_REQUIRED report_data)
 endif()
 # The include graph: the folders depend one way (model <- analysis <- io <- sweeps <- reports <-
 # cli) and no two files include each other (tests/include_graph.py); first its own check that it
