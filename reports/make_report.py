@@ -800,8 +800,8 @@ def frequency(folder):
         if "mismatch" in stem:
             corner = p["plant"] if "plant" in p else p
             plant = f" (mass_error {corner['mass_error']:+g}, lag {corner['actuation_lag'] * 1e3:g} ms)"
-        label = (f"k_f = {p['kf_ss']:g}, k_l = {p['kl_lateral']:g}{plant}: max |H| {meta['max_gain']:.4f}, "
-                 f"rho {meta['spectral_radius']:.4f}")
+        label = (f"k_f = {p['kf_ss']:g}, k_l = {p['kl_lateral']:g}{plant}: max |H| "
+                 f"{quote(fig, axes[0], 'y', meta['max_gain'], 'max |H|'):.4f}, rho {meta['spectral_radius']:.4f}")
         colour, ls = style[:2], style[2:]
         point = np.ptp(re) < 0.01 and np.ptp(im) < 0.01  # a constant H: a point of the Nyquist plane
         zero = point and np.max(mag) < 0.01
