@@ -102,6 +102,10 @@ struct FrequencyResponse {
   bool certified = false;     /**< h_stable and loop_gain_below(h, 1): rho(A) < 1 guaranteed */
 };
 
+/// The angles of `oilc frequency --points` (and the Python keyword `points`): the default and
+/// the range the command takes.
+inline constexpr int kDefaultFrequencyPoints = 512;
+inline constexpr int kMaxFrequencyPoints = 1000000;
 /// Bode / Nyquist data on `points` (>= 2) angles and the certificate of `m`.
 FrequencyResponse frequency_response(const IterationModel& m, int points);
 

@@ -76,6 +76,34 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
   return specs;
 }
 
+const std::vector<std::pair<std::string, std::string>>& gain_file_plant_keys() {
+  static const std::vector<std::pair<std::string, std::string>> k = {
+      {"mass_error", "model.mass_error"},       {"height_error", "model.height_error"},
+      {"actuation_lag", "model.actuation_lag"}, {"delay_samples", "model.delay_samples"},
+      {"measurement", "measurement"},           {"lowpass_cutoff", "measurement.lowpass_cutoff"},
+      {"sample_time", "control.sample_time"}};
+  return k;
+}
+
+std::map<std::string, std::string> set_plant_keys(ParameterSet& p, const std::vector<PlantKeyValue>& values) {
+  std::map<std::string, std::string> renamed;
+  for (const PlantKeyValue& v : values) {
+    renamed[v.key] = v.name;
+    try {
+      p.set(v.key, v.text);
+    } catch (const InputError& e) {
+      if (e.parameter() != v.key) throw;
+      throw InputError(v.name, e.reason());
+    }
+  }
+  if (const auto it = renamed.find("measurement.lowpass_cutoff");
+      it != renamed.end() && p.text("measurement") != "dcm-model") {
+    throw InputError(it->second, "sets the filters of the dcm-model measurement; the measurement is " +
+                                     p.text("measurement"));
+  }
+  return renamed;
+}
+
 IterationModel gain_file_model(const ParameterSet& p) {
   const double tss = p.real("walking.t_ss"), tds = p.real("walking.t_ds"), dt = p.real("walking.dt_ilc");
   const double t_iter = 2.0 * (tss + tds);

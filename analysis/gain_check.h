@@ -1,10 +1,11 @@
 #pragma once
 // The gain check a robot repository runs in its CI: its walking timing, model and learning
 // gains as it keeps them (a YAML file), the matching iteration matrix, and a verdict.
-#include <string>
-#include <vector>
-
+#include <map>
 #include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
@@ -49,6 +50,21 @@ struct CheckOptions {
   /// The spectral route (auto in `oilc check`; the verdict must not depend on it).
   SpectrumMethod method = SpectrumMethod::kAuto;
 };
+
+/// The plant settings a command may write over a gains file's keys (the plant flags of `oilc
+/// check` and `oilc tune`, the Python keywords): the setting's name as in ModelSettings (the
+/// keyword; the flag is it with '-' for '_') and the gains-file key it overrides.
+const std::vector<std::pair<std::string, std::string>>& gain_file_plant_keys();
+
+/// One plant setting given over a gains file: its key, its value as text, and its name as the
+/// user typed it (for messages).
+struct PlantKeyValue {
+  std::string key, text, name;
+};
+/// Writes each value over its key of `p` (checked against the key's range; an InputError names
+/// the value's name) and returns key -> name of the keys set. The lowpass cutoff is refused,
+/// naming it, unless the measurement then is dcm-model.
+std::map<std::string, std::string> set_plant_keys(ParameterSet& p, const std::vector<PlantKeyValue>& values);
 
 /// Without an uncertainty block the verdict is the nominal rho's; with one, the worst case
 /// over the box must also be <= 1 - margin.

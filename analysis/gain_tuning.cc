@@ -13,6 +13,19 @@
 
 namespace oilc {
 
+void set_tuned(TuningSpec& s, const std::string& tune, const std::string& axis, const std::string& tune_name,
+               const std::string& axis_name) {
+  if (tune != "kl" && tune != "kf-ds" && tune != "both")
+    throw InputError(tune_name, "must be one of kl | kf-ds | both, got '" + tune + "'");
+  if (axis != "both" && axis != "sagittal" && axis != "lateral")
+    throw InputError(axis_name, "must be one of both | sagittal | lateral, got '" + axis + "'");
+  s.tune_kl = tune != "kf-ds";
+  s.tune_kf_ds = tune != "kl";
+  s.axes = axis == "sagittal"  ? TunedAxes::kSagittal
+           : axis == "lateral" ? TunedAxes::kLateral
+                               : TunedAxes::kBoth;
+}
+
 IterationModel tuning_model(const TuningSpec& s, double t_iter, double kl, double kf_ds) {
   IterationModel m = s.base;
   m.t_iter = t_iter;

@@ -21,6 +21,11 @@ namespace oilc {
 /// file's value).
 enum class TunedAxes { kBoth, kSagittal, kLateral };
 
+/// The values of `oilc tune --tune` (which gains move) and `--axis` (whose k_l), the Python
+/// keywords `tune` and `axis`: TuningSpec's defaults first (k_l alone, both axes together).
+inline const std::vector<std::string> kTunedGainChoices = {"kl", "kf-ds", "both"};
+inline const std::vector<std::string> kTunedAxisChoices = {"both", "sagittal", "lateral"};
+
 struct TuningSpec {
   IterationModel base;                 /**< timing, model, fixed gains */
   std::vector<double> t_iters = {2.4}; /**< iteration durations to cover [s] */
@@ -66,6 +71,11 @@ struct TuningResult {
 
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
 TuningResult tune_gains(const TuningSpec& spec);
+
+/// Sets which gains the spec tunes from the names of kTunedGainChoices (`tune`) and
+/// kTunedAxisChoices (`axis`); InputError naming `tune_name` or `axis_name` otherwise.
+void set_tuned(TuningSpec& spec, const std::string& tune, const std::string& axis,
+               const std::string& tune_name = "--tune", const std::string& axis_name = "--axis");
 
 /// The checks tune_gains makes before any search, naming the flags (--t-iter, --kl-range,
 /// --kf-ds-range, --max-evaluations): InputError or ResourceLimitError. Every timing is

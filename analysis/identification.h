@@ -107,6 +107,11 @@ struct FixedPointComparison {
   std::string simulation_note;
 };
 
+/// The defaults of `oilc fixed-point` and of the Python keywords: one waypoint per iteration (the
+/// closed form's case) and the largest simulation step [s].
+inline constexpr int kFixedPointWaypoints = 1;
+inline constexpr double kDefaultFixedPointSimDt = 1e-4;
+
 /// The checks of compare_fixed_points' inputs, before any work (InputError naming the flag).
 void validate_fixed_point_inputs(const IterationModel& m, double force_lateral, double mass,
                                  bool run_simulation, double max_sim_dt);
@@ -115,6 +120,7 @@ void validate_fixed_point_inputs(const IterationModel& m, double force_lateral, 
 /// uses the largest step <= max_sim_dt that divides T_iter / n. A marginal rho returns no offsets
 /// (the fields of the routes are left empty).
 FixedPointComparison compare_fixed_points(const IterationModel& m, double force_lateral, double mass,
-                                          bool run_simulation = true, double max_sim_dt = 1e-4);
+                                          bool run_simulation = true,
+                                          double max_sim_dt = kDefaultFixedPointSimDt);
 
 }  // namespace oilc

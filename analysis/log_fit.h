@@ -122,7 +122,11 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
 /// deviations (the lag: the image of a +- sigmas std), clipped to the range of its simulator key. kappa
 /// becomes a mass_error range (1 / kappa - 1 over kappa +- sigmas std) with height_error [0, 0]: the two are
 /// one force scale to the learning. The delay is the fitted integer, [K, K].
-UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = 3.0);
+inline constexpr double kDefaultUncertaintySigmas = 3.0;
+UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = kDefaultUncertaintySigmas);
+/// The stages of `oilc fit --stage` (and the Python keyword `stage`); the default is "both".
+inline const std::vector<std::string> kFitStageChoices = {"dcm", "plant", "both"};
+inline constexpr const char* kDefaultFitStage = "both";
 /// The widest box uncertainty_from_fit makes [standard deviations].
 inline constexpr double kMaxUncertaintySigmas = 10.0;
 

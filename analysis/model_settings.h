@@ -3,11 +3,18 @@
 // module's keywords, with the same defaults, turned into an IterationModel in one place.
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "analysis/iteration_model.h"
 #include "model/defaults.h"
 
 namespace oilc {
+
+/// The values of the mode, terminal and measurement settings (the CLI's --mode, --terminal and
+/// --measurement, the Python keywords), ModelSettings' default first.
+inline const std::vector<std::string> kModeChoices = {"measured", "commanded"};
+inline const std::vector<std::string> kTerminalChoices = {"analysis", "printed"};
+inline const std::vector<std::string> kMeasurementChoices = {"ideal", "force-sensor", "dcm-model"};
 
 struct ModelSettings {
   int waypoints = defaults::kWaypointsPerIteration; /**< n = T_iter / dt_ILC */
@@ -16,8 +23,8 @@ struct ModelSettings {
   double kl = IterationModel{}.kl_lateral;          /**< k_l (lateral when kl_sagittal is given) */
   double b = defaults::kTimeConstant;               /**< [s] */
   double kxi = defaults::kDcmGain;                  /**< [1/s] */
-  std::string mode = "measured";                    /**< measured or commanded */
-  std::string terminal = "analysis";                /**< analysis or printed */
+  std::string mode = kModeChoices[0];               /**< measured or commanded */
+  std::string terminal = kTerminalChoices[0];       /**< analysis or printed */
   std::optional<double> kf_ds;                      /**< not given: = kf */
   std::optional<double> kl_sagittal;                /**< not given: = kl */
   double turn_angle_deg = 0.0;                      /**< Delta alpha per iteration [deg] */
@@ -29,7 +36,7 @@ struct ModelSettings {
   double height_error = 0.0;  /**< [m] */
   double actuation_lag = 0.0; /**< [s] */
   int delay_samples = 0;
-  std::string measurement = "ideal";                      /**< ideal, force-sensor or dcm-model */
+  std::string measurement = kMeasurementChoices[0];       /**< ideal, force-sensor or dcm-model */
   double lowpass_cutoff = PlantMismatch{}.lowpass_cutoff; /**< [Hz] */
   double sample_time = 0.0;                               /**< [s]; 0: continuous time */
 };

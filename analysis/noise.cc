@@ -279,6 +279,13 @@ Eigen::MatrixXd smith_doubling(Eigen::MatrixXd A, Eigen::MatrixXd Q, double tol,
 
 }  // namespace
 
+NoiseMethod parse_noise_method(const std::string& name, const std::string& text) {
+  if (text == "auto") return NoiseMethod::kAuto;
+  if (text == "dense") return NoiseMethod::kDense;
+  if (text == "iterative") return NoiseMethod::kIterative;
+  throw InputError(name, "must be one of auto | dense | iterative, got '" + text + "'");
+}
+
 double offset_variance_asymptote(double kf, double kl, double sigma) {
   const double q = kf - kl;
   if (!(std::abs(q) < 1.0)) throw InputError("k_f - k_l", "needs |k_f - k_l| < 1 for a stationary variance");

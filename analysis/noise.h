@@ -28,6 +28,12 @@
 namespace oilc {
 
 enum class NoiseMethod { kAuto, kDense, kIterative };
+/// The routes by name (`oilc noise --route`, the Python keyword `route`), kAuto first.
+inline const std::vector<std::string> kNoiseRouteChoices = {"auto", "dense", "iterative"};
+/// The route of a name of kNoiseRouteChoices; InputError naming `name` otherwise.
+NoiseMethod parse_noise_method(const std::string& name, const std::string& text);
+/// The largest constant lateral force `oilc noise --force-lateral` takes, either sign [N].
+inline constexpr double kMaxNoiseForce = 2000.0;
 /// The largest state dimension for which auto takes the dense route (eigenvalues and Smith's
 /// doubling); beyond it the step recursion.
 inline constexpr long kNoiseDenseMaxDimension = 1200;

@@ -19,6 +19,12 @@
 
 namespace oilc {
 
+ConvergenceObjective parse_convergence(const std::string& name, const std::string& text) {
+  if (text == "rho") return ConvergenceObjective::kSpectralRadius;
+  if (text == "iterations") return ConvergenceObjective::kIterationsTo10x;
+  throw InputError(name, "must be one of rho | iterations, got '" + text + "'");
+}
+
 const char* convergence_name(ConvergenceObjective c) {
   return c == ConvergenceObjective::kSpectralRadius ? "worst_spectral_radius" : "iterations_to_10x";
 }

@@ -23,6 +23,13 @@ namespace oilc {
 
 enum class ConvergenceObjective { kSpectralRadius, kIterationsTo10x };
 
+/// The values of `oilc tune --objective` (rho: the NLopt search of tune_gains; pareto: the front)
+/// and `--convergence` (rho, iterations), the Python keywords alike: the defaults first.
+inline const std::vector<std::string> kTuneObjectiveChoices = {"rho", "pareto"};
+inline const std::vector<std::string> kConvergenceChoices = {"rho", "iterations"};
+/// The objective of a name of kConvergenceChoices; InputError naming `name` otherwise.
+ConvergenceObjective parse_convergence(const std::string& name, const std::string& text);
+
 struct ParetoSpec {
   TuningSpec tuning;         /**< timings, model, ranges, tuned gains, box, progress callback */
   double noise_sigma = 1e-3; /**< std of the white noise on the learner's error signal, per update [m] */

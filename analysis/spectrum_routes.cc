@@ -21,6 +21,14 @@ constexpr const char* kQFilterNoPolynomial =
     "use --method dense (or auto)";
 }  // namespace
 
+SpectrumMethod parse_spectrum_method(const std::string& name, const std::string& text) {
+  if (text == "auto") return SpectrumMethod::kAuto;
+  if (text == "dense") return SpectrumMethod::kDense;
+  if (text == "poly") return SpectrumMethod::kPolynomial;
+  if (text == "arnoldi") return SpectrumMethod::kArnoldi;
+  throw InputError(name, "must be one of auto | dense | poly | arnoldi, got '" + text + "'");
+}
+
 bool polynomial_route_applies(const IterationModel& m, std::string* why_not) {
   auto no = [&](const char* why) {
     if (why_not) *why_not = why;

@@ -24,6 +24,10 @@ constexpr long kAutoDenseFallbackMaxDimension = 2000;
 /// modulus); auto takes it where no polynomial applies and the dimension is at least
 /// kArnoldiMinDimension.
 enum class SpectrumMethod { kAuto, kDense, kPolynomial, kArnoldi };
+/// The methods by name (--method, the Python keyword `method`), kAuto first.
+inline const std::vector<std::string> kSpectrumMethodChoices = {"auto", "dense", "poly", "arnoldi"};
+/// The method of a name of kSpectrumMethodChoices; InputError naming `name` otherwise.
+SpectrumMethod parse_spectrum_method(const std::string& name, const std::string& text);
 
 /// The route a spectrum of `m` takes for `method`: the four-term polynomial (nominal plant),
 /// the mismatch polynomial, the matrix-free Arnoldi route, or the dense eigensolver. `reason`

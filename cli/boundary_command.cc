@@ -1,5 +1,6 @@
 #include <iostream>
 #include <optional>
+#include <sstream>
 
 #include "analysis/frequency.h"
 #include "cli/commands.h"
@@ -15,12 +16,19 @@ Action add_boundary(CLI::App& app) {
   struct Opts {
     ModelOptions model;
     std::optional<double> kf, kl;
-    std::string range = "-5:5";
+    std::string range;
     bool critical = false, json = false, certificate = false;
-    std::string t_range = "0.01:10";
-    double tolerance = 1e-9;
+    std::string t_range;
+    double tolerance = kDefaultBoundaryTolerance;
   };
   auto o = std::make_shared<Opts>();
+  const auto range_text = [](const double(&r)[2]) {
+    std::ostringstream s;
+    s << r[0] << ":" << r[1];
+    return s.str();
+  };
+  o->range = range_text(kDefaultGainSearchRange);
+  o->t_range = range_text(kDefaultCriticalTIterRange);
   add_model_options(app, o->model, false);
   add_optional_real(app, "--kf", o->kf, "fix k_f and find the stable k_l intervals");
   add_optional_real(app, "--kl", o->kl, "fix k_l and find the stable k_f intervals");

@@ -11,7 +11,7 @@ namespace oilc::cli {
 Action add_eig(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    std::string method = "auto";
+    std::string method = kSpectrumMethodChoices[0];
     bool json = false;
     bool no_norms = false;
     bool force = false;

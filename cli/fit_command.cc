@@ -14,10 +14,11 @@ namespace oilc::cli {
 
 Action add_fit(CLI::App& app) {
   struct Opts {
-    std::string log, stage = "both", uncertainty_out;
-    double b_initial = defaults::kTimeConstant, b = defaults::kTimeConstant, from = -1e300, to = 1e300;
-    double sigmas = 3.0;
-    int max_delay = 10;
+    std::string log, stage = kDefaultFitStage, uncertainty_out;
+    double b_initial = defaults::kTimeConstant, b = PlantFitOptions{}.b, from = PlantFitOptions{}.from,
+           to = PlantFitOptions{}.to;
+    double sigmas = kDefaultUncertaintySigmas;
+    int max_delay = PlantFitOptions{}.max_delay;
     bool json = false;
   };
   auto o = std::make_shared<Opts>();
@@ -27,7 +28,7 @@ Action add_fit(CLI::App& app) {
       ->required();
   app.add_option("--stage", o->stage,
                  "dcm (b and d), plant (kappa, lag, delay, d with the model's b) or both")
-      ->check(CLI::IsMember({"dcm", "plant", "both"}))
+      ->check(CLI::IsMember(kFitStageChoices))
       ->capture_default_str();
   app.add_option("--b-initial", o->b_initial, "DCM stage: initial guess of b [s]")->capture_default_str();
   app.add_option("--b", o->b, "plant stage: the model's (controller's) b [s]")->capture_default_str();
@@ -42,7 +43,7 @@ Action add_fit(CLI::App& app) {
   return [o, &app]() {
     const bool dcm_stage = o->stage != "plant", plant_stage = o->stage != "dcm";
     // The width of the uncertainty block: refused when out of range, and when there is no block.
-    require_in_range("--sigmas", o->sigmas, 0.0, 10.0);
+    require_in_range("--sigmas", o->sigmas, 0.0, kMaxUncertaintySigmas);
     if (app.count("--sigmas") > 0 && o->uncertainty_out.empty()) {
       throw InputError("--sigmas", "sets the width of the --uncertainty-out block; give --uncertainty-out");
     }

@@ -14,12 +14,12 @@ Action add_fixed_point(CLI::App& app) {
     ModelOptions model;
     double force = defaults::kLateralForce;
     double mass = defaults::kMass;
-    double sim_dt = 1e-4;
+    double sim_dt = kDefaultFixedPointSimDt;
     bool no_simulation = false;
     bool json = false, run_anyway = false;  // --force
   };
   auto o = std::make_shared<Opts>();
-  o->model.waypoints = 1;
+  o->model.waypoints = kFixedPointWaypoints;
   add_model_options(app, o->model);
   app.add_option("--force-lateral", o->force, "constant lateral force on the CoM [N]")->capture_default_str();
   app.add_option("--mass", o->mass, "robot mass [kg]")->capture_default_str();

@@ -13,14 +13,14 @@ namespace oilc::cli {
 Action add_frequency(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    int points = 512;
+    int points = kDefaultFrequencyPoints;
     bool json = false, force = false;
     std::string output;
   };
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model);
   app.add_option("--points", o->points, "angles theta on [0, pi] of the Bode / Nyquist data")
-      ->check(CLI::Range(2, 1000000))
+      ->check(CLI::Range(2, kMaxFrequencyPoints))
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object (the summary, no samples)");
   app.add_option("--output", o->output, "CSV of the samples (+ JSON sidecar FILE.json, e.g. h.csv.json)");

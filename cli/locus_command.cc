@@ -16,16 +16,16 @@ namespace oilc::cli {
 Action add_locus(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    std::string over = "kl", method = "auto", output;
-    double from = -1.2, to = 2.2;
-    int steps = 341;
+    std::string over = kLocusParameterChoices[0], method = kSpectrumMethodChoices[0], output;
+    double from = LocusSpec{}.from, to = LocusSpec{}.to;
+    int steps = LocusSpec{}.steps;
     bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
-  o->model.kf = 1.0;
+  o->model.kf = defaults::kForgettingFactor;  // the locus of Figure 3.8 (k_f = 1)
   add_model_options(app, o->model);
   app.add_option("--over", o->over, "parameter: kl, kf or t_iter")
-      ->check(CLI::IsMember({"kl", "kf", "t_iter"}))
+      ->check(CLI::IsMember(kLocusParameterChoices))
       ->capture_default_str();
   app.add_option("--from", o->from, "first value")->capture_default_str();
   app.add_option("--to", o->to, "last value")->capture_default_str();
@@ -38,9 +38,7 @@ Action add_locus(CLI::App& app) {
   return [o, &app]() {
     LocusSpec s;
     s.base = o->model.model();
-    s.over = o->over == "kl"   ? LocusParameter::kLearningGain
-             : o->over == "kf" ? LocusParameter::kForgettingFactor
-                               : LocusParameter::kIterationDuration;
+    s.over = parse_locus_parameter("--over", o->over);
     s.from = o->from;
     s.to = o->to;
     s.steps = o->steps;

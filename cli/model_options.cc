@@ -31,10 +31,10 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
     app.add_option("--kxi", o.kxi, "DCM controller gain k_xi [1/s]")->capture_default_str();
   }
   app.add_option("--mode", o.mode, "learn from the measured or the commanded VRP error")
-      ->check(CLI::IsMember({"measured", "commanded"}))
+      ->check(CLI::IsMember(kModeChoices))
       ->capture_default_str();
   app.add_option("--terminal", o.terminal, "learned-DCM anchor: analysis or Algorithm 1 as printed")
-      ->check(CLI::IsMember({"analysis", "printed"}))
+      ->check(CLI::IsMember(kTerminalChoices))
       ->capture_default_str();
   add_optional_real(app, "--kf-ds", o.kf_ds, "forgetting factor in DS (varying k_f, Section 4.1.1)");
   add_optional_real(app, "--kl-sagittal", o.kl_sagittal, "sagittal learning gain (planar model)");
@@ -80,7 +80,7 @@ void add_plant_options(CLI::App& app, ModelOptions& o, bool over_gains_file) {
                                                    "control.sample_time)"
                                                  : "; needs --sample-time")));
   by_default(app.add_option("--measurement", o.measurement, "the learner's VRP measurement")
-                 ->check(CLI::IsMember({"ideal", "force-sensor", "dcm-model"})));
+                 ->check(CLI::IsMember(kMeasurementChoices)));
   CLI::Option* lowpass =
       by_default(app.add_option("--lowpass-cutoff", o.lowpass_cutoff,
                                 "dcm-model low-pass cutoff [Hz]" + range("measurement.lowpass_cutoff")));
@@ -102,16 +102,11 @@ void add_method_option(CLI::App& app, std::string& method) {
   app.add_option("--method", method,
                  "spectrum route: auto, dense (Eigen), poly (the characteristic polynomial) or arnoldi "
                  "(matrix-free, the few largest eigenvalues)")
-      ->check(CLI::IsMember({"auto", "dense", "poly", "arnoldi"}))
+      ->check(CLI::IsMember(kSpectrumMethodChoices))
       ->capture_default_str();
 }
 
-SpectrumMethod parse_method(const std::string& method) {
-  if (method == "dense") return SpectrumMethod::kDense;
-  if (method == "poly") return SpectrumMethod::kPolynomial;
-  if (method == "arnoldi") return SpectrumMethod::kArnoldi;
-  return SpectrumMethod::kAuto;
-}
+SpectrumMethod parse_method(const std::string& method) { return parse_spectrum_method("--method", method); }
 
 CLI::Validator finite_number(bool integer) {
   return CLI::Validator(
@@ -161,36 +156,16 @@ CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::opti
       name, [&target](const double& v) { target = v; }, description);
 }
 
-namespace {
-// The plant flags and the gains-file keys they override.
-const std::vector<std::pair<std::string, std::string>>& plant_flag_keys() {
-  static const std::vector<std::pair<std::string, std::string>> k = {
-      {"--mass-error", "model.mass_error"},       {"--height-error", "model.height_error"},
-      {"--actuation-lag", "model.actuation_lag"}, {"--delay-samples", "model.delay_samples"},
-      {"--measurement", "measurement"},           {"--lowpass-cutoff", "measurement.lowpass_cutoff"},
-      {"--sample-time", "control.sample_time"}};
-  return k;
-}
-}  // namespace
-
 std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, ParameterSet& p) {
-  std::map<std::string, std::string> renamed;
-  for (const auto& [flag, key] : plant_flag_keys()) {
+  std::vector<PlantKeyValue> given;
+  for (const auto& [setting, key] : gain_file_plant_keys()) {
+    std::string flag = "--" + setting;
+    std::replace(flag.begin(), flag.end(), '_', '-');
     const CLI::Option* opt = app.get_option_no_throw(flag);
     if (opt == nullptr || opt->count() == 0) continue;
-    renamed[key] = flag;
-    try {
-      p.set(key, opt->results().back());  // the text as typed, checked against the key's range
-    } catch (const InputError& e) {
-      throw as_typed(e, nullptr, renamed);
-    }
+    given.push_back({key, opt->results().back(), flag});  // the text as typed
   }
-  if (renamed.count("measurement.lowpass_cutoff") && p.text("measurement") != "dcm-model") {
-    throw InputError(
-        "--lowpass-cutoff",
-        "sets the filters of the dcm-model measurement; the measurement is " + p.text("measurement"));
-  }
-  return renamed;
+  return set_plant_keys(p, given);
 }
 
 void set_assignments(ParameterSet& p, const std::vector<std::string>& assignments,

@@ -14,14 +14,15 @@ namespace oilc::cli {
 Action add_noise(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    double sigma = 1e-3;
+    // The defaults are NoiseOptions' (no push: force 0).
+    double sigma = NoiseOptions{}.sigma;
     double force = 0.0;
-    double mass = defaults::kMass;
-    double impulse_std = 0.0;
-    double cop_std = 0.0;
-    double noise_position = 0.0;
-    double noise_velocity = 0.0;
-    std::string route = "auto";
+    double mass = NoiseOptions{}.mass;
+    double impulse_std = NoiseOptions{}.touchdown_impulse_std;
+    double cop_std = NoiseOptions{}.cop_offset_std;
+    double noise_position = NoiseOptions{}.sensor_position_std;
+    double noise_velocity = NoiseOptions{}.sensor_velocity_std;
+    std::string route = kNoiseRouteChoices[0];
     bool json = false, run_anyway = false;  // --force
   };
   auto o = std::make_shared<Opts>();
@@ -30,7 +31,7 @@ Action add_noise(CLI::App& app) {
       ->check(CLI::Range(0.0, 1.0))
       ->capture_default_str();
   app.add_option("--force-lateral", o->force, "constant lateral force on the CoM: the repetitive part [N]")
-      ->check(CLI::Range(-2000.0, 2000.0))
+      ->check(CLI::Range(-kMaxNoiseForce, kMaxNoiseForce))
       ->capture_default_str();
   app.add_option("--mass", o->mass, "robot mass [kg]")->check(CLI::Range(1e-3, 1e5))->capture_default_str();
   app.add_option(
@@ -55,7 +56,7 @@ Action add_noise(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--route", o->route,
                  "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)")
-      ->check(CLI::IsMember({"auto", "dense", "iterative"}))
+      ->check(CLI::IsMember(kNoiseRouteChoices))
       ->capture_default_str();
   app.add_flag("--json", o->json, "print one JSON object");
   add_force_option(app, o->run_anyway);
@@ -69,9 +70,7 @@ Action add_noise(CLI::App& app) {
     no.cop_offset_std = o->cop_std;
     no.sensor_position_std = o->noise_position;
     no.sensor_velocity_std = o->noise_velocity;
-    no.method = o->route == "dense"       ? NoiseMethod::kDense
-                : o->route == "iterative" ? NoiseMethod::kIterative
-                                          : NoiseMethod::kAuto;
+    no.method = parse_noise_method("--route", o->route);
     require_feasible(noise_cost(m, no), "--waypoints", o->run_anyway, std::cerr, "oilc noise");
     const NoiseStatistics s = noise_statistics(m, no);
     if (o->json) {

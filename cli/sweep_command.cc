@@ -14,7 +14,7 @@ Action add_sweep(CLI::App& app) {
     ModelOptions model;
     SweepSpec spec;
     std::string t;  // waypoint duration sweep
-    std::string method = "auto", output, shard;
+    std::string method = kSpectrumMethodChoices[0], output, shard;
     bool quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();

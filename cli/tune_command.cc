@@ -20,25 +20,43 @@
 namespace oilc::cli {
 
 Action add_tune(CLI::App& app) {
+  // The defaults are the library's (TuningSpec, ParetoSpec and the choice lists' first entries).
+  static const TuningSpec tuning;
+  static const ParetoSpec front;
+  const auto range_text = [](double lo, double hi) {
+    std::ostringstream s;
+    s << lo << ":" << hi;
+    return s.str();
+  };
   struct Opts {
-    std::string gains, t_iters, tune = "kl", axis = "both", kl_range = "0.05:2.5", kf_ds_range = "0.3:1";
-    int max_evaluations = 200;
+    std::string gains, t_iters, tune, axis, kl_range, kf_ds_range;
+    int max_evaluations = 0;
     bool json = false, force = false, quiet = false;
-    std::string objective = "rho", convergence = "rho", output;
-    double noise_sigma = 1e-3;
-    int points = 21, refine = 0;
+    std::string objective, convergence, output;
+    double noise_sigma = 0.0;
+    int points = 0, refine = 0;
     ModelOptions plant;  // only the plant flags: they override the gains file's keys
   };
   auto o = std::make_shared<Opts>();
+  o->tune = kTunedGainChoices[0];
+  o->axis = kTunedAxisChoices[0];
+  o->kl_range = range_text(tuning.kl_lo, tuning.kl_hi);
+  o->kf_ds_range = range_text(tuning.kf_ds_lo, tuning.kf_ds_hi);
+  o->max_evaluations = tuning.max_evaluations;
+  o->objective = kTuneObjectiveChoices[0];
+  o->convergence = kConvergenceChoices[0];
+  o->noise_sigma = front.noise_sigma;
+  o->points = front.points;
+  o->refine = front.refine;
   app.add_option("--gains", o->gains, "gains YAML (as for check): timing, model, fixed gains")->required();
   app.add_option("--t-iter", o->t_iters, "iteration durations to cover, a list [s] (default: the file's)");
   app.add_option("--tune", o->tune, "kl, kf-ds or both")
-      ->check(CLI::IsMember({"kl", "kf-ds", "both"}))
+      ->check(CLI::IsMember(kTunedGainChoices))
       ->capture_default_str();
   app.add_option("--axis", o->axis,
                  "whose k_l to tune: both (together), sagittal or lateral (the other axis keeps the gains "
                  "file's k_l; the objective is that axis alone unless k_f in DS is tuned too)")
-      ->check(CLI::IsMember({"both", "sagittal", "lateral"}))
+      ->check(CLI::IsMember(kTunedAxisChoices))
       ->capture_default_str();
   app.add_option("--kl-range", o->kl_range,
                  "search range FROM:TO of k_l, inside the range of learning.kl_lateral (learning.kl_sagittal "
@@ -52,12 +70,12 @@ Action add_tune(CLI::App& app) {
   app.add_option("--objective", o->objective,
                  "rho: the gains of the smallest worst-case rho (NLopt); pareto: the front of convergence "
                  "against noise over a grid")
-      ->check(CLI::IsMember({"rho", "pareto"}))
+      ->check(CLI::IsMember(kTuneObjectiveChoices))
       ->capture_default_str();
   app.add_option("--convergence", o->convergence,
                  "pareto: the convergence objective, rho (worst-case spectral radius) or iterations "
                  "(to reduce a repetitive error 10-fold)")
-      ->check(CLI::IsMember({"rho", "iterations"}))
+      ->check(CLI::IsMember(kConvergenceChoices))
       ->capture_default_str();
   app.add_option("--noise-sigma", o->noise_sigma,
                  "pareto: std of the white noise on the learner's error signal, per update, (0, 1] [m] "
@@ -90,11 +108,7 @@ Action add_tune(CLI::App& app) {
     s.dt_ilc = p.real("walking.dt_ilc");
     s.t_iters =
         o->t_iters.empty() ? std::vector<double>{s.base.t_iter} : parse_values("--t-iter", o->t_iters).values;
-    s.tune_kl = o->tune != "kf-ds";
-    s.tune_kf_ds = o->tune != "kl";
-    s.axes = o->axis == "sagittal"  ? TunedAxes::kSagittal
-             : o->axis == "lateral" ? TunedAxes::kLateral
-                                    : TunedAxes::kBoth;
+    set_tuned(s, o->tune, o->axis);
     std::tie(s.kl_lo, s.kl_hi) = parse_range("--kl-range", o->kl_range);
     std::tie(s.kf_ds_lo, s.kf_ds_hi) = parse_range("--kf-ds-range", o->kf_ds_range);
     s.max_evaluations = o->max_evaluations;
@@ -110,8 +124,7 @@ Action add_tune(CLI::App& app) {
       f.noise_sigma = o->noise_sigma;
       f.points = o->points;
       f.refine = o->refine;
-      f.convergence = o->convergence == "rho" ? ConvergenceObjective::kSpectralRadius
-                                              : ConvergenceObjective::kIterationsTo10x;
+      f.convergence = parse_convergence("--convergence", o->convergence);
       validate_front_options(f);
       validate(s, false);  // the ranges before the estimate (which assumes them)
       if (!o->output.empty()) check_output_pair(o->output);

@@ -47,6 +47,12 @@ enum class FreeGain { kLearningGain, kForgettingFactor };
 /// The one place that sets the free gain, for the boundaries and the loci.
 IterationModel with_free_gain(const IterationModel& base, FreeGain free, double g);
 
+/// The defaults of `oilc boundary` and of the Python keywords: the free gain's search range,
+/// the T_iter range of the critical duration [s], and the accuracy of the ends.
+inline constexpr double kDefaultGainSearchRange[2] = {-5.0, 5.0};
+inline constexpr double kDefaultCriticalTIterRange[2] = {0.01, 10.0};
+inline constexpr double kDefaultBoundaryTolerance = 1e-9;
+
 /// Intervals of the free gain (the other one fixed in `m`) inside [lo, hi].
 /// For k_f free the model's k_f in SS and DS move together.
 /// `scan_points` 0 picks 4000 samples where rho is cheap (polynomial) and 200 where every
@@ -54,7 +60,8 @@ IterationModel with_free_gain(const IterationModel& base, FreeGain free, double 
 /// applies; `method` is the route of every rho evaluation (auto, or dense for a check that shares nothing
 /// with the polynomial).
 StabilityIntervals stability_intervals(const IterationModel& m, FreeGain free, double lo, double hi,
-                                       double tolerance = 1e-9, int scan_points = 0, bool force_scan = false,
+                                       double tolerance = kDefaultBoundaryTolerance, int scan_points = 0,
+                                       bool force_scan = false,
                                        SpectrumMethod method = SpectrumMethod::kAuto);
 
 /// Whether every certified interval (analysis/frequency.h) lies inside one exact stable interval

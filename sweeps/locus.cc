@@ -17,6 +17,13 @@
 #include "sweeps/progress.h"
 
 namespace oilc {
+
+LocusParameter parse_locus_parameter(const std::string& name, const std::string& text) {
+  if (text == "kl") return LocusParameter::kLearningGain;
+  if (text == "kf") return LocusParameter::kForgettingFactor;
+  if (text == "t_iter") return LocusParameter::kIterationDuration;
+  throw InputError(name, "must be one of kl | kf | t_iter, got '" + text + "'");
+}
 namespace {
 
 struct Snapshot {

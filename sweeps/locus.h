@@ -12,6 +12,10 @@
 namespace oilc {
 
 enum class LocusParameter { kLearningGain, kForgettingFactor, kIterationDuration };
+/// The parameters by name (`oilc locus --over`, the Python keyword `over`), LocusSpec's default first.
+inline const std::vector<std::string> kLocusParameterChoices = {"kl", "kf", "t_iter"};
+/// The parameter of a name of kLocusParameterChoices; InputError naming `name` otherwise.
+LocusParameter parse_locus_parameter(const std::string& name, const std::string& text);
 
 /// A locus of fewer steps also computes rho at this many evenly spaced values (ends included)
 /// to look for crossings: two steps alone would miss a pair of crossings between them.
