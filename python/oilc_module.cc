@@ -2,38 +2,61 @@
 // matching `oilc` command does with the same library calls (cli/*_command.cc) and returns the
 // command's JSON object as a dict, with the arrays as numpy arrays; python/oilc/__init__.py
 // wraps the dicts into result objects. Keyword arguments are the command's options with '-'
-// written '_'. oilc::InputError becomes oilc.InputError (a ValueError) naming the argument as
-// the Python caller wrote it; oilc::NumericalError becomes oilc.NumericalError (a RuntimeError).
+// written '_'. An argument of the wrong type is a TypeError naming it; oilc::InputError becomes
+// oilc.InputError (a ValueError) naming the argument as the Python caller wrote it;
+// oilc::ResourceLimitError (the cost-estimate refusal that `force=True` overrides, and a matrix
+// too large for the dense route) oilc.ResourceLimitError (a RuntimeError) with the same
+// `parameter`; oilc::NumericalError oilc.NumericalError (a RuntimeError). defaults() gives the
+// library's defaults and choice lists, from which python/oilc/__init__.py writes the signatures.
 #include <pybind11/complex.h>
 #include <pybind11/eigen.h>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "analysis/fixed_point.h"
+#include "analysis/frequency.h"
 #include "analysis/gain_check.h"
+#include "analysis/gain_tuning.h"
 #include "analysis/identification.h"
+#include "analysis/log_fit.h"
 #include "analysis/model_settings.h"
+#include "analysis/noise.h"
+#include "analysis/pareto.h"
+#include "analysis/robustness.h"
 #include "analysis/spectrum_routes.h"
+#include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "model/simulation_config.h"
 #include "oilc_version.h"
+#include "reports/fit_output.h"
 #include "reports/fixed_point_output.h"
+#include "reports/frequency_output.h"
 #include "reports/gain_check_output.h"
+#include "reports/noise_output.h"
+#include "reports/pareto_output.h"
 #include "reports/simulation_output.h"
 #include "reports/spectrum_output.h"
 #include "reports/sweep_output.h"
+#include "sweeps/boundary.h"
+#include "sweeps/grid.h"
 #include "sweeps/locus.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
+#include "sweeps/threads.h"
+#include "sweeps/work_cost.h"
 
 namespace py = pybind11;
 using namespace oilc;
@@ -122,7 +145,7 @@ std::string python_flags(const std::string& message) {
 double real_arg(const std::string& name, const py::handle& v) {
   // Numbers and numpy scalars (anything with __float__), but not True/False or text.
   if (py::isinstance<py::bool_>(v) || py::isinstance<py::str>(v) || !py::hasattr(v, "__float__")) {
-    throw InputError(name, "expected a number, got " + py::repr(v).cast<std::string>());
+    throw py::type_error(name + ": expected a number, got " + py::repr(v).cast<std::string>());
   }
   const double x = py::float_(py::reinterpret_borrow<py::object>(v));
   if (!std::isfinite(x))
@@ -140,7 +163,7 @@ long integer_arg(const std::string& name, const py::handle& v) {
 
 bool bool_arg(const std::string& name, const py::handle& v) {
   if (!py::isinstance<py::bool_>(v))
-    throw InputError(name, "expected True or False, got " + py::repr(v).cast<std::string>());
+    throw py::type_error(name + ": expected True or False, got " + py::repr(v).cast<std::string>());
   return v.cast<bool>();
 }
 
@@ -149,7 +172,7 @@ std::string choice_arg(const std::string& name, const py::handle& v,
   std::string allowed;
   for (const auto& c : choices) allowed += (allowed.empty() ? "" : " | ") + c;
   if (!py::isinstance<py::str>(v))
-    throw InputError(name, "expected one of " + allowed + ", got " + py::repr(v).cast<std::string>());
+    throw py::type_error(name + ": expected one of " + allowed + ", got " + py::repr(v).cast<std::string>());
   const std::string s = v.cast<std::string>();
   for (const auto& c : choices) {
     if (s == c) return s;
@@ -211,7 +234,7 @@ class Kwargs {
     py::object v = take(key);
     if (v.is_none()) return def;
     if (!py::isinstance<py::str>(v))
-      throw InputError(key, "expected a string, got " + py::repr(v).cast<std::string>());
+      throw py::type_error(std::string(key) + ": expected a string, got " + py::repr(v).cast<std::string>());
     return v.cast<std::string>();
   }
   std::string grid(const char* key, const std::string& def) {
@@ -221,9 +244,10 @@ class Kwargs {
   std::pair<double, double> range(const char* key, std::pair<double, double> def) {
     py::object v = take(key);
     if (v.is_none()) return def;
-    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v) || py::len(v) != 2) {
-      throw InputError(key, "expected (FROM, TO), got " + py::repr(v).cast<std::string>());
-    }
+    if (!py::isinstance<py::sequence>(v) || py::isinstance<py::str>(v))
+      throw py::type_error(std::string(key) + ": expected (FROM, TO), got " +
+                           py::repr(v).cast<std::string>());
+    if (py::len(v) != 2) throw InputError(key, "expected (FROM, TO), got " + py::repr(v).cast<std::string>());
     py::sequence s = v.cast<py::sequence>();
     return {real_arg(key, s[0]), real_arg(key, s[1])};
   }
@@ -264,23 +288,28 @@ IterationModel model_from(Kwargs& a, bool with_gains, int default_waypoints = 24
   m.ds_share = a.real("ds_share", m.ds_share);
   m.planar = a.flag("planar", m.planar);
   m.q_filter = static_cast<int>(a.integer("q_filter", m.q_filter));
-  m.mode = a.choice("mode", m.mode, {"measured", "commanded"});
-  m.terminal = a.choice("terminal", m.terminal, {"analysis", "printed"});
+  m.mode = a.choice("mode", m.mode, kModeChoices);
+  m.terminal = a.choice("terminal", m.terminal, kTerminalChoices);
   m.mass_error = a.real("mass_error", m.mass_error);
   m.height_error = a.real("height_error", m.height_error);
   m.actuation_lag = a.real("actuation_lag", m.actuation_lag);
   m.delay_samples = static_cast<int>(a.integer("delay_samples", m.delay_samples));
-  m.measurement = a.choice("measurement", m.measurement, {"ideal", "force-sensor", "dcm-model"});
+  m.measurement = a.choice("measurement", m.measurement, kMeasurementChoices);
   m.lowpass_cutoff = a.real("lowpass_cutoff", m.lowpass_cutoff);
   m.sample_time = a.real("sample_time", m.sample_time);
   return to_iteration_model(m);
 }
 
 SpectrumMethod method_from(Kwargs& a) {
-  const std::string s = a.choice("method", "auto", {"auto", "dense", "poly"});
-  return s == "dense"  ? SpectrumMethod::kDense
-         : s == "poly" ? SpectrumMethod::kPolynomial
-                       : SpectrumMethod::kAuto;
+  return parse_spectrum_method("method",
+                               a.choice("method", kSpectrumMethodChoices[0], kSpectrumMethodChoices));
+}
+
+// Where the cost estimates of the work the functions refuse would be printed: nowhere (a
+// notebook reads the refusal, ResourceLimitError, and passes force=True).
+std::ostream& no_log() {
+  static std::ostream nowhere(nullptr);
+  return nowhere;
 }
 
 // A configuration as nested dicts ({"walk": {"t_ss": 0.7}}) or dotted keys ({"walk.t_ss": 0.7})
@@ -326,7 +355,9 @@ py::dict py_eig(py::kwargs kw) {
   so.norms = a.flag("norms", true);
   so.max_power = static_cast<int>(a.integer("max_power", kDefaultMaxPower));
   require_int_in_range("max_power", so.max_power, 1, kMaxPowerLimit);
+  const bool force = a.flag("force", false);
   a.finish();
+  require_spectrum_feasible(m, so.method, so.norms, so.max_power, "waypoints", force, "oilc.eig");
   SpectrumReport r;
   EigenExtras extras;
   {
@@ -354,10 +385,12 @@ py::dict py_boundary(py::kwargs kw) {
   Kwargs a("boundary", kw);
   IterationModel m = model_from(a, false);
   const std::optional<double> kf = a.optional_real("kf"), kl = a.optional_real("kl");
-  const std::pair<double, double> range = a.range("range", {-5.0, 5.0});
+  const std::pair<double, double> range =
+      a.range("range", {kDefaultGainSearchRange[0], kDefaultGainSearchRange[1]});
   const bool critical = a.flag("critical_t_iter", false);
-  const std::pair<double, double> t_range = a.range("t_range", {0.01, 10.0});
-  const double tolerance = a.real("tolerance", 1e-9);
+  const std::pair<double, double> t_range =
+      a.range("t_range", {kDefaultCriticalTIterRange[0], kDefaultCriticalTIterRange[1]});
+  const double tolerance = a.real("tolerance", kDefaultBoundaryTolerance);
   const bool given_kf_ds = a.has("kf_ds"), given_kl_sagittal = a.has("kl_sagittal");
   a.finish();
   // As `oilc boundary`: the fixed gain applies to both phases / axes unless those were given.
@@ -416,7 +449,7 @@ void py_sweep_to(const std::string& csv_path, py::kwargs kw) {
   s.method = method_from(a);
   s.eigenvalues = a.flag("eigenvalues", false);
   s.norms = a.flag("norms", false);
-  s.threads = static_cast<int>(a.integer("threads", 0));
+  s.threads = static_cast<int>(a.integer("threads", s.threads));
   s.progress = false;
   a.finish();
   py::gil_scoped_release unlocked;
@@ -430,6 +463,7 @@ py::dict py_region(py::kwargs kw) {
   s.kl = a.grid("kl", s.kl);
   s.threads = static_cast<int>(a.integer("threads", 0));
   py::object robust = a.take("robust");
+  const bool force = a.flag("force", false);
   s.base = model_from(a, false);
   a.finish();
   s.progress = false;
@@ -440,7 +474,8 @@ py::dict py_region(py::kwargs kw) {
     } else if (is_path(robust)) {
       p.load_yaml(path_text(robust), "robust", false);
     } else {
-      throw InputError("robust", "expected a gains dict or the path of a gains file");
+      throw py::type_error("robust: expected a gains dict or the path of a gains file, got " +
+                           py::repr(robust).cast<std::string>());
     }
     s.box = gain_file_uncertainty(p, s.base.plant, false);
     if (!s.box) throw InputError("robust", "has no uncertainty block");
@@ -448,6 +483,7 @@ py::dict py_region(py::kwargs kw) {
       throw InputError("robust", "has a delay range (uncertainty.delay_samples): it needs sample_time > 0");
     }
   }
+  require_feasible(region_cost(s, false), "kl", force, no_log(), "oilc.region");
   RegionMap map;
   {
     py::gil_scoped_release unlocked;
@@ -477,10 +513,8 @@ py::dict py_region(py::kwargs kw) {
 py::dict py_locus(py::kwargs kw) {
   Kwargs a("locus", kw);
   LocusSpec s;
-  const std::string over = a.choice("over", "kl", {"kl", "kf", "t_iter"});
-  s.over = over == "kl"   ? LocusParameter::kLearningGain
-           : over == "kf" ? LocusParameter::kForgettingFactor
-                          : LocusParameter::kIterationDuration;
+  const std::string over = a.choice("over", kLocusParameterChoices[0], kLocusParameterChoices);
+  s.over = parse_locus_parameter("over", over);
   s.from = a.real("from_", s.from);
   s.to = a.real("to", s.to);
   s.steps = static_cast<int>(a.integer("steps", s.steps));
@@ -520,10 +554,10 @@ py::dict py_locus(py::kwargs kw) {
 
 py::dict py_fixed_point(py::kwargs kw) {
   Kwargs a("fixed_point", kw);
-  const IterationModel m = model_from(a, true, 1);
+  const IterationModel m = model_from(a, true, kFixedPointWaypoints);
   const double force = a.real("force_lateral", defaults::kLateralForce);
   const double mass = a.real("mass", defaults::kMass);
-  const double sim_dt = a.real("sim_dt", 1e-4);
+  const double sim_dt = a.real("sim_dt", kDefaultFixedPointSimDt);
   const bool simulation = a.flag("simulation", true);
   a.finish();
   FixedPointComparison c;
@@ -548,7 +582,8 @@ py::dict py_simulate_config(py::object config, py::kwargs kw) {
   } else if (is_path(config)) {
     p.load_yaml(path_text(config), "config", true);
   } else {
-    throw InputError("config", "expected a dict of configuration keys or the path of a YAML file");
+    throw py::type_error("config: expected a dict of configuration keys or the path of a YAML file, got " +
+                         py::repr(config).cast<std::string>());
   }
   SimulationOptions opt;
   opt.record_trajectory = trajectory;
@@ -606,26 +641,466 @@ py::dict py_simulate_config(py::object config, py::kwargs kw) {
   return d;
 }
 
-py::dict py_check(py::object gains, py::kwargs kw) {
-  Kwargs a("check", kw);
-  const double margin = a.real("margin", 0.0);
-  a.finish();
+// A gains file as a dict of its keys (nested or dotted) or its path, read as `oilc check
+// --gains` reads it (an empty file names no gains and is refused).
+ParameterSet gains_from(const py::object& gains) {
   ParameterSet p(gain_file_parameters());
   if (py::isinstance<py::dict>(gains)) {
     set_from_dict(p, gains.cast<py::dict>(), "");
   } else if (is_path(gains)) {
     p.load_yaml(path_text(gains), "gains", false);
   } else {
-    throw InputError("gains", "expected a dict of gains-file keys or the path of a gains file");
+    throw py::type_error("gains: expected a dict of gains-file keys or the path of a gains file, got " +
+                         py::repr(gains).cast<std::string>());
   }
-  GainVerdict v;
+  return p;
+}
+
+// The plant keywords of check and tune (gain_file_plant_keys): each given one (not None) written
+// over the gains file's key, as the commands' plant flags; returns key -> keyword.
+std::map<std::string, std::string> plant_keywords(Kwargs& a, ParameterSet& p) {
+  std::vector<PlantKeyValue> given;
+  for (const auto& [setting, key] : gain_file_plant_keys()) {
+    py::object v = a.take(setting.c_str());
+    if (v.is_none()) continue;
+    std::string text;
+    if (setting == "measurement") {
+      text = choice_arg(setting, v, kMeasurementChoices);
+    } else if (setting == "delay_samples") {
+      text = std::to_string(integer_arg(setting, v));
+    } else {
+      text = number_text(setting, v);
+    }
+    given.push_back({key, text, setting});
+  }
+  return set_plant_keys(p, given);
+}
+
+// Runs `work`, an InputError naming a gains-file key that a keyword set renamed to the keyword.
+template <class F>
+auto with_keyword_names(const std::map<std::string, std::string>& renamed, F&& work) {
+  try {
+    return work();
+  } catch (const InputError& e) {
+    const auto it = renamed.find(e.parameter());
+    if (it == renamed.end()) throw;
+    throw InputError(it->second, e.reason());
+  }
+}
+
+py::dict py_check(py::object gains, py::kwargs kw) {
+  Kwargs a("check", kw);
+  CheckOptions options;
+  options.margin = a.real("margin", options.margin);
+  options.norms = a.flag("norms", options.norms);
+  options.max_power = static_cast<int>(a.integer("max_power", options.max_power));
+  const bool force = a.flag("force", false);
+  ParameterSet p = gains_from(gains);
+  const auto renamed = plant_keywords(a, p);
+  a.finish();
+  require_int_in_range("max_power", options.max_power, 1, kMaxPowerLimit);
+  GainVerdict v = with_keyword_names(renamed, [&] {
+    // As `oilc check`: the iteration's size comes from walking.dt_ilc.
+    require_spectrum_feasible(gain_file_model(p), options.method, options.norms, options.max_power,
+                              "walking.dt_ilc", force, "oilc.check");
+    py::gil_scoped_release unlocked;
+    return check_gains(p, options);
+  });
+  return to_python(check_json(v));
+}
+
+py::dict py_robust(py::object gains, py::kwargs kw) {
+  Kwargs a("robust", kw);
+  RobustOptions o;
+  o.grid = static_cast<int>(a.integer("grid", o.grid));
+  o.delay_points = static_cast<int>(a.integer("delay_points", o.delay_points));
+  o.refine_starts = static_cast<int>(a.integer("refine_starts", o.refine_starts));
+  o.refine_evaluations = static_cast<int>(a.integer("refine_evaluations", o.refine_evaluations));
+  o.scale_cap = a.real("scale_cap", o.scale_cap);
+  o.scale_tolerance = a.real("scale_tolerance", o.scale_tolerance);
+  o.quick_grid = static_cast<int>(a.integer("quick_grid", o.quick_grid));
+  const int threads = static_cast<int>(a.integer("threads", 0));
+  const bool force = a.flag("force", false);
+  a.finish();
+  const auto limit = limit_threads(threads);
+  validate(o);
+  const ParameterSet p = gains_from(gains);
+  const IterationModel m = gain_file_model(p);
+  const std::optional<UncertaintyBox> box = gain_file_uncertainty(p, m.plant);
+  if (!box) throw InputError("gains", "has no uncertainty block");
+  validate(m);
+  require_feasible(robust_cost(m, *box, o), "grid", force, no_log(), "oilc.robust");
+  RobustReport r;
   {
     py::gil_scoped_release unlocked;
-    CheckOptions options;
-    options.margin = margin;
-    v = check_gains(p, options);
+    r = robust_analysis(m, *box, o);
   }
-  return to_python(check_json(v));
+  return to_python(robust_json(m, r));
+}
+
+py::dict py_tune(py::object gains, py::kwargs kw) {
+  Kwargs a("tune", kw);
+  const TuningSpec defaults_tuning;
+  const ParetoSpec defaults_front;
+  py::object t_iter = a.take("t_iter");
+  const std::string tune = a.choice("tune", kTunedGainChoices[0], kTunedGainChoices);
+  const std::string axis = a.choice("axis", kTunedAxisChoices[0], kTunedAxisChoices);
+  const auto kl_range = a.range("kl_range", {defaults_tuning.kl_lo, defaults_tuning.kl_hi});
+  const auto kf_ds_range = a.range("kf_ds_range", {defaults_tuning.kf_ds_lo, defaults_tuning.kf_ds_hi});
+  const long max_evaluations = a.integer("max_evaluations", defaults_tuning.max_evaluations);
+  const std::string objective = a.choice("objective", kTuneObjectiveChoices[0], kTuneObjectiveChoices);
+  const std::string convergence = a.choice("convergence", kConvergenceChoices[0], kConvergenceChoices);
+  const double noise_sigma = a.real("noise_sigma", defaults_front.noise_sigma);
+  const long points = a.integer("points", defaults_front.points);
+  const long refine = a.integer("refine", defaults_front.refine);
+  const std::string output = a.text("output", "");
+  const bool force = a.flag("force", false);
+  ParameterSet p = gains_from(gains);
+  const auto renamed = plant_keywords(a, p);
+  a.finish();
+  const bool pareto = objective == "pareto";
+  // Each option of one objective is refused with the other, by name (a keyword left at its
+  // default is not given).
+  if (!pareto) {
+    if (convergence != kConvergenceChoices[0])
+      throw InputError("convergence", "applies to objective='pareto' only");
+    if (noise_sigma != defaults_front.noise_sigma)
+      throw InputError("noise_sigma", "applies to objective='pareto' only");
+    if (points != defaults_front.points) throw InputError("points", "applies to objective='pareto' only");
+    if (refine != defaults_front.refine) throw InputError("refine", "applies to objective='pareto' only");
+    if (!output.empty()) throw InputError("output", "applies to objective='pareto' only");
+  } else {
+    if (max_evaluations != defaults_tuning.max_evaluations)
+      throw InputError("max_evaluations", "applies to objective='rho' only");
+    if (axis != kTunedAxisChoices[0]) throw InputError("axis", "applies to objective='rho' only");
+  }
+  TuningSpec s;
+  s.base = with_keyword_names(renamed, [&] { return gain_file_model(p); });
+  s.dt_ilc = p.real("walking.dt_ilc");
+  s.t_iters = t_iter.is_none() ? std::vector<double>{s.base.t_iter}
+                               : parse_values("t_iter", grid_arg("t_iter", t_iter)).values;
+  set_tuned(s, tune, axis, "tune", "axis");
+  s.kl_lo = kl_range.first;
+  s.kl_hi = kl_range.second;
+  s.kf_ds_lo = kf_ds_range.first;
+  s.kf_ds_hi = kf_ds_range.second;
+  s.max_evaluations =
+      static_cast<int>(std::clamp(max_evaluations, -1L, 1000000000L));  // validate() names the range
+  s.box = with_keyword_names(renamed, [&] { return gain_file_uncertainty(p, s.base.plant); });
+  if (pareto) {
+    ParetoSpec f;
+    f.tuning = s;
+    f.noise_sigma = noise_sigma;
+    require_int_in_range("points", points, 2, 1001);
+    require_int_in_range("refine", refine, 0, 10);
+    f.points = static_cast<int>(points);
+    f.refine = static_cast<int>(refine);
+    f.convergence = parse_convergence("convergence", convergence);
+    validate_front_options(f);
+    validate(s, false);
+    if (!output.empty()) check_output_pair(output, "output");
+    require_feasible(tuning_cost(s, &f), "points", force, no_log(), "oilc.tune");
+    ParetoResult r;
+    {
+      py::gil_scoped_release unlocked;
+      r = pareto_front(f);
+    }
+    if (!output.empty()) write_pareto_csv(f, r, output);
+    py::dict d = to_python(pareto_json(f, r));
+    // Every gain evaluated, as the columns of the command's --output CSV (NaN where absent).
+    const auto np = static_cast<py::ssize_t>(r.points.size());
+    py::array_t<double> kl(np), kf_ds(np), rho(np), iterations(np), rms(np);
+    py::array_t<bool> converges(np), on_front(np);
+    py::array_t<long> round(np);
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    for (py::ssize_t i = 0; i < np; ++i) {
+      const ParetoPoint& q = r.points[static_cast<size_t>(i)];
+      kl.mutable_at(i) = q.kl;
+      kf_ds.mutable_at(i) = q.kf_ds;
+      rho.mutable_at(i) = q.worst_spectral_radius;
+      iterations.mutable_at(i) = q.iterations_to_10x ? static_cast<double>(*q.iterations_to_10x) : nan;
+      rms.mutable_at(i) = q.stochastic_rms ? *q.stochastic_rms : nan;
+      converges.mutable_at(i) = q.converges;
+      on_front.mutable_at(i) = q.on_front;
+      round.mutable_at(i) = q.round;
+    }
+    py::dict data;
+    data["kl"] = kl;
+    data["kf_ds"] = kf_ds;
+    data["converges"] = converges;
+    data["worst_spectral_radius"] = rho;
+    data["iterations_to_10x"] = iterations;
+    data["stochastic_rms"] = rms;
+    data["on_front"] = on_front;
+    data["round"] = round;
+    d["data"] = data;
+    return d;
+  }
+  require_feasible(tuning_cost(s), "t_iter", force, no_log(), "oilc.tune");
+  TuningResult r;
+  {
+    py::gil_scoped_release unlocked;
+    r = tune_gains(s);
+  }
+  py::dict d = to_python(tune_json(s, r));
+  d["spectral_radius_per_t_iter"] = real_array(r.rho_per_t_iter);
+  return d;
+}
+
+py::dict py_noise(py::kwargs kw) {
+  Kwargs a("noise", kw);
+  const IterationModel m = model_from(a, true);
+  NoiseOptions no;
+  no.sigma = a.real("sigma", no.sigma);
+  const double force_lateral = a.real("force_lateral", 0.0);
+  no.mass = a.real("mass", no.mass);
+  no.touchdown_impulse_std = a.real("touchdown_impulse_std", no.touchdown_impulse_std);
+  no.cop_offset_std = a.real("cop_offset_std", no.cop_offset_std);
+  no.sensor_position_std = a.real("noise_position", no.sensor_position_std);
+  no.sensor_velocity_std = a.real("noise_velocity", no.sensor_velocity_std);
+  no.method = parse_noise_method("route", a.choice("route", kNoiseRouteChoices[0], kNoiseRouteChoices));
+  const bool force = a.flag("force", false);
+  a.finish();
+  require_in_range("force_lateral", force_lateral, -kMaxNoiseForce, kMaxNoiseForce, "N");
+  require_in_range("mass", no.mass, 1e-3, 1e5, "kg");
+  no.disturbance = disturbance_of_force(force_lateral, m.b, no.mass);
+  require_feasible(noise_cost(m, no), "waypoints", force, no_log(), "oilc.noise");
+  NoiseStatistics s;
+  {
+    py::gil_scoped_release unlocked;
+    s = noise_statistics(m, no);
+  }
+  py::dict d = to_python(noise_json(m, force_lateral, no.mass, s));
+  // The per-waypoint statistics of the JSON's per_waypoint records as arrays, one per field [m].
+  py::dict data;
+  std::vector<double> index(s.rms_offset_per_waypoint.size());
+  for (size_t k = 0; k < index.size(); ++k) index[k] = static_cast<double>(k);
+  data["waypoint"] = real_array(index);
+  data["rms_offset"] = real_array(s.rms_offset_per_waypoint);
+  data["rms_commanded_error"] = real_array(s.rms_commanded_per_waypoint);
+  data["rms_measured_error"] = real_array(s.rms_measured_per_waypoint);
+  data["mean_offset"] = real_array(s.mean_offset_per_waypoint);
+  data["mean_commanded_error"] = real_array(s.mean_commanded_per_waypoint);
+  data["mean_measured_error"] = real_array(s.mean_measured_per_waypoint);
+  d["data"] = data;
+  return d;
+}
+
+py::dict py_frequency(py::kwargs kw) {
+  Kwargs a("frequency", kw);
+  const IterationModel m = model_from(a, true);
+  const long points = a.integer("points", kDefaultFrequencyPoints);
+  const bool force = a.flag("force", false);
+  a.finish();
+  require_int_in_range("points", points, 2, kMaxFrequencyPoints);
+  // The exact rho beside H costs what `oilc eig --no-norms` costs: refused alike when it is long.
+  require_spectrum_feasible(m, SpectrumMethod::kAuto, false, 0, "waypoints", force, "oilc.frequency");
+  FrequencyResponse r;
+  RadiusEstimate rho;
+  {
+    py::gil_scoped_release unlocked;
+    r = frequency_response(m, static_cast<int>(points));
+    rho = spectral_radius_estimate(m);
+  }
+  py::dict d = to_python(frequency_json(m, r, rho));
+  // The samples, as the columns of the command's --output CSV, and H itself (complex).
+  const auto np = static_cast<py::ssize_t>(r.points.size());
+  py::array_t<double> theta(np), hz(np), magnitude(np), phase(np);
+  py::array_t<std::complex<double>> h(np);
+  for (py::ssize_t i = 0; i < np; ++i) {
+    const FrequencyPoint& q = r.points[static_cast<size_t>(i)];
+    theta.mutable_at(i) = q.theta;
+    hz.mutable_at(i) = q.frequency;
+    magnitude.mutable_at(i) = q.magnitude;
+    phase.mutable_at(i) = q.phase;
+    h.mutable_at(i) = q.H;
+  }
+  py::dict data;
+  data["theta"] = theta;
+  data["frequency_hz"] = hz;
+  data["magnitude"] = magnitude;
+  data["phase"] = phase;
+  data["H"] = h;
+  d["data"] = data;
+  d["poles"] = complex_array(r.poles);
+  return d;
+}
+
+py::dict py_fit(py::object log, py::kwargs kw) {
+  Kwargs a("fit", kw);
+  const std::string stage = a.choice("stage", kDefaultFitStage, kFitStageChoices);
+  const double b_initial = a.real("b_initial", defaults::kTimeConstant);
+  PlantFitOptions po;
+  po.b = a.real("b", po.b);
+  po.max_delay = static_cast<int>(a.integer("max_delay", po.max_delay));
+  po.from = a.real("from_", po.from);
+  po.to = a.real("to", po.to);
+  const double sigmas = a.real("sigmas", kDefaultUncertaintySigmas);
+  const std::string uncertainty_out = a.text("uncertainty_out", "");
+  a.finish();
+  if (!is_path(log))
+    throw py::type_error("log: expected the path of a CSV log, got " + py::repr(log).cast<std::string>());
+  const bool dcm_stage = stage != "plant", plant_stage = stage != "dcm";
+  require_in_range("sigmas", sigmas, 0.0, kMaxUncertaintySigmas);
+  if (sigmas != kDefaultUncertaintySigmas && uncertainty_out.empty())
+    throw InputError("sigmas", "sets the width of the uncertainty_out block; give uncertainty_out");
+  if (!uncertainty_out.empty()) {
+    if (!plant_stage) throw InputError("uncertainty_out", "needs the plant stage (stage='plant' or 'both')");
+    resolve_output_path(uncertainty_out, "uncertainty_out");
+  }
+  const std::string path = path_text(log);
+  std::optional<DcmFit> dcm;
+  std::optional<PlantFit> plant;
+  {
+    py::gil_scoped_release unlocked;
+    const DcmLog data = read_dcm_log(path);
+    if (dcm_stage) dcm = fit_dcm_model(data, b_initial, po.from, po.to);
+    if (plant_stage) plant = fit_plant_model(data, po);
+  }
+  if (!uncertainty_out.empty()) {
+    const UncertaintyBox box = uncertainty_from_fit(*plant, sigmas);
+    write_file_atomically(
+        uncertainty_out, [&](std::ostream& os) { write_uncertainty_yaml(os, box, *plant, path, sigmas); },
+        "uncertainty_out");
+  }
+  py::dict d = to_python(fit_json(dcm, plant));
+  if (plant) d["rms_per_delay"] = real_array(plant->rms_per_delay);
+  return d;
+}
+
+// The library's defaults and choice lists, for the signatures of python/oilc/__init__.py (the
+// same values the commands' options default to).
+py::dict py_defaults() {
+  const ModelSettings m;
+  py::dict model;
+  model["waypoints"] = m.waypoints;
+  model["t_iter"] = m.t_iter;
+  model["kf"] = m.kf;
+  model["kl"] = m.kl;
+  model["b"] = m.b;
+  model["kxi"] = m.kxi;
+  model["mode"] = m.mode;
+  model["terminal"] = m.terminal;
+  model["turn_angle"] = m.turn_angle_deg;
+  model["ds_share"] = m.ds_share;
+  model["planar"] = m.planar;
+  model["q_filter"] = m.q_filter;
+  model["mass_error"] = m.mass_error;
+  model["height_error"] = m.height_error;
+  model["actuation_lag"] = m.actuation_lag;
+  model["delay_samples"] = m.delay_samples;
+  model["measurement"] = m.measurement;
+  model["lowpass_cutoff"] = m.lowpass_cutoff;
+  model["sample_time"] = m.sample_time;
+  py::dict spectrum;
+  spectrum["method"] = kSpectrumMethodChoices[0];
+  spectrum["norms"] = SpectrumOptions{}.norms;
+  spectrum["max_power"] = kDefaultMaxPower;
+  const CheckOptions c;
+  py::dict check;
+  check["margin"] = c.margin;
+  check["norms"] = c.norms;
+  check["max_power"] = c.max_power;
+  const RobustOptions r;
+  py::dict robust;
+  robust["grid"] = r.grid;
+  robust["delay_points"] = r.delay_points;
+  robust["refine_starts"] = r.refine_starts;
+  robust["refine_evaluations"] = r.refine_evaluations;
+  robust["scale_cap"] = r.scale_cap;
+  robust["scale_tolerance"] = r.scale_tolerance;
+  robust["quick_grid"] = r.quick_grid;
+  const TuningSpec t;
+  const ParetoSpec f;
+  py::dict tune;
+  tune["tune"] = kTunedGainChoices[0];
+  tune["axis"] = kTunedAxisChoices[0];
+  tune["kl_range"] = py::make_tuple(t.kl_lo, t.kl_hi);
+  tune["kf_ds_range"] = py::make_tuple(t.kf_ds_lo, t.kf_ds_hi);
+  tune["max_evaluations"] = t.max_evaluations;
+  tune["objective"] = kTuneObjectiveChoices[0];
+  tune["convergence"] = kConvergenceChoices[0];
+  tune["noise_sigma"] = f.noise_sigma;
+  tune["points"] = f.points;
+  tune["refine"] = f.refine;
+  const NoiseOptions n;
+  py::dict noise;
+  noise["sigma"] = n.sigma;
+  noise["force_lateral"] = 0.0;  // no push (NoiseOptions::disturbance 0)
+  noise["mass"] = n.mass;
+  noise["touchdown_impulse_std"] = n.touchdown_impulse_std;
+  noise["cop_offset_std"] = n.cop_offset_std;
+  noise["noise_position"] = n.sensor_position_std;
+  noise["noise_velocity"] = n.sensor_velocity_std;
+  noise["route"] = kNoiseRouteChoices[0];
+  py::dict frequency;
+  frequency["points"] = kDefaultFrequencyPoints;
+  const PlantFitOptions po;
+  py::dict fit;
+  fit["stage"] = kDefaultFitStage;
+  fit["b_initial"] = defaults::kTimeConstant;
+  fit["b"] = po.b;
+  fit["max_delay"] = po.max_delay;
+  fit["sigmas"] = kDefaultUncertaintySigmas;
+  const RegionSpec g;
+  py::dict region;
+  region["kf"] = g.kf;
+  region["kl"] = g.kl;
+  region["threads"] = g.threads;
+  py::dict boundary;
+  boundary["range"] = py::make_tuple(kDefaultGainSearchRange[0], kDefaultGainSearchRange[1]);
+  boundary["t_range"] = py::make_tuple(kDefaultCriticalTIterRange[0], kDefaultCriticalTIterRange[1]);
+  boundary["tolerance"] = kDefaultBoundaryTolerance;
+  const LocusSpec l;
+  py::dict locus;
+  locus["over"] = kLocusParameterChoices[0];
+  locus["from_"] = l.from;
+  locus["to"] = l.to;
+  locus["steps"] = l.steps;
+  py::dict fixed_point;
+  fixed_point["waypoints"] = kFixedPointWaypoints;
+  fixed_point["force_lateral"] = defaults::kLateralForce;
+  fixed_point["mass"] = defaults::kMass;
+  fixed_point["sim_dt"] = kDefaultFixedPointSimDt;
+  const SweepSpec w;
+  py::dict sweep;
+  sweep["waypoints"] = w.waypoints;
+  sweep["t_iter"] = w.duration;
+  sweep["kf"] = w.kf;
+  sweep["kl"] = w.kl;
+  sweep["b"] = w.b;
+  sweep["kxi"] = w.kxi;
+  sweep["eigenvalues"] = w.eigenvalues;
+  sweep["norms"] = w.norms;
+  sweep["threads"] = w.threads;
+  py::dict choices;
+  choices["over"] = kLocusParameterChoices;
+  choices["mode"] = kModeChoices;
+  choices["terminal"] = kTerminalChoices;
+  choices["measurement"] = kMeasurementChoices;
+  choices["method"] = kSpectrumMethodChoices;
+  choices["tune"] = kTunedGainChoices;
+  choices["axis"] = kTunedAxisChoices;
+  choices["objective"] = kTuneObjectiveChoices;
+  choices["convergence"] = kConvergenceChoices;
+  choices["route"] = kNoiseRouteChoices;
+  choices["stage"] = kFitStageChoices;
+  py::dict d;
+  d["model"] = model;
+  d["spectrum"] = spectrum;
+  d["check"] = check;
+  d["robust"] = robust;
+  d["tune"] = tune;
+  d["noise"] = noise;
+  d["frequency"] = frequency;
+  d["fit"] = fit;
+  d["region"] = region;
+  d["boundary"] = boundary;
+  d["locus"] = locus;
+  d["fixed_point"] = fixed_point;
+  d["sweep"] = sweep;
+  d["choices"] = choices;
+  return d;
 }
 
 }  // namespace
@@ -637,6 +1112,8 @@ PYBIND11_MODULE(_oilc, m) {
   static PyObject* input_error = py::exception<InputError>(m, "InputError", PyExc_ValueError).release().ptr();
   static PyObject* numerical_error =
       py::exception<NumericalError>(m, "NumericalError", PyExc_RuntimeError).release().ptr();
+  static PyObject* resource_error =
+      py::exception<ResourceLimitError>(m, "ResourceLimitError", PyExc_RuntimeError).release().ptr();
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
@@ -647,6 +1124,12 @@ PYBIND11_MODULE(_oilc, m) {
       py::object err = py::reinterpret_borrow<py::object>(input_error)(name + ": " + tail);
       err.attr("parameter") = name;
       PyErr_SetObject(input_error, err.ptr());
+    } catch (const ResourceLimitError& e) {
+      const std::string name = python_name(e.parameter());
+      py::object err =
+          py::reinterpret_borrow<py::object>(resource_error)(name + ": " + python_flags(e.reason()));
+      err.attr("parameter") = name;
+      PyErr_SetObject(resource_error, err.ptr());
     } catch (const NumericalError& e) {
       PyErr_SetString(numerical_error, e.what());
     }
@@ -660,4 +1143,10 @@ PYBIND11_MODULE(_oilc, m) {
   m.def("fixed_point", &py_fixed_point);
   m.def("simulate", &py_simulate_config, py::arg("config") = py::none());
   m.def("check", &py_check, py::arg("gains"));
+  m.def("robust", &py_robust, py::arg("gains"));
+  m.def("tune", &py_tune, py::arg("gains"));
+  m.def("noise", &py_noise);
+  m.def("frequency", &py_frequency);
+  m.def("fit", &py_fit, py::arg("log"));
+  m.def("defaults", &py_defaults);
 }

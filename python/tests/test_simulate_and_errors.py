@@ -73,9 +73,10 @@ def test_out_of_range_message_states_the_range():
 def test_wrong_types_and_unknown_keywords():
     with pytest.raises(ValueError, match="waypoints"):
         oilc.eig(waypoints=2.5)
-    with pytest.raises(ValueError, match="planar"):
+    # A wrong type is a TypeError naming the argument (not a ValueError).
+    with pytest.raises(TypeError, match="^planar: "):
         oilc.eig(planar="yes")
-    with pytest.raises(ValueError, match="kl"):
+    with pytest.raises(TypeError, match="^kl: "):
         oilc.eig(kl="1")
     with pytest.raises(TypeError, match="t_itre"):
         oilc.eig(t_itre=2.4)
