@@ -20,6 +20,7 @@ PACKAGES=(
   dart-doc                 # DART's data: the Atlas robot (atlas_v3_no_head.urdf) and its ground
   pybind11-dev python3-pybind11 python3-pytest   # the Python module and its tests
   python3-scipy            # independent cross-checks in the Python tests
+  jupyter-nbconvert python3-ipykernel python3-nbformat   # the example notebook, executed by the suite
   clang-format             # the style check of .ci/run (scripts/format.sh --check)
   parallel                 # GNU parallel: the sharded-sweep test (docs/cluster.md)
   python3 python3-numpy python3-matplotlib   # report figures, numpy cross-check in bench

@@ -1,5 +1,6 @@
 # Tests of oilc as a package (docs/library.md, docs/cluster.md), included from tests/CMakeLists.txt.
-# The pytest suite of the Python module (python/tests/, docs/python.md), when it is built.
+# The pytest suite of the Python module (python/tests/, docs/python.md) and the example notebook, when the
+# module is built (not under OILC_SANITIZE: python/CMakeLists.txt).
 if(TARGET oilc_python)
   add_test(NAME python_pytest
            COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${OILC_PYTHON_DIR} OILC_BINARY=$<TARGET_FILE:oilc>
@@ -8,6 +9,13 @@ if(TARGET oilc_python)
                    ${OILC_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider --basetemp=${CMAKE_BINARY_DIR}/python_test_tmp
                    ${CMAKE_SOURCE_DIR}/python/tests)
   set_tests_properties(python_pytest PROPERTIES LABELS python TIMEOUT 900)
+  # The example notebook of the whole gain selection, executed by Debian's jupyter-nbconvert and
+  # python3-ipykernel (scripts/install-deps.sh) so that it cannot rot; it writes only into a
+  # temporary directory (tests/notebook_runs.sh checks that, and that it is committed cleared).
+  add_test(NAME python_notebook
+           COMMAND ${CMAKE_COMMAND} -E env PYTHONPATH=${OILC_PYTHON_DIR} bash ${CMAKE_SOURCE_DIR}/tests/notebook_runs.sh
+                   ${CMAKE_SOURCE_DIR}/examples/gain_selection.ipynb)
+  set_tests_properties(python_notebook PROPERTIES LABELS python TIMEOUT 300)
 endif()
 # A sweep sharded with GNU parallel and merged equals the unsharded run byte for byte.
 add_test(NAME sharded_sweep_gnu_parallel
