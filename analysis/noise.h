@@ -32,6 +32,8 @@ enum class NoiseMethod { kAuto, kDense, kIterative };
 inline const std::vector<std::string> kNoiseRouteChoices = {"auto", "dense", "iterative"};
 /// The route of a name of kNoiseRouteChoices; InputError naming `name` otherwise.
 NoiseMethod parse_noise_method(const std::string& name, const std::string& text);
+/// The constant lateral force of `oilc noise --force-lateral` by default (no push) [N].
+inline constexpr double kDefaultNoiseForce = 0.0;
 /// The largest constant lateral force `oilc noise --force-lateral` takes, either sign [N].
 inline constexpr double kMaxNoiseForce = 2000.0;
 /// The largest state dimension for which auto takes the dense route (eigenvalues and Smith's

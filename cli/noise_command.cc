@@ -14,9 +14,9 @@ namespace oilc::cli {
 Action add_noise(CLI::App& app) {
   struct Opts {
     ModelOptions model;
-    // The defaults are NoiseOptions' (no push: force 0).
+    // The defaults are NoiseOptions' (and no push).
     double sigma = NoiseOptions{}.sigma;
-    double force = 0.0;
+    double force = kDefaultNoiseForce;
     double mass = NoiseOptions{}.mass;
     double impulse_std = NoiseOptions{}.touchdown_impulse_std;
     double cop_std = NoiseOptions{}.cop_offset_std;

@@ -16,7 +16,7 @@ Action add_robust(CLI::App& app) {
   struct Opts {
     std::string gains;
     RobustOptions robust;
-    int threads = 0;
+    int threads = kAllCores;
     bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();

@@ -699,6 +699,9 @@ py::dict py_check(py::object gains, py::kwargs kw) {
   const auto renamed = plant_keywords(a, p);
   a.finish();
   require_int_in_range("max_power", options.max_power, 1, kMaxPowerLimit);
+  // As `oilc check --no-norms --max-power`: a keyword left at its default is not given.
+  if (!options.norms && options.max_power != CheckOptions{}.max_power)
+    throw InputError("max_power", "sets the transient search, which norms=False skips");
   GainVerdict v = with_keyword_names(renamed, [&] {
     // As `oilc check`: the iteration's size comes from walking.dt_ilc.
     require_spectrum_feasible(gain_file_model(p), options.method, options.norms, options.max_power,
@@ -719,7 +722,7 @@ py::dict py_robust(py::object gains, py::kwargs kw) {
   o.scale_cap = a.real("scale_cap", o.scale_cap);
   o.scale_tolerance = a.real("scale_tolerance", o.scale_tolerance);
   o.quick_grid = static_cast<int>(a.integer("quick_grid", o.quick_grid));
-  const int threads = static_cast<int>(a.integer("threads", 0));
+  const int threads = static_cast<int>(a.integer("threads", kAllCores));
   const bool force = a.flag("force", false);
   a.finish();
   const auto limit = limit_threads(threads);
@@ -852,7 +855,7 @@ py::dict py_noise(py::kwargs kw) {
   const IterationModel m = model_from(a, true);
   NoiseOptions no;
   no.sigma = a.real("sigma", no.sigma);
-  const double force_lateral = a.real("force_lateral", 0.0);
+  const double force_lateral = a.real("force_lateral", kDefaultNoiseForce);
   no.mass = a.real("mass", no.mass);
   no.touchdown_impulse_std = a.real("touchdown_impulse_std", no.touchdown_impulse_std);
   no.cop_offset_std = a.real("cop_offset_std", no.cop_offset_std);
@@ -1010,6 +1013,7 @@ py::dict py_defaults() {
   robust["scale_cap"] = r.scale_cap;
   robust["scale_tolerance"] = r.scale_tolerance;
   robust["quick_grid"] = r.quick_grid;
+  robust["threads"] = kAllCores;
   const TuningSpec t;
   const ParetoSpec f;
   py::dict tune;
@@ -1026,7 +1030,7 @@ py::dict py_defaults() {
   const NoiseOptions n;
   py::dict noise;
   noise["sigma"] = n.sigma;
-  noise["force_lateral"] = 0.0;  // no push (NoiseOptions::disturbance 0)
+  noise["force_lateral"] = kDefaultNoiseForce;
   noise["mass"] = n.mass;
   noise["touchdown_impulse_std"] = n.touchdown_impulse_std;
   noise["cop_offset_std"] = n.cop_offset_std;

@@ -264,7 +264,7 @@ def check(gains, *, margin=_D["check"]["margin"], norms=_D["check"]["norms"],
 def robust(gains, *, grid=_D["robust"]["grid"], delay_points=_D["robust"]["delay_points"],
         refine_starts=_D["robust"]["refine_starts"], refine_evaluations=_D["robust"]["refine_evaluations"],
         scale_cap=_D["robust"]["scale_cap"], scale_tolerance=_D["robust"]["scale_tolerance"],
-        quick_grid=_D["robust"]["quick_grid"], threads=0, force=False):
+        quick_grid=_D["robust"]["quick_grid"], threads=_D["robust"]["threads"], force=False):
     """Robust convergence over the gains file's uncertainty box (``oilc robust --json``):
     ``nominal_spectral_radius``, the worst case over the box (``worst_spectral_radius``, the
     plant where it is attained, per axis), ``margin_scale`` (the largest stable scale of the box),

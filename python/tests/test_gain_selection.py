@@ -126,6 +126,8 @@ def test_a_wrong_type_is_a_type_error_naming_the_argument(call, name):
     (lambda: oilc.check(GAINS, margin=2), "margin", ["check", "--gains", GAINS, "--margin", 2]),
     (lambda: oilc.check(GAINS, actuation_lag=-1), "actuation_lag", ["check", "--gains", GAINS, "--actuation-lag", -1]),
     (lambda: oilc.check(GAINS, max_power=0), "max_power", ["check", "--gains", GAINS, "--max-power", 0]),
+    (lambda: oilc.check(GAINS, norms=False, max_power=10), "max_power",
+     ["check", "--gains", GAINS, "--no-norms", "--max-power", 10]),
     (lambda: oilc.robust(UNCERTAIN, grid=1), "grid", ["robust", "--gains", UNCERTAIN, "--grid", 1]),
     (lambda: oilc.robust(GAINS), "gains", ["robust", "--gains", GAINS]),
     (lambda: oilc.tune(GAINS, kl_range=(0.5, 9)), "kl_range", ["tune", "--gains", GAINS, "--kl-range", "0.5:9"]),
