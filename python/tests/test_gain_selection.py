@@ -13,6 +13,7 @@ from conftest import SOURCE_DIR, cli_json, run_cli
 
 GAINS = SOURCE_DIR / "examples" / "toro_gains.yaml"
 UNCERTAIN = SOURCE_DIR / "examples" / "toro_gains_uncertain.yaml"
+LAGGED = SOURCE_DIR / "examples" / "toro_lateral_lag.yaml"  # constant k_f, a lag: the polynomial routes
 
 
 def numpy_rho(**model):
@@ -32,11 +33,14 @@ def assert_same_as_json(r, j):
 
 
 def file_model(model, **plant):
-    """The keywords of oilc.iteration_matrix for a command's `model` object and plant errors."""
+    """The keywords of oilc.iteration_matrix for a command's `model` object (its plant too), with
+    the plant errors `plant` instead of the model's."""
     kw = dict(waypoints=model["waypoints"], t_iter=model["t_iter"], ds_share=model["ds_share"], b=model["b"],
               kxi=model["kxi"], kf=model["kf_ss"], kf_ds=model["kf_ds"], kl=model["kl_lateral"],
               kl_sagittal=model["kl_sagittal"], turn_angle=model["turn_angle_deg"], mode=model["mode"],
               terminal=model["terminal"])
+    for key in ("mass_error", "height_error", "actuation_lag", "delay_samples", "measurement", "sample_time"):
+        kw[key] = model[key]
     kw.update(plant)
     return kw
 
@@ -162,10 +166,10 @@ def test_a_refusal_for_cost_is_a_resource_error_naming_the_argument(monkeypatch)
     # The limits the commands' --force overrides (docs/configuration.md, "Long work"), made tiny.
     monkeypatch.setenv("OILC_LIMIT_SECONDS", "1e-9")
     cases = [(lambda **f: oilc.region(waypoints=24, kf="0.5,1", kl="0.5,1", **f), "kl"),
-             (lambda **f: oilc.robust(UNCERTAIN, grid=2, refine_starts=0, **f), "grid"),
+             (lambda **f: oilc.robust(LAGGED, grid=2, refine_starts=0, **f), "grid"),
              (lambda **f: oilc.noise(waypoints=24, **f), "waypoints"),
-             (lambda **f: oilc.tune(GAINS, max_evaluations=10, **f), "t_iter"),
-             (lambda **f: oilc.tune(GAINS, objective="pareto", points=2, **f), "points")]
+             (lambda **f: oilc.tune(LAGGED, max_evaluations=10, **f), "t_iter"),
+             (lambda **f: oilc.tune(LAGGED, objective="pareto", points=2, **f), "points")]
     for call, name in cases:
         with pytest.raises(oilc.ResourceLimitError) as e:
             call()
@@ -213,11 +217,11 @@ ROBUST_FLAGS = ["--grid", 3, "--refine-starts", 1, "--refine-evaluations", 10, "
 
 @pytest.fixture(scope="module")
 def robust_result():
-    return oilc.robust(UNCERTAIN, **ROBUST)
+    return oilc.robust(LAGGED, **ROBUST)
 
 
 def test_robust_is_the_commands_json(robust_result):
-    j = cli_json("robust", "--gains", UNCERTAIN, *ROBUST_FLAGS, "--quiet")
+    j = cli_json("robust", "--gains", LAGGED, *ROBUST_FLAGS, "--quiet")
     r = robust_result
     for key in ("worst_spectral_radius", "worst_point", "nominal_spectral_radius", "axes", "deciding_axis",
                 "margin_scale", "uncertainty", "model", "sensitivities"):
