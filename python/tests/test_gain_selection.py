@@ -268,6 +268,20 @@ def test_tune_is_the_commands_json_and_numpys_minimum():
     assert r.worst_spectral_radius <= best.fun + 1e-3
 
 
+def test_tune_over_several_timings_is_the_commands_json():
+    r = oilc.tune(GAINS, t_iter=[1.8, 2.4], max_evaluations=20)  # a file without a box
+    j = cli_json("tune", "--gains", GAINS, "--t-iter", "1.8,2.4", "--max-evaluations", 20, "--quiet")
+    assert r.kl == j["kl"] and r.t_iter == [1.8, 2.4] == j["t_iter"]
+    np.testing.assert_array_equal(r.spectral_radius_per_t_iter, j["spectral_radius_per_t_iter"])
+    # The objective is the worst timing: numpy's radius of the tuned gain (both axes) at each one.
+    model = file_model(r.model)
+    for t_iter, rho in zip(r.t_iter, r.spectral_radius_per_t_iter):
+        n = round(t_iter / 0.01)  # walking.dt_ilc of the file
+        assert rho == pytest.approx(numpy_rho(**dict(model, waypoints=n, t_iter=t_iter, kl=r.kl, kl_sagittal=r.kl)),
+                                    rel=1e-7)
+    assert r.worst_spectral_radius == max(r.spectral_radius_per_t_iter)
+
+
 @pytest.fixture(scope="module")
 def pareto_result():
     return oilc.tune(GAINS, objective="pareto", points=7)
