@@ -267,8 +267,10 @@ def robust(gains, *, grid=_D["robust"]["grid"], delay_points=_D["robust"]["delay
         quick_grid=_D["robust"]["quick_grid"], threads=_D["robust"]["threads"], force=False):
     """Robust convergence over the gains file's uncertainty box (``oilc robust --json``):
     ``nominal_spectral_radius``, the worst case over the box (``worst_spectral_radius``, the
-    plant where it is attained, per axis), ``margin_scale`` (the largest stable scale of the box),
-    the sensitivities d rho / d error, ``evaluations``.
+    plant ``worst_point`` where it is attained, ``axes`` per axis, ``deciding_axis``),
+    ``margin_scale`` (the largest stable scale of the box),
+    ``sensitivities`` (d rho / d error, units in ``sensitivity_units``), ``search`` (its grid and
+    evaluations).
 
     gains: a dict or path with an ``uncertainty`` block. grid: points per error range, ends
     included; delay_points, quick_grid: of the quick search; refine_starts, refine_evaluations:
