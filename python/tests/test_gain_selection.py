@@ -396,3 +396,19 @@ def test_region_is_the_commands_json_and_numpys_radii():
         for k, kl in enumerate(r.kl_values):
             assert r.spectral_radius[i, k] == pytest.approx(numpy_rho(waypoints=24, t_iter=1.2, kf=kf, kl=kl),
                                                             rel=1e-7, abs=1e-12)
+
+
+# ---- the docstrings name real fields ---------------------------------------------------------
+
+def test_the_fields_a_docstring_names_are_the_results(tmp_path):
+    log = tmp_path / "log.csv"
+    run_cli("simulate", "--set", "walk.iterations=3", "--set", "model.actuation_lag=0.02",
+            "--trajectory-csv", log, "--decimation", 10)
+    calls = {"check": lambda: oilc.check(LAGGED, norms=False), "robust": lambda: oilc.robust(LAGGED, grid=2),
+             "noise": lambda: oilc.noise(waypoints=24), "frequency": lambda: oilc.frequency(waypoints=24, points=5),
+             "fit": lambda: oilc.fit(log), "region": lambda: oilc.region(waypoints=24, kf="0.5,1", kl="0.5,1")}
+    for name, call in calls.items():
+        result = call()
+        doc = getattr(oilc, name).__doc__.split("\n\n")[0]  # the paragraph of the fields
+        named = set(re.findall(r"``(\w+)``", doc))
+        assert named and not {n for n in named if n not in result} - {"gains"}, name
