@@ -24,9 +24,8 @@ constexpr long kAutoDenseFallbackMaxDimension = 2000;
 /// modulus); auto takes it where no polynomial applies and the dimension is at least
 /// kArnoldiMinDimension.
 enum class SpectrumMethod { kAuto, kDense, kPolynomial, kArnoldi };
-
-/// auto | dense | poly | arnoldi, as --method takes them, and back (InputError naming
-/// `parameter` for other text).
+/// auto | dense | poly | arnoldi, as --method and the Python keyword `method` take them, kAuto
+/// first, and back (InputError naming `parameter` for other text).
 const std::vector<std::string>& spectrum_method_names();
 const char* spectrum_method_name(SpectrumMethod method);
 SpectrumMethod parse_spectrum_method(const std::string& parameter, const std::string& text);
