@@ -14,6 +14,7 @@ namespace oilc {
 const std::vector<ParameterSpec>& gain_file_parameters() {
   namespace d = defaults;
   using T = ParameterSpec::Type;
+  using parameter_specs::choice;
   using parameter_specs::real;
   auto from_simulation = [](const std::string& key) { return simulation_parameter(key); };
   auto interval = [](std::string key, const std::string& of, bool whole) {
@@ -42,14 +43,8 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
            limits::kConfiguredLearningGain, "", "learning gain, sagittal"),
       real("learning.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
            limits::kConfiguredLearningGain, "", "learning gain, lateral"),
-      ParameterSpec{"learning.mode",
-                    T::kChoice,
-                    "measured",
-                    0,
-                    0,
-                    {"measured", "commanded"},
-                    "",
-                    "error signal (the homogeneous matrix is the same for both)"},
+      choice("learning.mode", error_signal_names(),
+             "error signal (the homogeneous matrix is the same for both)"),
       real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
       [&] {  // the simulator's ilc.q_filter under the file's name
         ParameterSpec s = from_simulation("ilc.q_filter");
@@ -127,7 +122,7 @@ IterationModel gain_file_model(const ParameterSet& p) {
     throw InputError("learning.q_filter", "the Q-filter half-width must be below the " + std::to_string(m.n) +
                                               " waypoints per iteration 2 (T_SS + T_DS) / dt_ILC");
   }
-  m.mode = p.text("learning.mode") == "measured" ? ErrorSignal::kMeasured : ErrorSignal::kCommanded;
+  m.mode = parse_error_signal("learning.mode", p.text("learning.mode"));
   m.plant.mass_error = p.real("model.mass_error");
   m.plant.height_error = p.real("model.height_error");
   m.plant.actuation_lag = p.real("model.actuation_lag");

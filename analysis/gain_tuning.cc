@@ -9,16 +9,15 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/spectrum_routes.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 
 namespace oilc {
 
 void set_tuned(TuningSpec& s, const std::string& tune, const std::string& axis, const std::string& tune_name,
                const std::string& axis_name) {
-  if (tune != "kl" && tune != "kf-ds" && tune != "both")
-    throw InputError(tune_name, "must be one of kl | kf-ds | both, got '" + tune + "'");
-  if (axis != "both" && axis != "sagittal" && axis != "lateral")
-    throw InputError(axis_name, "must be one of both | sagittal | lateral, got '" + axis + "'");
+  choice_index(tune_name, tune, kTunedGainChoices);
+  choice_index(axis_name, axis, kTunedAxisChoices);
   s.tune_kl = tune != "kf-ds";
   s.tune_kf_ds = tune != "kl";
   s.axes = axis == "sagittal"  ? TunedAxes::kSagittal

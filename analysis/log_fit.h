@@ -124,8 +124,8 @@ PlantFit fit_plant_model(const DcmLog& log, const PlantFitOptions& options);
 /// one force scale to the learning. The delay is the fitted integer, [K, K].
 inline constexpr double kDefaultUncertaintySigmas = 3.0;
 UncertaintyBox uncertainty_from_fit(const PlantFit& fit, double sigmas = kDefaultUncertaintySigmas);
-/// The stages of `oilc fit --stage` (and the Python keyword `stage`); the default is "both".
-inline const std::vector<std::string> kFitStageChoices = {"dcm", "plant", "both"};
+/// The stages of `oilc fit --stage` (and the Python keyword `stage`), the default first.
+inline const std::vector<std::string> kFitStageChoices = {"both", "dcm", "plant"};
 inline constexpr const char* kDefaultFitStage = "both";
 /// The widest box uncertainty_from_fit makes [standard deviations].
 inline constexpr double kMaxUncertaintySigmas = 10.0;

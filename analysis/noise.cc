@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "analysis/mismatch_model.h"
+#include "model/choice_names.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 
@@ -280,10 +281,9 @@ Eigen::MatrixXd smith_doubling(Eigen::MatrixXd A, Eigen::MatrixXd Q, double tol,
 }  // namespace
 
 NoiseMethod parse_noise_method(const std::string& name, const std::string& text) {
-  if (text == "auto") return NoiseMethod::kAuto;
-  if (text == "dense") return NoiseMethod::kDense;
-  if (text == "iterative") return NoiseMethod::kIterative;
-  throw InputError(name, "must be one of auto | dense | iterative, got '" + text + "'");
+  // In the order of kNoiseRouteChoices.
+  constexpr NoiseMethod kValues[] = {NoiseMethod::kAuto, NoiseMethod::kDense, NoiseMethod::kIterative};
+  return kValues[choice_index(name, text, kNoiseRouteChoices)];
 }
 
 double offset_variance_asymptote(double kf, double kl, double sigma) {

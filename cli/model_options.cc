@@ -157,36 +157,18 @@ CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::opti
       name, [&target](const double& v) { target = v; }, description);
 }
 
-namespace {
-// The plant flags and the gains-file keys they override.
-const std::vector<std::pair<std::string, std::string>>& plant_flag_keys() {
-  static const std::vector<std::pair<std::string, std::string>> k = {
-      {"--mass-error", "model.mass_error"},       {"--height-error", "model.height_error"},
-      {"--actuation-lag", "model.actuation_lag"}, {"--delay-samples", "model.delay_samples"},
-      {"--measurement", "measurement"},           {"--lowpass-cutoff", "measurement.lowpass_cutoff"},
-      {"--sample-time", "control.sample_time"}};
-  return k;
-}
-}  // namespace
-
 std::map<std::string, std::string> apply_plant_flags(const CLI::App& app, ParameterSet& p) {
-  std::map<std::string, std::string> renamed;
-  for (const auto& [flag, key] : plant_flag_keys()) {
+  // The plant flags are the settings' names with '-' for '_' (gain_file_plant_keys).
+  std::vector<PlantKeyValue> given;
+  for (const auto& [name, key] : gain_file_plant_keys()) {
+    std::string flag = "--" + name;
+    std::replace(flag.begin(), flag.end(), '_', '-');
     const CLI::Option* opt = app.get_option_no_throw(flag);
     if (opt == nullptr || opt->count() == 0) continue;
-    renamed[key] = flag;
-    try {
-      p.set(key, opt->results().back());  // the text as typed, checked against the key's range
-    } catch (const InputError& e) {
-      throw as_typed(e, nullptr, renamed);
-    }
+    given.push_back(
+        {key, opt->results().back(), flag});  // the text as typed, checked against the key's range
   }
-  if (renamed.count("measurement.lowpass_cutoff") && p.text("measurement") != "dcm-model") {
-    throw InputError(
-        "--lowpass-cutoff",
-        "sets the filters of the dcm-model measurement; the measurement is " + p.text("measurement"));
-  }
-  return renamed;
+  return set_plant_keys(p, given);
 }
 
 void set_assignments(ParameterSet& p, const std::vector<std::string>& assignments,

@@ -11,9 +11,7 @@ namespace {
 template <class E, size_t N>
 E parse(const std::string& parameter, const std::string& text, const std::vector<std::string>& names,
         const E (&values)[N]) {
-  for (size_t i = 0; i < N; ++i)
-    if (text == names[i]) return values[i];
-  throw InputError(parameter, "must be one of " + choice_list(names) + ", got '" + text + "'");
+  return values[choice_index(parameter, text, names)];
 }
 
 constexpr ErrorSignal kSignals[] = {ErrorSignal::kMeasured, ErrorSignal::kCommanded};
@@ -57,6 +55,13 @@ TerminalAnchor parse_terminal_anchor(const std::string& parameter, const std::st
 }
 MeasurementKind parse_measurement(const std::string& parameter, const std::string& text) {
   return parse(parameter, text, measurement_names(), kMeasurements);
+}
+
+size_t choice_index(const std::string& parameter, const std::string& text,
+                    const std::vector<std::string>& names) {
+  for (size_t i = 0; i < names.size(); ++i)
+    if (text == names[i]) return i;
+  throw InputError(parameter, "must be one of " + choice_list(names) + ", got '" + text + "'");
 }
 
 bool is_one_of(const std::vector<std::string>& names, const std::string& text) {

@@ -2,6 +2,7 @@
 // The words a user types for each choice of the model (command-line flags, gains files,
 // configurations, sweep sidecars, the JSON outputs, the Python keywords), the default first:
 // the one place each is spelled. Help texts and refusals list them from here.
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,11 @@ const char* measurement_name(MeasurementKind kind);
 ErrorSignal parse_error_signal(const std::string& parameter, const std::string& text);
 TerminalAnchor parse_terminal_anchor(const std::string& parameter, const std::string& text);
 MeasurementKind parse_measurement(const std::string& parameter, const std::string& text);
+
+/// The index of `text` in `names`; InputError naming `parameter` ("must be one of a | b, got
+/// 'x'") when it is not there.
+size_t choice_index(const std::string& parameter, const std::string& text,
+                    const std::vector<std::string>& names);
 
 /// Whether `text` is one of `names`.
 bool is_one_of(const std::vector<std::string>& names, const std::string& text);

@@ -26,7 +26,7 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.ilc_enabled = p.boolean("ilc.enabled");
   c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
   c.signal = parse_error_signal("ilc.mode", p.text("ilc.mode"));
-  c.terminal = p.text("ilc.terminal") == "analysis" ? TerminalAnchor::kAnalysis : TerminalAnchor::kPrinted;
+  c.terminal = parse_terminal_anchor("ilc.terminal", p.text("ilc.terminal"));
   c.gains.kf_single_support = p.real("ilc.kf_ss");
   c.gains.kf_double_support = p.real("ilc.kf_ds");
   c.gains.kl_sagittal = p.real("ilc.kl_sagittal");

@@ -787,8 +787,9 @@ py::dict py_tune(py::object gains, py::kwargs kw) {
   s.kl_hi = kl_range.second;
   s.kf_ds_lo = kf_ds_range.first;
   s.kf_ds_hi = kf_ds_range.second;
-  s.max_evaluations =
-      static_cast<int>(std::clamp(max_evaluations, -1L, 1000000000L));  // validate() names the range
+  // validate() names the range; a value beyond an int is clamped to one (still outside it).
+  s.max_evaluations = static_cast<int>(
+      std::clamp<long>(max_evaluations, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
   s.box = with_keyword_names(renamed, [&] { return gain_file_uncertainty(p, s.base.plant); });
   if (pareto) {
     ParetoSpec f;

@@ -3,6 +3,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "analysis/gain_tuning.h"
 #include "analysis/spectrum_routes.h"
 #include "io/model_json.h"
 #include "model/choice_names.h"
@@ -232,8 +233,10 @@ void print_robust(std::ostream& out, const IterationModel& m, const RobustReport
 
 namespace {
 
+// Its name in kTunedAxisChoices.
 const char* tuned_axes_name(TunedAxes a) {
-  return a == TunedAxes::kBoth ? "both" : a == TunedAxes::kSagittal ? "sagittal" : "lateral";
+  const size_t i = a == TunedAxes::kBoth ? 0 : a == TunedAxes::kSagittal ? 1 : 2;
+  return kTunedAxisChoices[i].c_str();
 }
 
 // The gains-file keys the result sets, with their values as printed (kPastedDigits).

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "analysis/gain_tuning.h"
 #include "io/atomic_file.h"
 #include "io/checksum.h"
 #include "io/model_json.h"
@@ -16,8 +17,10 @@ namespace oilc {
 
 namespace {
 
+// Its name in kTunedGainChoices.
 const char* tuned_name(const TuningSpec& t) {
-  return t.tune_kl && t.tune_kf_ds ? "both" : t.tune_kl ? "kl" : "kf-ds";
+  const size_t i = t.tune_kl && t.tune_kf_ds ? 2 : t.tune_kl ? 0 : 1;
+  return kTunedGainChoices[i].c_str();
 }
 
 void append_number(std::string& s, double v) {

@@ -11,6 +11,7 @@
 #include "analysis/robustness.h"
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
+#include "model/choice_names.h"
 #include "model/defaults.h"
 #include "reports/scenarios.h"
 #include "sweeps/region.h"
@@ -29,8 +30,6 @@ std::string num(const char* f, double v) {
 std::string growth_text(double g) {
   return g == 0.0 ? std::string("converged to rounding") : "x" + num("%.4f", g) + " per iteration";
 }
-
-const char* mode_name(ErrorSignal m) { return m == ErrorSignal::kMeasured ? "measured" : "commanded"; }
 
 // The values of one error the report plots (continuous errors in continuous time; the delay in
 // samples of the 1 kHz loop). Each range holds every tolerance of robust_tolerance.csv that lies
@@ -144,8 +143,8 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
   write_file_atomically(folder + "/robust_sensitivity.csv", [&](std::ostream& os) {
     os << "gains,mode,error,value,spectral_radius\n";
     for (const Row& r : rows) {
-      os << r.gains << ',' << mode_name(r.mode) << ',' << r.error << ',' << num("%.10g", r.value) << ','
-         << num("%.17g", r.rho) << '\n';
+      os << r.gains << ',' << error_signal_name(r.mode) << ',' << r.error << ',' << num("%.10g", r.value)
+         << ',' << num("%.17g", r.rho) << '\n';
     }
   });
 
@@ -172,8 +171,9 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
   write_file_atomically(folder + "/robust_tolerance.csv", [&](std::ostream& os) {
     os << "gains,mode,error,direction,limit,within_range\n";
     for (const Limit& l : limits) {
-      os << l.gains << ',' << mode_name(l.mode) << ',' << l.error << ',' << (l.direction > 0 ? "+" : "-")
-         << ',' << num("%.6g", l.t.limit) << ',' << (l.t.within_range ? 1 : 0) << '\n';
+      os << l.gains << ',' << error_signal_name(l.mode) << ',' << l.error << ','
+         << (l.direction > 0 ? "+" : "-") << ',' << num("%.6g", l.t.limit) << ','
+         << (l.t.within_range ? 1 : 0) << '\n';
     }
   });
 

@@ -11,6 +11,7 @@
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
+#include "model/choice_names.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "sweeps/boundary.h"
@@ -19,10 +20,10 @@
 namespace oilc {
 
 LocusParameter parse_locus_parameter(const std::string& name, const std::string& text) {
-  if (text == "kl") return LocusParameter::kLearningGain;
-  if (text == "kf") return LocusParameter::kForgettingFactor;
-  if (text == "t_iter") return LocusParameter::kIterationDuration;
-  throw InputError(name, "must be one of kl | kf | t_iter, got '" + text + "'");
+  // In the order of kLocusParameterChoices.
+  constexpr LocusParameter kValues[] = {LocusParameter::kLearningGain, LocusParameter::kForgettingFactor,
+                                        LocusParameter::kIterationDuration};
+  return kValues[choice_index(name, text, kLocusParameterChoices)];
 }
 namespace {
 

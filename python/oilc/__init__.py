@@ -306,7 +306,7 @@ def tune(gains, *, t_iter=None, tune=_D["tune"]["tune"], axis=_D["tune"]["axis"]
     refused. The plant keywords mass_error, height_error [m], actuation_lag [s], delay_samples,
     measurement, lowpass_cutoff [Hz], sample_time [s] override the gains file's keys (None: the
     file's value). force=True runs a search refused for its cost estimate
-    (ResourceLimitError naming t_iter, or points)."""
+    (ResourceLimitError naming max_evaluations with one timing, t_iter with several, or points)."""
     r = _oilc.tune(_path(gains), **_given(dict(locals(), output=_path(output)), "gains"))
     return Result("ParetoResult" if objective == "pareto" else "TuneResult", r)
 
