@@ -133,10 +133,15 @@ std::string python_flags(const std::string& message) {
       continue;
     }
     size_t j = i + 2;
+    std::string name;
     for (; j < message.size() && (std::isalnum(static_cast<unsigned char>(message[j])) || message[j] == '-');
          ++j) {
-      out += message[j] == '-' ? '_' : message[j];
+      name += message[j] == '-' ? '_' : message[j];
     }
+    // The switches are keywords set to a value: --force is force=True, --no-norms norms=False.
+    if (name == "force") name += "=True";
+    if (name.rfind("no_", 0) == 0) name = name.substr(3) + "=False";
+    out += name;
     i = j - 1;
   }
   return out;
@@ -229,6 +234,14 @@ class Kwargs {
   std::string choice(const char* key, const std::string& def, const std::vector<std::string>& choices) {
     py::object v = take(key);
     return v.is_none() ? def : choice_arg(key, v, choices);
+  }
+  // A file to write: None is not given (""), an empty text is refused (as the commands refuse
+  // `--output ''`).
+  std::string output_path(const char* key) {
+    const bool given = has(key);
+    const std::string p = text(key, "");
+    if (p.empty() && given) throw InputError(key, "is empty: give a file name, or None for no file");
+    return p;
   }
   std::string text(const char* key, const std::string& def) {
     py::object v = take(key);
@@ -756,7 +769,7 @@ py::dict py_tune(py::object gains, py::kwargs kw) {
   const double noise_sigma = a.real("noise_sigma", defaults_front.noise_sigma);
   const long points = a.integer("points", defaults_front.points);
   const long refine = a.integer("refine", defaults_front.refine);
-  const std::string output = a.text("output", "");
+  const std::string output = a.output_path("output");
   const bool force = a.flag("force", false);
   ParameterSet p = gains_from(gains);
   const auto renamed = plant_keywords(a, p);
@@ -941,7 +954,7 @@ py::dict py_fit(py::object log, py::kwargs kw) {
   po.from = a.real("from_", po.from);
   po.to = a.real("to", po.to);
   const double sigmas = a.real("sigmas", kDefaultUncertaintySigmas);
-  const std::string uncertainty_out = a.text("uncertainty_out", "");
+  const std::string uncertainty_out = a.output_path("uncertainty_out");
   a.finish();
   if (!is_path(log))
     throw py::type_error("log: expected the path of a CSV log, got " + py::repr(log).cast<std::string>());

@@ -147,6 +147,11 @@ tar -C "$SRC" --exclude=./build --exclude=./.git -cf - . | tar -C "$STAGE" -xf -
     cp "$STAGE/$f" "$COPY/$f"
   fi
 done
+# Files the tree no longer has leave the copy too (its build folder aside).
+(cd "$COPY" && find . \( -path ./build -o -path "./${BUILD#"$COPY"/}" \) -prune -o -type f -print) |
+  while read -r f; do
+    [ -e "$STAGE/$f" ] || rm -f "$COPY/$f"
+  done
 rm -rf "$STAGE"
 
 if [ "$DRY" = 1 ]; then

@@ -176,11 +176,22 @@ def test_a_refusal_for_cost_is_a_resource_error_naming_the_argument(monkeypatch)
             call()
         assert isinstance(e.value, RuntimeError) and not isinstance(e.value, ValueError)
         assert e.value.parameter == name and str(e.value).startswith(name + ": ")
-        assert "force" in str(e.value) and "--force" not in str(e.value)
+        assert "force=True runs it anyway" in str(e.value) and "--force" not in str(e.value)
         call(force=True)  # force=True runs it
     # The command refuses the same work with exit status 2 and runs it with --force.
     p = run_cli("region", "--waypoints", 24, "--kf", "0.5,1", "--kl", "0.5,1", "--quiet", expect=2)
     assert "--kl" in p.stderr
+
+
+def test_an_empty_output_file_name_is_refused_not_taken_for_none(tmp_path):
+    # As the commands refuse --output '' and --uncertainty-out '': None is "no file", '' a mistake.
+    cases = [(lambda: oilc.tune(LAGGED, objective="pareto", points=2, output=""), "output"),
+             (lambda: oilc.fit(str(tmp_path / "missing.csv"), uncertainty_out=""), "uncertainty_out")]
+    for call, name in cases:
+        with pytest.raises(oilc.InputError) as e:
+            call()
+        assert e.value.parameter == name, str(e.value)
+    assert list(tmp_path.iterdir()) == []
 
 
 def test_check_refusal_names_the_key_that_sets_the_size(monkeypatch):
