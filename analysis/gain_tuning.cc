@@ -25,6 +25,13 @@ void set_tuned(TuningSpec& s, const std::string& tune, const std::string& axis, 
                                : TunedAxes::kBoth;
 }
 
+EvaluationBudget evaluation_budget(int max_evaluations) {
+  EvaluationBudget b;
+  b.global = std::max(10, max_evaluations * 3 / 4);
+  b.local = std::max(10, max_evaluations / 4);
+  return b;
+}
+
 IterationModel tuning_model(const TuningSpec& s, double t_iter, double kl, double kf_ds) {
   IterationModel m = s.base;
   m.t_iter = t_iter;
@@ -182,10 +189,9 @@ TuningResult tune_gains(const TuningSpec& s) {
     const double kf_ds = c->spec->tune_kf_ds ? v[i] : c->spec->base.kf_ds;
     try {
       const double r = worst_case_radius(*c->spec, kl, kf_ds);
-      // The budget: DIRECT-L's and BOBYQA's shares of max_evaluations (either may stop early).
-      const int m = c->spec->max_evaluations;
       if (c->spec->progress)
-        c->spec->progress("evaluations", *c->evaluations, std::max(10, m * 3 / 4) + std::max(10, m / 4));
+        c->spec->progress("evaluations", *c->evaluations,
+                          evaluation_budget(c->spec->max_evaluations).total());
       return r;
     } catch (...) {
       c->error = std::current_exception();
@@ -198,7 +204,7 @@ TuningResult tune_gains(const TuningSpec& s) {
   global.set_lower_bounds(lo);
   global.set_upper_bounds(hi);
   global.set_min_objective(objective, &ctx);
-  global.set_maxeval(std::max(10, s.max_evaluations * 3 / 4));
+  global.set_maxeval(evaluation_budget(s.max_evaluations).global);
   global.set_xtol_abs(1e-4);
   double best = 0.0;
   try {
@@ -214,7 +220,7 @@ TuningResult tune_gains(const TuningSpec& s) {
   local.set_lower_bounds(lo);
   local.set_upper_bounds(hi);
   local.set_min_objective(objective, &ctx);
-  local.set_maxeval(std::max(10, s.max_evaluations / 4));
+  local.set_maxeval(evaluation_budget(s.max_evaluations).local);
   local.set_xtol_abs(1e-7);
   try {
     local.optimize(x, best);

@@ -72,6 +72,14 @@ struct TuningResult {
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
 TuningResult tune_gains(const TuningSpec& spec);
 
+/// The objective evaluations tune_gains may make for `max_evaluations`: DIRECT-L's share
+/// max(10, 3/4 of it), then BOBYQA's max(10, 1/4 of it) (either may stop early).
+struct EvaluationBudget {
+  int global = 0, local = 0;
+  int total() const { return global + local; }
+};
+EvaluationBudget evaluation_budget(int max_evaluations);
+
 /// Sets which gains the spec tunes from the names of kTunedGainChoices (`tune`) and
 /// kTunedAxisChoices (`axis`); InputError naming `tune_name` or `axis_name` otherwise.
 void set_tuned(TuningSpec& spec, const std::string& tune, const std::string& axis,

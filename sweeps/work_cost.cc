@@ -538,8 +538,14 @@ WorkEstimate tuning_cost(const TuningSpec& s, const ParetoSpec* pareto) {
   std::ostringstream route;
   const double longest = *std::max_element(s.t_iters.begin(), s.t_iters.end());
   if (pareto == nullptr) {
-    total.flops = per_objective * quick * (s.max_evaluations + 1.0) + per_result * full;
-    route << s.max_evaluations << " evaluations of rho at " << s.t_iters.size()
+    total.flops =
+        per_objective * quick * (evaluation_budget(s.max_evaluations).total() + 1.0) + per_result * full;
+    // worst_case runs the quick grid's lines (along the mass error) in parallel.
+    if (s.box) {
+      const double line = s.box->mass_error.second > s.box->mass_error.first ? r.quick_grid : 1.0;
+      total.workers = std::min(parallel_workers(), std::max(1.0, quick / line));
+    }
+    route << evaluation_budget(s.max_evaluations).total() << " evaluations of rho at " << s.t_iters.size()
           << " T_iter values, the longest " << longest << " s with n = " << std::lround(longest / s.dt_ilc)
           << " waypoints" << (s.box ? ", over the box's quick grid" : "");
   } else {

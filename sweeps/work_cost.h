@@ -162,8 +162,9 @@ void require_locus_feasible(const LocusSpec& s, long spectra, int steps_done, bo
                             const WorkLimits& limits = work_limits());
 
 /// Every objective evaluation computes rho at each T_iter (over the quick grid of the box when
-/// there is one); the search makes up to max_evaluations of them, plus one check of the start
-/// point and the final full evaluation. The Pareto front (`pareto` given) evaluates every grid
+/// there is one, its lines along the mass error in parallel); the search makes up to
+/// evaluation_budget(max_evaluations) of them, plus one check of the start point and the final
+/// full evaluation. The Pareto front (`pareto` given) evaluates every grid
 /// point fully: rho (the full search of the box), the noise and the transient metrics at each
 /// T_iter; each refinement round is counted as the grid once more (it evaluates the neighbours
 /// of the front, at most the grid's size in one gain).
