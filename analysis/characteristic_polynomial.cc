@@ -503,41 +503,45 @@ Count count_outside(const FourTermPolynomial& p, const Mobius& h, double level, 
   // at most |lambda H'/H| <= R |E - a| / (|lambda - E| |lambda - a|), stays below n.
   const double rate = R * modulus(E - h.a) / (arc_distance(E, R, lo, hi) * arc_distance(h.a, R, lo, hi));
   if (!(rate < n)) return Count::kUndecided;
-  // psi(theta) - psi(lo): the change of arg H summed over pieces where it is below 1 rad.
-  const Complex H_lo = h.H(std::polar(R, lo));
-  auto psi_from_lo = [&](double theta, Complex H) {
-    const int pieces = 1 + static_cast<int>(rate * (theta - lo));
-    double turn = 0.0;
-    Complex previous = H_lo;
-    for (int i = 1; i < pieces; ++i) {
-      const Complex next = h.H(std::polar(R, lo + (theta - lo) * i / pieces));
-      turn += std::arg(next / previous);
-      previous = next;
-    }
-    return turn + std::arg(H / previous) - n * (theta - lo);
+  // psi(theta) - psi(lo) in closed form. arg H = arg c + arg(lambda - E) - arg(lambda - a), and
+  // along the circle arg(lambda - z) = theta + arg(1 - z / lambda) for |z| <= R, = arg(-z) +
+  // arg(1 - lambda / z) for |z| > R. The last factor has a positive real part (|z / lambda|, resp.
+  // |lambda / z|, is at most 1, and below 1 for z = a): its argument lies in [-pi/2, pi/2], so the
+  // difference of the two factors' arguments is the principal argument of the one product
+  // X = (1 - E / lambda or 1 - lambda / E) conj(1 - a / lambda), up to a positive factor
+  // (lambda - E) conj(lambda - a), resp. sign(E) (E - lambda) conj(lambda - a) lambda.
+  const bool E_inside = std::abs(E) <= R;
+  auto turn_of = [&](Complex l) {
+    const Complex X =
+        E_inside ? (l - E) * std::conj(l - h.a) : (E - l) * std::conj(l - h.a) * l * (E > 0.0 ? 1.0 : -1.0);
+    return std::atan2(X.imag(), X.real());
   };
+  const Complex l_lo = std::polar(R, lo);
+  const double turn_lo = turn_of(l_lo), drift = (E_inside ? 0.0 : -1.0) - n;
+  auto psi_from_lo = [&](double theta, Complex l) { return turn_of(l) - turn_lo + drift * (theta - lo); };
+  const Complex H_lo = h.H(l_lo);
   const double psi_lo = std::remainder(std::arg(H_lo) - std::fmod(n * lo, kTwoPi), kTwoPi);
-  const double drop = psi_from_lo(hi, h.H(std::polar(R, hi)));  // negative
+  const double drop = psi_from_lo(hi, std::polar(R, hi));  // negative
   const long first = static_cast<long>(std::floor(psi_lo / kTwoPi));
   const long last = static_cast<long>(std::floor((psi_lo + drop) / kTwoPi));
   if (first - last > 4) return Count::kUndecided;  // more than a few roots at or above the level
   for (long k = first; k > last; --k) {
-    // Phase point k: psi_lo + psi_from_lo(theta) = 2 pi k, by Newton (d psi / d theta = Re rate - n).
+    // Phase point k: psi_lo + psi_from_lo(theta) = 2 pi k, by Newton (d psi / d theta = Re rate - n),
+    // until |H| there is decided below the level. g = log |H| - n log R at theta; its rounding (a
+    // few eps, and |lambda H'/H| <= rate times the rounding of lambda); and how much it can change
+    // between theta and the phase point, which the residual of psi and the rounding of n theta place
+    // within (|miss| + ...) / (n - rate). Newton stops once the residual is that rounding.
     const double target = kTwoPi * k - psi_lo;
-    double theta = lo + (hi - lo) * target / drop, miss = 0.0;
-    for (int it = 0; it < 5; ++it) {
+    const double psi_rounding = 4.0 * eps * (n * (std::abs(lo) + std::abs(hi)) + 10.0);
+    double theta = lo + (hi - lo) * target / drop, g = 0.0, eta = 0.0;
+    for (int it = 0; it < 8; ++it) {
       const Complex l = std::polar(R, theta);
-      miss = psi_from_lo(theta, h.H(l)) - target;
+      const double miss = psi_from_lo(theta, l) - target;
+      g = std::log(modulus(h.H(l)) / level) + shift;
+      eta = 16.0 * eps * (1.0 + rate) + rate * (std::abs(miss) + psi_rounding) / (n - rate);
+      if (g < -eta || std::abs(miss) <= psi_rounding) break;
       theta = std::clamp(theta - miss / (h.rate(l).real() - n), lo, hi);
     }
-    const Complex l = std::polar(R, theta);
-    miss = psi_from_lo(theta, h.H(l)) - target;
-    // log |H| - n log R there; its rounding (a few eps, and |lambda H'/H| <= rate times the
-    // rounding of lambda); and how much it can change between theta and the phase point, which the
-    // residual of psi and the rounding of n theta place within (|miss| + ...) / (n - rate).
-    const double g = std::log(modulus(h.H(l)) / level) + shift;
-    const double psi_rounding = 4.0 * eps * (n * (std::abs(lo) + std::abs(hi)) + 10.0);
-    const double eta = 16.0 * eps * (1.0 + rate) + rate * (std::abs(miss) + psi_rounding) / (n - rate);
     if (!(g < -eta)) {
       *needed = std::max(*needed, g + 2.0 * eta);
       return Count::kUndecided;

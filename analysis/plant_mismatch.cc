@@ -23,31 +23,40 @@ double height_scale(const PlantMismatch& p, double b, double gravity) {
 }
 
 namespace {
-void require_key_range(const std::string& flag, const std::string& key, double value) {
-  const ParameterSpec& s = simulation_parameter(key);
+// The ranges of the mismatch keys, looked up once (validate runs once per spectrum).
+struct PlantRanges {
+  const ParameterSpec &mass, &height, &lag, &delay, &cutoff, &dt;
+};
+const PlantRanges& plant_ranges() {
+  static const PlantRanges r{
+      simulation_parameter("model.mass_error"),           simulation_parameter("model.height_error"),
+      simulation_parameter("model.actuation_lag"),        simulation_parameter("model.delay_samples"),
+      simulation_parameter("measurement.lowpass_cutoff"), simulation_parameter("sim.dt")};
+  return r;
+}
+void require_key_range(const std::string& flag, const ParameterSpec& s, double value) {
   require_in_range(flag, value, s.min, s.max, s.unit);
 }
 }  // namespace
 
 void validate(const PlantMismatch& p, double waypoint_duration) {
-  require_key_range("mass-error", "model.mass_error", p.mass_error);
-  require_key_range("height-error", "model.height_error", p.height_error);
-  require_key_range("actuation-lag", "model.actuation_lag", p.actuation_lag);
+  const PlantRanges& r = plant_ranges();
+  require_key_range("mass-error", r.mass, p.mass_error);
+  require_key_range("height-error", r.height, p.height_error);
+  require_key_range("actuation-lag", r.lag, p.actuation_lag);
   if (p.sample_time == 0.0 && p.actuation_lag > 0.0 && p.actuation_lag < kShortestContinuousLag) {
     std::ostringstream os;
     os << "in continuous time a lag must be 0 or >= " << kShortestContinuousLag
        << " s (shorter ones are no lag to the learning), got " << p.actuation_lag;
     throw InputError("actuation-lag", os.str());
   }
-  const ParameterSpec& delay = simulation_parameter("model.delay_samples");
-  require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(delay.min),
-                       static_cast<long>(delay.max));
-  require_key_range("lowpass-cutoff", "measurement.lowpass_cutoff", p.lowpass_cutoff);
+  require_int_in_range("delay-samples", p.delay_samples, static_cast<long>(r.delay.min),
+                       static_cast<long>(r.delay.max));
+  require_key_range("lowpass-cutoff", r.cutoff, p.lowpass_cutoff);
   require_finite("sample-time", p.sample_time);
   if (p.sample_time < 0.0) throw InputError("sample-time", "must be >= 0 s (0: continuous time)");
   if (p.sample_time > 0.0) {
-    const ParameterSpec& dt = simulation_parameter("sim.dt");
-    require_in_range("sample-time", p.sample_time, dt.min, dt.max, dt.unit);
+    require_in_range("sample-time", p.sample_time, r.dt.min, r.dt.max, r.dt.unit);
     require_whole_multiple("sample-time", waypoint_duration, p.sample_time,
                            "the waypoint duration T = T_iter / n must be a whole multiple of it");
   } else if (p.delay_samples > 0) {
