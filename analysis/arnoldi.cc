@@ -33,7 +33,21 @@ struct IterationOperator::Impl {
   mutable std::vector<double> U, Old, Y, Ynext;
 
   long dimension() const { return static_cast<long>(a) * ((nominal ? 1 : P) + n + W); }
+  int head() const { return nominal ? 1 : P; }  // plant rows per axis before the offsets
   void apply(const double* in, double* out) const;
+
+ private:
+  // The steps of apply. One offset sequence u_{-W}..u_{2n-1}: the Q-filter's history (the offsets
+  // used at the last W instants before the iteration), the list the vector brings in, the offsets
+  // learned.
+  double& u(int j, int i) const { return U[static_cast<size_t>((j + W) * a + i)]; }
+  void load(const double* in) const;
+  void old_sums() const;
+  void error_at(int k, const double* r, double* e) const;
+  void learn(int k, const double* e, double* u_new) const;
+  void next_reference(int k, const double* u_new, double* New, double* r_next) const;
+  void advance_plant(int k, const double* r, const double* r_next, const double* u_new) const;
+  void store(double* out) const;
 };
 
 namespace {
@@ -112,21 +126,21 @@ Eigen::VectorXd IterationOperator::apply(const Eigen::VectorXd& x) const {
   return y;
 }
 
-void IterationOperator::Impl::apply(const double* in, double* out) const {
-  const int A = a;
-  const int head = nominal ? 1 : P;  // plant rows per axis before the offsets
-  // One offset sequence u_{-W}..u_{2n-1}: the Q-filter's history (the offsets used at the last W
-  // instants before the iteration), the list the vector brings in, the offsets learned.
-  auto u = [&](int j, int i) -> double& { return U[static_cast<size_t>((j + W) * A + i)]; };
-  // The offsets the vector brings in: U_0..U_{n-1}, then the history U_{-W}..U_{-1}; the plant state.
+// The offsets the vector brings in: U_0..U_{n-1}, then the history U_{-W}..U_{-1}; the plant state.
+void IterationOperator::Impl::load(const double* in) const {
+  const int A = a, rows = head();
   for (int m = 0; m < n; ++m) {
-    for (int i = 0; i < A; ++i) u(m, i) = in[A * (head + m) + i];
+    for (int i = 0; i < A; ++i) u(m, i) = in[A * (rows + m) + i];
   }
   for (int h = 0; h < W; ++h) {
-    for (int i = 0; i < A; ++i) u(h - W, i) = in[A * (head + n + h) + i];
+    for (int i = 0; i < A; ++i) u(h - W, i) = in[A * (rows + n + h) + i];
   }
-  for (int r = 0; r < head * A; ++r) Y[static_cast<size_t>(r)] = in[r];
-  // Old_k = sum_{j=k+1}^{n-1} gamma^{j-k-1} U_j, backward (multiplying by gamma < 1: stable).
+  for (int r = 0; r < rows * A; ++r) Y[static_cast<size_t>(r)] = in[r];
+}
+
+// Old_k = sum_{j=k+1}^{n-1} gamma^{j-k-1} U_j, backward (multiplying by gamma < 1: stable).
+void IterationOperator::Impl::old_sums() const {
+  const int A = a;
   for (int i = 0; i < A; ++i) {
     double s = 0.0;
     Old[static_cast<size_t>((n - 1) * A + i)] = 0.0;
@@ -135,91 +149,105 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
       Old[static_cast<size_t>(k * A + i)] = s;
     }
   }
-  // New_k = sum_{j=n}^{k+n-1} gamma^{j-k-1} U_j over the offsets learned so far, forward:
-  // New_{k+1} = New_k / gamma + gamma^{n-2} U_{k+n}. Every term's weight grows by 1/gamma per
-  // step, and so does the rounding already in the sum: its relative error stays bounded.
-  double New[2] = {0.0, 0.0};
-  double r[2], r_next[2], e[2], u_new[2], G_next[2];
-  for (int i = 0; i < A; ++i)
-    r[i] = alpha * u(0, i) + (n >= 2 ? c * Old[static_cast<size_t>(i)] + corr * u(n - 1, i) : 0.0);
-  for (int k = 0; k < n; ++k) {
-    const size_t ks = static_cast<size_t>(k);
-    // The error the learner reads at waypoint k.
-    for (int i = 0; i < A; ++i) {
-      if (nominal) {
-        e[i] = u(k, i) + zeta * (Y[static_cast<size_t>(i)] - r[i]);  // (3.22)
-      } else {
-        double s = block.d_u * u(k, i) + block.d_r * r[i];
-        for (int j = 0; j < P; ++j) {
-          if (block.C(j) != 0.0) s += block.C(j) * Y[static_cast<size_t>(j * A + i)];
-        }
-        e[i] = s;
-      }
-    }
-    // (3.23) / (3.41): u_{k+n} = R (k_f u_k - K e); with the Q-filter k_f (Q u)_k =
-    // k_f sum_j q_j u_{k+j} (docs/lifted-model.md): u_{k+j} for k+j >= n already learned.
-    double qu[2];
-    for (int l = 0; l < A; ++l) {
-      if (W == 0) {
-        qu[l] = u(k, l);
-      } else {
-        double s = 0.0;
-        for (int j = -W; j <= W; ++j) s += taps[static_cast<size_t>(j + W)] * u(k + j, l);
-        qu[l] = s;
-      }
-    }
-    for (int i = 0; i < A; ++i) {
-      double s = 0.0;
-      for (int l = 0; l < A; ++l) s += kf[ks] * R[ks](i, l) * qu[l] - RK[ks](i, l) * e[l];
-      u_new[i] = s;
-    }
-    for (int i = 0; i < A; ++i) u(k + n, i) = u_new[i];
-    // The learned DCM at k+1, the newest waypoint included.
-    for (int i = 0; i < A; ++i) {
-      if (n == 1) {
-        r_next[i] = alpha * u(k + 1, i);
-        continue;
-      }
-      if (k + 1 <= n - 1) {
-        New[i] = New[i] / gamma + gamma_n2 * u_new[i];
-        G_next[i] = Old[static_cast<size_t>((k + 1) * A + i)] + New[i];
-      } else {  // k + 1 = n: G_n = sum_{j=n+1}^{2n-1} gamma^{j-n-1} U_j, summed once
-        double s = 0.0;
-        for (int j = 2 * n - 1; j >= n + 1; --j) s = u(j, i) + gamma * s;
-        G_next[i] = s;
-      }
-      r_next[i] = alpha * u(k + 1, i) + c * G_next[i] + corr * u(k + n, i);
-    }
-    // The plant over the interval.
+}
+
+// The error the learner reads at waypoint k, from the reference r of waypoint k.
+void IterationOperator::Impl::error_at(int k, const double* r, double* e) const {
+  for (int i = 0; i < a; ++i) {
     if (nominal) {
-      for (int i = 0; i < A; ++i) {
-        const double r_after = r[i] - (n >= 2 ? corr * u(k + n - 1, i) : 0.0) + after_n * u_new[i];  // (3.29)
-        Y[static_cast<size_t>(i)] = r_next[i] + E * (Y[static_cast<size_t>(i)] - r_after);           // (3.32)
-      }
+      e[i] = u(k, i) + zeta * (Y[static_cast<size_t>(i)] - r[i]);  // (3.22)
     } else {
+      double s = block.d_u * u(k, i) + block.d_r * r[i];
       for (int j = 0; j < P; ++j) {
-        for (int i = 0; i < A; ++i) {
-          double s =
-              block.Gamma(j, 0) * u(k, i) + block.Gamma(j, 1) * u(k + 1, i) + block.Gamma(j, 2) * r_next[i];
-          for (int l = 0; l < P; ++l) {
-            if (block.Phi(j, l) != 0.0) s += block.Phi(j, l) * Y[static_cast<size_t>(l * A + i)];
-          }
-          Ynext[static_cast<size_t>(j * A + i)] = s;
-        }
+        if (block.C(j) != 0.0) s += block.C(j) * Y[static_cast<size_t>(j * a + i)];
       }
-      std::swap(Y, Ynext);
+      e[i] = s;
     }
-    for (int i = 0; i < A; ++i) r[i] = r_next[i];
   }
-  for (int row = 0; row < head * A; ++row) out[row] = Y[static_cast<size_t>(row)];
+}
+
+// (3.23) / (3.41): u_{k+n} = R (k_f u_k - K e); with the Q-filter k_f (Q u)_k =
+// k_f sum_j q_j u_{k+j} (docs/lifted-model.md): u_{k+j} for k+j >= n already learned.
+void IterationOperator::Impl::learn(int k, const double* e, double* u_new) const {
+  const int A = a;
+  const size_t ks = static_cast<size_t>(k);
+  double qu[2];
+  for (int l = 0; l < A; ++l) {
+    if (W == 0) {
+      qu[l] = u(k, l);
+    } else {
+      double s = 0.0;
+      for (int j = -W; j <= W; ++j) s += taps[static_cast<size_t>(j + W)] * u(k + j, l);
+      qu[l] = s;
+    }
+  }
+  for (int i = 0; i < A; ++i) {
+    double s = 0.0;
+    for (int l = 0; l < A; ++l) s += kf[ks] * R[ks](i, l) * qu[l] - RK[ks](i, l) * e[l];
+    u_new[i] = s;
+  }
+  for (int i = 0; i < A; ++i) u(k + n, i) = u_new[i];
+}
+
+// The learned DCM at k+1, the newest waypoint included. New_k = sum_{j=n}^{k+n-1} gamma^{j-k-1}
+// U_j over the offsets learned so far, forward: New_{k+1} = New_k / gamma + gamma^{n-2} U_{k+n}.
+// Every term's weight grows by 1/gamma per step, and so does the rounding already in the sum: its
+// relative error stays bounded.
+void IterationOperator::Impl::next_reference(int k, const double* u_new, double* New, double* r_next) const {
+  for (int i = 0; i < a; ++i) {
+    if (n == 1) {
+      r_next[i] = alpha * u(k + 1, i);
+      continue;
+    }
+    double G_next = 0.0;
+    if (k + 1 <= n - 1) {
+      New[i] = New[i] / gamma + gamma_n2 * u_new[i];
+      G_next = Old[static_cast<size_t>((k + 1) * a + i)] + New[i];
+    } else {  // k + 1 = n: G_n = sum_{j=n+1}^{2n-1} gamma^{j-n-1} U_j, summed once
+      double s = 0.0;
+      for (int j = 2 * n - 1; j >= n + 1; --j) s = u(j, i) + gamma * s;
+      G_next = s;
+    }
+    r_next[i] = alpha * u(k + 1, i) + c * G_next + corr * u(k + n, i);
+  }
+}
+
+// The plant over the interval from waypoint k to k+1.
+void IterationOperator::Impl::advance_plant(int k, const double* r, const double* r_next,
+                                            const double* u_new) const {
+  const int A = a;
+  if (nominal) {
+    for (int i = 0; i < A; ++i) {
+      const double r_after = r[i] - (n >= 2 ? corr * u(k + n - 1, i) : 0.0) + after_n * u_new[i];  // (3.29)
+      Y[static_cast<size_t>(i)] = r_next[i] + E * (Y[static_cast<size_t>(i)] - r_after);           // (3.32)
+    }
+    return;
+  }
+  for (int j = 0; j < P; ++j) {
+    for (int i = 0; i < A; ++i) {
+      double s =
+          block.Gamma(j, 0) * u(k, i) + block.Gamma(j, 1) * u(k + 1, i) + block.Gamma(j, 2) * r_next[i];
+      for (int l = 0; l < P; ++l) {
+        if (block.Phi(j, l) != 0.0) s += block.Phi(j, l) * Y[static_cast<size_t>(l * A + i)];
+      }
+      Ynext[static_cast<size_t>(j * A + i)] = s;
+    }
+  }
+  std::swap(Y, Ynext);
+}
+
+// The plant state and the offsets learned; the next iteration's history (the offsets used at its
+// last W instants, u_{n-W}..u_{n-1}); turned into the next iteration's frame.
+void IterationOperator::Impl::store(double* out) const {
+  const int A = a, rows = head();
+  for (int row = 0; row < rows * A; ++row) out[row] = Y[static_cast<size_t>(row)];
   for (int m = 0; m < n; ++m) {
-    for (int i = 0; i < A; ++i) out[A * (head + m) + i] = u(n + m, i);
+    for (int i = 0; i < A; ++i) out[A * (rows + m) + i] = u(n + m, i);
   }
-  // The next iteration's history: the offsets used at its last W instants, u_{n-W}..u_{n-1}.
   for (int h = 0; h < W; ++h) {
-    for (int i = 0; i < A; ++i) out[A * (head + n + h) + i] = u(n - W + h, i);
+    for (int i = 0; i < A; ++i) out[A * (rows + n + h) + i] = u(n - W + h, i);
   }
-  if (rotate_out) {  // into the frame of the next iteration: every (x, y) pair by R^T
+  if (rotate_out) {  // every (x, y) pair by R^T
     const Eigen::Matrix2d Rt = rotation(turn).transpose();
     const long dim = dimension();
     for (long b = 0; b + 1 < dim; b += 2) {
@@ -229,6 +257,24 @@ void IterationOperator::Impl::apply(const double* in, double* out) const {
       out[b + 1] = w.y();
     }
   }
+}
+
+// One iteration of the lifted loop: the waypoints k = 0..n-1 in turn.
+void IterationOperator::Impl::apply(const double* in, double* out) const {
+  load(in);
+  old_sums();
+  double New[2] = {0.0, 0.0};
+  double r[2], r_next[2], e[2], u_new[2];
+  for (int i = 0; i < a; ++i)
+    r[i] = alpha * u(0, i) + (n >= 2 ? c * Old[static_cast<size_t>(i)] + corr * u(n - 1, i) : 0.0);
+  for (int k = 0; k < n; ++k) {
+    error_at(k, r, e);
+    learn(k, e, u_new);
+    next_reference(k, u_new, New, r_next);
+    advance_plant(k, r, r_next, u_new);
+    for (int i = 0; i < a; ++i) r[i] = r_next[i];
+  }
+  store(out);
 }
 
 namespace {

@@ -264,11 +264,12 @@ std::vector<Complex> mismatch_polynomial_roots(const SplitPolynomial& input,
 }
 
 namespace {
-std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm) {
-  const SplitPolynomial p = truncated(input);
-  const int N = p.degree();
+
+// The starting points of the iteration: the Newton polygon's guesses, or a neighbour's roots
+// (warm, without 1/gamma) when they are finite and have as many zeros.
+std::vector<Complex> starting_roots(const SplitPolynomial& p, const std::vector<Complex>* warm) {
   std::vector<Complex> z = initial_guesses(p);
-  if (static_cast<int>(z.size()) != N)
+  if (static_cast<int>(z.size()) != p.degree())
     throw NumericalError("mismatch polynomial: Newton polygon gave a wrong root count");
   if (warm != nullptr && warm->size() + 1 == z.size()) {
     const auto zeros = [](const std::vector<Complex>& v) {
@@ -281,65 +282,78 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
       z.push_back(p.spurious);
     }
   }
-  std::vector<char> done(z.size(), 0);
-  for (size_t k = 0; k < z.size(); ++k) done[k] = z[k] == Complex(0.0);
-  // The real and imaginary parts apart, for the O(N^2) sums of the iteration: 1/d as
-  // conj(d)/|d|^2 in plain arithmetic (std::complex division goes through libgcc's __divdc3,
-  // which took 60 % of a robust worst case), with the library division where that is not finite.
-  std::vector<double> re(z.size()), im(z.size());
-  for (size_t k = 0; k < z.size(); ++k) {
-    re[k] = z[k].real();
-    im[k] = z[k].imag();
+  return z;
+}
+
+// The roots held with their real and imaginary parts apart, for the O(N^2) sums of the Aberth
+// iteration: 1/d as conj(d)/|d|^2 in plain arithmetic (std::complex division goes through
+// libgcc's __divdc3, which took 60 % of a robust worst case), with the library division where
+// that is not finite.
+class AberthRoots {
+ public:
+  explicit AberthRoots(std::vector<Complex>& z) : z_(z), re_(z.size()), im_(z.size()) {
+    for (size_t k = 0; k < z.size(); ++k) set(k, z[k]);
   }
-  auto reciprocal_sum = [&](size_t k) {
-    const double xr = re[k], xi = im[k];
+  void set(size_t k, Complex value) {
+    z_[k] = value;
+    re_[k] = value.real();
+    im_[k] = value.imag();
+  }
+  // sum over j != k of 1 / (z_k - z_j).
+  Complex reciprocal_sum(size_t k) const {
+    const double xr = re_[k], xi = im_[k];
     // Four independent partial sums, so that the divisions of neighbouring terms overlap.
     double sr[4] = {0.0, 0.0, 0.0, 0.0}, si[4] = {0.0, 0.0, 0.0, 0.0};
     auto range = [&](size_t from, size_t to) {
       size_t j = from;
       for (; j + 4 <= to; j += 4) {
         for (int l = 0; l < 4; ++l) {
-          const double dr = xr - re[j + l], di = xi - im[j + l];
+          const double dr = xr - re_[j + l], di = xi - im_[j + l];
           const double inv = 1.0 / (dr * dr + di * di);
           sr[l] += dr * inv;
           si[l] -= di * inv;
         }
       }
       for (; j < to; ++j) {
-        const double dr = xr - re[j], di = xi - im[j];
+        const double dr = xr - re_[j], di = xi - im_[j];
         const double inv = 1.0 / (dr * dr + di * di);
         sr[0] += dr * inv;
         si[0] -= di * inv;
       }
     };
     range(0, k);
-    range(k + 1, z.size());
+    range(k + 1, z_.size());
     const Complex sum_fast((sr[0] + sr[1]) + (sr[2] + sr[3]), (si[0] + si[1]) + (si[2] + si[3]));
-    Complex sum = sum_fast;
-    const double sr_total = sum_fast.real(), si_total = sum_fast.imag();
-    if (!std::isfinite(sr_total) || !std::isfinite(si_total)) {  // coincident or extreme roots
-      sum = 0.0;
-      for (size_t j = 0; j < z.size(); ++j) {
-        if (j != k) sum += 1.0 / (z[k] - z[j]);
-      }
+    if (std::isfinite(sum_fast.real()) && std::isfinite(sum_fast.imag())) return sum_fast;
+    Complex sum = 0.0;  // coincident or extreme roots
+    for (size_t j = 0; j < z_.size(); ++j) {
+      if (j != k) sum += 1.0 / (z_[k] - z_[j]);
     }
     return sum;
-  };
-  // A root is done when its step falls below 1e-14 of it, or when the step has become small
-  // (1e-11) and stopped shrinking (it no longer converges quadratically: rounding noise, which
-  // otherwise kept most calls iterating to the cap). The roots that decide rho are polished in
-  // extended precision and every root is validated below.
+  }
+
+ private:
+  std::vector<Complex>& z_;
+  std::vector<double> re_, im_;
+};
+
+// The Aberth-Ehrlich iteration on every root not yet done (the zeros are). A root is done when
+// its step falls below 1e-14 of it, or when the step has become small (1e-11) and stopped
+// shrinking (it no longer converges quadratically: rounding noise, which otherwise kept most calls
+// iterating to the cap). The roots that decide rho are polished and every root is validated after.
+void aberth_iterate(const SplitPolynomial& p, std::vector<Complex>& z) {
+  std::vector<char> done(z.size(), 0);
+  for (size_t k = 0; k < z.size(); ++k) done[k] = z[k] == Complex(0.0);
+  AberthRoots roots(z);
   std::vector<double> last_step(z.size(), 1e300);
   for (int it = 0; it < 200; ++it) {
     bool all = true;
     for (size_t k = 0; k < z.size(); ++k) {
       if (done[k]) continue;
       const Complex ratio = newton_ratio(p, z[k]);
-      const Complex sum = reciprocal_sum(k);
-      const Complex step = ratio / (1.0 - ratio * sum);  // Aberth-Ehrlich
-      z[k] -= step;
-      re[k] = z[k].real();
-      im[k] = z[k].imag();
+      const Complex sum = roots.reciprocal_sum(k);
+      const Complex step = ratio / (1.0 - ratio * sum);
+      roots.set(k, z[k] - step);
       const double size = std::abs(step), scale = std::abs(z[k]);  // relative, also for tiny roots
       if (size <= 1e-14 * scale || (size <= 1e-11 * scale && size > 0.5 * last_step[k])) {
         done[k] = 1;
@@ -350,11 +364,14 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
     }
     if (all) break;
   }
-  // Newton steps in extended precision against the untruncated coefficients: the plant's
-  // poles near 1 make the double coefficients cancel there, for the roots within 1 % of the
-  // largest modulus (their mu = lambda^n are within a factor 0.99^n of rho; the roots the
-  // truncation put at or near zero stay roots of the truncated polynomial). The polished root
-  // is kept where it lowers the extended backward error.
+}
+
+// Newton steps in extended precision against the untruncated coefficients: the plant's poles
+// near 1 make the double coefficients cancel there, for the roots within 1 % of the largest
+// modulus (their mu = lambda^n are within a factor 0.99^n of rho; the roots the truncation put at
+// or near zero stay roots of the truncated polynomial). The polished root is kept where it lowers
+// the extended backward error.
+void polish_leading_roots(const SplitPolynomial& input, const SplitPolynomial& p, std::vector<Complex>& z) {
   double largest = 0.0;  // over the eigenvalue roots: 1/gamma is larger and not one of them
   for (const Complex& r : z) {
     if (std::abs(r - p.spurious) > 1e-7 * p.spurious) largest = std::max(largest, std::abs(r));
@@ -364,11 +381,17 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
     if (!(backward_error(p, r) <= 1e-10)) {
       throw NumericalError("mismatch polynomial: backward error " + std::to_string(backward_error(p, r)));
     }
-    // Only the roots near the largest modulus decide rho (mu = lambda^n): polish those.
     if (std::abs(r) < 0.99 * largest) continue;
     r = polished(input, r);
   }
-  // Validation: finite, small backward error, the sum of the roots, the spurious root present.
+}
+
+// Validation: every root finite with a small backward error, the spurious root 1/gamma present
+// (its index is returned), and the sum of the roots that of the coefficients (Vieta: two guesses
+// that converged to one simple root would leave another root out; multiple roots, repeated plant
+// modes, pass).
+size_t validated_spurious_root(const SplitPolynomial& input, const SplitPolynomial& p,
+                               const std::vector<Complex>& z) {
   size_t spurious = z.size();
   double nearest = 1e300;
   for (size_t k = 0; k < z.size(); ++k) {
@@ -387,8 +410,6 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
   }
   if (!(nearest < 1e-7 * p.spurious))
     throw NumericalError("mismatch polynomial: the root 1/gamma was not found");
-  // Two guesses that converged to one simple root would leave another root out: the sum of
-  // the roots (Vieta) tells. Multiple roots (repeated plant modes) pass.
   auto coefficient = [&p](int k) {
     double a = 0.0;
     if (k >= p.n && k - p.n < static_cast<int>(p.P.size())) a += p.P[static_cast<size_t>(k - p.n)];
@@ -401,11 +422,20 @@ std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<
     sum += r;
     size += std::abs(r);
   }
+  const int N = p.degree();
   const Complex expected = -coefficient(N - 1) / coefficient(N);
   if (std::abs(sum - expected) > 1e-8 * std::max(1.0, size)) {
     throw NumericalError("mismatch polynomial: the roots do not sum to the polynomial's coefficient ratio");
   }
-  z.erase(z.begin() + static_cast<long>(spurious));
+  return spurious;
+}
+
+std::vector<Complex> find_roots(const SplitPolynomial& input, const std::vector<Complex>* warm) {
+  const SplitPolynomial p = truncated(input);
+  std::vector<Complex> z = starting_roots(p, warm);
+  aberth_iterate(p, z);
+  polish_leading_roots(input, p, z);
+  z.erase(z.begin() + static_cast<long>(validated_spurious_root(input, p, z)));
   return z;
 }
 }  // namespace

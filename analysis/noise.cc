@@ -298,38 +298,17 @@ double folded_normal_mean(double mean, double std) {
   return std * std::sqrt(2.0 / M_PI) * std::exp(-0.5 * z * z) + mean * std::erf(z / std::sqrt(2.0));
 }
 
-NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o) {
-  if (m.kl_sagittal != m.kl_lateral) {  // the analysis is the lateral axis's: no silent other gain
-    throw InputError("kl-sagittal",
-                     "the noise analysis takes one axis (lateral, --kl); for the sagittal axis run it "
-                     "with the sagittal gain as --kl (without a turn the axes have the same dynamics)");
-  }
-  require_finite("sigma", o.sigma);
-  require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
-  require_finite("disturbance", o.disturbance);
-  require_in_range("touchdown_impulse_std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
-  require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
-  require_in_range("cop_offset_std", o.cop_offset_std, 0.0, 0.1, "m");
-  require_in_range("noise_position", o.sensor_position_std, 0.0, 0.1, "m");
-  require_in_range("noise_velocity", o.sensor_velocity_std, 0.0, 1.0, "m/s");
-  validate(m);
-  // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.
-  const double impulse_vrp_std = m.b * m.b * o.touchdown_impulse_std / (o.mass * m.waypoint_duration());
-  const LateralLoop loop(m, o.disturbance, impulse_vrp_std, o.cop_offset_std, sensor_noise_factor(m, o));
-  const int n = loop.n(), dim = loop.dim(), P = loop.P();
-  const double s2 = o.sigma * o.sigma;
+namespace {
 
-  NoiseStatistics out;
-  out.n = n;
-  out.sigma = o.sigma;
-  out.disturbance = o.disturbance;
-  out.touchdown_impulse_std = o.touchdown_impulse_std;
-  out.cop_offset_std = o.cop_offset_std;
-  out.sensor_position_std = o.sensor_position_std;
-  out.sensor_velocity_std = o.sensor_velocity_std;
+// One pass through the iteration: the map A of the lifted state, the noise inputs Z (scaled by
+// their std) and the affine response c.
+struct NoiseMap {
+  Eigen::MatrixXd A, Z;
+  Eigen::VectorXd c;
+};
 
-  // One pass through the iteration: A, the noise inputs Z (scaled by their std), the affine
-  // response c.
+NoiseMap one_iteration(const LateralLoop& loop, double sigma) {
+  const int n = loop.n(), dim = loop.dim();
   const Eigen::MatrixXd& L = loop.sensor_factor();
   int inputs = n + n * static_cast<int>(L.cols());
   for (int k = 0; k < n; ++k) {
@@ -345,62 +324,74 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
       W(base + i, col++) = loop.held_std(i);
     }
     W = loop.apply(k, W);
-    W.col(col++).head(base) = o.sigma * loop.step(k).b;
+    W.col(col++).head(base) = sigma * loop.step(k).b;
     if (L.cols() > 0) {
       W.block(0, col, L.rows(), L.cols()) = L;
       col += static_cast<int>(L.cols());
     }
     W.col(dim + inputs).head(base) += loop.step(k).f;
   }
-  const Eigen::MatrixXd A = W.leftCols(dim);
-  const Eigen::VectorXd c = W.col(dim + inputs);
+  return {W.leftCols(dim), W.middleCols(dim, inputs), W.col(dim + inputs)};
+}
 
+// The stationary covariance of the lifted state at the start of an iteration: by Smith doubling
+// on A (dense), or by the step recursion from P = 0 until an iteration changes it by less than the
+// tolerance (iterative). Sets the spectral radius (dense), the route and its iterations.
+Eigen::MatrixXd stationary_covariance(const LateralLoop& loop, const NoiseMap& map, const NoiseOptions& o,
+                                      NoiseStatistics& out) {
+  const int n = loop.n(), dim = loop.dim();
   const bool dense =
       o.method == NoiseMethod::kDense || (o.method == NoiseMethod::kAuto && dim <= kNoiseDenseMaxDimension);
-  Eigen::MatrixXd P0;
   if (dense) {
-    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(A, false).eigenvalues();
+    const Eigen::VectorXcd ev = Eigen::EigenSolver<Eigen::MatrixXd>(map.A, false).eigenvalues();
     out.spectral_radius = ev.cwiseAbs().maxCoeff();
     if (*out.spectral_radius >= 1.0) {
       throw NumericalError("no stationary noise statistics: the learning diverges (rho = " +
                            std::to_string(*out.spectral_radius) + " >= 1)");
     }
-    const Eigen::MatrixXd Z = W.middleCols(dim, inputs);
-    P0 = smith_doubling(A, Z * Z.transpose(), o.tolerance, &out.route_iterations);
     out.method = "dense (Smith doubling)";
-  } else {
-    // The step recursion from P = 0 until an iteration changes it by less than the tolerance.
-    Eigen::MatrixXd Pk = Eigen::MatrixXd::Zero(dim, dim);
-    double prev_scale = 0.0;
-    bool done = false;
-    for (int it = 1; it <= o.max_iterations && !done; ++it) {
-      const Eigen::MatrixXd before = Pk;
-      for (int k = 0; k < n; ++k) {
-        loop.resample(k, Pk);
-        Pk = loop.congruence(k, Pk);
-        loop.add_input(k, s2, Pk);
-      }
-      out.route_iterations = it;
-      const double scale = max_abs(Pk), change = max_abs(Pk - before);
-      if (!std::isfinite(scale) || (it > 50 && scale > 1e6 * std::max(prev_scale, 1e-300))) break;
-      if (change <= o.tolerance * std::max(scale, 1e-300) || scale == 0.0) done = true;
-      if (it == 50) prev_scale = scale;
-    }
-    if (!done) {
-      throw NumericalError("the noise statistics do not converge within " + std::to_string(o.max_iterations) +
-                           " iterations: the learning does not settle (rho >= 1 or close to it)");
-    }
-    P0 = Pk;
-    out.method = "iterative (step recursion)";
+    return smith_doubling(map.A, map.Z * map.Z.transpose(), o.tolerance, &out.route_iterations);
   }
+  const double s2 = o.sigma * o.sigma;
+  Eigen::MatrixXd Pk = Eigen::MatrixXd::Zero(dim, dim);
+  double prev_scale = 0.0;
+  bool done = false;
+  for (int it = 1; it <= o.max_iterations && !done; ++it) {
+    const Eigen::MatrixXd before = Pk;
+    for (int k = 0; k < n; ++k) {
+      loop.resample(k, Pk);
+      Pk = loop.congruence(k, Pk);
+      loop.add_input(k, s2, Pk);
+    }
+    out.route_iterations = it;
+    const double scale = max_abs(Pk), change = max_abs(Pk - before);
+    if (!std::isfinite(scale) || (it > 50 && scale > 1e6 * std::max(prev_scale, 1e-300))) break;
+    if (change <= o.tolerance * std::max(scale, 1e-300) || scale == 0.0) done = true;
+    if (it == 50) prev_scale = scale;
+  }
+  if (!done) {
+    throw NumericalError("the noise statistics do not converge within " + std::to_string(o.max_iterations) +
+                         " iterations: the learning does not settle (rho >= 1 or close to it)");
+  }
+  out.method = "iterative (step recursion)";
+  return Pk;
+}
 
-  // The fixed point s* = (I - A)^{-1} c of the mean, then both through one iteration.
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(dim);
-  if (o.disturbance != 0.0) {
-    const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(dim, dim) - A);
-    mean = lu.solve(c);
-    if (!mean.allFinite()) throw NumericalError("I - A is singular: no fixed point of the mean");
-  }
+// The fixed point s* = (I - A)^{-1} c of the mean (zero without a disturbance).
+Eigen::VectorXd mean_fixed_point(const NoiseMap& map, double disturbance) {
+  const Eigen::Index dim = map.A.rows();
+  if (disturbance == 0.0) return Eigen::VectorXd::Zero(dim);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Eigen::MatrixXd::Identity(dim, dim) - map.A);
+  const Eigen::VectorXd mean = lu.solve(map.c);
+  if (!mean.allFinite()) throw NumericalError("I - A is singular: no fixed point of the mean");
+  return mean;
+}
+
+// The covariance P0 and the mean through one iteration, waypoint by waypoint: the per-waypoint
+// rms and means, their averages over the iteration, E|e_m|, and how far P returns to P0.
+void periodic_statistics(const LateralLoop& loop, const Eigen::MatrixXd& P0, Eigen::VectorXd mean, double s2,
+                         NoiseStatistics& out) {
+  const int n = loop.n(), P = loop.P();
   Eigen::MatrixXd Pk = P0;
   double var_u = 0.0, var_c = 0.0, var_m = 0.0, residual = 0.0, e_m = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -437,6 +428,40 @@ NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o)
                    out.expected_e_m_lateral}) {
     if (!std::isfinite(v)) throw NumericalError("the noise statistics are not finite");
   }
+}
+
+}  // namespace
+
+NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o) {
+  if (m.kl_sagittal != m.kl_lateral) {  // the analysis is the lateral axis's: no silent other gain
+    throw InputError("kl-sagittal",
+                     "the noise analysis takes one axis (lateral, --kl); for the sagittal axis run it "
+                     "with the sagittal gain as --kl (without a turn the axes have the same dynamics)");
+  }
+  require_finite("sigma", o.sigma);
+  require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
+  require_finite("disturbance", o.disturbance);
+  require_in_range("touchdown_impulse_std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
+  require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
+  require_in_range("cop_offset_std", o.cop_offset_std, 0.0, 0.1, "m");
+  require_in_range("noise_position", o.sensor_position_std, 0.0, 0.1, "m");
+  require_in_range("noise_velocity", o.sensor_velocity_std, 0.0, 1.0, "m/s");
+  validate(m);
+  // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.
+  const double impulse_vrp_std = m.b * m.b * o.touchdown_impulse_std / (o.mass * m.waypoint_duration());
+  const LateralLoop loop(m, o.disturbance, impulse_vrp_std, o.cop_offset_std, sensor_noise_factor(m, o));
+  NoiseStatistics out;
+  out.n = loop.n();
+  out.sigma = o.sigma;
+  out.disturbance = o.disturbance;
+  out.touchdown_impulse_std = o.touchdown_impulse_std;
+  out.cop_offset_std = o.cop_offset_std;
+  out.sensor_position_std = o.sensor_position_std;
+  out.sensor_velocity_std = o.sensor_velocity_std;
+
+  const NoiseMap map = one_iteration(loop, o.sigma);
+  const Eigen::MatrixXd P0 = stationary_covariance(loop, map, o, out);
+  periodic_statistics(loop, P0, mean_fixed_point(map, o.disturbance), o.sigma * o.sigma, out);
   return out;
 }
 
