@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "analysis/spectrum.h"
 
 namespace oilc {
 

@@ -6,10 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "analysis/characteristic_polynomial.h"
 #include "analysis/lifted_model.h"
 #include "analysis/plant_mismatch.h"
-#include "analysis/spectrum.h"
 #include "model/defaults.h"
 
 namespace oilc {

@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "analysis/arnoldi.h"
+#include "analysis/characteristic_polynomial.h"
 #include "analysis/mismatch_model.h"
 #include "analysis/mismatch_polynomial.h"
 #include "model/choice_names.h"

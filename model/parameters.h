@@ -8,7 +8,6 @@
 #include <vector>
 
 #include "model/parameter_spec.h"
-#include "model/simulator.h"
 
 namespace oilc {
 

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "analysis/characteristic_polynomial.h"
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
 #include "io/model_json.h"
