@@ -2,7 +2,7 @@
 
 #include "analysis/split_radius.h"
 
-#include <Eigen/Eigenvalues>
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -35,28 +35,65 @@ Poly scale(long double s, Poly a) {
   return a;
 }
 
-// det(lambda I - X): monic, from the eigenvalues of the small matrix X, in extended precision
-// (the coefficients bound the accuracy of every root: mu = lambda^n multiplies a root's
-// relative error by n).
+// det(lambda I - X): monic, in extended precision (the coefficients bound the accuracy of every
+// root: mu = lambda^n multiplies a root's relative error by n). X is reduced to upper Hessenberg
+// form H by Householder reflections (a similarity, backward stable); La Budde's recurrence then
+// gives the characteristic polynomials p_i of H's leading i x i blocks (1-based h_rc):
+//   p_i = (lambda - h_ii) p_{i-1} - sum_{k=1}^{i-1} h_{i-k,i} (prod_{j=i-k+1}^{i} h_{j,j-1}) p_{i-k-1}.
 Poly characteristic(const Eigen::MatrixXd& X) {
-  using LMatrix = Eigen::Matrix<long double, Eigen::Dynamic, Eigen::Dynamic>;
-  using LComplex = std::complex<long double>;
-  const Eigen::EigenSolver<LMatrix> es(X.cast<long double>(), false);
-  if (es.info() != Eigen::Success)
-    throw NumericalError("mismatch polynomial: eigenvalues of the plant block failed");
-  std::vector<LComplex> c{LComplex(1.0L)};
-  for (Eigen::Index i = 0; i < X.rows(); ++i) {
-    const LComplex r = es.eigenvalues()(i);
-    std::vector<LComplex> next(c.size() + 1, LComplex(0.0L));
-    for (size_t k = 0; k < c.size(); ++k) {
-      next[k + 1] += c[k];
-      next[k] -= r * c[k];
-    }
-    c = std::move(next);
+  const int m = static_cast<int>(X.rows());
+  std::vector<long double> H(static_cast<size_t>(m * m));
+  auto h = [&](int r, int c) -> long double& { return H[static_cast<size_t>(r * m + c)]; };  // 0-based
+  for (int r = 0; r < m; ++r) {
+    for (int c = 0; c < m; ++c) h(r, c) = X(r, c);
   }
-  Poly out(c.size());
-  for (size_t k = 0; k < c.size(); ++k) out[k] = c[k].real();
-  return out;
+  std::vector<long double> v(static_cast<size_t>(m));
+  for (int k = 0; k + 2 < m; ++k) {
+    // The reflection I - 2 v v^T / v^T v that zeroes column k below its subdiagonal.
+    long double norm2 = 0.0L;
+    for (int r = k + 1; r < m; ++r) norm2 += h(r, k) * h(r, k);
+    if (norm2 == 0.0L) continue;
+    const long double x0 = h(k + 1, k), alpha = x0 >= 0.0L ? -std::sqrt(norm2) : std::sqrt(norm2);
+    for (int r = k + 1; r < m; ++r) v[static_cast<size_t>(r)] = h(r, k);
+    v[static_cast<size_t>(k + 1)] -= alpha;
+    const long double vv = norm2 - x0 * x0 + (x0 - alpha) * (x0 - alpha);
+    if (!(vv > 0.0L)) continue;
+    for (int c = k; c < m; ++c) {  // from the left: rows k+1..m-1
+      long double s = 0.0L;
+      for (int r = k + 1; r < m; ++r) s += v[static_cast<size_t>(r)] * h(r, c);
+      s *= 2.0L / vv;
+      for (int r = k + 1; r < m; ++r) h(r, c) -= s * v[static_cast<size_t>(r)];
+    }
+    for (int r = 0; r < m; ++r) {  // from the right: columns k+1..m-1
+      long double s = 0.0L;
+      for (int c = k + 1; c < m; ++c) s += h(r, c) * v[static_cast<size_t>(c)];
+      s *= 2.0L / vv;
+      for (int c = k + 1; c < m; ++c) h(r, c) -= s * v[static_cast<size_t>(c)];
+    }
+    for (int r = k + 2; r < m; ++r) h(r, k) = 0.0L;  // zero by construction
+  }
+  // p[i] holds the i + 1 coefficients of p_i, ascending.
+  std::vector<Poly> p(static_cast<size_t>(m) + 1);
+  p[0] = Poly{1.0L};
+  for (int i = 1; i <= m; ++i) {
+    Poly next(static_cast<size_t>(i) + 1, 0.0L);
+    const Poly& last = p[static_cast<size_t>(i - 1)];
+    const long double diagonal = h(i - 1, i - 1);
+    for (size_t j = 0; j < last.size(); ++j) {
+      next[j + 1] += last[j];
+      next[j] -= diagonal * last[j];
+    }
+    long double product = 1.0L;
+    for (int k = 1; k < i; ++k) {
+      product *= h(i - k, i - k - 1);                            // h_{i-k+1, i-k}, 1-based
+      if (product == 0.0L) break;                                // every longer product holds the same zero
+      const long double weight = h(i - k - 1, i - 1) * product;  // h_{i-k, i} (prod)
+      const Poly& earlier = p[static_cast<size_t>(i - k - 1)];
+      for (size_t j = 0; j < earlier.size(); ++j) next[j] -= weight * earlier[j];
+    }
+    p[static_cast<size_t>(i)] = std::move(next);
+  }
+  return p[static_cast<size_t>(m)];
 }
 
 template <typename T, typename Z>
