@@ -55,6 +55,58 @@ LiftedSpec spec(int n, double t_iter, double kf, double kl, ErrorSignal mode) {
   return s;
 }
 
+// The plant's polynomials against determinants by LU (another route than the Hessenberg reduction
+// and La Budde's recurrence): D(lambda) = det(lambda I - Phi), D - N_i = det(lambda I - Phi -
+// Gamma_i C), at points on and off the unit circle, for every plant of the table (continuous and
+// sampled, delays whose shift registers give zero subdiagonals), and for a matrix with a zero in
+// the middle of its subdiagonal and repeated eigenvalues.
+TEST(MismatchPolynomial, ThePlantPolynomialsAreTheDeterminantsOfThePlantBlock) {
+  auto value = [](const std::vector<long double>& c, std::complex<double> z) {
+    std::complex<double> v(0.0);
+    for (size_t k = c.size(); k-- > 0;) v = v * z + static_cast<double>(c[k]);
+    return v;
+  };
+  auto det = [](const Eigen::MatrixXd& X, std::complex<double> z) {
+    const Eigen::MatrixXcd M =
+        z * Eigen::MatrixXcd::Identity(X.rows(), X.cols()) - X.cast<std::complex<double>>();
+    return M.partialPivLu().determinant();
+  };
+  const std::complex<double> points[] = {{1.0, 0.0}, {0.3, 0.9}, {-0.7, 0.2}, {1.3, -0.4}, {0.05, 0.02}};
+  const WaypointInterval w = waypoint_interval(0.01, 0.3112, 4.0);
+  int checked = 0;
+  for (const Plant& c : kPlants) {
+    const PlantBlock b = plant_block(mismatch(c), w, c.mode);
+    const PlantPolynomials pp = plant_polynomials(b);
+    ASSERT_EQ(pp.D.size(), static_cast<size_t>(b.size()) + 1);
+    EXPECT_EQ(pp.D.back(), 1.0L);
+    for (std::complex<double> z : points) {
+      const std::complex<double> d = det(b.Phi, z);
+      EXPECT_LE(std::abs(value(pp.D, z) - d), 1e-11 * std::max(1.0, std::abs(d))) << z;
+      for (int i = 0; i < 3; ++i) {
+        const std::complex<double> di = det(b.Phi + b.Gamma.col(i) * b.C, z);
+        EXPECT_LE(std::abs(value(pp.D, z) - value(pp.N[i], z) - di), 1e-11 * std::max(1.0, std::abs(di)))
+            << z << " column " << i;
+      }
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 5 * static_cast<int>(std::size(kPlants)));
+  // A block with a zero subdiagonal entry and the double eigenvalue 0.5: D = (l - 0.5)^2 (l^2 + 1)
+  // (l + 0.2), known in closed form.
+  PlantBlock b = plant_block(mismatch(kPlants[0]), w, ErrorSignal::kMeasured);
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Zero(5, 5);
+  Phi << 0.5, 1.0, 0.3, 0.0, 0.7, 0.0, 0.5, 2.0, 0.0, 0.1, 0.0, 0.0, 0.0, -1.0, 0.4, 0.0, 0.0, 1.0, 0.0, 0.2,
+      0.0, 0.0, 0.0, 0.0, -0.2;
+  b.Phi = Phi;
+  b.Gamma = Eigen::MatrixXd::Ones(5, 3);
+  b.C = Eigen::RowVectorXd::Unit(5, 1);
+  const PlantPolynomials pp = plant_polynomials(b);
+  for (std::complex<double> z : points) {
+    const std::complex<double> expected = (z - 0.5) * (z - 0.5) * (z * z + 1.0) * (z + 0.2);
+    EXPECT_LE(std::abs(value(pp.D, z) - expected), 1e-13 * std::max(1.0, std::abs(expected))) << z;
+  }
+}
+
 TEST(MismatchPolynomial, EqualsTheDeterminantOfTheNumericStepMap) {
   for (const Plant& c : kPlants) {
     for (int n : {1, 3, 12}) {
