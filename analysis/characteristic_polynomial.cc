@@ -552,6 +552,12 @@ Count count_outside(const FourTermPolynomial& p, const Mobius& h, double level, 
 
 }  // namespace
 
+bool no_root_above(const FourTermPolynomial& p, double level) {
+  if (!(level > 0.0) || !std::isfinite(level) || p.c == Complex(0.0, 0.0)) return false;
+  double needed = 0.0;
+  return count_outside(p, Mobius{p.c, p.E + p.K, p.E}, level, &needed) == Count::kNone;
+}
+
 RadiusOnly radius_only(const FourTermPolynomial& p) {
   RadiusOnly out;
   const int n = p.n;

@@ -65,6 +65,11 @@ double polynomial_spectral_radius(const FourTermPolynomial& p);
 /// answers (certified false). Small n (the companion matrix) and c = 0 go there directly.
 RadiusOnly radius_only(const FourTermPolynomial& p);
 
+/// The certificate of radius_only on its own: true when the count shows that no root of p has
+/// |lambda|^n above `level` (> 0); false when one may (a phase point of the circle |lambda|^n =
+/// level with |H| at or above it, within rounding), or the count cannot be decided there.
+bool no_root_above(const FourTermPolynomial& p, double level);
+
 /// Numerical uncertainty of every |mu| = |lambda|^n from the roots' backward errors: to first
 /// order a root moves by eta S / |p'(lambda)| (eta its backward error, at least eps; S the sum of
 /// the moduli of p's terms), which |lambda|^n multiplies by n |lambda|^{n-1}; plus the rounding

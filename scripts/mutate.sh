@@ -48,6 +48,8 @@ gain-index|analysis/lifted_model.cc|s/per_waypoint\(s\.gains, k % s\.n, /per_way
 terminal-weight|analysis/lifted_model.cc|s/rw\.after\[static_cast<size_t>\(n\)\] = w\.beta \* std::pow\(w\.gamma, n - 1\)/rw.after[static_cast<size_t>(n)] = w.beta * std::pow(w.gamma, n)/|lifted_model_test
 rnext-index|analysis/lifted_model.cc|s/r_next\.noalias\(\) \+= rw_\.before\[m - 1\] \* u;/r_next.noalias() += rw_.before[m] * u;/|lifted_model_test
 poly-weight|analysis/characteristic_polynomial.cc|s/p\.K = kl \* w\.zeta \* w\.E \* w\.weight\(n\)/p.K = kl * w.zeta * w.E * w.weight(n - 1)/|characteristic_polynomial_test verdict_test
+radius-eta-residual|analysis/characteristic_polynomial.cc|s/rate \* \(std::abs\(miss\) \+ psi_rounding\) \/ \(n - rate\)/rate * psi_rounding \/ (n - rate)/|radius_only_test
+labudde-subdiagonal|analysis/mismatch_polynomial.cc|s/product \*= h\(i - k, i - k - 1\);/product *= h(i - k - 1, i - k);/|mismatch_polynomial_test
 theta-kf-sign|sweeps/boundary.cc|s/return Z \+ kl - kl \* kappa \* Z \/ \(z - E\);/return Z + kl + kl * kappa * Z \/ (z - E);/|sweeps_test second_route_test
 boundary-kf-rounding|sweeps/boundary.cc|s/m\.kf_ds = base\.constant_gains\(\) \? g : base\.kf_ds/m.kf_ds = false ? g : base.kf_ds/|sweeps_test second_route_test
 locus-kf-ds|sweeps/boundary.cc|s/: base\.kf_ds \+ \(g - base\.kf_ss\);/: base.kf_ds;/|sweeps_test second_route_test

@@ -72,6 +72,40 @@ TEST(RadiusOnly, FourTermAgreesWithAllRootsOnTenThousandConfigurations) {
   EXPECT_GT(identical, count * 98 / 100);
 }
 
+// The four-term count on its own, against the moduli |lambda|^n of all roots: at a level below a
+// root's (by 1e-6, far more than either route's rounding) it never reports "none above", and just
+// above the largest it nearly always does. The levels 10 to 10^8 times below the largest put the
+// circle inside the pole E of H for most configurations, where the phase of lambda - E makes no
+// whole turn along the circle.
+TEST(RadiusOnly, TheFourTermCountNeverMissesARootAboveTheLevel) {
+  std::mt19937 rng(99);
+  const double margin = 1e-6;
+  int levels_below = 0, levels_above = 0, certified_above = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const FourTermPolynomial p = random_four_term(rng);
+    const PolynomialSpectrum s = polynomial_spectrum(p, false);
+    std::vector<double> moduli;
+    for (const Complex& r : s.roots) moduli.push_back(std::pow(std::abs(r), p.n));
+    std::sort(moduli.rbegin(), moduli.rend());
+    const double top = moduli[0];
+    std::vector<double> below{top * (1.0 - margin), top * 0.1, top * 1e-2, top * 1e-4, top * 1e-8};
+    for (size_t j = 0; j < 4 && j + 1 < moduli.size(); ++j) {  // 1 to 4 roots above
+      if (moduli[j + 1] < moduli[j] * (1.0 - 4.0 * margin))
+        below.push_back(std::sqrt(moduli[j] * moduli[j + 1]));
+    }
+    for (double level : below) {
+      if (!(level > 0.0)) continue;
+      EXPECT_FALSE(no_root_above(p, level)) << i << " n " << p.n << " c " << p.c << " K " << p.K << " E "
+                                            << p.E << " level " << level << " largest " << top;
+      ++levels_below;
+    }
+    ++levels_above;
+    certified_above += no_root_above(p, top * (1.0 + margin));
+  }
+  EXPECT_GT(levels_below, 10000);
+  EXPECT_GT(certified_above, levels_above * 7 / 10);
+}
+
 TEST(RadiusOnly, FourTermAtMarginalAndLargeN) {
   // k_l = 0, k_f = +-1: every root on the unit circle, rho = 1 within rounding.
   for (double kf : {1.0, -1.0}) {
