@@ -33,6 +33,7 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
       real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS"),
       real("walking.t_ds", d::kDoubleSupport, 0.01, 10.0, "s", "double support duration T_DS"),
       real("walking.dt_ilc", d::kIlcInterval, 1e-5, 10.0, "s", "ILC update interval dt_ILC"),
+      real("walking.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
       real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b"),
       real("model.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi"),
       real("learning.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
@@ -45,9 +46,8 @@ const std::vector<ParameterSpec>& gain_file_parameters() {
            limits::kConfiguredLearningGain, "", "learning gain, lateral"),
       choice("learning.mode", error_signal_names(),
              "error signal (the homogeneous matrix is the same for both)"),
-      real("learning.turn_angle", 0.0, -90.0, 90.0, "deg", "heading change per iteration Delta alpha"),
-      [&] {  // the simulator's ilc.q_filter under the file's name
-        ParameterSpec s = from_simulation("ilc.q_filter");
+      [&] {  // the simulator's learning.q_filter under the file's name
+        ParameterSpec s = from_simulation("learning.q_filter");
         s.key = "learning.q_filter";
         return s;
       }(),
@@ -116,7 +116,7 @@ IterationModel gain_file_model(const ParameterSet& p) {
   m.kf_ds = p.real("learning.kf_ds");
   m.kl_sagittal = p.real("learning.kl_sagittal");
   m.kl_lateral = p.real("learning.kl_lateral");
-  m.turn_angle = p.real("learning.turn_angle") * M_PI / 180.0;
+  m.turn_angle = p.real("walking.turn_angle") * M_PI / 180.0;
   m.q_filter = static_cast<int>(p.integer("learning.q_filter"));
   if (m.q_filter >= m.n) {
     throw InputError("learning.q_filter", "the Q-filter half-width must be below the " + std::to_string(m.n) +

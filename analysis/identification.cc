@@ -188,14 +188,14 @@ void validate_fixed_point_inputs(const IterationModel& m, double force_lateral, 
   require_in_range("--mass", mass, mass_key.min, mass_key.max, mass_key.unit);
   require_in_range("--sim-dt", max_sim_dt, 1e-6, 0.01, "s");
   if (run_simulation) {
-    // The simulation's ILC interval is T_iter / n: inside the range of ilc.dt, named as --t-iter.
-    const ParameterSpec& dt_key = simulation_parameter("ilc.dt");
+    // The simulation's ILC interval is T_iter / n: inside the range of walking.dt_ilc, named as --t-iter.
+    const ParameterSpec& dt_key = simulation_parameter("walking.dt_ilc");
     const double T = m.waypoint_duration();
     if (!(T >= dt_key.min && T <= dt_key.max)) {
       std::ostringstream os;
       os.precision(12);
       os << "the closed-loop simulation needs T_iter / waypoints in " << dt_key.allowed()
-         << " (the range of ilc.dt), got " << m.t_iter << " s / " << m.n << " = " << T
+         << " (the range of walking.dt_ilc), got " << m.t_iter << " s / " << m.n << " = " << T
          << " s; or pass --no-simulation";
       throw InputError("--t-iter", os.str());
     }

@@ -31,7 +31,7 @@ struct StandingExperiment {
   double dt_s = 1e-3; /**< simulation step; T_iter / n must be a multiple of it [s] */
   /// Share of DS in the iteration: T_DS = ds_share T_iter / 2 (thesis: 0.3 of 1.2 s = 0.25).
   double ds_share = 0.25;
-  int q_filter = 0;                /**< the learner's Q-filter half-width (ilc.q_filter) [waypoints] */
+  int q_filter = 0;                /**< the learner's Q-filter half-width (learning.q_filter) [waypoints] */
   ModelErrors errors;              /**< the plant's errors (none: the learner's model) */
   MeasurementSettings measurement; /**< the learner's VRP measurement (noise is switched off) */
 };

@@ -28,7 +28,7 @@ struct IterationModel {
   ErrorSignal mode = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
   bool planar = false; /**< both axes (also implied by per-axis gains or turning) */
-  /// Q-filter half-width w [waypoints] (ilc.q_filter, --q-filter; docs/lifted-model.md): 0 off.
+  /// Q-filter half-width w [waypoints] (learning.q_filter, --q-filter; docs/lifted-model.md): 0 off.
   /// The state gains w history offsets per axis; no polynomial route applies.
   int q_filter = 0;
   PlantMismatch plant; /**< the robot where it is not the learner's model */

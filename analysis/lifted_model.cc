@@ -217,8 +217,8 @@ long lifted_dimension(const LiftedSpec& spec) { return 1L + spec.n + spec.q_filt
 void validate_q_filter(int q_filter, int n) {
   q_filter_weights(q_filter);  // the key's own range
   if (q_filter >= n) {
-    throw InputError("ilc.q_filter", "the Q-filter half-width must be below the " + std::to_string(n) +
-                                         " waypoints per iteration, got " + std::to_string(q_filter));
+    throw InputError("learning.q_filter", "the Q-filter half-width must be below the " + std::to_string(n) +
+                                              " waypoints per iteration, got " + std::to_string(q_filter));
   }
 }
 

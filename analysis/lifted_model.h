@@ -10,7 +10,7 @@
 //   r*_k    = r_k + w_n u_{k+n}                                   (3.29)
 //   x_{k+1} = r_{k+1} + E (x_k - r*_k) - D_k / b,  E = e^{-k_xi T} (3.32)
 // The iteration map (state (xi^1, v_l^1..v_l^n), (3.34), (3.61)) is the product of n step maps.
-// With a Q-filter of half-width w (ilc.q_filter) the learning step reads k_f (Q u)_k =
+// With a Q-filter of half-width w (learning.q_filter) the learning step reads k_f (Q u)_k =
 // k_f sum_{j=-w..w} q_j u_{k+j} and the state ends with the history (u_{k-w}, ..., u_{k-1}):
 // s_k = (x_k, u_k, ..., u_{k+n-1}, u_{k-w}, ..., u_{k-1}), dimension 1 + n + w per axis.
 #include <Eigen/Core>
@@ -109,7 +109,7 @@ Eigen::Matrix2d one_waypoint_matrix_closed_form(double T, double b, double kxi, 
 
 /// Dimension of the lifted state per axis: 1 + n + q_filter.
 long lifted_dimension(const LiftedSpec& spec);
-/// InputError naming ilc.q_filter unless 0 <= w < n.
+/// InputError naming learning.q_filter unless 0 <= w < n.
 void validate_q_filter(int q_filter, int n);
 
 /// The step map M of one waypoint (docs/lifted-model.md), (n+1) x (n+1).

@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <functional>
 #include <map>
 #include <sstream>
@@ -39,12 +38,9 @@ std::string row_text(const LogSample& s) {
 
 }  // namespace
 
-DcmLog read_dcm_log(const std::string& path) {
+DcmLog parse_dcm_log(std::istream& f, const std::string& path) {
   DcmLog out;
   out.source = path;
-  require_regular_input(path, "--log");  // a FIFO or a device would block
-  std::ifstream f(path);
-  if (!f) refuse(out, "cannot read the file");
   std::string line;
   // A log written on Windows ends its lines with CR LF: the CR is not part of the last column.
   const auto next_line = [&]() {

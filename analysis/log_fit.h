@@ -12,6 +12,7 @@
 // and the file (the log cannot identify the model: exit 2) or a NumericalError with Ceres'
 // reason (exit 3).
 #include <Eigen/Core>
+#include <iosfwd>
 #include <limits>
 #include <string>
 #include <vector>
@@ -39,8 +40,9 @@ struct DcmLog {
 
 /// Reads the columns t, v_c_x, v_c_y, xi_x, xi_y and, if present, x_x, x_y of a CSV with a header
 /// (as written by `oilc simulate --trajectory-csv`). InputError naming `--log`, the file and the
-/// missing or repeated column, or the row that is short or not a number.
-DcmLog read_dcm_log(const std::string& path);
+/// missing or repeated column, or the row that is short or not a number. `in` holds the file
+/// `path` (io/input_file.h: read_dcm_log opens it).
+DcmLog parse_dcm_log(std::istream& in, const std::string& path);
 
 /// A parameter whose standard deviation exceeds these is not identified by the log.
 inline constexpr double kMaxRelativeStd = 0.1;     /**< of b and of kappa [-] */

@@ -25,7 +25,7 @@ struct ModelSettings {
   double turn_angle_deg = 0.0;                       /**< Delta alpha per iteration [deg] */
   double ds_share = defaults::kDsShare;              /**< T_DS / (T_SS + T_DS) */
   bool planar = false;
-  int q_filter = 0; /**< Q-filter half-width w [waypoints] (ilc.q_filter; 0: off) */
+  int q_filter = 0; /**< Q-filter half-width w [waypoints] (learning.q_filter; 0: off) */
   // The robot where it is not the learner's model (docs/robustness.md).
   double mass_error = 0.0;
   double height_error = 0.0;  /**< [m] */

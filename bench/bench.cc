@@ -78,7 +78,7 @@ nlohmann::json bench_humanoid(std::ostream& out, bool quick) {
   for (const std::string& shape : shapes) {
     ParameterSet p(humanoid::humanoid_parameters());
     p.set("humanoid.sole", shape);
-    p.set("walk.iterations", "1");
+    p.set("walking.iterations", "1");
     p.set("measurement", "force-sensor");
     const humanoid::HumanoidRun run =
         humanoid::simulate_humanoid(to_simulation_config(p), humanoid::to_humanoid_settings(p));

@@ -6,6 +6,7 @@
 #include "analysis/log_fit.h"
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "reports/fit_output.h"

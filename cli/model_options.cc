@@ -9,6 +9,7 @@
 
 #include "analysis/gain_check.h"
 #include "analysis/spectrum_routes.h"
+#include "io/input_file.h"
 #include "model/choice_names.h"
 #include "sweeps/work_cost.h"
 
@@ -47,7 +48,7 @@ void add_model_options(CLI::App& app, ModelOptions& o, bool with_gains, bool wit
   app.add_option("--q-filter", o.q_filter,
                  "Q-filter half-width w [waypoints]: k_f scales the binomial average of 2w+1 offsets; "
                  "0 off (" +
-                     simulation_parameter("ilc.q_filter").allowed() + ", below --waypoints)")
+                     simulation_parameter("learning.q_filter").allowed() + ", below --waypoints)")
       ->capture_default_str();
   add_plant_options(app, o);
 }
@@ -185,7 +186,7 @@ void set_assignments(ParameterSet& p, const std::vector<std::string>& assignment
 
 GainsFile load_gains_file(const CLI::App& app, const std::string& path) {
   GainsFile g{ParameterSet(gain_file_parameters()), {}};
-  g.keys.load_yaml(path, "--gains", false);  // an empty gains file names no gains
+  load_yaml_file(g.keys, path, "--gains", false);  // an empty gains file names no gains
   g.renamed = apply_plant_flags(app, g.keys);
   return g;
 }

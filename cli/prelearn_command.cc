@@ -4,6 +4,7 @@
 
 #include "cli/commands.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/prelearn_config.h"
 #include "reports/prelearn_report.h"
@@ -23,7 +24,7 @@ void add_walk_options(CLI::App& app, WalkOptions& o) {
 }
 
 void apply(const WalkOptions& o, ParameterSet& p) {
-  if (!o.config.empty()) p.load_yaml(o.config, "--config", true);
+  if (!o.config.empty()) load_yaml_file(p, o.config, "--config", true);
   for (const auto& s : o.sets) p.set_assignment(s);
 }
 
@@ -42,9 +43,10 @@ Action add_prelearn(CLI::App& app) {
       "build", "walk the sample set (Table A.2 unless --samples) with the learner and store Delta V (3.4)");
   add_walk_options(*build, o->walk);
   build->add_option("--output", o->output, "the database (JSON, docs/prelearning.md)")->required();
-  build->add_option("--axes", o->axes,
-                    "parameter vector theta as comma-separated configuration keys "
-                    "(default walk.t_ss,walk.t_ds,walk.step_length,walk.step_lateral,walk.turn_angle)");
+  build->add_option(
+      "--axes", o->axes,
+      "parameter vector theta as comma-separated configuration keys "
+      "(default walking.t_ss,walking.t_ds,walking.step_length,walking.step_lateral,walking.turn_angle)");
   build->add_option("--samples", o->samples,
                     "YAML sample set: samples: [{label: NAME, KEY: VALUE, ...}, ...] (default: Table A.2; "
                     "docs/prelearning.md)");

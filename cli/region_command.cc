@@ -5,6 +5,7 @@
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "reports/sweep_output.h"
@@ -38,7 +39,7 @@ Action add_region(CLI::App& app) {
     s.progress = !o->quiet;
     if (!o->robust.empty()) {
       ParameterSet p(gain_file_parameters());
-      p.load_yaml(o->robust, "--robust", false);
+      load_yaml_file(p, o->robust, "--robust", false);
       s.box = gain_file_uncertainty(p, s.base.plant, false);
       if (!s.box) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: block");
       if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {

@@ -9,6 +9,7 @@
 #include "humanoid/humanoid_config.h"
 #include "humanoid/humanoid_simulation.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "model/simulation_config.h"
@@ -45,18 +46,18 @@ Action add_simulate(CLI::App& app) {
   return [o]() {
     const PlantKind plant = parse_plant("--plant", o->plant);
     ParameterSet p(plant == PlantKind::kHumanoid ? humanoid::humanoid_parameters() : simulation_parameters());
-    if (!o->config.empty()) p.load_yaml(o->config, "--config", true);  // empty: every default
+    if (!o->config.empty()) load_yaml_file(p, o->config, "--config", true);  // empty: every default
     for (const auto& s : o->sets) p.set_assignment(s);
     SimulationOptions opt;
     opt.record_trajectory = !o->trajectory_csv.empty();
     opt.trajectory_decimation = o->decimation;
-    const SimulationConfig config = to_simulation_config(p);
+    const SimulationConfig config = load_simulation_config(p);
     std::optional<humanoid::HumanoidSettings> robot;
     if (plant == PlantKind::kHumanoid) robot = humanoid::to_humanoid_settings(p);
     if (!o->trajectory_csv.empty())
       resolve_output_path(o->trajectory_csv, "--trajectory-csv");  // before the work
-    require_feasible(simulation_cost(config, opt, plant), "walk.iterations", o->force, estimate_log(o->quiet),
-                     "oilc simulate");
+    require_feasible(simulation_cost(config, opt, plant), "walking.iterations", o->force,
+                     estimate_log(o->quiet), "oilc simulate");
     std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known
     if (!o->quiet) {
       opt.progress = [&progress](long done, long total) {
@@ -89,17 +90,28 @@ Action add_simulate(CLI::App& app) {
 Action add_keys(CLI::App& app) {
   auto markdown = std::make_shared<bool>(false);
   auto gains = std::make_shared<bool>(false);
+  auto aliases = std::make_shared<bool>(false);
   auto plant = std::make_shared<std::string>("point-mass");
   app.add_flag("--markdown", *markdown,
                "print the table as Markdown (docs/configuration.md, docs/humanoid.md)");
   app.add_flag(
       "--gains", *gains,
       "the keys of a gains file (check, tune, robust, region --robust, validate) instead of simulate's");
+  app.add_flag(
+      "--aliases", *aliases,
+      "the old names of keys (walk.*, ilc.*, controller.kxi), read for this release, and their keys");
   app.add_option("--plant", *plant,
                  "point-mass (every key), or humanoid: its own keys and defaults, beside those of point-mass")
       ->capture_default_str();
-  return [markdown, gains, plant, &app]() {
+  return [markdown, gains, aliases, plant, &app]() {
     const bool humanoid = parse_plant("--plant", *plant) == PlantKind::kHumanoid;
+    if (*aliases) {
+      if (*gains || app.count("--plant") > 0)
+        throw InputError("--aliases",
+                         "lists the old names of every table; give it without --gains and --plant");
+      print_alias_table(std::cout, simulation_parameters(), gain_file_parameters(), *markdown);
+      return 0;
+    }
     if (*gains) {
       if (app.count("--plant") > 0)
         throw InputError("--plant", "--gains lists the keys of a gains file, which do not depend on --plant");

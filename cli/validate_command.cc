@@ -8,6 +8,7 @@
 #include "cli/model_options.h"
 #include "humanoid/humanoid_config.h"
 #include "humanoid/humanoid_simulation.h"
+#include "io/input_file.h"
 #include "model/simulation_config.h"
 #include "reports/validation_output.h"
 #include "sweeps/progress.h"
@@ -57,7 +58,7 @@ Action add_validate(CLI::App& app) {
     apply_gains_to_simulation(gains.keys, sim, plant == PlantKind::kPointMass);
     refuse_gains_keys(o->sets);
     set_assignments(sim, o->sets, "--set");
-    const SimulationConfig config = to_simulation_config(sim);
+    const SimulationConfig config = load_simulation_config(sim);
     const Plant runner = plant == PlantKind::kHumanoid
                              ? humanoid::humanoid_plant(humanoid::to_humanoid_settings(sim), config)
                              : point_mass_plant(config);

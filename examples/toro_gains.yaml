@@ -4,6 +4,7 @@ walking:
   t_ss: 0.9      # [s]
   t_ds: 0.3      # [s]
   dt_ilc: 0.01   # [s]
+  turn_angle: 0  # [deg] per iteration
 model:
   b: 0.3112      # [s]
   kxi: 4.0       # [1/s]
@@ -13,4 +14,3 @@ learning:
   kl_sagittal: 1.0
   kl_lateral: 0.5
   mode: commanded
-  turn_angle: 0  # [deg] per iteration

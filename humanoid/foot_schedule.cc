@@ -43,7 +43,8 @@ FootSchedule::FootSchedule(const StepPlan& plan, double step_height) : height_(s
       break;
     }
   }
-  if (!placed_left) throw InputError("walk.iterations", "the plan has no single support phase to stand on");
+  if (!placed_left)
+    throw InputError("walking.iterations", "the plan has no single support phase to stand on");
   where[1] = 2.0 * start - where[0];
   for (int f = 0; f < 2; ++f) steps_[f].push_back({0.0, 0.0, where[f], where[f], 0.0, 0.0});
 

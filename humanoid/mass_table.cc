@@ -1,6 +1,7 @@
 #include "humanoid/mass_table.h"
 
 #include <cmath>
+#include <fstream>
 #include <set>
 #include <sstream>
 
@@ -71,7 +72,14 @@ std::map<std::string, double> table_a1_masses(const Robot& robot) {
 
 std::map<std::string, double> read_mass_table(const std::string& path) {
   const std::string key = "humanoid.mass_table";
-  const YAML::Node root = read_yaml_document(path, key);
+  // The humanoid reads its own files (the URDF through DART, this table): it may include model/
+  // only, not io/ (tests/include_graph.py).
+  require_regular_input(path, key);  // a directory, a FIFO or a device
+  std::ifstream file(path, std::ios::binary);
+  std::stringstream text;
+  if (file) text << file.rdbuf();
+  if (!file || file.bad()) throw InputError(key, "cannot read '" + path + "'");
+  const YAML::Node root = parse_yaml_document(text.str(), path, key);
   if (!root.IsMap() || root.size() == 0)
     throw InputError(key, "'" + path + "' must hold a map of link: mass [kg]");
   std::map<std::string, double> out;

@@ -14,7 +14,7 @@ Eigen::Matrix2d learning_gain_matrix(const LearnerGains& gains, double heading) 
 }
 
 std::vector<double> q_filter_weights(int w) {
-  require_int_in_range("ilc.q_filter", w, 0, limits::kMaxQFilter);
+  require_int_in_range("learning.q_filter", w, 0, limits::kMaxQFilter);
   // Row 2w of Pascal's triangle over 4^w: the w-fold convolution of (1/4, 1/2, 1/4).
   std::vector<double> q(static_cast<size_t>(2 * w + 1), 0.0);
   q[0] = 1.0;
@@ -35,7 +35,7 @@ VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings, std::vector<Wayp
   require_int_in_range("waypoints", n_, 1, limits::kMaxLearnerWaypoints);
   require_int_in_range("ticks per waypoint", s_.ticks_per_waypoint, 1, limits::kMaxTicksPerWaypoint);
   if (s_.terminal == TerminalAnchor::kPrinted && n_ < 2) {
-    throw InputError("ilc.terminal", "the printed terminal of Algorithm 1 needs n >= 2 waypoints");
+    throw InputError("learning.terminal", "the printed terminal of Algorithm 1 needs n >= 2 waypoints");
   }
   if (static_cast<long>(samples_.size()) < n_ + 2) {
     throw InputError("waypoint samples", "need at least n + 2 samples");
@@ -43,8 +43,8 @@ VrpOilcLearner::VrpOilcLearner(const LearnerSettings& settings, std::vector<Wayp
   w_ = s_.q_filter;
   q_ = q_filter_weights(w_);
   if (w_ >= n_) {
-    throw InputError("ilc.q_filter", "the Q-filter half-width must be below n = " + std::to_string(n_) +
-                                         " waypoints per iteration, got " + std::to_string(w_));
+    throw InputError("learning.q_filter", "the Q-filter half-width must be below n = " + std::to_string(n_) +
+                                              " waypoints per iteration, got " + std::to_string(w_));
   }
   hist_.assign(static_cast<size_t>(w_), Eigen::Vector2d::Zero());
   capacity_ = n_ + 1;

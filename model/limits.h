@@ -15,10 +15,10 @@ inline constexpr long kMaxLearnerWaypoints = 10000000;
 inline constexpr long kMaxIdentifiedWaypoints = 100000;
 /// Control ticks per waypoint (dt_ILC / dt_s) in the learner.
 inline constexpr long kMaxTicksPerWaypoint = 100000000;
-/// Half-width w of the learner's Q-filter (ilc.q_filter, --q-filter): 2w + 1 taps; it must
+/// Half-width w of the learner's Q-filter (learning.q_filter, --q-filter): 2w + 1 taps; it must
 /// also stay below n (the filter reads the list ahead up to u[k+w]).
 inline constexpr long kMaxQFilter = 1000;
-/// Walking iterations of one step plan (walk.iterations).
+/// Walking iterations of one step plan (walking.iterations).
 inline constexpr long kMaxWalkIterations = 100000;
 
 /// Largest |Delta V| component of a pre-learned list read from a database [m]: a walk learns VRP
@@ -28,9 +28,9 @@ inline constexpr double kMaxPrelearnOffset = 10.0;
 // Largest |gain| accepted, by layer: what a user may configure is narrow; what the simulator
 // and the analysis accept from code is wider, so that maps and searches may go past the
 // configured ranges.
-/// Configuration and gains files: ilc.kf_ss, ilc.kf_ds, learning.kf_ss, learning.kf_ds.
+/// Configuration and gains files: learning.kf_ss, learning.kf_ds, learning.kf_ss, learning.kf_ds.
 inline constexpr double kConfiguredForgettingFactor = 2.0;
-/// Configuration and gains files: ilc.kl_sagittal, ilc.kl_lateral, learning.kl_*.
+/// Configuration and gains files: learning.kl_sagittal, learning.kl_lateral, learning.kl_*.
 inline constexpr double kConfiguredLearningGain = 5.0;
 /// The simulator's own check of every gain.
 inline constexpr double kSimulatorGain = 10.0;

@@ -52,6 +52,57 @@ std::string default_text(double value) { return num(value); }
 
 using namespace parameter_specs;
 
+const std::vector<KeyAlias>& key_aliases() {
+  static const std::vector<KeyAlias> aliases = {
+      {"walk.t_ss", "walking.t_ss"},
+      {"walk.t_ds", "walking.t_ds"},
+      {"walk.step_length", "walking.step_length"},
+      {"walk.step_lateral", "walking.step_lateral"},
+      {"walk.foot_separation", "walking.foot_separation"},
+      {"walk.turn_angle", "walking.turn_angle"},
+      {"learning.turn_angle", "walking.turn_angle"},
+      {"walk.iterations", "walking.iterations"},
+      {"walk.polynomial_order", "walking.polynomial_order"},
+      {"walk.start_transfer", "walking.start_transfer"},
+      {"walk.stand_hold", "walking.stand_hold"},
+      {"ilc.dt", "walking.dt_ilc"},
+      {"ilc.enabled", "learning.enabled"},
+      {"ilc.learner", "learning.learner"},
+      {"ilc.mode", "learning.mode"},
+      {"ilc.kf_ss", "learning.kf_ss"},
+      {"ilc.kf_ds", "learning.kf_ds"},
+      {"ilc.kl_sagittal", "learning.kl_sagittal"},
+      {"ilc.kl_lateral", "learning.kl_lateral"},
+      {"ilc.q_filter", "learning.q_filter"},
+      {"ilc.prelearn", "learning.prelearn"},
+      {"ilc.prelearn_k", "learning.prelearn_k"},
+      {"ilc.prelearn_distance", "learning.prelearn_distance"},
+      {"ilc.prelearn_resampling", "learning.prelearn_resampling"},
+      {"ilc.terminal", "learning.terminal"},
+      {"controller.kxi", "model.kxi"},
+  };
+  return aliases;
+}
+
+std::string canonical_key(const std::string& typed, const std::vector<ParameterSpec>& specs) {
+  const auto in_specs = [&](const std::string& key) {
+    for (const ParameterSpec& s : specs) {
+      if (s.key == key) return true;
+    }
+    return false;
+  };
+  if (in_specs(typed)) return typed;
+  for (const KeyAlias& a : key_aliases()) {
+    if (typed == a.alias && in_specs(a.key)) return a.key;
+  }
+  return typed;
+}
+
+std::string alias_note(const std::string& typed, const std::string& key) {
+  return "oilc: note: `" + typed + "` is the old name of `" + key + "`; it is read as `" + key +
+         "` for this release: rename it (docs/configuration.md, \"Old key names\")";
+}
+
 std::string ParameterSpec::allowed() const {
   switch (type) {
     case Type::kReal:

@@ -25,6 +25,23 @@ struct ParameterSpec {
   std::string allowed() const;
 };
 
+/// An old name of a key, accepted for a release: the simulation's configuration files named the
+/// walk `walk.*`, the learner `ilc.*` and the DCM gain `controller.kxi`, where the gains files
+/// (and Python and the gain-selection workflow) say `walking.*`, `learning.*` and `model.kxi`; the
+/// gains files' vocabulary is the one, and the gains files' `learning.turn_angle` moved to
+/// `walking.turn_angle`, the walk's heading change (docs/configuration.md, "Old key names").
+struct KeyAlias {
+  const char* alias;
+  const char* key;
+};
+/// Every old name and its key, in documentation order (the one table of them).
+const std::vector<KeyAlias>& key_aliases();
+/// The key of `specs` that `typed` names: `typed` itself when it is a key of `specs` or no alias,
+/// else the key it is the old name of (when that key is in `specs`).
+std::string canonical_key(const std::string& typed, const std::vector<ParameterSpec>& specs);
+/// The note printed (once) when an old name is used: it names the key as typed and its new name.
+std::string alias_note(const std::string& typed, const std::string& key);
+
 /// Entries of a parameter table (the one way tables are written; the default's text is the
 /// number to 12 significant digits).
 namespace parameter_specs {

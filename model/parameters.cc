@@ -6,6 +6,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
 #include <limits>
 #include <set>
 #include <vector>
@@ -28,54 +29,56 @@ using namespace parameter_specs;
 const std::vector<ParameterSpec>& simulation_parameters() {
   namespace d = defaults;
   static const std::vector<ParameterSpec> specs = {
-      real("walk.t_ss", d::kSingleSupport, 0.01, 10.0, "s", "single support duration T_SS (Section 4.1.1)"),
-      real("walk.t_ds", d::kDoubleSupport, 0.01, 10.0, "s", "double support duration T_DS (Section 4.1.1)"),
-      real("walk.step_length", d::kStepLength, -1.0, 1.0, "m",
+      real("walking.t_ss", d::kSingleSupport, 0.01, 10.0, "s",
+           "single support duration T_SS (Section 4.1.1)"),
+      real("walking.t_ds", d::kDoubleSupport, 0.01, 10.0, "s",
+           "double support duration T_DS (Section 4.1.1)"),
+      real("walking.step_length", d::kStepLength, -1.0, 1.0, "m",
            "sagittal advance per step (Section 4.1.1: 0.15 m)"),
-      real("walk.step_lateral", 0.0, -0.5, 0.5, "m",
+      real("walking.step_lateral", 0.0, -0.5, 0.5, "m",
            "lateral advance per step, + to the left (lateral walking, Table A.2)"),
-      real("walk.foot_separation", d::kFootSeparation, 0.0, 1.0, "m",
+      real("walking.foot_separation", d::kFootSeparation, 0.0, 1.0, "m",
            "lateral distance between the feet centres (not in the thesis; toolkit choice)"),
-      real("walk.turn_angle", 0.0, -90.0, 90.0, "deg",
+      real("walking.turn_angle", 0.0, -90.0, 90.0, "deg",
            "heading change per iteration, Delta alpha of R_Delta (3.1) (Table A.2: +-10 deg)"),
-      integer("walk.iterations", 10, 1, limits::kMaxWalkIterations,
+      integer("walking.iterations", 10, 1, limits::kMaxWalkIterations,
               "walking iterations K (2 steps each, Section 3.1.1)"),
-      choice("walk.polynomial_order", {"1", "3", "5"},
+      choice("walking.polynomial_order", {"1", "3", "5"},
              "order of the VRP interpolation polynomial f of (2.7)"),
-      real("walk.start_transfer", d::kStartTransfer, 0.05, 10.0, "s",
+      real("walking.start_transfer", d::kStartTransfer, 0.05, 10.0, "s",
            "duration of the start transfer carrying the [EMO17] continuity waypoint (Fig. 2.2b)"),
-      real("walk.stand_hold", d::kStandHold, 0.0, 100.0, "s", "standing time after the last step"),
-      boolean("ilc.enabled", true, "run the online learner (false: plain DCM control (2.14))"),
-      choice("ilc.learner", {"vrp-oilc", "previous-iteration"},
+      real("walking.stand_hold", d::kStandHold, 0.0, 100.0, "s", "standing time after the last step"),
+      real("walking.dt_ilc", d::kIlcInterval, 1e-4, 10.0, "s",
+           "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
+      boolean("learning.enabled", true, "run the online learner (false: plain DCM control (2.14))"),
+      choice("learning.learner", {"vrp-oilc", "previous-iteration"},
              "Algorithm 1, or the failed design (3.16)-(3.19) of Section 3.1.5"),
-      choice("ilc.mode", error_signal_names(), "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
-      real("ilc.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+      choice("learning.mode", error_signal_names(), "learn from v_d - v_m (3.2) or from v_d - v_c (3.13)"),
+      real("learning.kf_ss", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
            limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in single support (thesis: 0 < k_f <= 1)"),
-      real("ilc.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
+      real("learning.kf_ds", d::kForgettingFactor, -limits::kConfiguredForgettingFactor,
            limits::kConfiguredForgettingFactor, "",
            "forgetting factor k_f in double support (Section 4.1.1 uses 0.5)"),
-      real("ilc.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain,
+      real("learning.kl_sagittal", d::kLearningGain, -limits::kConfiguredLearningGain,
            limits::kConfiguredLearningGain, "", "learning gain k_l,sa (sagittal)"),
-      real("ilc.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
+      real("learning.kl_lateral", d::kLearningGain, -limits::kConfiguredLearningGain,
            limits::kConfiguredLearningGain, "", "learning gain k_l,la (lateral; Section 4.2 uses 0.5)"),
-      integer("ilc.q_filter", 0, 0, limits::kMaxQFilter,
+      integer("learning.q_filter", 0, 0, limits::kMaxQFilter,
               "Q-filter half-width w [waypoints]: k_f scales the binomial average of the 2w+1 "
               "learned offsets around the waypoint (docs/model.md); 0: off; needs w < T_iter / dt_ILC"),
-      real("ilc.dt", d::kIlcInterval, 1e-4, 10.0, "s",
-           "ILC update interval dt_ILC (Definition 3.1.3); T_iter / dt_ILC waypoints"),
-      path("ilc.prelearn",
+      path("learning.prelearn",
            "pre-learned knowledge database (oilc prelearn build): V_l of iteration 0 by (3.11); not given: "
            "none"),
-      integer("ilc.prelearn_k", 3, 1, 100000, "k nearest samples of the pre-learning prediction (3.7)"),
-      choice("ilc.prelearn_distance", {"standardised", "mahalanobis", "thesis"},
+      integer("learning.prelearn_k", 3, 1, 100000, "k nearest samples of the pre-learning prediction (3.7)"),
+      choice("learning.prelearn_distance", {"standardised", "mahalanobis", "thesis"},
              "distance (3.7): diag(Sigma)^-1, Sigma^-1 shrunk toward its diagonal, or Sigma as printed"),
-      choice("ilc.prelearn_resampling", {"phase", "index", "thesis"},
+      choice("learning.prelearn_resampling", {"phase", "index", "thesis"},
              "(3.9): SS onto SS and DS onto DS, the index ratio, or (3.9) as printed"),
-      choice("ilc.terminal", terminal_anchor_names(),
+      choice("learning.terminal", terminal_anchor_names(),
              "learned-DCM anchor: analysis (3.28)-(3.29) or Algorithm 1 line 20 as printed"),
       real("sim.dt", d::kSampleTime, 1e-5, 0.01, "s",
-           "control and simulation sampling time dt_s; ilc.dt must be a multiple of it"),
+           "control and simulation sampling time dt_s; walking.dt_ilc must be a multiple of it"),
       integer("sim.seed", 1, 0, 2147483647,
               "seed of every random source: measurement and error-signal noise, impulses, CoP offsets"),
       real("model.b", d::kTimeConstant, 0.05, 2.0, "s", "DCM time constant b = sqrt(dz_vrp/g)"),
@@ -87,7 +90,7 @@ const std::vector<ParameterSpec>& simulation_parameters() {
       real("model.actuation_lag", 0.0, 0.0, 0.2, "s", "first-order lag of the contact force"),
       integer("model.delay_samples", 0, 0, 100,
               "pure delay of the realised contact force, in control samples of sim.dt"),
-      real("controller.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi (2.14)"),
+      real("model.kxi", d::kDcmGain, 0.1, 100.0, "1/s", "DCM controller gain k_xi (2.14)"),
       real("robot.mass", d::kMass, 1.0, 1000.0, "kg", "robot mass m (Section 4.1: TORO's total mass)"),
       real("disturbance.force_lateral", 0.0, -2000.0, 2000.0, "N",
            "constant external force along world y (Figure 3.2: 30 N)"),
@@ -120,6 +123,19 @@ const std::vector<ParameterSpec>& simulation_parameters() {
   return specs;
 }
 
+void refuse_alias_conflicts(const std::vector<std::pair<std::string, std::string>>& assignments,
+                            const std::vector<ParameterSpec>& specs, const std::string& source) {
+  std::map<std::string, const std::pair<std::string, std::string>*> first;  // key -> its first assignment
+  for (const auto& a : assignments) {
+    const auto [it, fresh] = first.emplace(canonical_key(a.first, specs), &a);
+    if (fresh || it->second->second == a.second) continue;
+    const auto& [other, value] = *it->second;
+    throw InputError(a.first, "names the key `" + it->first + "` that `" + other + "` also names in " +
+                                  source + ", with another value (" + a.second + " against " + value +
+                                  "): give `" + it->first + "` once (old key names: docs/configuration.md)");
+  }
+}
+
 double parse_real(const std::string& key, const std::string& text) {
   const char* begin = text.c_str();
   char* end = nullptr;
@@ -150,20 +166,21 @@ long parse_integer(const std::string& key, const std::string& text) {
 }
 
 const ParameterSpec& simulation_parameter(const std::string& key) {
+  const std::string named = canonical_key(key, simulation_parameters());
   for (const ParameterSpec& s : simulation_parameters()) {
-    if (s.key == key) return s;
+    if (s.key == named) return s;
   }
   throw InputError(key, "unknown configuration key");
 }
 
-ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(specs) {
+ParameterSet::ParameterSet(const std::vector<ParameterSpec>& specs) : specs_(specs), notes_(&std::cerr) {
   for (const auto& s : specs_) values_[s.key] = s.default_value;
 }
 
 namespace {
 
 // The edit distance of two keys: insertions, deletions, substitutions and swaps of two
-// neighbouring characters (walk.t_sd is one edit from walk.t_ds), each one edit.
+// neighbouring characters (walking.t_sd is one edit from walking.t_ds), each one edit.
 size_t edit_distance(const std::string& a, const std::string& b) {
   std::vector<std::vector<size_t>> d(a.size() + 1, std::vector<size_t>(b.size() + 1));
   for (size_t i = 0; i <= a.size(); ++i) d[i][0] = i;
@@ -186,31 +203,38 @@ std::string nearest_key(const std::string& key, const std::vector<ParameterSpec>
   // ("learning.kl_lat"), or, when it begins none, when a few edits reach it (a third of its
   // length at most) and no other key is as near. A key that begins several ("ilc.kf") gets no
   // guess.
-  // The nearest by edit distance only when no other key is as near.
-  std::string best;
-  size_t best_distance = std::numeric_limits<size_t>::max(), ties = 0;
-  std::vector<std::string> extensions;
-  for (const auto& s : specs) {
-    const size_t d = edit_distance(key, s.key);
-    if (d == 0) return s.key;
-    if (d < best_distance) {
-      best_distance = d, best = s.key, ties = 1;
-    } else if (d == best_distance) {
-      ++ties;
-    }
-    if (key.find('.') != std::string::npos && s.key.size() > key.size() &&
-        s.key.compare(0, key.size(), key) == 0)
-      extensions.push_back(s.key);
+  // The nearest by edit distance only when no other key is as near. An old name of a key
+  // (key_aliases()) stands for that key: `walk.tss` is near `walk.t_ss`, so `walking.t_ss`.
+  std::vector<std::pair<std::string, std::string>> names;  // (name, the key it names)
+  for (const auto& s : specs) names.emplace_back(s.key, s.key);
+  for (const KeyAlias& a : key_aliases()) {
+    if (canonical_key(a.alias, specs) == a.key) names.emplace_back(a.alias, a.key);
   }
-  if (extensions.size() == 1) return extensions.front();
+  std::string best;
+  size_t best_distance = std::numeric_limits<size_t>::max();
+  std::set<std::string> ties, extensions;  // the keys named by the nearest names, by the extensions
+  for (const auto& [name, named] : names) {
+    const size_t d = edit_distance(key, name);
+    if (d == 0) return named;
+    if (d < best_distance) {
+      best_distance = d, best = named, ties = {named};
+    } else if (d == best_distance) {
+      ties.insert(named);
+    }
+    if (key.find('.') != std::string::npos && name.size() > key.size() &&
+        name.compare(0, key.size(), key) == 0)
+      extensions.insert(named);
+  }
+  if (extensions.size() == 1) return *extensions.begin();
   if (extensions.size() > 1) return "";
-  if (ties == 1 && best_distance <= std::max<size_t>(2, key.size() / 3)) return best;
+  if (ties.size() == 1 && best_distance <= std::max<size_t>(2, key.size() / 3)) return best;
   return "";
 }
 
 const ParameterSpec& ParameterSet::spec(const std::string& key) const {
+  const std::string named = canonical_key(key, specs_);
   for (const auto& s : specs_) {
-    if (s.key == key) return s;
+    if (s.key == named) return s;
   }
   const std::string near = nearest_key(key, specs_);
   throw InputError(key, "unknown key" + (near.empty() ? std::string() : "; did you mean `" + near + "`?") +
@@ -218,8 +242,16 @@ const ParameterSpec& ParameterSet::spec(const std::string& key) const {
                             "docs/configuration.md)");
 }
 
+const std::string& ParameterSet::resolve(const std::string& typed) const {
+  const std::string& key = spec(typed).key;
+  if (key != typed && noted_.insert(typed).second && notes_ != nullptr) {
+    *notes_ << alias_note(typed, key) << "\n";
+  }
+  return key;
+}
+
 void ParameterSet::set(const std::string& key, const std::string& value) {
-  const ParameterSpec& s = spec(key);
+  const ParameterSpec& s = spec(resolve(key));
   switch (s.type) {
     case Type::kReal: {
       const double v = parse_real(key, value);
@@ -266,7 +298,7 @@ void ParameterSet::set(const std::string& key, const std::string& value) {
       break;
     }
   }
-  values_[key] = value;
+  values_[s.key] = value;
 }
 
 void ParameterSet::set_assignment(const std::string& assignment) {
@@ -277,8 +309,9 @@ void ParameterSet::set_assignment(const std::string& assignment) {
   set(assignment.substr(0, eq), assignment.substr(eq + 1));
 }
 
-void ParameterSet::load_yaml(const std::string& path, const std::string& option, bool empty_ok) {
-  const YAML::Node root = read_yaml_document(path, option);
+void ParameterSet::read_yaml(const std::string& text, const std::string& path, const std::string& option,
+                             bool empty_ok) {
+  const YAML::Node root = parse_yaml_document(text, path, option);
   if (root.IsNull()) {
     if (!empty_ok) throw InputError(option, "'" + path + "' is empty; it must hold a map of keys");
     return;  // no keys: every default
@@ -290,11 +323,12 @@ void ParameterSet::load_yaml(const std::string& path, const std::string& option,
   refuse_quoted_numbers(
       assignments, quoted, [this](const std::string& key) -> const ParameterSpec& { return spec(key); },
       path);
+  refuse_alias_conflicts(assignments, specs_, path);
   for (const auto& [key, value] : assignments) {
-    // `walk: {t_ss: {a: 1}}` gives walk.t_ss.a: a map where walk.t_ss wants a value.
+    // `walking: {t_ss: {a: 1}}` gives walking.t_ss.a: a map where walking.t_ss wants a value.
     for (auto dot = key.rfind('.'); dot != std::string::npos && dot > 0; dot = key.rfind('.', dot - 1)) {
       const std::string head = key.substr(0, dot);
-      if (values_.count(head) && !values_.count(key)) {
+      if (values_.count(canonical_key(head, specs_)) && !values_.count(canonical_key(key, specs_))) {
         throw InputError(head, "expected a value, got a map (" + key + ") in " + path);
       }
     }
@@ -317,9 +351,6 @@ std::optional<std::pair<double, double>> ParameterSet::interval(const std::strin
   const auto comma = v.find(',');
   return std::make_pair(parse_real(key, v.substr(0, comma)), parse_real(key, v.substr(comma + 1)));
 }
-const std::string& ParameterSet::text(const std::string& key) const {
-  spec(key);
-  return values_.at(key);
-}
+const std::string& ParameterSet::text(const std::string& key) const { return values_.at(spec(key).key); }
 
 }  // namespace oilc

@@ -1,8 +1,10 @@
 #pragma once
 // The simulation's configuration keys: one table with the thesis default, range, unit and
 // meaning of each (docs/configuration.md is generated from it by `oilc keys --markdown`).
+#include <iosfwd>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,16 +27,26 @@ class ParameterSet {
  public:
   explicit ParameterSet(const std::vector<ParameterSpec>& specs = simulation_parameters());
 
-  /// Sets one key from text. InputError for an unknown key, a malformed or out-of-range value.
+  /// Sets one key from text. InputError for an unknown key, a malformed or out-of-range value,
+  /// naming the key as typed. An old name of a key (key_aliases()) sets that key.
   void set(const std::string& key, const std::string& value);
+  /// The key of the table that `typed` names: itself, or the key it is an old name of; for an old
+  /// name the note alias_note() goes to the note stream, once per old name for this set.
+  /// InputError naming `typed` for an unknown key (with the nearest key suggested).
+  const std::string& resolve(const std::string& typed) const;
+  /// Where the notes on old key names go: std::cerr unless set (nullptr: nowhere).
+  void notes_to(std::ostream* out) { notes_ = out; }
   /// "KEY=VALUE" as given to --set.
   void set_assignment(const std::string& assignment);
-  /// Reads a YAML file of nested maps (walk: {t_ss: 0.7}) or dotted keys (walk.t_ss: 0.7).
-  /// Errors about the file itself (unreadable, a directory, malformed, more than one document,
-  /// not a map, empty where `empty_ok` is false) name `option`, the flag that gave the path;
+  /// Reads `text`, the YAML of the file `path` (io/input_file.h: load_yaml_file reads the file), of
+  /// nested maps (walking: {t_ss: 0.7}) or dotted keys (walking.t_ss: 0.7).
+  /// Errors about the file itself (malformed, more than one document, not a map, empty where
+  /// `empty_ok` is false) name `option`, the flag that gave the path;
   /// errors about a key name the key. A key given twice (also as a nested and a dotted key,
-  /// `walk: {t_ss: 1}` and `walk.t_ss: 2`) and a key that is not a plain name are refused.
-  void load_yaml(const std::string& path, const std::string& option = "--config", bool empty_ok = true);
+  /// `walking: {t_ss: 1}` and `walking.t_ss: 2`) and a key that is not a plain name are refused, as
+  /// is a key given also under an old name (walk.t_ss) with a different value.
+  void read_yaml(const std::string& text, const std::string& path, const std::string& option = "--config",
+                 bool empty_ok = true);
 
   double real(const std::string& key) const;
   long integer(const std::string& key) const;
@@ -51,7 +63,15 @@ class ParameterSet {
   const ParameterSpec& spec(const std::string& key) const;
   std::vector<ParameterSpec> specs_;
   std::map<std::string, std::string> values_;
+  std::ostream* notes_;
+  mutable std::set<std::string> noted_; /**< the old names already noted */
 };
+
+/// InputError when two (key, value) assignments of one source (a file, a dict) name the same key of
+/// `specs`, one by its old name (key_aliases()), with different values: the message names both as
+/// written and `source`. The same value under both names is one setting.
+void refuse_alias_conflicts(const std::vector<std::pair<std::string, std::string>>& assignments,
+                            const std::vector<ParameterSpec>& specs, const std::string& source);
 
 /// Parses a finite real number; InputError naming `key` otherwise.
 double parse_real(const std::string& key, const std::string& text);

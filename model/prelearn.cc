@@ -5,8 +5,6 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
 #include <numeric>
 #include <set>
@@ -127,7 +125,7 @@ PrelearnPrediction predict_delta_v(const PrelearnDatabase& db, const PrelearnQue
   if (static_cast<int>(q.theta.size()) != n) {
     throw InputError("theta", "needs " + std::to_string(n) + " values, one per database axis");
   }
-  require_int_in_range("ilc.prelearn_k", q.k, 1, 1000000);
+  require_int_in_range("learning.prelearn_k", q.k, 1, 1000000);
   const Eigen::MatrixXd m = prelearn_metric(db, q.distance, q.exclude);
   const Eigen::Map<const Eigen::VectorXd> star(q.theta.data(), n);
   std::vector<PrelearnNeighbour> all;
@@ -297,7 +295,18 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     r.fail("extract_iteration", "expected an integer >= 1");
   }
   db.extract_iteration = ex.get<int>();
-  db.conditions = r.strings(r.member(j, "conditions", "conditions"), "conditions");
+  // Keys under their names of now: a database written before the one vocabulary holds old names
+  // (walk.t_ss: walking.t_ss, key_aliases()).
+  const auto renamed = [&](const std::map<std::string, std::string>& keys, const std::string& field) {
+    std::map<std::string, std::string> out;
+    for (const auto& [key, value] : keys) {
+      if (!out.emplace(canonical_key(key, simulation_parameters()), value).second) {
+        r.fail(field + "." + key, "names a key given also under its other name");
+      }
+    }
+    return out;
+  };
+  db.conditions = renamed(r.strings(r.member(j, "conditions", "conditions"), "conditions"), "conditions");
   // Every condition is a configuration key with a value in its range (a path key may be empty:
   // not given).
   ParameterSet keys_checked;
@@ -320,6 +329,7 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     r.only(axes[a], {"key", "unit"}, f);
     PrelearnAxis ax{r.text(r.member(axes[a], "key", f + ".key"), f + ".key"),
                     r.text(r.member(axes[a], "unit", f + ".unit"), f + ".unit")};
+    ax.key = canonical_key(ax.key, simulation_parameters());
     if (ax.key.empty() || !keys.insert(ax.key).second) r.fail(f + ".key", "empty or repeated");
     // A numeric configuration key, in that key's unit (the ranges below are the key's).
     const ParameterSpec* spec = nullptr;
@@ -359,12 +369,13 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
       out.theta.push_back(in_range(r.number(theta[a], fa), db.axes[a].key, fa));
     }
     out.t_ss =
-        in_range(r.number(r.member(s, "t_ss", f + ".t_ss"), f + ".t_ss", true), "walk.t_ss", f + ".t_ss");
+        in_range(r.number(r.member(s, "t_ss", f + ".t_ss"), f + ".t_ss", true), "walking.t_ss", f + ".t_ss");
     out.t_ds =
-        in_range(r.number(r.member(s, "t_ds", f + ".t_ds"), f + ".t_ds", true), "walk.t_ds", f + ".t_ds");
-    out.dt_ilc = in_range(r.number(r.member(s, "dt_ilc", f + ".dt_ilc"), f + ".dt_ilc", true), "ilc.dt",
-                          f + ".dt_ilc");
-    out.settings = r.strings(r.member(s, "settings", f + ".settings"), f + ".settings");
+        in_range(r.number(r.member(s, "t_ds", f + ".t_ds"), f + ".t_ds", true), "walking.t_ds", f + ".t_ds");
+    out.dt_ilc = in_range(r.number(r.member(s, "dt_ilc", f + ".dt_ilc"), f + ".dt_ilc", true),
+                          "walking.dt_ilc", f + ".dt_ilc");
+    out.settings =
+        renamed(r.strings(r.member(s, "settings", f + ".settings"), f + ".settings"), f + ".settings");
     ParameterSet walk = keys_checked;  // the conditions, then the sample's own settings
     for (const auto& [key, value] : out.settings) check_key(walk, key, value, f + ".settings");
     const json& g = r.member(s, "gains", f + ".gains");
@@ -414,18 +425,6 @@ PrelearnDatabase parse_prelearn_database(const std::string& text, const std::str
     db.samples.push_back(std::move(out));
   }
   return db;
-}
-
-PrelearnDatabase read_prelearn_database(const std::string& path, const std::string& option) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw InputError(option, "'" + path + "' is a directory, not a database");
-  require_regular_input(path, option);  // a FIFO or a device would block
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  if (file) text << file.rdbuf();
-  if (!file || file.bad() || path.empty()) throw InputError(option, "cannot read '" + path + "'");
-  return parse_prelearn_database(text.str(), path, option);
 }
 
 PrelearnDistance parse_prelearn_distance(const std::string& name, const std::string& key) {

@@ -1,6 +1,7 @@
 #pragma once
 // The pre-learned knowledge database of the thesis's Section 3.1.3 and its k-NN prediction
-// (3.4)-(3.12), docs/prelearning.md. Pure math and the database file: no simulator here (the
+// (3.4)-(3.12), docs/prelearning.md. Pure math and the database's JSON text (io/input_file.h reads the
+// file): no simulator here (the
 // database is built in sweeps/prelearn_build.h, the prediction reaches the simulator through
 // model/prelearn_config.h).
 //
@@ -20,7 +21,7 @@ inline constexpr const char* kPrelearnFormat = "oilc-prelearn-database";
 inline constexpr int kPrelearnVersion = 1;
 
 /// One axis of the parameter vector theta: a configuration key of `oilc simulate` and its unit
-/// as that key is typed (walk.turn_angle in deg).
+/// as that key is typed (walking.turn_angle in deg).
 struct PrelearnAxis {
   std::string key;
   std::string unit;
@@ -88,7 +89,7 @@ struct PrelearnPrediction {
 };
 
 /// The number of waypoints n = 2 (T_SS + T_DS) / dt_ILC (InputError naming `name` if not whole).
-int prelearn_waypoints(const PrelearnTiming& timing, const std::string& name = "ilc.dt");
+int prelearn_waypoints(const PrelearnTiming& timing, const std::string& name = "walking.dt_ilc");
 
 /// (3.9): sample `s`'s list on the new walk's n* waypoints.
 std::vector<Eigen::Vector2d> resample_delta_v(const PrelearnSample& s, const PrelearnTiming& target,
@@ -108,7 +109,7 @@ std::string prelearn_database_text(const PrelearnDatabase& db);
 /// flag that gave the path), the file and the offending field.
 PrelearnDatabase parse_prelearn_database(const std::string& text, const std::string& path,
                                          const std::string& option);
-PrelearnDatabase read_prelearn_database(const std::string& path, const std::string& option);
+/// (io/input_file.h: read_prelearn_database reads the file and parses it here.)
 
 PrelearnDistance parse_prelearn_distance(const std::string& name, const std::string& key);
 PrelearnResampling parse_prelearn_resampling(const std::string& name, const std::string& key);

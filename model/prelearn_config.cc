@@ -7,8 +7,9 @@
 
 namespace oilc {
 
-std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option) {
-  const YAML::Node root = read_yaml_document(path, option);
+std::vector<PrelearnSampleSpec> parse_prelearn_samples(const std::string& text, const std::string& path,
+                                                       const std::string& option) {
+  const YAML::Node root = parse_yaml_document(text, path, option);
   const std::string file = "'" + path + "': ";
   try {
     refuse_repeated_keys(root, "", path);
@@ -59,6 +60,11 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
         throw InputError(option, where + ": " + e.what());
       }
     }
+    try {
+      refuse_alias_conflicts(keys, simulation_parameters(), path);
+    } catch (const InputError& e) {
+      throw InputError(option, where + ": " + e.what());
+    }
     if (sample.label.empty()) throw InputError(option, where + " has no label");
     for (const PrelearnSampleSpec& other : out) {
       if (other.label == sample.label) {
@@ -71,7 +77,7 @@ std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, c
       } catch (const InputError& e) {
         throw InputError(option, where + " ('" + sample.label + "'): " + e.what());
       }
-      sample.settings.emplace_back(key, value);
+      sample.settings.emplace_back(check.resolve(key), value);  // an old name noted once per file
     }
     sample.origin = where + " ('" + sample.label + "')";
     out.push_back(std::move(sample));
@@ -86,8 +92,9 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
     const std::string field = "'" + path + "': field 'axes[" + std::to_string(a) + "]': ";
     const PrelearnAxis& ax = db.axes[a];
     const ParameterSpec* spec = nullptr;
+    const std::string key = canonical_key(ax.key, p.specs());
     for (const ParameterSpec& s : p.specs()) {
-      if (s.key == ax.key) spec = &s;
+      if (s.key == key) spec = &s;
     }
     if (spec == nullptr ||
         (spec->type != ParameterSpec::Type::kReal && spec->type != ParameterSpec::Type::kInteger)) {
@@ -97,12 +104,13 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
       throw InputError(option, field + "unit '" + ax.unit + "' differs from the unit of " + ax.key + " ('" +
                                    spec->unit + "')");
     }
-    q.theta.push_back(p.real(ax.key));
+    q.theta.push_back(p.real(key));
   }
-  q.timing = {p.real("walk.t_ss"), p.real("walk.t_ds"), p.real("ilc.dt")};
-  q.k = static_cast<int>(p.integer("ilc.prelearn_k"));
-  q.distance = parse_prelearn_distance(p.text("ilc.prelearn_distance"), "ilc.prelearn_distance");
-  q.resampling = parse_prelearn_resampling(p.text("ilc.prelearn_resampling"), "ilc.prelearn_resampling");
+  q.timing = {p.real("walking.t_ss"), p.real("walking.t_ds"), p.real("walking.dt_ilc")};
+  q.k = static_cast<int>(p.integer("learning.prelearn_k"));
+  q.distance = parse_prelearn_distance(p.text("learning.prelearn_distance"), "learning.prelearn_distance");
+  q.resampling =
+      parse_prelearn_resampling(p.text("learning.prelearn_resampling"), "learning.prelearn_resampling");
   return q;
 }
 
@@ -115,12 +123,10 @@ PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQ
   }
 }
 
-std::vector<Eigen::Vector2d> prelearned_offsets(const ParameterSet& p) {
-  const std::string& path = p.text("ilc.prelearn");
-  if (path.empty()) return {};
-  const PrelearnDatabase db = read_prelearn_database(path, "ilc.prelearn");
-  const PrelearnQuery q = prelearn_query(p, db, path, "ilc.prelearn");
-  return predict_from_file(db, q, path, "ilc.prelearn").delta_v;
+std::vector<Eigen::Vector2d> prelearned_offsets(const ParameterSet& p, const PrelearnDatabase& db) {
+  const std::string& path = p.text("learning.prelearn");
+  const PrelearnQuery q = prelearn_query(p, db, path, "learning.prelearn");
+  return predict_from_file(db, q, path, "learning.prelearn").delta_v;
 }
 
 }  // namespace oilc

@@ -1,5 +1,5 @@
 #pragma once
-// The configuration keys ilc.prelearn* of `oilc simulate` on top of model/prelearn.h: theta* of
+// The configuration keys learning.prelearn* of `oilc simulate` on top of model/prelearn.h: theta* of
 // the walk a ParameterSet describes, and Delta V(theta*) for (3.11) (docs/prelearning.md).
 #include <Eigen/Core>
 #include <string>
@@ -25,10 +25,12 @@ struct PrelearnSampleSpec {
 /// (nested or dotted, as in a configuration file), each checked against its range; a label is
 /// printable text (no control characters) given once per walk. InputError naming `option`, the
 /// file, the sample and the key otherwise.
-std::vector<PrelearnSampleSpec> read_prelearn_samples(const std::string& path, const std::string& option);
+/// `text` is the file `path` (io/input_file.h: read_prelearn_samples reads it).
+std::vector<PrelearnSampleSpec> parse_prelearn_samples(const std::string& text, const std::string& path,
+                                                       const std::string& option);
 
 /// The query for the walk of `p` (theta* on the database's axes, the walk's timing, the keys
-/// ilc.prelearn_k / _distance / _resampling). InputError naming `option` and the file when an axis
+/// learning.prelearn_k / _distance / _resampling). InputError naming `option` and the file when an axis
 /// is not a numeric configuration key or its unit differs from the key's.
 PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, const std::string& path,
                              const std::string& option);
@@ -37,8 +39,8 @@ PrelearnQuery prelearn_query(const ParameterSet& p, const PrelearnDatabase& db, 
 PrelearnPrediction predict_from_file(const PrelearnDatabase& db, const PrelearnQuery& q,
                                      const std::string& path, const std::string& option);
 
-/// Delta V(theta*) in the frame G_0 from the database named by ilc.prelearn; empty when the key
-/// is empty.
-std::vector<Eigen::Vector2d> prelearned_offsets(const ParameterSet& p);
+/// Delta V(theta*) in the frame G_0 from `db`, the database named by learning.prelearn (read by
+/// io/input_file.h: load_simulation_config); errors name learning.prelearn and the file.
+std::vector<Eigen::Vector2d> prelearned_offsets(const ParameterSet& p, const PrelearnDatabase& db);
 
 }  // namespace oilc

@@ -1,41 +1,44 @@
 #include "model/simulation_config.h"
 
+#include <stdexcept>
+
 #include "model/choice_names.h"
 #include "model/prelearn_config.h"
 
 namespace oilc {
 
-SimulationConfig to_simulation_config(const ParameterSet& p) {
+SimulationConfig to_simulation_config(const ParameterSet& p, const PrelearnDatabase* prelearn) {
   SimulationConfig c;
   WalkParameters& w = c.walk;
-  w.single_support = p.real("walk.t_ss");
-  w.double_support = p.real("walk.t_ds");
-  w.step_length = p.real("walk.step_length");
-  w.step_lateral = p.real("walk.step_lateral");
-  w.foot_separation = p.real("walk.foot_separation");
-  w.turn_angle = p.real("walk.turn_angle") * M_PI / 180.0;
-  w.iterations = static_cast<int>(p.integer("walk.iterations"));
-  const std::string& order = p.text("walk.polynomial_order");
+  w.single_support = p.real("walking.t_ss");
+  w.double_support = p.real("walking.t_ds");
+  w.step_length = p.real("walking.step_length");
+  w.step_lateral = p.real("walking.step_lateral");
+  w.foot_separation = p.real("walking.foot_separation");
+  w.turn_angle = p.real("walking.turn_angle") * M_PI / 180.0;
+  w.iterations = static_cast<int>(p.integer("walking.iterations"));
+  const std::string& order = p.text("walking.polynomial_order");
   w.order = order == "1"   ? PolynomialOrder::kLinear
             : order == "3" ? PolynomialOrder::kCubic
                            : PolynomialOrder::kQuintic;
-  w.start_transfer = p.real("walk.start_transfer");
-  w.stand_hold = p.real("walk.stand_hold");
+  w.start_transfer = p.real("walking.start_transfer");
+  w.stand_hold = p.real("walking.stand_hold");
   w.b = p.real("model.b");
   w.gravity = p.real("model.gravity");
-  c.ilc_enabled = p.boolean("ilc.enabled");
-  c.learner = p.text("ilc.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
-  c.signal = parse_error_signal("ilc.mode", p.text("ilc.mode"));
-  c.terminal = parse_terminal_anchor("ilc.terminal", p.text("ilc.terminal"));
-  c.gains.kf_single_support = p.real("ilc.kf_ss");
-  c.gains.kf_double_support = p.real("ilc.kf_ds");
-  c.gains.kl_sagittal = p.real("ilc.kl_sagittal");
-  c.gains.kl_lateral = p.real("ilc.kl_lateral");
-  c.q_filter = static_cast<int>(p.integer("ilc.q_filter"));
-  c.dt_ilc = p.real("ilc.dt");
+  c.ilc_enabled = p.boolean("learning.enabled");
+  c.learner =
+      p.text("learning.learner") == "vrp-oilc" ? LearnerKind::kVrpOilc : LearnerKind::kPreviousIteration;
+  c.signal = parse_error_signal("learning.mode", p.text("learning.mode"));
+  c.terminal = parse_terminal_anchor("learning.terminal", p.text("learning.terminal"));
+  c.gains.kf_single_support = p.real("learning.kf_ss");
+  c.gains.kf_double_support = p.real("learning.kf_ds");
+  c.gains.kl_sagittal = p.real("learning.kl_sagittal");
+  c.gains.kl_lateral = p.real("learning.kl_lateral");
+  c.q_filter = static_cast<int>(p.integer("learning.q_filter"));
+  c.dt_ilc = p.real("walking.dt_ilc");
   c.dt_s = p.real("sim.dt");
   c.seed = static_cast<unsigned>(p.integer("sim.seed"));
-  c.kxi = p.real("controller.kxi");
+  c.kxi = p.real("model.kxi");
   c.mass = p.real("robot.mass");
   c.model_errors.mass_error = p.real("model.mass_error");
   c.model_errors.height_error = p.real("model.height_error");
@@ -53,7 +56,13 @@ SimulationConfig to_simulation_config(const ParameterSet& p) {
   c.measurement.noise_position = p.real("measurement.noise_position");
   c.measurement.noise_velocity = p.real("measurement.noise_velocity");
   c.measurement.lowpass_cutoff = p.real("measurement.lowpass_cutoff");
-  c.prelearned = prelearned_offsets(p);  // ilc.prelearn: Delta V(theta*) for (3.11)
+  if (!p.text("learning.prelearn").empty()) {  // Delta V(theta*) for (3.11)
+    if (prelearn == nullptr) {
+      throw std::logic_error(
+          "to_simulation_config: learning.prelearn names a database the caller did not read");
+    }
+    c.prelearned = prelearned_offsets(p, *prelearn);
+  }
   return c;
 }
 

@@ -15,22 +15,26 @@ namespace {
 
 void validate(const SimulationConfig& c) {
   require_in_range("sim.dt", c.dt_s, 1e-6, 0.1, "s");
-  require_in_range("ilc.dt", c.dt_ilc, 1e-6, 100.0, "s");
-  require_in_range("controller.kxi", c.kxi, 1e-6, 1e3, "1/s");
+  require_in_range("walking.dt_ilc", c.dt_ilc, 1e-6, 100.0, "s");
+  require_in_range("model.kxi", c.kxi, 1e-6, 1e3, "1/s");
   require_in_range("model.b", c.walk.b, 1e-3, 10.0, "s");
   require_in_range("robot.mass", c.mass, 1e-3, 1e5, "kg");
-  require_in_range("ilc.kf_ss", c.gains.kf_single_support, -limits::kSimulatorGain, limits::kSimulatorGain);
-  require_in_range("ilc.kf_ds", c.gains.kf_double_support, -limits::kSimulatorGain, limits::kSimulatorGain);
-  require_in_range("ilc.kl_sagittal", c.gains.kl_sagittal, -limits::kSimulatorGain, limits::kSimulatorGain);
-  require_in_range("ilc.kl_lateral", c.gains.kl_lateral, -limits::kSimulatorGain, limits::kSimulatorGain);
-  require_int_in_range("ilc.q_filter", c.q_filter, 0, limits::kMaxQFilter);
+  require_in_range("learning.kf_ss", c.gains.kf_single_support, -limits::kSimulatorGain,
+                   limits::kSimulatorGain);
+  require_in_range("learning.kf_ds", c.gains.kf_double_support, -limits::kSimulatorGain,
+                   limits::kSimulatorGain);
+  require_in_range("learning.kl_sagittal", c.gains.kl_sagittal, -limits::kSimulatorGain,
+                   limits::kSimulatorGain);
+  require_in_range("learning.kl_lateral", c.gains.kl_lateral, -limits::kSimulatorGain,
+                   limits::kSimulatorGain);
+  require_int_in_range("learning.q_filter", c.q_filter, 0, limits::kMaxQFilter);
   require_finite("disturbance.force_sagittal", c.disturbances.force.x());
   require_finite("disturbance.force_lateral", c.disturbances.force.y());
   require_in_range("disturbance.error_noise", c.disturbances.error_noise, 0.0, 1.0, "m");
   if (c.dt_s > c.dt_ilc * (1.0 + 1e-9)) {
-    throw InputError("sim.dt", "must be <= ilc.dt (Definition 3.1.3: dt_ILC >= dt_s)");
+    throw InputError("sim.dt", "must be <= walking.dt_ilc (Definition 3.1.3: dt_ILC >= dt_s)");
   }
-  require_whole_multiple("ilc.dt", c.dt_ilc, c.dt_s, "must be an integer multiple of sim.dt");
+  require_whole_multiple("walking.dt_ilc", c.dt_ilc, c.dt_s, "must be an integer multiple of sim.dt");
 }
 
 // Rotation into the frame of the current iteration, recomputed only when the heading changes.
@@ -73,9 +77,10 @@ Timing simulation_timing(const SimulationConfig& cfg, const SimulationOptions& o
   tm.dt = cfg.dt_s;
   tm.t_iter = plan.iteration_duration();
   tm.n = waypoints_per_iteration(cfg);
-  tm.tpw = require_whole_multiple("ilc.dt", cfg.dt_ilc, tm.dt, "must be an integer multiple of sim.dt");
+  tm.tpw =
+      require_whole_multiple("walking.dt_ilc", cfg.dt_ilc, tm.dt, "must be an integer multiple of sim.dt");
   tm.ticks_per_iteration = tm.tpw * tm.n;
-  tm.j_oilc = require_whole_multiple("walk.start_transfer", plan.oilc_start(), tm.dt,
+  tm.j_oilc = require_whole_multiple("walking.start_transfer", plan.oilc_start(), tm.dt,
                                      "start transfer + T_DS must be a multiple of sim.dt");
   const double t_end = opt.stop_after_iterations >= 0
                            ? plan.oilc_start() + opt.stop_after_iterations * tm.t_iter
@@ -121,7 +126,8 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
     }
     if (!opt.initial_history.empty()) {
       if (static_cast<int>(opt.initial_history.size()) != cfg.q_filter) {
-        throw InputError("initial history", "needs exactly ilc.q_filter = " + std::to_string(cfg.q_filter));
+        throw InputError("initial history",
+                         "needs exactly learning.q_filter = " + std::to_string(cfg.q_filter));
       }
       for (int j = 0; j < cfg.q_filter; ++j) {
         l.oilc->set_initial_deviation(j - cfg.q_filter, opt.initial_history[static_cast<size_t>(j)]);
@@ -130,7 +136,7 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
     if (!cfg.prelearned.empty() && opt.initial_deviations.empty()) {
       // (3.11): V_l = V_d,0 + R_0 Delta V(theta*), the pre-learned list (docs/prelearning.md).
       if (static_cast<int>(cfg.prelearned.size()) != tm.n) {
-        throw InputError("ilc.prelearn", "need n = " + std::to_string(tm.n) + " waypoints");
+        throw InputError("learning.prelearn", "need n = " + std::to_string(tm.n) + " waypoints");
       }
       const Eigen::Matrix2d r0 = rotation(plan.phase_at(plan.oilc_start()).heading);
       for (int m = 0; m < tm.n; ++m) l.oilc->set_initial_deviation(m, r0 * cfg.prelearned[m]);
@@ -138,7 +144,8 @@ Learners make_learner(const SimulationConfig& cfg, const SimulationOptions& opt,
     l.active = l.oilc.get();
   } else {
     if (cfg.q_filter != 0) {
-      throw InputError("ilc.q_filter", "the Q-filter is part of the vrp-oilc learner only (ilc.learner)");
+      throw InputError("learning.q_filter",
+                       "the Q-filter is part of the vrp-oilc learner only (learning.learner)");
     }
     l.previous = std::make_unique<PreviousIterationLearner>(ls, plan);
     l.active = l.previous.get();
@@ -249,9 +256,9 @@ PlantKind parse_plant(const std::string& option, const std::string& text) {
 
 int waypoints_per_iteration(const SimulationConfig& c) {
   StepPlan plan(c.walk);
-  return static_cast<int>(require_whole_multiple("ilc.dt", plan.iteration_duration(), c.dt_ilc,
+  return static_cast<int>(require_whole_multiple("walking.dt_ilc", plan.iteration_duration(), c.dt_ilc,
                                                  "T_iter = 2 (T_SS + T_DS) must be an integer multiple of "
-                                                 "ilc.dt"));
+                                                 "walking.dt_ilc"));
 }
 
 SimulationResult simulate(const SimulationConfig& cfg, const SimulationOptions& opt) {

@@ -23,7 +23,7 @@ struct SimulationConfig {
   LearnerGains gains;
   ErrorSignal signal = ErrorSignal::kMeasured;
   TerminalAnchor terminal = TerminalAnchor::kAnalysis;
-  int q_filter = 0; /**< Q-filter half-width w of the learner (ilc.q_filter) [waypoints] */
+  int q_filter = 0; /**< Q-filter half-width w of the learner (learning.q_filter) [waypoints] */
   double dt_ilc = defaults::kIlcInterval; /**< ILC update interval [s] */
   double dt_s = defaults::kSampleTime;    /**< control and simulation sampling time [s] */
   double kxi = defaults::kDcmGain;        /**< DCM gain [1/s] */

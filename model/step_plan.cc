@@ -14,18 +14,18 @@ namespace {
 Eigen::Vector3d planar(const Eigen::Vector2d& p, double z) { return {p.x(), p.y(), z}; }
 
 void validate(const WalkParameters& p) {
-  require_positive("walk.t_ss", p.single_support, "s");
-  require_positive("walk.t_ds", p.double_support, "s");
-  require_positive("walk.start_transfer", p.start_transfer, "s");
-  require_finite("walk.stand_hold", p.stand_hold);
-  if (p.stand_hold < 0) throw InputError("walk.stand_hold", "must be >= 0 s");
+  require_positive("walking.t_ss", p.single_support, "s");
+  require_positive("walking.t_ds", p.double_support, "s");
+  require_positive("walking.start_transfer", p.start_transfer, "s");
+  require_finite("walking.stand_hold", p.stand_hold);
+  if (p.stand_hold < 0) throw InputError("walking.stand_hold", "must be >= 0 s");
   require_positive("model.b", p.b, "s");
   require_positive("model.gravity", p.gravity, "m/s^2");
-  require_int_in_range("walk.iterations", p.iterations, 1, limits::kMaxWalkIterations);
-  require_finite("walk.step_length", p.step_length);
-  require_finite("walk.step_lateral", p.step_lateral);
-  require_finite("walk.foot_separation", p.foot_separation);
-  require_finite("walk.turn_angle", p.turn_angle);
+  require_int_in_range("walking.iterations", p.iterations, 1, limits::kMaxWalkIterations);
+  require_finite("walking.step_length", p.step_length);
+  require_finite("walking.step_lateral", p.step_lateral);
+  require_finite("walking.foot_separation", p.foot_separation);
+  require_finite("walking.turn_angle", p.turn_angle);
 }
 
 }  // namespace
@@ -194,7 +194,7 @@ PlanSample StepPlan::evaluate(double t, const Phase& ph, bool with_com, bool wit
 }
 
 std::vector<WaypointSample> StepPlan::waypoint_samples(double dt_ilc, long count) const {
-  require_positive("ilc.dt", dt_ilc, "s");
+  require_positive("walking.dt_ilc", dt_ilc, "s");
   std::vector<WaypointSample> out(static_cast<size_t>(count));
   for (long j = 0; j < count; ++j) {
     const double t = oilc_start_ + static_cast<double>(j) * dt_ilc;

@@ -1,31 +1,15 @@
 #include "model/yaml_document.h"
 
-#include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "model/errors.h"
 
 namespace oilc {
 
-YAML::Node read_yaml_document(const std::string& path, const std::string& option) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw InputError(option, "'" + path + "' is a directory, not a YAML file");
-  }
-  const auto status = std::filesystem::status(path, ec);
-  if (!ec && std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-    // A FIFO or a device would block or never end.
-    throw InputError(option, "'" + path + "' is not a regular file");
-  }
-  std::ifstream file(path, std::ios::binary);
-  std::stringstream text;
-  if (file) text << file.rdbuf();
-  if (!file || file.bad()) throw InputError(option, "cannot read '" + path + "'");
+YAML::Node parse_yaml_document(const std::string& text, const std::string& path, const std::string& option) {
   std::vector<YAML::Node> documents;
   try {
-    documents = YAML::LoadAll(text.str());
+    documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(option, "malformed YAML in '" + path + "': " + e.what());
   }

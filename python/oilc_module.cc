@@ -36,6 +36,7 @@
 #include "analysis/robustness.h"
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
@@ -325,7 +326,7 @@ std::ostream& no_log() {
   return nowhere;
 }
 
-// A configuration as nested dicts ({"walk": {"t_ss": 0.7}}) or dotted keys ({"walk.t_ss": 0.7})
+// A configuration as nested dicts ({"walking": {"t_ss": 0.7}}) or dotted keys ({"walking.t_ss": 0.7})
 // into a parameter set; each value is validated by the set (InputError naming the key).
 std::string value_text(const std::string& key, const py::handle& v) {
   if (py::isinstance<py::bool_>(v)) return v.cast<bool>() ? "true" : "false";
@@ -339,17 +340,26 @@ std::string value_text(const std::string& key, const py::handle& v) {
   return number_text(key, v);
 }
 
-void set_from_dict(ParameterSet& p, const py::dict& d, const std::string& prefix) {
+void dict_assignments(const py::dict& d, const std::string& prefix,
+                      std::vector<std::pair<std::string, std::string>>& out) {
   for (auto item : d) {
     if (!py::isinstance<py::str>(item.first))
       throw InputError(prefix.empty() ? "config" : prefix, "keys must be strings");
     const std::string key = prefix + item.first.cast<std::string>();
     if (py::isinstance<py::dict>(item.second)) {
-      set_from_dict(p, item.second.cast<py::dict>(), key + ".");
+      dict_assignments(item.second.cast<py::dict>(), key + ".", out);
     } else {
-      p.set(key, value_text(key, item.second));
+      out.emplace_back(key, value_text(key, item.second));
     }
   }
+}
+
+// A key and its old name with different values are refused, as in a file.
+void set_from_dict(ParameterSet& p, const py::dict& d) {
+  std::vector<std::pair<std::string, std::string>> assignments;
+  dict_assignments(d, "", assignments);
+  refuse_alias_conflicts(assignments, p.specs(), "the dict");
+  for (const auto& [key, value] : assignments) p.set(key, value);
 }
 
 bool is_path(const py::handle& v) { return py::isinstance<py::str>(v) || py::hasattr(v, "__fspath__"); }
@@ -483,9 +493,9 @@ py::dict py_region(py::kwargs kw) {
   if (!robust.is_none()) {
     ParameterSet p(gain_file_parameters());
     if (py::isinstance<py::dict>(robust)) {
-      set_from_dict(p, robust.cast<py::dict>(), "");
+      set_from_dict(p, robust.cast<py::dict>());
     } else if (is_path(robust)) {
-      p.load_yaml(path_text(robust), "robust", false);
+      load_yaml_file(p, path_text(robust), "robust", false);
     } else {
       throw py::type_error("robust: expected a gains dict or the path of a gains file, got " +
                            py::repr(robust).cast<std::string>());
@@ -591,9 +601,9 @@ py::dict py_simulate_config(py::object config, py::kwargs kw) {
   ParameterSet p;
   if (config.is_none()) {
   } else if (py::isinstance<py::dict>(config)) {
-    set_from_dict(p, config.cast<py::dict>(), "");
+    set_from_dict(p, config.cast<py::dict>());
   } else if (is_path(config)) {
-    p.load_yaml(path_text(config), "config", true);
+    load_yaml_file(p, path_text(config), "config", true);
   } else {
     throw py::type_error("config: expected a dict of configuration keys or the path of a YAML file, got " +
                          py::repr(config).cast<std::string>());
@@ -603,7 +613,7 @@ py::dict py_simulate_config(py::object config, py::kwargs kw) {
   opt.trajectory_decimation = static_cast<int>(decimation);
   SimulationResult r;
   {
-    const SimulationConfig c = to_simulation_config(p);
+    const SimulationConfig c = load_simulation_config(p);
     py::gil_scoped_release unlocked;
     r = simulate(c, opt);
   }
@@ -659,9 +669,9 @@ py::dict py_simulate_config(py::object config, py::kwargs kw) {
 ParameterSet gains_from(const py::object& gains) {
   ParameterSet p(gain_file_parameters());
   if (py::isinstance<py::dict>(gains)) {
-    set_from_dict(p, gains.cast<py::dict>(), "");
+    set_from_dict(p, gains.cast<py::dict>());
   } else if (is_path(gains)) {
-    p.load_yaml(path_text(gains), "gains", false);
+    load_yaml_file(p, path_text(gains), "gains", false);
   } else {
     throw py::type_error("gains: expected a dict of gains-file keys or the path of a gains file, got " +
                          py::repr(gains).cast<std::string>());

@@ -407,9 +407,10 @@ Claim fig45() {  // Figure 4.5: learning speed vs k_l
        {"rho_kl_1.4", "rho of the lifted model at k_l = 1.4", rho_last}},
       {{{"holds", {{"final_error_increase", Test::kAbove, 0.0}, {"rho_kl_1.4", Test::kAtLeast, 1.0}}}},
        "not reproduced"},
-      "oilc simulate --set walk.iterations=14 --set disturbance.force_lateral=30 --set ilc.kf_ds=0.5 --set "
-      "ilc.kl_lateral=1.4 "
-      "--set ilc.kl_sagittal=1.4");
+      "oilc simulate --set walking.iterations=14 --set disturbance.force_lateral=30 --set learning.kf_ds=0.5 "
+      "--set "
+      "learning.kl_lateral=1.4 "
+      "--set learning.kl_sagittal=1.4");
 }
 
 Claim fig44() {  // Figure 4.4: constant vs varying k_f under non-repetitive touchdowns
@@ -428,9 +429,9 @@ Claim fig44() {  // Figure 4.4: constant vs varying k_f under non-repetitive tou
        {"varying_minus_constant", "the mean e_m with varying minus that with constant k_f [m]",
         varying - constant}},
       {{{"holds", {{"varying_minus_constant", Test::kBelow, 0.0}}}}, "not reproduced"},
-      "oilc simulate --set walk.iterations=20 --set disturbance.force_lateral=30 --set "
+      "oilc simulate --set walking.iterations=20 --set disturbance.force_lateral=30 --set "
       "disturbance.touchdown_impulse_std=2 "
-      "--set ilc.kf_ds=0.5");
+      "--set learning.kf_ds=0.5");
 }
 
 Claim fig32() {  // Figure 3.2
@@ -438,15 +439,16 @@ Claim fig32() {  // Figure 3.2
   c.learner = LearnerKind::kPreviousIteration;
   const SimulationResult r = simulate(c);
   const double growth = r.iterations[7].e_m / r.iterations[6].e_m;
-  return judged_claim("fig3.2", "Section 3.1.5, Figure 3.2",
-                      "learning from the previous iteration lets the VRP and DCM deviation grow",
-                      "30 N push: e_m " + fmt("%.1f", 1e3 * r.iterations[1].e_m) + " mm in iteration 1, " +
-                          fmt("%.0f", 1e3 * r.iterations[7].e_m) + " mm in iteration 7 (x" +
-                          fmt("%.2f", growth) + " per iteration)",
-                      {{"growth", "e_m of iteration 7 over that of iteration 6", growth}},
-                      {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "fails"},
-                      "oilc simulate --set walk.iterations=8 --set ilc.learner=previous-iteration --set "
-                      "disturbance.force_lateral=30");
+  return judged_claim(
+      "fig3.2", "Section 3.1.5, Figure 3.2",
+      "learning from the previous iteration lets the VRP and DCM deviation grow",
+      "30 N push: e_m " + fmt("%.1f", 1e3 * r.iterations[1].e_m) + " mm in iteration 1, " +
+          fmt("%.0f", 1e3 * r.iterations[7].e_m) + " mm in iteration 7 (x" + fmt("%.2f", growth) +
+          " per iteration)",
+      {{"growth", "e_m of iteration 7 over that of iteration 6", growth}},
+      {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "fails"},
+      "oilc simulate --set walking.iterations=8 --set learning.learner=previous-iteration --set "
+      "disturbance.force_lateral=30");
 }
 
 Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
@@ -465,8 +467,10 @@ Claim dcm_model() {  // Section 4.2.1: DCM-model measurement
           " mm in iteration 2, " + fmt("%.1f", 1e3 * late) + " mm in iteration 11",
       {{"growth", "the true e_m of iteration 11 over that of iteration 2", late / early}},
       {{{"holds", {{"growth", Test::kAbove, 1.0}}}}, "not reproduced"},
-      "oilc simulate --set walk.iterations=12 --set disturbance.force_lateral=30 --set measurement=dcm-model "
-      "--set measurement.lowpass_cutoff=2 --set ilc.dt=0.1 --set ilc.kf_ds=0.5 --set ilc.kl_lateral=0.5");
+      "oilc simulate --set walking.iterations=12 --set disturbance.force_lateral=30 --set "
+      "measurement=dcm-model "
+      "--set measurement.lowpass_cutoff=2 --set walking.dt_ilc=0.1 --set learning.kf_ds=0.5 --set "
+      "learning.kl_lateral=0.5");
 }
 
 }  // namespace

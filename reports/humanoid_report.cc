@@ -154,22 +154,22 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
         {{{"holds",
            {{"varying_minus_constant", Test::kBelow, 0.0}, {"constant_regrowth", Test::kAbove, 1.1}}}},
          "not reproduced"},
-        "oilc simulate --plant humanoid --set measurement=force-sensor --set walk.iterations=10 [--set "
-        "ilc.kf_ds=0.5]"));
+        "oilc simulate --plant humanoid --set measurement=force-sensor --set walking.iterations=10 [--set "
+        "learning.kf_ds=0.5]"));
   }
   {
     const SimulationResult& varying = e.fig4_4[2].second;
     const double ratio = varying.iterations.back().e_m / varying.iterations.front().e_m;
-    out.push_back(
-        judged_claim("fig4.4-lowering-humanoid", "Section 4.1.1, Figure 4.4 (on the humanoid)",
-                     "VRP-OILC with the varying forgetting factor reduces the average measured VRP error",
-                     robot + "k_f 1/0.5, k_l = 1: e_m " + fmt("%.2f", 1e3 * varying.iterations.front().e_m) +
-                         " mm in iteration 0, " + fmt("%.2f", 1e3 * varying.iterations.back().e_m) +
-                         " mm in iteration " + std::to_string(varying.iterations.back().index),
-                     {{"last_over_first", "e_m of the last iteration over that of iteration 0", ratio}},
-                     {{{"holds", {{"last_over_first", Test::kBelow, 0.7}}}}, "fails"},
-                     "oilc simulate --plant humanoid --set measurement=force-sensor --set walk.iterations=10 "
-                     "--set ilc.kf_ds=0.5"));
+    out.push_back(judged_claim(
+        "fig4.4-lowering-humanoid", "Section 4.1.1, Figure 4.4 (on the humanoid)",
+        "VRP-OILC with the varying forgetting factor reduces the average measured VRP error",
+        robot + "k_f 1/0.5, k_l = 1: e_m " + fmt("%.2f", 1e3 * varying.iterations.front().e_m) +
+            " mm in iteration 0, " + fmt("%.2f", 1e3 * varying.iterations.back().e_m) + " mm in iteration " +
+            std::to_string(varying.iterations.back().index),
+        {{"last_over_first", "e_m of the last iteration over that of iteration 0", ratio}},
+        {{{"holds", {{"last_over_first", Test::kBelow, 0.7}}}}, "fails"},
+        "oilc simulate --plant humanoid --set measurement=force-sensor --set walking.iterations=10 "
+        "--set learning.kf_ds=0.5"));
   }
   {
     std::ostringstream m;
@@ -203,9 +203,9 @@ std::vector<Claim> humanoid_claims(const HumanoidExperiments& e) {
         {{{"holds", {{"final_error_increase", Test::kAbove, 0.0}, {"diverges", Test::kYes, 0.0}}},
           {"larger error, no divergence", {{"final_error_increase", Test::kAbove, 0.0}}}},
          "not reproduced"},
-        "oilc simulate --plant humanoid --set measurement=force-sensor --set walk.iterations=10 --set "
-        "ilc.kf_ds=0.5 "
-        "--set ilc.kl_sagittal=1.4 --set ilc.kl_lateral=1.4"));
+        "oilc simulate --plant humanoid --set measurement=force-sensor --set walking.iterations=10 --set "
+        "learning.kf_ds=0.5 "
+        "--set learning.kl_sagittal=1.4 --set learning.kl_lateral=1.4"));
   }
   {
     int counted = 0, better = 0, above_both = 0;

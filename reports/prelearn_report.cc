@@ -6,6 +6,7 @@
 
 #include "analysis/fixed_point.h"
 #include "io/atomic_file.h"
+#include "io/input_file.h"
 #include "model/prelearn_config.h"
 #include "model/simulation_config.h"
 
@@ -125,14 +126,14 @@ ParameterSet prelearn_figure_conditions() {
 
 ParameterSet prelearn_fast_walk(const ParameterSet& conditions, int iterations) {
   ParameterSet p = conditions;
-  p.set("walk.t_ss", "0.7");
-  p.set("walk.t_ds", "0.2");
-  p.set("walk.step_length", "0.15");
-  p.set("ilc.kl_sagittal", "0.4");
-  p.set("ilc.kl_lateral", "0.4");
-  p.set("ilc.kf_ss", "1");
-  p.set("ilc.kf_ds", "0.5");
-  p.set("walk.iterations", std::to_string(iterations));
+  p.set("walking.t_ss", "0.7");
+  p.set("walking.t_ds", "0.2");
+  p.set("walking.step_length", "0.15");
+  p.set("learning.kl_sagittal", "0.4");
+  p.set("learning.kl_lateral", "0.4");
+  p.set("learning.kf_ss", "1");
+  p.set("learning.kf_ds", "0.5");
+  p.set("walking.iterations", std::to_string(iterations));
   return p;
 }
 
@@ -144,7 +145,7 @@ PrelearnFigure compute_prelearn_figure(int iterations) {
   const ParameterSet walk = prelearn_fast_walk(spec.conditions, iterations);
   f.query = prelearn_query(walk, f.database, "(in memory)", "prelearn");
   f.prediction = predict_delta_v(f.database, f.query);
-  SimulationConfig c = to_simulation_config(walk);
+  SimulationConfig c = load_simulation_config(walk);
   f.runs.push_back({"without pre-learning", simulate(c).iterations});
   c.prelearned = f.prediction.delta_v;
   f.runs.push_back({"with pre-learning", simulate(c).iterations});
@@ -208,7 +209,7 @@ PrelearnLiftedComparison compare_prelearn_with_lifted_model() {
   const PrelearnDatabase db = build_prelearn_database(spec);
   const ParameterSet walk = prelearn_fast_walk(spec.conditions, 3);
   const PrelearnPrediction pred = predict_delta_v(db, prelearn_query(walk, db, "(in memory)", "prelearn"));
-  SimulationConfig c = to_simulation_config(walk);
+  SimulationConfig c = load_simulation_config(walk);
   const int n = waypoints_per_iteration(c);
   LiftedSpec ls;
   ls.n = n;

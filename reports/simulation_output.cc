@@ -109,11 +109,11 @@ double mean_of_last_iterations(const SimulationResult& r, int k, bool true_error
 
 void print_simulation_summary(std::ostream& out, const ParameterSet& p, const SimulationResult& r,
                               PlantKind plant) {
-  out << "oilc simulate (" << plant_name(plant) << ", " << r.robot_mass << " kg): " << p.text("ilc.learner")
-      << (p.boolean("ilc.enabled") ? "" : " (disabled)") << ", mode " << p.text("ilc.mode")
-      << ", measurement " << p.text("measurement") << ", k_f SS/DS " << p.real("ilc.kf_ss") << "/"
-      << p.real("ilc.kf_ds") << ", k_l sa/la " << p.real("ilc.kl_sagittal") << "/" << p.real("ilc.kl_lateral")
-      << "\n";
+  out << "oilc simulate (" << plant_name(plant) << ", " << r.robot_mass
+      << " kg): " << p.text("learning.learner") << (p.boolean("learning.enabled") ? "" : " (disabled)")
+      << ", mode " << p.text("learning.mode") << ", measurement " << p.text("measurement") << ", k_f SS/DS "
+      << p.real("learning.kf_ss") << "/" << p.real("learning.kf_ds") << ", k_l sa/la "
+      << p.real("learning.kl_sagittal") << "/" << p.real("learning.kl_lateral") << "\n";
   out << "  " << r.iterations.size() << " iterations of " << r.waypoints_per_iteration << " waypoints, "
       << std::fixed << std::setprecision(3) << r.simulated_time << " s simulated\n";
   if (r.fall) {
@@ -159,6 +159,23 @@ void print_key_table(std::ostream& out, const std::vector<ParameterSpec>& specs,
   }
   for (const auto& s : specs) {
     out << s.key << " = " << default_text(s) << "   (" << s.allowed() << ")  " << s.description << "\n";
+  }
+}
+
+void print_alias_table(std::ostream& out, const std::vector<ParameterSpec>& simulation,
+                       const std::vector<ParameterSpec>& gains, bool markdown) {
+  if (markdown) out << "| old name | key | read in |\n|---|---|---|\n";
+  for (const KeyAlias& a : key_aliases()) {
+    const bool sim = canonical_key(a.alias, simulation) == a.key,
+               gain = canonical_key(a.alias, gains) == a.key;
+    const std::string where = sim && gain ? "configuration, gains file"
+                              : sim       ? "configuration"
+                                          : "gains file";
+    if (markdown) {
+      out << "| `" << a.alias << "` | `" << a.key << "` | " << where << " |\n";
+    } else {
+      out << a.alias << " -> " << a.key << "   (" << where << ")\n";
+    }
   }
 }
 

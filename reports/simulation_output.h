@@ -32,5 +32,10 @@ void print_simulation_summary(std::ostream& out, const ParameterSet& parameters,
 /// docs/configuration.md apart).
 void print_key_table(std::ostream& out, const std::vector<ParameterSpec>& specs, bool markdown,
                      const std::string& first_column = "key");
+/// The table of `oilc keys --aliases`: each old name of a key (key_aliases()), its key and the
+/// files that read it (`simulation`: simulate's configuration, prelearn sample sets; `gains`: the
+/// gains file's table), one line each or as the Markdown table of docs/configuration.md.
+void print_alias_table(std::ostream& out, const std::vector<ParameterSpec>& simulation,
+                       const std::vector<ParameterSpec>& gains, bool markdown);
 
 }  // namespace oilc

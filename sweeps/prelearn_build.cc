@@ -8,6 +8,7 @@
 #include <iostream>
 #include <mutex>
 
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/geometry.h"
 #include "model/parameters.h"
@@ -25,11 +26,11 @@ std::vector<PrelearnSampleSpec> thesis_prelearn_samples() {
     const std::string t = std::string(" T_SS ") + ss + " T_DS " + ds;
     auto walk = [&](std::string label, const char* d_sa, const char* d_la, const char* turn) {
       out.push_back({std::move(label) + t,
-                     {{"walk.t_ss", ss},
-                      {"walk.t_ds", ds},
-                      {"walk.step_length", d_sa},
-                      {"walk.step_lateral", d_la},
-                      {"walk.turn_angle", turn}},
+                     {{"walking.t_ss", ss},
+                      {"walking.t_ds", ds},
+                      {"walking.step_length", d_sa},
+                      {"walking.step_lateral", d_la},
+                      {"walking.turn_angle", turn}},
                      ""});
     };
     walk("SSW d_sa -0.10 m", "-0.10", "0", "0");
@@ -43,7 +44,8 @@ std::vector<PrelearnSampleSpec> thesis_prelearn_samples() {
 }
 
 std::vector<std::string> thesis_prelearn_axes() {
-  return {"walk.t_ss", "walk.t_ds", "walk.step_length", "walk.step_lateral", "walk.turn_angle"};
+  return {"walking.t_ss", "walking.t_ds", "walking.step_length", "walking.step_lateral",
+          "walking.turn_angle"};
 }
 
 std::vector<std::string> split_prelearn_axes(const std::string& text) {
@@ -64,11 +66,11 @@ std::vector<std::string> split_prelearn_axes(const std::string& text) {
 }
 
 void apply_thesis_prelearn_defaults(ParameterSet& p) {
-  p.set("ilc.kl_sagittal", "1");
-  p.set("ilc.kl_lateral", "0.5");
-  p.set("ilc.kf_ss", "1");
-  p.set("ilc.kf_ds", "0.5");
-  p.set("walk.iterations", "3");
+  p.set("learning.kl_sagittal", "1");
+  p.set("learning.kl_lateral", "0.5");
+  p.set("learning.kf_ss", "1");
+  p.set("learning.kf_ds", "0.5");
+  p.set("walking.iterations", "3");
 }
 
 namespace {
@@ -84,19 +86,20 @@ SimulationConfig checked_sample_config(const PrelearnBuildSpec& spec, const Prel
   ParameterSet p = spec.conditions;
   for (const auto& [key, value] : sample.settings) p.set(key, value);
   // Before the walk's configuration, which would read the database.
-  if (!p.text("ilc.prelearn").empty()) {
-    throw InputError("ilc.prelearn",
+  if (!p.text("learning.prelearn").empty()) {
+    throw InputError("learning.prelearn",
                      "a database is built from walks learned from an empty list; leave it empty");
   }
-  SimulationConfig c = to_simulation_config(p);
+  SimulationConfig c = load_simulation_config(p);
   if (c.walk.iterations < spec.extract_iteration + 2) {
-    throw InputError("walk.iterations",
+    throw InputError("walking.iterations",
                      "must be >= the extract iteration + 2 = " + std::to_string(spec.extract_iteration + 2) +
                          " (sample '" + sample.label + "')");
   }
   if (!c.ilc_enabled || c.learner != LearnerKind::kVrpOilc) {
-    throw InputError("ilc.learner",
-                     "a database is learned by VRP-OILC (ilc.enabled = true, ilc.learner = vrp-oilc)");
+    throw InputError(
+        "learning.learner",
+        "a database is learned by VRP-OILC (learning.enabled = true, learning.learner = vrp-oilc)");
   }
   waypoints_per_iteration(c);  // T_iter a multiple of dt_ILC
   return c;
@@ -119,7 +122,7 @@ PrelearnSample learn_sample(const PrelearnBuildSpec& spec, const PrelearnSampleS
   s.label = sample.label;
   for (const auto& [key, value] : sample.settings) s.settings[key] = value;
   for (const std::string& axis : spec.axes) s.theta.push_back(p.real(axis));
-  const SimulationConfig c = to_simulation_config(p);
+  const SimulationConfig c = load_simulation_config(p);
   s.t_ss = c.walk.single_support;
   s.t_ds = c.walk.double_support;
   s.dt_ilc = c.dt_ilc;
@@ -145,14 +148,14 @@ PrelearnDatabase build_prelearn_database(const PrelearnBuildSpec& spec) {
   PrelearnDatabase db;
   db.extract_iteration = spec.extract_iteration;
   for (const std::string& axis : spec.axes) {
-    const ParameterSpec& ps = simulation_parameter(axis);
+    const ParameterSpec& ps = simulation_parameter(spec.conditions.resolve(axis));  // an old name noted
     if (ps.type != ParameterSpec::Type::kReal && ps.type != ParameterSpec::Type::kInteger) {
       throw InputError("--axes", "'" + axis + "' is not a numeric configuration key");
     }
     for (const auto& a : db.axes) {
-      if (a.key == axis) throw InputError("--axes", "'" + axis + "' is named twice");
+      if (a.key == ps.key) throw InputError("--axes", "'" + axis + "' is named twice");
     }
-    db.axes.push_back({axis, ps.unit});
+    db.axes.push_back({ps.key, ps.unit});
   }
   for (const ParameterSpec& ps : spec.conditions.specs())
     db.conditions[ps.key] = spec.conditions.text(ps.key);

@@ -11,26 +11,15 @@
 namespace oilc {
 namespace {
 
-// The gains file's keys and the simulator's keys that mean the same quantity.
-struct KeyPair {
-  const char* gains;
-  const char* simulation;
-};
-constexpr KeyPair kSameQuantity[] = {
-    {"walking.t_ss", "walk.t_ss"},
-    {"walking.t_ds", "walk.t_ds"},
-    {"walking.dt_ilc", "ilc.dt"},
-    {"model.b", "model.b"},
-    {"model.kxi", "controller.kxi"},
-    {"learning.kf_ss", "ilc.kf_ss"},
-    {"learning.kf_ds", "ilc.kf_ds"},
-    {"learning.kl_sagittal", "ilc.kl_sagittal"},
-    {"learning.kl_lateral", "ilc.kl_lateral"},
-    {"learning.mode", "ilc.mode"},
-    {"learning.turn_angle", "walk.turn_angle"},
-    {"learning.q_filter", "ilc.q_filter"},
-    {"measurement", "measurement"},
-    {"measurement.lowpass_cutoff", "measurement.lowpass_cutoff"},
+// The keys a gains file and the simulation share (one vocabulary: the same key, the same quantity).
+constexpr const char* kSameQuantity[] = {
+    "walking.t_ss",        "walking.t_ds",
+    "walking.dt_ilc",      "model.b",
+    "model.kxi",           "learning.kf_ss",
+    "learning.kf_ds",      "learning.kl_sagittal",
+    "learning.kl_lateral", "learning.mode",
+    "walking.turn_angle",  "learning.q_filter",
+    "measurement",         "measurement.lowpass_cutoff",
 };
 constexpr const char* kPlantErrors[] = {"model.mass_error", "model.height_error", "model.actuation_lag",
                                         "model.delay_samples"};
@@ -68,7 +57,7 @@ AxisRadii radii(const IterationModel& m) {
 }  // namespace
 
 void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulation, bool with_plant_errors) {
-  for (const KeyPair& k : kSameQuantity) simulation.set(k.simulation, gains.text(k.gains));
+  for (const char* key : kSameQuantity) simulation.set(key, gains.text(key));
   for (const char* key : kPlantErrors) {
     if (with_plant_errors) {
       simulation.set(key, gains.text(key));
@@ -82,19 +71,18 @@ void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulati
 
 void refuse_gains_keys(const std::vector<std::string>& assignments) {
   for (const std::string& a : assignments) {
-    const std::string key = a.substr(0, a.find('='));
-    for (const KeyPair& k : kSameQuantity) {
-      if (key == k.simulation) {
-        throw InputError("--set", "'" + key + "' comes from the gains file (" + k.gains +
-                                      "): give it as --gains-set " + k.gains +
-                                      "=VALUE, so that the walk and "
-                                      "the predictions see the same value");
+    const std::string typed = a.substr(0, a.find('='));
+    const std::string key = canonical_key(typed, simulation_parameters());
+    for (const char* shared : kSameQuantity) {
+      if (key == shared) {
+        throw InputError("--set", "'" + typed + "' comes from the gains file: give it as --gains-set " + key +
+                                      "=VALUE, so that the walk and the predictions see the same value");
       }
     }
-    for (const char* fixed : {"ilc.learner", "ilc.enabled", "walk.iterations", "sim.dt"}) {
+    for (const char* fixed : {"learning.learner", "learning.enabled", "walking.iterations", "sim.dt"}) {
       if (key == fixed) {
         throw InputError("--set",
-                         "'" + key + "' is set by validate (VRP-OILC learning from the start, " +
+                         "'" + typed + "' is set by validate (VRP-OILC learning from the start, " +
                              "--iterations, the gains file's control.sample_time): it may not be given");
       }
     }
@@ -115,8 +103,8 @@ void validate(const ValidationSpec& s) {
 ValidationResult run_validation(const ParameterSet& gains, const SimulationConfig& config,
                                 const PlantRunner& plant, const ValidationSpec& spec) {
   validate(spec);
-  if (gains.real("learning.turn_angle") != 0.0) {
-    throw InputError("learning.turn_angle", "validate measures the rate on a straight walk: it must be 0");
+  if (gains.real("walking.turn_angle") != 0.0) {
+    throw InputError("walking.turn_angle", "validate measures the rate on a straight walk: it must be 0");
   }
   const IterationModel file_model = gain_file_model(gains);
   ValidationResult out;

@@ -33,14 +33,14 @@
 
 namespace oilc {
 
-/// The gains file's walking timing, model, gains, measurement and control period as the
-/// simulator's keys (walking.t_ss -> walk.t_ss, learning.kl_lateral -> ilc.kl_lateral, ...), set
-/// into `simulation` (a table of simulation_parameters() or of a plant that extends it); the
-/// file's plant errors too when `with_plant_errors` (the point mass: the file's errors are the
-/// truth), else they must be 0 (InputError naming the key: the plant has its own).
+/// The gains file's walking timing, model, gains, measurement and control period (the same keys
+/// in both tables, and control.sample_time as sim.dt when it is > 0), set into `simulation` (a table of
+/// simulation_parameters() or of a plant that extends it); the file's plant errors too when
+/// `with_plant_errors` (the point mass: the file's errors are the truth), else they must be 0 (InputError
+/// naming the key: the plant has its own).
 void apply_gains_to_simulation(const ParameterSet& gains, ParameterSet& simulation, bool with_plant_errors);
 /// Refuses (InputError naming `--set`) a --set KEY=VALUE of a key the gains file sets (use
-/// --gains-set) or validate itself sets (ilc.learner, ilc.enabled, walk.iterations, sim.dt): the
+/// --gains-set) or validate itself sets (learning.learner, learning.enabled, walking.iterations, sim.dt): the
 /// walk and the predictions must see the same gains.
 void refuse_gains_keys(const std::vector<std::string>& assignments);
 /// The fewest iterations validate walks: the floor test needs five differences after the
@@ -48,7 +48,7 @@ void refuse_gains_keys(const std::vector<std::string>& assignments);
 inline constexpr int kMinValidationIterations = 10;
 
 struct ValidationSpec {
-  int iterations = 12;    /**< the long walk (walk.iterations) */
+  int iterations = 12;    /**< the long walk (walking.iterations) */
   int log_iterations = 3; /**< iterations of the log the fit reads, from the start of the walk */
   double sigmas = 3.0;    /**< width of the fit's uncertainty box [standard deviations] */
   int max_delay = 10;     /**< delays the fit tries [control samples] */
@@ -84,7 +84,7 @@ void validate(const ValidationSpec& spec);
 
 /// Runs the validation of the gains file `gains` on `plant`, whose configuration is `config`
 /// (the file's timing and gains already applied, see apply_gains_to_simulation; the walk's
-/// length is the spec's). The walk must not turn (InputError naming learning.turn_angle). If the
+/// length is the spec's). The walk must not turn (InputError naming walking.turn_angle). If the
 /// robot falls, the nominal radii are still given and run.fall says when and why.
 ValidationResult run_validation(const ParameterSet& gains, const SimulationConfig& config,
                                 const PlantRunner& plant, const ValidationSpec& spec);

@@ -199,7 +199,7 @@ WorkEstimate fixed_point_cost(const IterationModel& m, bool simulate, double max
 /// as about 250 bytes and written as a CSV row of about 310.
 WorkEstimate simulation_cost(const SimulationConfig& c, const SimulationOptions& opt,
                              PlantKind plant = PlantKind::kPointMass);
-/// 0.15 s for the 240 000 steps of `oilc simulate --set walk.iterations=100` on the machine
+/// 0.15 s for the 240 000 steps of `oilc simulate --set walking.iterations=100` on the machine
 /// this was written on.
 inline constexpr double kFlopsPerSimulationStep = 1e3;
 /// The humanoid (Atlas): its whole-body controller and DART's step per control sample. Measured

@@ -17,7 +17,7 @@ oilc_test(trajectory_test trajectory_test.cc LIBS oilc_model)
 oilc_test(step_plan_test step_plan_test.cc LIBS oilc_model)
 oilc_test(learner_test learner_test.cc allocation_counter.cc LIBS oilc_model)
 oilc_test(simulator_test simulator_test.cc LIBS oilc_model)
-oilc_test(parameters_test parameters_test.cc LIBS oilc_analysis)  # both key tables: simulate's and a gains file's
+oilc_test(parameters_test parameters_test.cc LIBS oilc_io)  # both key tables: simulate's and a gains file's
 oilc_test(lifted_model_test lifted_model_test.cc LIBS oilc_analysis)
 oilc_test(characteristic_polynomial_test characteristic_polynomial_test.cc LIBS oilc_analysis)
 oilc_test(fixed_point_test fixed_point_test.cc LIBS oilc_analysis)
@@ -81,8 +81,11 @@ if(NOT OILC_SANITIZE)
            COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
                    ${CMAKE_SOURCE_DIR}/docs/configuration.md "| gains-file key | default | allowed | meaning |" keys --gains
                    --markdown)
+  add_test(NAME docs_key_aliases_table
+           COMMAND bash ${CMAKE_SOURCE_DIR}/tests/docs_table.sh $<TARGET_FILE:oilc>
+                   ${CMAKE_SOURCE_DIR}/docs/configuration.md "| old name | key |" keys --aliases --markdown)
   set_tests_properties(docs_claims_table docs_keys_table docs_humanoid_keys_table docs_gains_keys_table
-                       PROPERTIES LABELS unit TIMEOUT 600)
+                       docs_key_aliases_table PROPERTIES LABELS unit TIMEOUT 600)
 endif()
 oilc_test(tuning_fit_test tuning_fit_test.cc LIBS oilc_analysis)
 oilc_test(mismatch_model_test mismatch_model_test.cc LIBS oilc_analysis)

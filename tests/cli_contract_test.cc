@@ -2,7 +2,7 @@
 // the binary's own --help, so that a new option cannot be left out), each key of a gains file
 // and of a simulator configuration, given an empty, NaN, infinite, overflowing or wrong-type
 // value, must give exit status 2, a message naming the parameter as the user typed it (the flag
-// `--t-iter`, the configuration key `ilc.kf_ss`, the gains-file key `learning.kf_ss`), and leave
+// `--t-iter`, the configuration key `learning.kf_ss`, the gains-file key `learning.kf_ss`), and leave
 // the working directory as it was: no file created, no existing output changed (bytes and
 // modification time).
 #include <gtest/gtest.h>
@@ -73,7 +73,7 @@ Snapshot snapshot(const std::string& dir) {
   return s;
 }
 
-// `name` appears in `text` as a whole name: "--kf" is not found inside "--kf-ds", "ilc.dt"
+// `name` appears in `text` as a whole name: "--kf" is not found inside "--kf-ds", "walking.dt_ilc"
 // not inside "ilc.dt_x".
 bool names(const std::string& text, const std::string& name) {
   auto word = [](char c) {
@@ -146,8 +146,8 @@ class Contract : public ::testing::Test {
         << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
            "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.5, kl_lateral: 0.5}\n"
            "uncertainty: {mass_error: [-0.1, 0.1]}\n";
-    std::ofstream(*dir_ / "config.yaml") << "walk: {iterations: 1}\n";
-    ASSERT_EQ(run(d, {"simulate", "--set", "walk.iterations=1", "--set", "disturbance.force_lateral=30",
+    std::ofstream(*dir_ / "config.yaml") << "walking: {iterations: 1}\n";
+    ASSERT_EQ(run(d, {"simulate", "--set", "walking.iterations=1", "--set", "disturbance.force_lateral=30",
                       "--trajectory-csv", "walk.csv"})
                   .status,
               0);
@@ -177,7 +177,7 @@ class Contract : public ::testing::Test {
   // forgotten), and every command that has one gets the option contract below.
   static const std::map<std::string, std::vector<std::pair<std::string, std::string>>>& bases() {
     static const std::map<std::string, std::vector<std::pair<std::string, std::string>>> b = {
-        {"simulate", {{"--set", "walk.iterations=1"}, {"--trajectory-csv", "traj.csv"}}},
+        {"simulate", {{"--set", "walking.iterations=1"}, {"--trajectory-csv", "traj.csv"}}},
         {"keys", {}},
         {"eig", {{"--waypoints", "12"}, {"--t-iter", "0.6"}}},
         {"fixed-point", {{"--no-simulation", ""}}},
@@ -373,7 +373,7 @@ std::vector<std::string> bad_values(const ParameterSpec& s) {
       return {"", "nan", "1e400", "abc", "[1, 2]", "yes please"};
     case T::kChoice:
       return {"", "nan", "1e400", "abc", "[1, 2]"};
-    case T::kPath:  // a file that must exist and be readable as its kind (e.g. ilc.prelearn)
+    case T::kPath:  // a file that must exist and be readable as its kind (e.g. learning.prelearn)
       return {"", "missing.json", ".", "gains.yaml", "[1, 2]", "{a: 1}"};
     case T::kText:  // a name (a link of the humanoid's URDF): any non-empty text, checked where used
       return {"", "[1, 2]", "{a: 1}"};
@@ -435,10 +435,10 @@ TEST_F(Contract, BadValuesOfEveryConfigurationKeyAreRefusedByTheKey) {
       nested = !nested;
       std::ofstream(file) << yaml_line(s.key, v, nested);
       expect_refused(
-          {"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--config", file},
+          {"simulate", "--set", "walking.iterations=1", "--trajectory-csv", "traj.csv", "--config", file},
           s.key);
       // --set takes the text after '=' as it is (no YAML): "[1, 2]" is the text "[1, 2]".
-      expect_refused({"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--set",
+      expect_refused({"simulate", "--set", "walking.iterations=1", "--trajectory-csv", "traj.csv", "--set",
                       s.key + "=" + v},
                      s.key);
     }
@@ -448,7 +448,7 @@ TEST_F(Contract, BadValuesOfEveryConfigurationKeyAreRefusedByTheKey) {
 
 TEST_F(Contract, MalformedAssignmentsAndFilesAreRefusedByTheOption) {
   for (const std::string& a :
-       {std::string(""), std::string("="), std::string("=1"), std::string("walk.t_ss")}) {
+       {std::string(""), std::string("="), std::string("=1"), std::string("walking.t_ss")}) {
     expect_refused({"simulate", "--set", a, "--trajectory-csv", "traj.csv"}, "--set");
   }
   expect_refused({"simulate", "--set", "no.such_key=1", "--trajectory-csv", "traj.csv"}, "no.such_key");
@@ -544,6 +544,8 @@ TEST_F(Contract, ARepeatedYamlKeyIsRefusedAtAnyDepth) {
        "uncertainty"},
       {gains + "uncertainty:\n  mass_error: [-0.1, 0.1]\n  mass_error: [0, 0.2]\n", "uncertainty.mass_error"},
       {"walking: {t_ss: 0.25, t_ds: 0.05, t_ss: 0.3}\n", "walking.t_ss"},
+      // the gains files' old name of the turn, with another value than its key
+      {gains + "learning: {turn_angle: 10}\nwalking.turn_angle: 0\n", "learning.turn_angle"},
   };
   for (const auto& [text, name] : gains_files) {
     std::ofstream(file) << text;
@@ -556,22 +558,27 @@ TEST_F(Contract, ARepeatedYamlKeyIsRefusedAtAnyDepth) {
     }
   }
   const std::vector<std::pair<std::string, std::string>> configs = {
-      {"walk: {iterations: 1}\nwalk: {t_ss: 0.7}\n", "walk"},
-      {"walk: {iterations: 1, iterations: 2}\n", "walk.iterations"},
+      {"walking: {iterations: 1}\nwalking: {t_ss: 0.7}\n", "walking"},
+      {"walking: {iterations: 1, iterations: 2}\n", "walking.iterations"},
       {"measurement: {type: dcm-model, type: ideal}\n", "measurement.type"},
-      {"walk:\n  t_ss: {a: 1, a: 2}\n", "walk.t_ss.a"},  // three deep (and a map where a value goes)
-      {"walk.t_ss: 0.7\nwalk.t_ss: 0.8\n", "walk.t_ss"},
+      {"walking:\n  t_ss: {a: 1, a: 2}\n", "walking.t_ss.a"},  // three deep (and a map where a value goes)
+      {"walking.t_ss: 0.7\nwalking.t_ss: 0.8\n", "walking.t_ss"},
+      // a key and its old name with different values (docs/configuration.md, "Old key names")
+      {"walking.t_ss: 0.7\nwalk: {t_ss: 0.8}\n", "walk.t_ss"},
   };
   for (const auto& [text, name] : configs) {
     std::ofstream(file) << text;
     expect_refused(
-        {"simulate", "--set", "walk.iterations=1", "--trajectory-csv", "traj.csv", "--config", file}, name);
+        {"simulate", "--set", "walking.iterations=1", "--trajectory-csv", "traj.csv", "--config", file},
+        name);
   }
   // A sample set: the top-level list, and two maps in one walk.
-  std::ofstream(file) << "samples:\n  - {label: a, walk: {t_ss: 0.7}, walk: {t_ds: 0.2}}\n";
-  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walk");
-  std::ofstream(file) << "samples:\n  - label: a\n    walk: {t_ss: 0.7, t_ss: 0.8}\n";
+  std::ofstream(file) << "samples:\n  - {label: a, walking: {t_ss: 0.7}, walking: {t_ds: 0.2}}\n";
+  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walking");
+  std::ofstream(file) << "samples:\n  - {label: a, walking: {t_ss: 0.7}, walk.t_ss: 0.8}\n";
   expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walk.t_ss");
+  std::ofstream(file) << "samples:\n  - label: a\n    walking: {t_ss: 0.7, t_ss: 0.8}\n";
+  expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "walking.t_ss");
   std::ofstream(file) << "samples:\n  - {label: a}\nsamples:\n  - {label: b}\n";
   expect_refused({"prelearn", "build", "--quiet", "--samples", file, "--output", "db.json"}, "samples");
   fs::remove(file);
@@ -586,14 +593,14 @@ TEST_F(Contract, AMergeOutputThatIsOrResolvesToAnInputIsRefused) {
 }
 
 // Round 3: inputs that are not regular files are refused at once, as the YAML inputs are (a FIFO
-// blocked predict, validate, simulate with ilc.prelearn, fit and merge). A shorter timeout than
+// blocked predict, validate, simulate with learning.prelearn, fit and merge). A shorter timeout than
 // run()'s, so that a regression fails in seconds.
 TEST_F(Contract, InputsThatAreNotRegularFilesAreRefused) {
   const std::string quick = "timeout 30";
   expect_refused({"prelearn", "predict", "--database", "fifo.json"}, "--database", quick);
   expect_refused({"prelearn", "validate", "--database", "fifo.json"}, "--database", quick);
-  expect_refused({"simulate", "--set", "walk.iterations=1", "--set", "ilc.prelearn=fifo.json"},
-                 "ilc.prelearn", quick);
+  expect_refused({"simulate", "--set", "walking.iterations=1", "--set", "learning.prelearn=fifo.json"},
+                 "learning.prelearn", quick);
   expect_refused({"fit", "--log", "fifo.json"}, "--log", quick);
   expect_refused({"merge", "--output", "merged.csv", "fifo.csv"}, "fifo.csv.json", quick);
 }

@@ -56,15 +56,43 @@ TEST(Cli, UnknownKeyIsRefusedWithExitTwoAndNoOutputFile) {
   EXPECT_FALSE(exists(csv));
 }
 
+// An old key name (docs/configuration.md, "Old key names") runs as its key, with one note on
+// stderr however often it is given; the JSON on stdout is the key's.
+TEST(Cli, AnOldKeyNameRunsAsItsKeyWithOneNote) {
+  ScratchDir dir("cli_old_key");
+  std::ofstream(dir / "old.yaml") << "walk: {iterations: 2}\nilc: {kl_lateral: 0.4}\n";
+  std::ofstream(dir / "new.yaml") << "walking: {iterations: 2}\nlearning: {kl_lateral: 0.4}\n";
+  const auto stdout_of = [](const std::string& args) {
+    return oilc::testing_support::run_shell(std::string(OILC_BINARY) + " " + args + " 2>/dev/null");
+  };
+  const Outcome both = run("simulate --json --config " + dir / "old.yaml" + " --set walk.iterations=2");
+  EXPECT_EQ(both.status, 0) << both.out;
+  size_t notes = 0;
+  for (size_t at = both.out.find("`walk.iterations` is the old name of `walking.iterations`");
+       at != std::string::npos; at = both.out.find("`walk.iterations` is the old name", at + 1))
+    ++notes;
+  EXPECT_EQ(notes, 1u) << both.out;
+  EXPECT_NE(both.out.find("`ilc.kl_lateral` is the old name of `learning.kl_lateral`"), std::string::npos);
+  const Outcome by_old = stdout_of("simulate --json --config " + dir / "old.yaml");
+  const Outcome by_new = stdout_of("simulate --json --config " + dir / "new.yaml");
+  EXPECT_EQ(by_old.status, 0);
+  auto old_json = nlohmann::json::parse(by_old.out), new_json = nlohmann::json::parse(by_new.out);
+  for (auto* j : {&old_json, &new_json}) j->erase("wall_time"), j->erase("real_time_factor");
+  EXPECT_EQ(new_json["parameters"]["walking.iterations"], 2);
+  EXPECT_EQ(old_json, new_json);
+  const Outcome quiet = run("simulate --json --config " + dir / "new.yaml");
+  EXPECT_EQ(quiet.out.find("note:"), std::string::npos) << quiet.out;
+}
+
 TEST(Cli, OutOfRangeValueNamesTheRange) {
-  const Outcome r = run("simulate --set ilc.kf_ss=7");
+  const Outcome r = run("simulate --set learning.kf_ss=7");
   EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.out.find("ilc.kf_ss"), std::string::npos);
+  EXPECT_NE(r.out.find("learning.kf_ss"), std::string::npos);
   EXPECT_NE(r.out.find("[-2, 2]"), std::string::npos) << r.out;
 }
 
 TEST(Cli, SimulateJsonHasTheIterationErrors) {
-  const Outcome r = run("simulate --json --set walk.iterations=3 --set disturbance.force_lateral=30");
+  const Outcome r = run("simulate --json --set walking.iterations=3 --set disturbance.force_lateral=30");
   ASSERT_EQ(r.status, 0) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["iterations"].size(), 3u);
@@ -80,7 +108,7 @@ TEST(Cli, SimulateJsonHasTheIterationErrors) {
 TEST(Cli, TrajectoryCsvIsWrittenWhole) {
   const ScratchDir dir("cli_traj");
   const std::string all = dir / "all.csv", tenth = dir / "tenth.csv";
-  const std::string walk = "simulate --json --set walk.iterations=1 --set disturbance.force_lateral=30";
+  const std::string walk = "simulate --json --set walking.iterations=1 --set disturbance.force_lateral=30";
   const Outcome r = run(walk + " --trajectory-csv " + all + " --decimation 1");
   ASSERT_EQ(r.status, 0) << r.out;
   ASSERT_EQ(run(walk + " --trajectory-csv " + tenth + " --decimation 10").status, 0);
@@ -362,7 +390,8 @@ TEST(Cli, AYamlInputThatIsNotARegularFileIsRefused) {
   for (const auto& [args, option] : cases) {
     const Outcome r = run_env("timeout 60 ", args);
     EXPECT_EQ(r.status, 2) << args << ": " << r.out;
-    EXPECT_NE(r.out.find("oilc: " + option + ": '" + fifo + "' is not a regular file"), std::string::npos)
+    EXPECT_NE(r.out.find("oilc: " + option + ": '" + fifo + "' is a FIFO, not a regular file"),
+              std::string::npos)
         << args << ": " << r.out;
   }
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"fifo"});
@@ -592,9 +621,10 @@ TEST(Cli, RobustAndCheckRefuseBadBoxesByTheirKeys) {
 TEST(Cli, FitRefusesWhatItCannotFitWithExitTwo) {
   ScratchDir dir("cli_fit");
   const std::string log = dir / "walk.csv";
-  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " + log)
-                .status,
-            0);
+  ASSERT_EQ(
+      run("simulate --set walking.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " + log)
+          .status,
+      0);
   const Outcome ok = run("fit --log " + log + " --json");
   ASSERT_EQ(ok.status, 0) << ok.out;
   const auto j = nlohmann::json::parse(ok.out);
@@ -618,7 +648,7 @@ TEST(Cli, FitWritesAnUncertaintyBlockThatCheckReads) {
   ScratchDir dir("cli_fit_plant");
   const std::string log = dir / "walk.csv", block = dir / "uncertainty.yaml", gains = dir / "gains.yaml";
   ASSERT_EQ(
-      run("simulate --set walk.iterations=2 --set disturbance.force_lateral=30 --set model.mass_error=0.1 "
+      run("simulate --set walking.iterations=2 --set disturbance.force_lateral=30 --set model.mass_error=0.1 "
           "--set model.actuation_lag=0.02 --set model.delay_samples=2 --trajectory-csv " +
           log)
           .status,
@@ -749,7 +779,7 @@ TEST(Cli, BadFilesAreRefusedByTheOptionThatGaveThem) {
     EXPECT_EQ(r.out.rfind("oilc: " + name, 0), 0u) << args << ": " << r.out;
   }
   // An empty configuration is every default.
-  EXPECT_EQ(run("simulate --set walk.iterations=1 --config " + (dir / "empty.yaml")).status, 0);
+  EXPECT_EQ(run("simulate --set walking.iterations=1 --config " + (dir / "empty.yaml")).status, 0);
 }
 
 // tune validated its ranges and timings inside NLopt's objective (exit 3, "NLopt ... invalid
@@ -849,9 +879,10 @@ TEST(Cli, WorkBeyondTheLimitsIsRefusedUnlessForced) {
       {"locus --steps 10000000 --output " + (dir / "l.csv"), "oilc: --steps: this needs about"},
       {"sweep --quiet --t-iter 0.01:2.4:0.00001 --kf 0:1:0.01 --output " + (dir / "s.csv"),
        "oilc: --output: this needs about"},
-      {"simulate --set walk.iterations=100000 --set sim.dt=1e-5", "oilc: walk.iterations: this needs about"},
-      {"simulate --set walk.iterations=3000 --trajectory-csv " + (dir / "t.csv"),
-       "oilc: walk.iterations: this needs about"},
+      {"simulate --set walking.iterations=100000 --set sim.dt=1e-5",
+       "oilc: walking.iterations: this needs about"},
+      {"simulate --set walking.iterations=3000 --trajectory-csv " + (dir / "t.csv"),
+       "oilc: walking.iterations: this needs about"},
   };
   for (const auto& [args, prefix] : cases) {
     const Outcome r = run(args);
@@ -1069,7 +1100,7 @@ TEST(Cli, LocusPrintsProgressOnStderrUnlessQuiet) {
 
 // simulate: progress lines of the control ticks on stderr.
 TEST(Cli, SimulatePrintsProgressOnStderrUnlessQuiet) {
-  const std::string shown = progress_runs("simulate --set walk.iterations=3").stderr_only.out;
+  const std::string shown = progress_runs("simulate --set walking.iterations=3").stderr_only.out;
   EXPECT_EQ(shown.rfind("oilc simulate (control ticks):   0.0% (0/", 0), 0u) << shown;
   EXPECT_NE(shown.find("oilc simulate (control ticks): done, "), std::string::npos) << shown;
 }
@@ -1176,7 +1207,7 @@ TEST(Cli, EveryAnalysisJsonHasTheModelObject) {
 }
 
 // The model object states the turn in the unit the user typed it in (degrees), for a flag and for
-// a gains file's learning.turn_angle alike.
+// a gains file's walking.turn_angle alike.
 TEST(Cli, TheModelObjectStatesTheTurnInDegrees) {
   const Outcome e =
       run("eig --json --no-norms --waypoints 12 --t-iter 0.6 --kf 1 --kl 0.8 --turn-angle 12.5");
@@ -1184,9 +1215,8 @@ TEST(Cli, TheModelObjectStatesTheTurnInDegrees) {
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(e.out)["model"]["turn_angle_deg"].get<double>(), 12.5);
   ScratchDir dir("cli_turn");
   const std::string gains = dir / "g.yaml";
-  std::ofstream(gains)
-      << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\n"
-         "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.8, kl_lateral: 0.8, turn_angle: -20}\n";
+  std::ofstream(gains) << "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05, turn_angle: -20}\n"
+                          "learning: {kf_ss: 1, kf_ds: 1, kl_sagittal: 0.8, kl_lateral: 0.8}\n";
   const Outcome c = run("check --json --gains " + gains);
   ASSERT_NE(c.status, 2) << c.out;
   EXPECT_DOUBLE_EQ(nlohmann::json::parse(c.out)["model"]["turn_angle_deg"].get<double>(), -20.0);
@@ -1524,7 +1554,7 @@ TEST(Cli, MessagesNameWhatWasWrong) {
   put(dir / "three.yaml",
       "walking: {t_ss: 0.25, t_ds: 0.05, dt_ilc: 0.05}\nuncertainty: {mass_error: [-0.1, 0, 0.1]}\n");
   put(dir / "quoted.yaml", "walking: {t_ss: \"0.25\", t_ds: 0.05, dt_ilc: 0.05}\n");
-  put(dir / "quoted_config.yaml", "walk: {t_ss: '0.7'}\n");
+  put(dir / "quoted_config.yaml", "walking: {t_ss: '0.7'}\n");
   const std::vector<Case> cases = {
       {"locus --mass-error 5", "oilc: --mass-error:", ""},  // was "--from: mass-error"
       {"noise --noise-velocity 0.01", "oilc: --noise-velocity:", "dcm-model"},
@@ -1534,7 +1564,7 @@ TEST(Cli, MessagesNameWhatWasWrong) {
        "oilc: --kl:", "smallest normal number"},
       {"check --gains " + dir / "three.yaml", "oilc: uncertainty.mass_error:", "got a list of 3 items"},
       {"check --gains " + dir / "quoted.yaml", "oilc: walking.t_ss:", "quoted"},
-      {"simulate --config " + dir / "quoted_config.yaml", "oilc: walk.t_ss:", "quoted"},
+      {"simulate --config " + dir / "quoted_config.yaml", "oilc: walking.t_ss:", "quoted"},
       {"eig --lowpass-cutoff 10", "oilc: --lowpass-cutoff:", "dcm-model"},
       {"check --gains " OILC_SOURCE_DIR "/examples/toro_gains.yaml --lowpass-cutoff 10",
        "oilc: --lowpass-cutoff:", "dcm-model"},
@@ -1554,7 +1584,7 @@ TEST(Cli, MessagesNameWhatWasWrong) {
           .status,
       0);
   // fit: --sigmas without the block it widens is refused; a log with CR LF line ends reads as LF.
-  ASSERT_EQ(run("simulate --set walk.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " +
+  ASSERT_EQ(run("simulate --set walking.iterations=1 --set disturbance.force_lateral=30 --trajectory-csv " +
                 dir / "walk.csv")
                 .status,
             0);

@@ -23,6 +23,7 @@
 #include "analysis/gain_check.h"
 #include "analysis/log_fit.h"
 #include "io/checksum.h"
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/parameters.h"
 #include "model/prelearn_config.h"
@@ -239,7 +240,7 @@ TEST(Fuzz, TheYamlLoaderAcceptsInRangeValuesOrRefusesWithAnInputError) {
     for (bool gains : {true, false}) {
       oilc::ParameterSet p = gains ? oilc::ParameterSet(oilc::gain_file_parameters()) : oilc::ParameterSet();
       try {
-        p.load_yaml(path, gains ? "--gains" : "--config", !gains);
+        load_yaml_file(p, path, gains ? "--gains" : "--config", !gains);
         expect_in_range(p, text);
         if (gains) {  // the model of an accepted file is valid or refused by a key
           const oilc::IterationModel m = oilc::gain_file_model(p);
@@ -263,9 +264,9 @@ TEST(Fuzz, TheYamlLoaderAcceptsInRangeValuesOrRefusesWithAnInputError) {
 // A valid sample set (oilc prelearn build --samples), as lines, to mutate.
 const std::vector<std::string> kSampleLines = {"samples:",
                                                "  - label: a",
-                                               "    walk: {t_ss: 0.8, step_length: 0.1}",
+                                               "    walking: {t_ss: 0.8, step_length: 0.1}",
                                                "  - label: b",
-                                               "    walk.t_ss: 0.9",
+                                               "    walking.t_ss: 0.9",
                                                "    disturbance:",
                                                "      force_lateral: 10"};
 

@@ -243,7 +243,7 @@ TEST(LearningAxes, TunedOneAxisWithTheOtherMarginalOrTurningOrAnUntunedLongGain)
 
   // Turning couples the axes: the objective is the plane's, by the dense route at the result.
   file = small_gains_file();
-  file.set("learning.turn_angle", "5");
+  file.set("walking.turn_angle", "5");
   s.base = gain_file_model(file);
   EXPECT_EQ(objective_axis(s), "");
   r = tune_gains(s);

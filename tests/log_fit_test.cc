@@ -9,6 +9,7 @@
 #include <string>
 
 #include "analysis/log_fit.h"
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/simulator.h"
 #include "reports/simulation_output.h"

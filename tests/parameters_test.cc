@@ -5,8 +5,11 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
+#include <sstream>
 
 #include "analysis/gain_check.h"
+#include "io/input_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
 #include "model/parameters.h"
@@ -30,7 +33,7 @@ TEST(Parameters, UnknownKeyIsRefusedByName) {
   const std::string m = message_of([&] { p.set("walk.t_sss", "0.9"); });
   EXPECT_NE(m.find("walk.t_sss"), std::string::npos);
   EXPECT_NE(m.find("unknown key"), std::string::npos);
-  EXPECT_NE(m.find("did you mean `walk.t_ss`?"), std::string::npos) << m;
+  EXPECT_NE(m.find("did you mean `walking.t_ss`?"), std::string::npos) << m;
 }
 
 // The suggestion is the key a typo was meant to be, in either table, and none for a word that
@@ -44,11 +47,12 @@ TEST(Parameters, AnUnknownKeySuggestsTheNearestKey) {
   EXPECT_EQ(oilc::nearest_key("learning.kf_sd", gains), "");  // one swap from kf_ds, one edit from kf_ss
   EXPECT_EQ(oilc::nearest_key("walking.t_sd", gains), "");
   EXPECT_EQ(oilc::nearest_key("c", gains), "");  // a bare letter is no section's prefix
-  EXPECT_EQ(oilc::nearest_key("ilc.kf", oilc::simulation_parameters()), "");  // ilc.kf_ss and ilc.kf_ds
+  EXPECT_EQ(oilc::nearest_key("ilc.kf", oilc::simulation_parameters()),
+            "");  // learning.kf_ss and learning.kf_ds
   EXPECT_EQ(oilc::nearest_key("walk.iteartions", oilc::simulation_parameters()),
-            "walk.iterations");  // a swap
+            "walking.iterations");  // a swap
   EXPECT_EQ(oilc::nearest_key("banana", gains), "");
-  EXPECT_EQ(oilc::nearest_key("walk.iteratons", oilc::simulation_parameters()), "walk.iterations");
+  EXPECT_EQ(oilc::nearest_key("walk.iteratons", oilc::simulation_parameters()), "walking.iterations");
   for (const auto& s : gains) EXPECT_EQ(oilc::nearest_key(s.key, gains), s.key);
   ParameterSet g(gains);
   const std::string m = message_of([&] { g.set("learning.kl_lat", "0.5"); });
@@ -59,26 +63,27 @@ TEST(Parameters, AnUnknownKeySuggestsTheNearestKey) {
 TEST(Parameters, MalformedAndNonFiniteValuesAreRefused) {
   ParameterSet p;
   for (const char* bad : {"", "abc", "0.9s", "nan", "inf", "1e999"}) {
-    const std::string m = message_of([&] { p.set("walk.t_ss", bad); });
-    EXPECT_NE(m.find("walk.t_ss"), std::string::npos) << bad;
+    const std::string m = message_of([&] { p.set("walking.t_ss", bad); });
+    EXPECT_NE(m.find("walking.t_ss"), std::string::npos) << bad;
   }
-  EXPECT_NE(message_of([&] { p.set("walk.iterations", "2.5"); }).find("integer"), std::string::npos);
-  EXPECT_NE(message_of([&] { p.set("ilc.enabled", "maybe"); }).find("true or false"), std::string::npos);
-  EXPECT_NE(message_of([&] { p.set("ilc.mode", "both"); }).find("measured | commanded"), std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("walking.iterations", "2.5"); }).find("integer"), std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("learning.enabled", "maybe"); }).find("true or false"), std::string::npos);
+  EXPECT_NE(message_of([&] { p.set("learning.mode", "both"); }).find("measured | commanded"),
+            std::string::npos);
 }
 
 TEST(Parameters, OutOfRangeNamesTheRange) {
   ParameterSet p;
-  const std::string m = message_of([&] { p.set("ilc.dt", "-0.01"); });
-  EXPECT_NE(m.find("ilc.dt"), std::string::npos);
+  const std::string m = message_of([&] { p.set("walking.dt_ilc", "-0.01"); });
+  EXPECT_NE(m.find("walking.dt_ilc"), std::string::npos);
   EXPECT_NE(m.find("[0.0001, 10] s"), std::string::npos) << m;
 }
 
 TEST(Parameters, AssignmentNeedsAnEqualsSign) {
   ParameterSet p;
-  EXPECT_THROW(p.set_assignment("walk.t_ss"), InputError);
-  p.set_assignment("walk.t_ss=0.7");
-  EXPECT_DOUBLE_EQ(p.real("walk.t_ss"), 0.7);
+  EXPECT_THROW(p.set_assignment("walking.t_ss"), InputError);
+  p.set_assignment("walking.t_ss=0.7");
+  EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.7);
 }
 
 TEST(Parameters, EveryDefaultIsAcceptedByItsOwnRange) {
@@ -97,14 +102,14 @@ TEST(Parameters, ReadsNestedAndDottedYaml) {
   const std::string path = ::testing::TempDir() + "/oilc_parameters_test.yaml";
   {
     std::ofstream f(path);
-    f << "walk:\n  t_ss: 0.7\n  t_ds: 0.2\nilc.kl_lateral: 0.5\n"
+    f << "walking:\n  t_ss: 0.7\n  t_ds: 0.2\nlearning.kl_lateral: 0.5\n"
          "measurement:\n  type: dcm-model\n  lowpass_cutoff: 3\n";
   }
   ParameterSet p;
-  p.load_yaml(path);
-  EXPECT_DOUBLE_EQ(p.real("walk.t_ss"), 0.7);
-  EXPECT_DOUBLE_EQ(p.real("walk.t_ds"), 0.2);
-  EXPECT_DOUBLE_EQ(p.real("ilc.kl_lateral"), 0.5);
+  load_yaml_file(p, path);
+  EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.7);
+  EXPECT_DOUBLE_EQ(p.real("walking.t_ds"), 0.2);
+  EXPECT_DOUBLE_EQ(p.real("learning.kl_lateral"), 0.5);
   EXPECT_EQ(p.text("measurement"), "dcm-model");
   EXPECT_DOUBLE_EQ(p.real("measurement.lowpass_cutoff"), 3.0);
   std::remove(path.c_str());
@@ -114,11 +119,11 @@ TEST(Parameters, BadYamlNamesTheFile) {
   const std::string path = ::testing::TempDir() + "/oilc_bad.yaml";
   {
     std::ofstream f(path);
-    f << "walk: [1, 2\n";
+    f << "walking: [1, 2\n";
   }
   ParameterSet p;
-  EXPECT_NE(message_of([&] { p.load_yaml(path); }).find(path), std::string::npos);
-  EXPECT_NE(message_of([&] { p.load_yaml(path + ".missing"); }).find("cannot read"), std::string::npos);
+  EXPECT_NE(message_of([&] { load_yaml_file(p, path); }).find(path), std::string::npos);
+  EXPECT_NE(message_of([&] { load_yaml_file(p, path + ".missing"); }).find("cannot read"), std::string::npos);
   std::remove(path.c_str());
 }
 
@@ -139,35 +144,42 @@ TEST(Parameters, FileErrorsNameTheOptionAndKeyErrorsTheKey) {
     return dir / name;
   };
   ParameterSet p;
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(dir.path(), "--gains"); }), "--gains");
-  EXPECT_NE(message_of([&] { p.load_yaml(dir.path(), "--gains"); }).find("directory"), std::string::npos);
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(dir / "missing.yaml", "--gains"); }), "--gains");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("bad.yaml", "walk: [1, 2\n"), "--gains"); }), "--gains");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("complex.yaml", "{[a]: 1}\n"), "--gains"); }), "--gains");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("nested_complex.yaml", "walk: {[a]: 1}\n")); }), "walk");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("two.yaml", "walk.t_ss: 0.8\n---\nwalk.t_ss: 0.9\n")); }),
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, dir.path(), "--gains"); }), "--gains");
+  EXPECT_NE(message_of([&] { load_yaml_file(p, dir.path(), "--gains"); }).find("directory"),
+            std::string::npos);
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, dir / "missing.yaml", "--gains"); }), "--gains");
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, file("bad.yaml", "walking: [1, 2\n"), "--gains"); }),
+            "--gains");
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, file("complex.yaml", "{[a]: 1}\n"), "--gains"); }),
+            "--gains");
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, file("nested_complex.yaml", "walking: {[a]: 1}\n")); }),
+            "walking");
+  EXPECT_EQ(parameter_of(
+                [&] { load_yaml_file(p, file("two.yaml", "walking.t_ss: 0.8\n---\nwalking.t_ss: 0.9\n")); }),
             "--config");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("dup.yaml", "walk.t_ss: 0.8\nwalk.t_ss: 0.9\n")); }),
-            "walk.t_ss");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(file("both.yaml", "walk: {t_ss: 1}\nwalk.t_ss: 2\n")); }),
-            "walk.t_ss");
+  EXPECT_EQ(
+      parameter_of([&] { load_yaml_file(p, file("dup.yaml", "walking.t_ss: 0.8\nwalking.t_ss: 0.9\n")); }),
+      "walking.t_ss");
+  EXPECT_EQ(
+      parameter_of([&] { load_yaml_file(p, file("both.yaml", "walking: {t_ss: 1}\nwalking.t_ss: 2\n")); }),
+      "walking.t_ss");
   EXPECT_EQ(parameter_of([&] {
-              p.load_yaml(file("type.yaml", "measurement: ideal\nmeasurement: {type: dcm-model}\n"));
+              load_yaml_file(p, file("type.yaml", "measurement: ideal\nmeasurement: {type: dcm-model}\n"));
             }),
             "measurement");
   // An empty file: every default where that is allowed (simulate), refused where not (gains).
   const std::string empty = file("empty.yaml", "# nothing\n");
-  EXPECT_EQ(parameter_of([&] { p.load_yaml(empty, "--gains", false); }), "--gains");
+  EXPECT_EQ(parameter_of([&] { load_yaml_file(p, empty, "--gains", false); }), "--gains");
   ParameterSet defaults;
-  defaults.load_yaml(empty);
-  EXPECT_EQ(defaults.text("walk.t_ss"), ParameterSet().text("walk.t_ss"));
+  load_yaml_file(defaults, empty);
+  EXPECT_EQ(defaults.text("walking.t_ss"), ParameterSet().text("walking.t_ss"));
 }
 
 TEST(Parameters, MapOntoTheSimulationConfiguration) {
   ParameterSet p;
-  p.set("walk.turn_angle", "10");
-  p.set("ilc.mode", "commanded");
-  p.set("ilc.learner", "previous-iteration");
+  p.set("walking.turn_angle", "10");
+  p.set("learning.mode", "commanded");
+  p.set("learning.learner", "previous-iteration");
   p.set("disturbance.force_lateral", "30");
   p.set("measurement", "force-sensor");
   const SimulationConfig c = to_simulation_config(p);
@@ -178,6 +190,187 @@ TEST(Parameters, MapOntoTheSimulationConfiguration) {
   EXPECT_EQ(c.measurement.kind, MeasurementKind::kForceSensor);
   EXPECT_DOUBLE_EQ(c.walk.b, defaults::kTimeConstant);
   EXPECT_DOUBLE_EQ(c.kxi, defaults::kDcmGain);
+}
+
+// model/ opens no file: the database learning.prelearn names comes from the caller
+// (io/input_file.h: load_simulation_config), and a caller that forgot it is stopped.
+TEST(Parameters, TheSimulationConfigurationNeedsTheDatabaseItsKeyNames) {
+  ParameterSet p;
+  EXPECT_TRUE(to_simulation_config(p).prelearned.empty());
+  p.set("learning.prelearn", "db.json");
+  EXPECT_THROW(to_simulation_config(p), std::logic_error);
+  EXPECT_EQ(parameter_of([&] { load_simulation_config(p); }), "learning.prelearn");  // no such file
+}
+
+// ---- old key names (docs/configuration.md, "Old key names") --------------------------------
+
+// A value of `s` that is valid and not its default, so that reaching the key is visible.
+std::string other_value(const ParameterSpec& s) {
+  using T = ParameterSpec::Type;
+  switch (s.type) {
+    case T::kReal:
+    case T::kInteger: {
+      const double def = std::stod(s.default_value);
+      double v = def < s.max ? def + 0.5 * (s.max - def) : def - 0.5 * (def - s.min);
+      if (s.type == T::kInteger) v = std::floor(v) == def ? def + 1 : std::floor(v);
+      std::ostringstream os;
+      os << v;
+      return os.str();
+    }
+    case T::kBoolean:
+      return s.default_value == "true" ? "false" : "true";
+    case T::kChoice:
+      return s.choices.at(1);
+    case T::kPath:
+      return "db.json";
+    default:
+      return "x";
+  }
+}
+
+// `key: value` as a file writes it: dotted, or nested under the key's first section.
+std::string yaml_line(const std::string& key, const std::string& value, bool nested) {
+  const auto dot = key.find('.');
+  if (!nested || dot == std::string::npos) return key + ": " + value + "\n";
+  return key.substr(0, dot) + ":\n  " + key.substr(dot + 1) + ": " + value + "\n";
+}
+
+std::map<std::string, std::string> settings_of(const ParameterSet& p) {
+  std::map<std::string, std::string> out;
+  for (const ParameterSpec& s : p.specs()) out[s.key] = p.text(s.key);
+  return out;
+}
+
+size_t count_of(const std::string& text, const std::string& part) {
+  size_t n = 0;
+  for (size_t at = text.find(part); at != std::string::npos; at = text.find(part, at + 1)) ++n;
+  return n;
+}
+
+// Each old name, in every table that holds its key, nested and dotted in a file and by --set,
+// gives the settings its key gives, with one note naming both; the key itself gives no note.
+TEST(KeyAliases, EachOldNameReachesTheSettingOfItsKey) {
+  testing_support::ScratchDir dir("key_aliases");
+  size_t checked = 0;
+  for (const KeyAlias& a : key_aliases()) {
+    EXPECT_NE(std::string(a.alias), a.key);
+    for (const std::vector<ParameterSpec>* table : {&simulation_parameters(), &gain_file_parameters()}) {
+      if (canonical_key(a.alias, *table) != a.key) continue;  // the key is not in this table
+      const ParameterSpec* spec = nullptr;
+      for (const ParameterSpec& s : *table) {
+        if (s.key == a.key) spec = &s;
+      }
+      const std::string value = other_value(*spec);
+      ASSERT_NE(value, spec->default_value) << a.key;
+      for (const bool nested : {false, true}) {
+        const std::string old_file = dir / "old.yaml", new_file = dir / "new.yaml";
+        std::ofstream(old_file) << yaml_line(a.alias, value, nested);
+        std::ofstream(new_file) << yaml_line(a.key, value, nested);
+        std::ostringstream old_notes, new_notes, set_notes;
+        ParameterSet by_old(*table), by_new(*table), by_set(*table);
+        by_old.notes_to(&old_notes);
+        by_new.notes_to(&new_notes);
+        by_set.notes_to(&set_notes);
+        load_yaml_file(by_old, old_file);
+        load_yaml_file(by_new, new_file);
+        by_set.set(a.alias, value);
+        EXPECT_EQ(by_new.text(a.key), value) << a.key;
+        EXPECT_EQ(settings_of(by_old), settings_of(by_new)) << a.alias << (nested ? " nested" : " dotted");
+        EXPECT_EQ(settings_of(by_set), settings_of(by_new)) << a.alias;
+        for (const std::string& notes : {old_notes.str(), set_notes.str()}) {
+          EXPECT_EQ(count_of(notes, "\n"), 1u) << a.alias << ": " << notes;
+          EXPECT_NE(notes.find("`" + std::string(a.alias) + "`"), std::string::npos) << notes;
+          EXPECT_NE(notes.find("`" + std::string(a.key) + "`"), std::string::npos) << notes;
+        }
+        EXPECT_EQ(new_notes.str(), "") << a.key;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GE(checked, 2 * key_aliases().size());  // every old name in one table at least
+}
+
+// The note on an old name comes once per set, however often and however the name is given; two
+// old names, two notes.
+TEST(KeyAliases, TheNoteIsPrintedOnce) {
+  testing_support::ScratchDir dir("key_alias_note");
+  std::ofstream(dir / "c.yaml") << "walk: {t_ss: 0.7}\nilc.kl_lateral: 0.5\n";
+  std::ostringstream notes;
+  ParameterSet p;
+  p.notes_to(&notes);
+  load_yaml_file(p, dir / "c.yaml");
+  p.set("walk.t_ss", "0.8");
+  p.set_assignment("walk.t_ss=0.6");
+  p.set("ilc.kl_lateral", "0.4");
+  EXPECT_EQ(count_of(notes.str(), "`walk.t_ss` is the old name of `walking.t_ss`"), 1u) << notes.str();
+  EXPECT_EQ(count_of(notes.str(), "`ilc.kl_lateral` is the old name of `learning.kl_lateral`"), 1u);
+  EXPECT_EQ(count_of(notes.str(), "\n"), 2u) << notes.str();
+  EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.6);  // the last --set, as for the key itself
+  EXPECT_DOUBLE_EQ(p.real("learning.kl_lateral"), 0.4);
+  // Reading under the key's name notes nothing.
+  std::ostringstream quiet;
+  ParameterSet q;
+  q.notes_to(&quiet);
+  q.set("walking.t_ss", "0.8");
+  EXPECT_DOUBLE_EQ(q.real("walk.t_ss"), 0.8);  // a lookup by the old name reads the key
+  EXPECT_EQ(quiet.str(), "");
+}
+
+// A file with a key and its old name: refused, naming both, when the values differ; the same
+// value is one setting.
+TEST(KeyAliases, AKeyAndItsOldNameWithDifferentValuesAreRefused) {
+  testing_support::ScratchDir dir("key_alias_both");
+  struct Case {
+    std::vector<ParameterSpec> table;
+    std::string text, named, other;
+  };
+  const std::vector<Case> cases = {
+      {simulation_parameters(), "walk.t_ss: 0.7\nwalking.t_ss: 0.8\n", "walking.t_ss", "walk.t_ss"},
+      {simulation_parameters(), "walking: {t_ss: 0.7}\nwalk: {t_ss: 0.8}\n", "walk.t_ss", "walking.t_ss"},
+      {simulation_parameters(), "ilc: {dt: 0.02}\nwalking.dt_ilc: 0.01\n", "walking.dt_ilc", "ilc.dt"},
+      {simulation_parameters(), "controller.kxi: 3\nmodel: {kxi: 5}\n", "model.kxi", "controller.kxi"},
+      {gain_file_parameters(), "learning: {turn_angle: 10}\nwalking: {turn_angle: 5}\n", "walking.turn_angle",
+       "learning.turn_angle"},
+      // two old names of one key
+      {simulation_parameters(), "walk.turn_angle: 10\nlearning.turn_angle: 5\n", "learning.turn_angle",
+       "walk.turn_angle"},
+  };
+  for (const Case& c : cases) {
+    std::ofstream(dir / "both.yaml") << c.text;
+    ParameterSet p(c.table);
+    p.notes_to(nullptr);
+    EXPECT_EQ(parameter_of([&] { load_yaml_file(p, dir / "both.yaml"); }), c.named) << c.text;
+    const std::string m = message_of([&] { load_yaml_file(p, dir / "both.yaml"); });
+    EXPECT_NE(m.find("`" + c.other + "`"), std::string::npos) << m;
+    EXPECT_NE(m.find(dir / "both.yaml"), std::string::npos) << m;
+    EXPECT_TRUE(p.is_default(canonical_key(c.named, c.table))) << "a refused file set " << c.named;
+  }
+  std::ofstream(dir / "same.yaml") << "walk.t_ss: 0.7\nwalking: {t_ss: 0.7}\n";
+  ParameterSet p;
+  p.notes_to(nullptr);
+  load_yaml_file(p, dir / "same.yaml");
+  EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.7);
+}
+
+// Names that are neither a key nor an old name of a key of the table are refused as before: an
+// old section with a new leaf, an old name whose key is in the other table, a typo.
+TEST(KeyAliases, UnknownKeysAreStillRefused) {
+  ParameterSet sim, gains(gain_file_parameters());
+  sim.notes_to(nullptr);
+  gains.notes_to(nullptr);
+  for (const char* key : {"walk.dt_ilc", "ilc.turn_angle", "controller.b", "walk", "ilc.dt_ilc"}) {
+    EXPECT_EQ(parameter_of([&] { sim.set(key, "0.5"); }), key);
+    EXPECT_NE(message_of([&] { sim.set(key, "0.5"); }).find("unknown key"), std::string::npos) << key;
+  }
+  // ilc.enabled names learning.enabled, which a gains file does not have.
+  EXPECT_EQ(parameter_of([&] { gains.set("ilc.enabled", "false"); }), "ilc.enabled");
+  EXPECT_NE(message_of([&] { gains.set("ilc.enabled", "false"); }).find("unknown key"), std::string::npos);
+  // A typo of an old name suggests its key.
+  EXPECT_NE(message_of([&] { sim.set("walk.tss", "0.5"); }).find("did you mean `walking.t_ss`?"),
+            std::string::npos);
+  // A value out of range under an old name names the old name, as typed.
+  EXPECT_EQ(parameter_of([&] { sim.set("walk.t_ss", "99"); }), "walk.t_ss");
+  EXPECT_TRUE(sim.is_default("walking.t_ss"));
 }
 
 }  // namespace

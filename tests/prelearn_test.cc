@@ -1,5 +1,5 @@
 // The pre-learned knowledge database (3.4)-(3.12): the file, k-NN prediction, resampling, the
-// simulator key ilc.prelearn, and the Figure 4.6 analog.
+// simulator key learning.prelearn, and the Figure 4.6 analog.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "io/input_file.h"
 #include "model/errors.h"
 #include "model/prelearn.h"
 #include "model/prelearn_config.h"
@@ -113,7 +114,7 @@ TEST(PrelearnResampling, IndexRatioMisalignsThePhasesAndTheLiteralFormLeavesTheL
 // A small database with hand-set theta (two axes) and Delta V.
 PrelearnDatabase toy_database() {
   PrelearnDatabase db;
-  db.axes = {{"walk.step_length", "m"}, {"walk.turn_angle", "deg"}};
+  db.axes = {{"walking.step_length", "m"}, {"walking.turn_angle", "deg"}};
   const double theta[4][2] = {{0.15, 0.0}, {-0.10, 0.0}, {0.15, 10.0}, {0.0, -10.0}};
   for (int i = 0; i < 4; ++i) {
     PrelearnSample s = phase_signal(0.8, 0.2, 0.05, [i](int q, double phi) {
@@ -218,7 +219,7 @@ TEST(PrelearnPrediction, AConstantAxisIsRefusedByTheMahalanobisForms) {
     FAIL() << "a constant axis must be refused";
   } catch (const InputError& e) {
     EXPECT_EQ(e.parameter(), "axes[1]");
-    EXPECT_NE(std::string(e.what()).find("walk.turn_angle"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("walking.turn_angle"), std::string::npos);
   }
   q.distance = PrelearnDistance::kThesis;  // Sigma itself needs no inverse
   EXPECT_EQ(predict_delta_v(db, q).neighbours.size(), 3u);
@@ -230,12 +231,31 @@ TEST(PrelearnPrediction, AConstantAxisIsRefusedByTheMahalanobisForms) {
 TEST(PrelearnFile, TextRoundTripsExactly) {
   PrelearnDatabase db = toy_database();
   db.conditions = {{"disturbance.force_lateral", "30"}};
-  db.samples[0].settings = {{"walk.step_length", "0.15"}};
+  db.samples[0].settings = {{"walking.step_length", "0.15"}};
   db.samples[1].delta_v[3] = {0.1 + 0.2, -1.0 / 3.0};  // not short decimals
   const std::string text = prelearn_database_text(db);
   const PrelearnDatabase back = parse_prelearn_database(text, "db.json", "--database");
   EXPECT_EQ(prelearn_database_text(back), text);
   EXPECT_EQ(back.samples[1].delta_v[3], db.samples[1].delta_v[3]);
+}
+
+// A database written with the old key names (docs/configuration.md, "Old key names") reads as
+// the same database under the names of now: its text is that of the database written with them.
+TEST(PrelearnFile, OldKeyNamesReadAsTheirKeys) {
+  PrelearnDatabase db = toy_database();
+  db.conditions = {{"disturbance.force_lateral", "30"}, {"walking.t_ss", "0.8"}};
+  db.samples[0].settings = {{"learning.kl_lateral", "0.5"}};
+  const std::string text = prelearn_database_text(db);
+  nlohmann::json old = nlohmann::json::parse(text);
+  old["axes"][0]["key"] = "walk.step_length";
+  old["axes"][1]["key"] = "learning.turn_angle";
+  old["conditions"].erase("walking.t_ss");
+  old["conditions"]["walk.t_ss"] = "0.8";
+  old["samples"][0]["settings"] = {{"ilc.kl_lateral", "0.5"}};
+  ASSERT_NE(old.dump(), nlohmann::json::parse(text).dump());
+  const PrelearnDatabase back = parse_prelearn_database(old.dump(), "old.json", "--database");
+  EXPECT_EQ(prelearn_database_text(back), text);
+  EXPECT_EQ(back.axes[0].key, "walking.step_length");
 }
 
 void expect_refused(const std::function<void(nlohmann::json&)>& edit, const std::string& field) {
@@ -281,11 +301,11 @@ TEST(PrelearnFile, EveryFieldIsCheckedWhenTheDatabaseIsRead) {
   expect_refused([](auto& j) { j["samples"][0]["t_ss"] = 99.0; }, "samples[0].t_ss");
   expect_refused([](auto& j) { j["samples"][0]["dt_ilc"] = 20.0; }, "samples[0].dt_ilc");
   expect_refused([](auto& j) { j["samples"][0]["theta"][1] = 500.0; }, "samples[0].theta[1]");  // deg
-  expect_refused([](auto& j) { j["samples"][1]["settings"]["walk.t_ss"] = "abc"; },
-                 "samples[1].settings.walk.t_ss");
-  expect_refused([](auto& j) { j["samples"][1]["settings"]["walk.no_such_key"] = "1"; },
-                 "samples[1].settings.walk.no_such_key");
-  expect_refused([](auto& j) { j["conditions"]["ilc.kf_ss"] = "7"; }, "conditions.ilc.kf_ss");
+  expect_refused([](auto& j) { j["samples"][1]["settings"]["walking.t_ss"] = "abc"; },
+                 "samples[1].settings.walking.t_ss");
+  expect_refused([](auto& j) { j["samples"][1]["settings"]["walking.no_such_key"] = "1"; },
+                 "samples[1].settings.walking.no_such_key");
+  expect_refused([](auto& j) { j["conditions"]["learning.kf_ss"] = "7"; }, "conditions.learning.kf_ss");
   expect_refused([](auto& j) { j["conditions"]["no.such"] = "1"; }, "conditions.no.such");
   expect_refused([](auto& j) { j["axes"][0]["key"] = "walk.no_such_key"; }, "axes[0]");
   expect_refused([](auto& j) { j["axes"][1]["unit"] = "rad"; }, "axes[1]");
@@ -316,17 +336,18 @@ TEST(PrelearnFile, EveryFieldIsCheckedWhenTheDatabaseIsRead) {
 
 TEST(PrelearnFile, OtherAxesAreRefusedByTheWalk) {
   ScratchDir dir("prelearn_axes");
-  for (auto [key, unit] : {std::pair{"walk.nonsense", "m"}, {"walk.turn_angle", "rad"}, {"ilc.mode", ""}}) {
+  for (auto [key, unit] :
+       {std::pair{"walk.nonsense", "m"}, {"walking.turn_angle", "rad"}, {"learning.mode", ""}}) {
     PrelearnDatabase db = toy_database();
     db.axes[1] = {key, unit};
     std::ofstream(dir / "db.json") << prelearn_database_text(db);
     ParameterSet p;
-    p.set("ilc.prelearn", dir / "db.json");
+    p.set("learning.prelearn", dir / "db.json");
     try {
-      to_simulation_config(p);
+      load_simulation_config(p);
       ADD_FAILURE() << key;
     } catch (const InputError& e) {
-      EXPECT_EQ(e.parameter(), "ilc.prelearn");
+      EXPECT_EQ(e.parameter(), "learning.prelearn");
       EXPECT_NE(std::string(e.what()).find("field 'axes[1]'"), std::string::npos) << e.what();
       EXPECT_NE(std::string(e.what()).find(dir / "db.json"), std::string::npos) << e.what();
     }
@@ -341,10 +362,11 @@ PrelearnBuildSpec small_build(int threads) {
   apply_thesis_prelearn_defaults(spec.conditions);
   spec.conditions.set("disturbance.force_lateral", "30");
   spec.conditions.set("disturbance.cop_offset_lateral", "0.01");
-  spec.axes = {"walk.t_ss", "walk.step_length"};
-  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}}, ""},
-                  {"b", {{"walk.t_ss", "0.9"}, {"walk.t_ds", "0.3"}, {"walk.step_length", "-0.1"}}, ""},
-                  {"c", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.step_length", "0.05"}}, ""}};
+  spec.axes = {"walking.t_ss", "walking.step_length"};
+  spec.samples = {
+      {"a", {{"walking.t_ss", "0.8"}, {"walking.t_ds", "0.2"}}, ""},
+      {"b", {{"walking.t_ss", "0.9"}, {"walking.t_ds", "0.3"}, {"walking.step_length", "-0.1"}}, ""},
+      {"c", {{"walking.t_ss", "0.8"}, {"walking.t_ds", "0.2"}, {"walking.step_length", "0.05"}}, ""}};
   spec.threads = threads;
   return spec;
 }
@@ -379,10 +401,11 @@ TEST(PrelearnBuild, ADatabaseThePredictionCannotUseIsRefusedBeforeAnyWalk) {
         << e.what();
   }
   // Two samples at one theta (a and c differ in T_DS only, which is no axis).
-  spec.axes = {"walk.t_ss", "walk.step_length"};
-  spec.samples = {{"a", {{"walk.t_ss", "0.8"}, {"walk.step_length", "0.1"}}, ""},
-                  {"b", {{"walk.t_ss", "0.9"}, {"walk.step_length", "0.2"}}, ""},
-                  {"c", {{"walk.t_ss", "0.8"}, {"walk.step_length", "0.1"}, {"walk.t_ds", "0.3"}}, ""}};
+  spec.axes = {"walking.t_ss", "walking.step_length"};
+  spec.samples = {
+      {"a", {{"walking.t_ss", "0.8"}, {"walking.step_length", "0.1"}}, ""},
+      {"b", {{"walking.t_ss", "0.9"}, {"walking.step_length", "0.2"}}, ""},
+      {"c", {{"walking.t_ss", "0.8"}, {"walking.step_length", "0.1"}, {"walking.t_ds", "0.3"}}, ""}};
   try {
     build_prelearn_database(spec);
     ADD_FAILURE() << "two samples with one theta were built";
@@ -413,14 +436,15 @@ TEST(PrelearnBuild, DeltaVIsTheLearnedMinusTheOriginalListOfIterationOne) {
   }
 }
 
-// (3.4) on a circle walk: Delta V is the learned offset of iteration 1 in that iteration's own
+// (3.4) on a circle walking: Delta V is the learned offset of iteration 1 in that iteration's own
 // frame G_1, whose heading is one turn (Delta alpha = 10 deg): R_1^T (V_l,1 - V_d,1) with
 // R_1^T = [cos a, sin a; -sin a, cos a], written out here, applied to the offsets the simulator
 // records in the world frame.
 TEST(PrelearnBuild, DeltaVOfACircleWalkIsInTheFrameOfIterationOne) {
   PrelearnBuildSpec spec = small_build(1);
-  spec.axes = {"walk.turn_angle"};
-  spec.samples = {{"circle", {{"walk.t_ss", "0.8"}, {"walk.t_ds", "0.2"}, {"walk.turn_angle", "10"}}, ""}};
+  spec.axes = {"walking.turn_angle"};
+  spec.samples = {
+      {"circle", {{"walking.t_ss", "0.8"}, {"walking.t_ds", "0.2"}, {"walking.turn_angle", "10"}}, ""}};
   const PrelearnDatabase db = build_prelearn_database(spec);
   ParameterSet p = spec.conditions;
   for (const auto& [k, v] : spec.samples[0].settings) p.set(k, v);
@@ -440,17 +464,17 @@ TEST(PrelearnBuild, DeltaVOfACircleWalkIsInTheFrameOfIterationOne) {
 }
 
 TEST(PrelearnSimulation, KeyInitialisesTheListBy311) {
-  // ilc.prelearn through a file and SimulationConfig::prelearned give the same walk, and the
+  // learning.prelearn through a file and SimulationConfig::prelearned give the same walk, and the
   // learned VRP of iteration 0 is V_d + Delta V(theta*) (3.11) at every waypoint.
   ScratchDir dir("prelearn_key");
   const PrelearnDatabase db = build_prelearn_database(small_build(0));
   std::ofstream(dir / "db.json") << prelearn_database_text(db);
   ParameterSet p = small_build(0).conditions;
-  p.set("walk.t_ss", "0.7");
-  p.set("walk.t_ds", "0.2");
-  p.set("walk.iterations", "3");
-  p.set("ilc.prelearn", dir / "db.json");
-  const SimulationConfig c = to_simulation_config(p);
+  p.set("walking.t_ss", "0.7");
+  p.set("walking.t_ds", "0.2");
+  p.set("walking.iterations", "3");
+  p.set("learning.prelearn", dir / "db.json");
+  const SimulationConfig c = load_simulation_config(p);
   ASSERT_EQ(c.prelearned.size(), 180u);
   const PrelearnPrediction pred = predict_delta_v(db, prelearn_query(p, db, "db.json", "--database"));
   for (size_t j = 0; j < 180; ++j) EXPECT_EQ(c.prelearned[j], pred.delta_v[j]);
@@ -499,7 +523,7 @@ TEST(PrelearnFigure, IterationZeroErrorDoesNotChangeWhenDtIsRefined) {
   const PrelearnDatabase db = build_prelearn_database(spec);
   auto e0 = [&](const char* dt_ilc, const char* dt_s) {
     ParameterSet walk = prelearn_fast_walk(spec.conditions, 2);
-    walk.set("ilc.dt", dt_ilc);
+    walk.set("walking.dt_ilc", dt_ilc);
     walk.set("sim.dt", dt_s);
     SimulationConfig c = to_simulation_config(walk);
     c.prelearned = predict_delta_v(db, prelearn_query(walk, db, "db", "prelearn")).delta_v;
@@ -567,7 +591,7 @@ TEST(PrelearnCli, BuildTwiceIsByteIdenticalAndPredictAtASampleReturnsIt) {
   ASSERT_EQ(db.samples.size(), 12u);
   // Sample 7: SSW d_sa 0.15 m at 0.9/0.3 (Table A.2 order); predicted at its own theta and timing.
   const PrelearnSample& s = db.samples[7];
-  std::string at = " --set walk.t_ss=0.9 --set walk.t_ds=0.3 --set walk.step_length=0.15";
+  std::string at = " --set walking.t_ss=0.9 --set walking.t_ds=0.3 --set walking.step_length=0.15";
   const Outcome r = oilc_cli("prelearn predict --json --database " + (dir / "a.json") + at, err);
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(r.out);
@@ -654,8 +678,9 @@ TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
                                                        {"foreign.json", "field 'format'"},
                                                        {"absent.json", "cannot read"}};
   for (const auto& [file, field] : cases) {
-    for (const std::string& cmd : {"prelearn predict --database " + (dir / file),
-                                   "simulate --set walk.iterations=2 --set ilc.prelearn=" + (dir / file)}) {
+    for (const std::string& cmd :
+         {"prelearn predict --database " + (dir / file),
+          "simulate --set walking.iterations=2 --set learning.prelearn=" + (dir / file)}) {
       const Outcome r = oilc_cli(cmd, err);
       EXPECT_EQ(r.status, 2) << cmd;
       EXPECT_NE(r.err.find(dir / file), std::string::npos) << r.err;
@@ -665,9 +690,9 @@ TEST(PrelearnCli, BadDatabaseIsExitTwoNamingTheFileAndTheField) {
   // A bad build leaves the previous database as it was.
   std::ofstream(dir / "db.json") << "previous";
   const Outcome b =
-      oilc_cli("prelearn build --quiet --set walk.iterations=1 --output " + (dir / "db.json"), err);
+      oilc_cli("prelearn build --quiet --set walking.iterations=1 --output " + (dir / "db.json"), err);
   EXPECT_EQ(b.status, 2);
-  EXPECT_NE(b.err.find("walk.iterations"), std::string::npos) << b.err;
+  EXPECT_NE(b.err.find("walking.iterations"), std::string::npos) << b.err;
   EXPECT_EQ(slurp(dir / "db.json"), "previous");
 }
 
@@ -696,12 +721,12 @@ TEST(PrelearnSamples, AUsersOwnWalksBuildTheirDatabase) {
   const std::string err = dir / "err.txt";
   std::ofstream(dir / "own.yaml") << "samples:\n"
                                      "  - label: short steps\n"
-                                     "    walk: {t_ss: 0.7, step_length: 0.05}\n"
+                                     "    walking: {t_ss: 0.7, step_length: 0.05}\n"
                                      "  - label: long steps\n"
-                                     "    walk.t_ss: 0.7\n"
-                                     "    walk.step_length: 0.2\n"
+                                     "    walking.t_ss: 0.7\n"
+                                     "    walking.step_length: 0.2\n"
                                      "    disturbance: {force_lateral: 10}\n";
-  ASSERT_EQ(oilc_cli("prelearn build --quiet --axes walk.step_length --samples " + (dir / "own.yaml") +
+  ASSERT_EQ(oilc_cli("prelearn build --quiet --axes walking.step_length --samples " + (dir / "own.yaml") +
                          " --output " + (dir / "own.json"),
                      err)
                 .status,
@@ -718,10 +743,11 @@ TEST(PrelearnSamples, AUsersOwnWalksBuildTheirDatabase) {
   // The same walk from --set alone learns the same Delta V: the file only sets keys.
   PrelearnBuildSpec spec;
   apply_thesis_prelearn_defaults(spec.conditions);
-  spec.axes = {"walk.step_length"};
-  spec.samples = {{"long steps",
-                   {{"walk.t_ss", "0.7"}, {"walk.step_length", "0.2"}, {"disturbance.force_lateral", "10"}},
-                   ""}};
+  spec.axes = {"walking.step_length"};
+  spec.samples = {
+      {"long steps",
+       {{"walking.t_ss", "0.7"}, {"walking.step_length", "0.2"}, {"disturbance.force_lateral", "10"}},
+       ""}};
   spec.threads = 1;
   const PrelearnDatabase direct = build_prelearn_database(spec);
   ASSERT_EQ(direct.samples[0].delta_v.size(), db.samples[1].delta_v.size());
@@ -740,19 +766,20 @@ TEST(PrelearnSamples, BadSampleFilesAreRefusedNamingTheWalkAndNoFileIsWritten) {
       {"samples: []\n", "'samples' must be a non-empty list"},
       {"samples: {a: 1}\n", "'samples' must be a non-empty list"},
       {"samples: [3]\n", "samples[0] must be a map"},
-      {"samples:\n  - walk.t_ss: 0.8\n", "samples[0] has no label"},
+      {"samples:\n  - walking.t_ss: 0.8\n", "samples[0] has no label"},
       {"samples:\n  - {label: a}\n  - {label: a}\n", "samples[1].label 'a' is given twice"},
       {"samples:\n  - {label: [1, 2]}\n", "samples[0].label must be a non-empty name"},
       {"samples:\n  - {label: a, walk.tss: 0.8}\n", "walk.tss"},
-      {"samples:\n  - {label: a, walk: {t_ss: 99}}\n", "samples[0] ('a'): walk.t_ss"},
-      {"samples:\n  - {label: a, walk: {t_ss: 0.8}, walk.t_ss: 0.9}\n", "given more than once"},
+      {"samples:\n  - {label: a, walking: {t_ss: 99}}\n", "samples[0] ('a'): walking.t_ss"},
+      {"samples:\n  - {label: a, walking: {t_ss: 0.8}, walking.t_ss: 0.9}\n", "given more than once"},
       {"samples:\n  - {label: a}\n---\nsamples: []\n", "YAML documents"},
       {"samples: [\n", "malformed YAML"},
       {"samples:\n  - {label: a, label: b}\n", "samples[0]: label: is given twice"},
-      {"samples:\n  - {label: \"a\\0b\", walk: {t_ss: 99}}\n", "samples[0].label must be printable text"},
-      {"samples:\n  - {label: a, ilc: {prelearn: db.json}}\n", "samples[0] ('a'): ilc.prelearn"},
-      {"samples:\n  - {label: a, walk: {iterations: 1}}\n", "samples[0] ('a'): walk.iterations: must be >="},
-      {"samples:\n  - {label: a, walk: {t_ss: 0.8033}}\n", "samples[0] ('a'): ilc.dt"},
+      {"samples:\n  - {label: \"a\\0b\", walking: {t_ss: 99}}\n", "samples[0].label must be printable text"},
+      {"samples:\n  - {label: a, learning: {prelearn: db.json}}\n", "samples[0] ('a'): learning.prelearn"},
+      {"samples:\n  - {label: a, walking: {iterations: 1}}\n",
+       "samples[0] ('a'): walking.iterations: must be >="},
+      {"samples:\n  - {label: a, walking: {t_ss: 0.8033}}\n", "samples[0] ('a'): walking.dt_ilc"},
   };
   int i = 0;
   for (const auto& [text, expected] : cases) {

@@ -23,7 +23,7 @@ constexpr double kTss = 0.8, kTds = 0.2, kDt = 0.05;  // n = 40 waypoints
 // other pair, in every standardised unit.
 PrelearnDatabase near_copy_database(std::vector<Eigen::Vector2d>* offsets) {
   PrelearnDatabase db;
-  db.axes = {{"walk.step_length", "m"}, {"walk.turn_angle", "deg"}};
+  db.axes = {{"walking.step_length", "m"}, {"walking.turn_angle", "deg"}};
   const double theta[4][2] = {{-0.1, 0.0}, {0.15, 0.0}, {0.15, 10.0}, {0.0, -10.0}};
   offsets->clear();
   for (int i = 0; i < 4; ++i) {
@@ -140,7 +140,7 @@ TEST(PrelearnValidation, LeaveOneOutAgreesWithTheByHandRoute) {
 // (error 1.5 mm).
 TEST(PrelearnValidation, TheStandardisedDistanceOfThreeSamplesWorkedOutByHand) {
   PrelearnDatabase db;
-  db.axes = {{"walk.step_length", "m"}};
+  db.axes = {{"walking.step_length", "m"}};
   const double theta[3] = {0.0, 1.0, 3.0}, value[3] = {1e-3, 2e-3, 4e-3};
   for (int i = 0; i < 3; ++i) {
     PrelearnSample s;

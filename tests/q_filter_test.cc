@@ -1,4 +1,4 @@
-// The learner's Q-filter (ilc.q_filter, docs/lifted-model.md): its taps and frequency response,
+// The learner's Q-filter (learning.q_filter, docs/lifted-model.md): its taps and frequency response,
 // that it is invisible where it must be, the builder against the closed-loop simulator (iteration
 // matrix by identification, fixed points), the mismatch builder against the nominal one, the
 // noise analysis against a Monte Carlo of the simulator, and the refusals.
@@ -359,10 +359,10 @@ TEST(QFilter, RefusesWhatItCannotDoByName) {
   SimulationConfig cfg;
   cfg.walk.iterations = 2;
   cfg.q_filter = 240;
-  EXPECT_NE(message_of([&] { simulate(cfg); }).find("ilc.q_filter"), std::string::npos);
+  EXPECT_NE(message_of([&] { simulate(cfg); }).find("learning.q_filter"), std::string::npos);
   cfg.q_filter = 2;
   cfg.learner = LearnerKind::kPreviousIteration;
-  EXPECT_NE(message_of([&] { simulate(cfg); }).find("ilc.q_filter"), std::string::npos);
+  EXPECT_NE(message_of([&] { simulate(cfg); }).find("learning.q_filter"), std::string::npos);
 }
 
 }  // namespace

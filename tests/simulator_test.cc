@@ -154,7 +154,7 @@ TEST(Simulator, RefusesAnIlcIntervalThatIsNotAMultipleOfTheSampleTime) {
     simulate(c);
     FAIL();
   } catch (const InputError& e) {
-    EXPECT_EQ(e.parameter(), "ilc.dt");
+    EXPECT_EQ(e.parameter(), "walking.dt_ilc");
   }
   c = SimulationConfig{};
   c.dt_s = 0.02;  // > dt_ILC (Definition 3.1.3)

@@ -157,7 +157,7 @@ TEST(StepPlan, RefusesNonPositiveDurations) {
     StepPlan plan(p);
     FAIL();
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("walk.t_ds"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("walking.t_ds"), std::string::npos);
   }
 }
 

@@ -191,7 +191,7 @@ TEST(GainFile, PerAxisGainsWithTurningMatchAPlanarModelBuiltByHand) {
                                      {"learning.kf_ds", "0.9"},
                                      {"learning.kl_sagittal", "0.3"},
                                      {"learning.kl_lateral", "0.7"},
-                                     {"learning.turn_angle", "30"}});
+                                     {"walking.turn_angle", "30"}});
   const IterationModel m = gain_file_model(p);
   PlanarLiftedSpec hand;
   hand.n = 12;
@@ -244,7 +244,7 @@ TEST(GainFile, EveryKeyReachesTheModel) {
                                                        {"learning.kl_sagittal", "0.6"},
                                                        {"learning.kl_lateral", "0.4"},
                                                        {"learning.mode", "commanded"},
-                                                       {"learning.turn_angle", "-45"}}));
+                                                       {"walking.turn_angle", "-45"}}));
   EXPECT_EQ(m.n, 50);
   EXPECT_DOUBLE_EQ(m.t_iter, 2.5);
   EXPECT_DOUBLE_EQ(m.ds_share, 0.2);

@@ -105,9 +105,9 @@ def test_check_from_a_file_and_from_a_dict_is_the_commands_json():
     j = cli_json("check", "--gains", path, "--margin", 0.05)
     assert r["pass"] == j["pass"] and r.passed == j["pass"]
     assert r.spectral_radius == j["spectral_radius"] and r.model == j["model"]
-    same = oilc.check({"walking": {"t_ss": 0.9, "t_ds": 0.3, "dt_ilc": 0.01}, "model": {"b": 0.3112, "kxi": 4.0},
+    same = oilc.check({"walking": {"t_ss": 0.9, "t_ds": 0.3, "dt_ilc": 0.01, "turn_angle": 0}, "model": {"b": 0.3112, "kxi": 4.0},
                        "learning": {"kf_ss": 1.0, "kf_ds": 0.5, "kl_sagittal": 1.0, "kl_lateral": 0.5,
-                                    "mode": "commanded", "turn_angle": 0}}, margin=0.05)
+                                    "mode": "commanded"}}, margin=0.05)
     assert same.spectral_radius == r.spectral_radius and same["pass"] == r["pass"]
     # The model the check reports (for the file: 240 waypoints, k_f 1 / 0.5, k_l 1 / 0.5,
     # commanded), its matrix's radius by numpy, and the verdict that rho < 1 - margin gives.

@@ -383,7 +383,7 @@ def test_frequency_is_the_commands_json_and_its_own_samples(tmp_path):
 
 def test_fit_is_the_commands_json_and_recovers_the_simulated_plant(tmp_path):
     log = tmp_path / "log.csv"
-    run_cli("simulate", "--set", "walk.iterations=3", "--set", "disturbance.force_lateral=30",
+    run_cli("simulate", "--set", "walking.iterations=3", "--set", "disturbance.force_lateral=30",
             "--set", "model.actuation_lag=0.02", "--trajectory-csv", log, "--decimation", 10)
     r = oilc.fit(log, uncertainty_out=tmp_path / "u.yaml")
     j = cli_json("fit", "--log", log)
@@ -414,7 +414,7 @@ def test_region_is_the_commands_json_and_numpys_radii():
 
 def test_the_fields_a_docstring_names_are_the_results(tmp_path):
     log = tmp_path / "log.csv"
-    run_cli("simulate", "--set", "walk.iterations=3", "--set", "model.actuation_lag=0.02",
+    run_cli("simulate", "--set", "walking.iterations=3", "--set", "model.actuation_lag=0.02",
             "--trajectory-csv", log, "--decimation", 10)
     calls = {"check": lambda: oilc.check(LAGGED, norms=False), "robust": lambda: oilc.robust(LAGGED, grid=2),
              "noise": lambda: oilc.noise(waypoints=24), "frequency": lambda: oilc.frequency(waypoints=24, points=5),

@@ -9,8 +9,8 @@ import pytest
 import oilc
 from conftest import cli_json, run_cli
 
-CONFIG = {"walk": {"iterations": 3}, "disturbance": {"force_lateral": 30}}
-SETS = ["--set", "walk.iterations=3", "--set", "disturbance.force_lateral=30"]
+CONFIG = {"walking": {"iterations": 3}, "disturbance": {"force_lateral": 30}}
+SETS = ["--set", "walking.iterations=3", "--set", "disturbance.force_lateral=30"]
 
 
 def test_simulate_is_the_commands_json_and_csv(tmp_path):
@@ -26,17 +26,36 @@ def test_simulate_is_the_commands_json_and_csv(tmp_path):
             np.testing.assert_allclose(r.trajectory[name][:, axis], [float(row[f"{name}_{col}"]) for row in rows],
                                        rtol=1e-9, atol=1e-12)
     # Dotted keys are the same configuration.
-    same = oilc.simulate({"walk.iterations": 3, "disturbance.force_lateral": 30.0}, trajectory=False)
+    same = oilc.simulate({"walking.iterations": 3, "disturbance.force_lateral": 30.0}, trajectory=False)
     assert same.iterations == r.iterations and "trajectory" not in same
 
 
 def test_simulate_without_learning_keeps_the_error():
-    # Independent of the learner: with ilc.enabled false the per-iteration error does not shrink,
+    # Independent of the learner: with learning.enabled false the per-iteration error does not shrink,
     # with the learner (k_f = k_l = 1) it does.
-    off = oilc.simulate({"walk": {"iterations": 4}, "disturbance": {"force_lateral": 30}, "ilc": {"enabled": False}},
+    off = oilc.simulate({"walking": {"iterations": 4}, "disturbance": {"force_lateral": 30}, "learning": {"enabled": False}},
                         trajectory=False)
-    on = oilc.simulate({"walk": {"iterations": 4}, "disturbance": {"force_lateral": 30}}, trajectory=False)
+    on = oilc.simulate({"walking": {"iterations": 4}, "disturbance": {"force_lateral": 30}}, trajectory=False)
     assert on.errors["e_m"][-1] < 0.5 * off.errors["e_m"][-1]
+
+
+def test_old_key_names_give_the_keys_results_with_one_note(capfd):
+    # docs/configuration.md, "Old key names": walk.* and ilc.* of simulate, learning.turn_angle of
+    # a gains file, each read as its key, with one note on stderr (the C++ library writes it).
+    old = oilc.simulate({"walk": {"iterations": 3}, "ilc.kl_lateral": 0.5}, trajectory=False)
+    notes = capfd.readouterr().err
+    new = oilc.simulate({"walking": {"iterations": 3}, "learning.kl_lateral": 0.5}, trajectory=False)
+    assert capfd.readouterr().err == ""
+    assert old.parameters == new.parameters and np.array_equal(old.errors["e_m"], new.errors["e_m"])
+    assert notes.count("`walk.iterations` is the old name of `walking.iterations`") == 1
+    assert notes.count("`ilc.kl_lateral` is the old name of `learning.kl_lateral`") == 1
+    turned = oilc.check({"learning": {"turn_angle": 20}}, norms=False)
+    assert "`learning.turn_angle` is the old name of `walking.turn_angle`" in capfd.readouterr().err
+    assert turned.model == oilc.check({"walking": {"turn_angle": 20}}, norms=False).model
+    assert turned.model["turn_angle_deg"] == 20
+    with pytest.raises(oilc.InputError) as e:  # a key and its old name with different values
+        oilc.simulate({"walking.t_ss": 0.7, "walk": {"t_ss": 0.8}})
+    assert e.value.parameter == "walk.t_ss" and "`walking.t_ss`" in str(e.value)
 
 
 @pytest.mark.parametrize("call,name,flags", [
@@ -51,7 +70,7 @@ def test_simulate_without_learning_keeps_the_error():
     (lambda: oilc.sweep(waypoints="1.5"), "waypoints", ["sweep", "--waypoints", 1.5, "--output", "/nonexistent/x.csv"]),
     (lambda: oilc.check({"learning": {"kf_ss": "x"}}), "learning.kf_ss", None),
     (lambda: oilc.check("/nonexistent/gains.yaml"), "gains", ["check", "--gains", "/nonexistent/gains.yaml"]),
-    (lambda: oilc.simulate({"walk": {"t_ss": -1}}), "walk.t_ss", ["simulate", "--set", "walk.t_ss=-1"]),
+    (lambda: oilc.simulate({"walking": {"t_ss": -1}}), "walking.t_ss", ["simulate", "--set", "walking.t_ss=-1"]),
     (lambda: oilc.simulate({"no_such": {"key": 1}}), "no_such.key", ["simulate", "--set", "no_such.key=1"]),
 ])
 def test_bad_input_is_a_value_error_naming_it(call, name, flags):
