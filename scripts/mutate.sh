@@ -38,7 +38,7 @@ MUTANTS=$(cat <<'EOF'
 peak-k2|analysis/spectrum.cc|s/for \(int k = 1; k <= max_power; \+\+k\)/for (int k = 2; k <= max_power; ++k)/|second_route_test transient_metrics_test
 norm2-smallest|analysis/spectrum.cc|s/svd\.singularValues\(\)\(0\) : 0\.0/svd.singularValues().minCoeff() : 0.0/|second_route_test
 gain-swap|analysis/gain_check.cc|s/m\.kl_sagittal = p\.real\("learning\.kl_sagittal"\)/m.kl_sagittal = p.real("learning.kl_lateral")/|verdict_test
-turn-degrees|analysis/gain_check.cc|s/p\.real\("learning\.turn_angle"\) \* M_PI \/ 180\.0/p.real("walking.turn_angle")/|verdict_test
+turn-degrees|analysis/gain_check.cc|s/p\.real\("walking\.turn_angle"\) \* M_PI \/ 180\.0/p.real("walking.turn_angle")/|verdict_test
 rule-le|analysis/gain_check.cc|s/std::abs\(kf - kl\) < 1\.0/std::abs(kf - kl) <= 1.0/|verdict_test
 margin-unvalidated|analysis/gain_check.cc|s/^  require_in_range\("--margin", margin, 0\.0, 1\.0\);//|verdict_test
 marginal-ignored|analysis/gain_check.cc|s/v\.pass = !v\.marginal && /v.pass = /|verdict_test
