@@ -18,7 +18,7 @@ Action add_region(CLI::App& app) {
   struct Opts {
     ModelOptions model;
     RegionSpec spec;
-    std::string output, robust;
+    std::string output, robust, shard;
     bool json = false, quiet = false, force = false;
   };
   auto o = std::make_shared<Opts>();
@@ -28,8 +28,10 @@ Action add_region(CLI::App& app) {
   app.add_option("--kf", o->spec.kf, "k_f grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kl", o->spec.kl, "k_l grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--output", o->output, "CSV of the map (and a JSON sidecar)");
+  CLI::Option* shard = app.add_option(
+      "--shard", o->shard, "I/N: compute the I-th of N parts of the cells (0-based); oilc merge joins them");
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
-  app.add_flag("--json", o->json, "print the summary as JSON");
+  app.add_flag("--json", o->json, "print the summary as JSON")->excludes(shard);
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");
   add_force_option(app, o->force);
   return [o]() {
@@ -47,12 +49,22 @@ Action add_region(CLI::App& app) {
             "'" + o->robust + "' has a delay range (uncertainty.delay_samples): it needs --sample-time > 0");
       }
     }
+    if (!o->shard.empty()) {
+      parse_shard(o->shard, s.shard_index, s.shard_count);
+      s.sharded = true;
+      if (o->output.empty())
+        throw InputError("--shard", "a shard is a file for oilc merge: give --output FILE.csv");
+    }
     if (!o->output.empty()) check_output_pair(o->output);
     require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, estimate_log(o->quiet),
                      "oilc region");
     const RegionMap map = compute_region(s);
     if (!o->output.empty()) write_region_csv(s, map, o->output);
-    if (o->json)
+    if (s.sharded) {
+      const ShardRange r = region_shard(s, map);
+      std::cerr << "oilc region: shard " << s.shard_index << "/" << s.shard_count << ", cells [" << r.begin
+                << ", " << r.end << ") of " << map.cells << " -> " << o->output << "\n";
+    } else if (o->json)
       std::cout << region_json(s, map).dump(2) << "\n";
     else
       print_region(std::cout, s, map);

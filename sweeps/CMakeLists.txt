@@ -5,6 +5,8 @@ add_library(oilc_sweeps
   work_cost.cc
   sweep.cc
   merge.cc
+  shard_files.cc
+  region_merge.cc
   boundary.cc
   locus.cc
   region.cc

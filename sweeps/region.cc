@@ -13,10 +13,12 @@
 
 #include "analysis/spectrum_routes.h"
 #include "io/atomic_file.h"
+#include "io/checksum.h"
 #include "io/model_json.h"
 #include "model/errors.h"
 #include "oilc_version.h"
 #include "sweeps/progress.h"
+#include "sweeps/sweep.h"
 #include "sweeps/threads.h"
 
 namespace oilc {
@@ -77,19 +79,13 @@ bool region_has_exact_rows(const RegionSpec& spec, const ParameterValues& kl) {
          !spec.base.needs_plane();
 }
 
-RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
+RegionMap region_grid(const RegionSpec& spec) {
   RegionMap map;
   map.kf = parse_values("kf", spec.kf, 100000);
   map.kl = parse_values("kl", spec.kl, 100000);
   refuse_repeated_values(map.kf);
   refuse_repeated_values(map.kl);
-  const long nf = static_cast<long>(map.kf.values.size()), nl = static_cast<long>(map.kl.values.size());
-  map.cells = nf * nl;
-  IterationModel probe = spec.base;
-  probe.kf_ss = map.kf.values.front();
-  probe.kl_lateral = map.kl.values.front();
-  validate(probe);
-  const auto limit = limit_threads(spec.threads);
+  map.cells = static_cast<long>(map.kf.values.size()) * static_cast<long>(map.kl.values.size());
   map.rho.assign(static_cast<size_t>(map.cells), 0.0);
   map.marginal_cell.assign(static_cast<size_t>(map.cells), 0);
   if (spec.box) {
@@ -97,11 +93,28 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
     map.all_delays =
         map.delays_searched == spec.box->delay_samples.second - spec.box->delay_samples.first + 1;
   }
-  Progress progress(std::cerr, "oilc region", nf, spec.progress);
-  const long rows_per_block = std::max(1L, 20000 / std::max(1L, nl));
-  for (long r0 = 0; r0 < nf; r0 += rows_per_block) {
-    const long r1 = std::min(nf, r0 + rows_per_block);
-    tbb::parallel_for(r0 * nl, r1 * nl, [&](long c) {
+  return map;
+}
+
+ShardRange region_shard(const RegionSpec& spec, const RegionMap& map) {
+  return shard_range(map.cells, spec.shard_index, spec.shard_count);
+}
+
+RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
+  RegionMap map = region_grid(spec);
+  const long nl = static_cast<long>(map.kl.values.size());
+  IterationModel probe = spec.base;
+  probe.kf_ss = map.kf.values.front();
+  probe.kl_lateral = map.kl.values.front();
+  validate(probe);
+  const auto limit = limit_threads(spec.threads);
+  const ShardRange range = region_shard(spec, map);
+  // Blocks of about 20000 cells, whole k_f rows where a row is shorter, for the progress lines.
+  const long block = std::max(1L, 20000 / std::max(1L, nl)) * nl;
+  Progress progress(std::cerr, "oilc region", range.end - range.begin, spec.progress);
+  for (long c0 = range.begin; c0 < range.end; c0 += block) {
+    const long c1 = std::min(range.end, c0 + block);
+    tbb::parallel_for(c0, c1, [&](long c) {
       IterationModel m = spec.base;
       const double kf = map.kf.values[static_cast<size_t>(c / nl)];
       const double kl = map.kl.values[static_cast<size_t>(c % nl)];
@@ -117,9 +130,15 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
         map.rho[static_cast<size_t>(c)] = worst_case(m, *spec.box, spec.robust, true).spectral_radius;
       }
     });
-    progress.set_done(r1);
+    progress.set_done(c1 - range.begin);
   }
   progress.finish();
+  if (!spec.sharded) region_summary(spec, map, exact_rows);
+  return map;
+}
+
+void region_summary(const RegionSpec& spec, RegionMap& map, bool exact_rows) {
+  const long nf = static_cast<long>(map.kf.values.size()), nl = static_cast<long>(map.kl.values.size());
   const std::vector<double> kf_width = cell_widths(map.kf), kl_width = cell_widths(map.kl);
   for (long c = 0; c < map.cells; ++c) {
     const double kf = map.kf.values[static_cast<size_t>(c / nl)];
@@ -172,27 +191,14 @@ RegionMap compute_region(const RegionSpec& spec, bool exact_rows) {
       }
     }
   }
-  return map;
 }
 
-void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path) {
-  const long nl = static_cast<long>(map.kl.values.size());
-  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
-  files.add(path, [&](std::ostream& os) {
-    os << (spec.box ? "kf,kl,worst_spectral_radius,stable,rule_stable\n"
-                    : "kf,kl,spectral_radius,stable,rule_stable\n");
-    char buf[128];
-    for (long c = 0; c < map.cells; ++c) {
-      const double kf = map.kf.values[static_cast<size_t>(c / nl)];
-      const double kl = map.kl.values[static_cast<size_t>(c % nl)];
-      const double r = map.rho[static_cast<size_t>(c)];
-      if (!std::isfinite(r)) throw NumericalError("region: non-finite spectral radius");
-      const bool stable = r < 1.0 && !map.marginal_cell[static_cast<size_t>(c)];
-      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%d\n", kf, kl, r, stable ? 1 : 0,
-                    std::abs(kf - kl) < 1.0 ? 1 : 0);
-      os << buf;
-    }
-  });
+std::string region_header(const RegionSpec& spec) {
+  return spec.box ? "kf,kl,worst_spectral_radius,stable,rule_stable"
+                  : "kf,kl,spectral_radius,stable,rule_stable";
+}
+
+nlohmann::json region_sidecar(const RegionSpec& spec, const RegionMap& map) {
   nlohmann::json j;
   j["oilc_version"] = OILC_VERSION;
   j["command"] = "region";
@@ -205,6 +211,10 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
   j["kf"] = {{"text", map.kf.text}, {"count", map.kf.values.size()}};
   j["kl"] = {{"text", map.kl.text}, {"count", map.kl.values.size()}};
   j["cells"] = map.cells;
+  return j;
+}
+
+void add_region_summary(nlohmann::json& j, const RegionMap& map) {
   j["false_stable_cells"] = map.false_stable;
   j["false_unstable_cells"] = map.false_unstable;
   j["marginal_cells"] = map.marginal;
@@ -226,8 +236,55 @@ void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::s
     }
     j["rows"] = rows;
   }
-  files.add(path + ".json", [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+}
+
+void write_region_pair(const RegionSpec& spec, const RegionMap& map, const std::string& path,
+                       const ShardRange& range, nlohmann::json sidecar, bool content) {
+  const long nl = static_cast<long>(map.kl.values.size());
+  Fnv1a64 checksum;
+  AtomicFileSet files;  // the CSV and its sidecar replace the old pair together, or neither does
+  files.add(path, [&](std::ostream& os) {
+    const auto put = [&](const char* text) {
+      os << text;
+      checksum.update(text);
+    };
+    put((region_header(spec) + "\n").c_str());
+    char buf[128];
+    for (long c = range.begin; c < range.end; ++c) {
+      const double kf = map.kf.values[static_cast<size_t>(c / nl)];
+      const double kl = map.kl.values[static_cast<size_t>(c % nl)];
+      const double r = map.rho[static_cast<size_t>(c)];
+      if (!std::isfinite(r)) throw NumericalError("region: non-finite spectral radius");
+      const bool stable = r < 1.0 && !map.marginal_cell[static_cast<size_t>(c)];
+      std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%d,%d\n", kf, kl, r, stable ? 1 : 0,
+                    std::abs(kf - kl) < 1.0 ? 1 : 0);
+      put(buf);
+    }
+  });
+  if (content) sidecar["csv"] = csv_content_json(range.end - range.begin, checksum);
+  files.add(path + ".json", [&](std::ostream& os) { os << sidecar.dump(2) << '\n'; });
   files.commit();
+}
+
+void write_region_csv(const RegionSpec& spec, const RegionMap& map, const std::string& path) {
+  nlohmann::json j = region_sidecar(spec, map);
+  if (!spec.sharded) {
+    add_region_summary(j, map);
+    write_region_pair(spec, map, path, {0, map.cells}, j, false);
+    return;
+  }
+  const ShardRange range = region_shard(spec, map);
+  j["shard"] = {
+      {"index", spec.shard_index}, {"count", spec.shard_count}, {"begin", range.begin}, {"end", range.end}};
+  if (!spec.box) {
+    // rho and "stable" do not tell a marginal cell of rho >= 1 from an unstable one.
+    std::vector<long> marginal;
+    for (long c = range.begin; c < range.end; ++c) {
+      if (map.marginal_cell[static_cast<size_t>(c)]) marginal.push_back(c);
+    }
+    j["shard"]["marginal_cells"] = marginal;
+  }
+  write_region_pair(spec, map, path, range, j, true);
 }
 
 }  // namespace oilc

@@ -280,7 +280,9 @@ IterationModel box_corner(IterationModel m, const UncertaintyBox& b) {
 WorkEstimate region_cost(const RegionSpec& s, bool output) {
   const ParameterValues kf = parse_values("--kf", s.kf), kl = parse_values("--kl", s.kl);
   const double rows = static_cast<double>(kf.values.size());
-  const double cells = rows * static_cast<double>(kl.values.size());
+  const long all_cells = static_cast<long>(kf.values.size() * kl.values.size());
+  const ShardRange shard = shard_range(all_cells, s.shard_index, s.shard_count);
+  const double cells = static_cast<double>(shard.end - shard.begin);  // of this shard
   WorkEstimate e;
   if (s.box) {
     // Each plant's polynomials once (the cells meet the same plants), a radius per cell and plant.
@@ -291,8 +293,8 @@ WorkEstimate region_cost(const RegionSpec& s, bool output) {
     e.flops += plants * (first.flops - radius_cost(corner, SpectrumMethod::kAuto, true).flops);
   } else {
     e = repeated(radius_cost(s.base), cells);
-    // The exact rows, where compute_region computes them.
-    if (region_has_exact_rows(s, kl)) {
+    // The exact rows, where compute_region computes them (the merge, for a sharded map).
+    if (!s.sharded && region_has_exact_rows(s, kl)) {
       const double n = static_cast<double>(std::max(s.base.n, 1));
       e.flops += rows * kExactRowFlopsPerSquaredWaypoint * n * n;
       e.route += " and " + std::to_string(static_cast<long>(rows)) +

@@ -146,6 +146,7 @@ WorkEstimate sweep_cost(const SweepSpec& s);
 
 /// A spectral radius per (k_f, k_l) cell (radius_cost; with a box over its quick grid, each plant's
 /// polynomials once), held as 8 bytes and written as a CSV row of about 80 bytes when `output`.
+/// A sharded spec: the cells of its shard, and no exact rows (the merge computes those).
 WorkEstimate region_cost(const RegionSpec& s, bool output);
 
 /// Each step: a spectrum at the step's value and the assignment of its eigenvalues to the

@@ -119,6 +119,7 @@ oilc_test(q_filter_report_test q_filter_report_test.cc LIBS oilc_reports)
 # Properties that the route comparisons above cannot see (each kills a plausible bug of
 # scripts/mutate.sh; docs/testing.md).
 oilc_test(merge_shard_set_test merge_shard_set_test.cc LIBS oilc_sweeps)
+oilc_test(region_shard_test region_shard_test.cc LIBS oilc_sweeps)
 oilc_test(prelearn_validation_test prelearn_validation_test.cc LIBS oilc_sweeps)
 oilc_test(noise_properties_test noise_properties_test.cc LIBS oilc_analysis)
 oilc_test(fit_spread_test fit_spread_test.cc LIBS oilc_analysis)

@@ -25,17 +25,13 @@
 #include "sweeps/sweep.h"
 #include "sweeps/threads.h"
 #include "tests/sanitized_build.h"
+#include "tests/shard_support.h"
 #include "tests/test_support.h"
 
 namespace oilc {
 namespace {
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+using testing_support::slurp;
 
 std::string tmp(const std::string& name) { return ::testing::TempDir() + "/oilc_sweeps_" + name; }
 
@@ -340,24 +336,12 @@ TEST(Region, TheAreasDoNotDependOnTheOrderOfTheGrid) {
 
 // ---- Output files: refused targets, symlinks, sets committed together, thread counts.
 
+using testing_support::input_error_of;
+using testing_support::put;
 using testing_support::ScratchDir;
-
-void put(const std::string& path, const std::string& bytes) {
-  std::ofstream(path, std::ios::binary) << bytes;
-}
 
 std::function<void(std::ostream&)> text(const std::string& s) {
   return [s](std::ostream& os) { os << s; };
-}
-
-template <class F>
-std::string input_error_of(F&& f) {
-  try {
-    f();
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "(no InputError)";
 }
 
 TEST(Region, ARepeatedGridValueIsRefusedAndListCellsHaveTheirWidths) {
@@ -548,13 +532,7 @@ struct Shards {
   // Rewrites a shard's CSV and makes its sidecar agree with the new bytes (as a faulty
   // producer would): only the checks of the content itself can catch it.
   void replace_and_resign(int i, const std::string& csv) {
-    put(parts[i], csv);
-    nlohmann::json j = nlohmann::json::parse(slurp(parts[i] + ".json"));
-    Fnv1a64 h;
-    h.update(csv);
-    j["csv"] = {
-        {"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
-    put(parts[i] + ".json", j.dump(2) + "\n");
+    testing_support::replace_and_resign(parts[i], csv);
   }
   ScratchDir dir;
   std::vector<std::string> parts;

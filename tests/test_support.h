@@ -8,6 +8,8 @@
 #include <complex>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -15,6 +17,7 @@
 #include <gtest/gtest.h>
 
 #include "analysis/lifted_model.h"
+#include "model/errors.h"
 
 namespace oilc::testing_support {
 
@@ -39,6 +42,28 @@ inline double matched_distance(std::vector<std::complex<double>> a, std::vector<
     b.erase(it);
   }
   return worst;
+}
+
+/// The bytes of a file ("" when it cannot be read), and a file made of these bytes.
+inline std::string slurp(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+inline void put(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
+
+/// The message of the InputError `f` throws, "(no InputError)" when it throws none.
+template <class F>
+std::string input_error_of(F&& f) {
+  try {
+    f();
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(no InputError)";
 }
 
 /// A fresh directory under ::testing::TempDir(), removed with everything in it at the end.
