@@ -105,20 +105,26 @@ void validate(const RobustOptions& o) {
 
 namespace {
 
-// The search of one loop (one axis, or the coupled plane); `axis` names its progress stage.
-WorstCase search_worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
-                            bool quick, const std::string& axis) {
-  const bool refine = !quick;
+// The grid of a search: the values of each continuous error (the full search's --grid or the
+// quick --quick-grid points per range) and the delay values searched_delays gives; point i is
+// the plant of index i, the first error fastest, the delay slowest.
+struct SearchGrid {
+  const IterationModel* m;
   std::vector<std::vector<double>> values;
-  for (const ContinuousError& e : kContinuous) {
-    const auto [lo, hi] = box.*e.range;
-    values.push_back(grid_values(lo, hi, refine ? o.grid : o.quick_grid));
+  std::vector<int> delays;
+  long total = 0;
+
+  SearchGrid(const IterationModel& model, const UncertaintyBox& box, const RobustOptions& o, bool quick)
+      : m(&model), delays(searched_delays(box, o, quick)) {
+    for (const ContinuousError& e : kContinuous) {
+      const auto [lo, hi] = box.*e.range;
+      values.push_back(grid_values(lo, hi, quick ? o.quick_grid : o.grid));
+    }
+    total = static_cast<long>(delays.size());
+    for (const auto& v : values) total *= static_cast<long>(v.size());
   }
-  const std::vector<int> delays = searched_delays(box, o, quick);
-  long total = static_cast<long>(delays.size());
-  for (const auto& v : values) total *= static_cast<long>(v.size());
-  auto point = [&](long index) {
-    PlantMismatch p = m.plant;
+  PlantMismatch point(long index) const {
+    PlantMismatch p = m->plant;
     for (size_t d = 0; d < values.size(); ++d) {
       const long size = static_cast<long>(values[d].size());
       p.*kContinuous[d].field = values[d][static_cast<size_t>(index % size)];
@@ -126,88 +132,96 @@ WorstCase search_worst_case(const IterationModel& m, const UncertaintyBox& box, 
     }
     p.delay_samples = delays[static_cast<size_t>(index)];
     return resolvable(p);
-  };
-  // Validate every grid point before any work (the delay needs a sampled loop, ...).
-  validate(point(0), m.waypoint_duration());
-  validate(point(total - 1), m.waypoint_duration());
+  }
+};
 
-  std::vector<double> rho(static_cast<size_t>(total));
-  // Lines along the first error (the fastest index): in parallel, each line in order, its root
-  // finder warm-started from the previous point of the line. Each result depends only on its
-  // line, never on the thread count.
-  const long line = static_cast<long>(values[0].size()), lines = total / line;
+// rho at every point of the grid. Lines along the first error (the fastest index) in parallel,
+// each line in order, its root finder warm-started from the previous point of the line: each
+// result depends only on its line, never on the thread count. `stage` names the progress lines
+// (empty: none).
+std::vector<double> grid_radii(const SearchGrid& g, const RobustOptions& o, const std::string& stage) {
+  std::vector<double> rho(static_cast<size_t>(g.total));
+  const long line = static_cast<long>(g.values[0].size()), lines = g.total / line;
   const long block = std::max(1L, 64 / line);
-  const bool show = o.progress && refine;  // the quick searches of the margin scale report as a stage
   for (long b0 = 0; b0 < lines; b0 += block) {
     const long b1 = std::min(lines, b0 + block);
     tbb::parallel_for(b0, b1, [&](long l) {
       RootCache cache;
       for (long i = l * line; i < (l + 1) * line; ++i)
-        rho[static_cast<size_t>(i)] = rho_at(m, point(i), cache);
+        rho[static_cast<size_t>(i)] = rho_at(*g.m, g.point(i), cache);
     });
-    if (show) o.progress(axis.empty() ? "grid" : "grid (" + axis + ")", b1 * line, total);
+    if (!stage.empty()) o.progress(stage, b1 * line, g.total);
   }
-  WorstCase out;
-  out.grid_points = static_cast<int>(total);
-  out.evaluations = total;
-  out.delays_searched = static_cast<int>(delays.size());
-  out.all_delays = out.delays_searched == box.delay_samples.second - box.delay_samples.first + 1;
-  std::vector<long> order(static_cast<size_t>(total));
-  for (long i = 0; i < total; ++i) order[static_cast<size_t>(i)] = i;
-  // Largest first; ties by index, so that the result does not depend on the thread count.
+  return rho;
+}
+
+// The grid's indices, largest rho first; ties by index, so that the result does not depend on
+// the thread count.
+std::vector<long> by_radius(const std::vector<double>& rho) {
+  std::vector<long> order(rho.size());
+  for (size_t i = 0; i < rho.size(); ++i) order[i] = static_cast<long>(i);
   std::stable_sort(order.begin(), order.end(),
                    [&](long a, long b) { return rho[static_cast<size_t>(a)] > rho[static_cast<size_t>(b)]; });
-  out.point = point(order.front());
-  out.spectral_radius = rho[static_cast<size_t>(order.front())];
-  if (!refine || o.refine_starts == 0) return out;
+  return order;
+}
 
-  // Local maximisation in the continuous errors of positive width, the delay fixed.
-  std::vector<size_t> free;
-  for (size_t d = 0; d < values.size(); ++d) {
-    if (values[d].size() > 1) free.push_back(d);
+// One BOBYQA run from `start`: a local maximum in the `free` continuous errors, the delay fixed.
+WorstCase refine_from(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
+                      const std::vector<size_t>& free, const PlantMismatch& start) {
+  Refinement ctx{&m, &box, &free, start, 0, {}};
+  std::vector<double> x;
+  for (size_t d : free) {  // scaled to [0, 1] so that one trust-region radius fits every error
+    const auto [l, h] = box.*kContinuous[d].range;
+    x.push_back((ctx.p.*kContinuous[d].field - l) / (h - l));
   }
-  if (free.empty()) return out;
-  const int starts = std::min<long>(o.refine_starts, total);
+  auto objective = [](const std::vector<double>& v, std::vector<double>&, void* data) {
+    auto* c = static_cast<Refinement*>(data);
+    c->set(v);
+    ++c->evaluations;
+    return rho_at(*c->m, c->p, c->cache);
+  };
+  nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
+  opt.set_lower_bounds(std::vector<double>(x.size(), 0.0));
+  opt.set_upper_bounds(std::vector<double>(x.size(), 1.0));
+  opt.set_max_objective(objective, &ctx);
+  opt.set_maxeval(o.refine_evaluations);
+  opt.set_xtol_abs(1e-6);
+  opt.set_initial_step(0.5 / (o.grid - 1));
+  double best = 0.0;
+  try {
+    opt.optimize(x, best);
+  } catch (const nlopt::roundoff_limited&) {
+    // x is still the best point found.
+  } catch (const InputError&) {
+    throw;
+  } catch (const ResourceLimitError&) {
+    throw;
+  } catch (const NumericalError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw NumericalError(std::string("NLopt BOBYQA failed in the refinement: ") + e.what());
+  }
+  ctx.set(x);
+  WorstCase r;
+  r.point = ctx.p;
+  r.spectral_radius = rho_at(m, ctx.p, ctx.cache);
+  r.evaluations = ctx.evaluations + 1;
+  return r;
+}
+
+// The grid's best point, then BOBYQA from the --refine-starts best points in the continuous
+// errors of positive width: `out` raised to the largest rho found.
+void refine(const SearchGrid& g, const UncertaintyBox& box, const RobustOptions& o,
+            const std::vector<long>& order, WorstCase& out) {
+  std::vector<size_t> free;
+  for (size_t d = 0; d < g.values.size(); ++d) {
+    if (g.values[d].size() > 1) free.push_back(d);
+  }
+  if (free.empty() || o.refine_starts == 0) return;
+  const int starts = std::min<long>(o.refine_starts, g.total);
   std::vector<WorstCase> refined(static_cast<size_t>(starts));
   tbb::parallel_for(0, starts, [&](int s) {
-    Refinement ctx{&m, &box, &free, point(order[static_cast<size_t>(s)]), 0, {}};
-    std::vector<double> x;
-    for (size_t d : free) {  // scaled to [0, 1] so that one trust-region radius fits every error
-      const auto [l, h] = box.*kContinuous[d].range;
-      x.push_back((ctx.p.*kContinuous[d].field - l) / (h - l));
-    }
-    auto objective = [](const std::vector<double>& v, std::vector<double>&, void* data) {
-      auto* c = static_cast<Refinement*>(data);
-      c->set(v);
-      ++c->evaluations;
-      return rho_at(*c->m, c->p, c->cache);
-    };
-    nlopt::opt opt(nlopt::LN_BOBYQA, static_cast<unsigned>(x.size()));
-    opt.set_lower_bounds(std::vector<double>(x.size(), 0.0));
-    opt.set_upper_bounds(std::vector<double>(x.size(), 1.0));
-    opt.set_max_objective(objective, &ctx);
-    opt.set_maxeval(o.refine_evaluations);
-    opt.set_xtol_abs(1e-6);
-    opt.set_initial_step(0.5 / (o.grid - 1));
-    double best = 0.0;
-    try {
-      opt.optimize(x, best);
-    } catch (const nlopt::roundoff_limited&) {
-      // x is still the best point found.
-    } catch (const InputError&) {
-      throw;
-    } catch (const ResourceLimitError&) {
-      throw;
-    } catch (const NumericalError&) {
-      throw;
-    } catch (const std::exception& e) {
-      throw NumericalError(std::string("NLopt BOBYQA failed in the refinement: ") + e.what());
-    }
-    ctx.set(x);
-    WorstCase& r = refined[static_cast<size_t>(s)];
-    r.point = ctx.p;
-    r.spectral_radius = rho_at(m, ctx.p, ctx.cache);
-    r.evaluations = ctx.evaluations + 1;
+    refined[static_cast<size_t>(s)] = refine_from(*g.m, box, o, free, g.point(order[static_cast<size_t>(s)]));
   });
   for (const WorstCase& r : refined) {
     out.evaluations += r.evaluations;
@@ -216,6 +230,30 @@ WorstCase search_worst_case(const IterationModel& m, const UncertaintyBox& box, 
       out.point = r.point;
     }
   }
+}
+
+// The search of one loop (one axis, or the coupled plane); `axis` names its progress stage.
+WorstCase search_worst_case(const IterationModel& m, const UncertaintyBox& box, const RobustOptions& o,
+                            bool quick, const std::string& axis) {
+  const SearchGrid g(m, box, o, quick);
+  // Validate every grid point before any work (the delay needs a sampled loop, ...).
+  validate(g.point(0), m.waypoint_duration());
+  validate(g.point(g.total - 1), m.waypoint_duration());
+  // The quick searches of the margin scale report as a stage of their own.
+  const bool show = o.progress && !quick;
+  const std::vector<double> rho = grid_radii(g, o,
+                                             !show          ? ""
+                                             : axis.empty() ? "grid"
+                                                            : "grid (" + axis + ")");
+  const std::vector<long> order = by_radius(rho);
+  WorstCase out;
+  out.grid_points = static_cast<int>(g.total);
+  out.evaluations = g.total;
+  out.delays_searched = static_cast<int>(g.delays.size());
+  out.all_delays = out.delays_searched == box.delay_samples.second - box.delay_samples.first + 1;
+  out.point = g.point(order.front());
+  out.spectral_radius = rho[static_cast<size_t>(order.front())];
+  if (!quick) refine(g, box, o, order, out);
   return out;
 }
 

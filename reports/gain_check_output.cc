@@ -87,6 +87,8 @@ nlohmann::json check_json(const GainVerdict& v) {
     j["worst_spectral_radius"] = v.robust->spectral_radius;
     j["worst_point"] = plant_errors_json(v.robust->point);
     j["robust_evaluations"] = v.robust->evaluations;
+    j["robust_delay_values_searched"] = v.robust->delays_searched;
+    j["robust_all_delay_values_searched"] = v.robust->all_delays;
   } else {
     j["uncertainty"] = nullptr;
     j["worst_spectral_radius"] = nullptr;
@@ -125,6 +127,11 @@ void print_check(std::ostream& out, const GainVerdict& v) {
         << (v.robust->grid_points == 1 ? " grid point" : " grid points")
         << (v.axes.size() > 1 ? " per axis" : "") << " + refinement, " << v.robust->evaluations
         << " spectra)\n";
+    if (!v.robust->all_delays) {
+      out << "  delay: " << v.robust->delays_searched << " of the box's "
+          << v.box.delay_samples.second - v.box.delay_samples.first + 1
+          << " values searched: the worst may lie between them\n";
+    }
   }
   print_axis_lines(out, v.axes, v.robust ? &v.robust->axes : nullptr, v.deciding_axis,
                    "  <- this axis decides the verdict");

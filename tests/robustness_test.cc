@@ -10,9 +10,11 @@
 #include "analysis/gain_check.h"
 #include "analysis/gain_tuning.h"
 #include "analysis/robustness.h"
+#include "analysis/spectrum.h"
 #include "analysis/spectrum_routes.h"
 #include "model/errors.h"
 #include "sweeps/region.h"
+#include "tests/sanitized_build.h"
 
 namespace oilc {
 namespace {
@@ -249,33 +251,41 @@ TEST(Robustness, ADelayRangeOnAContinuousModelIsRefusedByName) {
 
 // rho over the delay is not monotone (k_f 1, k_l 0.6, measured, sampled at 1 ms: it peaks near 9, 19
 // and 29 samples): the full search tries every delay value of a box of at most 101 and finds the
-// largest rho of them all, one at a time; the quick search tries --delay-points of them and says so.
+// largest rho of them all, here computed by another route, the dense eigenvalues of each delay's
+// iteration matrix; the quick search tries --delay-points of them and says so.
 TEST(Robustness, TheFullSearchTriesEveryDelayValueOfTheBox) {
+  OILC_RELEASE_ONLY("dense spectra at 31 delay values");
   IterationModel m = constant_gain_model(240, 2.4, 1.0, 0.6);
   m.plant.sample_time = 0.001;
   UncertaintyBox box;
   box.delay_samples = {0, 30};
+  std::vector<double> dense(31);
   double worst = 0.0;
   int at = -1;
   for (int d = 0; d <= 30; ++d) {
-    PlantMismatch p = m.plant;
-    p.delay_samples = d;
-    const double r = rho_at(m, p);
-    if (r > worst) {
-      worst = r;
+    IterationModel md = m;
+    md.plant.delay_samples = d;
+    dense[static_cast<size_t>(d)] = spectral_radius(dense_eigenvalues(build_iteration_matrix(md)));
+    if (dense[static_cast<size_t>(d)] > worst) {
+      worst = dense[static_cast<size_t>(d)];
       at = d;
     }
+  }
+  // The peaks: local maxima of rho over the delay at 9, 19 and 29 samples.
+  for (int d : {9, 19, 29}) {
+    EXPECT_GT(dense[static_cast<size_t>(d)], dense[static_cast<size_t>(d - 1)]) << d;
+    EXPECT_GT(dense[static_cast<size_t>(d)], dense[static_cast<size_t>(d + 1)]) << d;
   }
   const WorstCase full = worst_case(m, box, RobustOptions{});
   EXPECT_TRUE(full.all_delays);
   EXPECT_EQ(full.delays_searched, 31);
   EXPECT_EQ(full.point.delay_samples, at);
-  EXPECT_DOUBLE_EQ(full.spectral_radius, worst);
+  EXPECT_NEAR(full.spectral_radius, worst, 1e-10 * worst);
   EXPECT_EQ(at % 10, 9);  // between the four values an evenly spread search tries (0, 10, 20, 30)
   const WorstCase quick = worst_case(m, box, RobustOptions{}, true);
   EXPECT_FALSE(quick.all_delays);
   EXPECT_EQ(quick.delays_searched, 4);
-  EXPECT_LT(quick.spectral_radius, worst);
+  EXPECT_LT(quick.spectral_radius, worst - 1e-3);  // what the four values miss
   EXPECT_EQ(quick.point.delay_samples % 10, 0);
   // region --robust maps the quick search per cell, and says that it did not try every delay.
   RegionSpec s;
@@ -293,6 +303,29 @@ TEST(Robustness, TheFullSearchTriesEveryDelayValueOfTheBox) {
   const WorstCase small = worst_case(m, box, RobustOptions{}, true);
   EXPECT_TRUE(small.all_delays);
   EXPECT_EQ(small.delays_searched, 3);
+  // check's worst case is the same full search: the gains file of this model and box.
+  ParameterSet p(gain_file_parameters());
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, std::string>>{{"learning.kf_ss", "1"},
+                                                        {"learning.kf_ds", "1"},
+                                                        {"learning.kl_sagittal", "0.6"},
+                                                        {"learning.kl_lateral", "0.6"},
+                                                        {"learning.mode", "measured"},
+                                                        {"control.sample_time", "0.001"},
+                                                        {"uncertainty.delay_samples", "0,30"}})
+    p.set(key, value);
+  const GainVerdict v = check_gains(p);
+  ASSERT_TRUE(v.robust.has_value());
+  EXPECT_TRUE(v.robust->all_delays);
+  EXPECT_EQ(v.robust->delays_searched, 31);
+  EXPECT_EQ(v.robust->point.delay_samples, at);
+  EXPECT_NEAR(v.robust->spectral_radius, worst, 1e-10 * worst);
+  // The full search's bound: every value of a box of 101 (the key's whole range, 0 to 100), the
+  // --delay-points of a larger one (which the key's range does not allow today), ends included.
+  box.delay_samples = {0, 100};
+  EXPECT_EQ(searched_delays(box, RobustOptions{}, false).size(), 101u);
+  box.delay_samples = {0, 101};
+  EXPECT_EQ(searched_delays(box, RobustOptions{}, false), (std::vector<int>{0, 34, 67, 101}));
 }
 
 TEST(Robustness, ThePlanarSpectrumOfAMismatchedPlaneIsTheUnionOfItsAxes) {

@@ -16,7 +16,8 @@ inline void replace_and_resign(const std::string& csv_path, const std::string& c
   nlohmann::json j = nlohmann::json::parse(slurp(csv_path + ".json"));
   Fnv1a64 h;
   h.update(csv);
-  j["csv"] = {{"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
+  j["csv"] = {
+      {"rows", std::count(csv.begin(), csv.end(), '\n') - 1}, {"bytes", h.bytes()}, {"fnv1a64", h.hex()}};
   put(csv_path + ".json", j.dump(2) + "\n");
 }
 
