@@ -16,6 +16,7 @@
 #include "model/errors.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
+#include "sweeps/work_cost.h"
 #include "tests/shard_support.h"
 #include "tests/test_support.h"
 
@@ -281,6 +282,41 @@ TEST(RegionShards, AShardComputesOnlyItsCellsAndNoSummary) {
   }
   EXPECT_EQ(part.false_stable + part.false_unstable + part.marginal, 0);
   EXPECT_GT(whole.false_stable + whole.false_unstable, 0);  // so that the line above can fail
+}
+
+// A shard's estimate is its cells' share: the same cost per cell in every shard, the exact rows
+// of a nominal map left to the merge, and shard 0/1 of a robust map the whole map.
+TEST(RegionShards, AShardsEstimateCountsItsCellsAlone) {
+  for (const RegionSpec& spec : {nominal_map(), robust_map()}) {
+    const WorkEstimate whole = region_cost(spec, true);
+    RegionSpec s = spec;
+    s.sharded = true;
+    s.shard_count = 1;
+    if (spec.box) {
+      EXPECT_DOUBLE_EQ(region_cost(s, true).flops, whole.flops);
+    }
+    s.shard_count = 4;
+    const RegionMap grid = region_grid(spec);
+    double sum = 0.0, per_cell = 0.0;
+    for (int i = 0; i < 4; ++i) {
+      s.shard_index = i;
+      const WorkEstimate part = region_cost(s, true);
+      const double cells = static_cast<double>(region_shard(s, grid).end - region_shard(s, grid).begin);
+      sum += part.flops;
+      if (!spec.box) {  // a radius per cell, nothing else
+        if (i == 0) per_cell = part.flops / cells;
+        EXPECT_NEAR(part.flops / cells, per_cell, 1e-12 * per_cell) << i;
+      }
+      EXPECT_LT(part.flops, whole.flops) << i;
+      EXPECT_NEAR(part.output_bytes, whole.output_bytes * cells / static_cast<double>(grid.cells),
+                  1e-9 * whole.output_bytes);
+    }
+    if (spec.box) {
+      EXPECT_GE(sum, whole.flops);  // each shard meets every plant once
+    } else {
+      EXPECT_LT(sum, whole.flops);  // the exact rows are not in any shard's estimate
+    }
+  }
 }
 
 }  // namespace
