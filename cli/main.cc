@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
       oilc::cli::add_fixed_point);
   reg("sweep", "spectra over a grid of (n, T_iter or T, k_f, k_l, b, k_xi) to CSV + JSON",
       oilc::cli::add_sweep);
-  reg("merge", "rebuild a sharded sweep from its shards", oilc::cli::add_merge);
+  reg("merge", "rebuild a sharded sweep or region map from its shards", oilc::cli::add_merge);
   reg("locus", "eigenvalue branches and the maximum-eigenvalue locus over k_l, k_f or T_iter",
       oilc::cli::add_locus);
   reg("boundary", "stable gain intervals (ends to 1e-9) or the critical T_iter", oilc::cli::add_boundary);

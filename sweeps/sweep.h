@@ -74,7 +74,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path);
 /// The sidecar's "csv" field.
 nlohmann::json csv_content_json(long rows, const Fnv1a64& checksum);
 
-/// Rebuilds a sweep from all its shards (any order). Checks every sidecar field it relies on
+/// Rebuilds a sweep from all its shards (any order); the shards of a region map (their sidecars'
+/// "command") go to merge_region_shards (sweeps/region.h). Checks every sidecar field it relies on
 /// (type and range), that the shards belong together and cover the grid, and every shard CSV
 /// against its sidecar: header, row count, bytes and checksum, finite numbers in every column,
 /// configurations in order, each once, inside the shard's range. Each row also against the sweep
