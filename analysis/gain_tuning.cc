@@ -11,8 +11,28 @@
 #include "analysis/spectrum_routes.h"
 #include "model/choice_names.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 
 namespace oilc {
+
+const std::vector<ParameterSpec>& tuning_option_table() {
+  using namespace parameter_specs;
+  static const TuningSpec d;
+  const auto range = [](double lo, double hi) { return default_text(lo) + ":" + default_text(hi); };
+  static const std::vector<ParameterSpec> table = {
+      choice("tune", kTunedGainChoices, "kl, kf-ds or both"),
+      choice("axis", kTunedAxisChoices,
+             "whose k_l to tune: both (together), sagittal or lateral (the other axis keeps the gains file's "
+             "k_l; the objective is that axis alone unless k_f in DS is tuned too)"),
+      text("kl_range", range(d.kl_lo, d.kl_hi),
+           "search range FROM:TO of k_l, inside the range of learning.kl_lateral (learning.kl_sagittal with "
+           "--axis sagittal)"),
+      text("kf_ds_range", range(d.kf_ds_lo, d.kf_ds_hi),
+           "search range FROM:TO of k_f in DS, inside learning.kf_ds's range"),
+      integer("max_evaluations", d.max_evaluations, 10, 100000, "objective evaluations (--objective rho)"),
+  };
+  return table;
+}
 
 void set_tuned(TuningSpec& s, const std::string& tune, const std::string& axis, const std::string& tune_name,
                const std::string& axis_name) {
@@ -127,7 +147,8 @@ void validate(const TuningSpec& s, bool evaluate) {
   require_range_within_key("--kl-range", s.kl_lo, s.kl_hi,
                            s.axes == TunedAxes::kSagittal ? "learning.kl_sagittal" : "learning.kl_lateral");
   require_range_within_key("--kf-ds-range", s.kf_ds_lo, s.kf_ds_hi, "learning.kf_ds");
-  require_int_in_range("--max-evaluations", s.max_evaluations, 10, 100000);
+  require_option_value(option_row(tuning_option_table(), "max_evaluations"), s.max_evaluations,
+                       "--max-evaluations");
   if (!evaluate) return;
   // Every timing must be computable at the start point before NLopt runs: an exception inside
   // the objective would reach the caller as NLopt's "invalid argument" (InputError is an

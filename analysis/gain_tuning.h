@@ -14,6 +14,7 @@
 #include "analysis/iteration_model.h"
 #include "analysis/learning_axes.h"
 #include "analysis/robustness.h"
+#include "model/parameter_spec.h"
 
 namespace oilc {
 
@@ -68,6 +69,12 @@ struct TuningResult {
   bool converges = false;
   bool marginal = false;
 };
+
+/// The options of `oilc tune` that set a TuningSpec, the keywords of `oilc.tune` alike (the
+/// CLI's flag is --KEY with '-' for '_'): tune, axis (the choices), kl_range and kf_ds_range
+/// (FROM:TO, each inside its gains-file key's range), max_evaluations (with its range). The
+/// defaults are TuningSpec's.
+const std::vector<ParameterSpec>& tuning_option_table();
 
 /// InputError for empty timings, bad bounds, or T_iter not a multiple of dt_ILC.
 TuningResult tune_gains(const TuningSpec& spec);

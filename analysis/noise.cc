@@ -10,6 +10,7 @@
 #include "model/choice_names.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 
 namespace oilc {
 namespace {
@@ -298,20 +299,48 @@ double folded_normal_mean(double mean, double std) {
   return std * std::sqrt(2.0 / M_PI) * std::exp(-0.5 * z * z) + mean * std::erf(z / std::sqrt(2.0));
 }
 
+const std::vector<ParameterSpec>& noise_option_table() {
+  using namespace parameter_specs;
+  static const NoiseOptions d;
+  static const std::vector<ParameterSpec> table = {
+      real("sigma", d.sigma, 0.0, 1.0, "m",
+           "std of the white noise on the learner's error signal, per update"),
+      real("force_lateral", kDefaultNoiseForce, -kMaxNoiseForce, kMaxNoiseForce, "N",
+           "constant lateral force on the CoM: the repetitive part"),
+      real("mass", d.mass, 1e-3, 1e5, "kg", "robot mass"),
+      real("touchdown_impulse_std", d.touchdown_impulse_std, 0.0, 100.0, "N s",
+           "std of a random lateral impulse at every touchdown, a pulse over one waypoint interval"),
+      real("cop_offset_std", d.cop_offset_std, 0.0, 0.1, "m",
+           "std of a random lateral CoP offset drawn anew at every footstep, held over its SS phase"),
+      real("noise_position", d.sensor_position_std, 0.0, 0.1, "m",
+           "dcm-model: std of a white CoM position noise per control sample, before the low-pass filters "
+           "(needs --measurement dcm-model --sample-time S)"),
+      real("noise_velocity", d.sensor_velocity_std, 0.0, 1.0, "m/s",
+           "dcm-model: std of a white CoM velocity noise per control sample, before the low-pass filters"),
+      choice("route", kNoiseRouteChoices,
+             "Lyapunov route: auto | dense (Smith doubling) | iterative (step recursion)"),
+  };
+  return table;
+}
+
+void validate(const NoiseOptions& o) {
+  const std::vector<ParameterSpec>& t = noise_option_table();
+  require_option_value(option_row(t, "sigma"), o.sigma);
+  require_finite("disturbance", o.disturbance);
+  require_option_value(option_row(t, "touchdown_impulse_std"), o.touchdown_impulse_std);
+  require_option_value(option_row(t, "mass"), o.mass);
+  require_option_value(option_row(t, "cop_offset_std"), o.cop_offset_std);
+  require_option_value(option_row(t, "noise_position"), o.sensor_position_std);
+  require_option_value(option_row(t, "noise_velocity"), o.sensor_velocity_std);
+}
+
 NoiseStatistics noise_statistics(const IterationModel& m, const NoiseOptions& o) {
   if (m.kl_sagittal != m.kl_lateral) {  // the analysis is the lateral axis's: no silent other gain
     throw InputError("kl-sagittal",
                      "the noise analysis takes one axis (lateral, --kl); for the sagittal axis run it "
                      "with the sagittal gain as --kl (without a turn the axes have the same dynamics)");
   }
-  require_finite("sigma", o.sigma);
-  require_in_range("sigma", o.sigma, 0.0, 1.0, "m");
-  require_finite("disturbance", o.disturbance);
-  require_in_range("touchdown_impulse_std", o.touchdown_impulse_std, 0.0, 100.0, "N s");
-  require_in_range("mass", o.mass, 1e-3, 1e5, "kg");
-  require_in_range("cop_offset_std", o.cop_offset_std, 0.0, 0.1, "m");
-  require_in_range("noise_position", o.sensor_position_std, 0.0, 0.1, "m");
-  require_in_range("noise_velocity", o.sensor_velocity_std, 0.0, 1.0, "m/s");
+  validate(o);
   validate(m);
   // The impulse J as a pulse J / T over one waypoint interval: d = -b^2 (J / T) / m.
   const double impulse_vrp_std = m.b * m.b * o.touchdown_impulse_std / (o.mass * m.waypoint_duration());

@@ -24,6 +24,7 @@
 #include <vector>
 
 #include "analysis/iteration_model.h"
+#include "model/parameter_spec.h"
 
 namespace oilc {
 
@@ -97,6 +98,16 @@ struct NoiseStatistics {
   /// max |P_n - P_0| / max |P_0|: how well the returned covariance repeats over one iteration.
   double periodicity_residual = 0.0;
 };
+
+/// The options of `oilc noise` beside the model, the keywords of `oilc.noise` alike (the CLI's
+/// flag is --KEY with '-' for '_'): sigma, force_lateral, mass, touchdown_impulse_std,
+/// cop_offset_std, noise_position, noise_velocity (each with its range and unit) and route. The
+/// defaults are NoiseOptions', kDefaultNoiseForce and the first route.
+const std::vector<ParameterSpec>& noise_option_table();
+
+/// InputError naming the option (as noise_option_table names it) of a value of `options`
+/// outside its row's range.
+void validate(const NoiseOptions& options);
 
 /// The stationary statistics of the lateral learning loop of `m` (its plant errors included).
 /// InputError naming the option for sigma < 0 or non-finite values; NumericalError when the

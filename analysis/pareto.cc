@@ -16,6 +16,7 @@
 #include "analysis/spectrum_routes.h"
 #include "analysis/transient_metrics.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 
 namespace oilc {
 
@@ -29,15 +30,43 @@ const char* convergence_name(ConvergenceObjective c) {
   return c == ConvergenceObjective::kSpectralRadius ? "worst_spectral_radius" : "iterations_to_10x";
 }
 
+namespace {
+
+// The std of the front's noise: as `oilc noise --sigma`, but 0 excluded (no noise, no trade-off).
+ParameterSpec noise_sigma_row(double sigma) {
+  ParameterSpec row = parameter_specs::real(
+      "noise_sigma", sigma, 0.0, 1.0, "m",
+      "pareto: std of the white noise on the learner's error signal, per update (as oilc noise --sigma)");
+  row.above_min = true;
+  return row;
+}
+
+}  // namespace
+
+const std::vector<ParameterSpec>& pareto_option_table() {
+  using namespace parameter_specs;
+  static const ParetoSpec d;
+  static const std::vector<ParameterSpec> table = {
+      choice(
+          "objective", kTuneObjectiveChoices,
+          "rho: the gains of the smallest worst-case rho (NLopt); pareto: the front of convergence against "
+          "noise over a grid"),
+      choice("convergence", kConvergenceChoices,
+             "pareto: the convergence objective, rho (worst-case spectral radius) or iterations (to reduce a "
+             "repetitive error 10-fold)"),
+      noise_sigma_row(d.noise_sigma),
+      integer("points", d.points, 2, 1001, "pareto: grid values per tuned gain, ends included"),
+      integer("refine", d.refine, 0, 10, "pareto: refinement rounds at half the spacing around the front"),
+  };
+  return table;
+}
+
 void validate_front_options(const ParetoSpec& s) {
-  if (!(s.noise_sigma > 0.0 && s.noise_sigma <= 1.0)) {
-    std::ostringstream got;
-    got.precision(12);
-    got << s.noise_sigma;
-    throw InputError("--noise-sigma", "must lie in (0, 1] m, got " + got.str());
-  }
-  require_int_in_range("--points", s.points, 2, 1001);
-  require_int_in_range("--refine", s.refine, 0, 10);
+  const std::vector<ParameterSpec>& t = pareto_option_table();
+  for (const auto& [key, value] : {std::pair<const char*, double>{"noise_sigma", s.noise_sigma},
+                                   {"points", s.points},
+                                   {"refine", s.refine}})
+    require_option_value(option_row(t, key), value, option_name(FrontEnd::kCommandLine, key));
 }
 
 void validate(const ParetoSpec& s) {

@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "analysis/gain_tuning.h"
+#include "model/parameter_spec.h"
 
 namespace oilc {
 
@@ -61,7 +62,12 @@ struct ParetoResult {
   double kl_spacing = 0.0, kf_ds_spacing = 0.0; /**< of the finest round (0 for a gain not tuned) */
 };
 
-/// InputError naming the flag (--noise-sigma, --points, --refine and the tune flags of
+/// The options of `oilc tune` that set a ParetoSpec beside its TuningSpec, the keywords of
+/// `oilc.tune` alike: objective, convergence (the choices), noise_sigma (in (0, max] m), points
+/// and refine (each with its range). The defaults are ParetoSpec's and the first choices.
+const std::vector<ParameterSpec>& pareto_option_table();
+
+/// InputError naming the option (noise_sigma, points, refine and the tune flags of
 /// validate(TuningSpec)) with its range.
 void validate(const ParetoSpec& spec);
 /// The front's own options alone (--noise-sigma, --points, --refine): no model is evaluated.

@@ -151,6 +151,42 @@ void require_finite_numbers(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) require_finite_numbers(*sub);
 }
 
+namespace {
+
+template <class T>
+CLI::Option* add_row(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                     T& target) {
+  const ParameterSpec& row = option_row(table, key);
+  CLI::Option* opt = app.add_option(option_name(FrontEnd::kCommandLine, key), target, option_help(row));
+  if (row.type == ParameterSpec::Type::kChoice) opt->check(CLI::IsMember(row.choices));
+  if (row.type != ParameterSpec::Type::kPath) opt->capture_default_str();
+  return opt;
+}
+
+}  // namespace
+
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              double& target) {
+  return add_row(app, table, key, target);
+}
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              int& target) {
+  return add_row(app, table, key, target);
+}
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              std::string& target) {
+  return add_row(app, table, key, target);
+}
+
+std::set<std::string> given_options(const CLI::App& app, const std::vector<ParameterSpec>& table) {
+  std::set<std::string> given;
+  for (const ParameterSpec& row : table) {
+    const CLI::Option* opt = app.get_option_no_throw(option_name(FrontEnd::kCommandLine, row.key));
+    if (opt != nullptr && opt->count() > 0) given.insert(row.key);
+  }
+  return given;
+}
+
 CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
                                const std::string& description) {
   return app.add_option_function<double>(

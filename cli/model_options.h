@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <utility>
 
@@ -10,6 +11,7 @@
 #include "analysis/spectrum_routes.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 #include "model/parameters.h"
 
 namespace oilc::cli {
@@ -39,6 +41,17 @@ CLI::Validator non_empty_text();
 /// non_empty_text() to every text option; run once after every command has registered its
 /// options.
 void require_finite_numbers(CLI::App& app);
+/// The row `key` of an option table (model/option_table.h) as the option --KEY bound to
+/// `target`: the row's help (with its range), the default --help shows (the target's value), and
+/// for a choice the allowed names. The range itself is checked where the library reads the value.
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              double& target);
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              int& target);
+CLI::Option* add_table_option(CLI::App& app, const std::vector<ParameterSpec>& table, const std::string& key,
+                              std::string& target);
+/// The keys of the rows of `table` given on the command line.
+std::set<std::string> given_options(const CLI::App& app, const std::vector<ParameterSpec>& table);
 /// An option whose absence is told apart from every value (no NaN sentinel).
 CLI::Option* add_optional_real(CLI::App& app, const std::string& name, std::optional<double>& target,
                                const std::string& description);

@@ -7,6 +7,7 @@ add_library(oilc_model
   simulator.cc
   choice_names.cc
   parameter_spec.cc
+  option_table.cc
   parameters.cc
   simulation_config.cc
   yaml_document.cc)

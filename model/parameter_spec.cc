@@ -56,7 +56,7 @@ std::string ParameterSpec::allowed() const {
   switch (type) {
     case Type::kReal:
     case Type::kInteger:
-      return "[" + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
+      return (above_min ? "(" : "[") + num(min) + ", " + num(max) + "]" + (unit.empty() ? "" : " " + unit);
     case Type::kInterval:
       return std::string(whole ? "whole numbers " : "") + "[lo, hi] with " + num(min) +
              " <= lo <= hi <= " + num(max) + (unit.empty() ? "" : " " + unit);

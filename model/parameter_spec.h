@@ -19,9 +19,10 @@ struct ParameterSpec {
   std::vector<std::string> choices; /**< kChoice */
   std::string unit;
   std::string description;
-  bool whole = false; /**< kInterval: both ends whole numbers */
+  bool whole = false;     /**< kInterval: both ends whole numbers */
+  bool above_min = false; /**< kReal: min itself is excluded, (min, max] */
 
-  /// "[lo, hi] unit", "true | false" or "a | b | c".
+  /// "[lo, hi] unit" ("(lo, hi] unit" above_min), "true | false" or "a | b | c".
   std::string allowed() const;
 };
 

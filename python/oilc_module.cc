@@ -38,6 +38,7 @@
 #include "io/atomic_file.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 #include "model/parameters.h"
 #include "model/simulation_config.h"
 #include "oilc_version.h"
@@ -51,11 +52,14 @@
 #include "reports/spectrum_output.h"
 #include "reports/sweep_output.h"
 #include "sweeps/boundary.h"
+#include "sweeps/fit_run.h"
 #include "sweeps/grid.h"
 #include "sweeps/locus.h"
+#include "sweeps/noise_run.h"
 #include "sweeps/region.h"
 #include "sweeps/sweep.h"
 #include "sweeps/threads.h"
+#include "sweeps/tune_run.h"
 #include "sweeps/work_cost.h"
 
 namespace py = pybind11;
@@ -689,18 +693,6 @@ std::map<std::string, std::string> plant_keywords(Kwargs& a, ParameterSet& p) {
   return set_plant_keys(p, given);
 }
 
-// Runs `work`, an InputError naming a gains-file key that a keyword set renamed to the keyword.
-template <class F>
-auto with_keyword_names(const std::map<std::string, std::string>& renamed, F&& work) {
-  try {
-    return work();
-  } catch (const InputError& e) {
-    const auto it = renamed.find(e.parameter());
-    if (it == renamed.end()) throw;
-    throw InputError(it->second, e.reason());
-  }
-}
-
 py::dict py_check(py::object gains, py::kwargs kw) {
   Kwargs a("check", kw);
   CheckOptions options;
@@ -715,7 +707,7 @@ py::dict py_check(py::object gains, py::kwargs kw) {
   // As `oilc check --no-norms --max-power`: a keyword left at its default is not given.
   if (!options.norms && options.max_power != CheckOptions{}.max_power)
     throw InputError("max_power", "sets the transient search, which norms=False skips");
-  GainVerdict v = with_keyword_names(renamed, [&] {
+  GainVerdict v = with_option_names(renamed, [&] {
     // As `oilc check`: the iteration's size comes from walking.dt_ilc.
     require_spectrum_feasible(gain_file_model(p), options.method, options.norms, options.max_power,
                               "walking.dt_ilc", force, "oilc.check");
@@ -756,73 +748,49 @@ py::dict py_robust(py::object gains, py::kwargs kw) {
 
 py::dict py_tune(py::object gains, py::kwargs kw) {
   Kwargs a("tune", kw);
-  const TuningSpec defaults_tuning;
-  const ParetoSpec defaults_front;
+  const TuneRequest defaults;  // the command's defaults: an option of the other objective left at
+                               // its default is not given
+  TuneRequest q;
+  q.front_end = FrontEnd::kPython;
+  q.label = "oilc.tune";
   py::object t_iter = a.take("t_iter");
-  const std::string tune = a.choice("tune", kTunedGainChoices[0], kTunedGainChoices);
-  const std::string axis = a.choice("axis", kTunedAxisChoices[0], kTunedAxisChoices);
-  const auto kl_range = a.range("kl_range", {defaults_tuning.kl_lo, defaults_tuning.kl_hi});
-  const auto kf_ds_range = a.range("kf_ds_range", {defaults_tuning.kf_ds_lo, defaults_tuning.kf_ds_hi});
-  const long max_evaluations = a.integer("max_evaluations", defaults_tuning.max_evaluations);
-  const std::string objective = a.choice("objective", kTuneObjectiveChoices[0], kTuneObjectiveChoices);
-  const std::string convergence = a.choice("convergence", kConvergenceChoices[0], kConvergenceChoices);
-  const double noise_sigma = a.real("noise_sigma", defaults_front.noise_sigma);
-  const long points = a.integer("points", defaults_front.points);
-  const long refine = a.integer("refine", defaults_front.refine);
-  const std::string output = a.output_path("output");
-  const bool force = a.flag("force", false);
-  ParameterSet p = gains_from(gains);
-  const auto renamed = plant_keywords(a, p);
+  q.tune = a.choice("tune", q.tune, kTunedGainChoices);
+  q.axis = a.choice("axis", q.axis, kTunedAxisChoices);
+  q.kl_range = a.range("kl_range", q.kl_range);
+  q.kf_ds_range = a.range("kf_ds_range", q.kf_ds_range);
+  // A value beyond an int is clamped to one (still outside the range run_tune checks).
+  const auto clamped = [](long v) {
+    return static_cast<int>(
+        std::clamp<long>(v, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
+  };
+  q.max_evaluations = clamped(a.integer("max_evaluations", q.max_evaluations));
+  q.objective = a.choice("objective", q.objective, kTuneObjectiveChoices);
+  q.convergence = a.choice("convergence", q.convergence, kConvergenceChoices);
+  q.noise_sigma = a.real("noise_sigma", q.noise_sigma);
+  q.points = clamped(a.integer("points", q.points));
+  q.refine = clamped(a.integer("refine", q.refine));
+  q.output = a.output_path("output");
+  q.force = a.flag("force", false);
+  q.gains = gains_from(gains);
+  q.renamed = plant_keywords(a, q.gains);
   a.finish();
-  const bool pareto = objective == "pareto";
-  // Each option of one objective is refused with the other, by name (a keyword left at its
-  // default is not given).
-  if (!pareto) {
-    if (convergence != kConvergenceChoices[0])
-      throw InputError("convergence", "applies to objective='pareto' only");
-    if (noise_sigma != defaults_front.noise_sigma)
-      throw InputError("noise_sigma", "applies to objective='pareto' only");
-    if (points != defaults_front.points) throw InputError("points", "applies to objective='pareto' only");
-    if (refine != defaults_front.refine) throw InputError("refine", "applies to objective='pareto' only");
-    if (!output.empty()) throw InputError("output", "applies to objective='pareto' only");
-  } else {
-    if (max_evaluations != defaults_tuning.max_evaluations)
-      throw InputError("max_evaluations", "applies to objective='rho' only");
-    if (axis != kTunedAxisChoices[0]) throw InputError("axis", "applies to objective='rho' only");
+  if (!t_iter.is_none()) q.t_iter = grid_arg("t_iter", t_iter);
+  if (q.axis != defaults.axis) q.given.insert("axis");
+  if (q.max_evaluations != defaults.max_evaluations) q.given.insert("max_evaluations");
+  if (q.convergence != defaults.convergence) q.given.insert("convergence");
+  if (q.noise_sigma != defaults.noise_sigma) q.given.insert("noise_sigma");
+  if (q.points != defaults.points) q.given.insert("points");
+  if (q.refine != defaults.refine) q.given.insert("refine");
+  if (!q.output.empty()) q.given.insert("output");
+  TuneRun run;
+  {
+    py::gil_scoped_release unlocked;
+    run = run_tune(q);
   }
-  TuningSpec s;
-  s.base = with_keyword_names(renamed, [&] { return gain_file_model(p); });
-  s.dt_ilc = p.real("walking.dt_ilc");
-  s.t_iters = t_iter.is_none() ? std::vector<double>{s.base.t_iter}
-                               : parse_values("t_iter", grid_arg("t_iter", t_iter)).values;
-  set_tuned(s, tune, axis, "tune", "axis");
-  s.kl_lo = kl_range.first;
-  s.kl_hi = kl_range.second;
-  s.kf_ds_lo = kf_ds_range.first;
-  s.kf_ds_hi = kf_ds_range.second;
-  // validate() names the range; a value beyond an int is clamped to one (still outside it).
-  s.max_evaluations = static_cast<int>(
-      std::clamp<long>(max_evaluations, std::numeric_limits<int>::min(), std::numeric_limits<int>::max()));
-  s.box = with_keyword_names(renamed, [&] { return gain_file_uncertainty(p, s.base.plant); });
-  if (pareto) {
-    ParetoSpec f;
-    f.tuning = s;
-    f.noise_sigma = noise_sigma;
-    require_int_in_range("points", points, 2, 1001);
-    require_int_in_range("refine", refine, 0, 10);
-    f.points = static_cast<int>(points);
-    f.refine = static_cast<int>(refine);
-    f.convergence = parse_convergence("convergence", convergence);
-    validate_front_options(f);
-    validate(s, false);
-    if (!output.empty()) check_output_pair(output, "output");
-    require_feasible(tuning_cost(s, &f), "points", force, no_log(), "oilc.tune");
-    ParetoResult r;
-    {
-      py::gil_scoped_release unlocked;
-      r = pareto_front(f);
-    }
-    if (!output.empty()) write_pareto_csv(f, r, output);
+  if (run.pareto) {
+    const ParetoSpec& f = run.front;
+    const ParetoResult& r = run.front_result;
+    if (!q.output.empty()) write_pareto_csv(f, r, q.output);
     py::dict d = to_python(pareto_json(f, r));
     // Every gain evaluated, as the columns of the command's --output CSV (NaN where absent).
     const auto np = static_cast<py::ssize_t>(r.points.size());
@@ -831,15 +799,15 @@ py::dict py_tune(py::object gains, py::kwargs kw) {
     py::array_t<long> round(np);
     const double nan = std::numeric_limits<double>::quiet_NaN();
     for (py::ssize_t i = 0; i < np; ++i) {
-      const ParetoPoint& q = r.points[static_cast<size_t>(i)];
-      kl.mutable_at(i) = q.kl;
-      kf_ds.mutable_at(i) = q.kf_ds;
-      rho.mutable_at(i) = q.worst_spectral_radius;
-      iterations.mutable_at(i) = q.iterations_to_10x ? static_cast<double>(*q.iterations_to_10x) : nan;
-      rms.mutable_at(i) = q.stochastic_rms ? *q.stochastic_rms : nan;
-      converges.mutable_at(i) = q.converges;
-      on_front.mutable_at(i) = q.on_front;
-      round.mutable_at(i) = q.round;
+      const ParetoPoint& pt = r.points[static_cast<size_t>(i)];
+      kl.mutable_at(i) = pt.kl;
+      kf_ds.mutable_at(i) = pt.kf_ds;
+      rho.mutable_at(i) = pt.worst_spectral_radius;
+      iterations.mutable_at(i) = pt.iterations_to_10x ? static_cast<double>(*pt.iterations_to_10x) : nan;
+      rms.mutable_at(i) = pt.stochastic_rms ? *pt.stochastic_rms : nan;
+      converges.mutable_at(i) = pt.converges;
+      on_front.mutable_at(i) = pt.on_front;
+      round.mutable_at(i) = pt.round;
     }
     py::dict data;
     data["kl"] = kl;
@@ -853,42 +821,34 @@ py::dict py_tune(py::object gains, py::kwargs kw) {
     d["data"] = data;
     return d;
   }
-  require_feasible(tuning_cost(s), s.t_iters.size() > 1 ? "t_iter" : "max_evaluations", force, no_log(),
-                   "oilc.tune");
-  TuningResult r;
-  {
-    py::gil_scoped_release unlocked;
-    r = tune_gains(s);
-  }
-  py::dict d = to_python(tune_json(s, r));
-  d["spectral_radius_per_t_iter"] = real_array(r.rho_per_t_iter);
+  py::dict d = to_python(tune_json(run.tuning, run.result));
+  d["spectral_radius_per_t_iter"] = real_array(run.result.rho_per_t_iter);
   return d;
 }
 
 py::dict py_noise(py::kwargs kw) {
   Kwargs a("noise", kw);
-  const IterationModel m = model_from(a, true);
-  NoiseOptions no;
+  NoiseRequest q;
+  q.front_end = FrontEnd::kPython;
+  q.label = "oilc.noise";
+  q.model = model_from(a, true);
+  NoiseOptions& no = q.options;
   no.sigma = a.real("sigma", no.sigma);
-  const double force_lateral = a.real("force_lateral", kDefaultNoiseForce);
+  q.force_lateral = a.real("force_lateral", q.force_lateral);
   no.mass = a.real("mass", no.mass);
   no.touchdown_impulse_std = a.real("touchdown_impulse_std", no.touchdown_impulse_std);
   no.cop_offset_std = a.real("cop_offset_std", no.cop_offset_std);
   no.sensor_position_std = a.real("noise_position", no.sensor_position_std);
   no.sensor_velocity_std = a.real("noise_velocity", no.sensor_velocity_std);
-  no.method = parse_noise_method("route", a.choice("route", kNoiseRouteChoices[0], kNoiseRouteChoices));
-  const bool force = a.flag("force", false);
+  q.route = a.choice("route", q.route, kNoiseRouteChoices);
+  q.force = a.flag("force", false);
   a.finish();
-  require_in_range("force_lateral", force_lateral, -kMaxNoiseForce, kMaxNoiseForce, "N");
-  require_in_range("mass", no.mass, 1e-3, 1e5, "kg");
-  no.disturbance = disturbance_of_force(force_lateral, m.b, no.mass);
-  require_feasible(noise_cost(m, no), "waypoints", force, no_log(), "oilc.noise");
   NoiseStatistics s;
   {
     py::gil_scoped_release unlocked;
-    s = noise_statistics(m, no);
+    s = run_noise(q);
   }
-  py::dict d = to_python(noise_json(m, force_lateral, no.mass, s));
+  py::dict d = to_python(noise_json(q.model, q.force_lateral, no.mass, s));
   // The per-waypoint statistics of the JSON's per_waypoint records as arrays, one per field [m].
   py::dict data;
   std::vector<double> index(s.rms_offset_per_waypoint.size());
@@ -946,43 +906,29 @@ py::dict py_frequency(py::kwargs kw) {
 
 py::dict py_fit(py::object log, py::kwargs kw) {
   Kwargs a("fit", kw);
-  const std::string stage = a.choice("stage", kDefaultFitStage, kFitStageChoices);
-  const double b_initial = a.real("b_initial", defaults::kTimeConstant);
-  PlantFitOptions po;
-  po.b = a.real("b", po.b);
-  po.max_delay = static_cast<int>(a.integer("max_delay", po.max_delay));
-  po.from = a.real("from_", po.from);
-  po.to = a.real("to", po.to);
-  const double sigmas = a.real("sigmas", kDefaultUncertaintySigmas);
-  const std::string uncertainty_out = a.output_path("uncertainty_out");
+  FitRequest q;
+  q.front_end = FrontEnd::kPython;
+  q.stage = a.choice("stage", q.stage, kFitStageChoices);
+  q.b_initial = a.real("b_initial", q.b_initial);
+  q.plant.b = a.real("b", q.plant.b);
+  q.plant.max_delay = static_cast<int>(a.integer("max_delay", q.plant.max_delay));
+  q.plant.from = a.real("from_", q.plant.from);
+  q.plant.to = a.real("to", q.plant.to);
+  q.sigmas = a.real("sigmas", q.sigmas);
+  q.uncertainty_out = a.output_path("uncertainty_out");
   a.finish();
   if (!is_path(log))
     throw py::type_error("log: expected the path of a CSV log, got " + py::repr(log).cast<std::string>());
-  const bool dcm_stage = stage != "plant", plant_stage = stage != "dcm";
-  require_in_range("sigmas", sigmas, 0.0, kMaxUncertaintySigmas);
-  if (sigmas != kDefaultUncertaintySigmas && uncertainty_out.empty())
-    throw InputError("sigmas", "sets the width of the uncertainty_out block; give uncertainty_out");
-  if (!uncertainty_out.empty()) {
-    if (!plant_stage) throw InputError("uncertainty_out", "needs the plant stage (stage='plant' or 'both')");
-    resolve_output_path(uncertainty_out, "uncertainty_out");
-  }
-  const std::string path = path_text(log);
-  std::optional<DcmFit> dcm;
-  std::optional<PlantFit> plant;
+  q.log = path_text(log);
+  q.sigmas_given = q.sigmas != FitRequest{}.sigmas;  // a keyword left at its default is not given
+  FitRun run;
   {
     py::gil_scoped_release unlocked;
-    const DcmLog data = read_dcm_log(path);
-    if (dcm_stage) dcm = fit_dcm_model(data, b_initial, po.from, po.to);
-    if (plant_stage) plant = fit_plant_model(data, po);
+    run = run_fit(q);
   }
-  if (!uncertainty_out.empty()) {
-    const UncertaintyBox box = uncertainty_from_fit(*plant, sigmas);
-    write_file_atomically(
-        uncertainty_out, [&](std::ostream& os) { write_uncertainty_yaml(os, box, *plant, path, sigmas); },
-        "uncertainty_out");
-  }
-  py::dict d = to_python(fit_json(dcm, plant));
-  if (plant) d["rms_per_delay"] = real_array(plant->rms_per_delay);
+  write_fit_uncertainty(q, run);
+  py::dict d = to_python(fit_json(run.dcm, run.plant));
+  if (run.plant) d["rms_per_delay"] = real_array(run.plant->rms_per_delay);
   return d;
 }
 
@@ -1029,38 +975,37 @@ py::dict py_defaults() {
   robust["scale_tolerance"] = r.scale_tolerance;
   robust["quick_grid"] = r.quick_grid;
   robust["threads"] = kAllCores;
-  const TuningSpec t;
-  const ParetoSpec f;
+  const TuneRequest t;  // the requests of run_tune, run_noise and run_fit hold the commands' defaults
   py::dict tune;
-  tune["tune"] = kTunedGainChoices[0];
-  tune["axis"] = kTunedAxisChoices[0];
-  tune["kl_range"] = py::make_tuple(t.kl_lo, t.kl_hi);
-  tune["kf_ds_range"] = py::make_tuple(t.kf_ds_lo, t.kf_ds_hi);
+  tune["tune"] = t.tune;
+  tune["axis"] = t.axis;
+  tune["kl_range"] = py::make_tuple(t.kl_range.first, t.kl_range.second);
+  tune["kf_ds_range"] = py::make_tuple(t.kf_ds_range.first, t.kf_ds_range.second);
   tune["max_evaluations"] = t.max_evaluations;
-  tune["objective"] = kTuneObjectiveChoices[0];
-  tune["convergence"] = kConvergenceChoices[0];
-  tune["noise_sigma"] = f.noise_sigma;
-  tune["points"] = f.points;
-  tune["refine"] = f.refine;
-  const NoiseOptions n;
+  tune["objective"] = t.objective;
+  tune["convergence"] = t.convergence;
+  tune["noise_sigma"] = t.noise_sigma;
+  tune["points"] = t.points;
+  tune["refine"] = t.refine;
+  const NoiseRequest n;
   py::dict noise;
-  noise["sigma"] = n.sigma;
-  noise["force_lateral"] = kDefaultNoiseForce;
-  noise["mass"] = n.mass;
-  noise["touchdown_impulse_std"] = n.touchdown_impulse_std;
-  noise["cop_offset_std"] = n.cop_offset_std;
-  noise["noise_position"] = n.sensor_position_std;
-  noise["noise_velocity"] = n.sensor_velocity_std;
-  noise["route"] = kNoiseRouteChoices[0];
+  noise["sigma"] = n.options.sigma;
+  noise["force_lateral"] = n.force_lateral;
+  noise["mass"] = n.options.mass;
+  noise["touchdown_impulse_std"] = n.options.touchdown_impulse_std;
+  noise["cop_offset_std"] = n.options.cop_offset_std;
+  noise["noise_position"] = n.options.sensor_position_std;
+  noise["noise_velocity"] = n.options.sensor_velocity_std;
+  noise["route"] = n.route;
   py::dict frequency;
   frequency["points"] = kDefaultFrequencyPoints;
-  const PlantFitOptions po;
+  const FitRequest fr;
   py::dict fit;
-  fit["stage"] = kDefaultFitStage;
-  fit["b_initial"] = defaults::kTimeConstant;
-  fit["b"] = po.b;
-  fit["max_delay"] = po.max_delay;
-  fit["sigmas"] = kDefaultUncertaintySigmas;
+  fit["stage"] = fr.stage;
+  fit["b_initial"] = fr.b_initial;
+  fit["b"] = fr.plant.b;
+  fit["max_delay"] = fr.plant.max_delay;
+  fit["sigmas"] = fr.sigmas;
   const RegionSpec g;
   py::dict region;
   region["kf"] = g.kf;

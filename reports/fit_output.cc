@@ -4,6 +4,8 @@
 #include <iomanip>
 #include <limits>
 
+#include "io/atomic_file.h"
+
 namespace oilc {
 namespace {
 
@@ -107,6 +109,14 @@ void write_uncertainty_yaml(std::ostream& out, const UncertaintyBox& box, const 
         << "control:\n"
         << "  sample_time: " << fit.dt << "   # s\n";
   }
+}
+
+void write_fit_uncertainty(const FitRequest& q, const FitRun& run) {
+  if (q.uncertainty_out.empty() || !run.box || !run.plant) return;
+  write_file_atomically(
+      q.uncertainty_out,
+      [&](std::ostream& os) { write_uncertainty_yaml(os, *run.box, *run.plant, q.log, q.sigmas); },
+      option_name(q.front_end, "uncertainty_out"));
 }
 
 }  // namespace oilc

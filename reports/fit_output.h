@@ -7,6 +7,7 @@
 #include <string>
 
 #include "analysis/log_fit.h"
+#include "sweeps/fit_run.h"
 
 namespace oilc {
 
@@ -21,5 +22,9 @@ void print_fit(std::ostream& out, const std::optional<DcmFit>& dcm, const std::o
 /// comment saying where it came from.
 void write_uncertainty_yaml(std::ostream& out, const UncertaintyBox& box, const PlantFit& fit,
                             const std::string& log, double sigmas);
+
+/// The uncertainty block of `run` written to request.uncertainty_out (atomically; errors name
+/// that option as request.front_end spells it); nothing without a file.
+void write_fit_uncertainty(const FitRequest& request, const FitRun& run);
 
 }  // namespace oilc
