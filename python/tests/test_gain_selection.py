@@ -67,6 +67,20 @@ def help_defaults(command):
     return dict(re.findall(r"^\s+(--[a-z0-9-]+)\s+[A-Z:]+(?: in \[[^\]]*\])?=(\S+)", text, flags=re.M))
 
 
+def help_choices(command):
+    """The choice options `oilc COMMAND --help` shows: flag -> (choices, default or None)
+    ("--route TEXT:{auto,dense,iterative}=auto")."""
+    text = run_cli(command, "--help").stdout
+    found = re.findall(r"^\s+(--[a-z0-9-]+)\s+TEXT:\{([^}]*)\}(?:=(\S+))?", text, flags=re.M)
+    return {flag: (tuple(choices.split(",")), default or None) for flag, choices, default in found}
+
+
+def help_switches(command):
+    """The switches `oilc COMMAND --help` shows, the options without a value ("--no-norms")."""
+    text = run_cli(command, "--help").stdout
+    return set(re.findall(r"^\s+(--[a-z0-9-]+)(?!\s+[A-Z]+\b)(?=\s|$)", text, flags=re.M))
+
+
 @pytest.mark.parametrize("function,command", [
     (oilc.eig, "eig"), (oilc.region, "region"), (oilc.check, "check"), (oilc.robust, "robust"),
     (oilc.tune, "tune"), (oilc.noise, "noise"), (oilc.frequency, "frequency"), (oilc.fit, "fit"),
@@ -89,6 +103,28 @@ def test_defaults_are_the_commands_defaults(function, command):
             assert float(text) == p.default, name
         compared += 1
     assert compared >= 2
+    # A choice keyword: the command's choices, in its order (the default first), and its default.
+    choices, switches = help_choices(command), help_switches(command)
+    compared_choices = compared_switches = 0
+    for name, p in inspect.signature(function).parameters.items():
+        flag = "--" + name.rstrip("_").replace("_", "-")
+        if name in oilc.CHOICES and flag in choices:
+            listed, shown_default = choices[flag]
+            assert listed == oilc.CHOICES[name], name
+            if p.default is not None:
+                assert p.default == listed[0] and shown_default == p.default, name
+            compared_choices += 1
+        # A boolean keyword: False is the command's switch --NAME, True its switch --no-NAME.
+        if isinstance(p.default, bool):
+            switch = flag if p.default is False else "--no-" + flag[2:]
+            assert switch in switches, (name, switch)
+            other = "--no-" + flag[2:] if p.default is False else flag
+            assert other not in switches, (name, other)
+            compared_switches += 1
+    if command != "fit":  # the only function without a boolean keyword
+        assert compared_switches >= 1, command  # force, norms, planar, simulation, ...
+    if command != "robust":  # the only command without a choice option
+        assert compared_choices >= 1, command
     # The choice lists are the commands': each value is taken, another refused.
     if command == "noise":
         for choice in oilc.CHOICES["route"]:
@@ -153,6 +189,44 @@ def test_a_bad_value_is_an_input_error_naming_the_argument(call, name, flags):
     assert "--" not in str(e.value).split(":", 1)[1] or name == "stage"
     if flags is not None:
         assert run_cli(*flags, expect=2).stdout == ""  # the command refuses it too
+
+
+@pytest.mark.parametrize("command,function,base", [
+    ("noise", oilc.noise, dict(waypoints=12)),
+    ("tune", oilc.tune, dict(gains=GAINS, objective="pareto")),
+    ("fit", oilc.fit, dict(log=GAINS, uncertainty_out="u.yaml")),
+], ids=lambda x: x if isinstance(x, str) else "")
+def test_a_range_the_help_states_is_the_one_both_front_ends_refuse(command, function, base, tmp_path):
+    # Every option whose --help states a range "([lo, hi] unit)": a value past its upper end is
+    # refused by the command and by the function with the same range and unit, naming it as typed.
+    text = run_cli(command, "--help").stdout
+    found = re.findall(r"^\s+(--[a-z0-9-]+)\s+(FLOAT|INT)=\S+\s+.*\(([\[(])(\S+), (\S+)\]( [^)]+)?\)$", text,
+                       flags=re.M)
+    model = inspect.signature(oilc.eig).parameters  # the model's and the plant's have their own tests
+    ranges = [r for r in found if r[0][2:].replace("-", "_") in inspect.signature(function).parameters
+              and r[0][2:].replace("-", "_") not in model]
+    assert len(ranges) == {"noise": 7, "tune": 4, "fit": 1}[command], ranges
+    base = dict(base)
+    positional = base.pop("gains", None) or base.pop("log", None)
+    flags = {"noise": ["--waypoints", 12], "tune": ["--gains", GAINS, "--objective", "pareto"],
+             "fit": ["--log", GAINS, "--uncertainty-out", tmp_path / "u.yaml"]}[command]
+    if command == "fit":
+        base["uncertainty_out"] = tmp_path / "u.yaml"
+    for flag, kind, bracket, lo, hi, unit in ranges:
+        keyword = flag[2:].replace("-", "_")
+        bad = int(float(hi)) + 1 if kind == "INT" else float(hi) * 2 + 1
+        cli_flags, kw = list(flags), dict(base)
+        if keyword == "max_evaluations":  # an option of tune's other objective
+            cli_flags, kw = ["--gains", GAINS], {}
+        p = run_cli(command, *cli_flags, flag, bad, expect=2)
+        assert p.stderr.startswith(f"oilc: {flag}: must "), p.stderr
+        assert f"{bracket}{lo}, {hi}]{unit}" in p.stderr, p.stderr
+        args = [positional] if positional is not None else []
+        with pytest.raises(oilc.InputError) as e:
+            function(*args, **dict(kw, **{keyword: bad}))
+        assert e.value.parameter == keyword and str(e.value).startswith(keyword + ": must ")
+        assert f"{bracket}{lo}, {hi}]{unit}" in str(e.value), str(e.value)
+    assert not any(tmp_path.iterdir())
 
 
 def test_an_input_error_states_the_allowed_range():
