@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <iostream>
 
+#include "analysis/noise.h"
 #include "cli/commands.h"
 #include "cli/model_options.h"
 #include "sweeps/grid.h"
@@ -33,9 +34,10 @@ Action add_sweep(CLI::App& app) {
       ->required();
   app.add_flag("--eigenvalues", o->spec.eigenvalues, "one row per eigenvalue instead of per configuration");
   app.add_flag("--norms", o->spec.norms, "add ||A||_2 and the transient peak (dense matrices)");
+  // The range is oilc noise's --sigma (its row), checked by run_sweep before any work.
   add_optional_real(app, "--noise-sigma", o->spec.noise_sigma,
-                    "add the stationary noise columns for this error-signal noise std [m]")
-      ->check(CLI::Range(0.0, 1.0));
+                    "add the stationary noise columns for this error-signal noise std (" +
+                        option_row(noise_option_table(), "sigma").allowed() + ")");
   app.add_option("--shard", o->shard, "I/N: compute the I-th of N parts (0-based)");
   app.add_option("--threads", o->spec.threads, "worker threads (0 = all cores)")->capture_default_str();
   app.add_flag("--quiet", o->quiet, "no progress lines on stderr");

@@ -17,6 +17,7 @@
 #include "io/model_json.h"
 #include "model/errors.h"
 #include "model/limits.h"
+#include "model/option_table.h"
 #include "oilc_version.h"
 #include "sweeps/progress.h"
 #include "sweeps/threads.h"
@@ -174,7 +175,9 @@ SweepOutcome run_sweep(const SweepSpec& spec, const std::string& csv_path) {
   const auto limit = limit_threads(spec.threads);
   // Refuse an unusable output (or sidecar) path before any work, not after it.
   check_output_pair(csv_path);
-  if (spec.noise_sigma) require_in_range("--noise-sigma", *spec.noise_sigma, 0.0, 1.0);
+  // The range of `oilc noise --sigma` (its row), named as the sweep's flag.
+  if (spec.noise_sigma)
+    require_option_value(option_row(noise_option_table(), "sigma"), *spec.noise_sigma, "--noise-sigma");
   const Grid grid = sweep_grid(spec);
   // Validate every value of every axis (the others at their first value) before any work.
   for (size_t a = 0; a < grid.axes().size(); ++a) {
