@@ -9,6 +9,7 @@
 #include "analysis/gain_check.h"
 #include "model/defaults.h"
 #include "model/errors.h"
+#include "model/option_table.h"
 #include "model/parameters.h"
 #include "model/simulation_config.h"
 #include "tests/test_support.h"
@@ -72,6 +73,48 @@ TEST(Parameters, OutOfRangeNamesTheRange) {
   const std::string m = message_of([&] { p.set("ilc.dt", "-0.01"); });
   EXPECT_NE(m.find("ilc.dt"), std::string::npos);
   EXPECT_NE(m.find("[0.0001, 10] s"), std::string::npos) << m;
+}
+
+// An option table's row: one name spelled for each front end, and one check of its range.
+TEST(OptionTable, ARowNamesItsOptionPerFrontEndAndRefusesOutsideItsRange) {
+  EXPECT_EQ(option_name(FrontEnd::kCommandLine, "max_evaluations"), "--max-evaluations");
+  EXPECT_EQ(option_name(FrontEnd::kPython, "max_evaluations"), "max_evaluations");
+  EXPECT_EQ(option_setting(FrontEnd::kCommandLine, "objective", "pareto"), "--objective pareto");
+  EXPECT_EQ(option_setting(FrontEnd::kPython, "objective", "pareto"), "objective='pareto'");
+  const std::vector<ParameterSpec> table = {parameter_specs::real("sigma", 1e-3, 0.0, 1.0, "m", "std"),
+                                            parameter_specs::integer("points", 21, 2, 1001, "grid")};
+  EXPECT_THROW(option_row(table, "missing"), std::logic_error);
+  const auto refusal = [](const ParameterSpec& row, double v, const std::string& name = "") -> std::string {
+    try {
+      require_option_value(row, v, name);
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  const ParameterSpec& sigma = option_row(table, "sigma");
+  // Both ends are in the range; just past either end, NaN and infinity are not.
+  EXPECT_EQ(refusal(sigma, 0.0), "accepted");
+  EXPECT_EQ(refusal(sigma, 1.0), "accepted");
+  EXPECT_EQ(refusal(sigma, std::nextafter(1.0, 2.0)).rfind("sigma: must lie in [0, 1] m", 0), 0u);
+  EXPECT_EQ(refusal(sigma, -1e-300).rfind("sigma: must lie in [0, 1] m", 0), 0u);
+  EXPECT_NE(refusal(sigma, std::nan("")), "accepted");
+  EXPECT_NE(refusal(sigma, INFINITY), "accepted");
+  EXPECT_EQ(option_help(sigma), "std ([0, 1] m)");
+  // A lower end that is excluded: the range reads (0, 1], 0 and NaN are refused with it.
+  ParameterSpec open = sigma;
+  open.above_min = true;
+  EXPECT_EQ(open.allowed(), "(0, 1] m");
+  EXPECT_EQ(refusal(open, 0.0, "--noise-sigma"), "--noise-sigma: must lie in (0, 1] m, got 0");
+  EXPECT_EQ(refusal(open, std::nan("")).rfind("sigma: must lie in (0, 1] m", 0), 0u);
+  EXPECT_EQ(refusal(open, 1e-300), "accepted");
+  // Integers: the ends are in, a value beyond any long is refused by the range, not wrapped.
+  const ParameterSpec& points = option_row(table, "points");
+  EXPECT_EQ(refusal(points, 2), "accepted");
+  EXPECT_EQ(refusal(points, 1001), "accepted");
+  EXPECT_EQ(refusal(points, 1), "points: must be an integer in [2, 1001], got 1");
+  EXPECT_EQ(refusal(points, 1e300).rfind("points: must be an integer in [2, 1001]", 0), 0u);
+  EXPECT_EQ(refusal(points, -1e300).rfind("points: must be an integer in [2, 1001]", 0), 0u);
 }
 
 TEST(Parameters, AssignmentNeedsAnEqualsSign) {
