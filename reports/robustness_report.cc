@@ -179,10 +179,10 @@ std::vector<std::string> write_robustness_data(const std::string& folder) {
 
   RegionSpec region;
   region.base = constant_gain_model(240, 2.4, 1.0, 1.0);
-  // The window of the nominal maps (regions.png) at a step of 0.02: 76 x 176 cells, each the
-  // worst case over the box: about 20 s of one core (docs/robustness.md).
-  region.kf = "0:1.5:0.02";
-  region.kl = "-1:2.5:0.02";
+  // The window of the nominal maps (regions.png) on region's default grid, a step of 0.01: 151 x
+  // 351 cells, each the worst case over the box: about 75 s of CPU (docs/robustness.md).
+  region.kf = "0:1.5:0.01";
+  region.kl = "-1:2.5:0.01";
   region.progress = false;
   UncertaintyBox box;
   box.actuation_lag = {0.0, 0.02};
