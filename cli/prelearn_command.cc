@@ -79,6 +79,7 @@ Action add_prelearn(CLI::App& app) {
       spec.threads = o->threads;
       spec.progress = !o->quiet;
       resolve_output_path(o->output);
+      refuse_output_over_input({o->output}, {o->samples, o->walk.config});
       const PrelearnDatabase db = build_prelearn_database(spec);
       const std::string text = prelearn_database_text(db);
       write_file_atomically(

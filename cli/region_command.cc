@@ -56,7 +56,10 @@ Action add_region(CLI::App& app) {
       if (o->output.empty())
         throw InputError("--shard", "a shard is a file for oilc merge: give --output FILE.csv");
     }
-    if (!o->output.empty()) check_output_pair(o->output);
+    if (!o->output.empty()) {
+      check_output_pair(o->output);
+      refuse_output_over_input({o->output, o->output + ".json"}, {o->robust});
+    }
     require_feasible(region_cost(s, !o->output.empty()), "--kl", o->force, estimate_log(o->quiet),
                      "oilc region");
     const RegionMap map = compute_region(s);

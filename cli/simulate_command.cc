@@ -54,8 +54,10 @@ Action add_simulate(CLI::App& app) {
     const SimulationConfig config = load_simulation_config(p);
     std::optional<humanoid::HumanoidSettings> robot;
     if (plant == PlantKind::kHumanoid) robot = humanoid::to_humanoid_settings(p);
-    if (!o->trajectory_csv.empty())
+    if (!o->trajectory_csv.empty()) {
       resolve_output_path(o->trajectory_csv, "--trajectory-csv");  // before the work
+      refuse_output_over_input({o->trajectory_csv}, {o->config}, "--trajectory-csv");
+    }
     require_feasible(simulation_cost(config, opt, plant), "walking.iterations", o->force,
                      estimate_log(o->quiet), "oilc simulate");
     std::unique_ptr<Progress> progress;  // made at the first call, when the run's length is known

@@ -46,6 +46,7 @@ Action add_tune(CLI::App& app) {
     GainsFile gains = load_gains_file(app, o->gains);
     q.gains = std::move(gains.keys);
     q.renamed = std::move(gains.renamed);
+    q.gains_path = o->gains;
     q.kl_range = parse_range("--kl-range", o->kl_range);
     q.kf_ds_range = parse_range("--kf-ds-range", o->kf_ds_range);
     q.estimate = &estimate_log(o->quiet);

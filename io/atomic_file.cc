@@ -401,4 +401,23 @@ void install_temporary_file_cleanup() {
   }
 }
 
+bool same_file(const std::string& a, const std::string& b) {
+  struct stat sa, sb;
+  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
+         sa.st_ino == sb.st_ino;
+}
+
+void refuse_output_over_input(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs,
+                              const std::string& option) {
+  for (const std::string& out : outputs) {
+    for (const std::string& in : inputs) {
+      if (!out.empty() && !in.empty() && same_file(out, in)) {
+        throw InputError(option,
+                         "'" + out + "' is the input '" + in +
+                             "': writing it would replace what the command reads; choose another output");
+      }
+    }
+  }
+}
+
 }  // namespace oilc

@@ -18,6 +18,15 @@ std::string resolve_output_path(const std::string& path, const std::string& opti
 /// would refuse.
 void check_output_pair(const std::string& csv_path, const std::string& option = "--output");
 
+/// Whether two paths name the same existing file (links followed, hard links included).
+bool same_file(const std::string& a, const std::string& b);
+
+/// Before any work: refuses (InputError naming `option`) an output path that is one of the input
+/// paths, the same existing file also through a link: the command would replace what it reads.
+/// Empty paths are skipped.
+void refuse_output_over_input(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs,
+                              const std::string& option = "--output");
+
 /// A set of files committed together. `add` writes the content to a temporary file beside the
 /// (resolved) target, flushes and fsyncs it; `commit` renames every temporary over its target.
 /// If a write or a rename fails, no target is left replaced (targets renamed already are put

@@ -123,16 +123,28 @@ const std::vector<ParameterSpec>& simulation_parameters() {
   return specs;
 }
 
+namespace {
+// Whether two texts of one key give the same setting: the same text, or the same finite number
+// (0.90 and 9e-1, 2 and 2.0).
+bool same_setting(const std::string& a, const std::string& b) {
+  if (a == b) return true;
+  char *end_a = nullptr, *end_b = nullptr;
+  const double x = std::strtod(a.c_str(), &end_a), y = std::strtod(b.c_str(), &end_b);
+  return !a.empty() && !b.empty() && *end_a == '\0' && *end_b == '\0' && std::isfinite(x) && x == y;
+}
+}  // namespace
+
 void refuse_alias_conflicts(const std::vector<std::pair<std::string, std::string>>& assignments,
                             const std::vector<ParameterSpec>& specs, const std::string& source) {
   std::map<std::string, const std::pair<std::string, std::string>*> first;  // key -> its first assignment
   for (const auto& a : assignments) {
     const auto [it, fresh] = first.emplace(canonical_key(a.first, specs), &a);
-    if (fresh || it->second->second == a.second) continue;
+    if (fresh || same_setting(it->second->second, a.second)) continue;
     const auto& [other, value] = *it->second;
-    throw InputError(a.first, "names the key `" + it->first + "` that `" + other + "` also names in " +
-                                  source + ", with another value (" + a.second + " against " + value +
-                                  "): give `" + it->first + "` once (old key names: docs/configuration.md)");
+    throw InputError(a.first, "`" + a.first + "` and `" + other + "` both name the key `" + it->first +
+                                  "` in " + source + ", with different values (" + a.second + " and " +
+                                  value + "): give `" + it->first +
+                                  "` once (old key names: docs/configuration.md)");
   }
 }
 

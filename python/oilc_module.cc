@@ -782,6 +782,7 @@ py::dict py_tune(py::object gains, py::kwargs kw) {
   q.output = a.output_path("output");
   q.force = a.flag("force", false);
   q.gains = gains_from(gains);
+  if (is_path(gains)) q.gains_path = path_text(gains);
   q.renamed = plant_keywords(a, q.gains);
   a.finish();
   if (!t_iter.is_none()) q.t_iter = grid_arg("t_iter", t_iter);

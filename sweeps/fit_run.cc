@@ -34,6 +34,7 @@ FitRun run_fit(const FitRequest& q) {
                                 option_value(fe, "both") + ")");
     }
     resolve_output_path(q.uncertainty_out, out);  // refuse before the work
+    refuse_output_over_input({q.uncertainty_out}, {q.log}, out);
   }
   const DcmLog log = read_dcm_log(q.log);
   FitRun run;

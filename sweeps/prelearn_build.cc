@@ -56,6 +56,9 @@ std::vector<std::string> split_prelearn_axes(const std::string& text) {
     out.push_back(text.substr(start, comma == std::string::npos ? std::string::npos : comma - start));
     if (out.back().empty())
       throw InputError("--axes", "expected comma-separated configuration keys, got '" + text + "'");
+    const std::string key = canonical_key(out.back(), simulation_parameters());  // an old name: its key
+    if (key != out.back()) std::cerr << alias_note(out.back(), key) << "\n";
+    out.back() = key;
     bool known = false;
     for (const ParameterSpec& s : simulation_parameters()) known = known || s.key == out.back();
     if (!known)

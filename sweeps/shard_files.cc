@@ -26,13 +26,6 @@ std::string shown(const nlohmann::json& v) {
 constexpr long kMaxShards = 1000000;                 // as --shard allows
 constexpr long kMaxConfigurations = 4000000000000L;  // as a grid allows
 
-// Whether two paths name the same existing file (links followed, hard links included).
-bool same_file(const std::string& a, const std::string& b) {
-  struct stat sa, sb;
-  return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev &&
-         sa.st_ino == sb.st_ino;
-}
-
 }  // namespace
 
 void refuse_shard(const std::string& file, const std::string& what) {
@@ -201,16 +194,12 @@ void check_merge_output(const std::vector<std::string>& shard_csvs, const std::s
   if (output.empty()) throw InputError("--output", "the merge needs an output file");
   check_output_pair(output);
   // The merged pair must not replace a shard or a sidecar it reads (also through a link).
-  for (const std::string& out : {output, output + ".json"}) {
-    for (const std::string& csv : shard_csvs) {
-      for (const std::string& in : {csv, csv + ".json"}) {
-        if (same_file(out, in)) {
-          throw InputError("--output", "'" + out + "' is the input '" + in +
-                                           "': the merge would replace what it reads; choose another output");
-        }
-      }
-    }
+  std::vector<std::string> inputs;
+  for (const std::string& csv : shard_csvs) {
+    inputs.push_back(csv);
+    inputs.push_back(csv + ".json");
   }
+  refuse_output_over_input({output, output + ".json"}, inputs);
 }
 
 IterationModel recorded_model(const ShardSidecar& r, const std::string& file, const nlohmann::json& f,

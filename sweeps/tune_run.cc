@@ -70,7 +70,10 @@ TuneRun run_tune(const TuneRequest& q) {
     f.convergence = parse_convergence(name("convergence"), q.convergence);
     validate_front_options(f);
     validate(s, false);  // the ranges before the estimate (which assumes them)
-    if (!q.output.empty()) check_output_pair(q.output, name("output"));
+    if (!q.output.empty()) {
+      check_output_pair(q.output, name("output"));
+      refuse_output_over_input({q.output, q.output + ".json"}, {q.gains_path}, name("output"));
+    }
     require_feasible(tuning_cost(s, &f), name("points"), q.force, log, q.label);
     run.front_result = pareto_front(f);
     return run;

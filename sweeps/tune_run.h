@@ -41,7 +41,8 @@ struct TuneRequest {
   double noise_sigma = ParetoSpec{}.noise_sigma;
   int points = ParetoSpec{}.points;
   int refine = ParetoSpec{}.refine;
-  std::string output; /**< pareto: the CSV of every gain evaluated; empty: none */
+  std::string output;     /**< pareto: the CSV of every gain evaluated; empty: none */
+  std::string gains_path; /**< the gains file read, if any: the output must not replace it */
   /// The keys of the options the user gave: one of the other objective is refused by name.
   std::set<std::string> given;
   bool force = false;               /**< run work beyond the cost limits */

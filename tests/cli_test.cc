@@ -397,6 +397,46 @@ TEST(Cli, AYamlInputThatIsNotARegularFileIsRefused) {
   EXPECT_EQ(dir.entries(), std::vector<std::string>{"fifo"});
 }
 
+// An output that is the command's own input (by name, or through a link) is refused before any
+// work, and the input is left as it was: a robust region over its gains file, a Pareto front
+// over its gains file, a fit's uncertainty block over its log, a database over its sample set, a
+// trajectory over its configuration.
+TEST(Cli, AnOutputThatIsTheCommandsOwnInputIsRefusedAndTheInputKept) {
+  ScratchDir dir("cli_output_input");
+  const std::string uncertain = dir / "uncertain.yaml", gains = dir / "gains.yaml", log = dir / "log.csv",
+                    samples = dir / "samples.yaml", config = dir / "config.yaml", link = dir / "link.yaml";
+  oilc::testing_support::put(
+      uncertain, oilc::testing_support::slurp(OILC_SOURCE_DIR "/examples/toro_gains_uncertain.yaml"));
+  oilc::testing_support::put(gains,
+                             oilc::testing_support::slurp(OILC_SOURCE_DIR "/examples/toro_gains.yaml"));
+  oilc::testing_support::put(log, "t,xi_x,xi_y,v_x,v_y\n0,0,0,0,0\n");
+  oilc::testing_support::put(samples, "samples:\n  - {label: a, walking.t_ss: 0.9}\n");
+  oilc::testing_support::put(config, "walking:\n  iterations: 2\n");
+  ASSERT_EQ(::symlink("gains.yaml", link.c_str()), 0);
+  const std::pair<std::string, std::string> cases[] = {
+      {"region --quiet --robust " + uncertain + " --kf 0:1:0.5 --kl 0:1:0.5 --output " + uncertain,
+       "--output"},
+      {"tune --gains " + gains + " --objective pareto --points 2 --output " + gains, "--output"},
+      {"tune --gains " + gains + " --objective pareto --points 2 --output " + link, "--output"},
+      {"fit --log " + log + " --stage both --uncertainty-out " + log, "--uncertainty-out"},
+      {"prelearn build --quiet --samples " + samples + " --output " + samples, "--output"},
+      {"simulate --quiet --config " + config + " --trajectory-csv " + config, "--trajectory-csv"},
+  };
+  const auto before = dir.entries();
+  for (const std::string& f : {uncertain, gains, log, samples, config}) {
+    const std::string bytes = oilc::testing_support::slurp(f);
+    for (const auto& [args, option] : cases) {
+      if (args.find(f) == std::string::npos) continue;
+      const Outcome r = run(args);
+      EXPECT_EQ(r.status, 2) << args << ": " << r.out;
+      EXPECT_NE(r.out.find("oilc: " + option + ": "), std::string::npos) << args << ": " << r.out;
+      EXPECT_NE(r.out.find("is the input"), std::string::npos) << args << ": " << r.out;
+      EXPECT_EQ(oilc::testing_support::slurp(f), bytes) << args;
+    }
+  }
+  EXPECT_EQ(dir.entries(), before);
+}
+
 TEST(Cli, AnOutputSymlinkIsWrittenThroughAndKept) {
   ScratchDir dir("cli_symlink");
   ASSERT_EQ(run(std::string(kSmallSweep) + " --output " + (dir / "direct.csv")).status, 0);

@@ -388,11 +388,15 @@ TEST(KeyAliases, AKeyAndItsOldNameWithDifferentValuesAreRefused) {
     EXPECT_NE(m.find(dir / "both.yaml"), std::string::npos) << m;
     EXPECT_TRUE(p.is_default(canonical_key(c.named, c.table))) << "a refused file set " << c.named;
   }
-  std::ofstream(dir / "same.yaml") << "walk.t_ss: 0.7\nwalking: {t_ss: 0.7}\n";
-  ParameterSet p;
-  p.notes_to(nullptr);
-  load_yaml_file(p, dir / "same.yaml");
-  EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.7);
+  // The same value, also when typed otherwise (a number is compared as a number).
+  for (const char* text :
+       {"walk.t_ss: 0.7\nwalking: {t_ss: 0.7}\n", "walking.t_ss: 0.70\nwalk.t_ss: 7e-1\n"}) {
+    std::ofstream(dir / "same.yaml") << text;
+    ParameterSet p;
+    p.notes_to(nullptr);
+    load_yaml_file(p, dir / "same.yaml");
+    EXPECT_DOUBLE_EQ(p.real("walking.t_ss"), 0.7) << text;
+  }
 }
 
 // Names that are neither a key nor an old name of a key of the table are refused as before: an

@@ -51,6 +51,13 @@ Eigen::Vector2d ramp(int q, double phi) {
   return {q < 2 ? q + phi : 4.0 - q - phi, q % 2 == 0 ? 0.03 * phi : 0.03 * (1.0 - phi)};
 }
 
+// --axes takes the keys' old names as the configuration files do: each is read as its key.
+TEST(PrelearnAxes, AnOldKeyNameIsReadAsItsKeyAndAnUnknownOneIsRefused) {
+  EXPECT_EQ(split_prelearn_axes("walk.t_ss,walking.t_ds,learning.turn_angle"),
+            (std::vector<std::string>{"walking.t_ss", "walking.t_ds", "walking.turn_angle"}));
+  EXPECT_THROW(split_prelearn_axes("walking.t_ss,walk.tss"), InputError);
+}
+
 TEST(PrelearnResampling, PhaseAlignedMapsASampleOntoItselfExactly) {
   for (auto [ss, ds, dt] :
        {std::tuple{0.8, 0.2, 0.01}, {0.9, 0.3, 0.01}, {0.7, 0.2, 0.005}, {0.75, 0.25, 0.05}}) {
