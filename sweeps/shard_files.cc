@@ -157,6 +157,17 @@ Shard read_shard_sidecar(const std::string& csv) {
   s.rows = r.integer(content, "rows", "csv.rows", 0, LONG_MAX);
   s.bytes = r.integer(content, "bytes", "csv.bytes", 0, LONG_MAX);
   s.fnv1a64 = r.checksum(content, "fnv1a64", "csv.fnv1a64");
+  // A field the merge does not know is refused, inside these two objects too.
+  const auto known = [&](const nlohmann::json& object, const std::string& prefix,
+                         std::initializer_list<const char*> fields) {
+    for (const auto& item : object.items()) {
+      bool ok = false;
+      for (const char* f : fields) ok = ok || item.key() == f;
+      if (!ok) refuse_shard(s.sidecar_file, "unknown field '" + prefix + item.key() + "'");
+    }
+  };
+  known(shard, "shard.", {"index", "count", "begin", "end", "marginal_cells"});
+  known(content, "csv.", {"rows", "bytes", "fnv1a64"});
   return s;
 }
 

@@ -165,6 +165,8 @@ TEST(RegionShards, ASidecarFieldThatIsNotTheMapsIsRefused) {
       {"'extra'", [](nlohmann::json& j) { j["extra"] = 1; }},
       {"'shard.marginal_cells'",
        [](nlohmann::json& j) { j["shard"]["marginal_cells"] = nlohmann::json::array(); }},
+      {"'shard.foo'", [](nlohmann::json& j) { j["shard"]["foo"] = 1; }},
+      {"'csv.bar'", [](nlohmann::json& j) { j["csv"]["bar"] = "x"; }},
   };
   for (const auto& [field, edit] : edits) {
     ShardedMap m("region_fields", robust_map(), 2);
