@@ -25,7 +25,8 @@ Action add_region(CLI::App& app) {
   auto o = std::make_shared<Opts>();
   add_model_options(app, o->model, false);
   app.add_option("--robust", o->robust,
-                 "YAML with an uncertainty: block (a gains file): map the worst case over its box");
+                 "YAML with an uncertainty: block (a gains file): map the worst case over its box (only that "
+                 "block is read: the model comes from the flags)");
   app.add_option("--kf", o->spec.kf, "k_f grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--kl", o->spec.kl, "k_l grid FROM:TO:STEP or list")->capture_default_str();
   app.add_option("--output", o->output, "CSV of the map (and a JSON sidecar)");
@@ -44,6 +45,19 @@ Action add_region(CLI::App& app) {
       load_yaml_file(p, o->robust, "--robust", false);
       s.box = gain_file_uncertainty(p, s.base.plant, false);
       if (!s.box) throw InputError("--robust", "'" + o->robust + "' has no uncertainty: block");
+      // The map's model comes from the flags: say which of the file's settings it does not use.
+      std::string unused;
+      for (const ParameterSpec& k : p.specs()) {
+        const bool swept = k.key == "learning.kf_ss" || k.key == "learning.kl_sagittal" ||
+                           k.key == "learning.kl_lateral";  // the map's axes
+        if (k.key.rfind("uncertainty.", 0) != 0 && !swept && !p.is_default(k.key))
+          unused += (unused.empty() ? "" : ", ") + k.key;
+      }
+      if (!unused.empty() && !o->quiet) {
+        std::cerr << "oilc: note: --robust reads only the uncertainty: block of '" << o->robust
+                  << "'; the map's model comes from the flags, so these settings of the file are not used: "
+                  << unused << " (give them as flags, `oilc region --help`)\n";
+      }
       if (s.box->delay_samples.second > 0 && !(s.base.plant.sample_time > 0.0)) {
         throw InputError(
             "--robust",
